@@ -1,0 +1,103 @@
+# wetadhesion -- wet adhesion at soft interfaces (M. Chudak, TU/e 2020)
+#
+#   make            install missing Debian packages, build, run the default case
+#   make test       run the test suite (parser tests under ASan + UBSan)
+#   make bench      wall times of the main phases
+#   make help       every target, with the thesis figure it reproduces
+#
+# Every case target writes results/<case>/ (git-ignored, regenerable).
+
+SHELL := /bin/bash
+CC ?= gcc
+BUILD := build
+ROOT := $(CURDIR)
+DEFAULT_CASE := hertz
+
+PKG = hdf5-openmpi inih jansson
+# lazy: pkg-config runs after `make deps` installed the packages
+CPPFLAGS = -Icsrc -DWETAD_ROOT='"$(ROOT)"' $(shell pkg-config --cflags $(PKG))
+CFLAGS ?= -O2 -g
+CFLAGS += -std=gnu11 -Wall -Wextra -Wshadow -Wno-unused-parameter
+LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -lm
+SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+CHECK_LIBS = $(shell pkg-config --libs check)
+
+LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
+             elastic.c analytic.c hertz.c)
+HDR := $(wildcard csrc/*.h)
+LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
+LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
+WETAD := $(BUILD)/wetad
+PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
+
+# case -> thesis figure (make help)
+CASES := hertz
+hertz_WHAT := elastic surface operator of the hemisphere vs Hertz (thesis 2.2.3, 2.2.7; Hertz ref. 73)
+
+.PHONY: all deps build test bench help clean $(CASES)
+.DELETE_ON_ERROR:
+
+all: deps build $(DEFAULT_CASE)
+	@echo "default case done: results/$(DEFAULT_CASE)/"
+
+deps:
+	@bash scripts/deps.sh
+
+build: $(WETAD)
+
+$(BUILD)/obj/%.o: csrc/%.c $(HDR) | deps
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
+
+$(BUILD)/san/%.o: csrc/%.c $(HDR) | deps
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) -c $< -o $@
+
+$(BUILD)/libwetad.a: $(LIB_OBJ)
+	ar rcs $@ $^
+
+$(BUILD)/libwetad-san.a: $(LIB_SAN_OBJ)
+	ar rcs $@ $^
+
+$(WETAD): csrc/wetad.c $(BUILD)/libwetad.a
+	$(CC) $(CPPFLAGS) $(CFLAGS) $< $(BUILD)/libwetad.a $(LDLIBS) -o $@
+
+$(BUILD)/wetad-san: csrc/wetad.c $(BUILD)/libwetad-san.a
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $< $(BUILD)/libwetad-san.a $(LDLIBS) -o $@
+
+# ---- cases: results/<case>/summary.json from cases/<case>.case
+results/%/summary.json: cases/%.case $(WETAD) geo/hemisphere_axi.geo $(PRO_SRC)
+	$(WETAD) run $<
+
+$(CASES): %: results/%/summary.json
+
+# ---- tests
+TESTS := test_case test_elastic
+$(BUILD)/tests/test_case: tests/test_case.c $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(shell pkg-config --cflags check) $< $(BUILD)/libwetad-san.a $(CHECK_LIBS) $(LDLIBS) -o $@
+
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libwetad.a
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(shell pkg-config --cflags check) $< $(BUILD)/libwetad.a $(CHECK_LIBS) $(LDLIBS) -o $@
+
+test: deps $(TESTS:%=$(BUILD)/tests/%)
+	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
+	@fail=0; for t in $(TESTS); do \
+	  echo "== $$t"; \
+	  WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san \
+	    ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(ROOT)/tests/lsan.supp \
+	    $(BUILD)/tests/$$t || fail=1; \
+	done; exit $$fail
+
+bench: deps $(WETAD)
+	$(WETAD) bench cases/$(DEFAULT_CASE).case
+
+help:
+	@echo "make            deps + build + default case ($(DEFAULT_CASE))"
+	@echo "make test       test suite;  make bench  timings;  make deps  Debian packages"
+	@echo "case targets (results/<case>/):"
+	@$(foreach c,$(CASES),printf "  make %-12s %s\n" "$(c)" "$($(c)_WHAT)";)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,72 @@
+/* elastic.h -- the elastic surface operator of the axisymmetric hemisphere.
+ *
+ * Thesis Eqs 2.4-2.7 and 2.17 (linear, quasi-static, isotropic elasticity),
+ * base z = 0 clamped, traction-free except for the film load on the arc.
+ * A normal pressure q(r) on the contact arc (positive = compressive, the load
+ * P_f + Pi of Eq. 2.12), piecewise linear in r over the operator nodes
+ * r_1 < ... < r_N (the arc's mesh nodes), gives the surface displacement
+ *
+ *     u_z(r_i) = sum_j Gz[i][j] q_j,     u_r(r_i) = sum_j Gr[i][j] q_j .
+ *
+ * Column j is one getdp solve with a unit load in the hat function of node
+ * j; all N columns come from one getdp run that reuses the factorisation
+ * (pro/hemisphere_axi.pro, resolution Operator_axi).  At fixed nu the
+ * operator scales exactly as 1/Y: it is cached (results/cache/) as Y*G,
+ * keyed by the mesh file, nu, the element order and the .pro sources.
+ */
+#ifndef WETAD_ELASTIC_H
+#define WETAD_ELASTIC_H
+
+#include <stddef.h>
+
+#include "case.h"
+
+/* Physical tags of geo/hemisphere_axi.geo (also in pro/hemisphere_axi.pro). */
+enum { HEMI_VOL = 1, HEMI_FILM = 11, HEMI_BASE = 12, HEMI_AXIS = 13 };
+
+typedef struct {
+  size_t n;                  /* number of operator nodes */
+  size_t *tag;               /* gmsh node tags */
+  double *r, *z;             /* node coordinates [m], r increasing */
+  double *Gz, *Gr;           /* n x n row-major [m/Pa]: u at node i per unit q_j */
+  double Y;                  /* Young's modulus the operator is scaled to [Pa] */
+  double nu;                 /* Poisson's ratio [-] */
+  int fe_order;              /* finite element order */
+  unsigned long long key;    /* cache key */
+} elastic_op;
+
+/* Paths used by a case: mesh, operator, logs. */
+typedef struct {
+  char dir[4096];            /* results/<case> */
+  char cache[4096];          /* results/cache */
+  char msh[4096];            /* results/<case>/mesh.msh */
+} elastic_paths;
+
+void elastic_paths_init(elastic_paths *p, const case_t *c, const char *outdir);
+
+/* Mesh the hemisphere for the case (geo/hemisphere_axi.geo). */
+int elastic_mesh(const case_t *c, const elastic_paths *p, char *err, size_t len);
+
+/* Operator for the case's mesh and material: from the cache when present
+ * (*hit = 1), else built with getdp and cached.  Timing of the getdp run in
+ * *seconds (0 on a hit).  The mesh must exist (elastic_mesh). */
+int elastic_operator(const case_t *c, const elastic_paths *p, elastic_op *op, int *hit,
+                     char *err, size_t len);
+void elastic_op_free(elastic_op *op);
+
+/* u = G q (uz, ur may be NULL). */
+void elastic_op_apply(const elastic_op *op, const double *q, double *uz, double *ur);
+
+/* Axial force 2 pi int q r dr of a load piecewise linear in r over the
+ * operator nodes (exact for that interpolant) [N]. */
+double elastic_load_force(const elastic_op *op, const double *q);
+
+/* One direct getdp solve (resolution Elasticity_axi) with the piecewise
+ * linear load q at the operator nodes: surface displacement at the operator
+ * nodes and getdp's own integral of the applied axial force [N] (a check
+ * that the load arrived).  Files in p->dir/direct/. */
+int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_op *op,
+                         const double *q, double *uz, double *ur, double *fz, char *err,
+                         size_t len);
+
+#endif

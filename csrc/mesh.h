@@ -1,0 +1,25 @@
+/* mesh.h -- gmsh meshes: generation from a geo/ script with the case's
+ * parameters (-setnumber), and node lists of physical groups (gmsh C API). */
+#ifndef WETAD_MESH_H
+#define WETAD_MESH_H
+
+#include <stddef.h>
+
+#include "case.h"
+
+typedef struct {
+  size_t n;
+  size_t *tag;    /* gmsh node tags */
+  double *x;      /* 3 n coordinates [m] */
+} mesh_nodes;
+
+/* gmsh GEO -2 -format msh22 -o MSH with every CASE_TO_GMSH key of the case
+ * (plus extra "-setnumber" pairs in extra, may be NULL).  Log in MSH.log. */
+int mesh_generate(const case_t *c, const char *geo, const char *msh, char *err, size_t len);
+
+/* Nodes of physical group (dim, tag), sorted by increasing x[0] (the radius
+ * r in axisymmetric meshes). */
+int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len);
+void mesh_nodes_free(mesh_nodes *m);
+
+#endif

@@ -1,0 +1,12 @@
+/* models.h -- what `wetad run CASE` does for each [case] model. */
+#ifndef WETAD_MODELS_H
+#define WETAD_MODELS_H
+
+#include "case.h"
+#include "elastic.h"
+
+/* hertz_axi: operator of the hemisphere applied to the Hertz pressure;
+ * writes DIR/hertz.h5 and DIR/summary.json. */
+int model_hertz_run(const case_t *c, const elastic_paths *p, char *err, size_t len);
+
+#endif

@@ -1,0 +1,228 @@
+/* proc.c -- see proc.h. */
+#define _GNU_SOURCE
+#include "proc.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+extern char **environ;
+
+int proc_argv_add(proc_argv *a, const char *s) {
+  char **nv = realloc(a->v, (size_t)(a->n + 2) * sizeof *nv);
+  if (!nv) return -1;
+  a->v = nv;
+  a->v[a->n] = strdup(s);
+  if (!a->v[a->n]) return -1;
+  a->v[++a->n] = NULL;
+  return 0;
+}
+
+int proc_argv_addf(proc_argv *a, const char *fmt, ...) {
+  char buf[4096];
+  va_list ap;
+  va_start(ap, fmt);
+  int w = vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  if (w < 0 || (size_t)w >= sizeof buf) return -1;
+  return proc_argv_add(a, buf);
+}
+
+void proc_argv_free(proc_argv *a) {
+  for (int i = 0; i < a->n; i++) free(a->v[i]);
+  free(a->v);
+  a->v = NULL;
+  a->n = 0;
+}
+
+static int spawn_wait(char *const argv[], posix_spawn_file_actions_t *fa, char *err, size_t errlen) {
+  pid_t pid;
+  int rc = posix_spawnp(&pid, argv[0], fa, NULL, argv, environ);
+  if (rc) {
+    snprintf(err, errlen, "cannot start %s: %s (is it installed? try `make deps`)", argv[0],
+             strerror(rc));
+    return -1;
+  }
+  int st;
+  while (waitpid(pid, &st, 0) < 0)
+    if (errno != EINTR) {
+      snprintf(err, errlen, "waitpid %s: %s", argv[0], strerror(errno));
+      return -1;
+    }
+  if (WIFSIGNALED(st)) {
+    snprintf(err, errlen, "%s died from signal %d", argv[0], WTERMSIG(st));
+    return -1;
+  }
+  return WEXITSTATUS(st);
+}
+
+int proc_run(const proc_argv *a, const char *logpath, char *err, size_t errlen) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, logpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  int rc = spawn_wait(a->v, &fa, err, errlen);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc < 0) return -1;
+  FILE *f = fopen(logpath, "r");
+  char line[1024], first[1024] = "";
+  if (f) {
+    while (fgets(line, sizeof line, f)) {
+      if (strncmp(line, "Error", 5) == 0 ||
+          (strncmp(line, "Warning", 7) == 0 && strstr(line, "open file"))) {
+        snprintf(first, sizeof first, "%s", line);
+        first[strcspn(first, "\n")] = '\0';
+        break;
+      }
+    }
+    fclose(f);
+  }
+  if (rc != 0) {
+    snprintf(err, errlen, "%s exited with status %d%s%s (log: %s)", a->v[0], rc,
+             first[0] ? ": " : "", first, logpath);
+    return rc;
+  }
+  if (first[0]) {
+    snprintf(err, errlen, "%s reported: %s (log: %s)", a->v[0], first, logpath);
+    return 1;
+  }
+  return 0;
+}
+
+int proc_capture(const char *const argv[], char *out, size_t len) {
+  char tmpl[] = "/tmp/wetad-capture-XXXXXX";
+  int fd = mkstemp(tmpl);
+  if (fd < 0) return -1;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&fa, fd, 1);
+  posix_spawn_file_actions_adddup2(&fa, fd, 2);
+  char err[256];
+  int rc = spawn_wait((char *const *)argv, &fa, err, sizeof err);
+  posix_spawn_file_actions_destroy(&fa);
+  close(fd);
+  FILE *f = fopen(tmpl, "r");
+  out[0] = '\0';
+  if (f) {
+    if (!fgets(out, (int)len, f)) out[0] = '\0';
+    fclose(f);
+  }
+  unlink(tmpl);
+  out[strcspn(out, "\r\n")] = '\0';
+  return rc;
+}
+
+int util_path(char *out, size_t len, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int w = vsnprintf(out, len, fmt, ap);
+  va_end(ap);
+  return (w < 0 || (size_t)w >= len) ? -1 : 0;
+}
+
+int util_mkdirs(const char *path) {
+  char buf[4096];
+  if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf) return -1;
+  for (char *p = buf + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = '\0';
+    if (mkdir(buf, 0755) && errno != EEXIST) return -1;
+    *p = '/';
+  }
+  if (mkdir(buf, 0755) && errno != EEXIST) return -1;
+  return 0;
+}
+
+int util_write_file(const char *path, const char *data, size_t len) {
+  char tmp[4096];
+  snprintf(tmp, sizeof tmp, "%s.tmp.%d", path, (int)getpid());
+  FILE *f = fopen(tmp, "wb");
+  if (!f) return -1;
+  int ok = fwrite(data, 1, len, f) == len;
+  ok = (fclose(f) == 0) && ok;
+  if (!ok || rename(tmp, path)) {
+    unlink(tmp);
+    return -1;
+  }
+  return 0;
+}
+
+char *util_read_file(const char *path, size_t *len) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  size_t cap = 1 << 16, n = 0, got;
+  char *buf = malloc(cap);
+  while (buf && (got = fread(buf + n, 1, cap - n - 1, f)) > 0) {
+    n += got;
+    if (n + 1 == cap) {
+      char *nb = realloc(buf, cap *= 2);
+      if (!nb) free(buf);
+      buf = nb;
+    }
+  }
+  fclose(f);
+  if (!buf) return NULL;
+  buf[n] = '\0';
+  if (len) *len = n;
+  return buf;
+}
+
+unsigned long long util_hash(unsigned long long h, const void *data, size_t len) {
+  const unsigned char *p = data;
+  if (h == 0) h = 14695981039346656037ULL;
+  for (size_t i = 0; i < len; i++) {
+    h ^= p[i];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+#ifndef WETAD_ROOT
+#define WETAD_ROOT "."
+#endif
+
+const char *util_root(void) {
+  const char *e = getenv("WETAD_ROOT");
+  return (e && *e) ? e : WETAD_ROOT;
+}
+
+static const char *cached(char *buf, size_t len, const char *const argv[]) {
+  if (!buf[0]) {
+    if (proc_capture(argv, buf, len) != 0 || !buf[0]) snprintf(buf, len, "unknown");
+  }
+  return buf;
+}
+
+const char *util_gmsh_version(void) {
+  static char v[128];
+  const char *argv[] = {"gmsh", "--version", NULL};
+  return cached(v, sizeof v, argv);
+}
+
+const char *util_getdp_version(void) {
+  static char v[128];
+  const char *argv[] = {"getdp", "--version", NULL};
+  return cached(v, sizeof v, argv);
+}
+
+const char *util_git_revision(void) {
+  static char v[128];
+  const char *argv[] = {"git", "-C", util_root(), "describe", "--always", "--dirty", "--abbrev=12", NULL};
+  return cached(v, sizeof v, argv);
+}
+
+double util_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}

@@ -1,0 +1,28 @@
+// cylinder_axi.pro -- uniaxial patch test of pro/lib/Elasticity_axi.pro.
+// A hollow cylinder under a uniform axial tension sigma on its top, rollers
+// (u_z = 0) at the bottom, traction-free sides.  Exact solution, linear in
+// (r, z), reproduced by P1 and P2 elements to round-off:
+//   u_z = sigma z / Y,   u_r = -nu sigma r / Y.
+// getdp tests/getdp/cylinder_axi.pro -msh cyl.msh -solve Elasticity_axi -setstring ResDir out/
+DefineConstant[
+  Y = {1.365e6, Name "Input/Material/1Young's modulus [Pa]"},
+  nu = {0.49, Name "Input/Material/2Poisson's ratio [-]"},
+  sigma = {1e3, Name "Input/Load/1Axial tension [Pa]"}
+];
+Group {
+  Vol_Mec = Region[ 1 ];
+  Sur_Load_Mec = Region[ 11 ];
+  Sur_Clamp_Mec = Region[ {} ];
+  Sur_Fix_r_Mec = Region[ {} ];
+  Sur_Fix_z_Mec = Region[ 12 ];
+  Sur_Out_Mec = Region[ {11, 12, 13} ];
+}
+Function {
+  Y_mat = Y; nu_mat = nu;
+  Y[] = Y_mat;
+  nu[] = nu_mat;
+  // outward normal of the top z = L is +z
+  n_out[] = Normal[] * ((CompY[Normal[]] >= 0.) ? 1. : -1.);
+  qn[] = -sigma; // a tension is a negative pressure
+}
+Include "../../pro/lib/Elasticity_axi.pro";
