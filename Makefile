@@ -73,13 +73,11 @@ $(CASES): %: results/%/summary.json
 
 # ---- tests
 TESTS := test_case test_elastic
-$(BUILD)/tests/test_case: tests/test_case.c $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
+# The whole suite runs under AddressSanitizer + UBSan (library, tests, and
+# the wetad command the tests execute).
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(shell pkg-config --cflags check) $< $(BUILD)/libwetad-san.a $(CHECK_LIBS) $(LDLIBS) -o $@
-
-$(BUILD)/tests/%: tests/%.c $(BUILD)/libwetad.a
-	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(shell pkg-config --cflags check) $< $(BUILD)/libwetad.a $(CHECK_LIBS) $(LDLIBS) -o $@
 
 test: deps $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out

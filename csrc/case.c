@@ -108,12 +108,17 @@ static int convert_value(const case_key *k, const char *text, case_value *v, cha
     snprintf(msg, len, "cannot read a number from '%s'", text);
     return -1;
   }
+  int glued = *end && !isspace((unsigned char)*end);
   while (isspace((unsigned char)*end)) end++;
   double factor = 1.0;
   unit_dim dim = DIM_NONE;
   char nb[64], lb[256];
   if (*end) {
     if (unit_lookup(end, &factor, &dim)) {
+      if (glued) {
+        snprintf(msg, len, "cannot read a number from '%s'", text);
+        return -1;
+      }
       snprintf(msg, len, "unknown unit '%s' (a %s: %s)", end, unit_dim_name(*k->dim, nb, sizeof nb),
                unit_dim_equal(*k->dim, DIM_NONE) ? "no unit" : unit_list_for(*k->dim, lb, sizeof lb));
       return -1;

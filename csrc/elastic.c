@@ -82,35 +82,24 @@ static int op_key(const case_t *c, const elastic_paths *p, unsigned long long *k
   return 0;
 }
 
-/* Read one getdp NodeTable block ("count, then tag v1 v2 v3" lines) into
- * out[3 * index(tag)]; index from the tag map. Returns 0, -1 on error. */
-static int read_node_table(FILE *f, const long *map, size_t maxtag, size_t n, double *out) {
-  long count;
-  if (fscanf(f, "%ld", &count) != 1 || count <= 0) return -1;
-  size_t seen = 0;
-  for (long k = 0; k < count; k++) {
-    double t, v[3];
-    if (fscanf(f, "%lf %lf %lf %lf", &t, &v[0], &v[1], &v[2]) != 4) return -1;
-    if (t < 0 || t > (double)maxtag) continue;
-    long i = map[(size_t)t];
-    if (i < 0) continue;
-    memcpy(&out[3 * (size_t)i], v, sizeof v);
-    seen++;
+/* Read one NodeTable block into out[3 i] for operator node i; -1 if
+ * malformed or a node is missing.  Scratch: by_tag (3 (maxtag+1)), seen. */
+static int read_op_table(FILE *f, const elastic_op *op, size_t maxtag, double *by_tag,
+                         unsigned char *seen, double *out) {
+  memset(seen, 0, maxtag + 1);
+  if (mesh_read_node_table(f, maxtag, by_tag, seen)) return -1;
+  for (size_t i = 0; i < op->n; i++) {
+    if (!seen[op->tag[i]]) return -1;
+    memcpy(&out[3 * i], &by_tag[3 * op->tag[i]], 3 * sizeof(double));
   }
-  return seen >= n ? 0 : -1; /* nodes shared by two elements appear twice */
+  return 0;
 }
 
-/* tag -> operator index map. */
-static long *tag_map(const elastic_op *op, size_t *maxtag) {
+static size_t op_maxtag(const elastic_op *op) {
   size_t mt = 0;
   for (size_t i = 0; i < op->n; i++)
     if (op->tag[i] > mt) mt = op->tag[i];
-  long *map = malloc((mt + 1) * sizeof *map);
-  if (!map) return NULL;
-  for (size_t i = 0; i <= mt; i++) map[i] = -1;
-  for (size_t i = 0; i < op->n; i++) map[op->tag[i]] = (long)i;
-  *maxtag = mt;
-  return map;
+  return mt;
 }
 
 /* Absolute directory path with trailing slash (getdp resolves relative
@@ -319,7 +308,8 @@ static int op_build(const case_t *c, const elastic_paths *p, elastic_op *op, cha
   proc_argv a = {0};
   int rc = -1;
   FILE *fc = NULL, *ff = NULL;
-  long *map = NULL;
+  double *col = NULL, *by_tag = NULL;
+  unsigned char *seen = NULL;
   if (getdp_args(c, p, "Operator_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
       proc_argv_add(&a, "Load_Mode") || proc_argv_add(&a, "0") ||
       proc_argv_add(&a, "-setnumber") || proc_argv_add(&a, "N_OpNodes") ||
@@ -333,55 +323,45 @@ static int op_build(const case_t *c, const elastic_paths *p, elastic_op *op, cha
     snprintf(err, len, "operator build failed: %s", e2);
     goto done;
   }
-  size_t n = op->n, maxtag;
+  size_t n = op->n, maxtag = op_maxtag(op);
   op->Gz = malloc(n * n * sizeof *op->Gz);
   op->Gr = malloc(n * n * sizeof *op->Gr);
-  double *col = malloc(3 * n * sizeof *col);
-  map = tag_map(op, &maxtag);
-  if (!op->Gz || !op->Gr || !col || !map) {
-    free(col);
+  col = malloc(3 * n * sizeof *col);
+  by_tag = malloc(3 * (maxtag + 1) * sizeof *by_tag);
+  seen = malloc(maxtag + 1);
+  if (!op->Gz || !op->Gr || !col || !by_tag || !seen) {
     snprintf(err, len, "out of memory");
     goto done;
   }
   fc = fopen(cols, "r");
   ff = fopen(fz, "r");
   if (!fc || !ff) {
-    free(col);
     snprintf(err, len, "getdp wrote no operator columns (%s)", log);
     goto done;
   }
   for (size_t j = 0; j < n; j++) {
-    for (size_t i = 0; i < 3 * n; i++) col[i] = NAN;
     double t, fzj;
-    if (read_node_table(fc, map, maxtag, n, col)) {
-      free(col);
-      snprintf(err, len, "%s: column %zu of %zu is missing or malformed", cols, j + 1, n);
+    if (read_op_table(fc, op, maxtag, by_tag, seen, col)) {
+      snprintf(err, len, "%s: column %zu of %zu is missing, malformed or lacks a node", cols,
+               j + 1, n);
       goto done;
     }
     if (fscanf(ff, "%lf %lf", &t, &fzj) != 2) {
-      free(col);
       snprintf(err, len, "%s: load check %zu of %zu missing", fz, j + 1, n);
       goto done;
     }
     /* getdp integrates qn n_z r ds per radian: -F_z / (2 pi) on the lower arc */
     double want = hat_force(op, j), got = -2 * M_PI * fzj;
     if (!(fabs(got - want) <= 1e-8 * want)) {
-      free(col);
       snprintf(err, len, "operator column %zu: getdp applied a load of %.6g N, expected %.6g N "
                          "(hat load of node %zu did not arrive)", j + 1, got, want, op->tag[j]);
       goto done;
     }
     for (size_t i = 0; i < n; i++) {
-      if (isnan(col[3 * i])) {
-        free(col);
-        snprintf(err, len, "%s: column %zu has no value at node %zu", cols, j + 1, op->tag[i]);
-        goto done;
-      }
       op->Gr[i * n + j] = col[3 * i];
       op->Gz[i * n + j] = col[3 * i + 1];
     }
   }
-  free(col);
   op->Y = case_num(c, "material", "Y");
   op->nu = case_num(c, "material", "nu");
   op->fe_order = case_int(c, "mesh", "FE_Order");
@@ -389,7 +369,9 @@ static int op_build(const case_t *c, const elastic_paths *p, elastic_op *op, cha
 done:
   if (fc) fclose(fc);
   if (ff) fclose(ff);
-  free(map);
+  free(col);
+  free(by_tag);
+  free(seen);
   proc_argv_free(&a);
   return rc;
 }
@@ -450,8 +432,8 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
   unlink(fzp);
   proc_argv a = {0};
   int rc = -1;
-  long *map = NULL;
-  double *u = NULL;
+  double *u = NULL, *by_tag = NULL;
+  unsigned char *seen = NULL;
   FILE *fu = NULL;
   if (getdp_args(c, p, "Elasticity_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
       proc_argv_add(&a, "Load_Mode") || proc_argv_add(&a, "1") ||
@@ -465,24 +447,20 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
     snprintf(err, len, "direct elastic solve failed: %s", e2);
     goto done;
   }
-  size_t maxtag;
-  map = tag_map(op, &maxtag);
+  size_t maxtag = op_maxtag(op);
   u = malloc(3 * op->n * sizeof *u);
-  if (!map || !u) {
+  by_tag = malloc(3 * (maxtag + 1) * sizeof *by_tag);
+  seen = malloc(maxtag + 1);
+  if (!u || !by_tag || !seen) {
     snprintf(err, len, "out of memory");
     goto done;
   }
-  for (size_t i = 0; i < 3 * op->n; i++) u[i] = NAN;
   fu = fopen(usurf, "r");
-  if (!fu || read_node_table(fu, map, maxtag, op->n, u)) {
+  if (!fu || read_op_table(fu, op, maxtag, by_tag, seen, u)) {
     snprintf(err, len, "%s: missing or malformed surface displacement", usurf);
     goto done;
   }
   for (size_t i = 0; i < op->n; i++) {
-    if (isnan(u[3 * i])) {
-      snprintf(err, len, "%s: no value at node %zu", usurf, op->tag[i]);
-      goto done;
-    }
     if (ur) ur[i] = u[3 * i];
     if (uz) uz[i] = u[3 * i + 1];
   }
@@ -498,8 +476,9 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
   rc = 0;
 done:
   if (fu) fclose(fu);
-  free(map);
   free(u);
+  free(by_tag);
+  free(seen);
   proc_argv_free(&a);
   return rc;
 }

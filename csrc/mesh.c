@@ -104,3 +104,17 @@ void mesh_nodes_free(mesh_nodes *m) {
   m->x = NULL;
   m->n = 0;
 }
+
+int mesh_read_node_table(FILE *f, size_t maxtag, double *by_tag, unsigned char *seen) {
+  long count;
+  if (fscanf(f, "%ld", &count) != 1 || count <= 0) return -1;
+  for (long k = 0; k < count; k++) {
+    double t, v[3];
+    if (fscanf(f, "%lf %lf %lf %lf", &t, &v[0], &v[1], &v[2]) != 4) return -1;
+    if (!(t >= 0 && t <= (double)maxtag)) continue;
+    size_t tag = (size_t)t;
+    memcpy(&by_tag[3 * tag], v, sizeof v);
+    seen[tag] = 1;
+  }
+  return 0;
+}

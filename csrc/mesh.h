@@ -4,6 +4,7 @@
 #define WETAD_MESH_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "case.h"
 
@@ -21,5 +22,11 @@ int mesh_generate(const case_t *c, const char *geo, const char *msh, char *err, 
  * r in axisymmetric meshes). */
 int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len);
 void mesh_nodes_free(mesh_nodes *m);
+
+/* Read one getdp `Format NodeTable` block of a vector field from f: the
+ * count, then "tag v1 v2 v3" lines.  Values go to by_tag[3 * tag] for tags
+ * <= maxtag (others are skipped) and seen[tag] is set.  0, or -1 if the
+ * block is malformed. */
+int mesh_read_node_table(FILE *f, size_t maxtag, double *by_tag, unsigned char *seen);
 
 #endif

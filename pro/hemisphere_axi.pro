@@ -34,7 +34,9 @@ Group {
   Sur_Out_Mec  = Region[ SUR_FILM ];
 }
 
-Include "lib/Operator_nodes.pro";
+If(Load_Mode == 0)
+  Include "lib/Operator_nodes.pro";
+EndIf
 
 Function {
   Y_mat = Y; nu_mat = nu;

@@ -1,0 +1,242 @@
+/* test_elastic.c -- the axisymmetric elasticity formulation and the
+ * hemisphere's elastic surface operator against analytic solutions.
+ *
+ *  patch_P1, patch_P2  uniaxial tension of a hollow cylinder (tests/getdp/):
+ *      u_z = sigma z / Y, u_r = -nu sigma r / Y at every boundary node,
+ *      max error / max |u| <= 1e-10 (the solution is linear: exact in FE).
+ *  hertz   the operator (tests/good_hertz.case: a = 250 um, R_L = 1.7 mm,
+ *      Y = 1.365 MPa, nu = 0.49, P2) applied to p = P0 (1 - r^2/a^2)^1/2,
+ *      P0 = 2 a E* / (pi R_L): |u_z(r) - u_z(0) + r^2/2R_L| <= 1% of
+ *      a^2/(2 R_L) for r < a, and the load carries 2 pi P0 a^2 / 3 to 0.5%.
+ *  superposition   operator x smooth load == one direct getdp solve with
+ *      that load, to 1e-8 relative (max norm), at Y = 0.1 MPa from the cache
+ *      built at Y = 1.365 MPa (checks the exact 1/Y scaling and the cache);
+ *      getdp's integral of the applied load equals the exact one to 1e-10.
+ */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analytic.h"
+#include "case.h"
+#include "elastic.h"
+#include "mesh.h"
+#include "proc.h"
+
+static const char *out_dir(void) {
+  const char *o = getenv("WETAD_TEST_OUT");
+  return (o && *o) ? o : "build/test-out";
+}
+
+static void patch(int order) {
+  char dir[1024], msh[1100], log[1100], err[2048], res[1100];
+  snprintf(dir, sizeof dir, "%s/patch_P%d", out_dir(), order);
+  ck_assert(util_mkdirs(dir) == 0);
+  snprintf(msh, sizeof msh, "%s/cyl.msh", dir);
+  snprintf(log, sizeof log, "%s/gmsh.log", dir);
+  proc_argv a = {0};
+  proc_argv_add(&a, "gmsh");
+  proc_argv_addf(&a, "%s/tests/getdp/cylinder_axi.geo", util_root());
+  proc_argv_add(&a, "-2");
+  proc_argv_add(&a, "-format");
+  proc_argv_add(&a, "msh22");
+  proc_argv_add(&a, "-o");
+  proc_argv_add(&a, msh);
+  ck_assert_msg(proc_run(&a, log, err, sizeof err) == 0, "%s", err);
+  proc_argv_free(&a);
+
+  char *abs = realpath(dir, NULL);
+  ck_assert(abs);
+  const double Y = 1.365e6, nu = 0.49, sigma = 1e3;
+  snprintf(log, sizeof log, "%s/getdp.log", dir);
+  proc_argv_add(&a, "getdp");
+  proc_argv_addf(&a, "%s/tests/getdp/cylinder_axi.pro", util_root());
+  proc_argv_add(&a, "-msh");
+  proc_argv_add(&a, msh);
+  proc_argv_add(&a, "-name");
+  proc_argv_addf(&a, "%s/cyl", abs);
+  proc_argv_add(&a, "-solve");
+  proc_argv_add(&a, "Elasticity_axi");
+  proc_argv_add(&a, "-setnumber");
+  proc_argv_add(&a, "FE_Order");
+  proc_argv_addf(&a, "%d", order);
+  proc_argv_add(&a, "-setnumber");
+  proc_argv_add(&a, "Y");
+  proc_argv_addf(&a, "%.17g", Y);
+  proc_argv_add(&a, "-setnumber");
+  proc_argv_add(&a, "nu");
+  proc_argv_addf(&a, "%.17g", nu);
+  proc_argv_add(&a, "-setnumber");
+  proc_argv_add(&a, "sigma");
+  proc_argv_addf(&a, "%.17g", sigma);
+  proc_argv_add(&a, "-setstring");
+  proc_argv_add(&a, "ResDir");
+  proc_argv_addf(&a, "%s/", abs);
+  ck_assert_msg(proc_run(&a, log, err, sizeof err) == 0, "%s", err);
+  proc_argv_free(&a);
+
+  /* boundary nodes (top, bottom, sides) and their coordinates */
+  size_t maxtag = 0, total = 0;
+  mesh_nodes g[3];
+  int tags[3] = {11, 12, 13};
+  for (int k = 0; k < 3; k++) {
+    ck_assert_msg(mesh_group_nodes(msh, 1, tags[k], &g[k], err, sizeof err) == 0, "%s", err);
+    for (size_t i = 0; i < g[k].n; i++)
+      if (g[k].tag[i] > maxtag) maxtag = g[k].tag[i];
+    total += g[k].n;
+  }
+  double *u = calloc(3 * (maxtag + 1), sizeof *u);
+  unsigned char *seen = calloc(maxtag + 1, 1);
+  snprintf(res, sizeof res, "%s/u_surf.txt", dir);
+  FILE *f = fopen(res, "r");
+  ck_assert_msg(f && mesh_read_node_table(f, maxtag, u, seen) == 0, "cannot read %s", res);
+  fclose(f);
+  double emax = 0, umax = 0;
+  for (int k = 0; k < 3; k++)
+    for (size_t i = 0; i < g[k].n; i++) {
+      size_t t = g[k].tag[i];
+      ck_assert_msg(seen[t], "node %zu missing from %s", t, res);
+      double r = g[k].x[3 * i], z = g[k].x[3 * i + 1];
+      double ur = -nu * sigma * r / Y, uz = sigma * z / Y;
+      emax = fmax(emax, fmax(fabs(u[3 * t] - ur), fabs(u[3 * t + 1] - uz)));
+      umax = fmax(umax, fmax(fabs(ur), fabs(uz)));
+    }
+  printf("patch P%d: %zu boundary nodes, max error / max |u| = %.3e (tolerance 1e-10)\n", order,
+         total, emax / umax);
+  ck_assert_msg(emax <= 1e-10 * umax, "patch test P%d: error %.3e of max |u|", order, emax / umax);
+  for (int k = 0; k < 3; k++) mesh_nodes_free(&g[k]);
+  free(u);
+  free(seen);
+  free(abs);
+}
+
+START_TEST(patch_P1) { patch(1); }
+END_TEST
+START_TEST(patch_P2) { patch(2); }
+END_TEST
+
+static case_t *load(const char *path) {
+  char err[2048];
+  case_t *c = case_load(path, err, sizeof err);
+  ck_assert_msg(c, "%s", err);
+  return c;
+}
+
+static void get_operator(case_t *c, elastic_paths *p, elastic_op *op, int *hit) {
+  char dir[1024], err[4096];
+  snprintf(dir, sizeof dir, "%s/%s", out_dir(), c->name);
+  elastic_paths_init(p, c, dir);
+  util_path(p->cache, sizeof p->cache, "%s/cache", out_dir());
+  ck_assert_msg(elastic_mesh(c, p, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(elastic_operator(c, p, op, hit, err, sizeof err) == 0, "%s", err);
+}
+
+START_TEST(hertz) {
+  case_t *c = load("tests/good_hertz.case");
+  elastic_paths p;
+  elastic_op op;
+  int hit;
+  get_operator(c, &p, &op, &hit);
+  double R = case_num(c, "geometry", "R_L"), a = case_num(c, "hertz", "a");
+  double P0 = hertz_p0(a, R, hertz_estar(case_num(c, "material", "Y"), case_num(c, "material", "nu")));
+  double *q = malloc(op.n * sizeof *q), *uz = malloc(op.n * sizeof *uz);
+  for (size_t i = 0; i < op.n; i++) q[i] = hertz_pressure(op.r[i], a, P0);
+  elastic_op_apply(&op, q, uz, NULL);
+  double dev = 0;
+  size_t inside = 0;
+  for (size_t i = 0; i < op.n; i++)
+    if (op.r[i] < a) {
+      dev = fmax(dev, fabs(uz[i] - uz[0] + op.r[i] * op.r[i] / (2 * R)));
+      inside++;
+    }
+  double scale = a * a / (2 * R);
+  double F = elastic_load_force(&op, q), FH = hertz_force(a, P0);
+  printf("hertz: %zu nodes inside a, shape deviation %.4f%% of a^2/2R (tolerance 1%%), force "
+         "%.6g N vs %.6g N (%+.4f%%, tolerance 0.5%%), apex u_z = %.4g um\n",
+         inside, 100 * dev / scale, F, FH, 100 * (F / FH - 1), 1e6 * uz[0]);
+  ck_assert_uint_gt(inside, 100);
+  ck_assert_msg(dev <= 0.01 * scale, "shape deviation %.3g%%", 100 * dev / scale);
+  ck_assert_msg(fabs(F / FH - 1) <= 0.005, "force off by %.3g%%", 100 * (F / FH - 1));
+  /* the surface must move up (into the solid) under a compressive load */
+  ck_assert(uz[0] > 0);
+  free(q);
+  free(uz);
+  elastic_op_free(&op);
+  case_free(c);
+}
+END_TEST
+
+START_TEST(superposition) {
+  /* build (or reuse) at Y = 1.365 MPa, then the same mesh at Y = 0.1 MPa */
+  case_t *c1 = load("tests/good_hertz.case");
+  elastic_paths p1;
+  elastic_op op1;
+  int hit1;
+  get_operator(c1, &p1, &op1, &hit1);
+  case_t *c = load("tests/hertz_softY.case");
+  elastic_paths p;
+  elastic_op op;
+  int hit;
+  get_operator(c, &p, &op, &hit);
+  ck_assert_msg(hit, "operator for Y = 0.1 MPa was rebuilt instead of scaled from the cache");
+  ck_assert_uint_eq(op.n, op1.n);
+  size_t n = op.n;
+  double *q = malloc(n * sizeof *q), *uz = malloc(n * sizeof *uz), *ur = malloc(n * sizeof *ur);
+  double *dz = malloc(n * sizeof *dz), *dr = malloc(n * sizeof *dr);
+  for (size_t i = 0; i < n; i++) {
+    double r = op.r[i];
+    q[i] = 2e4 * exp(-pow(r / 150e-6, 2)) * (1 + 0.5 * sin(r / 40e-6));
+  }
+  elastic_op_apply(&op, q, uz, ur);
+  char err[4096];
+  double fz;
+  ck_assert_msg(elastic_solve_direct(c, &p, &op, q, dz, dr, &fz, err, sizeof err) == 0, "%s", err);
+  double emax = 0, umax = 0;
+  for (size_t i = 0; i < n; i++) {
+    emax = fmax(emax, fmax(fabs(uz[i] - dz[i]), fabs(ur[i] - dr[i])));
+    umax = fmax(umax, fmax(fabs(dz[i]), fabs(dr[i])));
+  }
+  double F = elastic_load_force(&op, q);
+  printf("superposition: max |Gq - u_direct| / max |u| = %.3e (tolerance 1e-8); load %.10g N, "
+         "getdp %.10g N (rel %.2e, tolerance 1e-10)\n", emax / umax, F, fz, fabs(fz / F - 1));
+  ck_assert_msg(emax <= 1e-8 * umax, "superposition error %.3e", emax / umax);
+  ck_assert_msg(fabs(fz / F - 1) <= 1e-10, "load integral %.10g vs %.10g", fz, F);
+  /* 1/Y scaling: the two operators differ by exactly Y1/Y */
+  double Y1 = case_num(c1, "material", "Y"), Y = case_num(c, "material", "Y");
+  double smax = 0;
+  for (size_t k = 0; k < n * n; k++)
+    smax = fmax(smax, fabs(op.Gz[k] * Y - op1.Gz[k] * Y1) / (fabs(op1.Gz[k] * Y1) + 1e-300));
+  ck_assert_msg(smax <= 1e-12, "Y scaling not exact: %.3e", smax);
+  free(q);
+  free(uz);
+  free(ur);
+  free(dz);
+  free(dr);
+  elastic_op_free(&op);
+  elastic_op_free(&op1);
+  case_free(c);
+  case_free(c1);
+}
+END_TEST
+
+int main(void) {
+  Suite *s = suite_create("elastic");
+  TCase *tp = tcase_create("patch");
+  tcase_set_timeout(tp, 120);
+  tcase_add_test(tp, patch_P1);
+  tcase_add_test(tp, patch_P2);
+  suite_add_tcase(s, tp);
+  TCase *to = tcase_create("operator");
+  tcase_set_timeout(to, 600);
+  tcase_add_test(to, hertz);
+  tcase_add_test(to, superposition);
+  suite_add_tcase(s, to);
+  SRunner *sr = srunner_create(s);
+  srunner_set_fork_status(sr, CK_NOFORK); /* the operator cache is shared between tests */
+  srunner_run_all(sr, CK_NORMAL);
+  int failed = srunner_ntests_failed(sr);
+  srunner_free(sr);
+  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
