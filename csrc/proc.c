@@ -45,6 +45,10 @@ void proc_argv_free(proc_argv *a) {
 
 static int spawn_wait(char *const argv[], posix_spawn_file_actions_t *fa, char *err, size_t errlen) {
   pid_t pid;
+  /* The child gets stdin/stdout/stderr only: an inherited descriptor (an
+   * open HDF5 file, say) would share its lock with getdp's MPI helpers,
+   * which can outlive the child. */
+  posix_spawn_file_actions_addclosefrom_np(fa, 3);
   int rc = posix_spawnp(&pid, argv[0], fa, NULL, argv, environ);
   if (rc) {
     snprintf(err, errlen, "cannot start %s: %s (is it installed? try `make deps`)", argv[0],
