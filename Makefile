@@ -13,7 +13,7 @@ BUILD := build
 ROOT := $(CURDIR)
 DEFAULT_CASE := hertz
 
-PKG = hdf5-openmpi inih jansson
+PKG = petsc hdf5-openmpi inih jansson
 # lazy: pkg-config runs after `make deps` installed the packages
 CPPFLAGS = -Icsrc -DWETAD_ROOT='"$(ROOT)"' $(shell pkg-config --cflags $(PKG))
 CFLAGS ?= -O2 -g
@@ -23,7 +23,7 @@ SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 CHECK_LIBS = $(shell pkg-config --libs check)
 
 LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
-             elastic.c analytic.c hertz.c)
+             elastic.c analytic.c hertz.c film.c filmts.c)
 HDR := $(wildcard csrc/*.h)
 LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
 LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
@@ -72,19 +72,26 @@ results/%/summary.json: cases/%.case $(WETAD) geo/hemisphere_axi.geo $(PRO_SRC)
 $(CASES): %: results/%/summary.json
 
 # ---- tests
-TESTS := test_case test_elastic
+TESTS := test_case test_film test_elastic
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
 $(BUILD)/tests/%: tests/%.c $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(shell pkg-config --cflags check) $< $(BUILD)/libwetad-san.a $(CHECK_LIBS) $(LDLIBS) -o $@
 
+# Leak checking is off where PETSc initialises Open MPI: its plugins leak at
+# MPI_Init and are unloaded before LeakSanitizer can name them.  Memory
+# errors and undefined behaviour are still checked there.
+LEAKS_test_case := 1
+LEAKS_test_elastic := 1
+LEAKS_test_film := 0
 test: deps $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@fail=0; for t in $(TESTS); do \
-	  echo "== $$t"; \
+	  case $$t in test_case) lk=$(LEAKS_test_case);; test_elastic) lk=$(LEAKS_test_elastic);; *) lk=0;; esac; \
+	  echo "== $$t (leak check $$lk)"; \
 	  WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san \
-	    ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(ROOT)/tests/lsan.supp \
+	    ASAN_OPTIONS=detect_leaks=$$lk \
 	    $(BUILD)/tests/$$t || fail=1; \
 	done; exit $$fail
 

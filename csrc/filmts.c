@@ -1,0 +1,231 @@
+/* filmts.c -- PETSc TS driver for the film DAE (see filmts.h). */
+#include "filmts.h"
+
+#include <petscts.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+  const film_mesh *fm;
+  const film_phys *ph;
+  const filmts_opts *o;
+  filmts_cb cb;
+  void *ctx;
+  double *J;          /* dense Jacobian scratch, row-major */
+  int stop, cb_err, too_small;
+  double *last;       /* last accepted state */
+  double t_last;
+  char msg[512];
+} ts_ctx;
+
+static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void *vctx) {
+  ts_ctx *c = vctx;
+  const PetscScalar *x, *xd;
+  PetscScalar *f;
+  PetscFunctionBeginUser;
+  PetscReal dt;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  if (dt < c->o->dt_min) {
+    c->too_small = 1;
+    snprintf(c->msg, sizeof c->msg, "Newton did not converge from t = %.6g s even with dt = %.3g s "
+             "< dt_min = %.3g s", c->t_last, (double)dt, c->o->dt_min);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "dt below dt_min");
+  }
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArrayRead(Xdot, &xd));
+  PetscCall(VecGetArray(F, &f));
+  int dom = film_residual(c->fm, c->ph, t, x, xd, f);
+  PetscCall(VecRestoreArray(F, &f));
+  PetscCall(VecRestoreArrayRead(Xdot, &xd));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  if (dom) {
+    SNES snes;
+    PetscCall(TSGetSNES(ts, &snes));
+    PetscCall(SNESSetFunctionDomainError(snes));
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal shift, Mat A,
+                                Mat B, void *vctx) {
+  ts_ctx *c = vctx;
+  const PetscScalar *x, *xd;
+  size_t N = 2 * c->fm->n;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArrayRead(Xdot, &xd));
+  for (size_t i = 0; i < c->fm->n; i++)
+    if (!(x[i] > 0)) { /* outside the domain: leave the matrix, SNES will fail the step */
+      PetscCall(VecRestoreArrayRead(Xdot, &xd));
+      PetscCall(VecRestoreArrayRead(X, &x));
+      PetscFunctionReturn(0);
+    }
+  film_jacobian(c->fm, c->ph, t, x, xd, shift, c->J);
+  PetscCall(VecRestoreArrayRead(Xdot, &xd));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  /* MATSEQDENSE stores column-major */
+  PetscScalar *a;
+  PetscCall(MatDenseGetArray(B, &a));
+  for (size_t i = 0; i < N; i++)
+    for (size_t j = 0; j < N; j++) a[j * N + i] = c->J[i * N + j];
+  PetscCall(MatDenseRestoreArray(B, &a));
+  PetscCall(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
+  if (A != B) {
+    PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode monitor(TS ts, PetscInt step, PetscReal t, Vec X, void *vctx) {
+  ts_ctx *c = vctx;
+  const PetscScalar *x;
+  PetscReal dt;
+  PetscInt its = 0;
+  SNES snes;
+  PetscFunctionBeginUser;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(TSGetSNES(ts, &snes));
+  if (step > 0) PetscCall(SNESGetIterationNumber(snes, &its));
+  PetscCall(VecGetArrayRead(X, &x));
+  memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
+  c->t_last = t;
+  int stop = 0;
+  if (c->cb && c->cb(c->ctx, (int)step, t, dt, (int)its, x, &stop)) c->cb_err = 1;
+  PetscCall(VecRestoreArrayRead(X, &x));
+  if (stop || c->cb_err) {
+    c->stop = 1;
+    PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
+  }
+  PetscFunctionReturn(0);
+}
+
+static int petsc_ready;
+
+static void petsc_done(void) {
+  if (petsc_ready) PetscFinalize();
+}
+
+int filmts_init(void) {
+  if (petsc_ready) return 0;
+  int argc = 1;
+  char *args[] = {"wetad", NULL}, **argv = args;
+  if (PetscInitialize(&argc, &argv, NULL, NULL)) return -1;
+  PetscPushErrorHandler(PetscReturnErrorHandler, NULL); /* errors come back as codes */
+  petsc_ready = 1;
+  atexit(petsc_done);
+  return 0;
+}
+
+#define CHK(call)                                                         \
+  do {                                                                    \
+    if (call) {                                                           \
+      snprintf(err, len, "PETSc call failed: %s", #call);                 \
+      goto done;                                                          \
+    }                                                                     \
+  } while (0)
+
+int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, double *x,
+               double *t, filmts_cb cb, void *ctx, char *err, size_t len) {
+  size_t n = fm->n, N = 2 * n;
+  int rc = -1;
+  ts_ctx c = {.fm = fm, .ph = ph, .o = o, .cb = cb, .ctx = ctx};
+  c.J = malloc(N * N * sizeof *c.J);
+  c.last = malloc(N * sizeof *c.last);
+  memcpy(c.last, x, N * sizeof *x);
+  c.t_last = o->t0;
+  TS ts = NULL;
+  Vec X = NULL, atol = NULL;
+  Mat J = NULL;
+  if (!c.J || !c.last) {
+    snprintf(err, len, "out of memory (%zu x %zu Jacobian)", N, N);
+    goto done;
+  }
+  if (filmts_init()) {
+    snprintf(err, len, "PETSc initialisation failed");
+    goto done;
+  }
+  CHK(VecCreateSeq(PETSC_COMM_SELF, (PetscInt)N, &X));
+  PetscScalar *xa;
+  CHK(VecGetArray(X, &xa));
+  memcpy(xa, x, N * sizeof *x);
+  CHK(VecRestoreArray(X, &xa));
+  CHK(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, NULL, &J));
+  CHK(TSCreate(PETSC_COMM_SELF, &ts));
+  CHK(TSSetType(ts, o->scheme == FILMTS_BEULER ? TSBEULER : TSBDF));
+  if (o->scheme == FILMTS_BDF2) CHK(TSBDFSetOrder(ts, 2));
+  CHK(TSSetIFunction(ts, NULL, ifunction, &c));
+  CHK(TSSetIJacobian(ts, J, J, ijacobian, &c));
+  CHK(TSSetTime(ts, o->t0));
+  CHK(TSSetTimeStep(ts, o->dt0));
+  CHK(TSSetMaxTime(ts, o->t_end));
+  CHK(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));
+  if (o->max_steps > 0) CHK(TSSetMaxSteps(ts, o->max_steps));
+  CHK(TSSetMaxSNESFailures(ts, -1)); /* dt_min ends a hopeless retry loop (ifunction) */
+  CHK(TSSetMaxStepRejections(ts, -1));
+  /* local error control on h only; p is algebraic and follows */
+  CHK(VecDuplicate(X, &atol));
+  PetscScalar *at;
+  CHK(VecGetArray(atol, &at));
+  for (size_t i = 0; i < n; i++) {
+    at[i] = o->atol_h / ph->hstar;
+    at[n + i] = 1e30;
+  }
+  CHK(VecRestoreArray(atol, &at));
+  CHK(TSSetTolerances(ts, 0.0, atol, o->rtol, NULL));
+  TSAdapt adapt;
+  CHK(TSGetAdapt(ts, &adapt));
+  CHK(TSAdaptSetType(adapt, TSADAPTBASIC));
+  CHK(TSAdaptSetStepLimits(adapt, o->dt_min, o->dt_max));
+  SNES snes;
+  CHK(TSGetSNES(ts, &snes));
+  CHK(SNESSetType(snes, SNESNEWTONLS));
+  CHK(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, 1e-14, 30, 10000));
+  SNESLineSearch ls;
+  CHK(SNESGetLineSearch(snes, &ls));
+  CHK(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  KSP ksp;
+  CHK(SNESGetKSP(snes, &ksp));
+  CHK(KSPSetType(ksp, KSPPREONLY));
+  PC pc;
+  CHK(KSPGetPC(ksp, &pc));
+  CHK(PCSetType(pc, PCLU));
+  CHK(TSMonitorSet(ts, monitor, &c, NULL));
+  CHK(TSSetFromOptions(ts));
+  PetscErrorCode perr = TSSolve(ts, X);
+  TSConvergedReason reason;
+  TSGetConvergedReason(ts, &reason);
+  memcpy(x, c.last, N * sizeof *x);
+  *t = c.t_last;
+  if (perr && c.too_small) {
+    snprintf(err, len, "%s", c.msg);
+    goto done;
+  }
+  if (perr) {
+    snprintf(err, len, "time integration failed at t = %.6g s (PETSc error %d)", c.t_last, (int)perr);
+    goto done;
+  }
+  if (c.cb_err) {
+    snprintf(err, len, "stopped at t = %.6g s by the step callback", c.t_last);
+    goto done;
+  }
+  if (reason < 0) {
+    PetscReal dt;
+    TSGetTimeStep(ts, &dt);
+    snprintf(err, len, "time integration diverged at t = %.6g s (TS reason %s, dt = %.3g s): "
+                       "Newton did not converge even at the smallest step",
+             c.t_last, TSConvergedReasons[reason], dt);
+    goto done;
+  }
+  rc = 0;
+done:
+  if (ts) TSDestroy(&ts);
+  if (X) VecDestroy(&X);
+  if (atol) VecDestroy(&atol);
+  if (J) MatDestroy(&J);
+  free(c.J);
+  free(c.last);
+  return rc;
+}

@@ -1,0 +1,247 @@
+/* test_film.c -- the film module (csrc/film.c) and its PETSc time
+ * integration (csrc/filmts.c), without getdp.
+ *
+ *  jacobian     dF/dx + shift dF/dxdot of the coupled film (disjoining
+ *      pressure (3,2), dense normal and tangential operators) equals a
+ *      central finite-difference Jacobian: for every column,
+ *      ||J_col - Jfd_col||_inf <= 1e-6 ||J_col||_inf.
+ *  reynolds     rigid sphere (R_L = 1.7 mm) approaching a rigid flat at
+ *      constant speed V, elasticity off, for h0/R_L = 1e-3 and 1e-4:
+ *      (a) with the paraboloid gap s = r^2/2R_L of lubrication theory the
+ *      force at gap h0 equals 6 pi eta R_L^2 V / h0 within 1%;
+ *      (b) with the exact sphere s = R_L - (R_L^2 - r^2)^1/2 (the thesis
+ *      geometry, Eq. 2.15) it equals the lubrication integral of that gap on
+ *      the same finite domain, F = 6 pi eta V int_0^Rout r^3 / h^3 dr, within
+ *      0.5% (the sphere's tail lowers F by ~2% at h0/R_L = 1e-3: the
+ *      paraboloid formula is the h0/R_L -> 0 limit).
+ *  volume       with elasticity (a smooth synthetic compliance) and
+ *      disjoining pressure, backward Euler: the liquid volume changes by
+ *      the time-integrated outflow through the edge to 1e-8 relative over
+ *      the run (the finite-volume scheme is conservative).
+ */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "film.h"
+#include "filmts.h"
+
+/* graded radii: r_0 = 0, dr0, growth g, up to rmax */
+static size_t graded(double dr0, double g, double rmax, double **r) {
+  size_t cap = 16, n = 1;
+  *r = malloc(cap * sizeof **r);
+  (*r)[0] = 0;
+  double dr = dr0;
+  while ((*r)[n - 1] < rmax) {
+    if (n == cap) *r = realloc(*r, (cap *= 2) * sizeof **r);
+    (*r)[n] = fmin((*r)[n - 1] + dr, rmax);
+    n++;
+    dr *= g;
+  }
+  return n;
+}
+
+static void sphere_gap(const double *r, size_t n, double R, double *s) {
+  for (size_t i = 0; i < n; i++) s[i] = R - sqrt(R * R - r[i] * r[i]);
+}
+
+/* smooth synthetic compliances [m/Pa] */
+static void synthetic_ops(const double *r, size_t n, double *Gz, double *Gr) {
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) {
+      double d = fabs(r[i] - r[j]) / 50e-6;
+      double aj = (j ? r[j] - r[j - 1] : r[1]) * fmax(r[j], 1e-6) / 1e-3;
+      Gz[i * n + j] = 1e-11 * exp(-d) * aj;
+      Gr[i * n + j] = 2e-12 * (r[i] - r[j]) / 50e-6 * exp(-d) * aj;
+    }
+}
+
+START_TEST(jacobian) {
+  double *r;
+  size_t n = graded(2e-6, 1.15, 300e-6, &r);
+  double *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
+  double *Gz = malloc(n * n * sizeof *Gz), *Gr = malloc(n * n * sizeof *Gr);
+  sphere_gap(r, n, 1.7e-3, s);
+  for (size_t i = 0; i < n; i++) zd[i] = 50e-9 * film_fhs(1 - 2 * r[i] / 10e-6);
+  synthetic_ops(r, n, Gz, Gr);
+  film_mesh fm;
+  ck_assert(film_mesh_axi(&fm, n, r, Gz, Gr, s, zd) == 0);
+  film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2,
+                  .gap_mode = GAP_FHS, .b0 = 36.76e-6, .b1 = -36.76e-6, .t_c = 0.3, .P_ref = 1e5};
+  film_phys_init(&ph);
+  size_t N = 2 * n;
+  double *x = malloc(N * sizeof *x), *xd = malloc(N * sizeof *xd);
+  srand(7);
+  for (size_t i = 0; i < n; i++) {
+    double h = 3e-9 + 200e-9 * (double)rand() / RAND_MAX; /* across the range where Pi matters */
+    x[i] = h / ph.hstar;
+    x[n + i] = 0.5 * (double)rand() / RAND_MAX;
+    xd[i] = 10 * ((double)rand() / RAND_MAX - 0.5);
+    xd[n + i] = 0.1 * ((double)rand() / RAND_MAX - 0.5);
+  }
+  double t = 0.2, shift = 37.0;
+  double *J = malloc(N * N * sizeof *J), *Fp = malloc(N * sizeof *Fp), *Fm = malloc(N * sizeof *Fm);
+  film_jacobian(&fm, &ph, t, x, xd, shift, J);
+  double worst = 0;
+  size_t worst_col = 0;
+  for (size_t k = 0; k < N; k++) {
+    double eps = 1e-6 * fmax(fabs(x[k]), 1e-3);
+    double xk = x[k], dk = xd[k];
+    x[k] = xk + eps, xd[k] = dk + shift * eps;
+    ck_assert(film_residual(&fm, &ph, t, x, xd, Fp) == 0);
+    x[k] = xk - eps, xd[k] = dk - shift * eps;
+    ck_assert(film_residual(&fm, &ph, t, x, xd, Fm) == 0);
+    x[k] = xk, xd[k] = dk;
+    double dmax = 0, cmax = 0;
+    for (size_t i = 0; i < N; i++) {
+      double fd = (Fp[i] - Fm[i]) / (2 * eps);
+      dmax = fmax(dmax, fabs(fd - J[i * N + k]));
+      cmax = fmax(cmax, fabs(J[i * N + k]));
+    }
+    if (dmax / cmax > worst) worst = dmax / cmax, worst_col = k;
+  }
+  printf("jacobian: %zu x %zu, worst column %zu: ||J - Jfd|| / ||J|| = %.2e (tolerance 1e-6)\n", N,
+         N, worst_col, worst);
+  ck_assert_msg(worst <= 1e-6, "Jacobian column %zu off by %.3e", worst_col, worst);
+  free(J), free(Fp), free(Fm), free(x), free(xd), free(s), free(zd), free(Gz), free(Gr), free(r);
+  film_mesh_free(&fm);
+}
+END_TEST
+
+/* lubrication force of gap h0 + s(r) on [0, Rout] (parabolic or sphere) */
+static double lubrication_integral(double R, double h0, double Rout, int sphere) {
+  /* F / (6 pi eta V) = int_0^Rout r^3 / h^3 dr, Simpson on a fine grid */
+  size_t m = 400000;
+  double sum = 0, dr = Rout / (double)m;
+  for (size_t k = 0; k <= m; k++) {
+    double r = k * dr, s = sphere ? R - sqrt(R * R - r * r) : r * r / (2 * R), h = h0 + s;
+    double f = r * r * r / (h * h * h);
+    sum += f * ((k == 0 || k == m) ? 1 : (k % 2 ? 4 : 2));
+  }
+  return sum * dr / 3;
+}
+
+static double reynolds_force(double h0_over_R, int sphere, double *F_exact) {
+  const double R = 1.7e-3, eta = 0.2646, V = 1e-6, h0 = h0_over_R * R, Rout = 1.6e-3;
+  double *r;
+  size_t n = graded(fmin(0.5e-6, 0.1 * sqrt(2 * R * h0)), 1.01, Rout, &r);
+  double *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
+  if (sphere)
+    sphere_gap(r, n, R, s);
+  else
+    for (size_t i = 0; i < n; i++) s[i] = r[i] * r[i] / (2 * R);
+  film_mesh fm;
+  ck_assert(film_mesh_axi(&fm, n, r, NULL, NULL, s, zd) == 0);
+  film_phys ph = {.eta = eta, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
+                  .h0 = 2 * h0, .V = V, .P_ref = 1e3};
+  film_phys_init(&ph);
+  double *x = malloc(2 * n * sizeof *x);
+  ck_assert(film_initial(&fm, &ph, 0, x) == 0);
+  double tend = h0 / V; /* gap(tend) = h0 */
+  filmts_opts o = {.t0 = 0, .t_end = tend, .dt0 = tend * 1e-3, .dt_min = 1e-12, .dt_max = tend,
+                   .rtol = 1e-6, .atol_h = 1e-12, .snes_rtol = 1e-10, .snes_atol = 1e-12,
+                   .scheme = FILMTS_BDF2};
+  char err[1024];
+  double t;
+  ck_assert_msg(filmts_run(&fm, &ph, &o, x, &t, NULL, NULL, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(fabs(t - tend) <= 1e-9 * tend, "ended at %g, not %g", t, tend);
+  double F = 0;
+  for (size_t j = 0; j < n; j++) F += ph.P_ref * x[n + j] * film_axi_hat_force(r, n, j);
+  *F_exact = 6 * M_PI * eta * V * lubrication_integral(R, h0, Rout, sphere);
+  free(x), free(s), free(zd), free(r);
+  film_mesh_free(&fm);
+  return F;
+}
+
+START_TEST(reynolds) {
+  const double R = 1.7e-3, eta = 0.2646, V = 1e-6;
+  double hr[2] = {1e-3, 1e-4};
+  for (int k = 0; k < 2; k++) {
+    double FR = 6 * M_PI * eta * R * R * V / (hr[k] * R), Fe, Fes;
+    double Fp = reynolds_force(hr[k], 0, &Fe);
+    double Fs = reynolds_force(hr[k], 1, &Fes);
+    printf("reynolds h0/R = %.0e: paraboloid F = %.6g N vs 6 pi eta R^2 V/h0 = %.6g N (%+.3f%%, "
+           "tolerance 1%%); sphere F = %.6g N vs its lubrication integral %.6g N (%+.3f%%, "
+           "tolerance 0.5%%)\n", hr[k], Fp, FR, 100 * (Fp / FR - 1), Fs, Fes, 100 * (Fs / Fes - 1));
+    ck_assert(fabs(Fp / FR - 1) <= 0.01);
+    ck_assert(fabs(Fs / Fes - 1) <= 0.005);
+  }
+}
+END_TEST
+
+typedef struct {
+  const film_mesh *fm;
+  const film_phys *ph;
+  double *prev, t_prev, V0, outflow;
+  int steps;
+} vol_ctx;
+
+static int vol_cb(void *vctx, int step, double t, double dt, int its, const double *x, int *stop) {
+  vol_ctx *c = vctx;
+  size_t N = 2 * c->fm->n;
+  if (step == 0) {
+    c->V0 = film_volume(c->fm, c->ph, x);
+  } else {
+    /* backward Euler: xdot = (x - x_prev) / dt, the rate the residual used */
+    double h = t - c->t_prev, *xd = malloc(N * sizeof *xd);
+    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - c->prev[i]) / h;
+    c->outflow += h * film_outflow(c->fm, c->ph, x, xd);
+    free(xd);
+  }
+  memcpy(c->prev, x, N * sizeof *x);
+  c->t_prev = t;
+  c->steps++;
+  if (getenv("WETAD_TEST_VERBOSE")) fprintf(stderr, "volume: step %d t %.4g dt %.3g newton %d\n", step, t, dt, its);
+  return 0;
+}
+
+START_TEST(volume) {
+  double *r;
+  size_t n = graded(2e-6, 1.05, 400e-6, &r);
+  double *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
+  double *Gz = malloc(n * n * sizeof *Gz), *Gr = malloc(n * n * sizeof *Gr);
+  sphere_gap(r, n, 1.7e-3, s);
+  synthetic_ops(r, n, Gz, Gr);
+  film_mesh fm;
+  ck_assert(film_mesh_axi(&fm, n, r, Gz, Gr, s, zd) == 0);
+  film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS,
+                  .b0 = 2e-6, .b1 = 0.3e-6, .t_c = 0.3, .P_ref = 1e5};
+  film_phys_init(&ph);
+  double *x = malloc(2 * n * sizeof *x);
+  ck_assert(film_initial(&fm, &ph, 0, x) == 0);
+  vol_ctx c = {.fm = &fm, .ph = &ph, .prev = malloc(2 * n * sizeof(double))};
+  filmts_opts o = {.t0 = 0, .t_end = 1.0, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02,
+                   .rtol = 1e-4, .atol_h = 1e-10, .snes_rtol = 1e-12, .snes_atol = 1e-14,
+                   .scheme = FILMTS_BEULER};
+  char err[1024];
+  double t;
+  ck_assert_msg(filmts_run(&fm, &ph, &o, x, &t, vol_cb, &c, err, sizeof err) == 0, "%s", err);
+  double V1 = film_volume(&fm, &ph, x);
+  double bal = (c.V0 - V1 - c.outflow) / c.V0;
+  printf("volume: %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance %.2e of V0 "
+         "(tolerance 1e-8)\n", c.steps, c.V0, V1, c.outflow, bal);
+  ck_assert(V1 < 0.99 * c.V0); /* liquid was squeezed out */
+  ck_assert_msg(fabs(bal) <= 1e-8, "volume imbalance %.3e", bal);
+  free(c.prev), free(x), free(s), free(zd), free(Gz), free(Gr), free(r);
+  film_mesh_free(&fm);
+}
+END_TEST
+
+int main(void) {
+  Suite *s = suite_create("film");
+  TCase *tc = tcase_create("film");
+  tcase_set_timeout(tc, 300);
+  const char *only = getenv("WETAD_TEST_ONLY");
+  if (!only || !strcmp(only, "jacobian")) tcase_add_test(tc, jacobian);
+  if (!only || !strcmp(only, "reynolds")) tcase_add_test(tc, reynolds);
+  if (!only || !strcmp(only, "volume")) tcase_add_test(tc, volume);
+  suite_add_tcase(s, tc);
+  SRunner *sr = srunner_create(s);
+  srunner_set_fork_status(sr, CK_NOFORK);
+  srunner_run_all(sr, CK_NORMAL);
+  int failed = srunner_ntests_failed(sr);
+  srunner_free(sr);
+  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
