@@ -23,7 +23,7 @@ SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 CHECK_LIBS = $(shell pkg-config --libs check)
 
 LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
-             elastic.c analytic.c hertz.c film.c filmts.c)
+             elastic.c analytic.c hertz.c film.c filmts.c dewet.c)
 HDR := $(wildcard csrc/*.h)
 LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
 LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
@@ -82,13 +82,11 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
 # Leak checking is off where PETSc initialises Open MPI: its plugins leak at
 # MPI_Init and are unloaded before LeakSanitizer can name them.  Memory
 # errors and undefined behaviour are still checked there.
-LEAKS_test_case := 1
-LEAKS_test_elastic := 1
-LEAKS_test_film := 0
+PETSC_TESTS := test_film
 test: deps $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@fail=0; for t in $(TESTS); do \
-	  case $$t in test_case) lk=$(LEAKS_test_case);; test_elastic) lk=$(LEAKS_test_elastic);; *) lk=0;; esac; \
+	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
 	  echo "== $$t (leak check $$lk)"; \
 	  WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san \
 	    ASAN_OPTIONS=detect_leaks=$$lk \

@@ -35,20 +35,40 @@ const case_key case_schema[] = {
     NUM("hertz", "a", DIM_LENGTH, NULL, 0, INF, LO, "Hertz contact radius a"),
 
     NUM("film", "eta", DIM_VISCOSITY, NULL, 0, INF, LO, "liquid viscosity eta (Eq. 2.8)"),
+    NUM("film", "R_out", DIM_LENGTH, "350 um", 0, INF, LO, "outer edge of the film, P_f = 0 there (Eq. 2.19)"),
+    STR("film", "elastic", "on", "on|off", "elastic hemisphere (off: rigid sphere, for tests)"),
 
     NUM("disjoining", "S", DIM_TENSION, NULL, 0, INF, 0, "amplitude |S_Pi| of the disjoining pressure (Eq. 2.10)"),
     NUM("disjoining", "h_star", DIM_LENGTH, NULL, 0, INF, LO, "length scale h* of the disjoining pressure (Eq. 2.9)"),
     INT("disjoining", "n", NULL, 2, 100, 0, "repulsive exponent n of Eq. 2.9 (n > m)"),
     INT("disjoining", "m", NULL, 2, 100, 0, "attractive exponent m of Eq. 2.9 (m >= 2)"),
 
-    NUM("kinematics", "b0", DIM_LENGTH, NULL, -INF, INF, 0, "initial gap at the apex b0 (Eq. 2.16)"),
-    NUM("kinematics", "b1", DIM_LENGTH, NULL, -INF, INF, 0, "final substrate position b1 (Eq. 2.16)"),
-    NUM("kinematics", "t_c", DIM_TIME, NULL, 0, INF, LO, "approach time constant t_c (Eq. 2.16)"),
+    STR("kinematics", "mode", "fhs", "fhs|linear", "substrate motion: Eq. 2.16 (fhs) or constant speed (linear)"),
+    NUM("kinematics", "b0", DIM_LENGTH, "0 um", -INF, INF, 0, "gap at the apex at t = 0, b0 of Eq. 2.16 (see README)"),
+    NUM("kinematics", "b1", DIM_LENGTH, "0 um", -INF, INF, 0, "final gap at the apex (negative: indentation), b1 of Eq. 2.16"),
+    NUM("kinematics", "t_c", DIM_TIME, "0.3 s", 0, INF, LO, "approach time constant t_c (Eq. 2.16)"),
+    NUM("kinematics", "h0", DIM_LENGTH, "1 um", 0, INF, LO, "linear mode: gap at t = 0"),
+    NUM("kinematics", "V", DIM_VELOCITY, "0 um/s", 0, INF, 0, "linear mode: approach speed"),
     NUM("kinematics", "t_end", DIM_TIME, NULL, 0, INF, LO, "end of the simulated time"),
 
     NUM("defect", "dh", DIM_LENGTH, "0 nm", 0, INF, 0, "defect height Delta h_d (Eq. 2.13)"),
-    NUM("defect", "w_d", DIM_LENGTH, "10 um", 0, INF, LO, "defect width w_d (Eq. 2.13)"),
+    NUM("defect", "w_d", DIM_LENGTH, "10 um", 0, INF, LO, "defect width w_d (Eq. 2.13): z_d vanishes at |r - r_d| = w_d, half height at w_d/2"),
     NUM("defect", "r_d", DIM_LENGTH, "0 um", 0, INF, 0, "defect position r_d (Eq. 2.13)"),
+
+    STR("solver", "scheme", "bdf2", "bdf2|beuler", "time integrator (PETSc TSBDF order 2, or TSBEULER)"),
+    NUM("solver", "rtol", DIM_NONE, "1e-3", 0, 1, LO, "relative local error tolerance on h"),
+    NUM("solver", "atol_h", DIM_LENGTH, "0.01 nm", 0, INF, LO, "absolute local error tolerance on h"),
+    NUM("solver", "dt0", DIM_TIME, "1e-4 s", 0, INF, LO, "first time step"),
+    NUM("solver", "dt_min", DIM_TIME, "1e-9 s", 0, INF, LO, "smallest time step before giving up"),
+    NUM("solver", "dt_max", DIM_TIME, "0.5 s", 0, INF, LO, "largest time step"),
+    NUM("solver", "snes_rtol", DIM_NONE, "1e-9", 0, 1, LO, "Newton: relative residual decrease"),
+    NUM("solver", "snes_atol", DIM_NONE, "1e-10", 0, INF, LO, "Newton: absolute residual (scaled units)"),
+    INT("solver", "max_steps", "0", 0, 1e9, 0, "step limit (0 = none)"),
+
+    NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
+    STR("output", "stop", "rcs", "rcs|t_end", "end the run when r_cl reaches r_cs, or at t_end"),
+    NUM("output", "checkpoint_s", DIM_TIME, "10 s", 0, INF, LO, "wall time between checkpoints of run.h5"),
+    INT("output", "getdp_checks", "3", 0, 100, 0, "output times at which getdp re-solves the full elastic field"),
 };
 const size_t case_schema_len = sizeof case_schema / sizeof case_schema[0];
 
@@ -78,6 +98,14 @@ static int validate_hertz(const case_t *c, char *err, size_t len) {
 static int validate_dewetting(const case_t *c, char *err, size_t len) {
   if (validate_mesh(c, err, len)) return -1;
   const case_value *n = case_get(c, "disjoining", "n"), *m = case_get(c, "disjoining", "m");
+  const case_value *ro = case_get(c, "film", "R_out"), *rf = case_get(c, "mesh", "r_fine");
+  if (ro->num > rf->num) {
+    const case_value *at = ro->line ? ro : rf;
+    snprintf(err, len, "%s:%d: [%s] %s: the film edge R_out = %g must lie in the finely meshed "
+             "region r_fine = %g (SI)", c->path, at->line, at->key->section, at->key->key,
+             ro->num, rf->num);
+    return -1;
+  }
   if (!(n->num > m->num)) {
     snprintf(err, len, "%s:%d: [disjoining] n: nonphysical value: Eq. 2.9 needs n > m, got n = %g, m = %g",
              c->path, n->line, n->num, m->num);
@@ -89,7 +117,7 @@ static int validate_dewetting(const case_t *c, char *err, size_t len) {
 const case_model case_models[] = {
     {"hertz_axi", "geometry|material|mesh|hertz",
      "elastic surface operator of the hemisphere, checked against Hertz", validate_hertz},
-    {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect",
+    {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect|solver|output",
      "axisymmetric soft-EHL dewetting (thesis 2.2.7)", validate_dewetting},
 };
 const size_t case_models_len = sizeof case_models / sizeof case_models[0];

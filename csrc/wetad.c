@@ -7,6 +7,7 @@
  *   wetad bench CASE          wall times: mesh, operator build, cache hit
  *   wetad models              list the models
  * Options: -o DIR  output directory (default results/<case name>)
+ *          --resume  (run) continue from the last step stored in DIR/run.h5
  *
  * Exit status: 0 success, 1 a tool or solver failed, 2 bad input.
  */
@@ -16,12 +17,13 @@
 
 #include "case.h"
 #include "elastic.h"
+#include "dewet.h"
 #include "models.h"
 #include "proc.h"
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: wetad check|mesh|operator|run|bench CASE [-o DIR]\n"
+          "usage: wetad check|mesh|operator|run|bench CASE [-o DIR] [--resume]\n"
           "       wetad models\n"
           "exit status: 0 ok, 1 tool or solver failure, 2 bad input\n");
 }
@@ -91,9 +93,12 @@ int main(int argc, char **argv) {
     return 0;
   }
   const char *path = NULL, *outdir = NULL;
+  int resume = 0;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "-o") && i + 1 < argc)
       outdir = argv[++i];
+    else if (!strcmp(argv[i], "--resume"))
+      resume = 1;
     else if (argv[i][0] == '-') {
       fprintf(stderr, "wetad: unknown option '%s'\n", argv[i]);
       usage(stderr);
@@ -138,8 +143,10 @@ int main(int argc, char **argv) {
   } else if (!strcmp(cmd, "run")) {
     if (!strcmp(c->model->name, "hertz_axi")) {
       if (model_hertz_run(c, &p, err, sizeof err)) rc = 1;
+    } else if (!strcmp(c->model->name, "dewetting_axi")) {
+      if (model_dewetting_run(c, &p, resume, err, sizeof err)) rc = 1;
     } else {
-      snprintf(err, sizeof err, "%s: model '%s' has no run yet in this version", c->path, c->model->name);
+      snprintf(err, sizeof err, "%s: model '%s' has no run", c->path, c->model->name);
       rc = 2;
     }
   } else {

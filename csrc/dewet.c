@@ -1,0 +1,657 @@
+/* dewet.c -- model dewetting_axi: axisymmetric soft-EHL dewetting of a thin
+ * liquid film between the elastic hemisphere and a rigid substrate with a
+ * defect on the axis (thesis 2.2.2-2.2.7, 2.5.1, Figs 2.9-2.11).
+ *
+ *   film:        Reynolds + disjoining pressure (Eqs 2.9, 2.10, 2.18)
+ *   solid:       the hemisphere's surface operator from getdp (elastic.c)
+ *   kinematics:  gap(t) = b0 + (b1 - b0) f_hs(2t/t_c - 1) at the apex,
+ *                defect z_d of Eq. 2.13 on the substrate
+ *   time:        PETSc TS, BDF2 with adaptive steps, Newton on the coupled
+ *                film + elasticity system (filmts.c)
+ *
+ * Run: wetad run cases/fig2_9.case [--resume]     (make fig2_9)
+ * Out: results/<case>/run.h5 (time series of h(r), P(r), r_cl, F and every
+ *      parameter), summary.json, and the getdp cross-check of the surface
+ *      displacement at a few output times.
+ *
+ * The film nodes are the contact arc's mesh nodes with r <= R_out (the last
+ * one has P = 0): the film sees exactly the FE operator, so getdp's full
+ * solve with the converged load reproduces the film's surface displacement
+ * to solver precision (written as getdp_mismatch).
+ */
+#define _GNU_SOURCE
+#include <hdf5.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "analytic.h"
+#include "dewet.h"
+#include "elastic.h"
+#include "film.h"
+#include "filmts.h"
+#include "h5out.h"
+#include "proc.h"
+
+#define HCL 1.5 /* contact line at h = 1.5 h* (thesis 2.5.1) */
+
+/* growable arrays of doubles */
+typedef struct {
+  double *v;
+  size_t n, cap;
+} dvec;
+
+static int dvec_push(dvec *d, const double *x, size_t k) {
+  if (d->n + k > d->cap) {
+    size_t cap = d->cap ? d->cap : 1024;
+    while (cap < d->n + k) cap *= 2;
+    double *nv = realloc(d->v, cap * sizeof *nv);
+    if (!nv) return -1;
+    d->v = nv;
+    d->cap = cap;
+  }
+  memcpy(d->v + d->n, x, k * sizeof *x);
+  d->n += k;
+  return 0;
+}
+
+enum { S_T, S_DT, S_ITS, S_H0, S_HMIN, S_RCL, S_F, S_PMAX, S_NCOL };
+static const char *series_names[S_NCOL] = {"t", "dt", "newton", "h_axis", "h_min",
+                                           "r_cl", "force", "P_max"};
+
+typedef struct {
+  const case_t *c;
+  const elastic_paths *p;
+  film_mesh fm;
+  film_phys ph;
+  filmts_opts o;
+  double *r;          /* film radii [m] */
+  size_t n;
+  double R, Estar, w_d, r0;
+  int stop_rcs;
+  dvec series;        /* S_NCOL per accepted step */
+  dvec H, P;          /* n per accepted step */
+  double t_d, r_cs, t_cs; /* NAN until found */
+  double wall0, last_ckpt, last_print;
+  int tty, steps;
+  double *q;          /* scratch */
+} dewet;
+
+/* contact line: first crossing of h = HCL h* from the axis; NAN if dry spot absent */
+static double contact_line(const double *h, const double *r, size_t n, double hs) {
+  double hc = HCL * hs;
+  if (!(h[0] < hc)) return NAN;
+  for (size_t i = 1; i < n; i++)
+    if (h[i] >= hc) return r[i - 1] + (hc - h[i - 1]) / (h[i] - h[i - 1]) * (r[i] - r[i - 1]);
+  return r[n - 1];
+}
+
+/* radius of the minimum film thickness outside the defect (the rim of the
+ * dimple: the contact spot radius), refined by a parabola */
+static double rim_radius(const double *h, const double *r, size_t n, double rmin) {
+  size_t k = 0;
+  double best = INFINITY;
+  for (size_t i = 1; i + 1 < n; i++)
+    if (r[i] > rmin && h[i] < best) best = h[i], k = i;
+  if (k == 0) return NAN;
+  double x0 = r[k - 1], x1 = r[k], x2 = r[k + 1], y0 = h[k - 1], y1 = h[k], y2 = h[k + 1];
+  double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+  double A = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
+  double B = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
+  return A > 0 ? -B / (2 * A) : x1;
+}
+
+static double interp(const double *y, const double *r, size_t n, double x) {
+  if (x <= r[0]) return y[0];
+  for (size_t i = 1; i < n; i++)
+    if (r[i] >= x) return y[i - 1] + (y[i] - y[i - 1]) * (x - r[i - 1]) / (r[i] - r[i - 1]);
+  return y[n - 1];
+}
+
+static double film_force(const dewet *d, const double *q) {
+  double F = 0;
+  for (size_t j = 0; j < d->n; j++) F += q[j] * film_axi_hat_force(d->r, d->n, j);
+  return F;
+}
+
+/* ---- run.h5 -------------------------------------------------------------- */
+
+static int write_run(dewet *d, const char *status, const char *message) {
+  char path[4200];
+  util_path(path, sizeof path, "%s/run.h5", d->p->dir);
+  h5out h;
+  if (h5out_open(&h, path)) return -1;
+  int rc = h5out_provenance(h.file, d->c);
+  rc |= h5out_attr_string(h.file, "status", status);
+  rc |= h5out_attr_string(h.file, "message", message ? message : "");
+  rc |= h5out_attr_double(h.file, "E_star_Pa", d->Estar);
+  rc |= h5out_attr_double(h.file, "disjoining_C_Pa", d->ph.C);
+  size_t d1[2] = {d->n, 0};
+  rc |= h5out_dataset(h.file, "r", 1, d1, d->r);
+  size_t ns = d->series.n / S_NCOL;
+  hid_t g = H5Gcreate2(h.file, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  double *col = malloc((ns ? ns : 1) * sizeof *col);
+  if (g < 0 || !col) rc = -1;
+  for (int k = 0; rc == 0 && k < S_NCOL; k++) {
+    for (size_t i = 0; i < ns; i++) col[i] = d->series.v[i * S_NCOL + k];
+    size_t dd[2] = {ns, 0};
+    rc |= h5out_dataset(g, series_names[k], 1, dd, col);
+  }
+  free(col);
+  if (g >= 0) H5Gclose(g);
+  size_t d2[2] = {ns, d->n};
+  rc |= h5out_dataset(h.file, "h", 2, d2, d->H.v);
+  rc |= h5out_dataset(h.file, "P", 2, d2, d->P.v);
+  if (rc) {
+    h5out_abort(&h);
+    return -1;
+  }
+  return h5out_commit(&h);
+}
+
+/* Resume: read the time series back; the last row is the state to go on from. */
+static int read_run(dewet *d, char *err, size_t len) {
+  char path[4200];
+  util_path(path, sizeof path, "%s/run.h5", d->p->dir);
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) {
+    snprintf(err, len, "--resume: cannot open %s", path);
+    return -1;
+  }
+  int rc = -1, rank;
+  size_t dims[2];
+  double *r = NULL, *H = NULL, *P = NULL, *col[S_NCOL] = {0};
+  if (h5in_dataset(f, "r", &rank, dims, &r) || dims[0] != d->n) {
+    snprintf(err, len, "--resume: %s was computed on another film mesh", path);
+    goto done;
+  }
+  for (size_t i = 0; i < d->n; i++)
+    if (fabs(r[i] - d->r[i]) > 1e-12 * d->R) {
+      snprintf(err, len, "--resume: %s was computed on another film mesh", path);
+      goto done;
+    }
+  if (h5in_dataset(f, "h", &rank, dims, &H) || dims[1] != d->n ||
+      h5in_dataset(f, "P", &rank, dims, &P)) {
+    snprintf(err, len, "--resume: %s has no fields", path);
+    goto done;
+  }
+  size_t ns = dims[0];
+  hid_t g = H5Gopen2(f, "series", H5P_DEFAULT);
+  for (int k = 0; k < S_NCOL; k++) {
+    size_t dd[2];
+    int rk;
+    if (g < 0 || h5in_dataset(g, series_names[k], &rk, dd, &col[k]) || dd[0] != ns) {
+      snprintf(err, len, "--resume: %s: series/%s missing", path, series_names[k]);
+      if (g >= 0) H5Gclose(g);
+      goto done;
+    }
+  }
+  H5Gclose(g);
+  if (ns == 0) {
+    snprintf(err, len, "--resume: %s holds no step", path);
+    goto done;
+  }
+  for (size_t i = 0; i < ns; i++) {
+    double row[S_NCOL];
+    for (int k = 0; k < S_NCOL; k++) row[k] = col[k][i];
+    if (dvec_push(&d->series, row, S_NCOL) || dvec_push(&d->H, H + i * d->n, d->n) ||
+        dvec_push(&d->P, P + i * d->n, d->n)) {
+      snprintf(err, len, "out of memory");
+      goto done;
+    }
+  }
+  rc = 0;
+done:
+  free(r);
+  free(H);
+  free(P);
+  for (int k = 0; k < S_NCOL; k++) free(col[k]);
+  H5Fclose(f);
+  return rc;
+}
+
+/* ---- the step callback ---------------------------------------------------- */
+
+static void progress(dewet *d, double t, double dt, int its, double hmin, double rcl, int force) {
+  double now = util_now();
+  if (!force && now - d->last_print < (d->tty ? 0.2 : 5.0)) return;
+  d->last_print = now;
+  char rc[32];
+  if (isnan(rcl))
+    snprintf(rc, sizeof rc, "-");
+  else
+    snprintf(rc, sizeof rc, "%.2f um", rcl * 1e6);
+  fprintf(stderr, "%st = %9.4f s  dt = %8.2e s  step %6d  newton %2d  h_min = %8.3f nm  r_cl = %s%s",
+          d->tty ? "\r" : "", t, dt, d->steps, its, hmin * 1e9, rc, d->tty ? "\033[K" : "\n");
+  fflush(stderr);
+}
+
+static int on_step(void *vctx, int step, double t, double dt, int its, const double *x, int *stop) {
+  dewet *d = vctx;
+  size_t n = d->n;
+  if (step == 0 && d->series.n > 0) return 0; /* resumed: the state is already stored */
+  double *h = malloc(n * sizeof *h), *P = malloc(n * sizeof *P);
+  if (!h || !P) {
+    free(h);
+    free(P);
+    return -1;
+  }
+  double hmin = INFINITY, Pmax = -INFINITY;
+  for (size_t i = 0; i < n; i++) {
+    h[i] = d->ph.hstar * x[i];
+    P[i] = d->ph.P_ref * x[n + i];
+    hmin = fmin(hmin, h[i]);
+    Pmax = fmax(Pmax, P[i]);
+  }
+  film_load(&d->fm, &d->ph, x, d->q);
+  double rcl = contact_line(h, d->r, n, d->ph.hstar);
+  double row[S_NCOL] = {t, dt, its, h[0], hmin, rcl, film_force(d, d->q), Pmax};
+  int rc = dvec_push(&d->series, row, S_NCOL) || dvec_push(&d->H, h, n) || dvec_push(&d->P, P, n);
+  if (step > 0) d->steps++;
+  /* dewetting onset and the contact spot radius at that moment */
+  if (isnan(d->t_d) && !isnan(rcl)) {
+    d->t_d = t;
+    size_t ns = d->series.n / S_NCOL;
+    const double *hprev = ns > 1 ? d->H.v + (ns - 2) * n : h;
+    d->r_cs = rim_radius(hprev, d->r, n, d->w_d);
+  }
+  if (!isnan(d->r_cs) && isnan(d->t_cs) && rcl >= d->r_cs) {
+    d->t_cs = t;
+    if (d->stop_rcs) *stop = 1;
+  }
+  progress(d, t, dt, its, hmin, rcl, 0);
+  if (util_now() - d->last_ckpt > case_num(d->c, "output", "checkpoint_s")) {
+    d->last_ckpt = util_now();
+    if (write_run(d, "running", NULL)) rc = -1;
+  }
+  free(h);
+  free(P);
+  return rc;
+}
+
+/* ---- post-processing ------------------------------------------------------- */
+
+/* least-squares slope and intercept of y = a + b x */
+static int linfit(const double *x, const double *y, size_t n, double *a, double *b, double *r2) {
+  if (n < 2) return -1;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  for (size_t i = 0; i < n; i++) {
+    sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i], syy += y[i] * y[i];
+  }
+  double den = n * sxx - sx * sx;
+  if (den == 0) return -1;
+  *b = (n * sxy - sx * sy) / den;
+  *a = (sy - *b * sx) / n;
+  if (r2) {
+    double st = syy - sy * sy / n, se = 0;
+    for (size_t i = 0; i < n; i++) {
+      double e = y[i] - *a - *b * x[i];
+      se += e * e;
+    }
+    *r2 = st > 0 ? 1 - se / st : 1;
+  }
+  return 0;
+}
+
+/* Eq. 2.2 integral I(x; kappa) = int_0^x xi^(1/3) / (1 + kappa xi^2 (1-xi^2)^(-1/2)) dxi */
+static double eq2_2_integral(double x, double kappa) {
+  size_t m = 400;
+  double s = 0, dx = x / (double)m;
+  for (size_t k = 0; k <= m; k++) {
+    double xi = k * dx;
+    double f = cbrt(xi) / (1 + kappa * xi * xi / sqrt(fmax(1 - xi * xi, 1e-12)));
+    s += f * ((k == 0 || k == m) ? 1 : (k % 2 ? 4 : 2));
+  }
+  return s * dx / 3;
+}
+
+typedef struct {
+  double t_d, t_cs, r_cs, h_exp, h_exp_r2, rcl_exp, rcl_exp_r2, p_ratio, v_cl, h_crit;
+  double eq21_A;            /* r_cl = A (t - t_d)^(3/4) */
+  double eq22_kappa, eq22_tau, eq22_rms;
+  double F_end, h_axis_end;
+  size_t steps;
+} dewet_summary;
+
+static void extract(const dewet *d, dewet_summary *s) {
+  size_t ns = d->series.n / S_NCOL, n = d->n;
+  const double *S = d->series.v;
+#define SER(i, k) S[(i) * S_NCOL + (k)]
+  memset(s, 0, sizeof *s);
+  s->t_d = d->t_d, s->t_cs = d->t_cs, s->r_cs = d->r_cs;
+  s->steps = ns ? ns - 1 : 0;
+  s->h_exp = s->rcl_exp = s->p_ratio = s->v_cl = s->h_crit = NAN;
+  s->eq21_A = s->eq22_kappa = s->eq22_tau = s->eq22_rms = NAN;
+  s->F_end = ns ? SER(ns - 1, S_F) : NAN;
+  s->h_axis_end = ns ? SER(ns - 1, S_H0) : NAN;
+  double *x = malloc((ns + 1) * sizeof *x), *y = malloc((ns + 1) * sizeof *y);
+  if (!x || !y) {
+    free(x);
+    free(y);
+    return;
+  }
+  /* film thinning h(r_ref, t), r_ref = 2 w_d, for 1 s < t < t_d/2 */
+  double r_ref = 2 * d->w_d, t_hi = isnan(d->t_d) ? SER(ns - 1, S_T) : d->t_d / 2;
+  size_t k = 0;
+  for (size_t i = 0; i < ns; i++) {
+    double t = SER(i, S_T);
+    if (t < 1.0 || t > t_hi) continue;
+    x[k] = log(t);
+    y[k++] = log(interp(d->H.v + i * n, d->r, n, r_ref));
+  }
+  double a, b;
+  if (linfit(x, y, k, &a, &b, &s->h_exp_r2) == 0) s->h_exp = b;
+  if (!isnan(d->t_d)) {
+    /* state at the onset: the last step before the dry spot */
+    size_t id = 0;
+    for (size_t i = 0; i < ns; i++)
+      if (SER(i, S_T) < d->t_d) id = i;
+    const double *h = d->H.v + id * n, *P = d->P.v + id * n;
+    double P0 = hertz_p0(d->r_cs, d->R, d->Estar), Pm = 0;
+    for (size_t i = 0; i < n; i++) Pm = fmax(Pm, P[i]);
+    s->p_ratio = Pm / P0;
+    /* <h>_crit = 2 / r_cs^2 int_0^r_cs h r dr */
+    double I = 0;
+    for (size_t i = 1; i < n && d->r[i - 1] < d->r_cs; i++) {
+      double r1 = d->r[i - 1], r2 = fmin(d->r[i], d->r_cs);
+      double h2 = interp(h, d->r, n, r2);
+      I += 0.5 * (h[i - 1] * r1 + h2 * r2) * (r2 - r1);
+    }
+    s->h_crit = 2 * I / (d->r_cs * d->r_cs);
+    /* r_cl exponent for 5 um < r_cl < 50 um, and Eq. 2.1's prefactor */
+    k = 0;
+    for (size_t i = 0; i < ns; i++) {
+      double t = SER(i, S_T), rc = SER(i, S_RCL);
+      if (isnan(rc) || t <= d->t_d || rc < 5e-6 || rc > 50e-6) continue;
+      x[k] = log(t - d->t_d);
+      y[k++] = log(rc);
+    }
+    if (linfit(x, y, k, &a, &b, &s->rcl_exp_r2) == 0) s->rcl_exp = b;
+    /* Eq. 2.1 with its exponent 3/4: ln r = ln A + 3/4 ln(t - t_d), r_cl < r_cs/3 */
+    double sa = 0;
+    size_t ka = 0;
+    for (size_t i = 0; i < ns; i++) {
+      double t = SER(i, S_T), rc = SER(i, S_RCL);
+      if (isnan(rc) || t <= d->t_d || rc > d->r_cs / 3 || rc < 2e-6) continue;
+      sa += log(rc) - 0.75 * log(t - d->t_d), ka++;
+    }
+    if (ka) s->eq21_A = exp(sa / ka);
+    /* v_cl at r_cl = r0: slope of r_cl(t) over r0 +- 10% */
+    k = 0;
+    for (size_t i = 0; i < ns; i++) {
+      double rc = SER(i, S_RCL);
+      if (isnan(rc) || fabs(rc - d->r0) > 0.1 * d->r0) continue;
+      x[k] = SER(i, S_T);
+      y[k++] = rc;
+    }
+    if (linfit(x, y, k, &a, &b, NULL) == 0) s->v_cl = b;
+    /* Eq. 2.2: t - t_d = tau I(r_cl/r_cs; kappa), kappa by a log grid, tau by least squares */
+    double best = INFINITY;
+    for (int kk = 0; kk <= 120; kk++) {
+      double kap = pow(10, -3 + 6.0 * kk / 120);
+      double num = 0, den = 0;
+      for (size_t i = 0; i < ns; i++) {
+        double t = SER(i, S_T), rc = SER(i, S_RCL);
+        if (isnan(rc) || t <= d->t_d || rc > 0.9 * d->r_cs) continue;
+        double I2 = eq2_2_integral(rc / d->r_cs, kap);
+        num += I2 * (t - d->t_d), den += I2 * I2;
+      }
+      if (den == 0) break;
+      double tau = num / den, se = 0;
+      size_t m = 0;
+      for (size_t i = 0; i < ns; i++) {
+        double t = SER(i, S_T), rc = SER(i, S_RCL);
+        if (isnan(rc) || t <= d->t_d || rc > 0.9 * d->r_cs) continue;
+        double e = (t - d->t_d) - tau * eq2_2_integral(rc / d->r_cs, kap);
+        se += e * e, m++;
+      }
+      if (m && se < best) {
+        best = se;
+        s->eq22_kappa = kap, s->eq22_tau = tau, s->eq22_rms = sqrt(se / m);
+      }
+    }
+  }
+#undef SER
+  free(x);
+  free(y);
+}
+
+static json_t *jnum(double v) { return isfinite(v) ? json_real(v) : json_null(); }
+
+static int write_summary(const dewet *d, const dewet_summary *s, double wall, double t_mesh,
+                         double t_op, double t_film, double t_post, double mismatch,
+                         const char *status) {
+  json_t *j = json_object();
+  json_object_set_new(j, "case", json_string(d->c->name));
+  json_object_set_new(j, "status", json_string(status));
+  json_object_set_new(j, "t_d_s", jnum(s->t_d));
+  json_object_set_new(j, "t_cs_s", jnum(s->t_cs));
+  json_object_set_new(j, "r_cs_m", jnum(s->r_cs));
+  json_object_set_new(j, "h_film_exponent", jnum(s->h_exp));
+  json_object_set_new(j, "h_film_exponent_r2", jnum(s->h_exp_r2));
+  json_object_set_new(j, "rcl_exponent_5_50um", jnum(s->rcl_exp));
+  json_object_set_new(j, "p_peak_over_hertz", jnum(s->p_ratio));
+  json_object_set_new(j, "v_cl_r0_m_per_s", jnum(s->v_cl));
+  json_object_set_new(j, "r0_m", jnum(d->r0));
+  json_object_set_new(j, "h_crit_avg_m", jnum(s->h_crit));
+  json_object_set_new(j, "eq2_1_prefactor_m_per_s34", jnum(s->eq21_A));
+  json_object_set_new(j, "eq2_2_kappa", jnum(s->eq22_kappa));
+  json_object_set_new(j, "eq2_2_tau_s", jnum(s->eq22_tau));
+  json_object_set_new(j, "eq2_2_rms_s", jnum(s->eq22_rms));
+  json_object_set_new(j, "force_end_N", jnum(s->F_end));
+  json_object_set_new(j, "h_axis_end_m", jnum(s->h_axis_end));
+  json_object_set_new(j, "getdp_mismatch_rel", jnum(mismatch));
+  json_object_set_new(j, "film_nodes", json_integer((json_int_t)d->n));
+  json_object_set_new(j, "steps", json_integer((json_int_t)s->steps));
+  json_object_set_new(j, "wall_s", jnum(wall));
+  json_object_set_new(j, "wall_mesh_s", jnum(t_mesh));
+  json_object_set_new(j, "wall_operator_s", jnum(t_op));
+  json_object_set_new(j, "wall_film_s", jnum(t_film));
+  json_object_set_new(j, "wall_post_s", jnum(t_post));
+  json_object_set_new(j, "wall_per_step_s", jnum(s->steps ? t_film / s->steps : NAN));
+  json_object_set_new(j, "git_revision", json_string(util_git_revision()));
+  char *txt = json_dumps(j, JSON_INDENT(2) | JSON_REAL_PRECISION(10));
+  json_decref(j);
+  char path[4200];
+  util_path(path, sizeof path, "%s/summary.json", d->p->dir);
+  int rc = (!txt || util_write_file(path, txt, strlen(txt))) ? -1 : 0;
+  free(txt);
+  return rc;
+}
+
+/* Staggered check: getdp solves the full field with the film's load at a
+ * few stored steps; the largest relative mismatch of u_z at the film nodes. */
+static double getdp_check(const dewet *d, const elastic_op *op, int count, char *err, size_t len) {
+  size_t ns = d->series.n / S_NCOL, n = d->n;
+  if (count <= 0 || ns == 0 || !d->fm.Gz) return NAN;
+  double worst = 0;
+  double *q = calloc(op->n, sizeof *q), *uz = malloc(op->n * sizeof *uz);
+  double *x = malloc(2 * n * sizeof *x);
+  if (!q || !uz || !x) {
+    free(q), free(uz), free(x);
+    return NAN;
+  }
+  for (int c = 1; c <= count; c++) {
+    size_t i = (size_t)((double)c / count * (double)(ns - 1));
+    for (size_t j = 0; j < n; j++) {
+      x[j] = d->H.v[i * n + j] / d->ph.hstar;
+      x[n + j] = d->P.v[i * n + j] / d->ph.P_ref;
+    }
+    film_load(&d->fm, &d->ph, x, q); /* nodes beyond R_out carry no load */
+    double fz;
+    if (elastic_solve_direct(d->c, d->p, op, q, uz, NULL, &fz, err, len)) {
+      worst = NAN;
+      break;
+    }
+    double emax = 0, umax = 0;
+    for (size_t a = 0; a < n; a++) {
+      double u = 0;
+      for (size_t b = 0; b < n; b++) u += d->fm.Gz[a * n + b] * q[b];
+      emax = fmax(emax, fabs(u - uz[a]));
+      umax = fmax(umax, fabs(uz[a]));
+    }
+    if (umax > 0) worst = fmax(worst, emax / umax);
+  }
+  free(q), free(uz), free(x);
+  return worst;
+}
+
+int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, char *err, size_t len) {
+  double wall0 = util_now();
+  dewet d = {.c = c, .p = p, .t_d = NAN, .r_cs = NAN, .t_cs = NAN};
+  elastic_op op = {0};
+  int rc = -1, hit = 0;
+  double *x = NULL;
+  if (elastic_mesh(c, p, err, len)) return -1;
+  double t_mesh = util_now() - wall0, t0 = util_now();
+  if (elastic_operator(c, p, &op, &hit, err, len)) return -1;
+  double t_op = util_now() - t0;
+  fprintf(stderr, "wetad: operator %zu nodes (%s, %.2f s)\n", op.n, hit ? "cache hit" : "built", t_op);
+
+  d.R = case_num(c, "geometry", "R_L");
+  d.Estar = hertz_estar(case_num(c, "material", "Y"), case_num(c, "material", "nu"));
+  d.w_d = case_num(c, "defect", "w_d");
+  d.r0 = case_num(c, "output", "r0");
+  d.stop_rcs = !strcmp(case_str(c, "output", "stop"), "rcs");
+  double R_out = case_num(c, "film", "R_out");
+  size_t n = 0;
+  while (n < op.n && op.r[n] <= R_out * (1 + 1e-12)) n++;
+  if (n < 10) {
+    snprintf(err, len, "%s: only %zu arc nodes with r <= R_out = %g m", c->path, n, R_out);
+    goto done;
+  }
+  d.n = n;
+  d.r = malloc(n * sizeof *d.r);
+  double *s = malloc(n * sizeof *s), *zd = malloc(n * sizeof *zd);
+  double *Gz = malloc(n * n * sizeof *Gz), *Gr = malloc(n * n * sizeof *Gr);
+  d.q = malloc(op.n * sizeof *d.q);
+  if (!d.r || !s || !zd || !Gz || !Gr || !d.q) {
+    free(s), free(zd), free(Gz), free(Gr);
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  double dh = case_num(c, "defect", "dh"), rd = case_num(c, "defect", "r_d");
+  for (size_t i = 0; i < n; i++) {
+    d.r[i] = op.r[i];
+    s[i] = d.R - sqrt(d.R * d.R - d.r[i] * d.r[i]);
+    zd[i] = dh * film_fhs(1 - 2 * fabs(d.r[i] - rd) / d.w_d);
+    for (size_t j = 0; j < n; j++) {
+      Gz[i * n + j] = op.Gz[i * op.n + j];
+      Gr[i * n + j] = op.Gr[i * op.n + j];
+    }
+  }
+  int elastic = !strcmp(case_str(c, "film", "elastic"), "on");
+  int frc = film_mesh_axi(&d.fm, n, d.r, elastic ? Gz : NULL, elastic ? Gr : NULL, s, zd);
+  free(s), free(zd), free(Gz), free(Gr);
+  if (frc) {
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  d.ph = (film_phys){.eta = case_num(c, "film", "eta"),
+                     .S = case_num(c, "disjoining", "S"),
+                     .hstar = case_num(c, "disjoining", "h_star"),
+                     .n = case_int(c, "disjoining", "n"),
+                     .m = case_int(c, "disjoining", "m"),
+                     .gap_mode = strcmp(case_str(c, "kinematics", "mode"), "linear") ? GAP_FHS : GAP_LINEAR,
+                     .b0 = case_num(c, "kinematics", "b0"),
+                     .b1 = case_num(c, "kinematics", "b1"),
+                     .t_c = case_num(c, "kinematics", "t_c"),
+                     .h0 = case_num(c, "kinematics", "h0"),
+                     .V = case_num(c, "kinematics", "V"),
+                     .P_ref = d.Estar};
+  film_phys_init(&d.ph);
+  d.o = (filmts_opts){.t0 = 0,
+                      .t_end = case_num(c, "kinematics", "t_end"),
+                      .dt0 = case_num(c, "solver", "dt0"),
+                      .dt_min = case_num(c, "solver", "dt_min"),
+                      .dt_max = case_num(c, "solver", "dt_max"),
+                      .rtol = case_num(c, "solver", "rtol"),
+                      .atol_h = case_num(c, "solver", "atol_h"),
+                      .snes_rtol = case_num(c, "solver", "snes_rtol"),
+                      .snes_atol = case_num(c, "solver", "snes_atol"),
+                      .max_steps = case_int(c, "solver", "max_steps"),
+                      .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
+  x = malloc(2 * n * sizeof *x);
+  if (!x) {
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  if (resume) {
+    if (read_run(&d, err, len)) goto done;
+    size_t ns = d.series.n / S_NCOL;
+    for (size_t i = 0; i < n; i++) {
+      x[i] = d.H.v[(ns - 1) * n + i] / d.ph.hstar;
+      x[n + i] = d.P.v[(ns - 1) * n + i] / d.ph.P_ref;
+    }
+    d.o.t0 = d.series.v[(ns - 1) * S_NCOL + S_T];
+    d.o.dt0 = fmax(d.series.v[(ns - 1) * S_NCOL + S_DT], d.o.dt_min * 10);
+    d.steps = (int)ns - 1;
+    for (size_t i = 0; i < ns; i++) { /* events found before the stop */
+      double t = d.series.v[i * S_NCOL + S_T], rcl = d.series.v[i * S_NCOL + S_RCL];
+      if (isnan(d.t_d) && !isnan(rcl)) {
+        d.t_d = t;
+        d.r_cs = rim_radius(d.H.v + (i ? i - 1 : 0) * n, d.r, n, d.w_d);
+      }
+      if (!isnan(d.r_cs) && isnan(d.t_cs) && rcl >= d.r_cs) d.t_cs = t;
+    }
+    fprintf(stderr, "wetad: resuming at t = %.6g s (step %d)\n", d.o.t0, d.steps);
+    if (d.stop_rcs && !isnan(d.t_cs)) d.o.t_end = d.o.t0; /* already done */
+  } else if (film_initial(&d.fm, &d.ph, 0, x)) {
+    snprintf(err, len, "%s: no consistent initial film (gap b0 must leave h > 0 everywhere)", c->path);
+    goto done;
+  }
+  d.tty = isatty(2);
+  d.last_ckpt = d.last_print = util_now();
+  double t_run0 = util_now(), t;
+  char ferr[1024] = "";
+  int frun = d.o.t_end > d.o.t0
+                 ? filmts_run(&d.fm, &d.ph, &d.o, x, &t, on_step, &d, ferr, sizeof ferr)
+                 : 0;
+  double t_film = util_now() - t_run0;
+  size_t ns = d.series.n / S_NCOL;
+  if (ns) {
+    const double *last = d.series.v + (ns - 1) * S_NCOL;
+    progress(&d, last[S_T], last[S_DT], (int)last[S_ITS], last[S_HMIN], last[S_RCL], 1);
+    if (d.tty) fputc('\n', stderr);
+  }
+  if (write_run(&d, frun ? "failed" : "done", frun ? ferr : NULL)) {
+    snprintf(err, len, "cannot write %s/run.h5", p->dir);
+    goto done;
+  }
+  double tp0 = util_now();
+  char gerr[2048] = "";
+  double mismatch = frun ? NAN : getdp_check(&d, &op, case_int(c, "output", "getdp_checks"), gerr, sizeof gerr);
+  if (gerr[0]) fprintf(stderr, "wetad: getdp cross-check failed: %s\n", gerr);
+  dewet_summary sm;
+  extract(&d, &sm);
+  double t_post = util_now() - tp0;
+  if (write_summary(&d, &sm, util_now() - wall0, t_mesh, t_op, t_film, t_post, mismatch,
+                    frun ? "failed" : "done")) {
+    snprintf(err, len, "cannot write %s/summary.json", p->dir);
+    goto done;
+  }
+  if (frun) {
+    snprintf(err, len, "%s: %s; everything up to t = %.6g s is in %s/run.h5, continue with "
+             "`wetad run %s --resume`", c->path, ferr, t, p->dir, c->path);
+    goto done;
+  }
+  printf("dewetting: t_d = %.4g s, r_cs = %.4g um, t_cs = %.4g s, %zu steps, wall %.1f s "
+         "(film %.1f s), getdp mismatch %.2e\n",
+         sm.t_d, sm.r_cs * 1e6, sm.t_cs, sm.steps, util_now() - wall0, t_film, mismatch);
+  printf("results: %s/run.h5, %s/summary.json\n", p->dir, p->dir);
+  rc = 0;
+done:
+  free(x);
+  free(d.r);
+  free(d.q);
+  free(d.series.v);
+  free(d.H.v);
+  free(d.P.v);
+  film_mesh_free(&d.fm);
+  elastic_op_free(&op);
+  return rc;
+}
