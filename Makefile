@@ -11,7 +11,7 @@ SHELL := /bin/bash
 CC ?= gcc
 BUILD := build
 ROOT := $(CURDIR)
-DEFAULT_CASE := hertz
+DEFAULT_CASE := fig2_9
 
 PKG = petsc hdf5-openmpi inih jansson
 # lazy: pkg-config runs after `make deps` installed the packages
@@ -23,7 +23,7 @@ SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 CHECK_LIBS = $(shell pkg-config --libs check)
 
 LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
-             elastic.c analytic.c hertz.c film.c filmts.c dewet.c)
+             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c)
 HDR := $(wildcard csrc/*.h)
 LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
 LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
@@ -31,8 +31,10 @@ WETAD := $(BUILD)/wetad
 PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 
 # case -> thesis figure (make help)
-CASES := hertz
+CASES := hertz fig2_9
 hertz_WHAT := elastic surface operator of the hemisphere vs Hertz (thesis 2.2.3, 2.2.7; Hertz ref. 73)
+fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, Fig 2.10)
+PY := /usr/bin/python3
 
 .PHONY: all deps build test bench help clean $(CASES)
 .DELETE_ON_ERROR:
@@ -71,8 +73,14 @@ results/%/summary.json: cases/%.case $(WETAD) geo/hemisphere_axi.geo $(PRO_SRC)
 
 $(CASES): %: results/%/summary.json
 
+# dewetting figures: the run, its Fig 2.9-style panels and the ParaView fields
+fig2_9: results/fig2_9/fig2_9.png
+results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py scripts/fields_xdmf.py
+	$(PY) scripts/plot_dewetting.py results/fig2_9 $@
+	$(PY) scripts/fields_xdmf.py results/fig2_9
+
 # ---- tests
-TESTS := test_case test_film test_elastic
+TESTS := test_case test_film test_elastic test_dewet
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
 $(BUILD)/tests/%: tests/%.c $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
@@ -82,7 +90,7 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
 # Leak checking is off where PETSc initialises Open MPI: its plugins leak at
 # MPI_Init and are unloaded before LeakSanitizer can name them.  Memory
 # errors and undefined behaviour are still checked there.
-PETSC_TESTS := test_film
+PETSC_TESTS := test_film test_dewet
 test: deps $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@fail=0; for t in $(TESTS); do \
@@ -94,7 +102,12 @@ test: deps $(TESTS:%=$(BUILD)/tests/%)
 	done; exit $$fail
 
 bench: deps $(WETAD)
-	$(WETAD) bench cases/$(DEFAULT_CASE).case
+	$(WETAD) bench cases/hertz.case
+	@echo "fig2_9 (the whole case, fresh results directory):"
+	@rm -rf $(BUILD)/bench-fig2_9 && $(WETAD) run cases/fig2_9.case -o $(BUILD)/bench-fig2_9 2>/dev/null | tail -2
+	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
+	  print('  fig2_9 wall %.1f s: mesh %.2f, operator %.2f, film %.1f (%d steps, %.4f s/step), post %.2f' % \
+	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['wall_per_step_s'], s['wall_post_s']))"
 
 help:
 	@echo "make            deps + build + default case ($(DEFAULT_CASE))"

@@ -37,6 +37,11 @@ const case_key case_schema[] = {
     NUM("film", "eta", DIM_VISCOSITY, NULL, 0, INF, LO, "liquid viscosity eta (Eq. 2.8)"),
     NUM("film", "R_out", DIM_LENGTH, "350 um", 0, INF, LO, "outer edge of the film, P_f = 0 there (Eq. 2.19)"),
     STR("film", "elastic", "on", "on|off", "elastic hemisphere (off: rigid sphere, for tests)"),
+    NUM("film", "dr", DIM_LENGTH, "1 um", 0, INF, LO, "film grid spacing away from the contact line"),
+    NUM("film", "dr_cl", DIM_LENGTH, "0.1 um", 0, INF, LO, "film grid spacing in the window at the contact line"),
+    NUM("film", "cl_behind", DIM_LENGTH, "2 um", 0, INF, 0, "fine window extent behind the contact line"),
+    NUM("film", "cl_ahead", DIM_LENGTH, "4 um", 0, INF, LO, "fine window extent ahead of the contact line"),
+    NUM("film", "grid_growth", DIM_NONE, "1.15", 1, 3, LO, "spacing growth per node out of the window"),
 
     NUM("disjoining", "S", DIM_TENSION, NULL, 0, INF, 0, "amplitude |S_Pi| of the disjoining pressure (Eq. 2.10)"),
     NUM("disjoining", "h_star", DIM_LENGTH, NULL, 0, INF, LO, "length scale h* of the disjoining pressure (Eq. 2.9)"),
@@ -66,7 +71,8 @@ const case_key case_schema[] = {
     INT("solver", "max_steps", "0", 0, 1e9, 0, "step limit (0 = none)"),
 
     NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
-    STR("output", "stop", "rcs", "rcs|t_end", "end the run when r_cl reaches r_cs, or at t_end"),
+    STR("output", "stop", "rcs", "rcs|t_end|td|r_stop", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, or when r_cl reaches r_stop"),
+    NUM("output", "r_stop", DIM_LENGTH, "50 um", 0, INF, LO, "stop = r_stop: contact-line radius that ends the run"),
     NUM("output", "checkpoint_s", DIM_TIME, "10 s", 0, INF, LO, "wall time between checkpoints of run.h5"),
     INT("output", "getdp_checks", "3", 0, 100, 0, "output times at which getdp re-solves the full elastic field"),
 };

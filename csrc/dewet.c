@@ -32,6 +32,7 @@
 #include "dewet.h"
 #include "elastic.h"
 #include "film.h"
+#include "filmop.h"
 #include "filmts.h"
 #include "h5out.h"
 #include "proc.h"
@@ -65,13 +66,25 @@ static const char *series_names[S_NCOL] = {"t", "dt", "newton", "h_axis", "h_min
 typedef struct {
   const case_t *c;
   const elastic_paths *p;
-  film_mesh fm;
+  film_mesh fm;       /* the film on its current grid */
   film_phys ph;
   filmts_opts o;
-  double *r;          /* film radii [m] */
+  double *r;          /* output radii: the FE arc nodes with r <= R_out [m] */
   size_t n;
+  double *g;          /* current film grid radii [m] */
+  size_t ng;
+  double win;         /* centre of the fine window at the contact line [m] */
+  double win_behind, win_ahead; /* window extent behind / ahead of its centre [m] */
+  int regrid;         /* set by the step callback: the line left the window's middle */
+  int regrids;
+  double vol_jump;    /* largest relative volume change at a regrid */
+  dvec snaps;         /* full-resolution snapshots for the getdp checks: t, ng, r, h, P */
+  size_t nsnap;
+  double *last_x;     /* full-resolution state of the last step (2 ng) */
+  const filmop *fop;  /* operator builder, for the getdp checks */
   double R, Estar, w_d, r0;
-  int stop_rcs;
+  int stop_rcs, stop_td; /* end at t_cs, at t_d */
+  double r_stop;      /* end when r_cl >= r_stop (0: never) */
   dvec series;        /* S_NCOL per accepted step */
   dvec H, P;          /* n per accepted step */
   double t_d, r_cs, t_cs; /* NAN until found */
@@ -113,8 +126,51 @@ static double interp(const double *y, const double *r, size_t n, double x) {
 
 static double film_force(const dewet *d, const double *q) {
   double F = 0;
-  for (size_t j = 0; j < d->n; j++) F += q[j] * film_axi_hat_force(d->r, d->n, j);
+  for (size_t j = 0; j < d->ng; j++) F += q[j] * film_axi_hat_force(d->g, d->ng, j);
   return F;
+}
+
+/* Film grid on [0, R_out]: spacing dr_cl in the window [c - behind, c + ahead],
+ * growing geometrically (factor growth per node) to dr away from it. */
+static size_t make_grid(double R_out, double dr, double dr_cl, double growth, double lo, double hi,
+                        double **out) {
+  size_t cap = 1024, n = 0;
+  double *r = malloc(cap * sizeof *r);
+  if (!r) return 0;
+  double x = 0;
+  while (1) {
+    if (n + 2 > cap) {
+      double *nr = realloc(r, (cap *= 2) * sizeof *nr);
+      if (!nr) {
+        free(r);
+        return 0;
+      }
+      r = nr;
+    }
+    r[n++] = x;
+    if (x >= R_out) break;
+    double dist = x < lo ? lo - x : (x > hi ? x - hi : 0);
+    /* spacing grows by `growth` per node away from the window: dr_cl growth^k */
+    double h = dr_cl >= dr ? dr : fmin(dr, dr_cl + (growth - 1) * dist);
+    double nx = x + h;
+    if (nx > R_out - 0.3 * h) nx = R_out;
+    x = nx;
+  }
+  *out = r;
+  return n;
+}
+
+static int snapshot(dewet *d, double t, const double *x) {
+  size_t ng = d->ng;
+  double hdr[2] = {t, (double)ng};
+  int rc = dvec_push(&d->snaps, hdr, 2) || dvec_push(&d->snaps, d->g, ng);
+  for (int k = 0; k < 2 && !rc; k++)
+    for (size_t i = 0; i < ng && !rc; i++) {
+      double v = k ? d->ph.P_ref * x[ng + i] : d->ph.hstar * x[i];
+      rc = dvec_push(&d->snaps, &v, 1);
+    }
+  d->nsnap++;
+  return rc;
 }
 
 /* ---- run.h5 -------------------------------------------------------------- */
@@ -145,6 +201,19 @@ static int write_run(dewet *d, const char *status, const char *message) {
   size_t d2[2] = {ns, d->n};
   rc |= h5out_dataset(h.file, "h", 2, d2, d->H.v);
   rc |= h5out_dataset(h.file, "P", 2, d2, d->P.v);
+  rc |= h5out_attr_double(h.file, "regrids", d->regrids);
+  rc |= h5out_attr_double(h.file, "regrid_volume_change_max", d->vol_jump);
+  if (d->last_x && d->g) { /* full-resolution state of the last step, for --resume */
+    hid_t st = H5Gcreate2(h.file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    size_t dg[2] = {d->ng, 0}, dx[2] = {2 * d->ng, 0};
+    rc |= st < 0;
+    if (st >= 0) {
+      rc |= h5out_dataset(st, "r", 1, dg, d->g);
+      rc |= h5out_dataset(st, "x", 1, dx, d->last_x);
+      rc |= h5out_attr_double(st, "window", d->win);
+      H5Gclose(st);
+    }
+  }
   if (rc) {
     h5out_abort(&h);
     return -1;
@@ -214,6 +283,29 @@ done:
   return rc;
 }
 
+static int read_state(dewet *d, double **g, size_t *ng, double **x, char *err, size_t len) {
+  char path[4200];
+  util_path(path, sizeof path, "%s/run.h5", d->p->dir);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  int rank, rc = -1;
+  size_t dg[2], dx[2];
+  if (f < 0) {
+    snprintf(err, len, "--resume: cannot open %s", path);
+    return -1;
+  }
+  hid_t st = H5Lexists(f, "state", H5P_DEFAULT) > 0 ? H5Gopen2(f, "state", H5P_DEFAULT) : -1;
+  if (st >= 0 && h5in_dataset(st, "r", &rank, dg, g) == 0 && h5in_dataset(st, "x", &rank, dx, x) == 0 &&
+      dx[0] == 2 * dg[0] && h5in_attr_double(st, "window", &d->win) == 0) {
+    *ng = dg[0];
+    rc = 0;
+  } else {
+    snprintf(err, len, "--resume: %s holds no full-resolution state", path);
+  }
+  if (st >= 0) H5Gclose(st);
+  H5Fclose(f);
+  return rc;
+}
+
 /* ---- the step callback ---------------------------------------------------- */
 
 static void progress(dewet *d, double t, double dt, int its, double hmin, double rcl, int force) {
@@ -232,44 +324,57 @@ static void progress(dewet *d, double t, double dt, int its, double hmin, double
 
 static int on_step(void *vctx, int step, double t, double dt, int its, const double *x, int *stop) {
   dewet *d = vctx;
-  size_t n = d->n;
-  if (step == 0 && d->series.n > 0) return 0; /* resumed: the state is already stored */
-  double *h = malloc(n * sizeof *h), *P = malloc(n * sizeof *P);
-  if (!h || !P) {
-    free(h);
-    free(P);
+  size_t n = d->n, ng = d->ng;
+  double *lx = realloc(d->last_x, 2 * ng * sizeof *lx);
+  if (!lx) return -1;
+  d->last_x = lx;
+  memcpy(lx, x, 2 * ng * sizeof *x);
+  if (step == 0 && d->series.n > 0) return 0; /* resumed or regridded: already stored */
+  double *h = malloc(ng * sizeof *h), *P = malloc(ng * sizeof *P);
+  double *ho = malloc(n * sizeof *ho), *Po = malloc(n * sizeof *Po);
+  if (!h || !P || !ho || !Po) {
+    free(h), free(P), free(ho), free(Po);
     return -1;
   }
   double hmin = INFINITY, Pmax = -INFINITY;
-  for (size_t i = 0; i < n; i++) {
+  for (size_t i = 0; i < ng; i++) {
     h[i] = d->ph.hstar * x[i];
-    P[i] = d->ph.P_ref * x[n + i];
+    P[i] = d->ph.P_ref * x[ng + i];
     hmin = fmin(hmin, h[i]);
     Pmax = fmax(Pmax, P[i]);
   }
+  for (size_t i = 0; i < n; i++) {
+    ho[i] = interp(h, d->g, ng, d->r[i]);
+    Po[i] = interp(P, d->g, ng, d->r[i]);
+  }
   film_load(&d->fm, &d->ph, x, d->q);
-  double rcl = contact_line(h, d->r, n, d->ph.hstar);
+  double rcl = contact_line(h, d->g, ng, d->ph.hstar);
   double row[S_NCOL] = {t, dt, its, h[0], hmin, rcl, film_force(d, d->q), Pmax};
-  int rc = dvec_push(&d->series, row, S_NCOL) || dvec_push(&d->H, h, n) || dvec_push(&d->P, P, n);
+  int rc = dvec_push(&d->series, row, S_NCOL) || dvec_push(&d->H, ho, n) || dvec_push(&d->P, Po, n);
   if (step > 0) d->steps++;
   /* dewetting onset and the contact spot radius at that moment */
   if (isnan(d->t_d) && !isnan(rcl)) {
     d->t_d = t;
     size_t ns = d->series.n / S_NCOL;
-    const double *hprev = ns > 1 ? d->H.v + (ns - 2) * n : h;
+    const double *hprev = ns > 1 ? d->H.v + (ns - 2) * n : ho;
     d->r_cs = rim_radius(hprev, d->r, n, d->w_d);
   }
   if (!isnan(d->r_cs) && isnan(d->t_cs) && rcl >= d->r_cs) {
     d->t_cs = t;
     if (d->stop_rcs) *stop = 1;
   }
+  if ((d->stop_td && !isnan(d->t_d)) || (d->r_stop > 0 && rcl >= d->r_stop)) *stop = 1;
+  /* the fine window follows the contact line */
+  if (!*stop && !isnan(rcl) && d->win_ahead > 0 && rcl > d->win + 0.5 * d->win_ahead) {
+    d->regrid = 1;
+    *stop = 1;
+  }
   progress(d, t, dt, its, hmin, rcl, 0);
   if (util_now() - d->last_ckpt > case_num(d->c, "output", "checkpoint_s")) {
     d->last_ckpt = util_now();
     if (write_run(d, "running", NULL)) rc = -1;
   }
-  free(h);
-  free(P);
+  free(h), free(P), free(ho), free(Po);
   return rc;
 }
 
@@ -351,8 +456,10 @@ static void extract(const dewet *d, dewet_summary *s) {
     for (size_t i = 0; i < ns; i++)
       if (SER(i, S_T) < d->t_d) id = i;
     const double *h = d->H.v + id * n, *P = d->P.v + id * n;
+    /* peak pressure outside the defect (the defect carries its own spike) */
     double P0 = hertz_p0(d->r_cs, d->R, d->Estar), Pm = 0;
-    for (size_t i = 0; i < n; i++) Pm = fmax(Pm, P[i]);
+    for (size_t i = 0; i < n; i++)
+      if (d->r[i] >= d->w_d) Pm = fmax(Pm, P[i]);
     s->p_ratio = Pm / P0;
     /* <h>_crit = 2 / r_cs^2 int_0^r_cs h r dr */
     double I = 0;
@@ -463,40 +570,54 @@ static int write_summary(const dewet *d, const dewet_summary *s, double wall, do
   return rc;
 }
 
-/* Staggered check: getdp solves the full field with the film's load at a
- * few stored steps; the largest relative mismatch of u_z at the film nodes. */
-static double getdp_check(const dewet *d, const elastic_op *op, int count, char *err, size_t len) {
-  size_t ns = d->series.n / S_NCOL, n = d->n;
-  if (count <= 0 || ns == 0 || !d->fm.Gz) return NAN;
+/* Staggered check: at a few full-resolution snapshots getdp solves the
+ * whole hemisphere with the film's load (its (r, q) table on the film grid);
+ * the largest relative difference of u_z at the FE nodes between getdp and
+ * the film's operator (half-space + FE correction).  Each solve also writes
+ * the displacement field for ParaView (fields/). */
+static double getdp_check(dewet *d, const elastic_op *op, int count, char *err, size_t len) {
+  if (count <= 0 || d->nsnap == 0 || !d->fm.Gz) return NAN;
   double worst = 0;
-  double *q = calloc(op->n, sizeof *q), *uz = malloc(op->n * sizeof *uz);
-  double *x = malloc(2 * n * sizeof *x);
-  if (!q || !uz || !x) {
-    free(q), free(uz), free(x);
-    return NAN;
-  }
-  for (int c = 1; c <= count; c++) {
-    size_t i = (size_t)((double)c / count * (double)(ns - 1));
-    for (size_t j = 0; j < n; j++) {
-      x[j] = d->H.v[i * n + j] / d->ph.hstar;
-      x[n + j] = d->P.v[i * n + j] / d->ph.P_ref;
+  size_t off = 0, k = 0;
+  for (size_t sidx = 0; sidx < d->nsnap; sidx++) {
+    double t = d->snaps.v[off];
+    size_t ng = (size_t)d->snaps.v[off + 1];
+    const double *g = d->snaps.v + off + 2, *h = g + ng, *P = h + ng;
+    off += 2 + 3 * ng;
+    /* evenly spaced snapshots, always the last */
+    size_t want = (size_t)((double)(k + 1) / count * (double)(d->nsnap - 1) + 0.5);
+    if (sidx != want && sidx != d->nsnap - 1) continue;
+    k++;
+    double *q = malloc(ng * sizeof *q), *Gz = malloc(ng * ng * sizeof *Gz);
+    double *uz = malloc(op->n * sizeof *uz), *x = malloc(2 * ng * sizeof *x);
+    if (!q || !Gz || !uz || !x || filmop_build(d->fop, g, ng, Gz, NULL)) {
+      free(q), free(Gz), free(uz), free(x);
+      return NAN;
     }
-    film_load(&d->fm, &d->ph, x, q); /* nodes beyond R_out carry no load */
+    for (size_t i = 0; i < ng; i++) {
+      double pi, d1, d2;
+      film_pi(&d->ph, h[i], &pi, &d1, &d2);
+      q[i] = P[i] + pi;
+    }
+    char tag[64];
+    snprintf(tag, sizeof tag, "t%09.4f", t);
     double fz;
-    if (elastic_solve_direct(d->c, d->p, op, q, uz, NULL, &fz, err, len)) {
-      worst = NAN;
-      break;
-    }
+    int rc = elastic_solve_direct(d->c, d->p, op, g, q, ng, tag, uz, NULL, &fz, err, len);
     double emax = 0, umax = 0;
-    for (size_t a = 0; a < n; a++) {
-      double u = 0;
-      for (size_t b = 0; b < n; b++) u += d->fm.Gz[a * n + b] * q[b];
-      emax = fmax(emax, fabs(u - uz[a]));
+    for (size_t a = 0; rc == 0 && a < d->n; a++) {
+      /* the film operator's u_z, interpolated to FE node a */
+      double ua = 0, ra = d->r[a];
+      size_t j = 0;
+      while (j + 2 < ng && g[j + 1] < ra) j++;
+      double w = fmin(1, fmax(0, (ra - g[j]) / (g[j + 1] - g[j])));
+      for (size_t b = 0; b < ng; b++) ua += ((1 - w) * Gz[j * ng + b] + w * Gz[(j + 1) * ng + b]) * q[b];
+      emax = fmax(emax, fabs(ua - uz[a]));
       umax = fmax(umax, fabs(uz[a]));
     }
+    free(q), free(Gz), free(uz), free(x);
+    if (rc) return NAN;
     if (umax > 0) worst = fmax(worst, emax / umax);
   }
-  free(q), free(uz), free(x);
   return worst;
 }
 
@@ -516,7 +637,10 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   d.Estar = hertz_estar(case_num(c, "material", "Y"), case_num(c, "material", "nu"));
   d.w_d = case_num(c, "defect", "w_d");
   d.r0 = case_num(c, "output", "r0");
-  d.stop_rcs = !strcmp(case_str(c, "output", "stop"), "rcs");
+  const char *stop = case_str(c, "output", "stop");
+  d.stop_rcs = !strcmp(stop, "rcs");
+  d.stop_td = !strcmp(stop, "td");
+  d.r_stop = !strcmp(stop, "r_stop") ? case_num(c, "output", "r_stop") : 0;
   double R_out = case_num(c, "film", "R_out");
   size_t n = 0;
   while (n < op.n && op.r[n] <= R_out * (1 + 1e-12)) n++;
@@ -524,30 +648,19 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
     snprintf(err, len, "%s: only %zu arc nodes with r <= R_out = %g m", c->path, n, R_out);
     goto done;
   }
+  R_out = op.r[n - 1]; /* the film edge sits on an FE node */
   d.n = n;
   d.r = malloc(n * sizeof *d.r);
-  double *s = malloc(n * sizeof *s), *zd = malloc(n * sizeof *zd);
-  double *Gz = malloc(n * n * sizeof *Gz), *Gr = malloc(n * n * sizeof *Gr);
-  d.q = malloc(op.n * sizeof *d.q);
-  if (!d.r || !s || !zd || !Gz || !Gr || !d.q) {
-    free(s), free(zd), free(Gz), free(Gr);
+  if (!d.r) {
     snprintf(err, len, "out of memory");
     goto done;
   }
-  double dh = case_num(c, "defect", "dh"), rd = case_num(c, "defect", "r_d");
-  for (size_t i = 0; i < n; i++) {
-    d.r[i] = op.r[i];
-    s[i] = d.R - sqrt(d.R * d.R - d.r[i] * d.r[i]);
-    zd[i] = dh * film_fhs(1 - 2 * fabs(d.r[i] - rd) / d.w_d);
-    for (size_t j = 0; j < n; j++) {
-      Gz[i * n + j] = op.Gz[i * op.n + j];
-      Gr[i * n + j] = op.Gr[i * op.n + j];
-    }
-  }
+  memcpy(d.r, op.r, n * sizeof *d.r);
   int elastic = !strcmp(case_str(c, "film", "elastic"), "on");
-  int frc = film_mesh_axi(&d.fm, n, d.r, elastic ? Gz : NULL, elastic ? Gr : NULL, s, zd);
-  free(s), free(zd), free(Gz), free(Gr);
-  if (frc) {
+  filmop fop;
+  d.fop = &fop;
+  if (filmop_init(&fop, op.r, op.n, op.Gz, op.Gr, n, case_num(c, "material", "Y"),
+                  case_num(c, "material", "nu"))) {
     snprintf(err, len, "out of memory");
     goto done;
   }
@@ -575,18 +688,18 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
                       .snes_atol = case_num(c, "solver", "snes_atol"),
                       .max_steps = case_int(c, "solver", "max_steps"),
                       .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
-  x = malloc(2 * n * sizeof *x);
-  if (!x) {
-    snprintf(err, len, "out of memory");
-    goto done;
-  }
+  double dr = case_num(c, "film", "dr"), dr_cl = case_num(c, "film", "dr_cl");
+  double growth = case_num(c, "film", "grid_growth");
+  d.win_behind = case_num(c, "film", "cl_behind");
+  d.win_ahead = dr_cl < dr ? case_num(c, "film", "cl_ahead") : 0;
+  double dh = case_num(c, "defect", "dh"), rd = case_num(c, "defect", "r_d");
+  double *prev_g = NULL, *prev_x = NULL;
+  size_t prev_ng = 0;
   if (resume) {
-    if (read_run(&d, err, len)) goto done;
+    if (read_run(&d, err, len)) goto done_fop;
     size_t ns = d.series.n / S_NCOL;
-    for (size_t i = 0; i < n; i++) {
-      x[i] = d.H.v[(ns - 1) * n + i] / d.ph.hstar;
-      x[n + i] = d.P.v[(ns - 1) * n + i] / d.ph.P_ref;
-    }
+    /* the full-resolution state of the last step */
+    if (read_state(&d, &prev_g, &prev_ng, &prev_x, err, len)) goto done_fop;
     d.o.t0 = d.series.v[(ns - 1) * S_NCOL + S_T];
     d.o.dt0 = fmax(d.series.v[(ns - 1) * S_NCOL + S_DT], d.o.dt_min * 10);
     d.steps = (int)ns - 1;
@@ -597,20 +710,92 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
         d.r_cs = rim_radius(d.H.v + (i ? i - 1 : 0) * n, d.r, n, d.w_d);
       }
       if (!isnan(d.r_cs) && isnan(d.t_cs) && rcl >= d.r_cs) d.t_cs = t;
+      if (!isnan(rcl)) d.win = rcl;
     }
     fprintf(stderr, "wetad: resuming at t = %.6g s (step %d)\n", d.o.t0, d.steps);
     if (d.stop_rcs && !isnan(d.t_cs)) d.o.t_end = d.o.t0; /* already done */
-  } else if (film_initial(&d.fm, &d.ph, 0, x)) {
-    snprintf(err, len, "%s: no consistent initial film (gap b0 must leave h > 0 everywhere)", c->path);
-    goto done;
   }
   d.tty = isatty(2);
   d.last_ckpt = d.last_print = util_now();
-  double t_run0 = util_now(), t;
+  double t_run0 = util_now(), t = d.o.t0;
   char ferr[1024] = "";
-  int frun = d.o.t_end > d.o.t0
-                 ? filmts_run(&d.fm, &d.ph, &d.o, x, &t, on_step, &d, ferr, sizeof ferr)
-                 : 0;
+  int frun = 0;
+  /* grid loop: the film runs on a grid with a fine window at the contact
+   * line; when the line passes the window's middle the grid moves with it */
+  while (1) {
+    free(d.g);
+    d.g = NULL;
+    d.ng = make_grid(R_out, dr, dr_cl, growth, fmax(0, d.win - d.win_behind), d.win + d.win_ahead, &d.g);
+    size_t ng = d.ng;
+    double *s = malloc(ng * sizeof *s), *zd = malloc(ng * sizeof *zd);
+    double *Gz = elastic ? malloc(ng * ng * sizeof *Gz) : NULL;
+    double *Gr = elastic ? malloc(ng * ng * sizeof *Gr) : NULL;
+    free(x);
+    x = malloc(2 * ng * sizeof *x);
+    free(d.q);
+    d.q = malloc(ng * sizeof *d.q);
+    if (!ng || !s || !zd || !x || !d.q || (elastic && (!Gz || !Gr)) ||
+        (elastic && filmop_build(&fop, d.g, ng, Gz, Gr))) {
+      free(s), free(zd), free(Gz), free(Gr);
+      snprintf(err, len, "out of memory (film grid of %zu nodes)", ng);
+      goto done_fop;
+    }
+    for (size_t i = 0; i < ng; i++) {
+      s[i] = d.R - sqrt(d.R * d.R - d.g[i] * d.g[i]);
+      zd[i] = dh * film_fhs(1 - 2 * fabs(d.g[i] - rd) / d.w_d);
+    }
+    film_mesh_free(&d.fm);
+    int frc = film_mesh_axi(&d.fm, ng, d.g, Gz, Gr, s, zd);
+    free(s), free(zd), free(Gz), free(Gr);
+    if (frc) {
+      snprintf(err, len, "out of memory");
+      goto done_fop;
+    }
+    if (prev_x) { /* move the state onto the new grid */
+      double V0 = 0, V1;
+      for (size_t i = 0; i < ng; i++) {
+        x[i] = interp(prev_x, prev_g, prev_ng, d.g[i]);
+        x[ng + i] = interp(prev_x + prev_ng, prev_g, prev_ng, d.g[i]);
+      }
+      film_mesh old;
+      if (film_mesh_axi(&old, prev_ng, prev_g, NULL, NULL, prev_x, prev_x) == 0) {
+        V0 = film_volume(&old, &d.ph, prev_x);
+        film_mesh_free(&old);
+      }
+      V1 = film_volume(&d.fm, &d.ph, x);
+      if (V0 > 0) d.vol_jump = fmax(d.vol_jump, fabs(V1 / V0 - 1));
+    } else if (film_initial(&d.fm, &d.ph, 0, x)) {
+      snprintf(err, len, "%s: no consistent initial film (gap b0 must leave h > 0 everywhere)", c->path);
+      goto done_fop;
+    }
+    d.regrid = 0;
+    frun = d.o.t_end > d.o.t0 ? filmts_run(&d.fm, &d.ph, &d.o, x, &t, on_step, &d, ferr, sizeof ferr) : 0;
+    if (frun || !d.regrid) break;
+    /* regrid around the contact line */
+    if (snapshot(&d, t, x)) {
+      snprintf(err, len, "out of memory");
+      goto done_fop;
+    }
+    free(prev_g), free(prev_x);
+    prev_g = malloc(ng * sizeof *prev_g);
+    prev_x = malloc(2 * ng * sizeof *prev_x);
+    if (!prev_g || !prev_x) {
+      snprintf(err, len, "out of memory");
+      goto done_fop;
+    }
+    memcpy(prev_g, d.g, ng * sizeof *prev_g);
+    memcpy(prev_x, x, 2 * ng * sizeof *prev_x);
+    prev_ng = ng;
+    size_t ns = d.series.n / S_NCOL;
+    d.win = d.series.v[(ns - 1) * S_NCOL + S_RCL];
+    d.o.t0 = t;
+    d.o.dt0 = d.series.v[(ns - 1) * S_NCOL + S_DT];
+    d.regrids++;
+  }
+  if (snapshot(&d, t, x)) {
+    snprintf(err, len, "out of memory");
+    goto done_fop;
+  }
   double t_film = util_now() - t_run0;
   size_t ns = d.series.n / S_NCOL;
   if (ns) {
@@ -620,7 +805,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   }
   if (write_run(&d, frun ? "failed" : "done", frun ? ferr : NULL)) {
     snprintf(err, len, "cannot write %s/run.h5", p->dir);
-    goto done;
+    goto done_fop;
   }
   double tp0 = util_now();
   char gerr[2048] = "";
@@ -632,20 +817,27 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   if (write_summary(&d, &sm, util_now() - wall0, t_mesh, t_op, t_film, t_post, mismatch,
                     frun ? "failed" : "done")) {
     snprintf(err, len, "cannot write %s/summary.json", p->dir);
-    goto done;
+    goto done_fop;
   }
   if (frun) {
     snprintf(err, len, "%s: %s; everything up to t = %.6g s is in %s/run.h5, continue with "
              "`wetad run %s --resume`", c->path, ferr, t, p->dir, c->path);
-    goto done;
+    goto done_fop;
   }
   printf("dewetting: t_d = %.4g s, r_cs = %.4g um, t_cs = %.4g s, %zu steps, wall %.1f s "
          "(film %.1f s), getdp mismatch %.2e\n",
          sm.t_d, sm.r_cs * 1e6, sm.t_cs, sm.steps, util_now() - wall0, t_film, mismatch);
   printf("results: %s/run.h5, %s/summary.json\n", p->dir, p->dir);
   rc = 0;
+done_fop:
+  filmop_free(&fop);
+  free(prev_g);
+  free(prev_x);
 done:
   free(x);
+  free(d.g);
+  free(d.last_x);
+  free(d.snaps.v);
   free(d.r);
   free(d.q);
   free(d.series.v);

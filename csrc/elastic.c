@@ -406,8 +406,8 @@ int elastic_operator(const case_t *c, const elastic_paths *p, elastic_op *op, in
 }
 
 int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_op *op,
-                         const double *q, double *uz, double *ur, double *fz, char *err,
-                         size_t len) {
+                         const double *rl, const double *q, size_t nl, const char *tag,
+                         double *uz, double *ur, double *fz, char *err, size_t len) {
   char work[4096], workabs[4096], load[4096], usurf[4096], fzp[4096], log[4096];
   util_path(work, sizeof work, "%s/direct", p->dir);
   if (util_mkdirs(work) || abs_dir(work, workabs, sizeof workabs)) {
@@ -423,7 +423,7 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
     snprintf(err, len, "cannot write %s: %s", load, strerror(errno));
     return -1;
   }
-  for (size_t i = 0; i < op->n; i++) fprintf(f, "%.17g %.17g\n", op->r[i], q[i]);
+  for (size_t i = 0; i < nl; i++) fprintf(f, "%.17g %.17g\n", rl[i], q[i]);
   if (fclose(f)) {
     snprintf(err, len, "cannot write %s", load);
     return -1;
@@ -473,6 +473,16 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
     goto done;
   }
   if (fz) *fz = -2 * M_PI * v;
+  if (tag) { /* keep the whole field */
+    char fdir[4096], src[4200], dst[4200];
+    util_path(fdir, sizeof fdir, "%s/fields", p->dir);
+    util_path(src, sizeof src, "%su_vol.txt", workabs);
+    util_path(dst, sizeof dst, "%s/u_%s.txt", fdir, tag);
+    if (util_mkdirs(fdir) || rename(src, dst)) {
+      snprintf(err, len, "cannot keep the displacement field %s", dst);
+      goto done;
+    }
+  }
   rc = 0;
 done:
   if (fu) fclose(fu);

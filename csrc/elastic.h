@@ -61,12 +61,14 @@ void elastic_op_apply(const elastic_op *op, const double *q, double *uz, double 
  * operator nodes (exact for that interpolant) [N]. */
 double elastic_load_force(const elastic_op *op, const double *q);
 
-/* One direct getdp solve (resolution Elasticity_axi) with the piecewise
- * linear load q at the operator nodes: surface displacement at the operator
- * nodes and getdp's own integral of the applied axial force [N] (a check
- * that the load arrived).  Files in p->dir/direct/. */
+/* One direct getdp solve (resolution Elasticity_axi) with the load q
+ * piecewise linear in r over the table rl[0..nl-1] (the operator nodes, or
+ * any finer grid): surface displacement at the operator nodes and getdp's
+ * own integral of the applied axial force [N] (a check that the load
+ * arrived).  Files in p->dir/direct/; with a tag, the displacement field of
+ * the whole solid is also kept as p->dir/fields/u_TAG.txt (NodeTable). */
 int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_op *op,
-                         const double *q, double *uz, double *ur, double *fz, char *err,
-                         size_t len);
+                         const double *rl, const double *q, size_t nl, const char *tag,
+                         double *uz, double *ur, double *fz, char *err, size_t len);
 
 #endif

@@ -192,7 +192,7 @@ START_TEST(superposition) {
   elastic_op_apply(&op, q, uz, ur);
   char err[4096];
   double fz;
-  ck_assert_msg(elastic_solve_direct(c, &p, &op, q, dz, dr, &fz, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(elastic_solve_direct(c, &p, &op, op.r, q, op.n, NULL, dz, dr, &fz, err, sizeof err) == 0, "%s", err);
   double emax = 0, umax = 0;
   for (size_t i = 0; i < n; i++) {
     emax = fmax(emax, fmax(fabs(uz[i] - dz[i]), fabs(ur[i] - dr[i])));

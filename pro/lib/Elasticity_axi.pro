@@ -173,7 +173,7 @@ PostOperation {
     Operation {
       Print[ u_surf, OnElementsOf Sur_Out_Mec, Format NodeTable, File StrCat[ResDir, "u_surf.txt"] ];
       Print[ Fz_load[Sur_Load_Mec], OnGlobal, Format Table, File StrCat[ResDir, "fz_load.txt"] ];
-      Print[ u, OnElementsOf Vol_Mec, File StrCat[ResDir, "u.pos"] ];
+      Print[ u, OnElementsOf Vol_Mec, Format NodeTable, File StrCat[ResDir, "u_vol.txt"] ];
     }
   }
   { Name Operator_axi; NameOfPostProcessing Elasticity_axi;
