@@ -79,16 +79,24 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode monitor(TS ts, PetscInt step, PetscReal t, Vec X, void *vctx) {
-  ts_ctx *c = vctx;
+/* The step callback runs after every accepted step (TSPostStep, where a
+ * TSSetConvergedReason ends TSSolve) and once for the initial state. */
+static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
   const PetscScalar *x;
-  PetscReal dt;
+  PetscReal dt, t;
   PetscInt its = 0;
   SNES snes;
+  Vec X;
   PetscFunctionBeginUser;
+  PetscCall(TSGetSolution(ts, &X));
+  PetscCall(TSGetTime(ts, &t));
   PetscCall(TSGetTimeStep(ts, &dt));
   PetscCall(TSGetSNES(ts, &snes));
-  if (step > 0) PetscCall(SNESGetIterationNumber(snes, &its));
+  if (step > 0) {
+    PetscCall(SNESGetIterationNumber(snes, &its));
+    PetscCall(TSGetPrevTime(ts, &dt));
+    dt = t - dt; /* the step just taken */
+  }
   PetscCall(VecGetArrayRead(X, &x));
   memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
   c->t_last = t;
@@ -99,6 +107,16 @@ static PetscErrorCode monitor(TS ts, PetscInt step, PetscReal t, Vec X, void *vc
     c->stop = 1;
     PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
   }
+  PetscFunctionReturn(0);
+}
+
+static ts_ctx *poststep_ctx; /* TSPostStep has no context argument */
+
+static PetscErrorCode poststep(TS ts) {
+  PetscInt step;
+  PetscFunctionBeginUser;
+  PetscCall(TSGetStepNumber(ts, &step));
+  PetscCall(call_back(ts, poststep_ctx, step));
   PetscFunctionReturn(0);
 }
 
@@ -192,9 +210,13 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   PC pc;
   CHK(KSPGetPC(ksp, &pc));
   CHK(PCSetType(pc, PCLU));
-  CHK(TSMonitorSet(ts, monitor, &c, NULL));
+  poststep_ctx = &c;
+  CHK(TSSetPostStep(ts, poststep));
   CHK(TSSetFromOptions(ts));
-  PetscErrorCode perr = TSSolve(ts, X);
+  CHK(TSSetSolution(ts, X));
+  CHK(TSSetUp(ts));
+  CHK(call_back(ts, &c, 0));
+  PetscErrorCode perr = c.stop ? 0 : TSSolve(ts, X);
   TSConvergedReason reason;
   TSGetConvergedReason(ts, &reason);
   memcpy(x, c.last, N * sizeof *x);
