@@ -122,6 +122,11 @@ static PetscErrorCode poststep(TS ts) {
 
 static int petsc_ready;
 
+/* OpenBLAS, when it is the BLAS behind PETSc: its threads cost more than they
+ * save on these dense systems of a few hundred unknowns (measured: a
+ * 166-node film ran 5x faster on one thread). */
+extern void openblas_set_num_threads(int) __attribute__((weak));
+
 static void petsc_done(void) {
   if (petsc_ready) PetscFinalize();
 }
@@ -130,6 +135,10 @@ int filmts_init(void) {
   if (petsc_ready) return 0;
   int argc = 1;
   char *args[] = {"wetad", NULL}, **argv = args;
+  if (openblas_set_num_threads) {
+    const char *e = getenv("WETAD_BLAS_THREADS");
+    openblas_set_num_threads(e && atoi(e) > 0 ? atoi(e) : 1);
+  }
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return -1;
   PetscPushErrorHandler(PetscReturnErrorHandler, NULL); /* errors come back as codes */
   petsc_ready = 1;

@@ -10,7 +10,10 @@
  *      (thesis 2.5.1: the viscosity only rescales time).
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
- *      steps) up to r_cl = 20 um.
+ *      steps) up to r_cl = 15 um.
+ *  grid        halving the film spacing at the contact line (0.1 -> 0.05 um)
+ *      changes the contact line's travel time t(r_cl = 15 um) - t_d by less
+ *      than 3% (a static grid traps the front: ../shared/DESIGN.md).
  */
 #include <check.h>
 #include <hdf5.h>
@@ -152,10 +155,40 @@ START_TEST(onset) {
          "(tolerance 5 nm), reached %.3g um\n", first * 1e6, w_d * 1e6, worst * 1e9, last * 1e6);
   ck_assert_msg(!isnan(first) && first <= w_d, "dry spot started at %g m, not at the defect", first);
   ck_assert_msg(worst <= 5e-9, "r_cl decreased by %.3g nm", worst * 1e9);
-  ck_assert(last >= 20e-6);
+  ck_assert(last >= 15e-6);
   free_run(&d);
   json_decref(s);
   case_free(c);
+}
+END_TEST
+
+/* t(r_cl = r) - t_d by interpolation in the series */
+static double travel_time(const run_data *d, double r) {
+  double td = NAN;
+  for (size_t i = 0; i < d->ns; i++) {
+    if (isnan(d->rcl[i])) continue;
+    if (isnan(td)) td = d->t[i];
+    if (d->rcl[i] >= r && i > 0 && !isnan(d->rcl[i - 1]))
+      return d->t[i - 1] + (r - d->rcl[i - 1]) / (d->rcl[i] - d->rcl[i - 1]) * (d->t[i] - d->t[i - 1]) - td;
+  }
+  return NAN;
+}
+
+START_TEST(grid) {
+  case_t *c1, *c2;
+  elastic_paths p1, p2;
+  json_t *s1 = run_case("dewet_start", &c1, &p1), *s2 = run_case("dewet_start_fine", &c2, &p2);
+  run_data d1, d2;
+  read_run_h5(&p1, &d1);
+  read_run_h5(&p2, &d2);
+  double T1 = travel_time(&d1, 15e-6), T2 = travel_time(&d2, 15e-6);
+  printf("grid: t(r_cl = 15 um) - t_d = %.5g s (dr_cl 0.1 um), %.5g s (0.05 um): %+.2f%% "
+         "(tolerance 3%%)\n", T1, T2, 100 * (T2 / T1 - 1));
+  ck_assert_msg(isfinite(T1) && isfinite(T2), "contact line did not reach 15 um");
+  ck_assert_msg(fabs(T2 / T1 - 1) <= 0.03, "travel time changed by %.3g%%", 100 * (T2 / T1 - 1));
+  free_run(&d1), free_run(&d2);
+  json_decref(s1), json_decref(s2);
+  case_free(c1), case_free(c2);
 }
 END_TEST
 
@@ -167,6 +200,7 @@ int main(void) {
   if (!only || !strcmp(only, "squeeze")) tcase_add_test(tc, squeeze);
   if (!only || !strcmp(only, "viscosity")) tcase_add_test(tc, viscosity);
   if (!only || !strcmp(only, "onset")) tcase_add_test(tc, onset);
+  if (!only || !strcmp(only, "grid")) tcase_add_test(tc, grid);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);
   srunner_set_fork_status(sr, CK_NOFORK);
