@@ -39,8 +39,7 @@ const case_key case_schema[] = {
     STR("film", "elastic", "on", "on|off", "elastic hemisphere (off: rigid sphere, for tests)"),
     NUM("film", "dr", DIM_LENGTH, "1 um", 0, INF, LO, "film grid spacing away from the contact line"),
     NUM("film", "dr_cl", DIM_LENGTH, "0.1 um", 0, INF, LO, "film grid spacing in the window at the contact line"),
-    NUM("film", "cl_behind", DIM_LENGTH, "2 um", 0, INF, 0, "fine window extent behind the contact line"),
-    NUM("film", "cl_ahead", DIM_LENGTH, "4 um", 0, INF, LO, "fine window extent ahead of the contact line"),
+    NUM("film", "cl_window", DIM_LENGTH, "3 um", 0, INF, LO, "half-width of the fine window around every contact line"),
     NUM("film", "grid_growth", DIM_NONE, "1.15", 1, 3, LO, "spacing growth per node out of the window"),
 
     NUM("disjoining", "S", DIM_TENSION, NULL, 0, INF, 0, "amplitude |S_Pi| of the disjoining pressure (Eq. 2.10)"),

@@ -38,6 +38,8 @@
 #include "proc.h"
 
 #define HCL 1.5 /* contact line at h = 1.5 h* (thesis 2.5.1) */
+#define HTHIN 4.0 /* wet film thinner than 4 h* gets a fine window too (nucleation) */
+#define MAXWIN 64
 
 /* growable arrays of doubles */
 typedef struct {
@@ -73,9 +75,10 @@ typedef struct {
   size_t n;
   double *g;          /* current film grid radii [m] */
   size_t ng;
-  double win;         /* centre of the fine window at the contact line [m] */
-  double win_behind, win_ahead; /* window extent behind / ahead of its centre [m] */
-  int regrid;         /* set by the step callback: the line left the window's middle */
+  double W;           /* half-width of a fine window around a contact line [m]; 0 = none */
+  double fine[2 * MAXWIN]; /* fine windows [lo, hi] of the current grid, sorted */
+  size_t nfine;
+  int regrid;         /* set by the step callback: a contact line neared a window's edge */
   int regrids;
   double vol_jump;    /* largest relative volume change at a regrid */
   dvec snaps;         /* full-resolution snapshots for the getdp checks: t, ng, r, h, P */
@@ -130,32 +133,105 @@ static double film_force(const dewet *d, const double *q) {
   return F;
 }
 
-/* Film grid on [0, R_out]: spacing dr_cl in the window [c - behind, c + ahead],
- * growing geometrically (factor growth per node) to dr away from it. */
-static size_t make_grid(double R_out, double dr, double dr_cl, double growth, double lo, double hi,
-                        double **out) {
+/* Anchors of fine windows: every crossing of h = 1.5 h* (a contact line)
+ * and every wet node thinner than 4 h* (a film about to dewet). */
+static size_t anchors(const double *h, const double *g, size_t ng, double hs, double *a, size_t max) {
+  size_t k = 0;
+  double hc = HCL * hs;
+  for (size_t i = 0; i < ng && k < max; i++) {
+    if (h[i] >= hc && h[i] < HTHIN * hs) a[k++] = g[i];
+    if (i + 1 < ng && (h[i] - hc) * (h[i + 1] - hc) < 0 && k < max)
+      a[k++] = g[i] + (hc - h[i]) / (h[i + 1] - h[i]) * (g[i + 1] - g[i]);
+  }
+  return k;
+}
+
+/* Fine windows [a - W, a + W] around the anchors, merged; the defect gets
+ * [0, W] until the dry spot exists. */
+static void set_windows(dewet *d, const double *h, const double *g, size_t ng, double R_out) {
+  double a[4096];
+  size_t na = h ? anchors(h, g, ng, d->ph.hstar, a, 4096) : 0, nw = 0;
+  double lo[MAXWIN + 1], hi[MAXWIN + 1];
+  if (isnan(d->t_d)) lo[nw] = 0, hi[nw++] = d->W;
+  for (size_t i = 0; i < na; i++) {
+    double l = fmax(0, a[i] - d->W), u = fmin(R_out, a[i] + d->W);
+    if (nw && l <= hi[nw - 1]) { /* anchors come sorted by r */
+      hi[nw - 1] = fmax(hi[nw - 1], u);
+    } else if (nw < MAXWIN) {
+      lo[nw] = l, hi[nw++] = u;
+    } else {
+      hi[nw - 1] = fmax(hi[nw - 1], u);
+    }
+  }
+  d->nfine = nw;
+  for (size_t i = 0; i < nw; i++) d->fine[2 * i] = lo[i], d->fine[2 * i + 1] = hi[i];
+}
+
+/* A regrid is due when an anchor is less than W/2 from the edge of its
+ * window (or outside every window). */
+static int regrid_due(const dewet *d, const double *h) {
+  if (d->W <= 0) return 0;
+  double a[4096], m = 0.5 * d->W;
+  size_t na = anchors(h, d->g, d->ng, d->ph.hstar, a, 4096);
+  for (size_t i = 0; i < na; i++) {
+    int ok = 0;
+    for (size_t w = 0; w < d->nfine && !ok; w++) {
+      double lo = d->fine[2 * w], hi = d->fine[2 * w + 1];
+      ok = (lo == 0 ? a[i] >= 0 : a[i] >= lo + m) && a[i] <= hi - m;
+    }
+    if (!ok) return 1;
+  }
+  return 0;
+}
+
+/* Film grid on [0, R_out]: spacing dr_cl inside the windows, on the global
+ * lattice k dr_cl (so that successive grids share their nodes there and a
+ * regrid interpolates nothing near a contact line), growing by the factor
+ * `growth` per node to dr away from them. */
+static size_t make_grid(double R_out, double dr, double dr_cl, double growth, const double *fine,
+                        size_t nfine, double **out) {
   size_t cap = 1024, n = 0;
   double *r = malloc(cap * sizeof *r);
   if (!r) return 0;
+#define PUSH(v)                                                       \
+  do {                                                                \
+    if (n == cap) {                                                   \
+      double *nr_ = realloc(r, (cap *= 2) * sizeof *nr_);             \
+      if (!nr_) {                                                     \
+        free(r);                                                      \
+        return 0;                                                     \
+      }                                                               \
+      r = nr_;                                                        \
+    }                                                                 \
+    r[n++] = (v);                                                     \
+  } while (0)
+  if (dr_cl >= dr) nfine = 0;
   double x = 0;
-  while (1) {
-    if (n + 2 > cap) {
-      double *nr = realloc(r, (cap *= 2) * sizeof *nr);
-      if (!nr) {
-        free(r);
-        return 0;
+  PUSH(0.0);
+  for (size_t w = 0; w <= nfine; w++) {
+    /* graded stretch from x up to the next window (or R_out) */
+    double lo = w < nfine ? floor(fine[2 * w] / dr_cl) * dr_cl : R_out;
+    double hi = w < nfine ? fmin(ceil(fine[2 * w + 1] / dr_cl) * dr_cl, R_out) : R_out;
+    double prev_hi = w ? x : -INFINITY;
+    while (x < lo) {
+      double dist = fmin(x - prev_hi, w < nfine ? lo - x : INFINITY);
+      double h = nfine ? fmin(dr, dr_cl + (growth - 1) * fmax(dist, 0)) : dr;
+      if (x + h > lo - 0.5 * fmin(h, dr_cl)) {
+        x = lo;
+      } else {
+        x += h;
       }
-      r = nr;
+      PUSH(x);
     }
-    r[n++] = x;
-    if (x >= R_out) break;
-    double dist = x < lo ? lo - x : (x > hi ? x - hi : 0);
-    /* spacing grows by `growth` per node away from the window: dr_cl growth^k */
-    double h = dr_cl >= dr ? dr : fmin(dr, dr_cl + (growth - 1) * dist);
-    double nx = x + h;
-    if (nx > R_out - 0.3 * h) nx = R_out;
-    x = nx;
+    if (w == nfine) break;
+    for (long k = (long)llround(lo / dr_cl) + 1; k * dr_cl <= hi * (1 + 1e-14); k++) {
+      x = k * dr_cl;
+      PUSH(x);
+    }
+    x = r[n - 1];
   }
+  if (r[n - 1] < R_out) PUSH(R_out);
+#undef PUSH
   *out = r;
   return n;
 }
@@ -210,7 +286,6 @@ static int write_run(dewet *d, const char *status, const char *message) {
     if (st >= 0) {
       rc |= h5out_dataset(st, "r", 1, dg, d->g);
       rc |= h5out_dataset(st, "x", 1, dx, d->last_x);
-      rc |= h5out_attr_double(st, "window", d->win);
       H5Gclose(st);
     }
   }
@@ -295,7 +370,7 @@ static int read_state(dewet *d, double **g, size_t *ng, double **x, char *err, s
   }
   hid_t st = H5Lexists(f, "state", H5P_DEFAULT) > 0 ? H5Gopen2(f, "state", H5P_DEFAULT) : -1;
   if (st >= 0 && h5in_dataset(st, "r", &rank, dg, g) == 0 && h5in_dataset(st, "x", &rank, dx, x) == 0 &&
-      dx[0] == 2 * dg[0] && h5in_attr_double(st, "window", &d->win) == 0) {
+      dx[0] == 2 * dg[0]) {
     *ng = dg[0];
     rc = 0;
   } else {
@@ -364,8 +439,8 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
     if (d->stop_rcs) *stop = 1;
   }
   if ((d->stop_td && !isnan(d->t_d)) || (d->r_stop > 0 && rcl >= d->r_stop)) *stop = 1;
-  /* the fine window follows the contact line */
-  if (!*stop && !isnan(rcl) && d->win_ahead > 0 && rcl > d->win + 0.5 * d->win_ahead) {
+  /* the fine windows follow the contact lines */
+  if (!*stop && regrid_due(d, h)) {
     d->regrid = 1;
     *stop = 1;
   }
@@ -690,8 +765,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
                       .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
   double dr = case_num(c, "film", "dr"), dr_cl = case_num(c, "film", "dr_cl");
   double growth = case_num(c, "film", "grid_growth");
-  d.win_behind = case_num(c, "film", "cl_behind");
-  d.win_ahead = dr_cl < dr ? case_num(c, "film", "cl_ahead") : 0;
+  d.W = dr_cl < dr ? case_num(c, "film", "cl_window") : 0;
   double dh = case_num(c, "defect", "dh"), rd = case_num(c, "defect", "r_d");
   double *prev_g = NULL, *prev_x = NULL;
   size_t prev_ng = 0;
@@ -710,7 +784,6 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
         d.r_cs = rim_radius(d.H.v + (i ? i - 1 : 0) * n, d.r, n, d.w_d);
       }
       if (!isnan(d.r_cs) && isnan(d.t_cs) && rcl >= d.r_cs) d.t_cs = t;
-      if (!isnan(rcl)) d.win = rcl;
     }
     fprintf(stderr, "wetad: resuming at t = %.6g s (step %d)\n", d.o.t0, d.steps);
     if (d.stop_rcs && !isnan(d.t_cs)) d.o.t_end = d.o.t0; /* already done */
@@ -720,12 +793,28 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   double t_run0 = util_now(), t = d.o.t0;
   char ferr[1024] = "";
   int frun = 0;
+  set_windows(&d, NULL, NULL, 0, R_out); /* the defect's window */
   /* grid loop: the film runs on a grid with a fine window at the contact
    * line; when the line passes the window's middle the grid moves with it */
   while (1) {
     free(d.g);
     d.g = NULL;
-    d.ng = make_grid(R_out, dr, dr_cl, growth, fmax(0, d.win - d.win_behind), d.win + d.win_ahead, &d.g);
+    if (resume && prev_g && d.steps > 0 && d.regrids == 0 && !d.regrid) {
+      /* resume on the stored grid itself: nothing to interpolate */
+      d.ng = prev_ng;
+      d.g = malloc(prev_ng * sizeof *d.g);
+      if (d.g) memcpy(d.g, prev_g, prev_ng * sizeof *d.g);
+      {
+        double *hh = malloc(prev_ng * sizeof *hh);
+        if (hh) {
+          for (size_t i = 0; i < prev_ng; i++) hh[i] = d.ph.hstar * prev_x[i];
+          set_windows(&d, hh, prev_g, prev_ng, R_out);
+          free(hh);
+        }
+      }
+    } else {
+      d.ng = make_grid(R_out, dr, dr_cl, growth, d.fine, d.nfine, &d.g);
+    }
     size_t ng = d.ng;
     double *s = malloc(ng * sizeof *s), *zd = malloc(ng * sizeof *zd);
     double *Gz = elastic ? malloc(ng * ng * sizeof *Gz) : NULL;
@@ -787,7 +876,16 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
     memcpy(prev_x, x, 2 * ng * sizeof *prev_x);
     prev_ng = ng;
     size_t ns = d.series.n / S_NCOL;
-    d.win = d.series.v[(ns - 1) * S_NCOL + S_RCL];
+    {
+      double *hh = malloc(ng * sizeof *hh);
+      if (!hh) {
+        snprintf(err, len, "out of memory");
+        goto done_fop;
+      }
+      for (size_t i = 0; i < ng; i++) hh[i] = d.ph.hstar * x[i];
+      set_windows(&d, hh, d.g, ng, R_out);
+      free(hh);
+    }
     d.o.t0 = t;
     d.o.dt0 = d.series.v[(ns - 1) * S_NCOL + S_DT];
     d.regrids++;

@@ -16,6 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "film.h"
 #include "h5out.h"
 #include "mesh.h"
 #include "proc.h"
@@ -170,18 +171,7 @@ static int op_nodes(const elastic_paths *p, elastic_op *op, const char *table, c
 }
 
 /* Exact 2 pi int hat_j r dr for the piecewise-linear hat of node j. */
-static double hat_force(const elastic_op *op, size_t j) {
-  double F = 0;
-  if (j > 0) { /* rising part on [r_{j-1}, r_j]: int (r - a)/(b - a) r dr */
-    double a = op->r[j - 1], b = op->r[j];
-    F += (b - a) * (2 * b + a) / 6.0;
-  }
-  if (j + 1 < op->n) {
-    double a = op->r[j], b = op->r[j + 1];
-    F += (b - a) * (2 * a + b) / 6.0;
-  }
-  return 2 * M_PI * F;
-}
+static double hat_force(const elastic_op *op, size_t j) { return film_axi_hat_force(op->r, op->n, j); }
 
 double elastic_load_force(const elastic_op *op, const double *q) {
   double F = 0;

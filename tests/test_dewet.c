@@ -22,6 +22,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "analytic.h"
 #include "case.h"
@@ -35,7 +36,8 @@ static const char *out_dir(void) {
   return (o && *o) ? o : "build/test-out";
 }
 
-/* run a case into WETAD_TEST_OUT/<name>; returns the summary */
+/* run a case into WETAD_TEST_OUT/<name> (once per test session: make test
+ * empties WETAD_TEST_OUT first); returns the summary */
 static json_t *run_case(const char *name, case_t **cp, elastic_paths *p) {
   char path[512], dir[1024], err[4096];
   snprintf(path, sizeof path, "tests/%s.case", name);
@@ -44,9 +46,10 @@ static json_t *run_case(const char *name, case_t **cp, elastic_paths *p) {
   snprintf(dir, sizeof dir, "%s/%s", out_dir(), name);
   elastic_paths_init(p, c, dir);
   util_path(p->cache, sizeof p->cache, "%s/cache", out_dir());
-  ck_assert_msg(model_dewetting_run(c, p, 0, err, sizeof err) == 0, "%s: %s", name, err);
   char sp[1200];
   snprintf(sp, sizeof sp, "%s/summary.json", dir);
+  if (access(sp, R_OK) != 0)
+    ck_assert_msg(model_dewetting_run(c, p, 0, err, sizeof err) == 0, "%s: %s", name, err);
   json_error_t je;
   json_t *s = json_load_file(sp, 0, &je);
   ck_assert_msg(s, "%s: %s", sp, je.text);
