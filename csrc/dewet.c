@@ -38,7 +38,7 @@
 #include "proc.h"
 
 #define HCL 1.5 /* contact line at h = 1.5 h* (thesis 2.5.1) */
-#define HTHIN 4.0 /* wet film thinner than 4 h* gets a fine window too (nucleation) */
+#define HTHIN 10.0 /* wet film thinner than 10 h* gets a fine window too (nucleation) */
 #define MAXWIN 64
 
 /* growable arrays of doubles */
@@ -80,6 +80,7 @@ typedef struct {
   size_t nfine;
   int regrid;         /* set by the step callback: a contact line neared a window's edge */
   int regrids;
+  int restarts;       /* time integrator restarts after a failure at dt_min */
   double vol_jump;    /* largest relative volume change at a regrid */
   dvec snaps;         /* full-resolution snapshots for the getdp checks: t, ng, r, h, P */
   size_t nsnap;
@@ -224,7 +225,8 @@ static size_t make_grid(double R_out, double dr, double dr_cl, double growth, co
       PUSH(x);
     }
     if (w == nfine) break;
-    for (long k = (long)llround(lo / dr_cl) + 1; k * dr_cl <= hi * (1 + 1e-14); k++) {
+    long k0 = (long)llround(fmax(lo, x) / dr_cl) + 1; /* snapped windows may touch */
+    for (long k = k0; k * dr_cl <= hi * (1 + 1e-14); k++) {
       x = k * dr_cl;
       PUSH(x);
     }
@@ -232,6 +234,11 @@ static size_t make_grid(double R_out, double dr, double dr_cl, double growth, co
   }
   if (r[n - 1] < R_out) PUSH(R_out);
 #undef PUSH
+  for (size_t i = 1; i < n; i++)
+    if (!(r[i] > r[i - 1])) { /* a grid must be strictly increasing */
+      free(r);
+      return 0;
+    }
   *out = r;
   return n;
 }
@@ -278,6 +285,7 @@ static int write_run(dewet *d, const char *status, const char *message) {
   rc |= h5out_dataset(h.file, "h", 2, d2, d->H.v);
   rc |= h5out_dataset(h.file, "P", 2, d2, d->P.v);
   rc |= h5out_attr_double(h.file, "regrids", d->regrids);
+  rc |= h5out_attr_double(h.file, "integrator_restarts", d->restarts);
   rc |= h5out_attr_double(h.file, "regrid_volume_change_max", d->vol_jump);
   if (d->last_x && d->g) { /* full-resolution state of the last step, for --resume */
     hid_t st = H5Gcreate2(h.file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -858,7 +866,19 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
       goto done_fop;
     }
     d.regrid = 0;
-    frun = d.o.t_end > d.o.t0 ? filmts_run(&d.fm, &d.ph, &d.o, x, &t, on_step, &d, ferr, sizeof ferr) : 0;
+    /* A TS that fails even at dt_min is restarted from its last accepted
+     * state (first order, the last accepted dt): measured, the BDF2
+     * history is what fails there; a run that still cannot go on stops. */
+    for (int tries = 0;; tries++) {
+      frun = d.o.t_end > d.o.t0 ? filmts_run(&d.fm, &d.ph, &d.o, x, &t, on_step, &d, ferr, sizeof ferr) : 0;
+      if (!frun || tries == 3 || d.series.n == 0) break;
+      size_t ns = d.series.n / S_NCOL;
+      fprintf(stderr, "%swetad: %s; restarting the time integrator at t = %.6g s\n", d.tty ? "\n" : "",
+              ferr, t);
+      d.o.t0 = t;
+      d.o.dt0 = d.series.v[(ns - 1) * S_NCOL + S_DT];
+      d.restarts++;
+    }
     if (frun || !d.regrid) break;
     /* regrid around the contact line */
     if (snapshot(&d, t, x)) {

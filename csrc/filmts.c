@@ -28,8 +28,9 @@ static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void
   PetscCall(TSGetTimeStep(ts, &dt));
   if (dt < c->o->dt_min) {
     c->too_small = 1;
-    snprintf(c->msg, sizeof c->msg, "Newton did not converge from t = %.6g s even with dt = %.3g s "
-             "< dt_min = %.3g s", c->t_last, (double)dt, c->o->dt_min);
+    snprintf(c->msg, sizeof c->msg, "no step from t = %.6g s was accepted down to dt = %.3g s "
+             "< dt_min = %.3g s (Newton failures or local-error rejections)", c->t_last, (double)dt,
+             c->o->dt_min);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "dt below dt_min");
   }
   PetscCall(VecGetArrayRead(X, &x));
