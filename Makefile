@@ -83,7 +83,7 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 TESTS := test_case test_film test_elastic test_dewet
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
-$(BUILD)/tests/%: tests/%.c $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
+$(BUILD)/tests/%: tests/%.c tests/check_main.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(shell pkg-config --cflags check) $< $(BUILD)/libwetad-san.a $(CHECK_LIBS) $(LDLIBS) -o $@
 

@@ -26,6 +26,7 @@
 
 #include "analytic.h"
 #include "case.h"
+#include "check_main.h"
 #include "dewet.h"
 #include "elastic.h"
 #include "h5out.h"
@@ -196,19 +197,10 @@ START_TEST(grid) {
 END_TEST
 
 int main(void) {
-  Suite *s = suite_create("dewet");
-  TCase *tc = tcase_create("dewet");
-  tcase_set_timeout(tc, 900);
-  const char *only = getenv("WETAD_TEST_ONLY");
-  if (!only || !strcmp(only, "squeeze")) tcase_add_test(tc, squeeze);
-  if (!only || !strcmp(only, "viscosity")) tcase_add_test(tc, viscosity);
-  if (!only || !strcmp(only, "onset")) tcase_add_test(tc, onset);
-  if (!only || !strcmp(only, "grid")) tcase_add_test(tc, grid);
-  suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_set_fork_status(sr, CK_NOFORK);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  const named_test tests[] = {
+      {"squeeze", squeeze},
+      {"viscosity", viscosity},
+      {"onset", onset},
+      {"grid", grid}};
+  return check_main("dewet", 900, tests, sizeof tests / sizeof tests[0]);
 }

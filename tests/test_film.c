@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check_main.h"
 #include "film.h"
 #include "filmts.h"
 
@@ -230,18 +231,9 @@ START_TEST(volume) {
 END_TEST
 
 int main(void) {
-  Suite *s = suite_create("film");
-  TCase *tc = tcase_create("film");
-  tcase_set_timeout(tc, 300);
-  const char *only = getenv("WETAD_TEST_ONLY");
-  if (!only || !strcmp(only, "jacobian")) tcase_add_test(tc, jacobian);
-  if (!only || !strcmp(only, "reynolds")) tcase_add_test(tc, reynolds);
-  if (!only || !strcmp(only, "volume")) tcase_add_test(tc, volume);
-  suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_set_fork_status(sr, CK_NOFORK);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  const named_test tests[] = {
+      {"jacobian", jacobian},
+      {"reynolds", reynolds},
+      {"volume", volume}};
+  return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
 }
