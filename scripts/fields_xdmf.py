@@ -21,7 +21,7 @@ def read_node_table(path, npts):
 
 
 def main(run_dir):
-    files = sorted(glob.glob(os.path.join(run_dir, "fields", "u_t*.txt")))
+    files = sorted(os.path.abspath(f) for f in glob.glob(os.path.join(run_dir, "fields", "u_t*.txt")))
     if not files:
         print("fields_xdmf: no fields in %s/fields" % run_dir)
         return 0
@@ -35,7 +35,7 @@ def main(run_dir):
             w.write_points_cells(points, tri)
             for f in files:
                 t = float(re.search(r"u_t([0-9.]+)\.txt$", f).group(1))
-                w.write_data(t, point_data={"u": read_node_table(os.path.abspath(f), len(points))})
+                w.write_data(t, point_data={"u": read_node_table(f, len(points))})
     finally:
         os.chdir(cwd)
     print("fields: %s/fields.xdmf (%d times)" % (run_dir, len(files)))

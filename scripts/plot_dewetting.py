@@ -58,7 +58,7 @@ def main(run_dir, out):
     ax[0, 1].set(xlabel="r [um]", ylabel="P [kPa]", title="(b) pressure")
     ax[0, 1].legend(fontsize=8)
     ax[1, 0].set(xlabel="r [um]", ylabel="-dP/dr [kPa/um]", title="(c) pressure gradient")
-    m = ~np.isnan(rcl) & (t > (td or 0))
+    m = ~np.isnan(rcl) & (t > (td or 0) + 1e-3)  # the first instants after the onset span decades of t - t_d
     a = ax[1, 1]
     if td and m.any():
         tt = t[m] - td
