@@ -68,6 +68,7 @@ const case_key case_schema[] = {
     NUM("solver", "snes_rtol", DIM_NONE, "1e-9", 0, 1, LO, "Newton: relative residual decrease"),
     NUM("solver", "snes_atol", DIM_NONE, "1e-10", 0, INF, LO, "Newton: absolute residual (scaled units)"),
     INT("solver", "max_steps", "0", 0, 1e9, 0, "step limit (0 = none)"),
+    INT("solver", "lag_jacobian", "2", 1, 10, 0, "Newton: rebuild the Jacobian every k-th iteration (1 = every one)"),
 
     NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
     STR("output", "stop", "rcs", "rcs|t_end|td|r_stop", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, or when r_cl reaches r_stop"),

@@ -770,6 +770,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
                       .snes_rtol = case_num(c, "solver", "snes_rtol"),
                       .snes_atol = case_num(c, "solver", "snes_atol"),
                       .max_steps = case_int(c, "solver", "max_steps"),
+                      .lag_jacobian = case_int(c, "solver", "lag_jacobian"),
                       .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
   double dr = case_num(c, "film", "dr"), dr_cl = case_num(c, "film", "dr_cl");
   double growth = case_num(c, "film", "grid_growth");

@@ -211,6 +211,7 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   CHK(TSGetSNES(ts, &snes));
   CHK(SNESSetType(snes, SNESNEWTONLS));
   CHK(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, 1e-14, 30, 10000));
+  if (o->lag_jacobian > 1) CHK(SNESSetLagJacobian(snes, o->lag_jacobian));
   SNESLineSearch ls;
   CHK(SNESGetLineSearch(snes, &ls));
   CHK(SNESLineSearchSetType(ls, SNESLINESEARCHBT));

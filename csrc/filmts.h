@@ -21,6 +21,7 @@ typedef struct {
   double snes_rtol;       /* Newton relative residual decrease [-] */
   double snes_atol;       /* Newton absolute residual [-] */
   int max_steps;          /* 0 = unlimited */
+  int lag_jacobian;       /* rebuild the Jacobian every k-th Newton iteration (1 = Newton) */
   filmts_scheme scheme;
 } filmts_opts;
 
