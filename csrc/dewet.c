@@ -136,22 +136,26 @@ static double film_force(const dewet *d, const double *q) {
 
 /* Anchors of fine windows: every crossing of h = 1.5 h* (a contact line)
  * and every wet node thinner than 4 h* (a film about to dewet). */
-static size_t anchors(const double *h, const double *g, size_t ng, double hs, double *a, size_t max) {
+static size_t anchors(const double *hv, double scale, const double *g, size_t ng, double hs,
+                      double *a, size_t max) {
   size_t k = 0;
   double hc = HCL * hs;
   for (size_t i = 0; i < ng && k < max; i++) {
-    if (h[i] >= hc && h[i] < HTHIN * hs) a[k++] = g[i];
-    if (i + 1 < ng && (h[i] - hc) * (h[i + 1] - hc) < 0 && k < max)
-      a[k++] = g[i] + (hc - h[i]) / (h[i + 1] - h[i]) * (g[i + 1] - g[i]);
+#define h(j) (scale * hv[j])
+    if (h(i) >= hc && h(i) < HTHIN * hs) a[k++] = g[i];
+    if (i + 1 < ng && (h(i) - hc) * (h(i + 1) - hc) < 0 && k < max)
+      a[k++] = g[i] + (hc - h(i)) / (h(i + 1) - h(i)) * (g[i + 1] - g[i]);
   }
+#undef h
   return k;
 }
 
-/* Fine windows [a - W, a + W] around the anchors, merged; the defect gets
- * [0, W] until the dry spot exists. */
-static void set_windows(dewet *d, const double *h, const double *g, size_t ng, double R_out) {
+/* Fine windows [a - W, a + W] around the anchors of the film state x
+ * (x[i] = h_i / h*, NULL: none), merged; the defect gets [0, W] until the
+ * dry spot exists. */
+static void set_windows(dewet *d, const double *x, const double *g, size_t ng, double R_out) {
   double a[4096];
-  size_t na = h ? anchors(h, g, ng, d->ph.hstar, a, 4096) : 0, nw = 0;
+  size_t na = x ? anchors(x, d->ph.hstar, g, ng, d->ph.hstar, a, 4096) : 0, nw = 0;
   double lo[MAXWIN + 1], hi[MAXWIN + 1];
   if (isnan(d->t_d)) lo[nw] = 0, hi[nw++] = d->W;
   for (size_t i = 0; i < na; i++) {
@@ -173,7 +177,7 @@ static void set_windows(dewet *d, const double *h, const double *g, size_t ng, d
 static int regrid_due(const dewet *d, const double *h) {
   if (d->W <= 0) return 0;
   double a[4096], m = 0.5 * d->W;
-  size_t na = anchors(h, d->g, d->ng, d->ph.hstar, a, 4096);
+  size_t na = anchors(h, 1.0, d->g, d->ng, d->ph.hstar, a, 4096);
   for (size_t i = 0; i < na; i++) {
     int ok = 0;
     for (size_t w = 0; w < d->nfine && !ok; w++) {
@@ -672,9 +676,9 @@ static double getdp_check(dewet *d, const elastic_op *op, int count, char *err, 
     if (sidx != want && sidx != d->nsnap - 1) continue;
     k++;
     double *q = malloc(ng * sizeof *q), *Gz = malloc(ng * ng * sizeof *Gz);
-    double *uz = malloc(op->n * sizeof *uz), *x = malloc(2 * ng * sizeof *x);
-    if (!q || !Gz || !uz || !x || filmop_build(d->fop, g, ng, Gz, NULL)) {
-      free(q), free(Gz), free(uz), free(x);
+    double *uz = malloc(op->n * sizeof *uz), *uf = malloc(ng * sizeof *uf);
+    if (!q || !Gz || !uz || !uf || filmop_build(d->fop, g, ng, Gz, NULL)) {
+      free(q), free(Gz), free(uz), free(uf);
       return NAN;
     }
     for (size_t i = 0; i < ng; i++) {
@@ -686,18 +690,17 @@ static double getdp_check(dewet *d, const elastic_op *op, int count, char *err, 
     snprintf(tag, sizeof tag, "t%09.4f", t);
     double fz;
     int rc = elastic_solve_direct(d->c, d->p, op, g, q, ng, tag, uz, NULL, &fz, err, len);
+    for (size_t a = 0; a < ng; a++) { /* the film operator's u_z on the film grid */
+      double u = 0;
+      for (size_t b = 0; b < ng; b++) u += Gz[a * ng + b] * q[b];
+      uf[a] = u;
+    }
     double emax = 0, umax = 0;
     for (size_t a = 0; rc == 0 && a < d->n; a++) {
-      /* the film operator's u_z, interpolated to FE node a */
-      double ua = 0, ra = d->r[a];
-      size_t j = 0;
-      while (j + 2 < ng && g[j + 1] < ra) j++;
-      double w = fmin(1, fmax(0, (ra - g[j]) / (g[j + 1] - g[j])));
-      for (size_t b = 0; b < ng; b++) ua += ((1 - w) * Gz[j * ng + b] + w * Gz[(j + 1) * ng + b]) * q[b];
-      emax = fmax(emax, fabs(ua - uz[a]));
+      emax = fmax(emax, fabs(interp(uf, g, ng, d->r[a]) - uz[a]));
       umax = fmax(umax, fabs(uz[a]));
     }
-    free(q), free(Gz), free(uz), free(x);
+    free(q), free(Gz), free(uz), free(uf);
     if (rc) return NAN;
     if (umax > 0) worst = fmax(worst, emax / umax);
   }
@@ -803,8 +806,8 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   char ferr[1024] = "";
   int frun = 0;
   set_windows(&d, NULL, NULL, 0, R_out); /* the defect's window */
-  /* grid loop: the film runs on a grid with a fine window at the contact
-   * line; when the line passes the window's middle the grid moves with it */
+  /* grid loop: the film runs on a grid with fine windows at the contact
+   * lines; when a line nears a window's edge the grid is rebuilt */
   while (1) {
     free(d.g);
     d.g = NULL;
@@ -813,14 +816,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
       d.ng = prev_ng;
       d.g = malloc(prev_ng * sizeof *d.g);
       if (d.g) memcpy(d.g, prev_g, prev_ng * sizeof *d.g);
-      {
-        double *hh = malloc(prev_ng * sizeof *hh);
-        if (hh) {
-          for (size_t i = 0; i < prev_ng; i++) hh[i] = d.ph.hstar * prev_x[i];
-          set_windows(&d, hh, prev_g, prev_ng, R_out);
-          free(hh);
-        }
-      }
+      set_windows(&d, prev_x, prev_g, prev_ng, R_out);
     } else {
       d.ng = make_grid(R_out, dr, dr_cl, growth, d.fine, d.nfine, &d.g);
     }
@@ -897,16 +893,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
     memcpy(prev_x, x, 2 * ng * sizeof *prev_x);
     prev_ng = ng;
     size_t ns = d.series.n / S_NCOL;
-    {
-      double *hh = malloc(ng * sizeof *hh);
-      if (!hh) {
-        snprintf(err, len, "out of memory");
-        goto done_fop;
-      }
-      for (size_t i = 0; i < ng; i++) hh[i] = d.ph.hstar * x[i];
-      set_windows(&d, hh, d.g, ng, R_out);
-      free(hh);
-    }
+    set_windows(&d, x, d.g, ng, R_out);
     d.o.t0 = t;
     d.o.dt0 = d.series.v[(ns - 1) * S_NCOL + S_DT];
     d.regrids++;
