@@ -87,6 +87,7 @@ typedef struct {
   double *last_x;     /* full-resolution state of the last step (2 ng) */
   const filmop *fop;  /* operator builder, for the getdp checks */
   double R, Estar, w_d, r0;
+  double r_def;       /* the defect zone r <= r_d + w_d, where the dry spot nucleates */
   int stop_rcs, stop_td; /* end at t_cs, at t_d */
   double r_stop;      /* end when r_cl >= r_stop (0: never) */
   dvec series;        /* S_NCOL per accepted step */
@@ -98,12 +99,22 @@ typedef struct {
 } dewet;
 
 /* contact line: first crossing of h = HCL h* from the axis; NAN if dry spot absent */
-static double contact_line(const double *h, const double *r, size_t n, double hs) {
-  double hc = HCL * hs;
-  if (!(h[0] < hc)) return NAN;
-  for (size_t i = 1; i < n; i++)
-    if (h[i] >= hc) return r[i - 1] + (hc - h[i - 1]) / (h[i] - h[i - 1]) * (r[i] - r[i - 1]);
-  return r[n - 1];
+/* The contact line of the dry spot nucleated at the defect: of the dry
+ * regions (runs of nodes with h < 1.5 h*) that start inside the defect
+ * (r <= r_def), the outer edge of the outermost one.  A dry spot that
+ * leaves a droplet on the axis becomes a ring: its outer edge is still the
+ * line (thesis ch. 3).  Dry regions nucleated elsewhere (the rim of the
+ * contact spot) are not this line.  NAN while nothing is dry inside r_def. */
+static double contact_line(const double *h, const double *r, size_t n, double hs, double r_def) {
+  double hc = HCL * hs, edge = NAN;
+  for (size_t i = 0; i < n && r[i] <= r_def; i++) {
+    if (!(h[i] < hc) || (i > 0 && h[i - 1] < hc)) continue; /* not the start of a dry run */
+    size_t j = i;
+    while (j < n && h[j] < hc) j++;
+    edge = j == n ? r[n - 1] : r[j - 1] + (hc - h[j - 1]) / (h[j] - h[j - 1]) * (r[j] - r[j - 1]);
+    i = j;
+  }
+  return edge;
 }
 
 /* radius of the minimum film thickness outside the defect (the rim of the
@@ -435,7 +446,7 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
     Po[i] = interp(P, d->g, ng, d->r[i]);
   }
   film_load(&d->fm, &d->ph, x, d->q);
-  double rcl = contact_line(h, d->g, ng, d->ph.hstar);
+  double rcl = contact_line(h, d->g, ng, d->ph.hstar, d->r_def);
   double row[S_NCOL] = {t, dt, its, h[0], hmin, rcl, film_force(d, d->q), Pmax};
   int rc = dvec_push(&d->series, row, S_NCOL) || dvec_push(&d->H, ho, n) || dvec_push(&d->P, Po, n);
   if (step > 0) d->steps++;
@@ -772,13 +783,16 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
                       .atol_h = case_num(c, "solver", "atol_h"),
                       .snes_rtol = case_num(c, "solver", "snes_rtol"),
                       .snes_atol = case_num(c, "solver", "snes_atol"),
+                      .snes_stol = case_num(c, "solver", "snes_stol"),
                       .max_steps = case_int(c, "solver", "max_steps"),
                       .lag_jacobian = case_int(c, "solver", "lag_jacobian"),
+                      .newton_keep = case_num(c, "solver", "newton_keep"),
                       .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
   double dr = case_num(c, "film", "dr"), dr_cl = case_num(c, "film", "dr_cl");
   double growth = case_num(c, "film", "grid_growth");
   d.W = dr_cl < dr ? case_num(c, "film", "cl_window") : 0;
   double dh = case_num(c, "defect", "dh"), rd = case_num(c, "defect", "r_d");
+  d.r_def = dh > 0 ? rd + d.w_d : INFINITY;
   double *prev_g = NULL, *prev_x = NULL;
   size_t prev_ng = 0;
   if (resume) {
@@ -843,6 +857,10 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
     free(s), free(zd), free(Gz), free(Gr);
     if (frc) {
       snprintf(err, len, "out of memory");
+      goto done_fop;
+    }
+    if (case_int(c, "solver", "reduced") && filmts_reduce(&d.fm, ferr, sizeof ferr)) {
+      snprintf(err, len, "%s: %s", c->path, ferr);
       goto done_fop;
     }
     if (prev_x) { /* move the state onto the new grid */

@@ -41,6 +41,12 @@ typedef struct {
   double *s;             /* undeformed gap shape without the approach [m] */
   double *zd;            /* substrate topography (defect) [m] */
   unsigned char *dirichlet; /* 1: P = 0 at this node */
+  /* Reduced form (filmts_reduce; NULL = not reduced): the elastic gap
+   * equation solved for the load, q = K (h - gap - s + zd), K = Gz^-1, so
+   * that h alone is the unknown (n instead of 2n; the dense LU costs 8x less). */
+  double *K;             /* n x n [Pa/m] */
+  double *GvK;           /* ne x n [-] Gv K */
+  double *GvK1;          /* ne [-] row sums of GvK (the uniform approach) */
 } film_mesh;
 
 typedef enum { GAP_FHS = 0, GAP_LINEAR = 1 } film_gap_mode;
@@ -70,6 +76,21 @@ int film_residual(const film_mesh *fm, const film_phys *ph, double t, const doub
 /* Dense Jacobian J = dF/dx + shift dF/dxdot, row-major 2n x 2n. */
 void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                    const double *xdot, double shift, double *J);
+
+/* Reduced form (fm->K set): unknowns g = h/h* only (n); the load is
+ * q = K (h - gap - s + zd), P = q - Pi(h), v_e = GvK (hdot - gap'(t)).
+ * Rows: mass as above; dirichlet nodes P/P_ref = 0.  Same return codes. */
+int film_residual_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
+                      const double *gdot, double *F);
+void film_jacobian_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
+                       const double *gdot, double shift, double *J);
+/* Volume flux into dirichlet nodes [m^3/s], reduced form. */
+double film_outflow_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
+                        const double *gdot);
+/* Full state x = (g, p) (2n) from the reduced unknowns g. */
+void film_expand_red(const film_mesh *fm, const film_phys *ph, double t, const double *g, double *x);
+/* d gap / dt [m/s] */
+double film_gap_rate(const film_phys *ph, double t);
 
 /* Liquid volume sum a_i h_i over non-dirichlet nodes [m^3] (axisymmetric: per radian). */
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x);

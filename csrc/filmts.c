@@ -2,6 +2,7 @@
 #include "filmts.h"
 
 #include <petscts.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +13,9 @@ typedef struct {
   const filmts_opts *o;
   filmts_cb cb;
   void *ctx;
+  size_t N;           /* unknowns: n (reduced form) or 2n */
   double *J;          /* dense Jacobian scratch, row-major */
+  double *x2;         /* full state (g, p) for the callback (reduced form) */
   int stop, cb_err, too_small;
   double *last;       /* last accepted state */
   double t_last;
@@ -36,7 +39,8 @@ static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayRead(Xdot, &xd));
   PetscCall(VecGetArray(F, &f));
-  int dom = film_residual(c->fm, c->ph, t, x, xd, f);
+  int dom = c->fm->K ? film_residual_red(c->fm, c->ph, t, x, xd, f)
+                     : film_residual(c->fm, c->ph, t, x, xd, f);
   PetscCall(VecRestoreArray(F, &f));
   PetscCall(VecRestoreArrayRead(Xdot, &xd));
   PetscCall(VecRestoreArrayRead(X, &x));
@@ -52,7 +56,7 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
                                 Mat B, void *vctx) {
   ts_ctx *c = vctx;
   const PetscScalar *x, *xd;
-  size_t N = 2 * c->fm->n;
+  size_t N = c->N;
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayRead(Xdot, &xd));
@@ -62,7 +66,10 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
       PetscCall(VecRestoreArrayRead(X, &x));
       PetscFunctionReturn(0);
     }
-  film_jacobian(c->fm, c->ph, t, x, xd, shift, c->J);
+  if (c->fm->K)
+    film_jacobian_red(c->fm, c->ph, t, x, xd, shift, c->J);
+  else
+    film_jacobian(c->fm, c->ph, t, x, xd, shift, c->J);
   PetscCall(VecRestoreArrayRead(Xdot, &xd));
   PetscCall(VecRestoreArrayRead(X, &x));
   /* MATSEQDENSE stores column-major */
@@ -77,6 +84,52 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
     PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
   }
+  PetscFunctionReturn(0);
+}
+
+/* Newton step damping that keeps every iterate inside the domain: the
+ * update X - lambda Y may shrink any h/h* by at most the factor
+ * (1 - keep) (a fraction-to-the-boundary rule).  Without it, Newton steps
+ * through the stiff repulsive branch of Pi (Pi ~ h^-n near h*) overshoot
+ * to h <= 0 and the whole time step is rejected as a domain error. */
+static PetscErrorCode precheck(SNESLineSearch ls, Vec X, Vec Y, PetscBool *changed, void *vctx) {
+  ts_ctx *c = vctx;
+  const PetscScalar *x;
+  PetscScalar *y;
+  PetscFunctionBeginUser;
+  (void)ls;
+  const double keep = c->o->newton_keep;
+  *changed = PETSC_FALSE;
+  if (!(keep > 0)) PetscFunctionReturn(0);
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArray(Y, &y));
+  double alpha = 1;
+  for (size_t i = 0; i < c->fm->n; i++) /* X_new = X - Y */
+    if (y[i] > (1 - keep) * x[i]) alpha = fmin(alpha, (1 - keep) * x[i] / y[i]);
+  if (alpha < 1) {
+    for (size_t i = 0; i < c->N; i++) y[i] *= alpha;
+    *changed = PETSC_TRUE;
+  }
+  PetscCall(VecRestoreArray(Y, &y));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscFunctionReturn(0);
+}
+
+/* The same rule for the predictor: TSBDF extrapolates the last states to the
+ * new time, and near a moving contact line the extrapolated h can cross zero
+ * (the whole step is then lost as a domain error before Newton starts).
+ * Every h of the initial guess is kept at or above newton_keep times its
+ * last accepted value; the converged solution does not depend on it. */
+static PetscErrorCode initial_guess(SNES snes, Vec X, void *vctx) {
+  ts_ctx *c = vctx;
+  PetscScalar *x;
+  PetscFunctionBeginUser;
+  (void)snes;
+  const double keep = c->o->newton_keep;
+  if (!(keep > 0)) PetscFunctionReturn(0);
+  PetscCall(VecGetArray(X, &x));
+  for (size_t i = 0; i < c->fm->n; i++) x[i] = fmax(x[i], keep * c->last[i]);
+  PetscCall(VecRestoreArray(X, &x));
   PetscFunctionReturn(0);
 }
 
@@ -99,11 +152,14 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
     dt = t - dt; /* the step just taken */
   }
   PetscCall(VecGetArrayRead(X, &x));
-  memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
+  if (c->fm->K)
+    film_expand_red(c->fm, c->ph, t, x, c->last);
+  else
+    memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
+  PetscCall(VecRestoreArrayRead(X, &x));
   c->t_last = t;
   int stop = 0;
-  if (c->cb && c->cb(c->ctx, (int)step, t, dt, (int)its, x, &stop)) c->cb_err = 1;
-  PetscCall(VecRestoreArrayRead(X, &x));
+  if (c->cb && c->cb(c->ctx, (int)step, t, dt, (int)its, c->last, &stop)) c->cb_err = 1;
   if (stop || c->cb_err) {
     c->stop = 1;
     PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
@@ -147,6 +203,74 @@ int filmts_init(void) {
   return 0;
 }
 
+int filmts_reduce(film_mesh *fm, char *err, size_t len) {
+  size_t n = fm->n, ne = fm->ne;
+  Mat A = NULL, Id = NULL, Kinv = NULL;
+  int rc = -1;
+  if (!fm->Gz) {
+    snprintf(err, len, "reduced form: no elastic operator (a rigid film has P as its unknown)");
+    return -1;
+  }
+  if (filmts_init()) {
+    snprintf(err, len, "PETSc initialisation failed");
+    return -1;
+  }
+  free(fm->K), free(fm->GvK), free(fm->GvK1);
+  fm->K = malloc(n * n * sizeof *fm->K);
+  fm->GvK = fm->Gv ? malloc(ne * n * sizeof *fm->GvK) : NULL;
+  fm->GvK1 = fm->Gv ? calloc(ne, sizeof *fm->GvK1) : NULL;
+  if (!fm->K || (fm->Gv && (!fm->GvK || !fm->GvK1))) {
+    snprintf(err, len, "out of memory (%zu x %zu operator inverse)", n, n);
+    goto done;
+  }
+  /* K = Gz^-1 by PETSc's dense LU (LAPACK getrf/getrs) */
+  PetscScalar *a;
+  if (MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, NULL, &A) ||
+      MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, NULL, &Id) ||
+      MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, NULL, &Kinv) ||
+      MatDenseGetArray(A, &a)) {
+    snprintf(err, len, "reduced form: PETSc dense matrices");
+    goto done;
+  }
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) a[j * n + i] = fm->Gz[i * n + j];
+  MatDenseRestoreArray(A, &a);
+  for (size_t i = 0; i < n; i++) MatSetValue(Id, (PetscInt)i, (PetscInt)i, 1.0, INSERT_VALUES);
+  MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY);
+  MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY);
+  MatAssemblyBegin(Id, MAT_FINAL_ASSEMBLY);
+  MatAssemblyEnd(Id, MAT_FINAL_ASSEMBLY);
+  if (MatLUFactor(A, NULL, NULL, NULL) || MatMatSolve(A, Id, Kinv)) {
+    snprintf(err, len, "reduced form: the elastic operator Gz (%zu x %zu) is singular", n, n);
+    goto done;
+  }
+  MatDenseGetArray(Kinv, &a);
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) fm->K[i * n + j] = a[j * n + i];
+  MatDenseRestoreArray(Kinv, &a);
+  for (size_t e = 0; fm->Gv && e < ne; e++) {
+    const double *gv = &fm->Gv[e * n];
+    double *out = &fm->GvK[e * n];
+    for (size_t j = 0; j < n; j++) out[j] = 0;
+    for (size_t k = 0; k < n; k++) {
+      if (gv[k] == 0) continue;
+      const double *kk = &fm->K[k * n];
+      for (size_t j = 0; j < n; j++) out[j] += gv[k] * kk[j];
+    }
+    for (size_t j = 0; j < n; j++) fm->GvK1[e] += out[j];
+  }
+  rc = 0;
+done:
+  if (A) MatDestroy(&A);
+  if (Id) MatDestroy(&Id);
+  if (Kinv) MatDestroy(&Kinv);
+  if (rc) {
+    free(fm->K), free(fm->GvK), free(fm->GvK1);
+    fm->K = fm->GvK = fm->GvK1 = NULL;
+  }
+  return rc;
+}
+
 #define CHK(call)                                                         \
   do {                                                                    \
     if (call) {                                                           \
@@ -157,12 +281,12 @@ int filmts_init(void) {
 
 int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, double *x,
                double *t, filmts_cb cb, void *ctx, char *err, size_t len) {
-  size_t n = fm->n, N = 2 * n;
+  size_t n = fm->n, N = fm->K ? n : 2 * n;
   int rc = -1;
-  ts_ctx c = {.fm = fm, .ph = ph, .o = o, .cb = cb, .ctx = ctx};
+  ts_ctx c = {.fm = fm, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
   c.J = malloc(N * N * sizeof *c.J);
-  c.last = malloc(N * sizeof *c.last);
-  memcpy(c.last, x, N * sizeof *x);
+  c.last = malloc(2 * n * sizeof *c.last);
+  if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
   c.t_last = o->t0;
   TS ts = NULL;
   Vec X = NULL, atol = NULL;
@@ -197,10 +321,8 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   CHK(VecDuplicate(X, &atol));
   PetscScalar *at;
   CHK(VecGetArray(atol, &at));
-  for (size_t i = 0; i < n; i++) {
-    at[i] = o->atol_h / ph->hstar;
-    at[n + i] = 1e30;
-  }
+  for (size_t i = 0; i < n; i++) at[i] = o->atol_h / ph->hstar;
+  for (size_t i = n; i < N; i++) at[i] = 1e30;
   CHK(VecRestoreArray(atol, &at));
   CHK(TSSetTolerances(ts, 0.0, atol, o->rtol, NULL));
   TSAdapt adapt;
@@ -210,11 +332,13 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   SNES snes;
   CHK(TSGetSNES(ts, &snes));
   CHK(SNESSetType(snes, SNESNEWTONLS));
-  CHK(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, 1e-14, 30, 10000));
+  CHK(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
   if (o->lag_jacobian > 1) CHK(SNESSetLagJacobian(snes, o->lag_jacobian));
   SNESLineSearch ls;
   CHK(SNESGetLineSearch(snes, &ls));
   CHK(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  CHK(SNESLineSearchSetPreCheck(ls, precheck, &c));
+  CHK(SNESSetComputeInitialGuess(snes, initial_guess, &c));
   KSP ksp;
   CHK(SNESGetKSP(snes, &ksp));
   CHK(KSPSetType(ksp, KSPPREONLY));
@@ -230,7 +354,7 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   PetscErrorCode perr = c.stop ? 0 : TSSolve(ts, X);
   TSConvergedReason reason;
   TSGetConvergedReason(ts, &reason);
-  memcpy(x, c.last, N * sizeof *x);
+  memcpy(x, c.last, 2 * n * sizeof *x);
   *t = c.t_last;
   if (perr && c.too_small) {
     snprintf(err, len, "%s", c.msg);

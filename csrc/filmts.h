@@ -20,7 +20,9 @@ typedef struct {
   double atol_h;          /* absolute local error tolerance on h [m] */
   double snes_rtol;       /* Newton relative residual decrease [-] */
   double snes_atol;       /* Newton absolute residual [-] */
+  double snes_stol;       /* Newton converged when the update is below this fraction of the state (0: 1e-14) */
   int max_steps;          /* 0 = unlimited */
+  double newton_keep;     /* a Newton step keeps at least this fraction of every h (0 = off) */
   int lag_jacobian;       /* rebuild the Jacobian every k-th Newton iteration (1 = Newton) */
   filmts_scheme scheme;
 } filmts_opts;
@@ -35,6 +37,11 @@ typedef int (*filmts_cb)(void *ctx, int step, double t, double dt, int newton_it
  * -1 failure with the reason in err). */
 int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *opts, double *x,
                double *t, filmts_cb cb, void *ctx, char *err, size_t len);
+
+/* Switch fm to the reduced form (film.h): K = Gz^-1 and Gv K by PETSc's
+ * dense LU.  filmts_run then integrates h alone; x stays (g, p) for the
+ * caller and the callback.  0, or -1 with the reason in err. */
+int filmts_reduce(film_mesh *fm, char *err, size_t len);
 
 /* PETSc lifetime (idempotent; finalised at exit). */
 int filmts_init(void);

@@ -6,14 +6,19 @@
  *      over 1.5 s < t < 15 s (a decade), and the pressure approaches Hertz:
  *      its peak at t = 20 s is within 5% of P0 = 2 a E* / (pi R_L) for the
  *      contact radius a = radius of the minimum film thickness.
- *  viscosity   doubling eta doubles the dewetting onset t_d to within 2%
+ *  viscosity   doubling eta doubles the dewetting onset t_d and the time
+ *      t_cs at which the contact line reaches r_cs, each to within 2%
  *      (thesis 2.5.1: the viscosity only rescales time).
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
- *      steps) up to r_cl = 15 um.
+ *      steps) up to r_cs.
  *  grid        halving the film spacing at the contact line (0.1 -> 0.05 um)
- *      changes the contact line's travel time t(r_cl = 15 um) - t_d by less
- *      than 3% (a static grid traps the front: ../shared/DESIGN.md).
+ *      changes t_cs - t_d by less than 3% (a static grid traps the front:
+ *      ../shared/DESIGN.md).
+ *  viscosity, onset and grid run tests/dewet_tcs*.case: a reduced fig2_9
+ *  (R_L = 1 mm, a = 120 um, 100 nm defect) whose contact line reaches r_cs
+ *  within a test's budget.  The four runs are started together, two at a
+ *  time, by the sanitized binary (WETAD_BIN_SAN) before the tests read them.
  */
 #include <check.h>
 #include <hdf5.h>
@@ -22,6 +27,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "analytic.h"
@@ -128,12 +136,15 @@ END_TEST
 START_TEST(viscosity) {
   case_t *c1, *c2;
   elastic_paths p1, p2;
-  json_t *s1 = run_case("dewet_td", &c1, &p1), *s2 = run_case("dewet_td_2eta", &c2, &p2);
+  json_t *s1 = run_case("dewet_tcs", &c1, &p1), *s2 = run_case("dewet_tcs_2eta", &c2, &p2);
   double t1 = jget(s1, "t_d_s"), t2 = jget(s2, "t_d_s");
-  printf("viscosity: t_d = %.5g s (eta), %.5g s (2 eta), ratio %.4f (want 2 within 2%%)\n", t1, t2,
-         t2 / t1);
+  double u1 = jget(s1, "t_cs_s"), u2 = jget(s2, "t_cs_s");
+  printf("viscosity: t_d = %.5g s (eta), %.5g s (2 eta), ratio %.4f; t_cs = %.5g s, %.5g s, ratio "
+         "%.4f (want 2 within 2%%)\n", t1, t2, t2 / t1, u1, u2, u2 / u1);
   ck_assert_msg(isfinite(t1) && isfinite(t2), "no dewetting onset");
+  ck_assert_msg(isfinite(u1) && isfinite(u2) && u1 > t1, "the contact line did not reach r_cs");
   ck_assert_msg(fabs(t2 / t1 / 2 - 1) <= 0.02, "t_d ratio %.4f", t2 / t1);
+  ck_assert_msg(fabs(u2 / u1 / 2 - 1) <= 0.02, "t_cs ratio %.4f", u2 / u1);
   json_decref(s1), json_decref(s2);
   case_free(c1), case_free(c2);
 }
@@ -142,7 +153,7 @@ END_TEST
 START_TEST(onset) {
   case_t *c;
   elastic_paths p;
-  json_t *s = run_case("dewet_start", &c, &p);
+  json_t *s = run_case("dewet_tcs", &c, &p);
   run_data d;
   read_run_h5(&p, &d);
   double w_d = case_num(c, "defect", "w_d"), first = NAN, worst = 0, last = NAN;
@@ -156,45 +167,71 @@ START_TEST(onset) {
     last = d.rcl[i];
   }
   printf("onset: first dry spot r_cl = %.3g um (defect w_d = %.3g um), largest decrease %.3g nm "
-         "(tolerance 5 nm), reached %.3g um\n", first * 1e6, w_d * 1e6, worst * 1e9, last * 1e6);
+         "(tolerance 5 nm)\n", first * 1e6, w_d * 1e6, worst * 1e9);
   ck_assert_msg(!isnan(first) && first <= w_d, "dry spot started at %g m, not at the defect", first);
   ck_assert_msg(worst <= 5e-9, "r_cl decreased by %.3g nm", worst * 1e9);
-  ck_assert(last >= 15e-6);
+  double rcs = jget(s, "r_cs_m");
+  printf("onset: r_cs = %.4g um, last r_cl = %.4g um\n", rcs * 1e6, last * 1e6);
+  ck_assert_msg(last >= 0.999 * rcs, "the dry spot stopped at %.4g um < r_cs = %.4g um", last * 1e6,
+                rcs * 1e6);
   free_run(&d);
   json_decref(s);
   case_free(c);
 }
 END_TEST
 
-/* t(r_cl = r) - t_d by interpolation in the series */
-static double travel_time(const run_data *d, double r) {
-  double td = NAN;
-  for (size_t i = 0; i < d->ns; i++) {
-    if (isnan(d->rcl[i])) continue;
-    if (isnan(td)) td = d->t[i];
-    if (d->rcl[i] >= r && i > 0 && !isnan(d->rcl[i - 1]))
-      return d->t[i - 1] + (r - d->rcl[i - 1]) / (d->rcl[i] - d->rcl[i - 1]) * (d->t[i] - d->t[i - 1]) - td;
-  }
-  return NAN;
-}
-
 START_TEST(grid) {
   case_t *c1, *c2;
   elastic_paths p1, p2;
-  json_t *s1 = run_case("dewet_start", &c1, &p1), *s2 = run_case("dewet_start_fine", &c2, &p2);
-  run_data d1, d2;
-  read_run_h5(&p1, &d1);
-  read_run_h5(&p2, &d2);
-  double T1 = travel_time(&d1, 15e-6), T2 = travel_time(&d2, 15e-6);
-  printf("grid: t(r_cl = 15 um) - t_d = %.5g s (dr_cl 0.1 um), %.5g s (0.05 um): %+.2f%% "
-         "(tolerance 3%%)\n", T1, T2, 100 * (T2 / T1 - 1));
-  ck_assert_msg(isfinite(T1) && isfinite(T2), "contact line did not reach 15 um");
-  ck_assert_msg(fabs(T2 / T1 - 1) <= 0.03, "travel time changed by %.3g%%", 100 * (T2 / T1 - 1));
-  free_run(&d1), free_run(&d2);
+  json_t *s1 = run_case("dewet_tcs", &c1, &p1), *s2 = run_case("dewet_tcs_fine", &c2, &p2);
+  double T1 = jget(s1, "t_cs_s") - jget(s1, "t_d_s"), T2 = jget(s2, "t_cs_s") - jget(s2, "t_d_s");
+  printf("grid: t_cs - t_d = %.5g s (dr_cl 0.1 um), %.5g s (0.05 um): %+.2f%% (tolerance 3%%)\n",
+         T1, T2, 100 * (T2 / T1 - 1));
+  ck_assert_msg(isfinite(T1) && isfinite(T2) && T1 > 0, "the contact line did not reach r_cs");
+  ck_assert_msg(fabs(T2 / T1 - 1) <= 0.03, "t_cs - t_d changed by %.3g%%", 100 * (T2 / T1 - 1));
   json_decref(s1), json_decref(s2);
   case_free(c1), case_free(c2);
 }
 END_TEST
+
+/* Start the runs the tests read, two at a time, with the sanitized binary
+ * (run_case then finds their summaries).  Without WETAD_BIN_SAN the tests
+ * run them in process, one after another. */
+extern char **environ;
+static void prefetch(void) {
+  const char *bin = getenv("WETAD_BIN_SAN"), *only = getenv("WETAD_TEST_ONLY");
+  if (!bin || !*bin || access(bin, X_OK) != 0) return;
+  const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS"};
+  char cache[1024];
+  snprintf(cache, sizeof cache, "%s/cache", out_dir());
+  setenv("WETAD_CACHE", cache, 1);
+  pid_t run[2] = {0, 0};
+  for (size_t k = 0; k < sizeof names / sizeof names[0] + 2; k++) {
+    int slot = (int)(k % 2);
+    if (run[slot] > 0) {
+      int st;
+      waitpid(run[slot], &st, 0);
+      run[slot] = 0;
+    }
+    if (k >= sizeof names / sizeof names[0]) continue;
+    if (only && !strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) continue;
+    char cs[512], dir[1024], sp[1200], log[1200];
+    snprintf(cs, sizeof cs, "tests/%s.case", names[k]);
+    snprintf(dir, sizeof dir, "%s/%s", out_dir(), names[k]);
+    snprintf(sp, sizeof sp, "%s/summary.json", dir);
+    snprintf(log, sizeof log, "%s/%s.log", out_dir(), names[k]);
+    if (access(sp, R_OK) == 0) continue;
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    char *argv[] = {(char *)bin, "run", cs, "-o", dir, NULL};
+    printf("prefetch: %s run %s -o %s (log %s)\n", bin, cs, dir, log);
+    fflush(stdout);
+    if (posix_spawn(&run[slot], bin, &fa, NULL, argv, environ) != 0) run[slot] = 0;
+    posix_spawn_file_actions_destroy(&fa);
+  }
+}
 
 int main(void) {
   const named_test tests[] = {
@@ -202,5 +239,6 @@ int main(void) {
       {"viscosity", viscosity},
       {"onset", onset},
       {"grid", grid}};
+  prefetch();
   return check_main("dewet", 900, tests, sizeof tests / sizeof tests[0]);
 }

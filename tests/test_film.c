@@ -59,41 +59,24 @@ static void synthetic_ops(const double *r, size_t n, double *Gz, double *Gr) {
     }
 }
 
-START_TEST(jacobian) {
-  double *r;
-  size_t n = graded(2e-6, 1.15, 300e-6, &r);
-  double *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
-  double *Gz = malloc(n * n * sizeof *Gz), *Gr = malloc(n * n * sizeof *Gr);
-  sphere_gap(r, n, 1.7e-3, s);
-  for (size_t i = 0; i < n; i++) zd[i] = 50e-9 * film_fhs(1 - 2 * r[i] / 10e-6);
-  synthetic_ops(r, n, Gz, Gr);
-  film_mesh fm;
-  ck_assert(film_mesh_axi(&fm, n, r, Gz, Gr, s, zd) == 0);
-  film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2,
-                  .gap_mode = GAP_FHS, .b0 = 36.76e-6, .b1 = -36.76e-6, .t_c = 0.3, .P_ref = 1e5};
-  film_phys_init(&ph);
-  size_t N = 2 * n;
-  double *x = malloc(N * sizeof *x), *xd = malloc(N * sizeof *xd);
-  srand(7);
-  for (size_t i = 0; i < n; i++) {
-    double h = 3e-9 + 200e-9 * (double)rand() / RAND_MAX; /* across the range where Pi matters */
-    x[i] = h / ph.hstar;
-    x[n + i] = 0.5 * (double)rand() / RAND_MAX;
-    xd[i] = 10 * ((double)rand() / RAND_MAX - 0.5);
-    xd[n + i] = 0.1 * ((double)rand() / RAND_MAX - 0.5);
-  }
-  double t = 0.2, shift = 37.0;
+typedef int (*res_fn)(const film_mesh *, const film_phys *, double, const double *, const double *,
+                      double *);
+typedef void (*jac_fn)(const film_mesh *, const film_phys *, double, const double *, const double *,
+                       double, double *);
+
+/* worst column of || J - J_fd || / || J || by central differences */
+static double fd_worst(const film_mesh *fm, const film_phys *ph, double t, double *x, double *xd,
+                       size_t N, double shift, res_fn res, jac_fn jac, size_t *worst_col) {
   double *J = malloc(N * N * sizeof *J), *Fp = malloc(N * sizeof *Fp), *Fm = malloc(N * sizeof *Fm);
-  film_jacobian(&fm, &ph, t, x, xd, shift, J);
+  jac(fm, ph, t, x, xd, shift, J);
   double worst = 0;
-  size_t worst_col = 0;
   for (size_t k = 0; k < N; k++) {
     double eps = 1e-6 * fmax(fabs(x[k]), 1e-3);
     double xk = x[k], dk = xd[k];
     x[k] = xk + eps, xd[k] = dk + shift * eps;
-    ck_assert(film_residual(&fm, &ph, t, x, xd, Fp) == 0);
+    ck_assert(res(fm, ph, t, x, xd, Fp) == 0);
     x[k] = xk - eps, xd[k] = dk - shift * eps;
-    ck_assert(film_residual(&fm, &ph, t, x, xd, Fm) == 0);
+    ck_assert(res(fm, ph, t, x, xd, Fm) == 0);
     x[k] = xk, xd[k] = dk;
     double dmax = 0, cmax = 0;
     for (size_t i = 0; i < N; i++) {
@@ -101,12 +84,92 @@ START_TEST(jacobian) {
       dmax = fmax(dmax, fabs(fd - J[i * N + k]));
       cmax = fmax(cmax, fabs(J[i * N + k]));
     }
-    if (dmax / cmax > worst) worst = dmax / cmax, worst_col = k;
+    if (dmax / cmax > worst) worst = dmax / cmax, *worst_col = k;
   }
+  free(J), free(Fp), free(Fm);
+  return worst;
+}
+
+/* the film of the Jacobian tests: random h in 3..203 nm, synthetic operators */
+static size_t jac_setup(film_mesh *fm, film_phys *ph, double **x, double **xd) {
+  double *r;
+  size_t n = graded(2e-6, 1.15, 300e-6, &r);
+  double *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
+  double *Gz = malloc(n * n * sizeof *Gz), *Gr = malloc(n * n * sizeof *Gr);
+  sphere_gap(r, n, 1.7e-3, s);
+  for (size_t i = 0; i < n; i++) zd[i] = 50e-9 * film_fhs(1 - 2 * r[i] / 10e-6);
+  synthetic_ops(r, n, Gz, Gr);
+  ck_assert(film_mesh_axi(fm, n, r, Gz, Gr, s, zd) == 0);
+  *ph = (film_phys){.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2,
+                    .gap_mode = GAP_FHS, .b0 = 36.76e-6, .b1 = -36.76e-6, .t_c = 0.3, .P_ref = 1e5};
+  film_phys_init(ph);
+  size_t N = 2 * n;
+  *x = malloc(N * sizeof **x), *xd = malloc(N * sizeof **xd);
+  srand(7);
+  for (size_t i = 0; i < n; i++) {
+    double h = 3e-9 + 200e-9 * (double)rand() / RAND_MAX; /* across the range where Pi matters */
+    (*x)[i] = h / ph->hstar;
+    (*x)[n + i] = 0.5 * (double)rand() / RAND_MAX;
+    (*xd)[i] = 10 * ((double)rand() / RAND_MAX - 0.5);
+    (*xd)[n + i] = 0.1 * ((double)rand() / RAND_MAX - 0.5);
+  }
+  free(s), free(zd), free(Gz), free(Gr), free(r);
+  return n;
+}
+
+START_TEST(jacobian) {
+  film_mesh fm;
+  film_phys ph;
+  double *x, *xd;
+  size_t n = jac_setup(&fm, &ph, &x, &xd), N = 2 * n, col = 0;
+  double worst = fd_worst(&fm, &ph, 0.2, x, xd, N, 37.0, film_residual, film_jacobian, &col);
   printf("jacobian: %zu x %zu, worst column %zu: ||J - Jfd|| / ||J|| = %.2e (tolerance 1e-6)\n", N,
-         N, worst_col, worst);
-  ck_assert_msg(worst <= 1e-6, "Jacobian column %zu off by %.3e", worst_col, worst);
-  free(J), free(Fp), free(Fm), free(x), free(xd), free(s), free(zd), free(Gz), free(Gr), free(r);
+         N, col, worst);
+  ck_assert_msg(worst <= 1e-6, "Jacobian column %zu off by %.3e", col, worst);
+  free(x), free(xd);
+  film_mesh_free(&fm);
+}
+END_TEST
+
+/* The reduced form (h alone, q = Gz^-1 (h - rigid gap)): its Jacobian
+ * against finite differences (1e-6), and its residual against the full
+ * form's mass rows (relative to their flux part) at the consistent p (film_expand_red), to 1e-9 of the
+ * largest row: both forms are the same equations. */
+START_TEST(jacobian_reduced) {
+  film_mesh fm;
+  film_phys ph;
+  double *x, *xd;
+  size_t n = jac_setup(&fm, &ph, &x, &xd), col = 0;
+  char err[256];
+  ck_assert_msg(filmts_reduce(&fm, err, sizeof err) == 0, "%s", err);
+  double t = 0.2;
+  double worst = fd_worst(&fm, &ph, t, x, xd, n, 37.0, film_residual_red, film_jacobian_red, &col);
+  printf("jacobian_reduced: %zu x %zu, worst column %zu: ||J - Jfd|| / ||J|| = %.2e (tolerance "
+         "1e-6)\n", n, n, col, worst);
+  ck_assert_msg(worst <= 1e-6, "reduced Jacobian column %zu off by %.3e", col, worst);
+  /* same equations: full state from g, and its p-rate from the chain rule by differences */
+  double *x2 = malloc(2 * n * sizeof *x2), *xp = malloc(2 * n * sizeof *xp), *xm = malloc(2 * n * sizeof *xm);
+  double *xd2 = malloc(2 * n * sizeof *xd2), *F2 = malloc(2 * n * sizeof *F2), *Fr = malloc(n * sizeof *Fr);
+  film_expand_red(&fm, &ph, t, x, x2);
+  double e = 1e-7;
+  for (size_t i = 0; i < n; i++) xp[i] = x[i] + e * xd[i], xm[i] = x[i] - e * xd[i];
+  film_expand_red(&fm, &ph, t + e, xp, xp);
+  film_expand_red(&fm, &ph, t - e, xm, xm);
+  for (size_t i = 0; i < 2 * n; i++) xd2[i] = i < n ? xd[i] : (xp[i] - xm[i]) / (2 * e);
+  ck_assert(film_residual(&fm, &ph, t, x2, xd2, F2) == 0);
+  ck_assert(film_residual_red(&fm, &ph, t, x, xd, Fr) == 0);
+  double dmax = 0, fmax_ = 0, gapres = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (fm.dirichlet[i]) continue;
+    dmax = fmax(dmax, fabs(F2[i] - Fr[i]));
+    fmax_ = fmax(fmax_, fabs(Fr[i] - xd[i])); /* the flux part, without gdot */
+    gapres = fmax(gapres, fabs(F2[n + i]));
+  }
+  printf("jacobian_reduced: mass rows differ by %.2e of the largest flux part %.3g 1/s (tolerance 1e-6), elastic gap "
+         "residual of the expanded state %.2e (tolerance 1e-9)\n", dmax / fmax_, fmax_, gapres);
+  ck_assert_msg(dmax / fmax_ <= 1e-6, "reduced and full residuals differ by %.3e", dmax / fmax_);
+  ck_assert_msg(gapres <= 1e-9, "expanded state misses the elastic gap equation by %.3e", gapres);
+  free(x2), free(xp), free(xm), free(xd2), free(F2), free(Fr), free(x), free(xd);
   film_mesh_free(&fm);
 }
 END_TEST
@@ -188,7 +251,8 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
     /* backward Euler: xdot = (x - x_prev) / dt, the rate the residual used */
     double h = t - c->t_prev, *xd = malloc(N * sizeof *xd);
     for (size_t i = 0; i < N; i++) xd[i] = (x[i] - c->prev[i]) / h;
-    c->outflow += h * film_outflow(c->fm, c->ph, x, xd);
+    c->outflow += h * (c->fm->K ? film_outflow_red(c->fm, c->ph, t, x, xd)
+                                : film_outflow(c->fm, c->ph, x, xd));
     free(xd);
   }
   memcpy(c->prev, x, N * sizeof *x);
@@ -198,7 +262,8 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
   return 0;
 }
 
-START_TEST(volume) {
+/* both forms: the full one (h, P) and the reduced one (h alone) */
+static void volume_run(int reduced) {
   double *r;
   size_t n = graded(2e-6, 1.05, 400e-6, &r);
   double *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
@@ -207,6 +272,8 @@ START_TEST(volume) {
   synthetic_ops(r, n, Gz, Gr);
   film_mesh fm;
   ck_assert(film_mesh_axi(&fm, n, r, Gz, Gr, s, zd) == 0);
+  char err[1024];
+  if (reduced) ck_assert_msg(filmts_reduce(&fm, err, sizeof err) == 0, "%s", err);
   film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS,
                   .b0 = 2e-6, .b1 = 0.3e-6, .t_c = 0.3, .P_ref = 1e5};
   film_phys_init(&ph);
@@ -215,24 +282,29 @@ START_TEST(volume) {
   vol_ctx c = {.fm = &fm, .ph = &ph, .prev = malloc(2 * n * sizeof(double))};
   filmts_opts o = {.t0 = 0, .t_end = 1.0, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02,
                    .rtol = 1e-4, .atol_h = 1e-10, .snes_rtol = 1e-12, .snes_atol = 1e-14,
-                   .scheme = FILMTS_BEULER};
-  char err[1024];
+                   .snes_stol = reduced ? 1e-12 : 0, .scheme = FILMTS_BEULER};
   double t;
   ck_assert_msg(filmts_run(&fm, &ph, &o, x, &t, vol_cb, &c, err, sizeof err) == 0, "%s", err);
   double V1 = film_volume(&fm, &ph, x);
   double bal = (c.V0 - V1 - c.outflow) / c.V0;
-  printf("volume: %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance %.2e of V0 "
-         "(tolerance 1e-8)\n", c.steps, c.V0, V1, c.outflow, bal);
+  printf("volume (%s form): %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance %.2e of V0 "
+         "(tolerance 1e-8)\n", reduced ? "reduced" : "full", c.steps, c.V0, V1, c.outflow, bal);
   ck_assert(V1 < 0.99 * c.V0); /* liquid was squeezed out */
   ck_assert_msg(fabs(bal) <= 1e-8, "volume imbalance %.3e", bal);
   free(c.prev), free(x), free(s), free(zd), free(Gz), free(Gr), free(r);
   film_mesh_free(&fm);
+}
+
+START_TEST(volume) {
+  volume_run(0);
+  volume_run(1);
 }
 END_TEST
 
 int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
+      {"jacobian_reduced", jacobian_reduced},
       {"reynolds", reynolds},
       {"volume", volume}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
