@@ -80,7 +80,7 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 	$(PY) scripts/fields_xdmf.py results/fig2_9
 
 # ---- tests
-TESTS := test_case test_film test_elastic test_dewet
+TESTS := test_case test_analytic test_film test_elastic test_dewet
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
 $(BUILD)/tests/%: tests/%.c tests/check_main.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san

@@ -500,18 +500,6 @@ static int linfit(const double *x, const double *y, size_t n, double *a, double 
   return 0;
 }
 
-/* Eq. 2.2 integral I(x; kappa) = int_0^x xi^(1/3) / (1 + kappa xi^2 (1-xi^2)^(-1/2)) dxi */
-static double eq2_2_integral(double x, double kappa) {
-  size_t m = 400;
-  double s = 0, dx = x / (double)m;
-  for (size_t k = 0; k <= m; k++) {
-    double xi = k * dx;
-    double f = cbrt(xi) / (1 + kappa * xi * xi / sqrt(fmax(1 - xi * xi, 1e-12)));
-    s += f * ((k == 0 || k == m) ? 1 : (k % 2 ? 4 : 2));
-  }
-  return s * dx / 3;
-}
-
 typedef struct {
   double t_d, t_cs, r_cs, h_exp, h_exp_r2, rcl_exp, rcl_exp_r2, p_ratio, v_cl, h_crit;
   double eq21_A;            /* r_cl = A (t - t_d)^(3/4) */
