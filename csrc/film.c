@@ -90,12 +90,20 @@ static int work_fill(const film_mesh *fm, const film_phys *ph, const double *x,
   return 0;
 }
 
+/* Face values of edge (L, R): thickness hf (Couette term) and the mean of
+ * h^3 (Poiseuille mobility).  Both film forms and their Jacobians use it;
+ * d hf / d h_L = 1/2, d h3 / d h_L = 3 h_L^2 / 2. */
+static void edge_h(const double *h, size_t L, size_t R, double *hf, double *h3) {
+  *hf = 0.5 * (h[L] + h[R]);
+  *h3 = 0.5 * (h[L] * h[L] * h[L] + h[R] * h[R] * h[R]);
+}
+
 /* Volume flux along edge e from L to R [m^3/s] (per radian if axisymmetric). */
 static double edge_flux(const film_mesh *fm, const film_phys *ph, const work *w, const double *x,
                         size_t e) {
   size_t L = fm->e[2 * e], R = fm->e[2 * e + 1], n = fm->n;
-  double hf = 0.5 * (w->h[L] + w->h[R]);
-  double h3 = 0.5 * (w->h[L] * w->h[L] * w->h[L] + w->h[R] * w->h[R] * w->h[R]);
+  double hf, h3;
+  edge_h(w->h, L, R, &hf, &h3);
   double dP = ph->P_ref * (x[n + R] - x[n + L]);
   return fm->lf[e] * hf * w->v[e] * 0.5 - fm->w[e] * h3 * dP / (12 * ph->eta);
 }
@@ -150,8 +158,8 @@ void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const dou
   }
   for (size_t e = 0; e < fm->ne; e++) {
     size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
-    double hf = 0.5 * (w.h[L] + w.h[R]);
-    double h3 = 0.5 * (w.h[L] * w.h[L] * w.h[L] + w.h[R] * w.h[R] * w.h[R]);
+    double hf, h3;
+    edge_h(w.h, L, R, &hf, &h3);
     double dP = Pr * (x[n + R] - x[n + L]);
     double c = fm->w[e] / (12 * ph->eta);
     /* dQ/dg_L, dQ/dg_R (local part), dQ/dp_L, dQ/dp_R */
@@ -242,8 +250,8 @@ static int work_red_fill(const film_mesh *fm, const film_phys *ph, double t, con
 
 static double edge_flux_red(const film_mesh *fm, const film_phys *ph, const work_red *w, size_t e) {
   size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
-  double hf = 0.5 * (w->h[L] + w->h[R]);
-  double h3 = 0.5 * (w->h[L] * w->h[L] * w->h[L] + w->h[R] * w->h[R] * w->h[R]);
+  double hf, h3;
+  edge_h(w->h, L, R, &hf, &h3);
   return fm->lf[e] * hf * w->v[e] * 0.5 - fm->w[e] * h3 * (w->P[R] - w->P[L]) / (12 * ph->eta);
 }
 
@@ -302,8 +310,8 @@ void film_jacobian_red(const film_mesh *fm, const film_phys *ph, double t, const
   for (size_t e = 0; e < fm->ne; e++) {
     size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
     if (fm->dirichlet[L] && fm->dirichlet[R]) continue;
-    double hf = 0.5 * (w.h[L] + w.h[R]);
-    double h3 = 0.5 * (w.h[L] * w.h[L] * w.h[L] + w.h[R] * w.h[R] * w.h[R]);
+    double hf, h3;
+    edge_h(w.h, L, R, &hf, &h3);
     double c = fm->w[e] / (12 * ph->eta), dP = w.P[R] - w.P[L];
     /* Q = lf hf v / 2 - c h3 (P_R - P_L); dP_j/dg_k = (K_jk - delta_jk Pi'_j) h* */
     const double *kL = &fm->K[L * n], *kR = &fm->K[R * n];
