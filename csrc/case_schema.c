@@ -67,10 +67,10 @@ const case_key case_schema[] = {
     NUM("solver", "dt_max", DIM_TIME, "0.5 s", 0, INF, LO, "largest time step"),
     NUM("solver", "snes_rtol", DIM_NONE, "1e-9", 0, 1, LO, "Newton: relative residual decrease"),
     NUM("solver", "snes_atol", DIM_NONE, "1e-10", 0, INF, LO, "Newton: absolute residual (scaled units)"),
-    NUM("solver", "snes_stol", DIM_NONE, "1e-10", 0, 1, LO, "Newton: converged when the update is below this fraction of the state (the reduced form's residual has a round-off floor)"),
+    NUM("solver", "snes_stol", DIM_NONE, "1e-14", 0, 1, LO, "Newton: also converged when the update is below this fraction of the state"),
     INT("solver", "max_steps", "0", 0, 1e9, 0, "step limit (0 = none)"),
     NUM("solver", "newton_keep", DIM_NONE, "0.5", 0, 0.99, 0, "Newton: a step keeps at least this fraction of every film thickness (0 = undamped)"),
-    INT("solver", "reduced", "0", 0, 1, 0, "1: h alone is the unknown (load q = Gz^-1 (h - rigid gap); faster, but its residual has a round-off floor that limits volume conservation); 0: h and P both"),
+    STR("solver", "linear", "schur", "schur|dense", "Newton systems: Schur complement on the film rows (one n x n LU, K = Gz^-1 once per grid) or the 2n x 2n dense LU; same unknowns, residual and iterates"),
     INT("solver", "lag_jacobian", "2", 1, 10, 0, "Newton: rebuild the Jacobian every k-th iteration (1 = every one)"),
 
     NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),

@@ -847,7 +847,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
       snprintf(err, len, "out of memory");
       goto done_fop;
     }
-    if (case_int(c, "solver", "reduced") && filmts_reduce(&d.fm, ferr, sizeof ferr)) {
+    if (d.fm.Gz && !strcmp(case_str(c, "solver", "linear"), "schur") && filmts_schur(&d.fm, ferr, sizeof ferr)) {
       snprintf(err, len, "%s: %s", c->path, ferr);
       goto done_fop;
     }

@@ -24,14 +24,6 @@ double film_gap(const film_phys *ph, double t) {
   return ph->b0 + (ph->b1 - ph->b0) * film_fhs(2 * t / ph->t_c - 1);
 }
 
-double film_gap_rate(const film_phys *ph, double t) {
-  if (ph->gap_mode == GAP_LINEAR) return -ph->V;
-  double x = 2 * t / ph->t_c - 1;
-  if (x <= -1 || x >= 1) return 0;
-  double d = 1 - x * x;
-  return (ph->b1 - ph->b0) * (15.0 / 16.0) * d * d * 2 / ph->t_c;
-}
-
 void film_pi(const film_phys *ph, double h, double *pi, double *dpi, double *d2pi) {
   if (ph->C == 0) {
     *pi = *dpi = *d2pi = 0;
@@ -136,25 +128,45 @@ int film_residual(const film_mesh *fm, const film_phys *ph, double t, const doub
   return 0;
 }
 
-void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const double *x,
-                   const double *xdot, double shift, double *J) {
-  size_t n = fm->n, N = 2 * n;
-  memset(J, 0, N * N * sizeof *J);
+void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                          const double *xdot, double shift, double *A, double *B, double *S,
+                          double *dpi) {
+  size_t n = fm->n;
+  if (A) memset(A, 0, n * n * sizeof *A);
+  memset(B, 0, n * n * sizeof *B);
+  if (S) memset(S, 0, n * n * sizeof *S);
   work w;
   if (work_fill(fm, ph, x, xdot, &w)) return; /* caller checked the domain */
-  double hs = ph->hstar, Pr = ph->P_ref;
+  double hs = ph->hstar, Pr = ph->P_ref, c0 = hs / Pr;
+  const double *K = S ? fm->K : NULL;
   /* dq/dg_k = Pi'(h_k) h*,  dqdot/dgdot_k = Pi'(h_k) h*,  dqdot/dg_k = Pi'' h*^2 gdot_k */
   double *dqdot_dg = malloc(n * sizeof *dqdot_dg);
   if (!dqdot_dg) {
     free(w.h);
     return;
   }
-  for (size_t k = 0; k < n; k++) dqdot_dg[k] = w.d2pi[k] * hs * hs * (xdot ? xdot[k] : 0);
+  for (size_t k = 0; k < n; k++) {
+    dqdot_dg[k] = w.d2pi[k] * hs * hs * (xdot ? xdot[k] : 0);
+    if (dpi) dpi[k] = w.dpi[k];
+  }
+  /* S = A - B D^-1 C with C = I - Gz diag(Pi'), D = -Gz Pr/h*, so
+   * D^-1 C = -(h* / Pr)(K - diag(Pi')): a row b of B adds (h* / Pr) b (K - diag Pi') */
+#define S_ADD_KROW(row, coef, j)                                              \
+  do {                                                                        \
+    double cf_ = c0 * (coef);                                                 \
+    const double *kj_ = &K[(j) * n];                                          \
+    double *Sr_ = &S[(row) * n];                                              \
+    for (size_t k_ = 0; k_ < n; k_++) Sr_[k_] += cf_ * kj_[k_];               \
+    Sr_[j] -= cf_ * w.dpi[j];                                                 \
+  } while (0)
   for (size_t i = 0; i < n; i++) {
-    if (fm->dirichlet[i])
-      J[i * N + n + i] = 1;
-    else
-      J[i * N + i] = shift;
+    if (fm->dirichlet[i]) {
+      B[i * n + i] = 1;
+      if (S) S_ADD_KROW(i, 1.0, i);
+    } else {
+      if (A) A[i * n + i] = shift;
+      if (S) S[i * n + i] = shift;
+    }
   }
   for (size_t e = 0; e < fm->ne; e++) {
     size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
@@ -171,179 +183,64 @@ void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const dou
       size_t row = side ? R : L;
       if (fm->dirichlet[row]) continue;
       double sgn = (side ? -1.0 : 1.0) / (fm->a[row] * hs);
-      double *Jy = &J[row * N];
-      Jy[L] += sgn * dQ_dgL;
-      Jy[R] += sgn * dQ_dgR;
-      Jy[n + L] += sgn * dQ_dpL;
-      Jy[n + R] += sgn * dQ_dpR;
+      double *Ay = A ? &A[row * n] : NULL, *By = &B[row * n], *Sy = S ? &S[row * n] : NULL;
+      if (A) {
+        Ay[L] += sgn * dQ_dgL;
+        Ay[R] += sgn * dQ_dgR;
+      }
+      By[L] += sgn * dQ_dpL;
+      By[R] += sgn * dQ_dpR;
+      if (S) {
+        Sy[L] += sgn * dQ_dgL;
+        Sy[R] += sgn * dQ_dgR;
+        S_ADD_KROW(row, sgn * dQ_dpL, L);
+        S_ADD_KROW(row, sgn * dQ_dpR, R);
+      }
       if (fm->Gv && xdot) {
         const double *g = &fm->Gv[e * n];
         double cs = sgn * coup;
-        for (size_t k = 0; k < n; k++) {
-          if (g[k] == 0) continue;
-          Jy[k] += cs * g[k] * (shift * w.dpi[k] * hs + dqdot_dg[k]);
-          Jy[n + k] += cs * g[k] * shift * Pr;
+        double bs = cs * shift * Pr;
+        for (size_t k = 0; k < n; k++) By[k] += bs * g[k];
+        for (size_t k = 0; A && k < n; k++) Ay[k] += cs * g[k] * (shift * w.dpi[k] * hs + dqdot_dg[k]);
+        if (S) { /* A part + (h* / Pr) (B part)(K - diag Pi'), with Gv K precomputed */
+          const double *gk = &fm->GvK[e * n];
+          for (size_t k = 0; k < n; k++) Sy[k] += cs * (g[k] * dqdot_dg[k] + hs * shift * gk[k]);
         }
       }
     }
   }
-  /* elastic gap rows */
+#undef S_ADD_KROW
+  free(dqdot_dg);
+  free(w.h);
+}
+
+void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                   const double *xdot, double shift, double *J) {
+  size_t n = fm->n, N = 2 * n;
+  double *A = malloc(2 * n * n * sizeof *A), *B = A ? A + n * n : NULL;
+  double *dpi = malloc(n * sizeof *dpi);
+  memset(J, 0, N * N * sizeof *J);
+  if (!A || !dpi) {
+    free(A), free(dpi);
+    return;
+  }
+  film_jacobian_blocks(fm, ph, t, x, xdot, shift, A, B, NULL, dpi);
+  for (size_t i = 0; i < n; i++) {
+    memcpy(&J[i * N], &A[i * n], n * sizeof *J);
+    memcpy(&J[i * N + n], &B[i * n], n * sizeof *J);
+  }
+  /* elastic gap rows: C = I - Gz diag(Pi'), D = -Gz Pr/h* */
   for (size_t i = 0; i < n; i++) {
     double *Jp = &J[(n + i) * N];
     Jp[i] += 1.0;
     if (!fm->Gz) continue;
     const double *g = &fm->Gz[i * n];
     for (size_t k = 0; k < n; k++) {
-      Jp[k] -= g[k] * w.dpi[k];
-      Jp[n + k] -= g[k] * Pr / hs;
+      Jp[k] -= g[k] * dpi[k];
+      Jp[n + k] -= g[k] * ph->P_ref / ph->hstar;
     }
   }
-  free(dqdot_dg);
-  free(w.h);
-}
-
-/* ---- reduced form ---- */
-
-typedef struct {
-  double *h, *pi, *dpi, *P, *v;
-} work_red;
-
-static int work_red_fill(const film_mesh *fm, const film_phys *ph, double t, const double *g,
-                         const double *gdot, work_red *w) {
-  size_t n = fm->n;
-  double *buf = malloc((5 * n + fm->ne) * sizeof *buf);
-  if (!buf) return -1;
-  w->h = buf;
-  w->pi = buf + n;
-  w->dpi = buf + 2 * n;
-  w->P = buf + 3 * n;
-  double *u = buf + 4 * n; /* h - h_rigid */
-  w->v = buf + 5 * n;
-  double gap = film_gap(ph, t), d2;
-  for (size_t i = 0; i < n; i++) {
-    w->h[i] = ph->hstar * g[i];
-    if (!(w->h[i] > 0)) {
-      free(buf);
-      return 1;
-    }
-    film_pi(ph, w->h[i], &w->pi[i], &w->dpi[i], &d2);
-    u[i] = w->h[i] - gap - fm->s[i] + fm->zd[i];
-  }
-  for (size_t i = 0; i < n; i++) {
-    const double *k = &fm->K[i * n];
-    double q = 0;
-    for (size_t j = 0; j < n; j++) q += k[j] * u[j];
-    w->P[i] = q - w->pi[i];
-  }
-  double rate = film_gap_rate(ph, t);
-  for (size_t e = 0; e < fm->ne; e++) {
-    double v = 0;
-    if (fm->GvK && gdot) {
-      const double *gk = &fm->GvK[e * n];
-      for (size_t j = 0; j < n; j++) v += gk[j] * gdot[j];
-      v = v * ph->hstar - rate * fm->GvK1[e];
-    }
-    w->v[e] = v;
-  }
-  return 0;
-}
-
-static double edge_flux_red(const film_mesh *fm, const film_phys *ph, const work_red *w, size_t e) {
-  size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
-  double hf, h3;
-  edge_h(w->h, L, R, &hf, &h3);
-  return fm->lf[e] * hf * w->v[e] * 0.5 - fm->w[e] * h3 * (w->P[R] - w->P[L]) / (12 * ph->eta);
-}
-
-double film_outflow_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
-                        const double *gdot) {
-  work_red w;
-  if (work_red_fill(fm, ph, t, g, gdot, &w)) return NAN;
-  double Q = 0;
-  for (size_t e = 0; e < fm->ne; e++) {
-    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
-    if (fm->dirichlet[L] == fm->dirichlet[R]) continue;
-    double f = edge_flux_red(fm, ph, &w, e);
-    Q += fm->dirichlet[R] ? f : -f;
-  }
-  free(w.h);
-  return Q;
-}
-
-int film_residual_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
-                      const double *gdot, double *F) {
-  size_t n = fm->n;
-  work_red w;
-  int rc = work_red_fill(fm, ph, t, g, gdot, &w);
-  if (rc) return rc;
-  for (size_t i = 0; i < n; i++) F[i] = fm->dirichlet[i] ? w.P[i] / ph->P_ref : gdot[i];
-  for (size_t e = 0; e < fm->ne; e++) {
-    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
-    double Q = edge_flux_red(fm, ph, &w, e);
-    if (!fm->dirichlet[L]) F[L] += Q / (fm->a[L] * ph->hstar);
-    if (!fm->dirichlet[R]) F[R] -= Q / (fm->a[R] * ph->hstar);
-  }
-  free(w.h);
-  return 0;
-}
-
-void film_jacobian_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
-                       const double *gdot, double shift, double *J) {
-  size_t n = fm->n;
-  memset(J, 0, n * n * sizeof *J);
-  work_red w;
-  if (work_red_fill(fm, ph, t, g, gdot, &w)) return; /* caller checked the domain */
-  double hs = ph->hstar, *dQ = malloc(n * sizeof *dQ);
-  if (!dQ) {
-    free(w.h);
-    return;
-  }
-  for (size_t i = 0; i < n; i++) {
-    double *Ji = &J[i * n];
-    if (fm->dirichlet[i]) { /* P_i / P_ref, P = K u - Pi(h) */
-      const double *k = &fm->K[i * n];
-      for (size_t j = 0; j < n; j++) Ji[j] = k[j] * hs / ph->P_ref;
-      Ji[i] -= w.dpi[i] * hs / ph->P_ref;
-    } else
-      Ji[i] = shift;
-  }
-  for (size_t e = 0; e < fm->ne; e++) {
-    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
-    if (fm->dirichlet[L] && fm->dirichlet[R]) continue;
-    double hf, h3;
-    edge_h(w.h, L, R, &hf, &h3);
-    double c = fm->w[e] / (12 * ph->eta), dP = w.P[R] - w.P[L];
-    /* Q = lf hf v / 2 - c h3 (P_R - P_L); dP_j/dg_k = (K_jk - delta_jk Pi'_j) h* */
-    const double *kL = &fm->K[L * n], *kR = &fm->K[R * n];
-    double a = -c * h3 * hs, b = fm->lf[e] * hf * 0.5 * hs * shift;
-    const double *gk = fm->GvK ? &fm->GvK[e * n] : NULL;
-    for (size_t k = 0; k < n; k++) dQ[k] = a * (kR[k] - kL[k]) + (gk && gdot ? b * gk[k] : 0);
-    dQ[R] += c * h3 * hs * w.dpi[R];
-    dQ[L] -= c * h3 * hs * w.dpi[L];
-    double loc = fm->lf[e] * 0.5 * w.v[e] * 0.5 * hs;
-    dQ[L] += loc - c * 1.5 * w.h[L] * w.h[L] * hs * dP;
-    dQ[R] += loc - c * 1.5 * w.h[R] * w.h[R] * hs * dP;
-    for (int side = 0; side < 2; side++) {
-      size_t row = side ? R : L;
-      if (fm->dirichlet[row]) continue;
-      double sgn = (side ? -1.0 : 1.0) / (fm->a[row] * hs), *Ji = &J[row * n];
-      for (size_t k = 0; k < n; k++) Ji[k] += sgn * dQ[k];
-    }
-  }
-  free(dQ);
-  free(w.h);
-}
-
-void film_expand_red(const film_mesh *fm, const film_phys *ph, double t, const double *g, double *x) {
-  size_t n = fm->n;
-  work_red w;
-  memmove(x, g, n * sizeof *x);
-  if (work_red_fill(fm, ph, t, x, NULL, &w)) {
-    for (size_t i = 0; i < n; i++) x[n + i] = NAN;
-    return;
-  }
-  for (size_t i = 0; i < n; i++) x[n + i] = w.P[i] / ph->P_ref;
-  free(w.h);
+  free(A), free(dpi);
 }
 
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x) {
@@ -476,6 +373,5 @@ void film_mesh_free(film_mesh *fm) {
   free(fm->dirichlet);
   free(fm->K);
   free(fm->GvK);
-  free(fm->GvK1);
   memset(fm, 0, sizeof *fm);
 }

@@ -41,12 +41,12 @@ typedef struct {
   double *s;             /* undeformed gap shape without the approach [m] */
   double *zd;            /* substrate topography (defect) [m] */
   unsigned char *dirichlet; /* 1: P = 0 at this node */
-  /* Reduced form (filmts_reduce; NULL = not reduced): the elastic gap
-   * equation solved for the load, q = K (h - gap - s + zd), K = Gz^-1, so
-   * that h alone is the unknown (n instead of 2n; the dense LU costs 8x less). */
+  /* Schur complement of the Jacobian (filmts_schur; NULL = not set up):
+   * K = Gz^-1 and Gv K, so that the 2n x 2n Newton system is solved with
+   * one n x n LU (8x fewer flops) and the residual stays the full,
+   * conservative one. */
   double *K;             /* n x n [Pa/m] */
   double *GvK;           /* ne x n [-] Gv K */
-  double *GvK1;          /* ne [-] row sums of GvK (the uniform approach) */
 } film_mesh;
 
 typedef enum { GAP_FHS = 0, GAP_LINEAR = 1 } film_gap_mode;
@@ -77,20 +77,14 @@ int film_residual(const film_mesh *fm, const film_phys *ph, double t, const doub
 void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                    const double *xdot, double shift, double *J);
 
-/* Reduced form (fm->K set): unknowns g = h/h* only (n); the load is
- * q = K (h - gap - s + zd), P = q - Pi(h), v_e = GvK (hdot - gap'(t)).
- * Rows: mass as above; dirichlet nodes P/P_ref = 0.  Same return codes. */
-int film_residual_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
-                      const double *gdot, double *F);
-void film_jacobian_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
-                       const double *gdot, double shift, double *J);
-/* Volume flux into dirichlet nodes [m^3/s], reduced form. */
-double film_outflow_red(const film_mesh *fm, const film_phys *ph, double t, const double *g,
-                        const double *gdot);
-/* Full state x = (g, p) (2n) from the reduced unknowns g. */
-void film_expand_red(const film_mesh *fm, const film_phys *ph, double t, const double *g, double *x);
-/* d gap / dt [m/s] */
-double film_gap_rate(const film_phys *ph, double t);
+/* The Jacobian's blocks J = [A B; C D] of the mass rows (n x n each,
+ * row-major): A = d(mass)/dg, B = d(mass)/dp; the elastic rows are
+ * C = I - Gz diag(Pi'), D = -Gz P_ref/h*.  If S is not NULL (fm->K set), also
+ * the Schur complement S = A - B D^-1 C, built in O(n ne) from K and Gv K.
+ * A may be NULL (not built); dpi (n, may be NULL) receives Pi'(h). */
+void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                          const double *xdot, double shift, double *A, double *B, double *S,
+                          double *dpi);
 
 /* Liquid volume sum a_i h_i over non-dirichlet nodes [m^3] (axisymmetric: per radian). */
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x);

@@ -13,10 +13,16 @@ typedef struct {
   const filmts_opts *o;
   filmts_cb cb;
   void *ctx;
-  size_t N;           /* unknowns: n (reduced form) or 2n */
-  double *J;          /* dense Jacobian scratch, row-major */
-  double *x2;         /* full state (g, p) for the callback (reduced form) */
+  size_t N;           /* unknowns: 2n */
+  double *J;          /* dense Jacobian scratch, row-major (no Schur) */
   int stop, cb_err, too_small;
+  /* Schur complement solve (fm->K set): the row-major blocks B and S of
+   * film_jacobian_blocks, seen by PETSc as the column-major matrices B^T and
+   * S^T (Bm, Sm: no copies), the LU factor of S^T, K and Gz */
+  double *B, *S, *dpi;
+  Mat Bm, Sm, Sf, Km, Gzm;
+  Vec w1, w2, dpiv;   /* n-vector scratch, Pi' */
+  int lu_failed;
   double *last;       /* last accepted state */
   double t_last;
   char msg[512];
@@ -39,8 +45,7 @@ static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayRead(Xdot, &xd));
   PetscCall(VecGetArray(F, &f));
-  int dom = c->fm->K ? film_residual_red(c->fm, c->ph, t, x, xd, f)
-                     : film_residual(c->fm, c->ph, t, x, xd, f);
+  int dom = film_residual(c->fm, c->ph, t, x, xd, f);
   PetscCall(VecRestoreArray(F, &f));
   PetscCall(VecRestoreArrayRead(Xdot, &xd));
   PetscCall(VecRestoreArrayRead(X, &x));
@@ -52,38 +57,139 @@ static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void
   PetscFunctionReturn(0);
 }
 
+/* row-major n x n array into a SeqDense (column-major) matrix */
+static PetscErrorCode dense_fill(Mat M, const double *a, size_t n) {
+  PetscScalar *m;
+  PetscFunctionBeginUser;
+  PetscCall(MatDenseGetArray(M, &m));
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) m[j * n + i] = a[i * n + j];
+  PetscCall(MatDenseRestoreArray(M, &m));
+  PetscCall(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal shift, Mat A,
                                 Mat B, void *vctx) {
   ts_ctx *c = vctx;
   const PetscScalar *x, *xd;
-  size_t N = c->N;
+  size_t N = c->N, n = c->fm->n;
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayRead(Xdot, &xd));
-  for (size_t i = 0; i < c->fm->n; i++)
+  for (size_t i = 0; i < n; i++)
     if (!(x[i] > 0)) { /* outside the domain: leave the matrix, SNES will fail the step */
       PetscCall(VecRestoreArrayRead(Xdot, &xd));
       PetscCall(VecRestoreArrayRead(X, &x));
       PetscFunctionReturn(0);
     }
-  if (c->fm->K)
-    film_jacobian_red(c->fm, c->ph, t, x, xd, shift, c->J);
-  else
+  if (c->fm->K) {
+    film_jacobian_blocks(c->fm, c->ph, t, x, xd, shift, NULL, c->B, c->S, c->dpi);
+    PetscCall(VecRestoreArrayRead(Xdot, &xd));
+    PetscCall(VecRestoreArrayRead(X, &x));
+    PetscScalar *m; /* new values in place: get/restore marks the matrices changed */
+    PetscCall(MatDenseGetArray(c->Bm, &m));
+    PetscCall(MatDenseRestoreArray(c->Bm, &m));
+    PetscCall(MatDenseGetArray(c->Sm, &m));
+    PetscCall(MatDenseRestoreArray(c->Sm, &m));
+    PetscScalar *d;
+    PetscCall(VecGetArray(c->dpiv, &d));
+    for (size_t i = 0; i < n; i++) d[i] = c->dpi[i];
+    PetscCall(VecRestoreArray(c->dpiv, &d));
+    MatFactorInfo info;
+    PetscCall(MatFactorInfoInitialize(&info));
+    /* a singular S fails this Newton step (PC apply), as PCLU would */
+    c->lu_failed = MatLUFactorNumeric(c->Sf, c->Sm, &info) != 0;
+  } else {
     film_jacobian(c->fm, c->ph, t, x, xd, shift, c->J);
-  PetscCall(VecRestoreArrayRead(Xdot, &xd));
-  PetscCall(VecRestoreArrayRead(X, &x));
-  /* MATSEQDENSE stores column-major */
-  PetscScalar *a;
-  PetscCall(MatDenseGetArray(B, &a));
-  for (size_t i = 0; i < N; i++)
-    for (size_t j = 0; j < N; j++) a[j * N + i] = c->J[i * N + j];
-  PetscCall(MatDenseRestoreArray(B, &a));
-  PetscCall(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
+    PetscCall(VecRestoreArrayRead(Xdot, &xd));
+    PetscCall(VecRestoreArrayRead(X, &x));
+    PetscCall(dense_fill(B, c->J, N));
+  }
   if (A != B) {
     PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
   }
+  PetscFunctionReturn(0);
+}
+
+/* y = J x with J = [A B; C D], C = I - Gz diag(Pi'), D = -Gz P_ref/h*
+ * (the line search's slope; the Newton step itself comes from pc_schur).
+ * A is not stored: A x1 = S x1 - (h* / P_ref) B (K x1 - Pi' x1). */
+static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
+  ts_ctx *c;
+  const PetscScalar *x;
+  PetscScalar *y;
+  Vec x1, x2, y1, y2;
+  PetscFunctionBeginUser;
+  PetscCall(MatShellGetContext(J, &c));
+  size_t n = c->fm->n;
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArray(Y, &y));
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, (PetscScalar *)x, &x1));
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, (PetscScalar *)x + n, &x2));
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, y, &y1));
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, y + n, &y2));
+  double c0 = c->ph->hstar / c->ph->P_ref;
+  PetscCall(MatMult(c->Km, x1, c->w1));
+  PetscCall(VecPointwiseMult(c->w2, c->dpiv, x1));
+  PetscCall(VecAXPY(c->w1, -1.0, c->w2));                /* (K - diag Pi') x1 */
+  PetscCall(VecAYPX(c->w1, -c0, x2));                    /* x2 - c0 (K - Pi') x1 */
+  PetscCall(MatMultTranspose(c->Bm, c->w1, y1));         /* B (...) */
+  PetscCall(MatMultTransposeAdd(c->Sm, x1, y1, y1));     /* + S x1 */
+  PetscCall(VecPointwiseMult(c->w1, c->dpiv, x1));
+  PetscCall(VecAXPY(c->w1, c->ph->P_ref / c->ph->hstar, x2));
+  PetscCall(MatMult(c->Gzm, c->w1, y2));
+  PetscCall(VecAYPX(y2, -1.0, x1));
+  PetscCall(VecDestroy(&x1));
+  PetscCall(VecDestroy(&x2));
+  PetscCall(VecDestroy(&y1));
+  PetscCall(VecDestroy(&y2));
+  PetscCall(VecRestoreArray(Y, &y));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscFunctionReturn(0);
+}
+
+/* The exact Newton step by the Schur complement: J (y1, y2) = (r1, r2) with
+ * D^-1 = -(h* / P_ref) K:
+ *   S y1 = r1 + (h* / P_ref) B K r2,   y2 = -(h* / P_ref) K (r2 - C y1). */
+static PetscErrorCode pc_schur(PC pc, Vec R, Vec Y) {
+  ts_ctx *c;
+  const PetscScalar *r;
+  PetscScalar *y;
+  Vec r1, r2, y1, y2;
+  PetscFunctionBeginUser;
+  PetscCall(PCShellGetContext(pc, &c));
+  if (c->lu_failed) {
+    PetscCall(PCSetFailedReason(pc, PC_FACTOR_NUMERIC_ZEROPIVOT));
+    PetscCall(VecSet(Y, 0.0));
+    PetscFunctionReturn(0);
+  }
+  size_t n = c->fm->n;
+  double c0 = c->ph->hstar / c->ph->P_ref;
+  PetscCall(VecGetArrayRead(R, &r));
+  PetscCall(VecGetArray(Y, &y));
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, (PetscScalar *)r, &r1));
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, (PetscScalar *)r + n, &r2));
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, y, &y1));
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, y + n, &y2));
+  PetscCall(MatMult(c->Km, r2, c->w1));              /* K r2 */
+  PetscCall(MatMultTranspose(c->Bm, c->w1, c->w2));  /* B K r2 */
+  PetscCall(VecAYPX(c->w2, c0, r1));                 /* r1 + c0 B K r2 */
+  PetscCall(MatSolveTranspose(c->Sf, c->w2, y1));    /* the factor is of S^T */
+  PetscCall(VecPointwiseMult(c->w1, c->dpiv, y1));   /* C y1 = y1 - Gz (Pi' y1) */
+  PetscCall(MatMult(c->Gzm, c->w1, c->w2));
+  PetscCall(VecAXPY(c->w2, -1.0, y1));               /* -C y1 */
+  PetscCall(VecAXPY(c->w2, 1.0, r2));                /* r2 - C y1 */
+  PetscCall(MatMult(c->Km, c->w2, y2));
+  PetscCall(VecScale(y2, -c0));
+  PetscCall(VecDestroy(&r1));
+  PetscCall(VecDestroy(&r2));
+  PetscCall(VecDestroy(&y1));
+  PetscCall(VecDestroy(&y2));
+  PetscCall(VecRestoreArray(Y, &y));
+  PetscCall(VecRestoreArrayRead(R, &r));
   PetscFunctionReturn(0);
 }
 
@@ -152,10 +258,7 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
     dt = t - dt; /* the step just taken */
   }
   PetscCall(VecGetArrayRead(X, &x));
-  if (c->fm->K)
-    film_expand_red(c->fm, c->ph, t, x, c->last);
-  else
-    memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
+  memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
   PetscCall(VecRestoreArrayRead(X, &x));
   c->t_last = t;
   int stop = 0;
@@ -203,23 +306,22 @@ int filmts_init(void) {
   return 0;
 }
 
-int filmts_reduce(film_mesh *fm, char *err, size_t len) {
+int filmts_schur(film_mesh *fm, char *err, size_t len) {
   size_t n = fm->n, ne = fm->ne;
   Mat A = NULL, Id = NULL, Kinv = NULL;
   int rc = -1;
   if (!fm->Gz) {
-    snprintf(err, len, "reduced form: no elastic operator (a rigid film has P as its unknown)");
+    snprintf(err, len, "Schur solve: no elastic operator (a rigid film has no D block)");
     return -1;
   }
   if (filmts_init()) {
     snprintf(err, len, "PETSc initialisation failed");
     return -1;
   }
-  free(fm->K), free(fm->GvK), free(fm->GvK1);
+  free(fm->K), free(fm->GvK);
   fm->K = malloc(n * n * sizeof *fm->K);
   fm->GvK = fm->Gv ? malloc(ne * n * sizeof *fm->GvK) : NULL;
-  fm->GvK1 = fm->Gv ? calloc(ne, sizeof *fm->GvK1) : NULL;
-  if (!fm->K || (fm->Gv && (!fm->GvK || !fm->GvK1))) {
+  if (!fm->K || (fm->Gv && !fm->GvK)) {
     snprintf(err, len, "out of memory (%zu x %zu operator inverse)", n, n);
     goto done;
   }
@@ -229,7 +331,7 @@ int filmts_reduce(film_mesh *fm, char *err, size_t len) {
       MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, NULL, &Id) ||
       MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, NULL, &Kinv) ||
       MatDenseGetArray(A, &a)) {
-    snprintf(err, len, "reduced form: PETSc dense matrices");
+    snprintf(err, len, "Schur solve: PETSc dense matrices");
     goto done;
   }
   for (size_t i = 0; i < n; i++)
@@ -241,7 +343,7 @@ int filmts_reduce(film_mesh *fm, char *err, size_t len) {
   MatAssemblyBegin(Id, MAT_FINAL_ASSEMBLY);
   MatAssemblyEnd(Id, MAT_FINAL_ASSEMBLY);
   if (MatLUFactor(A, NULL, NULL, NULL) || MatMatSolve(A, Id, Kinv)) {
-    snprintf(err, len, "reduced form: the elastic operator Gz (%zu x %zu) is singular", n, n);
+    snprintf(err, len, "Schur solve: the elastic operator Gz (%zu x %zu) is singular", n, n);
     goto done;
   }
   MatDenseGetArray(Kinv, &a);
@@ -257,7 +359,6 @@ int filmts_reduce(film_mesh *fm, char *err, size_t len) {
       const double *kk = &fm->K[k * n];
       for (size_t j = 0; j < n; j++) out[j] += gv[k] * kk[j];
     }
-    for (size_t j = 0; j < n; j++) fm->GvK1[e] += out[j];
   }
   rc = 0;
 done:
@@ -265,8 +366,8 @@ done:
   if (Id) MatDestroy(&Id);
   if (Kinv) MatDestroy(&Kinv);
   if (rc) {
-    free(fm->K), free(fm->GvK), free(fm->GvK1);
-    fm->K = fm->GvK = fm->GvK1 = NULL;
+    free(fm->K), free(fm->GvK);
+    fm->K = fm->GvK = NULL;
   }
   return rc;
 }
@@ -281,17 +382,18 @@ done:
 
 int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, double *x,
                double *t, filmts_cb cb, void *ctx, char *err, size_t len) {
-  size_t n = fm->n, N = fm->K ? n : 2 * n;
+  size_t n = fm->n, N = 2 * n;
   int rc = -1;
   ts_ctx c = {.fm = fm, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
-  c.J = malloc(N * N * sizeof *c.J);
+  c.J = fm->K ? malloc(2 * n * n * sizeof *c.J) : malloc(N * N * sizeof *c.J);
+  c.dpi = malloc(n * sizeof *c.dpi);
   c.last = malloc(2 * n * sizeof *c.last);
   if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
   c.t_last = o->t0;
   TS ts = NULL;
   Vec X = NULL, atol = NULL;
   Mat J = NULL;
-  if (!c.J || !c.last) {
+  if (!c.J || !c.last || !c.dpi) {
     snprintf(err, len, "out of memory (%zu x %zu Jacobian)", N, N);
     goto done;
   }
@@ -304,7 +406,27 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   CHK(VecGetArray(X, &xa));
   memcpy(xa, x, N * sizeof *x);
   CHK(VecRestoreArray(X, &xa));
-  CHK(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, NULL, &J));
+  if (fm->K) { /* Schur complement: n x n blocks, J itself only as a shell for J x */
+    c.B = c.J, c.S = c.J + n * n;
+    for (size_t i = 0; i < 2 * n * n; i++) c.J[i] = 0;
+    PetscInt ni = (PetscInt)n;
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c.B, &c.Bm));
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c.S, &c.Sm));
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c.Km));
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c.Gzm));
+    CHK(dense_fill(c.Km, fm->K, n));
+    CHK(dense_fill(c.Gzm, fm->Gz, n));
+    MatFactorInfo info;
+    CHK(MatFactorInfoInitialize(&info));
+    CHK(MatGetFactor(c.Sm, MATSOLVERPETSC, MAT_FACTOR_LU, &c.Sf));
+    CHK(MatLUFactorSymbolic(c.Sf, c.Sm, NULL, NULL, &info));
+    CHK(VecCreateSeq(PETSC_COMM_SELF, ni, &c.w1));
+    CHK(VecDuplicate(c.w1, &c.w2));
+    CHK(VecDuplicate(c.w1, &c.dpiv));
+    CHK(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, &c, &J));
+    CHK(MatShellSetOperation(J, MATOP_MULT, (void (*)(void))mat_schur_mult));
+  } else
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, NULL, &J));
   CHK(TSCreate(PETSC_COMM_SELF, &ts));
   CHK(TSSetType(ts, o->scheme == FILMTS_BEULER ? TSBEULER : TSBDF));
   if (o->scheme == FILMTS_BDF2) CHK(TSBDFSetOrder(ts, 2));
@@ -344,7 +466,13 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   CHK(KSPSetType(ksp, KSPPREONLY));
   PC pc;
   CHK(KSPGetPC(ksp, &pc));
-  CHK(PCSetType(pc, PCLU));
+  if (fm->K) {
+    CHK(PCSetType(pc, PCSHELL));
+    CHK(PCShellSetContext(pc, &c));
+    CHK(PCShellSetApply(pc, pc_schur));
+    CHK(PCShellSetName(pc, "film Schur complement (n x n dense LU)"));
+  } else
+    CHK(PCSetType(pc, PCLU));
   poststep_ctx = &c;
   CHK(TSSetPostStep(ts, poststep));
   CHK(TSSetFromOptions(ts));
@@ -382,7 +510,14 @@ done:
   if (X) VecDestroy(&X);
   if (atol) VecDestroy(&atol);
   if (J) MatDestroy(&J);
+  Mat *mats[] = {&c.Bm, &c.Sm, &c.Sf, &c.Km, &c.Gzm};
+  for (size_t i = 0; i < sizeof mats / sizeof *mats; i++)
+    if (*mats[i]) MatDestroy(mats[i]);
+  Vec *vecs[] = {&c.w1, &c.w2, &c.dpiv};
+  for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
+    if (*vecs[i]) VecDestroy(vecs[i]);
   free(c.J);
+  free(c.dpi);
   free(c.last);
   return rc;
 }

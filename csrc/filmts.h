@@ -1,7 +1,8 @@
 /* filmts.h -- implicit adaptive time integration of a film (film.h) with
  * PETSc TS (BDF2 or backward Euler, TSAdapt step control), SNES Newton with
  * a backtracking line search, and dense LU (LAPACK through PETSc) for the
- * coupled film + elasticity Jacobian.  A Newton failure or an h <= 0 trial
+ * coupled film + elasticity Jacobian, directly (2n x 2n) or through its
+ * Schur complement on the film rows (n x n, filmts_schur).  A Newton failure or an h <= 0 trial
  * state makes TS retry the step with a smaller dt. */
 #ifndef WETAD_FILMTS_H
 #define WETAD_FILMTS_H
@@ -38,10 +39,11 @@ typedef int (*filmts_cb)(void *ctx, int step, double t, double dt, int newton_it
 int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *opts, double *x,
                double *t, filmts_cb cb, void *ctx, char *err, size_t len);
 
-/* Switch fm to the reduced form (film.h): K = Gz^-1 and Gv K by PETSc's
- * dense LU.  filmts_run then integrates h alone; x stays (g, p) for the
- * caller and the callback.  0, or -1 with the reason in err. */
-int filmts_reduce(film_mesh *fm, char *err, size_t len);
+/* Set up the Schur-complement Newton solve (film.h): K = Gz^-1 and Gv K by
+ * PETSc's dense LU, once per grid.  filmts_run then solves each Newton
+ * system with one n x n LU instead of a 2n x 2n one; the unknowns and the
+ * residual stay the full (g, p) form.  0, or -1 with the reason in err. */
+int filmts_schur(film_mesh *fm, char *err, size_t len);
 
 /* PETSc lifetime (idempotent; finalised at exit). */
 int filmts_init(void);

@@ -14,10 +14,13 @@
  *      the same finite domain, F = 6 pi eta V int_0^Rout r^3 / h^3 dr, within
  *      0.5% (the sphere's tail lowers F by ~2% at h0/R_L = 1e-3: the
  *      paraboloid formula is the h0/R_L -> 0 limit).
+ *  schur        the Schur complement S = A - B D^-1 C of the Newton system
+ *      (film_jacobian_blocks) equals its dense product to 1e-9 per row.
  *  volume       with elasticity (a smooth synthetic compliance) and
  *      disjoining pressure, backward Euler: the liquid volume changes by
  *      the time-integrated outflow through the edge to 1e-8 relative over
- *      the run (the finite-volume scheme is conservative).
+ *      the run (the finite-volume scheme is conservative), with the dense
+ *      and with the Schur Newton solve; their final h agree to 1e-7.
  */
 #include <check.h>
 #include <math.h>
@@ -131,45 +134,44 @@ START_TEST(jacobian) {
 }
 END_TEST
 
-/* The reduced form (h alone, q = Gz^-1 (h - rigid gap)): its Jacobian
- * against finite differences (1e-6), and its residual against the full
- * form's mass rows (relative to their flux part) at the consistent p (film_expand_red), to 1e-9 of the
- * largest row: both forms are the same equations. */
-START_TEST(jacobian_reduced) {
+/* The Schur complement of the Newton system: S from film_jacobian_blocks
+ * (built in O(n ne) from K = Gz^-1 and Gv K) equals A - B D^-1 C formed
+ * densely from the blocks, D^-1 C = -(h* / P_ref)(K - diag Pi'), to 1e-9 of
+ * each row's largest term; and the blocks are the full Jacobian's. */
+START_TEST(schur_complement) {
   film_mesh fm;
   film_phys ph;
   double *x, *xd;
-  size_t n = jac_setup(&fm, &ph, &x, &xd), col = 0;
+  size_t n = jac_setup(&fm, &ph, &x, &xd), N = 2 * n;
   char err[256];
-  ck_assert_msg(filmts_reduce(&fm, err, sizeof err) == 0, "%s", err);
-  double t = 0.2;
-  double worst = fd_worst(&fm, &ph, t, x, xd, n, 37.0, film_residual_red, film_jacobian_red, &col);
-  printf("jacobian_reduced: %zu x %zu, worst column %zu: ||J - Jfd|| / ||J|| = %.2e (tolerance "
-         "1e-6)\n", n, n, col, worst);
-  ck_assert_msg(worst <= 1e-6, "reduced Jacobian column %zu off by %.3e", col, worst);
-  /* same equations: full state from g, and its p-rate from the chain rule by differences */
-  double *x2 = malloc(2 * n * sizeof *x2), *xp = malloc(2 * n * sizeof *xp), *xm = malloc(2 * n * sizeof *xm);
-  double *xd2 = malloc(2 * n * sizeof *xd2), *F2 = malloc(2 * n * sizeof *F2), *Fr = malloc(n * sizeof *Fr);
-  film_expand_red(&fm, &ph, t, x, x2);
-  double e = 1e-7;
-  for (size_t i = 0; i < n; i++) xp[i] = x[i] + e * xd[i], xm[i] = x[i] - e * xd[i];
-  film_expand_red(&fm, &ph, t + e, xp, xp);
-  film_expand_red(&fm, &ph, t - e, xm, xm);
-  for (size_t i = 0; i < 2 * n; i++) xd2[i] = i < n ? xd[i] : (xp[i] - xm[i]) / (2 * e);
-  ck_assert(film_residual(&fm, &ph, t, x2, xd2, F2) == 0);
-  ck_assert(film_residual_red(&fm, &ph, t, x, xd, Fr) == 0);
-  double dmax = 0, fmax_ = 0, gapres = 0;
+  ck_assert_msg(filmts_schur(&fm, err, sizeof err) == 0, "%s", err);
+  double t = 0.2, shift = 37.0, c0 = ph.hstar / ph.P_ref;
+  double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B), *S = malloc(n * n * sizeof *S);
+  double *dpi = malloc(n * sizeof *dpi), *J = malloc(N * N * sizeof *J);
+  film_jacobian_blocks(&fm, &ph, t, x, xd, shift, A, B, S, dpi);
+  film_jacobian(&fm, &ph, t, x, xd, shift, J);
+  double blk = 0, worst = 0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++)
+      blk = fmax(blk, fmax(fabs(J[i * N + j] - A[i * n + j]), fabs(J[i * N + n + j] - B[i * n + j])));
   for (size_t i = 0; i < n; i++) {
-    if (fm.dirichlet[i]) continue;
-    dmax = fmax(dmax, fabs(F2[i] - Fr[i]));
-    fmax_ = fmax(fmax_, fabs(Fr[i] - xd[i])); /* the flux part, without gdot */
-    gapres = fmax(gapres, fabs(F2[n + i]));
+    double big = 0, dev = 0;
+    for (size_t j = 0; j < n; j++) {
+      double sum = A[i * n + j], mag = fabs(sum);
+      for (size_t k = 0; k < n; k++) {
+        double term = c0 * B[i * n + k] * (fm.K[k * n + j] - (k == j ? dpi[k] : 0));
+        sum += term, mag = fmax(mag, fabs(term));
+      }
+      big = fmax(big, mag);
+      dev = fmax(dev, fabs(sum - S[i * n + j]));
+    }
+    worst = fmax(worst, dev / big);
   }
-  printf("jacobian_reduced: mass rows differ by %.2e of the largest flux part %.3g 1/s (tolerance 1e-6), elastic gap "
-         "residual of the expanded state %.2e (tolerance 1e-9)\n", dmax / fmax_, fmax_, gapres);
-  ck_assert_msg(dmax / fmax_ <= 1e-6, "reduced and full residuals differ by %.3e", dmax / fmax_);
-  ck_assert_msg(gapres <= 1e-9, "expanded state misses the elastic gap equation by %.3e", gapres);
-  free(x2), free(xp), free(xm), free(xd2), free(F2), free(Fr), free(x), free(xd);
+  printf("schur: %zu nodes, blocks vs full Jacobian %.2e (exact), S vs A - B D^-1 C %.2e of the "
+         "largest term (tolerance 1e-9)\n", n, blk, worst);
+  ck_assert_msg(blk == 0, "blocks differ from the full Jacobian by %.3e", blk);
+  ck_assert_msg(worst <= 1e-9, "Schur complement off by %.3e", worst);
+  free(A), free(B), free(S), free(dpi), free(J), free(x), free(xd);
   film_mesh_free(&fm);
 }
 END_TEST
@@ -251,8 +253,7 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
     /* backward Euler: xdot = (x - x_prev) / dt, the rate the residual used */
     double h = t - c->t_prev, *xd = malloc(N * sizeof *xd);
     for (size_t i = 0; i < N; i++) xd[i] = (x[i] - c->prev[i]) / h;
-    c->outflow += h * (c->fm->K ? film_outflow_red(c->fm, c->ph, t, x, xd)
-                                : film_outflow(c->fm, c->ph, x, xd));
+    c->outflow += h * film_outflow(c->fm, c->ph, x, xd);
     free(xd);
   }
   memcpy(c->prev, x, N * sizeof *x);
@@ -262,8 +263,9 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
   return 0;
 }
 
-/* both forms: the full one (h, P) and the reduced one (h alone) */
-static void volume_run(int reduced) {
+/* one run with the dense 2n x 2n Newton solve or the Schur complement; the
+ * final state goes to *xout (2n, caller frees) */
+static size_t volume_run(int schur, double **xout) {
   double *r;
   size_t n = graded(2e-6, 1.05, 400e-6, &r);
   double *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
@@ -273,7 +275,7 @@ static void volume_run(int reduced) {
   film_mesh fm;
   ck_assert(film_mesh_axi(&fm, n, r, Gz, Gr, s, zd) == 0);
   char err[1024];
-  if (reduced) ck_assert_msg(filmts_reduce(&fm, err, sizeof err) == 0, "%s", err);
+  if (schur) ck_assert_msg(filmts_schur(&fm, err, sizeof err) == 0, "%s", err);
   film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS,
                   .b0 = 2e-6, .b1 = 0.3e-6, .t_c = 0.3, .P_ref = 1e5};
   film_phys_init(&ph);
@@ -282,32 +284,39 @@ static void volume_run(int reduced) {
   vol_ctx c = {.fm = &fm, .ph = &ph, .prev = malloc(2 * n * sizeof(double))};
   filmts_opts o = {.t0 = 0, .t_end = 1.0, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02,
                    .rtol = 1e-4, .atol_h = 1e-10, .snes_rtol = 1e-12, .snes_atol = 1e-14,
-                   .snes_stol = reduced ? 1e-10 : 0, .scheme = FILMTS_BEULER};
+                   .scheme = FILMTS_BEULER};
   double t;
   ck_assert_msg(filmts_run(&fm, &ph, &o, x, &t, vol_cb, &c, err, sizeof err) == 0, "%s", err);
   double V1 = film_volume(&fm, &ph, x);
   double bal = (c.V0 - V1 - c.outflow) / c.V0;
-  printf("volume (%s form): %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance %.2e of V0 "
-         "(tolerance 1e-8)\n", reduced ? "reduced" : "full", c.steps, c.V0, V1, c.outflow, bal);
+  printf("volume (%s solve): %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance %.2e of V0 "
+         "(tolerance 1e-8)\n", schur ? "Schur" : "dense", c.steps, c.V0, V1, c.outflow, bal);
   ck_assert(V1 < 0.99 * c.V0); /* liquid was squeezed out */
   ck_assert_msg(fabs(bal) <= 1e-8, "volume imbalance %.3e", bal);
-  free(c.prev), free(x), free(s), free(zd), free(Gz), free(Gr), free(r);
+  free(c.prev), free(s), free(zd), free(Gz), free(Gr), free(r);
   film_mesh_free(&fm);
+  *xout = x;
+  return n;
 }
 
-/* The reduced form is not checked here: its Newton stops on the update
- * (snes_stol) at a residual round-off floor, and measured on this synthetic
- * operator the volume then drifts by 3.3e-3 of V0, which is why the full
- * form is the default. */
+/* Both Newton solves conserve volume, and they are the same Newton method:
+ * the final film thickness agrees to 1e-7 relative. */
 START_TEST(volume) {
-  volume_run(0);
+  double *xd, *xs;
+  size_t n = volume_run(0, &xd);
+  ck_assert(volume_run(1, &xs) == n);
+  double dev = 0;
+  for (size_t i = 0; i < n; i++) dev = fmax(dev, fabs(xs[i] / xd[i] - 1));
+  printf("volume: final h of the Schur and the dense solve differ by %.2e relative (tolerance 1e-7)\n", dev);
+  ck_assert_msg(dev <= 1e-7, "Schur and dense runs differ by %.3e", dev);
+  free(xd), free(xs);
 }
 END_TEST
 
 int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
-      {"jacobian_reduced", jacobian_reduced},
+      {"schur", schur_complement},
       {"reynolds", reynolds},
       {"volume", volume}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
