@@ -25,6 +25,9 @@ typedef struct {
   int lu_failed;
   double *last;       /* last accepted state */
   double t_last;
+  double *prev, t_prev; /* the accepted state before last (log predictor) */
+  int nacc;             /* accepted states so far */
+  TS ts;
   char msg[512];
 } ts_ctx;
 
@@ -221,20 +224,34 @@ static PetscErrorCode precheck(SNESLineSearch ls, Vec X, Vec Y, PetscBool *chang
   PetscFunctionReturn(0);
 }
 
-/* The same rule for the predictor: TSBDF extrapolates the last states to the
- * new time, and near a moving contact line the extrapolated h can cross zero
- * (the whole step is then lost as a domain error before Newton starts).
- * Every h of the initial guess is kept at or above newton_keep times its
- * last accepted value; the converged solution does not depend on it. */
+/* Newton's initial guess.  TSBDF extrapolates the last states linearly in
+ * time; at a moving contact line h changes by factors within a step, and
+ * the linear extrapolation can even cross zero (the whole step is then lost
+ * as a domain error before Newton starts).  From the second accepted state
+ * on, h is extrapolated geometrically instead, h_n (h_n / h_n-1)^(dt/dt_n),
+ * and P linearly (measured on tests/dewet_tcs.case: 7.5 instead of 8.7
+ * Newton iterations per step).  Then every h is kept at or above newton_keep
+ * times its last accepted value.  The converged solution does not depend on
+ * the guess. */
 static PetscErrorCode initial_guess(SNES snes, Vec X, void *vctx) {
   ts_ctx *c = vctx;
   PetscScalar *x;
+  size_t n = c->fm->n;
   PetscFunctionBeginUser;
   (void)snes;
   const double keep = c->o->newton_keep;
-  if (!(keep > 0)) PetscFunctionReturn(0);
   PetscCall(VecGetArray(X, &x));
-  for (size_t i = 0; i < c->fm->n; i++) x[i] = fmax(x[i], keep * c->last[i]);
+  if (c->nacc >= 2 && c->t_last > c->t_prev) {
+    PetscReal dt;
+    PetscCall(TSGetTimeStep(c->ts, &dt));
+    double r = dt / (c->t_last - c->t_prev);
+    for (size_t i = 0; i < n; i++) {
+      x[i] = c->last[i] * pow(c->last[i] / c->prev[i], r);
+      x[n + i] = c->last[n + i] + r * (c->last[n + i] - c->prev[n + i]);
+    }
+  }
+  if (keep > 0)
+    for (size_t i = 0; i < n; i++) x[i] = fmax(x[i], keep * c->last[i]);
   PetscCall(VecRestoreArray(X, &x));
   PetscFunctionReturn(0);
 }
@@ -258,7 +275,10 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
     dt = t - dt; /* the step just taken */
   }
   PetscCall(VecGetArrayRead(X, &x));
+  memcpy(c->prev, c->last, 2 * c->fm->n * sizeof *x);
+  c->t_prev = c->t_last;
   memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
+  c->nacc++;
   PetscCall(VecRestoreArrayRead(X, &x));
   c->t_last = t;
   int stop = 0;
@@ -390,10 +410,11 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   c.last = malloc(2 * n * sizeof *c.last);
   if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
   c.t_last = o->t0;
+  c.prev = malloc(2 * n * sizeof *c.prev);
   TS ts = NULL;
   Vec X = NULL, atol = NULL;
   Mat J = NULL;
-  if (!c.J || !c.last || !c.dpi) {
+  if (!c.J || !c.last || !c.prev || !c.dpi) {
     snprintf(err, len, "out of memory (%zu x %zu Jacobian)", N, N);
     goto done;
   }
@@ -428,6 +449,7 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   } else
     CHK(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, NULL, &J));
   CHK(TSCreate(PETSC_COMM_SELF, &ts));
+  c.ts = ts;
   CHK(TSSetType(ts, o->scheme == FILMTS_BEULER ? TSBEULER : TSBDF));
   if (o->scheme == FILMTS_BDF2) CHK(TSBDFSetOrder(ts, 2));
   CHK(TSSetIFunction(ts, NULL, ifunction, &c));
@@ -519,5 +541,6 @@ done:
   free(c.J);
   free(c.dpi);
   free(c.last);
+  free(c.prev);
   return rc;
 }
