@@ -23,7 +23,7 @@ SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 CHECK_LIBS = $(shell pkg-config --libs check)
 
 LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
-             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c)
+             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c electro.c)
 HDR := $(wildcard csrc/*.h)
 LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
 LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
@@ -80,7 +80,7 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 	$(PY) scripts/fields_xdmf.py results/fig2_9
 
 # ---- tests
-TESTS := test_case test_analytic test_film test_elastic test_dewet
+TESTS := test_case test_analytic test_film test_elastic test_electro test_dewet
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
 $(BUILD)/tests/%: tests/%.c tests/check_main.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san

@@ -101,3 +101,29 @@ double eq3_15_dt_printed(double mu, double Y, double S, double a_d) {
 double eq3_16_S(double Y, double h_d, double a_d) { return M_PI * Y * h_d * h_d / (6 * a_d); }
 
 double eq4_6_delta(double c, double d_p, double Y) { return c * d_p * d_p / Y; }
+
+/* ---- electrostatics ---- */
+double es_plate_force(double eps, double A, double V, double d) { return eps * A * V * V / (2 * d * d); }
+
+/* sums S1 = sum 1/sinh(n a), S2 = sum n cosh(n a)/sinh^2(n a), to round-off */
+static void sphere_sums(double al, double *S1, double *S2) {
+  *S1 = *S2 = 0;
+  for (int n = 1; n < 10000000; n++) {
+    double sh = sinh(n * al), t1 = 1 / sh, t2 = n * cosh(n * al) / (sh * sh);
+    *S1 += t1, *S2 += t2;
+    if (t1 < 1e-17 * *S1 && t2 < 1e-17 * *S2) break;
+  }
+}
+
+double es_sphere_plane_capacitance(double eps, double a, double d) {
+  double al = acosh(d / a), S1, S2;
+  sphere_sums(al, &S1, &S2);
+  return 4 * M_PI * eps * a * sinh(al) * S1;
+}
+
+double es_sphere_plane_force(double eps, double a, double d, double V) {
+  double al = acosh(d / a), S1, S2;
+  sphere_sums(al, &S1, &S2);
+  double dC_dal = 4 * M_PI * eps * a * (cosh(al) * S1 - sinh(al) * S2);
+  return 0.5 * V * V * dC_dal / (a * sinh(al));
+}

@@ -68,4 +68,16 @@ double eq3_16_S(double Y, double h_d, double a_d);
 /* Eq. 4.6 (scaling, prefactor c): delta ~ c d_p^2 / Y (per unit pressure scale) */
 double eq4_6_delta(double c, double d_p, double Y);
 
+/* ---- electrostatics (thesis ch. 5 test problems) ---- */
+/* Parallel plates of area A at distance d, potential difference V:
+ * F = eps A V^2 / (2 d^2) [N] (attractive). */
+double es_plate_force(double eps, double A, double V, double d);
+/* Conducting sphere of radius a, centre at height d > a above a grounded
+ * plane, by images (Smythe): cosh(alpha) = d / a,
+ *   C = 4 pi eps a sinh(alpha) sum_{n>=1} 1 / sinh(n alpha)      [F]
+ * and the force on the sphere at potential V, F_z = (V^2 / 2) dC/dd < 0
+ * (towards the plane) [N]. */
+double es_sphere_plane_capacitance(double eps, double a, double d);
+double es_sphere_plane_force(double eps, double a, double d, double V);
+
 #endif

@@ -44,9 +44,8 @@ static int cmp_idx(const void *a, const void *b) {
   return (xa > xb) - (xa < xb);
 }
 
-int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len) {
+int mesh_open(const char *msh, char *err, size_t len) {
   int ierr = 0;
-  memset(out, 0, sizeof *out);
   if (!gmsh_ready) {
     char *argv[] = {"wetad", NULL};
     gmshInitialize(1, argv, 0, &ierr);
@@ -63,6 +62,13 @@ int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *e
     snprintf(err, len, "%s: gmsh cannot read the mesh", msh);
     return -1;
   }
+  return 0;
+}
+
+int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len) {
+  int ierr = 0;
+  memset(out, 0, sizeof *out);
+  if (mesh_open(msh, err, len)) return -1;
   size_t *tags = NULL, nt = 0, nc = 0;
   double *coord = NULL;
   gmshModelMeshGetNodesForPhysicalGroup(dim, tag, &tags, &nt, &coord, &nc, &ierr);

@@ -18,6 +18,10 @@ typedef struct {
  * (plus extra "-setnumber" pairs in extra, may be NULL).  Log in MSH.log. */
 int mesh_generate(const case_t *c, const char *geo, const char *msh, char *err, size_t len);
 
+/* Load msh into the gmsh API's model (initialising the API once); the
+ * gmsh C API then answers about it.  0, or -1 with the reason in err. */
+int mesh_open(const char *msh, char *err, size_t len);
+
 /* Nodes of physical group (dim, tag), sorted by increasing x[0] (the radius
  * r in axisymmetric meshes). */
 int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len);

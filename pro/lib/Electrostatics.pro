@@ -1,0 +1,171 @@
+// Electrostatics.pro -- template: the electric potential V of thesis ch. 5
+// in 3-D or axisymmetric (r, z) (Flag_Axi = 1: Jacobian VolAxi, integrals
+// per radian).
+//
+//   model 0  electrostatics, Eq. 5.1 (rho = 0):  div(eps0 epsr grad V) = 0
+//   model 1  steady conduction, Eq. 5.3:         div(sigma grad V) = 0,
+//            plus the surface conductivity of Eq. 5.4 on Sur_S_Ele
+//            (int sigma_s grad_t V . grad_t V' over the surface)
+//   model 2  model 1 with a field-dependent conductivity sigma[{d v}]
+//            (thesis Eq. 5.5): Picard iterations in increment form
+//            (GenerateJac/SolveJac: a plain Generate/Solve IterativeLoop
+//            stops after one iteration), relaxation Relax_NL, until the
+//            relative increment is below Tol_NL.
+//
+// E = -grad V, D = eps0 epsr E in every model (the Maxwell stress of
+// Eq. 5.6 uses D and E of the potential that was solved for).
+//
+// The template binds no mesh tags.  The including file defines the groups
+//   Vol_Ele (every volume), Sur_V0_Ele, Sur_Vp_Ele, Sur_Vn_Ele (Dirichlet
+//   surfaces at V = 0, +V_p and -V_n),
+//   Sur_S_Ele (surface-conducting surfaces; may be empty),
+//   Vol_Skin_Ele (elements whose fields the C layer reads: those touching
+//   the body whose force it computes, e.g. ElementsOf[Air, OnOneSideOf Lens]),
+// and the functions epsr[], sigma[] (model 1), sigma_E[] (model 2: a
+// function of the field vector, called as sigma_E[{d v}]), sigma_s[].
+//
+// Resolution Electrostatics_V: solves, then writes to ResDir
+//   E_skin.txt   Format ElementTable of E on Vol_Skin_Ele
+//   energy.txt   W = 1/2 int D . E over Vol_Ele [J] (per radian if axisymmetric)
+//   nl.txt       model 2: the iteration count and the last relative increment
+
+DefineConstant[
+  Flag_Axi = {0, Choices{0 = "3-D", 1 = "axisymmetric"}, Name "Input/FE/0Geometry"},
+  FE_Order = {1, Choices{1 = "P1", 2 = "P2"}, Name "Input/FE/1Element order"},
+  Model_Ele = {0, Choices{0 = "electrostatic", 1 = "conduction", 2 = "field-dependent conduction"},
+               Name "Input/FE/2Model"},
+  Tol_NL = {1e-6, Name "Input/FE/3Nonlinear tolerance"},
+  Relax_NL = {0.5, Name "Input/FE/4Nonlinear relaxation"},
+  Max_NL = {100, Name "Input/FE/5Nonlinear iterations"},
+  ResDir = {"", Name "Input/FE/6Output directory", Visible 0},
+  V_p = {1000., Name "Input/Electrodes/1Positive electrode potential [V]"},
+  V_n = {1000., Name "Input/Electrodes/2Negative electrode potential is -V_n [V]"}
+];
+
+Group {
+  DefineGroup[ Vol_Ele, Sur_V0_Ele, Sur_Vp_Ele, Sur_Vn_Ele, Sur_S_Ele, Vol_Skin_Ele ];
+  Dom_Ele = Region[ {Vol_Ele, Sur_S_Ele} ];
+}
+
+Function {
+  DefineFunction[ epsr, sigma, sigma_E, sigma_s ];
+  eps0 = 8.8541878128e-12;
+}
+
+Constraint {
+  { Name Potential_Ele;
+    Case { { Region Sur_V0_Ele; Value 0.; } { Region Sur_Vp_Ele; Value V_p; } { Region Sur_Vn_Ele; Value -V_n; } } }
+  // the P2 edge functions (BF_Node_2E) are hierarchical: their coefficients
+  // are the deviation from the linear interpolant, 0 for constant potentials
+  { Name Potential_Ele_2E;
+    Case { { Region Sur_V0_Ele; Value 0.; } { Region Sur_Vp_Ele; Value 0.; } { Region Sur_Vn_Ele; Value 0.; } } }
+}
+
+Jacobian {
+  { Name Vol_Ele_J;
+    Case {
+      If(Flag_Axi)
+        { Region All; Jacobian VolAxi; }
+      Else
+        { Region All; Jacobian Vol; }
+      EndIf
+    } }
+  { Name Sur_Ele_J;
+    Case {
+      If(Flag_Axi)
+        { Region All; Jacobian SurAxi; }
+      Else
+        { Region All; Jacobian Sur; }
+      EndIf
+    } }
+}
+
+Integration {
+  { Name Int_Ele;
+    Case { { Type Gauss;
+      Case {
+        { GeoElement Point; NumberOfPoints 1; }
+        { GeoElement Line; NumberOfPoints 3; }
+        { GeoElement Triangle; NumberOfPoints 6; }
+        { GeoElement Quadrangle; NumberOfPoints 9; }
+        { GeoElement Tetrahedron; NumberOfPoints 4; }
+        { GeoElement Prism; NumberOfPoints 9; }
+      } } }
+  }
+}
+
+FunctionSpace {
+  { Name H_v_Ele; Type Form0;
+    BasisFunction {
+      { Name sn; NameOfCoef vn; Function BF_Node; Support Dom_Ele; Entity NodesOf[ All ]; }
+      If(FE_Order == 2)
+        { Name sn2; NameOfCoef vn2; Function BF_Node_2E; Support Dom_Ele; Entity EdgesOf[ All ]; }
+      EndIf
+    }
+    Constraint {
+      { NameOfCoef vn; EntityType NodesOf; NameOfConstraint Potential_Ele; }
+      If(FE_Order == 2)
+        { NameOfCoef vn2; EntityType EdgesOf; NameOfConstraint Potential_Ele_2E; }
+      EndIf
+    }
+  }
+}
+
+Formulation {
+  { Name Potential_Ele; Type FemEquation;
+    Quantity { { Name v; Type Local; NameOfSpace H_v_Ele; } }
+    Equation {
+      If(Model_Ele == 0)
+        Integral { [ eps0 * epsr[] * Dof{d v}, {d v} ]; In Vol_Ele; Jacobian Vol_Ele_J; Integration Int_Ele; }
+      ElseIf(Model_Ele == 1)
+        Integral { [ sigma[] * Dof{d v}, {d v} ]; In Vol_Ele; Jacobian Vol_Ele_J; Integration Int_Ele; }
+        Integral { [ sigma_s[] * Dof{d v}, {d v} ]; In Sur_S_Ele; Jacobian Sur_Ele_J; Integration Int_Ele; }
+      Else
+        Integral { [ sigma_E[{d v}] * Dof{d v}, {d v} ]; In Vol_Ele; Jacobian Vol_Ele_J; Integration Int_Ele; }
+        Integral { [ sigma_s[] * Dof{d v}, {d v} ]; In Sur_S_Ele; Jacobian Sur_Ele_J; Integration Int_Ele; }
+      EndIf
+    }
+  }
+}
+
+Resolution {
+  { Name Electrostatics_V;
+    System { { Name A; NameOfFormulation Potential_Ele; } }
+    Operation {
+      If(Model_Ele < 2)
+        Generate[ A ]; Solve[ A ];
+      Else
+        // sigma from the zero-field start, then Picard on the increment
+        InitSolution[ A ];
+        Generate[ A ]; Solve[ A ];
+        IterativeLoop[ Max_NL, Tol_NL, Relax_NL ] {
+          GenerateJac[ A ]; SolveJac[ A ];
+        }
+        Print[ {$Iteration, $Residual}, Format "%g %.6e", File StrCat[ ResDir, "nl.txt" ] ];
+      EndIf
+      SaveSolution[ A ];
+      PostOperation[ Ele_Out ];
+    }
+  }
+}
+
+PostProcessing {
+  { Name Ele_Post; NameOfFormulation Potential_Ele;
+    Quantity {
+      { Name v; Value { Term { [ {v} ]; In Vol_Ele; Jacobian Vol_Ele_J; } } }
+      { Name e; Value { Term { [ -{d v} ]; In Vol_Ele; Jacobian Vol_Ele_J; } } }
+      { Name energy;
+        Value { Integral { [ 0.5 * eps0 * epsr[] * SquNorm[ {d v} ] ]; In Vol_Ele;
+                           Jacobian Vol_Ele_J; Integration Int_Ele; } } }
+    }
+  }
+}
+
+PostOperation {
+  { Name Ele_Out; NameOfPostProcessing Ele_Post;
+    Operation {
+      Print[ e, OnElementsOf Vol_Skin_Ele, Format ElementTable, File StrCat[ ResDir, "E_skin.txt" ] ];
+      Print[ energy[ Vol_Ele ], OnGlobal, Format Table, File StrCat[ ResDir, "energy.txt" ] ];
+    }
+  }
+}

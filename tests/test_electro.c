@@ -1,0 +1,99 @@
+/* test_electro.c -- the electrostatics template pro/lib/Electrostatics.pro
+ * and the Maxwell-stress force of csrc/electro.c (thesis Eqs 5.1, 5.6-5.8)
+ * against analytic solutions.
+ *
+ *  plate    parallel-plate capacitor (tests/getdp/plate.geo: 1 x 1 mm,
+ *      d = 100 um, eps_r = 3, V = 100 V, 3-D, P1): the Maxwell-stress force
+ *      on the top electrode equals eps0 eps_r A V^2 / (2 d^2) within 0.5%,
+ *      and the field energy equals C V^2 / 2 within 0.5%.
+ *  sphere   conducting sphere (a = 1 mm) at V = 1 kV above a grounded plane
+ *      (tests/getdp/sphere_axi.geo, axisymmetric, P2), gaps s = a/2 and
+ *      a/5: the Maxwell-stress force equals the image-series force
+ *      (V^2/2) dC/dd (csrc/analytic.c) within 2%, and the field energy
+ *      equals C V^2 / 2 within 1% (a check of the solve itself).
+ */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "analytic.h"
+#include "check_main.h"
+#include "electro.h"
+#include "proc.h"
+
+#define EPS0 8.8541878128e-12
+
+static const char *out_dir(void) {
+  const char *o = getenv("WETAD_TEST_OUT");
+  return (o && *o) ? o : "build/test-out";
+}
+
+/* mesh GEO, solve PRO in OUT/NAME; force on the body (tag 12) and energy */
+static void run(const char *name, const char *geo, const char *pro, int dim, const electro_param *gp,
+                size_t ngp, const electro_param *sp, size_t nsp, double epsr, double F[3], double *W) {
+  char dir[1024], msh[1100], g[1100], p[1100], err[4096];
+  snprintf(dir, sizeof dir, "%s/%s", out_dir(), name);
+  ck_assert(util_mkdirs(dir) == 0);
+  char *abs = realpath(dir, NULL);
+  ck_assert(abs);
+  snprintf(msh, sizeof msh, "%s/mesh.msh", abs);
+  snprintf(g, sizeof g, "%s/tests/getdp/%s", util_root(), geo);
+  snprintf(p, sizeof p, "%s/tests/getdp/%s", util_root(), pro);
+  ck_assert_msg(electro_mesh(g, dim, msh, gp, ngp, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(electro_solve(p, msh, abs, sp, nsp, err, sizeof err) == 0, "%s", err);
+  char tab[1200];
+  snprintf(tab, sizeof tab, "%s/E_skin.txt", abs);
+  int body = 12;
+  electro_force_in in = {.msh = msh, .body_tags = &body, .n_body_tags = 1, .e_table = tab,
+                         .epsr = epsr, .axi = dim == 2};
+  size_t nskin;
+  ck_assert_msg(electro_force(&in, F, &nskin, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(electro_energy(abs, W, err, sizeof err) == 0, "%s", err);
+  if (dim == 2) *W *= 2 * M_PI; /* getdp's axisymmetric integrals are per radian */
+  free(abs);
+}
+
+START_TEST(plate) {
+  const double L = 1e-3, d = 100e-6, epsr = 3, V = 100;
+  electro_param sp[] = {{"epsr_d", epsr}, {"V_p", V}};
+  double F[3], W;
+  run("electro_plate", "plate.geo", "plate.pro", 3, NULL, 0, sp, 2, epsr, F, &W);
+  double Fx = -es_plate_force(EPS0 * epsr, L * L, V, d); /* the top plate is pulled down */
+  double Wx = 0.5 * EPS0 * epsr * L * L / d * V * V;
+  printf("plate: F_z = %.6e N, eps A V^2/(2 d^2) = %.6e N (%+.2e, tolerance 0.5%%); "
+         "W = %.6e J vs C V^2/2 = %.6e J (%+.2e, tolerance 0.5%%)\n",
+         F[2], Fx, F[2] / Fx - 1, W, Wx, W / Wx - 1);
+  ck_assert(fabs(F[2] / Fx - 1) <= 0.005);
+  ck_assert(fabs(W / Wx - 1) <= 0.005);
+}
+END_TEST
+
+START_TEST(sphere) {
+  const double a = 1e-3, V = 1e3;
+  const double gaps[2] = {0.5, 0.2}; /* s / a */
+  for (int k = 0; k < 2; k++) {
+    char name[64];
+    snprintf(name, sizeof name, "electro_sphere_%d", k);
+    /* geometry in mm: gap mesh size 1/100 of the gap */
+    electro_param gp[] = {{"a", 1}, {"s", gaps[k]}, {"lc_gap", gaps[k] / 100}};
+    electro_param sp[] = {{"Flag_Axi", 1}, {"FE_Order", 2}, {"V_p", V}};
+    double F[3], W;
+    run(name, "sphere_axi.geo", "sphere_axi.pro", 2, gp, 3, sp, 3, 1.0, F, &W);
+    double dctr = a * (1 + gaps[k]);
+    double Fx = es_sphere_plane_force(EPS0, a, dctr, V);
+    double Wx = 0.5 * es_sphere_plane_capacitance(EPS0, a, dctr) * V * V;
+    printf("sphere s/a = %.1f: F_z = %.6e N, images (V^2/2) dC/dd = %.6e N (%+.2e, tolerance 2%%); "
+           "W = %.6e J vs C V^2/2 = %.6e J (%+.2e, tolerance 1%%)\n",
+           gaps[k], F[2], Fx, F[2] / Fx - 1, W, Wx, W / Wx - 1);
+    ck_assert(Fx < 0);
+    ck_assert(fabs(F[2] / Fx - 1) <= 0.02);
+    ck_assert(fabs(W / Wx - 1) <= 0.01);
+  }
+}
+END_TEST
+
+int main(void) {
+  const named_test tests[] = {{"plate", plate}, {"sphere", sphere}};
+  return check_main("electro", 600, tests, sizeof tests / sizeof tests[0]);
+}
