@@ -23,7 +23,7 @@ SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 CHECK_LIBS = $(shell pkg-config --libs check)
 
 LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
-             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c electro.c)
+             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c electro.c electro_model.c)
 HDR := $(wildcard csrc/*.h)
 LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
 LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
@@ -31,9 +31,10 @@ WETAD := $(BUILD)/wetad
 PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 
 # case -> thesis figure (make help)
-CASES := hertz fig2_9
+CASES := hertz fig2_9 table5_1
 hertz_WHAT := elastic surface operator of the hemisphere vs Hertz (thesis 2.2.3, 2.2.7; Hertz ref. 73)
 fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, Fig 2.10)
+table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 PY := /usr/bin/python3
 
 .PHONY: all deps build test bench help clean $(CASES)
@@ -68,7 +69,7 @@ $(BUILD)/wetad-san: csrc/wetad.c $(BUILD)/libwetad-san.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $< $(BUILD)/libwetad-san.a $(LDLIBS) -o $@
 
 # ---- cases: results/<case>/summary.json from cases/<case>.case
-results/%/summary.json: cases/%.case $(WETAD) geo/hemisphere_axi.geo $(PRO_SRC)
+results/%/summary.json: cases/%.case $(WETAD) $(wildcard geo/*.geo) $(PRO_SRC)
 	$(WETAD) run $<
 
 $(CASES): %: results/%/summary.json

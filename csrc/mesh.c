@@ -8,12 +8,12 @@
 
 #include "proc.h"
 
-int mesh_generate(const case_t *c, const char *geo, const char *msh, char *err, size_t len) {
+int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *err, size_t len) {
   proc_argv a = {0};
   int rc = -1;
   char log[4096];
   snprintf(log, sizeof log, "%s.log", msh);
-  if (proc_argv_add(&a, "gmsh") || proc_argv_add(&a, geo) || proc_argv_add(&a, "-2") ||
+  if (proc_argv_add(&a, "gmsh") || proc_argv_add(&a, geo) || proc_argv_addf(&a, "-%d", dim) ||
       proc_argv_add(&a, "-format") || proc_argv_add(&a, "msh22") || proc_argv_add(&a, "-o") ||
       proc_argv_add(&a, msh)) {
     snprintf(err, len, "out of memory");

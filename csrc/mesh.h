@@ -14,9 +14,9 @@ typedef struct {
   double *x;      /* 3 n coordinates [m] */
 } mesh_nodes;
 
-/* gmsh GEO -2 -format msh22 -o MSH with every CASE_TO_GMSH key of the case
- * (plus extra "-setnumber" pairs in extra, may be NULL).  Log in MSH.log. */
-int mesh_generate(const case_t *c, const char *geo, const char *msh, char *err, size_t len);
+/* gmsh GEO -DIM -format msh22 -o MSH with every CASE_TO_GMSH key of the
+ * case.  Log in MSH.log. */
+int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *err, size_t len);
 
 /* Load msh into the gmsh API's model (initialising the API once); the
  * gmsh C API then answers about it.  0, or -1 with the reason in err. */

@@ -9,4 +9,8 @@
  * writes DIR/hertz.h5 and DIR/summary.json. */
 int model_hertz_run(const case_t *c, const elastic_paths *p, char *err, size_t len);
 
+/* electroadhesion: the lens above interdigitated electrodes (thesis ch. 5);
+ * writes DIR/electro.h5 and DIR/summary.json. */
+int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t len);
+
 #endif

@@ -100,6 +100,8 @@ static const struct { const char *file; int line; const char *msg; } bad[] = {
     {"h_star_zero", 12, "[disjoining] h_star: nonphysical value"},
     {"n_not_integer", 13, "[disjoining] n: must be an integer"},
     {"long_line", 3, "line longer than"},
+    {"electro_n_odd", 4, "[electrodes] n_el: nonphysical value: the quarter domain holds n/2"},
+    {"electro_a_ge_b", 4, "[electrodes] a_el: a_el = 0.0002 must be smaller than b_el"},
 };
 
 START_TEST(bad_in_process) {

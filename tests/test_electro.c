@@ -11,15 +11,30 @@
  *      a/5: the Maxwell-stress force equals the image-series force
  *      (V^2/2) dC/dd (csrc/analytic.c) within 2%, and the field energy
  *      equals C V^2 / 2 within 1% (a check of the solve itself).
+ *  routes   the Table 5.1 geometry (geo/electrode.geo, pro/electroadhesion.pro,
+ *      tests/electro_routes.case: a coarse mesh with P2), electrostatic,
+ *      2 kV: the Maxwell-stress force on the lens and the independent energy
+ *      route dW/d(delta) (two solves on meshes whose gap layer is stretched)
+ *      agree within 2%.
+ *  picard   the same mesh, P1, field-dependent air conductivity (Eq. 5.5,
+ *      E_c = 3 MV/m, s_L = 1 um/V, V0 = 2 kV; tests/electro_picard*.case):
+ *      the Picard iteration meets its tolerance (1e-4) before its iteration
+ *      limit, and the force changes by less than 1% when the tolerance is
+ *      tightened tenfold.
  */
 #include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
+#include <jansson.h>
+
 #include "analytic.h"
+#include "case.h"
 #include "check_main.h"
+#include "elastic.h"
 #include "electro.h"
+#include "models.h"
 #include "proc.h"
 
 #define EPS0 8.8541878128e-12
@@ -41,7 +56,7 @@ static void run(const char *name, const char *geo, const char *pro, int dim, con
   snprintf(g, sizeof g, "%s/tests/getdp/%s", util_root(), geo);
   snprintf(p, sizeof p, "%s/tests/getdp/%s", util_root(), pro);
   ck_assert_msg(electro_mesh(g, dim, msh, gp, ngp, err, sizeof err) == 0, "%s", err);
-  ck_assert_msg(electro_solve(p, msh, abs, sp, nsp, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(electro_solve(p, msh, abs, sp, nsp, NULL, 0, err, sizeof err) == 0, "%s", err);
   char tab[1200];
   snprintf(tab, sizeof tab, "%s/E_skin.txt", abs);
   int body = 12;
@@ -93,7 +108,63 @@ START_TEST(sphere) {
 }
 END_TEST
 
+/* run a case through the model (mesh cached in OUT/cache), its summary */
+static json_t *run_case(const char *name) {
+  char path[1200], out[1024], err[4096];
+  snprintf(path, sizeof path, "%s/tests/%s.case", util_root(), name);
+  snprintf(out, sizeof out, "%s/%s", out_dir(), name);
+  char cache[1100];
+  snprintf(cache, sizeof cache, "%s/cache", out_dir());
+  setenv("WETAD_CACHE", cache, 1);
+  case_t *c = case_load(path, err, sizeof err);
+  ck_assert_msg(c, "%s", err);
+  elastic_paths p;
+  elastic_paths_init(&p, c, out);
+  ck_assert_msg(model_electro_run(c, &p, err, sizeof err) == 0, "%s", err);
+  case_free(c);
+  snprintf(path, sizeof path, "%s/summary.json", out);
+  json_error_t je;
+  json_t *js = json_load_file(path, 0, &je);
+  ck_assert_msg(js, "%s: %s", path, je.text);
+  return js;
+}
+
+static double jnum(json_t *js, const char *key) {
+  json_t *v = json_object_get(js, key);
+  ck_assert_msg(v && json_is_number(v), "summary has no number '%s'", key);
+  return json_number_value(v);
+}
+
+START_TEST(routes) {
+  json_t *js = run_case("electro_routes");
+  double F = jnum(js, "F_es_N"), Fe = jnum(js, "F_energy_N");
+  printf("routes: Table 5.1 geometry (coarse mesh, P2), 2 kV: Maxwell stress %.6e N, energy route "
+         "dW/d(delta) %.6e N (%+.2f%%, tolerance 2%%)\n", F, Fe, 100 * (F / Fe - 1));
+  ck_assert(F < 0 && Fe < 0); /* attraction */
+  ck_assert(fabs(F / Fe - 1) <= 0.02);
+  json_decref(js);
+}
+END_TEST
+
+START_TEST(picard) {
+  json_t *js[2] = {run_case("electro_picard"), run_case("electro_picard_tight")};
+  const double tol[2] = {1e-4, 1e-5};
+  double F[2];
+  for (int k = 0; k < 2; k++) {
+    F[k] = jnum(js[k], "F_es_N");
+    double its = jnum(js[k], "picard_iterations"), inc = jnum(js[k], "picard_last_increment");
+    printf("picard tol %.0e: converged in %.0f iterations, last relative increment %.3e, F_es = "
+           "%.6e N (whole lens)\n", tol[k], its, inc, F[k]);
+    ck_assert(inc < tol[k] && its < 100); /* the model fails the run if getdp did not converge */
+    json_decref(js[k]);
+  }
+  printf("picard: tightening the tolerance tenfold changes F_es by %+.3e (tolerance 1%%)\n",
+         F[1] / F[0] - 1);
+  ck_assert(fabs(F[1] / F[0] - 1) < 0.01);
+}
+END_TEST
+
 int main(void) {
-  const named_test tests[] = {{"plate", plate}, {"sphere", sphere}};
+  const named_test tests[] = {{"plate", plate}, {"sphere", sphere}, {"routes", routes}, {"picard", picard}};
   return check_main("electro", 600, tests, sizeof tests / sizeof tests[0]);
 }

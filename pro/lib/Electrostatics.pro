@@ -27,7 +27,8 @@
 // Resolution Electrostatics_V: solves, then writes to ResDir
 //   E_skin.txt   Format ElementTable of E on Vol_Skin_Ele
 //   energy.txt   W = 1/2 int D . E over Vol_Ele [J] (per radian if axisymmetric)
-//   nl.txt       model 2: the iteration count and the last relative increment
+// (model 2: getdp's log reports "IterativeLoop converged (N iterations,
+// residual R)", read by csrc/electro.c)
 
 DefineConstant[
   Flag_Axi = {0, Choices{0 = "3-D", 1 = "axisymmetric"}, Name "Input/FE/0Geometry"},
@@ -141,7 +142,6 @@ Resolution {
         IterativeLoop[ Max_NL, Tol_NL, Relax_NL ] {
           GenerateJac[ A ]; SolveJac[ A ];
         }
-        Print[ {$Iteration, $Residual}, Format "%g %.6e", File StrCat[ ResDir, "nl.txt" ] ];
       EndIf
       SaveSolution[ A ];
       PostOperation[ Ele_Out ];
