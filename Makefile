@@ -32,12 +32,14 @@ PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 
 # case -> thesis figure (make help)
 CASES := hertz fig2_9 table5_1
+SWEEPS := fig5_6
+fig5_6_WHAT := F_es vs V0: electrostatic, constant and field-dependent air conductivity (thesis Fig 5.6)
 hertz_WHAT := elastic surface operator of the hemisphere vs Hertz (thesis 2.2.3, 2.2.7; Hertz ref. 73)
 fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, Fig 2.10)
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 PY := /usr/bin/python3
 
-.PHONY: all deps build test bench help clean $(CASES)
+.PHONY: all deps build test bench help clean $(CASES) $(SWEEPS)
 .DELETE_ON_ERROR:
 
 all: deps build $(DEFAULT_CASE)
@@ -80,6 +82,22 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 	$(PY) scripts/plot_dewetting.py results/fig2_9 $@
 	$(PY) scripts/fields_xdmf.py results/fig2_9
 
+# electroadhesion sweeps (scripts/sweep.py): one case per point, run in
+# parallel under make -j; the first case meshes (the mesh is cached), the
+# others wait for it
+FIG5_6_CASES := $(shell $(PY) scripts/sweep.py list fig5_6 2>/dev/null)
+results/fig5_6/cases/%.case: cases/fig5_base.case scripts/sweep.py
+	@$(PY) scripts/sweep.py case fig5_6 $*
+results/fig5_6/es_1kV/summary.json: results/fig5_6/cases/es_1kV.case $(WETAD) geo/electrode.geo $(PRO_SRC)
+	@echo "fig5_6: es_1kV"
+	@$(WETAD) run $< -o $(@D)
+results/fig5_6/%/summary.json: results/fig5_6/cases/%.case $(WETAD) geo/electrode.geo $(PRO_SRC) | results/fig5_6/es_1kV/summary.json
+	@echo "fig5_6: $*"
+	@$(WETAD) run $< -o $(@D) > $(@D).log 2>&1 || (tail -3 $(@D).log; exit 1)
+results/fig5_6/summary.json: $(FIG5_6_CASES:%=results/fig5_6/%/summary.json) scripts/sweep.py
+	$(PY) scripts/sweep.py collect fig5_6
+fig5_6: results/fig5_6/summary.json
+
 # ---- tests
 TESTS := test_case test_analytic test_film test_elastic test_electro test_dewet
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
@@ -92,14 +110,27 @@ $(BUILD)/tests/%: tests/%.c tests/check_main.h $(BUILD)/libwetad-san.a $(BUILD)/
 # MPI_Init and are unloaded before LeakSanitizer can name them.  Memory
 # errors and undefined behaviour are still checked there.
 PETSC_TESTS := test_film test_dewet
+# test_electro (gmsh and getdp, one core) runs beside the others; its
+# output is printed at the end
+BG_TESTS := test_electro
 test: deps $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
-	@fail=0; for t in $(TESTS); do \
+	@fail=0; \
+	for t in $(BG_TESTS); do \
+	  (WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=1 \
+	    $(BUILD)/tests/$$t > $(BUILD)/test-out/$$t.out 2>&1; echo $$? > $(BUILD)/test-out/$$t.rc) & \
+	done; \
+	for t in $(filter-out $(BG_TESTS),$(TESTS)); do \
 	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
 	  echo "== $$t (leak check $$lk)"; \
 	  WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san \
 	    ASAN_OPTIONS=detect_leaks=$$lk \
 	    $(BUILD)/tests/$$t || fail=1; \
+	done; \
+	wait; \
+	for t in $(BG_TESTS); do \
+	  echo "== $$t (leak check 1, ran beside the others)"; cat $(BUILD)/test-out/$$t.out; \
+	  [ "$$(cat $(BUILD)/test-out/$$t.rc)" = 0 ] || fail=1; \
 	done; exit $$fail
 
 bench: deps $(WETAD)
@@ -114,7 +145,7 @@ help:
 	@echo "make            deps + build + default case ($(DEFAULT_CASE))"
 	@echo "make test       test suite;  make bench  timings;  make deps  Debian packages"
 	@echo "case targets (results/<case>/):"
-	@$(foreach c,$(CASES),printf "  make %-12s %s\n" "$(c)" "$($(c)_WHAT)";)
+	@$(foreach c,$(CASES) $(SWEEPS),printf "  make %-12s %s\n" "$(c)" "$($(c)_WHAT)";)
 
 clean:
 	rm -rf $(BUILD)

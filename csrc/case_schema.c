@@ -116,6 +116,7 @@ const case_key case_schema[] = {
     NUM("emesh", "lc_far", DIM_LENGTH, "2.5 mm", 0, INF, G | LO, "largest element size"),
     NUM("emesh", "grow", DIM_NONE, "0.3", 0, 10, G | LO, "element size growth per unit distance"),
     INT("emesh", "FE_Order", "1", 1, 2, D, "finite element order of the potential (1 or 2)"),
+    INT("emesh", "n_sample", "400", 10, 100000, G, "sampling points per electrode edge of gmsh's distance field (its cost)"),
     INT("eoutput", "energy_check", "1", 0, 1, 0, "electrostatic model: also the force dW/d(delta) from two solves on morphed meshes"),
     NUM("eoutput", "d_delta", DIM_LENGTH, "0.2 um", 0, INF, LO, "gap change of the energy route"),
 };

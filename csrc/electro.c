@@ -246,10 +246,12 @@ int electro_solve(const char *pro, const char *msh, const char *resdir, const el
   proc_argv a = {0};
   char log[4200], e2[2048];
   int rc = -1;
-  if (util_mkdirs(resdir)) {
+  char *abs = util_mkdirs(resdir) ? NULL : realpath(resdir, NULL);
+  if (!abs) {
     snprintf(err, len, "cannot create %s", resdir);
     return -1;
   }
+  resdir = abs; /* getdp resolves relative output paths from the .pro file's directory */
   snprintf(log, sizeof log, "%s/getdp.log", resdir);
   if (proc_argv_add(&a, "getdp") || proc_argv_add(&a, pro) || proc_argv_add(&a, "-msh") ||
       proc_argv_add(&a, msh) || proc_argv_add(&a, "-solve") ||
@@ -270,6 +272,7 @@ int electro_solve(const char *pro, const char *msh, const char *resdir, const el
   rc = 0;
 done:
   proc_argv_free(&a);
+  free(abs);
   return rc;
 }
 

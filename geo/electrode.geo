@@ -31,7 +31,8 @@ DefineConstant[
   lc_edge = 3e-6,   // at the electrode edges
   lc_gap = 4e-6,    // lens surface at the apex
   lc_far = 2.5e-3,  // far field
-  grow = 0.3        // size growth per unit distance
+  grow = 0.3,       // size growth per unit distance
+  n_sample = 400    // sampling points per electrode edge of the distance field
 ];
 um = 1e6;
 Lx = x_m * um; Ly = y_m * um; Lz = z_m * um;
@@ -98,7 +99,7 @@ Physical Surface(14) = {lsur()};
 el_curves() = Abs(Boundary{ Surface{pos(), neg()}; });
 Field[1] = Distance;
 Field[1].CurvesList = {el_curves()};
-Field[1].NumPointsPerCurve = 400;
+Field[1].NumPointsPerCurve = n_sample;
 Field[2] = MathEval;
 Field[2].F = Sprintf("%g + %g * F1", LCe, grow);
 Field[3] = Distance;
