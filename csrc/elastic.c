@@ -38,7 +38,7 @@ int elastic_mesh(const case_t *c, const elastic_paths *p, char *err, size_t len)
   }
   char geo[4096];
   snprintf(geo, sizeof geo, "%s/geo/hemisphere_axi.geo", util_root());
-  return mesh_generate(c, geo, p->msh, 2, err, len);
+  return mesh_generate(c, geo, p->msh, 2, NULL, 0, err, len);
 }
 
 void elastic_op_free(elastic_op *op) {

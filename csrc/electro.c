@@ -222,21 +222,11 @@ static int add_params(proc_argv *a, const electro_param *p, size_t np) {
 int electro_mesh(const char *geo, int dim, const char *msh, const electro_param *p, size_t np,
                  char *err, size_t len) {
   proc_argv a = {0};
-  char log[4200], e2[2048];
   int rc = -1;
-  snprintf(log, sizeof log, "%s.log", msh);
-  if (proc_argv_add(&a, "gmsh") || proc_argv_add(&a, geo) || proc_argv_addf(&a, "-%d", dim) ||
-      proc_argv_add(&a, "-format") || proc_argv_add(&a, "msh22") || proc_argv_add(&a, "-o") ||
-      proc_argv_add(&a, msh) || add_params(&a, p, np)) {
+  if (add_params(&a, p, np))
     snprintf(err, len, "out of memory");
-    goto done;
-  }
-  if (proc_run(&a, log, e2, sizeof e2)) {
-    snprintf(err, len, "meshing %s failed: %s", geo, e2);
-    goto done;
-  }
-  rc = 0;
-done:
+  else
+    rc = mesh_generate(NULL, geo, msh, dim, a.v, a.n, err, len);
   proc_argv_free(&a);
   return rc;
 }

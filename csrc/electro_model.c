@@ -65,7 +65,7 @@ static int electro_cached_mesh(const case_t *c, const elastic_paths *p, char *ms
   char tmp[4400];
   snprintf(tmp, sizeof tmp, "%s.tmp%ld", msh, (long)getpid());
   fprintf(stderr, "wetad: meshing the electrode domain (gmsh, minutes)\n");
-  if (mesh_generate(c, geo, tmp, 3, err, len)) return -1;
+  if (mesh_generate(c, geo, tmp, 3, NULL, 0, err, len)) return -1;
   if (rename(tmp, msh)) {
     snprintf(err, len, "cannot move %s into place", tmp);
     return -1;

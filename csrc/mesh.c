@@ -8,7 +8,8 @@
 
 #include "proc.h"
 
-int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *err, size_t len) {
+int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *const *extra,
+                  int n_extra, char *err, size_t len) {
   proc_argv a = {0};
   int rc = -1;
   char log[4096];
@@ -19,12 +20,19 @@ int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, ch
     snprintf(err, len, "out of memory");
     goto done;
   }
-  a.n = case_setnumber_args(c, CASE_TO_GMSH, &a.v, a.n);
-  if (a.n < 0) {
-    snprintf(err, len, "out of memory");
-    a.n = 0;
-    goto done;
+  if (c) {
+    a.n = case_setnumber_args(c, CASE_TO_GMSH, &a.v, a.n);
+    if (a.n < 0) {
+      snprintf(err, len, "out of memory");
+      a.n = 0;
+      goto done;
+    }
   }
+  for (int i = 0; i < n_extra; i++)
+    if (proc_argv_add(&a, extra[i])) {
+      snprintf(err, len, "out of memory");
+      goto done;
+    }
   char e2[1024];
   if (proc_run(&a, log, e2, sizeof e2)) {
     snprintf(err, len, "meshing %s failed: %s", geo, e2);

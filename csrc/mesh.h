@@ -15,8 +15,10 @@ typedef struct {
 } mesh_nodes;
 
 /* gmsh GEO -DIM -format msh22 -o MSH with every CASE_TO_GMSH key of the
- * case.  Log in MSH.log. */
-int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *err, size_t len);
+ * case (c may be NULL) and then the arguments extra[0..n_extra-1] (may be
+ * NULL).  Log in MSH.log. */
+int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *const *extra,
+                  int n_extra, char *err, size_t len);
 
 /* Load msh into the gmsh API's model (initialising the API once); the
  * gmsh C API then answers about it.  0, or -1 with the reason in err. */
