@@ -86,6 +86,7 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 # parallel under make -j; the first case meshes (the mesh is cached), the
 # others wait for it
 FIG5_6_CASES := $(shell $(PY) scripts/sweep.py list fig5_6 2>/dev/null)
+.SECONDARY: $(FIG5_6_CASES:%=results/fig5_6/cases/%.case)
 results/fig5_6/cases/%.case: cases/fig5_base.case scripts/sweep.py
 	@$(PY) scripts/sweep.py case fig5_6 $*
 results/fig5_6/es_1kV/summary.json: results/fig5_6/cases/es_1kV.case $(WETAD) geo/electrode.geo $(PRO_SRC)

@@ -353,13 +353,15 @@ int electro_picard(const char *resdir, int *converged, int *its, double *inc, ch
   while (f && getline(&line, &cap, f) >= 0) {
     const char *p = strstr(line, "IterativeLoop ");
     if (!p) continue;
-    /* "IterativeLoop converged (8 iterations, residual 5.049e-05)" */
-    int n;
-    double r;
-    if (sscanf(p, "IterativeLoop converged (%d iterations, residual %lf", &n, &r) == 2)
-      found = 1, *converged = 1, *its = n, *inc = r;
-    else if (sscanf(p, "IterativeLoop did NOT converge (%d iterations, residual %lf", &n, &r) == 2)
-      found = 1, *converged = 0, *its = n, *inc = r;
+    /* "IterativeLoop converged (8 iterations, residual 5.049e-05)", "(1 iteration, ...",
+     * "IterativeLoop did NOT converge (100 iterations, residual ...)" */
+    int conv = !strncmp(p, "IterativeLoop converged (", 25);
+    if (!conv && strncmp(p, "IterativeLoop did NOT converge (", 31)) continue;
+    const char *q = strchr(p, '('), *r = strstr(p, "residual ");
+    if (!q || !r) continue;
+    found = 1, *converged = conv;
+    *its = (int)strtol(q + 1, NULL, 10);
+    *inc = strtod(r + 9, NULL);
   }
   if (f) fclose(f);
   free(line);
