@@ -61,7 +61,7 @@ int electro_mesh(const char *geo, int dim, const char *msh, const electro_param 
  * log in RESDIR/getdp.log. */
 int electro_solve(const char *pro, const char *msh, const char *resdir, const electro_param *p,
                   size_t np, char *const *extra, int n_extra, char *err, size_t len);
-/* The Picard iterations of a field-dependent solve, from RESDIR/getdp.log:
+/* The nonlinear (Newton) iterations of a field-dependent solve, from RESDIR/getdp.log:
  * *converged (getdp's IterativeLoop criterion met), the iteration count and
  * the last relative increment.  0, or -1 if the log has no IterativeLoop. */
 int electro_picard(const char *resdir, int *converged, int *its, double *inc, char *err, size_t len);

@@ -6,7 +6,7 @@
  *      mesh parameters: meshing takes minutes, a sweep over V0 or a
  *      material reuses it);
  *   2. getdp solves for V (electrostatic, conduction, or field-dependent
- *      conduction by Picard iterations);
+ *      conduction by Newton iterations);
  *   3. the Maxwell-stress force on the lens (csrc/electro.c, eggshell form
  *      over the air elements touching the lens), x 4 for the whole lens;
  *   4. electrostatic model with [eoutput] energy_check: the independent
@@ -120,9 +120,10 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
   if (model == 2) {
     if (electro_picard(dir, &nl_conv, &nl_its, &nl_res, err, len)) return -1;
     if (!nl_conv) {
-      snprintf(err, len, "%s: the Picard iterations of Eq. 5.5 did not converge to [conduction] "
-               "tol = %g (see %s/getdp.log); lower [conduction] relax", c->path,
-               case_num(c, "conduction", "tol"), dir);
+      snprintf(err, len, "%s: the Newton iterations of Eq. 5.5 did not converge to [conduction] "
+               "tol = %g in %d iterations (last relative increment %.3g, see %s/getdp.log); "
+               "lower [conduction] relax", c->path, case_num(c, "conduction", "tol"), nl_its,
+               nl_res, dir);
       return -1;
     }
   }
@@ -172,8 +173,8 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
     json_object_set_new(js, "routes_rel_diff", json_real(F / Fe - 1));
   }
   if (js && model == 2) {
-    json_object_set_new(js, "picard_iterations", json_integer(nl_its));
-    json_object_set_new(js, "picard_last_increment", json_real(nl_res));
+    json_object_set_new(js, "newton_iterations", json_integer(nl_its));
+    json_object_set_new(js, "newton_last_increment", json_real(nl_res));
   }
   char *txt = js ? json_dumps(js, JSON_INDENT(2) | JSON_REAL_PRECISION(10)) : NULL;
   util_path(path, sizeof path, "%s/summary.json", p->dir);

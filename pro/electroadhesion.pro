@@ -65,6 +65,10 @@ Function {
   // Eq. 5.5, softplus(x) = max(x, 0) + log(1 + exp(-|x|))
   softplus[] = ($1 > 0 ? $1 : 0) + Log[ 1 + Exp[ -Fabs[$1] ] ];
   sigma_E[ Air ] = sig_air * (1 + s_L * E_0 * softplus[ (Norm[$1] - E_c) / E_0 ]);
+  // its derivative over |E| for Newton: sigma_0 s_L sigmoid(x) / |E|
+  sigmoid[] = ($1 > 0 ? 1 / (1 + Exp[ -$1 ]) : Exp[ $1 ] / (1 + Exp[ $1 ]));
+  dsigma_E[ Air ] = sig_air * s_L * sigmoid[ (Norm[$1] - E_c) / E_0 ] / (Norm[$1] + 1e-3);
+  dsigma_E[ Region[ {Ceramic, Elastomer, Pillars, Lens} ] ] = 0;
   sigma_E[ Ceramic ] = sig_c;
   sigma_E[ Elastomer ] = sig_e;
   sigma_E[ Pillars ] = phi * sig_e + (1 - phi) * sig_air;

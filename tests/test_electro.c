@@ -16,9 +16,9 @@
  *      2 kV: the Maxwell-stress force on the lens and the independent energy
  *      route dW/d(delta) (two solves on meshes whose gap layer is stretched)
  *      agree within 2%.
- *  picard   the same mesh, P1, field-dependent air conductivity (Eq. 5.5,
+ *  nonlinear  the same mesh, P1, field-dependent air conductivity (Eq. 5.5,
  *      E_c = 3 MV/m, s_L = 1 um/V, V0 = 2 kV; tests/electro_picard*.case):
- *      the Picard iteration meets its tolerance (1e-4) before its iteration
+ *      the Newton iteration meets its tolerance (1e-4) before its iteration
  *      limit, and the force changes by less than 1% when the tolerance is
  *      tightened tenfold.
  */
@@ -146,25 +146,25 @@ START_TEST(routes) {
 }
 END_TEST
 
-START_TEST(picard) {
+START_TEST(nonlinear) {
   json_t *js[2] = {run_case("electro_picard"), run_case("electro_picard_tight")};
   const double tol[2] = {1e-4, 1e-5};
   double F[2];
   for (int k = 0; k < 2; k++) {
     F[k] = jnum(js[k], "F_es_N");
-    double its = jnum(js[k], "picard_iterations"), inc = jnum(js[k], "picard_last_increment");
-    printf("picard tol %.0e: converged in %.0f iterations, last relative increment %.3e, F_es = "
+    double its = jnum(js[k], "newton_iterations"), inc = jnum(js[k], "newton_last_increment");
+    printf("nonlinear tol %.0e: Newton converged in %.0f iterations, last relative increment %.3e, F_es = "
            "%.6e N (whole lens)\n", tol[k], its, inc, F[k]);
     ck_assert(inc < tol[k] && its < 100); /* the model fails the run if getdp did not converge */
     json_decref(js[k]);
   }
-  printf("picard: tightening the tolerance tenfold changes F_es by %+.3e (tolerance 1%%)\n",
+  printf("nonlinear: tightening the tolerance tenfold changes F_es by %+.3e (tolerance 1%%)\n",
          F[1] / F[0] - 1);
   ck_assert(fabs(F[1] / F[0] - 1) < 0.01);
 }
 END_TEST
 
 int main(void) {
-  const named_test tests[] = {{"plate", plate}, {"sphere", sphere}, {"routes", routes}, {"picard", picard}};
+  const named_test tests[] = {{"plate", plate}, {"sphere", sphere}, {"routes", routes}, {"nonlinear", nonlinear}};
   return check_main("electro", 600, tests, sizeof tests / sizeof tests[0]);
 }

@@ -6,11 +6,13 @@
 //   model 1  steady conduction, Eq. 5.3:         div(sigma grad V) = 0,
 //            plus the surface conductivity of Eq. 5.4 on Sur_S_Ele
 //            (int sigma_s grad_t V . grad_t V' over the surface)
-//   model 2  model 1 with a field-dependent conductivity sigma[{d v}]
-//            (thesis Eq. 5.5): Picard iterations in increment form
-//            (GenerateJac/SolveJac: a plain Generate/Solve IterativeLoop
-//            stops after one iteration), relaxation Relax_NL, until the
-//            relative increment is below Tol_NL.
+//   model 2  model 1 with a field-dependent conductivity sigma_E[{d v}]
+//            (thesis Eq. 5.5): Newton iterations (GenerateJac/SolveJac with
+//            the JacNL term of dsigma_E[] = sigma'(|E|)/|E|; a plain
+//            Generate/Solve IterativeLoop stops after one iteration),
+//            relaxation Relax_NL, until the relative increment is below
+//            Tol_NL.  (Picard, without the JacNL term, oscillated where
+//            sigma' |E| / sigma exceeds ~1/Relax_NL.)
 //
 // E = -grad V, D = eps0 epsr E in every model (the Maxwell stress of
 // Eq. 5.6 uses D and E of the potential that was solved for).
@@ -22,7 +24,8 @@
 //   Vol_Skin_Ele (elements whose fields the C layer reads: those touching
 //   the body whose force it computes, e.g. ElementsOf[Air, OnOneSideOf Lens]),
 // and the functions epsr[], sigma[] (model 1), sigma_E[] (model 2: a
-// function of the field vector, called as sigma_E[{d v}]), sigma_s[].
+// function of the field vector, called as sigma_E[{d v}], and its
+// derivative dsigma_E[{d v}] = (d sigma / d|E|) / |E|), sigma_s[].
 //
 // Resolution Electrostatics_V: solves, then writes to ResDir
 //   E_skin.txt   Format ElementTable of E on Vol_Skin_Ele
@@ -49,7 +52,7 @@ Group {
 }
 
 Function {
-  DefineFunction[ epsr, sigma, sigma_E, sigma_s ];
+  DefineFunction[ epsr, sigma, sigma_E, dsigma_E, sigma_s ];
   eps0 = 8.8541878128e-12;
 }
 
@@ -123,6 +126,9 @@ Formulation {
         Integral { [ sigma_s[] * Dof{d v}, {d v} ]; In Sur_S_Ele; Jacobian Sur_Ele_J; Integration Int_Ele; }
       Else
         Integral { [ sigma_E[{d v}] * Dof{d v}, {d v} ]; In Vol_Ele; Jacobian Vol_Ele_J; Integration Int_Ele; }
+        // Newton: d(sigma(|g|) g)/dg = sigma I + sigma'(|g|)/|g| g g^T, g = grad V
+        Integral { JacNL[ dsigma_E[{d v}] * SquDyadicProduct[{d v}] * Dof{d v}, {d v} ];
+                   In Vol_Ele; Jacobian Vol_Ele_J; Integration Int_Ele; }
         Integral { [ sigma_s[] * Dof{d v}, {d v} ]; In Sur_S_Ele; Jacobian Sur_Ele_J; Integration Int_Ele; }
       EndIf
     }
@@ -136,9 +142,8 @@ Resolution {
       If(Model_Ele < 2)
         Generate[ A ]; Solve[ A ];
       Else
-        // sigma from the zero-field start, then Picard on the increment
+        // from V = 0 (sigma at zero field), Newton on the increment
         InitSolution[ A ];
-        Generate[ A ]; Solve[ A ];
         IterativeLoop[ Max_NL, Tol_NL, Relax_NL ] {
           GenerateJac[ A ]; SolveJac[ A ];
         }
