@@ -22,6 +22,7 @@ typedef struct {
   double *B, *S, *dpi;
   Mat Bm, Sm, Sf, Km, Gzm;
   Vec w1, w2, dpiv;   /* n-vector scratch, Pi' */
+  Vec in1, in2, out1, out2; /* array-less n-vectors: views of the halves of a 2n-vector */
   int lu_failed;
   double *last;       /* last accepted state */
   double t_last;
@@ -117,6 +118,31 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
   PetscFunctionReturn(0);
 }
 
+/* Point in1, in2 at the halves of X and out1, out2 at those of Y (halves_end
+ * undoes it). */
+static PetscErrorCode halves_begin(ts_ctx *c, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
+  size_t n = c->fm->n;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(X, x));
+  PetscCall(VecGetArray(Y, y));
+  PetscCall(VecPlaceArray(c->in1, *x));
+  PetscCall(VecPlaceArray(c->in2, *x + n));
+  PetscCall(VecPlaceArray(c->out1, *y));
+  PetscCall(VecPlaceArray(c->out2, *y + n));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode halves_end(ts_ctx *c, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
+  PetscFunctionBeginUser;
+  PetscCall(VecResetArray(c->in1));
+  PetscCall(VecResetArray(c->in2));
+  PetscCall(VecResetArray(c->out1));
+  PetscCall(VecResetArray(c->out2));
+  PetscCall(VecRestoreArray(Y, y));
+  PetscCall(VecRestoreArrayRead(X, x));
+  PetscFunctionReturn(0);
+}
+
 /* y = J x with J = [A B; C D], C = I - Gz diag(Pi'), D = -Gz P_ref/h*
  * (the line search's slope; the Newton step itself comes from pc_schur).
  * A is not stored: A x1 = S x1 - (h* / P_ref) B (K x1 - Pi' x1). */
@@ -124,16 +150,10 @@ static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
   ts_ctx *c;
   const PetscScalar *x;
   PetscScalar *y;
-  Vec x1, x2, y1, y2;
   PetscFunctionBeginUser;
   PetscCall(MatShellGetContext(J, &c));
-  size_t n = c->fm->n;
-  PetscCall(VecGetArrayRead(X, &x));
-  PetscCall(VecGetArray(Y, &y));
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, (PetscScalar *)x, &x1));
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, (PetscScalar *)x + n, &x2));
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, y, &y1));
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, y + n, &y2));
+  PetscCall(halves_begin(c, X, Y, &x, &y));
+  Vec x1 = c->in1, x2 = c->in2, y1 = c->out1, y2 = c->out2;
   double c0 = c->ph->hstar / c->ph->P_ref;
   PetscCall(MatMult(c->Km, x1, c->w1));
   PetscCall(VecPointwiseMult(c->w2, c->dpiv, x1));
@@ -145,12 +165,7 @@ static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
   PetscCall(VecAXPY(c->w1, c->ph->P_ref / c->ph->hstar, x2));
   PetscCall(MatMult(c->Gzm, c->w1, y2));
   PetscCall(VecAYPX(y2, -1.0, x1));
-  PetscCall(VecDestroy(&x1));
-  PetscCall(VecDestroy(&x2));
-  PetscCall(VecDestroy(&y1));
-  PetscCall(VecDestroy(&y2));
-  PetscCall(VecRestoreArray(Y, &y));
-  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscCall(halves_end(c, X, Y, &x, &y));
   PetscFunctionReturn(0);
 }
 
@@ -161,7 +176,6 @@ static PetscErrorCode pc_schur(PC pc, Vec R, Vec Y) {
   ts_ctx *c;
   const PetscScalar *r;
   PetscScalar *y;
-  Vec r1, r2, y1, y2;
   PetscFunctionBeginUser;
   PetscCall(PCShellGetContext(pc, &c));
   if (c->lu_failed) {
@@ -169,14 +183,9 @@ static PetscErrorCode pc_schur(PC pc, Vec R, Vec Y) {
     PetscCall(VecSet(Y, 0.0));
     PetscFunctionReturn(0);
   }
-  size_t n = c->fm->n;
   double c0 = c->ph->hstar / c->ph->P_ref;
-  PetscCall(VecGetArrayRead(R, &r));
-  PetscCall(VecGetArray(Y, &y));
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, (PetscScalar *)r, &r1));
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, (PetscScalar *)r + n, &r2));
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, y, &y1));
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, y + n, &y2));
+  PetscCall(halves_begin(c, R, Y, &r, &y));
+  Vec r1 = c->in1, r2 = c->in2, y1 = c->out1, y2 = c->out2;
   PetscCall(MatMult(c->Km, r2, c->w1));              /* K r2 */
   PetscCall(MatMultTranspose(c->Bm, c->w1, c->w2));  /* B K r2 */
   PetscCall(VecAYPX(c->w2, c0, r1));                 /* r1 + c0 B K r2 */
@@ -187,12 +196,7 @@ static PetscErrorCode pc_schur(PC pc, Vec R, Vec Y) {
   PetscCall(VecAXPY(c->w2, 1.0, r2));                /* r2 - C y1 */
   PetscCall(MatMult(c->Km, c->w2, y2));
   PetscCall(VecScale(y2, -c0));
-  PetscCall(VecDestroy(&r1));
-  PetscCall(VecDestroy(&r2));
-  PetscCall(VecDestroy(&y1));
-  PetscCall(VecDestroy(&y2));
-  PetscCall(VecRestoreArray(Y, &y));
-  PetscCall(VecRestoreArrayRead(R, &r));
+  PetscCall(halves_end(c, R, Y, &r, &y));
   PetscFunctionReturn(0);
 }
 
@@ -444,6 +448,8 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
     CHK(VecCreateSeq(PETSC_COMM_SELF, ni, &c.w1));
     CHK(VecDuplicate(c.w1, &c.w2));
     CHK(VecDuplicate(c.w1, &c.dpiv));
+    Vec *views[] = {&c.in1, &c.in2, &c.out1, &c.out2};
+    for (size_t i = 0; i < 4; i++) CHK(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, ni, NULL, views[i]));
     CHK(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, &c, &J));
     CHK(MatShellSetOperation(J, MATOP_MULT, (void (*)(void))mat_schur_mult));
   } else
@@ -535,7 +541,7 @@ done:
   Mat *mats[] = {&c.Bm, &c.Sm, &c.Sf, &c.Km, &c.Gzm};
   for (size_t i = 0; i < sizeof mats / sizeof *mats; i++)
     if (*mats[i]) MatDestroy(mats[i]);
-  Vec *vecs[] = {&c.w1, &c.w2, &c.dpiv};
+  Vec *vecs[] = {&c.w1, &c.w2, &c.dpiv, &c.in1, &c.in2, &c.out1, &c.out2};
   for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
     if (*vecs[i]) VecDestroy(vecs[i]);
   free(c.J);
