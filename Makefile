@@ -23,7 +23,7 @@ SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 CHECK_LIBS = $(shell pkg-config --libs check)
 
 LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
-             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c electro.c electro_model.c)
+             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c electro.c electro_model.c skin.c)
 HDR := $(wildcard csrc/*.h)
 LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
 LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
@@ -32,14 +32,16 @@ PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 
 # case -> thesis figure (make help)
 CASES := hertz fig2_9 table5_1
-SWEEPS := fig5_6
+SWEEPS := fig5_6 fig5_7 fig5_8
 fig5_6_WHAT := F_es vs V0: electrostatic, constant and field-dependent air conductivity (thesis Fig 5.6)
+fig5_7_WHAT := F_es vs lens bulk and surface conductivity, Eq. 5.9 fits, lambda (thesis Fig 5.7)
+fig5_8_WHAT := F_es vs sigma_air, sigma_e, eps_L, eps_e, w_a, h_e (thesis Fig 5.8)
 hertz_WHAT := elastic surface operator of the hemisphere vs Hertz (thesis 2.2.3, 2.2.7; Hertz ref. 73)
 fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, Fig 2.10)
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 PY := /usr/bin/python3
 
-.PHONY: all deps build test bench help clean $(CASES) $(SWEEPS)
+.PHONY: all deps build test bench bench-electro help clean $(CASES) $(SWEEPS)
 .DELETE_ON_ERROR:
 
 all: deps build $(DEFAULT_CASE)
@@ -82,22 +84,34 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 	$(PY) scripts/plot_dewetting.py results/fig2_9 $@
 	$(PY) scripts/fields_xdmf.py results/fig2_9
 
+# electroadhesion, Table 5.1: the force, the S_z map of Fig 5.5 and the fields
+table5_1: results/table5_1/lens_stress.png
+results/table5_1/lens_stress.png: results/table5_1/summary.json scripts/electro_post.py
+	$(PY) scripts/electro_post.py results/table5_1
+
 # electroadhesion sweeps (scripts/sweep.py): one case per point, run in
-# parallel under make -j; the first case meshes (the mesh is cached), the
-# others wait for it
-FIG5_6_CASES := $(shell $(PY) scripts/sweep.py list fig5_6 2>/dev/null)
-.SECONDARY: $(FIG5_6_CASES:%=results/fig5_6/cases/%.case)
-results/fig5_6/cases/%.case: cases/fig5_base.case scripts/sweep.py
-	@$(PY) scripts/sweep.py case fig5_6 $*
-results/fig5_6/es_1kV/summary.json: results/fig5_6/cases/es_1kV.case $(WETAD) geo/electrode.geo $(PRO_SRC)
-	@echo "fig5_6: es_1kV"
-	@$(WETAD) run $< -o $(@D)
-results/fig5_6/%/summary.json: results/fig5_6/cases/%.case $(WETAD) geo/electrode.geo $(PRO_SRC) | results/fig5_6/es_1kV/summary.json
-	@echo "fig5_6: $*"
-	@$(WETAD) run $< -o $(@D) > $(@D).log 2>&1 || (tail -3 $(@D).log; exit 1)
-results/fig5_6/summary.json: $(FIG5_6_CASES:%=results/fig5_6/%/summary.json) scripts/sweep.py
-	$(PY) scripts/sweep.py collect fig5_6
-fig5_6: results/fig5_6/summary.json
+# parallel under make -j.  The first case of each mesh meshes it (the mesh is
+# cached by its geometry); the cases that share that mesh wait for it.
+# SWEEP_OUT moves the whole sweep (make bench runs fig5_6 in a fresh one).
+SWEEP_OUT ?= results
+export SWEEP_OUT
+define SWEEP_RULES
+$(1)_CASES := $$(shell $(PY) scripts/sweep.py list $(1) 2>/dev/null)
+.SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/cases/%.case)
+$(SWEEP_OUT)/$(1)/cases/%.case: cases/fig5_base.case scripts/sweep.py
+	@$(PY) scripts/sweep.py case $(1) $$*
+$(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) geo/electrode.geo $(PRO_SRC)
+	@echo "$(1): $$* [$$$$(date +%T)]"
+	@$(WETAD) run $$< -o $$(@D) > $$(@D).log 2>&1 || (tail -3 $$(@D).log; exit 1)
+$(SWEEP_OUT)/$(1)/summary.json: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/%/summary.json) scripts/sweep.py
+	$(PY) scripts/sweep.py collect $(1)
+$(1): $(SWEEP_OUT)/$(1)/summary.json
+endef
+$(foreach s,$(SWEEPS),$(eval $(call SWEEP_RULES,$(s))))
+# "sweep/case:sweep/leader": the case waits for the leader's mesh
+SWEEP_ORDER := $(shell $(PY) scripts/sweep.py order $(SWEEPS) 2>/dev/null)
+$(foreach p,$(SWEEP_ORDER),$(eval $(SWEEP_OUT)/$(word 1,$(subst :, ,$(p)))/summary.json: | \
+  $(SWEEP_OUT)/$(word 2,$(subst :, ,$(p)))/summary.json))
 
 # ---- tests
 TESTS := test_case test_analytic test_film test_elastic test_electro test_dewet
@@ -141,6 +155,28 @@ bench: deps $(WETAD)
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
 	  print('  fig2_9 wall %.1f s: mesh %.2f, operator %.2f, film %.1f (%d steps, %.4f s/step), post %.2f' % \
 	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['wall_per_step_s'], s['wall_post_s']))"
+	@$(MAKE) --no-print-directory bench-electro
+
+# electroadhesion: the whole fig5_6 sweep under make -j2 in a fresh directory
+# (its one mesh included), then one 2 kV point per model, alone on the
+# machine, on the cached mesh
+BENCH_E := $(BUILD)/bench-electro
+BENCH_POINTS := es_V2 cond_V2 field_Ec14p4_sL5_V2
+bench-electro: deps $(WETAD)
+	@rm -rf $(BENCH_E) && mkdir -p $(BENCH_E)
+	@echo "fig5_6 (the whole sweep, make -j2, fresh mesh cache):"
+	@t0=$$(date +%s.%N); \
+	  WETAD_CACHE=$(abspath $(BENCH_E))/cache $(MAKE) --no-print-directory -j2 fig5_6 SWEEP_OUT=$(BENCH_E) > $(BENCH_E)/sweep.log 2>&1 \
+	    || { tail -5 $(BENCH_E)/sweep.log; exit 1; }; \
+	  t1=$$(date +%s.%N); \
+	  echo "  fig5_6 wall $$(awk "BEGIN { printf \"%.0f\", $$t1 - $$t0 }") s for $(words $(fig5_6_CASES)) cases"
+	@for c in $(BENCH_POINTS); do \
+	  WETAD_CACHE=$(abspath $(BENCH_E))/cache $(WETAD) run $(BENCH_E)/fig5_6/cases/$$c.case -o $(BENCH_E)/point_$$c > /dev/null 2>&1 \
+	    || { echo "bench: $$c failed"; exit 1; }; \
+	  $(PY) -c "import json; s = json.load(open('$(BENCH_E)/point_$$c/summary.json')); \
+	    print('  one point, %-13s 2 kV: solve + force %.1f s%s' % (s['model'], s['wall_solve_s'], \
+	    ', %d Newton iterations' % s['newton_iterations'] if 'newton_iterations' in s else ''))"; \
+	done
 
 help:
 	@echo "make            deps + build + default case ($(DEFAULT_CASE))"

@@ -119,6 +119,7 @@ const case_key case_schema[] = {
     INT("emesh", "n_sample", "400", 10, 100000, G, "sampling points per electrode edge of gmsh's distance field (its cost)"),
     INT("eoutput", "energy_check", "1", 0, 1, 0, "electrostatic model: also the force dW/d(delta) from two solves on morphed meshes"),
     NUM("eoutput", "d_delta", DIM_LENGTH, "0.2 um", 0, INF, LO, "gap change of the energy route"),
+    INT("eoutput", "fields", "0", 0, 1, 0, "write the whole fields (potential, field, eps_r, sigma) for ParaView (scripts/electro_xdmf.py)"),
 };
 const size_t case_schema_len = sizeof case_schema / sizeof case_schema[0];
 

@@ -9,205 +9,80 @@
 
 #include "mesh.h"
 #include "proc.h"
+#include "skin.h"
 
 #define EPS0 8.8541878128e-12
 
-/* Quadrature in barycentric coordinates: 3-D degree 2 (4 points), 2-D
- * degree 4 (Dunavant, 6 points); weights sum to 1. */
-static const double TET_A = 0.5854101966249685, TET_B = 0.1381966011250105;
-static const double TRI_P[6][3] = {
-    {0.108103018168070, 0.445948490915965, 0.445948490915965},
-    {0.445948490915965, 0.108103018168070, 0.445948490915965},
-    {0.445948490915965, 0.445948490915965, 0.108103018168070},
-    {0.816847572980459, 0.091576213509771, 0.091576213509771},
-    {0.091576213509771, 0.816847572980459, 0.091576213509771},
-    {0.091576213509771, 0.091576213509771, 0.816847572980459}};
-static const double TRI_W[6] = {0.223381589678011, 0.223381589678011, 0.223381589678011,
-                                0.109951743655322, 0.109951743655322, 0.109951743655322};
-
-/* Gradients of the P1 hat functions of a tetrahedron (3-D) or triangle
- * (2-D, x-y plane) with vertex coordinates X (3 per vertex); the measure
- * (volume or area) in *meas.  -1 if degenerate. */
-static int hat_gradients(const double *X, int nv, double g[4][3], double *meas) {
-  if (nv == 4) {
-    double a[3][3];
-    for (int i = 0; i < 3; i++)
-      for (int k = 0; k < 3; k++) a[i][k] = X[3 * (i + 1) + k] - X[k];
-    double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                 a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                 a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    if (det == 0) return -1;
-    /* x - x0 = a^T lambda, so grad lambda_i = row i of a^-T = column i of
-     * inv = a^-1; lambda_0 = 1 - sum */
-    double inv[3][3];
-    inv[0][0] = (a[1][1] * a[2][2] - a[1][2] * a[2][1]) / det;
-    inv[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) / det;
-    inv[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) / det;
-    inv[1][0] = (a[1][2] * a[2][0] - a[1][0] * a[2][2]) / det;
-    inv[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) / det;
-    inv[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) / det;
-    inv[2][0] = (a[1][0] * a[2][1] - a[1][1] * a[2][0]) / det;
-    inv[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) / det;
-    inv[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) / det;
-    for (int k = 0; k < 3; k++) g[0][k] = 0;
-    for (int i = 1; i < 4; i++)
-      for (int k = 0; k < 3; k++) {
-        g[i][k] = inv[k][i - 1];
-        g[0][k] -= g[i][k];
-      }
-    *meas = fabs(det) / 6;
-    return 0;
+/* append the traction on the facet face[0..2] of a skin tetrahedron (opp: its
+ * fourth vertex, in the outer medium) to *tr (7 numbers per facet) */
+static int facet_traction(const double *X, const double *E, const int face[3], int opp, double eps,
+                          double **tr, size_t *n, size_t *cap) {
+  const double *a = &X[3 * face[0]], *b = &X[3 * face[1]], *c = &X[3 * face[2]], *o = &X[3 * opp];
+  double u[3], v[3], nv[3], xc[3], e[3];
+  for (int k = 0; k < 3; k++) {
+    u[k] = b[k] - a[k], v[k] = c[k] - a[k];
+    xc[k] = (a[k] + b[k] + c[k]) / 3;
+    e[k] = (E[3 * face[0] + k] + E[3 * face[1] + k] + E[3 * face[2] + k]) / 3;
   }
-  double x1 = X[3] - X[0], y1 = X[4] - X[1], x2 = X[6] - X[0], y2 = X[7] - X[1];
-  double det = x1 * y2 - x2 * y1;
-  if (det == 0) return -1;
-  g[1][0] = y2 / det, g[1][1] = -x2 / det;
-  g[2][0] = -y1 / det, g[2][1] = x1 / det;
-  g[0][0] = -g[1][0] - g[2][0], g[0][1] = -g[1][1] - g[2][1];
-  for (int i = 0; i < 3; i++) g[i][2] = 0;
-  *meas = fabs(det) / 2;
+  nv[0] = u[1] * v[2] - u[2] * v[1], nv[1] = u[2] * v[0] - u[0] * v[2], nv[2] = u[0] * v[1] - u[1] * v[0];
+  double nn = sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
+  if (nn == 0) return 0;
+  double side = 0;
+  for (int k = 0; k < 3; k++) side += (o[k] - xc[k]) * nv[k];
+  for (int k = 0; k < 3; k++) nv[k] *= (side > 0 ? 1 : -1) / nn; /* out of the body, into the skin */
+  if (*n == *cap) {
+    size_t nc = *cap ? 2 * *cap : 4096;
+    double *t = realloc(*tr, 7 * nc * sizeof *t);
+    if (!t) return -1;
+    *tr = t, *cap = nc;
+  }
+  double en = e[0] * nv[0] + e[1] * nv[1] + e[2] * nv[2], e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+  double *r = &(*tr)[7 * (*n)++];
+  r[0] = xc[0], r[1] = xc[1], r[2] = xc[2], r[3] = nn / 2;
+  for (int k = 0; k < 3; k++) r[4 + k] = eps * (e[k] * en - 0.5 * e2 * nv[k]);
   return 0;
 }
 
-/* F_i -= int T_ij d_j w over one element, E given at its vertices. */
-static void skin_element(const double *X, int nv, const double *E, const double *gw, double meas,
-                         double epsr, int axi, double F[3]) {
-  int nq = nv == 4 ? 4 : 6;
-  for (int q = 0; q < nq; q++) {
-    double lam[4], wq;
-    if (nv == 4) {
-      for (int i = 0; i < 4; i++) lam[i] = q == i ? TET_A : TET_B;
-      wq = 0.25;
-    } else {
-      for (int i = 0; i < 3; i++) lam[i] = TRI_P[q][i];
-      wq = TRI_W[q];
-    }
-    double e[3] = {0, 0, 0}, x[3] = {0, 0, 0};
-    for (int i = 0; i < nv; i++)
-      for (int k = 0; k < 3; k++) {
-        e[k] += lam[i] * E[3 * i + k];
-        x[k] += lam[i] * X[3 * i + k];
-      }
-    double eps = EPS0 * epsr, e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-    double dv = wq * meas * (axi ? 2 * M_PI * x[0] : 1);
-    int ncomp = axi ? 2 : 3; /* axi: (r, z) components; F_r cancels over the revolution */
-    for (int i = 0; i < ncomp; i++) {
-      double t = 0;
-      for (int j = 0; j < ncomp; j++) t += (eps * e[i] * e[j] - (i == j ? 0.5 * eps * e2 : 0)) * gw[j];
-      F[axi && i == 1 ? 2 : i] -= t * dv;
-    }
+/* Maxwell stress of the skin: out_i -= T_ij gw_j dv, T = eps (E E - |E|^2 I / 2) */
+static void maxwell_kernel(const double *e, int nc, const double x[3], const double gw[3], double dv,
+                           int axi, void *ctx, double out[3]) {
+  double eps = *(const double *)ctx, e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+  int ncomp = axi ? 2 : 3; /* axi: (r, z) components; F_r cancels over the revolution */
+  for (int i = 0; i < ncomp; i++) {
+    double t = 0;
+    for (int j = 0; j < ncomp; j++) t += (eps * e[i] * e[j] - (i == j ? 0.5 * eps * e2 : 0)) * gw[j];
+    out[axi && i == 1 ? 2 : i] -= t * dv;
   }
 }
 
+typedef struct {
+  double eps;  /* first: maxwell_kernel reads it */
+  double **tr;
+  size_t *ntr, cap;
+} facet_ctx;
+
+static int facet_cb(const double *X, const double *vals, int nc, const int face[3], int opp, void *ctx) {
+  facet_ctx *fc = ctx;
+  return facet_traction(X, vals, face, opp, fc->eps, fc->tr, fc->ntr, &fc->cap);
+}
+
 int electro_force(const electro_force_in *in, double F[3], size_t *n_skin, char *err, size_t len) {
-  int rc = -1, ierr = 0;
-  size_t *ntag = NULL, nn = 0, nc = 0, np = 0, maxtag = 0;
-  double *coord = NULL, *par = NULL, *X = NULL, *vals = NULL;
-  unsigned char *onbody = NULL;
-  FILE *f = NULL;
-  char *line = NULL;
-  size_t cap = 0;
+  skin_mesh m;
+  facet_ctx fc = {.eps = EPS0 * in->epsr, .tr = in->traction, .ntr = in->n_traction, .cap = 0};
+  if (in->traction) *in->traction = NULL, *in->n_traction = 0;
   F[0] = F[1] = F[2] = 0;
   *n_skin = 0;
-  if (mesh_open(in->msh, err, len)) return -1;
-  gmshModelMeshGetNodes(&ntag, &nn, &coord, &nc, &par, &np, -1, -1, 0, 0, &ierr);
-  if (ierr || nn == 0) {
-    snprintf(err, len, "%s: no nodes", in->msh);
-    goto done;
-  }
-  for (size_t i = 0; i < nn; i++) maxtag = ntag[i] > maxtag ? ntag[i] : maxtag;
-  X = malloc(3 * (maxtag + 1) * sizeof *X);
-  onbody = calloc(maxtag + 1, 1);
-  if (!X || !onbody) {
-    snprintf(err, len, "out of memory (%zu nodes)", maxtag);
-    goto done;
-  }
-  for (size_t i = 0; i < nn; i++) memcpy(&X[3 * ntag[i]], &coord[3 * i], 3 * sizeof *X);
-  for (size_t b = 0; b < in->n_body_tags; b++) {
-    size_t *bt = NULL, nb = 0, nbc = 0;
-    double *bc = NULL;
-    gmshModelMeshGetNodesForPhysicalGroup(in->axi ? 1 : 2, in->body_tags[b], &bt, &nb, &bc, &nbc, &ierr);
-    if (ierr || nb == 0) {
-      snprintf(err, len, "%s: no nodes in the body's physical group %d", in->msh, in->body_tags[b]);
-      gmshFree(bt), gmshFree(bc);
-      goto done;
-    }
-    for (size_t i = 0; i < nb; i++) onbody[bt[i]] = 1;
-    gmshFree(bt), gmshFree(bc);
-  }
-  f = fopen(in->e_table, "r");
-  if (!f) {
+  if (skin_mesh_open(&m, in->msh, in->body_tags, in->n_body_tags, in->axi, err, len)) return -1;
+  FILE *f = fopen(in->e_table, "r");
+  int rc = -1;
+  if (!f)
     snprintf(err, len, "cannot read the field table %s", in->e_table);
-    goto done;
-  }
-  long count = -1;
-  if (getline(&line, &cap, f) < 0 || sscanf(line, "%ld", &count) != 1 || count < 0) {
-    snprintf(err, len, "%s: no element count on line 1", in->e_table);
-    goto done;
-  }
-  vals = malloc(64 * sizeof *vals);
-  for (long k = 0; k < count; k++) {
-    if (getline(&line, &cap, f) < 0) {
-      snprintf(err, len, "%s: %ld elements announced, %ld found", in->e_table, count, k);
-      goto done;
-    }
-    char *p = line, *q;
-    size_t etag = strtoul(p, &q, 10);
-    int nv = 0;
-    if (q == p) {
-      snprintf(err, len, "%s: line %ld: no element tag", in->e_table, k + 2);
-      goto done;
-    }
-    for (p = q; nv < 64; p = q) {
-      double v = strtod(p, &q);
-      if (q == p) break;
-      vals[nv++] = v;
-    }
-    int type = 0;
-    size_t *en = NULL, ne = 0;
-    gmshModelMeshGetElement(etag, &type, &en, &ne, &ierr);
-    int want = in->axi ? 3 : 4; /* first-order triangles (axi) or tetrahedra */
-    if (ierr || (int)ne != want || nv != 3 * want) {
-      snprintf(err, len, "%s: line %ld: element %zu is not a first-order %s of the mesh with 3 "
-               "field components per vertex (%zu nodes, %d values)", in->e_table, k + 2, etag,
-               in->axi ? "triangle" : "tetrahedron", ne, nv);
-      gmshFree(en);
-      goto done;
-    }
-    double Xe[12], g[4][3], meas, gw[3] = {0, 0, 0};
-    int touches = 0;
-    for (int i = 0; i < want; i++) {
-      if (en[i] > maxtag) {
-        snprintf(err, len, "%s: element %zu has an unknown node %zu", in->msh, etag, en[i]);
-        gmshFree(en);
-        goto done;
-      }
-      memcpy(&Xe[3 * i], &X[3 * en[i]], 3 * sizeof(double));
-    }
-    if (hat_gradients(Xe, want, g, &meas)) {
-      snprintf(err, len, "%s: element %zu is degenerate", in->msh, etag);
-      gmshFree(en);
-      goto done;
-    }
-    for (int i = 0; i < want; i++)
-      if (onbody[en[i]]) {
-        touches = 1;
-        for (int c = 0; c < 3; c++) gw[c] += g[i][c];
-      }
-    gmshFree(en);
-    if (!touches) continue;
-    skin_element(Xe, want, vals, gw, meas, in->epsr, in->axi, F);
-    (*n_skin)++;
-  }
-  if (*n_skin == 0) {
-    snprintf(err, len, "%s: no skin element touches the body", in->e_table);
-    goto done;
-  }
-  rc = 0;
-done:
+  else
+    rc = skin_integrate(&m, f, in->e_table, 3, maxwell_kernel, in->traction ? facet_cb : NULL, &fc, F,
+                        n_skin, err, len);
   if (f) fclose(f);
-  free(line), free(vals), free(X), free(onbody);
-  gmshFree(ntag), gmshFree(coord), gmshFree(par);
+  skin_mesh_free(&m);
+  if (rc && in->traction) free(*in->traction), *in->traction = NULL, *in->n_traction = 0;
   return rc;
 }
 
@@ -246,7 +121,10 @@ int electro_solve(const char *pro, const char *msh, const char *resdir, const el
   if (proc_argv_add(&a, "getdp") || proc_argv_add(&a, pro) || proc_argv_add(&a, "-msh") ||
       proc_argv_add(&a, msh) || proc_argv_add(&a, "-solve") ||
       proc_argv_add(&a, "Electrostatics_V") || proc_argv_add(&a, "-setstring") ||
-      proc_argv_add(&a, "ResDir") || proc_argv_addf(&a, "%s/", resdir) || add_params(&a, p, np)) {
+      proc_argv_add(&a, "ResDir") || proc_argv_addf(&a, "%s/", resdir) ||
+      /* getdp's .pre and .res go to the run's directory, not beside the .pro
+       * (runs in parallel on one .pro would overwrite each other's) */
+      proc_argv_add(&a, "-name") || proc_argv_addf(&a, "%s/getdp", resdir) || add_params(&a, p, np)) {
     snprintf(err, len, "out of memory");
     goto done;
   }

@@ -31,6 +31,14 @@ typedef struct {
   const char *e_table;    /* ElementTable of E on the skin elements */
   double epsr;            /* relative permittivity of the skin (outside the body) */
   int axi;                /* 1: (r, z) mesh, axisymmetric about r = 0 */
+  /* optional (3-D): the Maxwell traction t_i = T_ij n_j on the body's
+   * surface facets, 7 numbers per facet (centroid x y z, area, t_x t_y
+   * t_z; n out of the body, T from the field on the outer side at the
+   * facet); malloc'ed, the caller frees.  For maps (thesis Fig 5.5): its
+   * sum is the plain surface integral, biased by P1's element-constant
+   * field, so the force is the eggshell integral, not this. */
+  double **traction;
+  size_t *n_traction;
 } electro_force_in;
 
 /* Force on the body [N] (axi: the whole revolution; 3-D: the domain modelled,

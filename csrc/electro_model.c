@@ -76,11 +76,22 @@ static int electro_cached_mesh(const case_t *c, const elastic_paths *p, char *ms
 /* one getdp solve of the case's model on msh into dir; the force on the
  * whole lens and the field energy of the quarter */
 static int solve_force(const case_t *c, const char *msh, const char *dir, int model, double phi,
-                       double *F, double *W, size_t *nskin, char *err, size_t len) {
+                       double *F, double *W, size_t *nskin, double **tr, size_t *ntr, int fields,
+                       char *err, size_t len) {
   char pro[4096], tab[4400];
   util_path(pro, sizeof pro, "%s/pro/electroadhesion.pro", util_root());
   char **args = NULL;
   int na = case_setnumber_args(c, CASE_TO_GETDP, &args, 0);
+  if (na >= 0 && fields) { /* the whole fields too (scripts/electro_xdmf.py) */
+    char **a2 = realloc(args, (size_t)(na + 2) * sizeof *a2);
+    if (a2) {
+      args = a2;
+      args[na] = strdup("-pos"), args[na + 1] = strdup("Ele_Fields");
+      na = args[na] && args[na + 1] ? na + 2 : (free(args[na]), free(args[na + 1]), -1);
+    } else {
+      na = -1;
+    }
+  }
   electro_param ep[] = {{"Model_Ele", model},
                         {"phi", phi},
                         {"Tol_NL", case_num(c, "conduction", "tol")},
@@ -92,7 +103,8 @@ static int solve_force(const case_t *c, const char *msh, const char *dir, int mo
   snprintf(tab, sizeof tab, "%s/E_skin.txt", dir);
   int body = 14;
   electro_force_in in = {.msh = msh, .body_tags = &body, .n_body_tags = 1, .e_table = tab,
-                         .epsr = case_num(c, "permittivity", "eps_air"), .axi = 0};
+                         .epsr = case_num(c, "permittivity", "eps_air"), .axi = 0, .traction = tr,
+                         .n_traction = ntr};
   double Fq[3];
   if (electro_force(&in, Fq, nskin, err, len)) return -1;
   *F = 4 * Fq[2]; /* quarter domain: symmetric in y, antisymmetric in V about x = 0 */
@@ -103,6 +115,10 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
   double t0 = util_now();
   char msh[4300], dir[4300], path[4300];
   int hit, rc = -1;
+  double *tr = NULL;
+  size_t ntr = 0;
+  json_t *js = NULL;
+  char *txt = NULL;
   if (electro_cached_mesh(c, p, msh, sizeof msh, &hit, err, len)) return -1;
   double t_mesh = util_now() - t0;
   double rp = case_num(c, "layers", "r_p"), dp = case_num(c, "layers", "d_p");
@@ -113,18 +129,19 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
   size_t nskin;
   t0 = util_now();
   util_path(dir, sizeof dir, "%s/solve", p->dir);
-  if (solve_force(c, msh, dir, model, phi, &F, &W, &nskin, err, len)) return -1;
+  int fields = case_int(c, "eoutput", "fields");
+  if (solve_force(c, msh, dir, model, phi, &F, &W, &nskin, &tr, &ntr, fields, err, len)) goto done;
   t_solve = util_now() - t0;
   int nl_its = 0, nl_conv = 0;
   double nl_res = NAN;
   if (model == 2) {
-    if (electro_picard(dir, &nl_conv, &nl_its, &nl_res, err, len)) return -1;
+    if (electro_picard(dir, &nl_conv, &nl_its, &nl_res, err, len)) goto done;
     if (!nl_conv) {
       snprintf(err, len, "%s: the Newton iterations of Eq. 5.5 did not converge to [conduction] "
                "tol = %g in %d iterations (last relative increment %.3g, see %s/getdp.log); "
                "lower [conduction] relax", c->path, case_num(c, "conduction", "tol"), nl_its,
                nl_res, dir);
-      return -1;
+      goto done;
     }
   }
   if (model == 0 && case_int(c, "eoutput", "energy_check")) {
@@ -139,8 +156,8 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
       util_path(mm, sizeof mm, "%s/morph%c.msh", p->dir, s ? 'm' : 'p');
       util_path(dd_dir, sizeof dd_dir, "%s/solve_morph%c", p->dir, s ? 'm' : 'p');
       if (util_mkdirs(p->dir) || electro_morph(msh, mm, z_lo, z_hi, s ? -dd : dd, err, len) ||
-          solve_force(c, mm, dd_dir, 0, phi, &Fs, &Wpm[s], &ns, err, len))
-        return -1;
+          solve_force(c, mm, dd_dir, 0, phi, &Fs, &Wpm[s], &ns, NULL, NULL, 0, err, len))
+        goto done;
       unlink(mm);
     }
     Fe = 4 * (Wpm[0] - Wpm[1]) / (2 * dd);
@@ -150,7 +167,7 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
   h5out h;
   if (h5out_open(&h, path)) {
     snprintf(err, len, "cannot create %s", path);
-    return -1;
+    goto done;
   }
   int w = h5out_provenance(h.file, c);
   w |= h5out_attr_double(h.file, "F_es_N", F);
@@ -158,12 +175,20 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
   w |= h5out_attr_double(h.file, "energy_quarter_J", W);
   w |= h5out_attr_double(h.file, "phi", phi);
   w |= h5out_attr_string(h.file, "model", mname);
+  w |= h5out_attr_string(h.file, "mesh", msh);
+  if (ntr) {
+    /* the Maxwell traction on the lens facets of the quarter (Fig 5.5) */
+    size_t dims[2] = {ntr, 7};
+    w |= h5out_dataset(h.file, "lens_traction", 2, dims, tr);
+    w |= h5out_attr_string(h.file, "lens_traction_columns",
+                           "x y z [m], area [m^2], t_x t_y t_z [Pa] (t = T n, n out of the lens)");
+  }
   if (w || h5out_commit(&h)) {
     h5out_abort(&h);
     snprintf(err, len, "cannot write %s", path);
-    return -1;
+    goto done;
   }
-  json_t *js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:i, s:f, s:b, s:f, s:f, s:f, s:s}", "case",
+  js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:i, s:f, s:b, s:f, s:f, s:f, s:s}", "case",
                          c->name, "model", mname, "V0_V", case_num(c, "electrodes", "V0"),
                          "F_es_N", F, "phi", phi, "skin_elements", (int)nskin, "energy_quarter_J",
                          W, "mesh_cache_hit", hit, "wall_mesh_s", t_mesh, "wall_solve_s", t_solve,
@@ -176,7 +201,15 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
     json_object_set_new(js, "newton_iterations", json_integer(nl_its));
     json_object_set_new(js, "newton_last_increment", json_real(nl_res));
   }
-  char *txt = js ? json_dumps(js, JSON_INDENT(2) | JSON_REAL_PRECISION(10)) : NULL;
+  if (js) json_object_set_new(js, "mesh_file", json_string(msh));
+  if (js && ntr) { /* the map's own sum: the plain surface integral (biased for P1) */
+    double Fm = 0;
+    for (size_t i = 0; i < ntr; i++) Fm += tr[7 * i + 3] * tr[7 * i + 6];
+    json_object_set_new(js, "F_traction_map_N", json_real(4 * Fm));
+    json_object_set_new(js, "traction_facets", json_integer((json_int_t)ntr));
+  }
+  if (js && fields) json_object_set_new(js, "fields_dir", json_string(dir));
+  txt = js ? json_dumps(js, JSON_INDENT(2) | JSON_REAL_PRECISION(10)) : NULL;
   util_path(path, sizeof path, "%s/summary.json", p->dir);
   if (!txt || util_write_file(path, txt, strlen(txt))) {
     snprintf(err, len, "cannot write %s", path);
@@ -189,6 +222,7 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
   rc = 0;
 done:
   free(txt);
+  free(tr);
   json_decref(js);
   return rc;
 }

@@ -7,7 +7,7 @@ PKGS=(
   gmsh libgmsh-dev getdp
   libhdf5-dev hdf5-tools libinih-dev libjansson-dev check
   libpetsc-real-dev libopenblas-dev
-  python3-meshio python3-h5py python3-matplotlib python3-numpy
+  python3-meshio python3-h5py python3-matplotlib python3-numpy python3-scipy
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -11,6 +11,17 @@
  *      a/5: the Maxwell-stress force equals the image-series force
  *      (V^2/2) dC/dd (csrc/analytic.c) within 2%, and the field energy
  *      equals C V^2 / 2 within 1% (a check of the solve itself).
+ *  surface  the surface conductivity of Eq. 5.4: a sphere (radius a, bulk
+ *      conductivity sigma_i, surface conductivity sigma_s) in a uniform
+ *      field in a medium of conductivity sigma_o (tests/getdp/
+ *      sphere_field_axi.geo, axisymmetric, P2, electrodes 20 a away).
+ *      Outside, V = E0 cos(t) (r - K a^3 / r^2) with the Maxwell - O'Konski
+ *      K = (s_eff - sigma_o) / (s_eff + 2 sigma_o), s_eff = sigma_i +
+ *      2 sigma_s / a.  K is measured from the potential on the axis at 1.5 a
+ *      and 3 a (independent of E0) and must match within 0.005 (1% of the
+ *      -0.49 .. +0.50 swing between the runs), without (sigma_s = 0) and
+ *      with a surface conductivity that turns the sphere from an insulator
+ *      into a conductor (2 sigma_s / a = 4 sigma_o).
  *  routes   the Table 5.1 geometry (geo/electrode.geo, pro/electroadhesion.pro,
  *      tests/electro_routes.case: a coarse mesh with P2), electrostatic,
  *      2 kV: the Maxwell-stress force on the lens and the independent energy
@@ -23,6 +34,7 @@
  *      tightened tenfold.
  */
 #include <check.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -108,6 +120,55 @@ START_TEST(sphere) {
 }
 END_TEST
 
+/* the dipole coefficient K of the field outside a sphere of radius a, from
+ * the potential differences D(rho) = V(rho, 0) - V(rho, pi) on the axis:
+ * D = 2 E0 (rho - K a^3 / rho^2) */
+static double dipole_k(const char *probe, double a, double r1, double r2) {
+  FILE *f = fopen(probe, "r");
+  ck_assert_msg(f, "no %s", probe);
+  double v[4];
+  for (int i = 0; i < 4; i++) {
+    /* Format Table: element type, element, x y z, three zeros, value */
+    double c[8];
+    ck_assert_msg(fscanf(f, "%lf %lf %lf %lf %lf %lf %lf %lf %lf", &c[0], &c[1], &c[2], &c[3], &c[4], &c[5],
+                         &c[6], &c[7], &v[i]) == 9, "%s: line %d", probe, i + 1);
+  }
+  fclose(f);
+  double R = (v[2] - v[3]) / (v[0] - v[1]);
+  return (r2 - R * r1) / (a * a * a * (1 / (r2 * r2) - R / (r1 * r1)));
+}
+
+START_TEST(surface) {
+  const double a = 1e-3, so = 1, si = 0.01, r1 = 1.5e-3, r2 = 3e-3;
+  char dir[1024], msh[PATH_MAX + 16], g[1100], p[1100], probe[PATH_MAX + 16], err[4096];
+  snprintf(dir, sizeof dir, "%s/electro_surface", out_dir());
+  ck_assert(util_mkdirs(dir) == 0);
+  char abs[PATH_MAX];
+  ck_assert(realpath(dir, abs));
+  snprintf(msh, sizeof msh, "%s/mesh.msh", abs);
+  snprintf(g, sizeof g, "%s/tests/getdp/sphere_field_axi.geo", util_root());
+  snprintf(p, sizeof p, "%s/tests/getdp/sphere_field_axi.pro", util_root());
+  snprintf(probe, sizeof probe, "%s/probe.txt", abs);
+  ck_assert_msg(electro_mesh(g, 2, msh, NULL, 0, err, sizeof err) == 0, "%s", err);
+  const double ss[2] = {0, 2e-3}; /* 2 sigma_s / a = 0 and 4 sigma_o */
+  double K[2];
+  for (int k = 0; k < 2; k++) {
+    electro_param sp[] = {{"Flag_Axi", 1}, {"FE_Order", 2}, {"Model_Ele", 1}, {"V_p", 1},
+                          {"sig_o", so}, {"sig_i", si}, {"sig_s", ss[k]}, {"rho1", r1}, {"rho2", r2}};
+    char *extra[] = {"-pos", "Probe"};
+    ck_assert_msg(electro_solve(p, msh, abs, sp, sizeof sp / sizeof sp[0], extra, 2, err, sizeof err) == 0,
+                  "%s", err);
+    K[k] = dipole_k(probe, a, r1, r2);
+    double se = si + 2 * ss[k] / a, Kx = (se - so) / (se + 2 * so);
+    printf("surface: sphere in a uniform field, sigma_i/sigma_o = %g, 2 sigma_s/(a sigma_o) = %g: dipole K = "
+           "%.5f, Maxwell-O'Konski %.5f (%+.1e, tolerance 0.005)\n", si / so, 2 * ss[k] / (a * so), K[k], Kx,
+           K[k] - Kx);
+    ck_assert(fabs(K[k] - Kx) <= 0.005);
+  }
+  ck_assert(K[0] < 0 && K[1] > 0); /* the surface layer makes the insulator a conductor */
+}
+END_TEST
+
 /* run a case through the model (mesh cached in OUT/cache), its summary */
 static json_t *run_case(const char *name) {
   char path[1200], out[1024], err[4096];
@@ -165,6 +226,6 @@ START_TEST(nonlinear) {
 END_TEST
 
 int main(void) {
-  const named_test tests[] = {{"plate", plate}, {"sphere", sphere}, {"routes", routes}, {"nonlinear", nonlinear}};
+  const named_test tests[] = {{"plate", plate}, {"sphere", sphere}, {"surface", surface}, {"routes", routes}, {"nonlinear", nonlinear}};
   return check_main("electro", 600, tests, sizeof tests / sizeof tests[0]);
 }

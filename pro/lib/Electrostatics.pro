@@ -30,6 +30,8 @@
 // Resolution Electrostatics_V: solves, then writes to ResDir
 //   E_skin.txt   Format ElementTable of E on Vol_Skin_Ele
 //   energy.txt   W = 1/2 int D . E over Vol_Ele [J] (per radian if axisymmetric)
+// and with -pos Ele_Fields the whole fields (V_nodes.txt, E_cells.txt,
+// epsr_cells.txt, sigma_cells.txt) for scripts/electro_xdmf.py.
 // (model 2: getdp's log reports "IterativeLoop converged (N iterations,
 // residual R)", read by csrc/electro.c)
 
@@ -159,6 +161,15 @@ PostProcessing {
     Quantity {
       { Name v; Value { Term { [ {v} ]; In Vol_Ele; Jacobian Vol_Ele_J; } } }
       { Name e; Value { Term { [ -{d v} ]; In Vol_Ele; Jacobian Vol_Ele_J; } } }
+      { Name epsr; Value { Term { [ epsr[] ]; In Vol_Ele; Jacobian Vol_Ele_J; } } }
+      { Name sigma;
+        Value {
+          If(Model_Ele == 2)
+            Term { [ sigma_E[{d v}] ]; In Vol_Ele; Jacobian Vol_Ele_J; }
+          Else
+            Term { [ sigma[] ]; In Vol_Ele; Jacobian Vol_Ele_J; }
+          EndIf
+        } }
       { Name energy;
         Value { Integral { [ 0.5 * eps0 * epsr[] * SquNorm[ {d v} ] ]; In Vol_Ele;
                            Jacobian Vol_Ele_J; Integration Int_Ele; } } }
@@ -171,6 +182,19 @@ PostOperation {
     Operation {
       Print[ e, OnElementsOf Vol_Skin_Ele, Format ElementTable, File StrCat[ ResDir, "E_skin.txt" ] ];
       Print[ energy[ Vol_Ele ], OnGlobal, Format Table, File StrCat[ ResDir, "energy.txt" ] ];
+    }
+  }
+  // the whole fields, for ParaView (getdp ... -pos Ele_Fields; converted by
+  // scripts/electro_xdmf.py): V at the mesh nodes (P2: at the vertices),
+  // E, eps_r and (conduction models) sigma at each element's barycentre
+  { Name Ele_Fields; NameOfPostProcessing Ele_Post;
+    Operation {
+      Print[ v, OnElementsOf Vol_Ele, Format NodeTable, File StrCat[ ResDir, "V_nodes.txt" ] ];
+      Print[ e, OnElementsOf Vol_Ele, Depth 0, Format ElementTable, File StrCat[ ResDir, "E_cells.txt" ] ];
+      Print[ epsr, OnElementsOf Vol_Ele, Depth 0, Format ElementTable, File StrCat[ ResDir, "epsr_cells.txt" ] ];
+      If(Model_Ele > 0)
+        Print[ sigma, OnElementsOf Vol_Ele, Depth 0, Format ElementTable, File StrCat[ ResDir, "sigma_cells.txt" ] ];
+      EndIf
     }
   }
 }

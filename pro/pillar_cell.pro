@@ -1,0 +1,38 @@
+// pillar_cell.pro -- one eighth of a pillar-array unit cell (geo/pillar_cell.geo)
+// bound to lib/Elasticity_3d.pro (thesis section 4.3.2).
+//
+// The rigid pillar tops push the elastomer down: u_z = -delta on the
+// footprint r < r_p, without shear (frictionless).  u = 0 on the support
+// z = -H; zero normal displacement on the mirror planes y = 0, x = d_p/2
+// and y = x.  Model 1: the rest of the surface is traction free.  Model 2
+// (Flag_Contact = 1): the base plane between the pillars, h_p above the
+// pillar tops, is rigid and frictionless, with the penalty pressure of
+// Eq. 4.5, p = C_f w^(3/2).
+//
+//   getdp pro/pillar_cell.pro -msh cell.msh -solve Elasticity_3d \
+//     -setnumber Delta 1e-6 -setstring ResDir out/
+DefineConstant[
+  Y_el = {1.365e6, Name "Input/Material/1Young's modulus [Pa]"},
+  nu_el = {0.499, Name "Input/Material/2Poisson's ratio"},
+  h_p = {7e-6, Name "Input/Geometry/1Pillar height [m]"}
+];
+Gap = h_p;
+
+ELASTOMER = 1; FOOT = 11; FREE = 12; SUPPORT = 13; YMIR = 14; XMIR = 15; DIAG = 16;
+
+Group {
+  Vol_Mec = Region[ ELASTOMER ];
+  Foot = Region[ FOOT ]; Free = Region[ FREE ];
+  Sur_Fix_x_Mec = Region[ {SUPPORT, XMIR} ];
+  Sur_Fix_y_Mec = Region[ {SUPPORT, YMIR} ];
+  Sur_Fix_z_Mec = Region[ SUPPORT ];
+  Sur_Punch_Mec = Region[ FOOT ];
+  Sur_Diag_Mec = Region[ DIAG ];
+  Sur_Contact_Mec = Region[ FREE ];
+  Sur_Out_Mec = Region[ {FOOT, FREE} ];
+  Vol_Skin_Mec = ElementsOf[ Vol_Mec, OnOneSideOf Foot ];
+}
+
+Y_Mec = Y_el; nu_Mec = nu_el;
+
+Include "lib/Elasticity_3d.pro";
