@@ -23,7 +23,7 @@ SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 CHECK_LIBS = $(shell pkg-config --libs check)
 
 LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
-             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c electro.c electro_model.c skin.c)
+             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c electro.c electro_model.c skin.c pillar.c)
 HDR := $(wildcard csrc/*.h)
 LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
 LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
@@ -32,7 +32,19 @@ PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 
 # case -> thesis figure (make help)
 CASES := hertz fig2_9 table5_1
-SWEEPS := fig5_6 fig5_7 fig5_8
+SWEEPS := fig4_9 fig4_10 fig5_6 fig5_7 fig5_8
+fig4_9_WHAT := pillar unit cell, free surface: delta + Delta z vs gap at constant p_av (thesis Fig 4.9)
+fig4_10_WHAT := pillar unit cell with penalty contact: s_cl vs F_p, F1 and F2 vs d_p (thesis Fig 4.10)
+fig4_9_BASE := fig4_base
+fig4_10_BASE := fig4_base
+fig4_9_GEO := pillar_cell
+fig4_10_GEO := pillar_cell
+fig5_6_BASE := fig5_base
+fig5_7_BASE := fig5_base
+fig5_8_BASE := fig5_base
+fig5_6_GEO := electrode
+fig5_7_GEO := electrode
+fig5_8_GEO := electrode
 fig5_6_WHAT := F_es vs V0: electrostatic, constant and field-dependent air conductivity (thesis Fig 5.6)
 fig5_7_WHAT := F_es vs lens bulk and surface conductivity, Eq. 5.9 fits, lambda (thesis Fig 5.7)
 fig5_8_WHAT := F_es vs sigma_air, sigma_e, eps_L, eps_e, w_a, h_e (thesis Fig 5.8)
@@ -98,9 +110,9 @@ export SWEEP_OUT
 define SWEEP_RULES
 $(1)_CASES := $$(shell $(PY) scripts/sweep.py list $(1) 2>/dev/null)
 .SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/cases/%.case)
-$(SWEEP_OUT)/$(1)/cases/%.case: cases/fig5_base.case scripts/sweep.py
+$(SWEEP_OUT)/$(1)/cases/%.case: cases/$($(1)_BASE).case scripts/sweep.py
 	@$(PY) scripts/sweep.py case $(1) $$*
-$(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) geo/electrode.geo $(PRO_SRC)
+$(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) geo/$($(1)_GEO).geo $(PRO_SRC)
 	@echo "$(1): $$* [$$$$(date +%T)]"
 	@$(WETAD) run $$< -o $$(@D) > $$(@D).log 2>&1 || (tail -3 $$(@D).log; exit 1)
 $(SWEEP_OUT)/$(1)/summary.json: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/%/summary.json) scripts/sweep.py

@@ -108,6 +108,11 @@ int electro_mesh(const char *geo, int dim, const char *msh, const electro_param 
 
 int electro_solve(const char *pro, const char *msh, const char *resdir, const electro_param *p,
                   size_t np, char *const *extra, int n_extra, char *err, size_t len) {
+  return getdp_solve(pro, msh, "Electrostatics_V", resdir, p, np, extra, n_extra, err, len);
+}
+
+int getdp_solve(const char *pro, const char *msh, const char *resolution, const char *resdir,
+                const electro_param *p, size_t np, char *const *extra, int n_extra, char *err, size_t len) {
   proc_argv a = {0};
   char log[4200], e2[2048];
   int rc = -1;
@@ -120,7 +125,7 @@ int electro_solve(const char *pro, const char *msh, const char *resdir, const el
   snprintf(log, sizeof log, "%s/getdp.log", resdir);
   if (proc_argv_add(&a, "getdp") || proc_argv_add(&a, pro) || proc_argv_add(&a, "-msh") ||
       proc_argv_add(&a, msh) || proc_argv_add(&a, "-solve") ||
-      proc_argv_add(&a, "Electrostatics_V") || proc_argv_add(&a, "-setstring") ||
+      proc_argv_add(&a, resolution) || proc_argv_add(&a, "-setstring") ||
       proc_argv_add(&a, "ResDir") || proc_argv_addf(&a, "%s/", resdir) ||
       /* getdp's .pre and .res go to the run's directory, not beside the .pro
        * (runs in parallel on one .pro would overwrite each other's) */

@@ -69,6 +69,11 @@ int electro_mesh(const char *geo, int dim, const char *msh, const electro_param 
  * log in RESDIR/getdp.log. */
 int electro_solve(const char *pro, const char *msh, const char *resdir, const electro_param *p,
                   size_t np, char *const *extra, int n_extra, char *err, size_t len);
+/* the same for any resolution of any .pro: getdp PRO -msh MSH -solve
+ * RESOLUTION -setstring ResDir RESDIR/ -name RESDIR/getdp, the parameters
+ * (-setnumber) and extra[]; log in RESDIR/getdp.log. */
+int getdp_solve(const char *pro, const char *msh, const char *resolution, const char *resdir,
+                const electro_param *p, size_t np, char *const *extra, int n_extra, char *err, size_t len);
 /* The nonlinear (Newton) iterations of a field-dependent solve, from RESDIR/getdp.log:
  * *converged (getdp's IterativeLoop criterion met), the iteration count and
  * the last relative increment.  0, or -1 if the log has no IterativeLoop. */

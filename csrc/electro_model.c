@@ -36,43 +36,6 @@
 
 static int model_code(const char *m) { return !strcmp(m, "electrostatic") ? 0 : !strcmp(m, "conduction") ? 1 : 2; }
 
-/* the cached mesh of the case's geometry: path into msh */
-static int electro_cached_mesh(const case_t *c, const elastic_paths *p, char *msh, size_t mlen,
-                               int *hit, char *err, size_t len) {
-  char geo[4096];
-  util_path(geo, sizeof geo, "%s/geo/electrode.geo", util_root());
-  size_t gl = 0;
-  char *gtxt = util_read_file(geo, &gl);
-  if (!gtxt) {
-    snprintf(err, len, "cannot read %s", geo);
-    return -1;
-  }
-  char **args = NULL;
-  int na = case_setnumber_args(c, CASE_TO_GMSH, &args, 0);
-  unsigned long long h = util_hash(0, gtxt, gl);
-  for (int i = 0; i < na; i++) h = util_hash(h, args[i], strlen(args[i]) + 1);
-  for (int i = 0; i < na; i++) free(args[i]);
-  free(args);
-  free(gtxt);
-  if (na < 0 || util_mkdirs(p->cache)) {
-    snprintf(err, len, "cannot prepare the mesh cache %s", p->cache);
-    return -1;
-  }
-  snprintf(msh, mlen, "%s/electrode-%016llx.msh", p->cache, h);
-  struct stat st;
-  *hit = stat(msh, &st) == 0;
-  if (*hit) return 0;
-  char tmp[4400];
-  snprintf(tmp, sizeof tmp, "%s.tmp%ld", msh, (long)getpid());
-  fprintf(stderr, "wetad: meshing the electrode domain (gmsh, minutes)\n");
-  if (mesh_generate(c, geo, tmp, 3, NULL, 0, err, len)) return -1;
-  if (rename(tmp, msh)) {
-    snprintf(err, len, "cannot move %s into place", tmp);
-    return -1;
-  }
-  return 0;
-}
-
 /* one getdp solve of the case's model on msh into dir; the force on the
  * whole lens and the field energy of the quarter */
 static int solve_force(const case_t *c, const char *msh, const char *dir, int model, double phi,
@@ -119,7 +82,9 @@ int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t
   size_t ntr = 0;
   json_t *js = NULL;
   char *txt = NULL;
-  if (electro_cached_mesh(c, p, msh, sizeof msh, &hit, err, len)) return -1;
+  if (mesh_cached(c, "electrode", 3, p->cache, "the electrode domain (gmsh, minutes)", msh, sizeof msh, &hit,
+                  err, len))
+    return -1;
   double t_mesh = util_now() - t0;
   double rp = case_num(c, "layers", "r_p"), dp = case_num(c, "layers", "d_p");
   double phi = M_PI * sqrt(3.0) / 6 * (2 * rp / dp) * (2 * rp / dp); /* thesis 5.4.6 */

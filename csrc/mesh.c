@@ -5,6 +5,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "proc.h"
 
@@ -50,6 +52,42 @@ static const double *sort_x;
 static int cmp_idx(const void *a, const void *b) {
   double xa = sort_x[3 * *(const size_t *)a], xb = sort_x[3 * *(const size_t *)b];
   return (xa > xb) - (xa < xb);
+}
+
+int mesh_cached(const case_t *c, const char *name, int dim, const char *cache, const char *what,
+                char *msh, size_t mlen, int *hit, char *err, size_t len) {
+  char geo[4096];
+  util_path(geo, sizeof geo, "%s/geo/%s.geo", util_root(), name);
+  size_t gl = 0;
+  char *gtxt = util_read_file(geo, &gl);
+  if (!gtxt) {
+    snprintf(err, len, "cannot read %s", geo);
+    return -1;
+  }
+  char **args = NULL;
+  int na = case_setnumber_args(c, CASE_TO_GMSH, &args, 0);
+  unsigned long long h = util_hash(0, gtxt, gl);
+  for (int i = 0; i < na; i++) h = util_hash(h, args[i], strlen(args[i]) + 1);
+  for (int i = 0; i < na; i++) free(args[i]);
+  free(args);
+  free(gtxt);
+  if (na < 0 || util_mkdirs(cache)) {
+    snprintf(err, len, "cannot prepare the mesh cache %s", cache);
+    return -1;
+  }
+  snprintf(msh, mlen, "%s/%s-%016llx.msh", cache, name, h);
+  struct stat st;
+  *hit = stat(msh, &st) == 0;
+  if (*hit) return 0;
+  char tmp[4400];
+  snprintf(tmp, sizeof tmp, "%s.tmp%ld", msh, (long)getpid());
+  fprintf(stderr, "wetad: meshing %s\n", what);
+  if (mesh_generate(c, geo, tmp, dim, NULL, 0, err, len)) return -1;
+  if (rename(tmp, msh)) {
+    snprintf(err, len, "cannot move %s into place", tmp);
+    return -1;
+  }
+  return 0;
 }
 
 int mesh_open(const char *msh, char *err, size_t len) {

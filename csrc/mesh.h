@@ -20,6 +20,14 @@ typedef struct {
 int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *const *extra,
                   int n_extra, char *err, size_t len);
 
+/* The mesh of geo/NAME.geo with the case's CASE_TO_GMSH keys, cached in
+ * CACHE/NAME-<hash>.msh keyed by the geo text and those arguments (written
+ * to a temporary file and renamed: runs in parallel may share the cache).
+ * The path in msh, *hit = 1 if it was there; `what` is shown while meshing.
+ * 0, or -1 with err. */
+int mesh_cached(const case_t *c, const char *name, int dim, const char *cache, const char *what,
+                char *msh, size_t mlen, int *hit, char *err, size_t len);
+
 /* Load msh into the gmsh API's model (initialising the API once); the
  * gmsh C API then answers about it.  0, or -1 with the reason in err. */
 int mesh_open(const char *msh, char *err, size_t len);

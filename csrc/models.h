@@ -13,4 +13,8 @@ int model_hertz_run(const case_t *c, const elastic_paths *p, char *err, size_t l
  * writes DIR/electro.h5 and DIR/summary.json. */
 int model_electro_run(const case_t *c, const elastic_paths *p, char *err, size_t len);
 
+/* pillar_cell: one eighth of a pillar-array unit cell (thesis 4.3.2);
+ * writes DIR/pillar.h5 and DIR/summary.json. */
+int model_pillar_run(const case_t *c, const elastic_paths *p, char *err, size_t len);
+
 #endif

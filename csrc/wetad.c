@@ -147,6 +147,8 @@ int main(int argc, char **argv) {
       if (model_dewetting_run(c, &p, resume, err, sizeof err)) rc = 1;
     } else if (!strcmp(c->model->name, "electroadhesion")) {
       if (model_electro_run(c, &p, err, sizeof err)) rc = 1;
+    } else if (!strcmp(c->model->name, "pillar_cell")) {
+      if (model_pillar_run(c, &p, err, sizeof err)) rc = 1;
     } else {
       snprintf(err, sizeof err, "%s: model '%s' has no run", c->path, c->model->name);
       rc = 2;

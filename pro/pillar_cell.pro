@@ -12,11 +12,9 @@
 //   getdp pro/pillar_cell.pro -msh cell.msh -solve Elasticity_3d \
 //     -setnumber Delta 1e-6 -setstring ResDir out/
 DefineConstant[
-  Y_el = {1.365e6, Name "Input/Material/1Young's modulus [Pa]"},
-  nu_el = {0.499, Name "Input/Material/2Poisson's ratio"},
-  h_p = {7e-6, Name "Input/Geometry/1Pillar height [m]"}
+  Y = {1.365e6, Name "Input/Material/1Young's modulus [Pa]"},
+  nu = {0.499, Name "Input/Material/2Poisson's ratio"}
 ];
-Gap = h_p;
 
 ELASTOMER = 1; FOOT = 11; FREE = 12; SUPPORT = 13; YMIR = 14; XMIR = 15; DIAG = 16;
 
@@ -33,6 +31,6 @@ Group {
   Vol_Skin_Mec = ElementsOf[ Vol_Mec, OnOneSideOf Foot ];
 }
 
-Y_Mec = Y_el; nu_Mec = nu_el;
+Y_Mec = Y; nu_Mec = nu;
 
 Include "lib/Elasticity_3d.pro";

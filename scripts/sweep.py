@@ -1,5 +1,7 @@
 #!/usr/bin/python3
-"""sweep.py -- parameter sweeps of the electroadhesion model (thesis ch. 5).
+"""sweep.py -- parameter sweeps: the electroadhesion model (thesis ch. 5,
+fig5_6, fig5_7, fig5_8 from cases/fig5_base.case) and the pillar unit cell
+(thesis ch. 4, fig4_9, fig4_10 from cases/fig4_base.case).
 
     sweep.py list SWEEP            the case names of the sweep (for make)
     sweep.py order SWEEP...        "sweep/case:sweep/leader" pairs: a case that
@@ -7,8 +9,8 @@
     sweep.py case SWEEP NAME       write OUT/SWEEP/cases/NAME.case
     sweep.py collect SWEEP         OUT/SWEEP/summary.json and SWEEP.png
 
-OUT is $SWEEP_OUT (default results).  Each case is cases/fig5_base.case with
-some keys overridden; `make SWEEP` runs the cases (in parallel under make -j)
+OUT is $SWEEP_OUT (default results).  Each case is the sweep's base case
+with some keys overridden; `make SWEEP` runs the cases (in parallel under make -j)
 and then collects them.  A case file is rewritten only when its text
 changes, so editing one sweep does not rerun the others.  Cases that share a
 mesh wait for the first of them (the mesh is cached by its geometry).  The
@@ -20,12 +22,19 @@ import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BASE = os.path.join(ROOT, "cases", "fig5_base.case")
+BASES = {"fig5_6": "fig5_base", "fig5_7": "fig5_base", "fig5_8": "fig5_base",
+         "fig4_9": "fig4_base", "fig4_10": "fig4_base"}
+
+
+def base_path(sweep):
+    if sweep not in BASES:
+        raise SystemExit("sweep.py: unknown sweep %r" % sweep)
+    return os.path.join(ROOT, "cases", BASES[sweep] + ".case")
 OUT = os.environ.get("SWEEP_OUT") or "results"
 
 # sections and keys whose values change the mesh
 MESH_KEYS = {"domain", "layers", "lens", "emesh", ("electrodes", "n_el"), ("electrodes", "a_el"),
-             ("electrodes", "b_el")}
+             ("electrodes", "b_el"), "pmesh", ("cell", "d_p"), ("cell", "r_p"), ("cell", "H")}
 
 FIG5_6_DOC = """fig5_6: F_es against V0 (0.1 - 2.5 kV) for the electrostatic model, constant
 air conductivity, and Eq. 5.5 with the (E_c, s_L) pairs below; every point is
@@ -74,6 +83,40 @@ MODELS3 = {"es": {("conduction", "model"): "electrostatic"},
            "cond": {("conduction", "model"): "conduction"},
            "field": {("conduction", "model"): "field", ("conduction", "E_c"): "3 MV/m",
                      ("conduction", "s_L"): "1 um/V"}}
+
+
+# ---------------------------------------------------------------- fig4_9, fig4_10
+R_P_UM = 3.5
+GAPS_UM = [0.5, 1, 2, 4, 8, 16, 32, 64, 128, 256, 512]
+N_LARGE = 3  # the fit of Eq. 4.6 over the largest gaps (128 - 512 um)
+DP_CONTACT_UM = [8, 9, 10, 12, 14, 17, 21, 25]
+DELTA_OVER_DELTA1 = 3.0
+CONTACT_STEPS = 30
+C_F_CONTACT = 1e19
+FIG4_9_DOC = """fig4_9: the free model (no contact with the base plane, h_p effectively
+infinite as in the thesis) at constant p_av = 20 kPa (not printed in the
+thesis; the model is linear, so the exponents do not depend on it) for gap
+widths d_p - 2 r_p = 0.5 ... 512 um, r_p = 3.5 um, H = 10 d_p.  Mesh:
+lc_edge = min(0.1 um, gap / 5) at the pillar edge, lc_surf = d_p / 34 on the
+surface, lc_far = H / 8.  The exponent of delta + Delta z against the gap
+is fitted over the %d largest gaps (Eq. 4.6: delta ~ d_p^2)."""
+FIG4_10_DOC = """fig4_10: the contact model (Eq. 4.5) for d_p = 8 ... 25 um (h_p = 1 um,
+r_p = 3.5 um): indentation from 0 to %g delta1 (delta1: first contact at
+beta, from a free solve) in %d steps.  C_f = %g Pa m^-3/2 instead of the
+thesis's 1e17: with 1e17 the overlap with the base plane reaches 7.8%% of h_p
+at F_p = 117 uN (d_p = 17 um); %g keeps it below 1%% at every load of the
+sweep, and Newton still converges (about 11 iterations a step instead of 6).
+F1: the force at first contact at beta (exact, the problem is linear until
+then); F2: the contact regions of neighbouring cells merge at alpha
+(interpolated between steps)."""
+
+
+def cell_geometry(d):
+    g = d - 2 * R_P_UM
+    return {("cell", "d_p"): "%g um" % d, ("cell", "H"): "%g um" % (10 * d),
+            ("pmesh", "lc_edge"): "%.4g um" % min(0.1, g / 5),
+            ("pmesh", "lc_surf"): "%.4g um" % (d / 34.0),
+            ("pmesh", "lc_far"): "%.4g um" % (10 * d / 8.0)}
 
 
 def tag(x):
@@ -130,17 +173,27 @@ def cases(sweep):
         for h in H_E_UM:
             for m, mo in MODELS3.items():
                 out["he_%s_%s" % (tag(h), m)] = {**mo, **{("layers", "h_e"): "%g um" % h}}
+    elif sweep == "fig4_9":
+        for g in GAPS_UM:
+            out["gap_%s" % tag(g)] = cell_geometry(2 * R_P_UM + g)
+    elif sweep == "fig4_10":
+        for d in DP_CONTACT_UM:
+            out["dp_%s" % tag(d)] = {**cell_geometry(d), ("load", "model"): "contact",
+                                     ("load", "delta_over_delta1"): "%g" % DELTA_OVER_DELTA1,
+                                     ("load", "steps"): "%d" % CONTACT_STEPS,
+                                     ("contact", "C_f"): "%g Pa/m^1.5" % C_F_CONTACT}
     else:
         raise SystemExit("sweep.py: unknown sweep %r" % sweep)
-    for o in out.values():
-        o[("eoutput", "energy_check")] = "0"
+    if sweep.startswith("fig5"):
+        for o in out.values():
+            o[("eoutput", "energy_check")] = "0"
     return out
 
 
-def base_values():
-    """{(section, key): value text} of the base case"""
+def base_values(sweep):
+    """{(section, key): value text} of the sweep's base case"""
     vals, section = {}, None
-    for raw in open(BASE):
+    for raw in open(base_path(sweep)):
         s = raw.split("#")[0].strip()
         if s.startswith("[") and s.endswith("]"):
             section = s[1:-1]
@@ -157,9 +210,9 @@ def mesh_key(over, base):
 
 def order(sweeps):
     """case -> the first case of its sweep with the same mesh"""
-    pairs, base = [], base_values()
+    pairs = []
     for s in sweeps:
-        first = {}
+        first, base = {}, base_values(s)
         for name, over in cases(s).items():
             k = mesh_key(over, base)
             if k in first:
@@ -172,7 +225,7 @@ def order(sweeps):
 def case_text(sweep, name):
     over = dict(cases(sweep)[name])
     lines, section, seen = [], None, set()
-    for raw in open(BASE):
+    for raw in open(base_path(sweep)):
         s = raw.strip()
         if s.startswith("[") and s.endswith("]"):
             # keys of the previous section that it did not hold yet
@@ -195,7 +248,7 @@ def case_text(sweep, name):
                 lines.append("[%s]\n" % sec)
                 section = sec
             lines.append("%s = %s\n" % (key, val))
-    return "# %s: generated by scripts/sweep.py from cases/fig5_base.case\n" % name + "".join(lines)
+    return "# %s: generated by scripts/sweep.py from cases/%s.case\n" % (name, BASES[sweep]) + "".join(lines)
 
 
 def write_case(sweep, name):
@@ -255,6 +308,7 @@ def load(sweep):
     for n in cases(sweep):
         with open(os.path.join(OUT, sweep, n, "summary.json")) as f:
             res[n] = json.load(f)
+            res[n]["_dir"] = os.path.join(OUT, sweep, n)
     return res
 
 
@@ -425,29 +479,167 @@ def collect_fig5_8(res):
     ax.plot(EPS_E, [f * 1e3 for f in ser("epse_%s", EPS_E)], "o-", color="violet", label="eps_e")
     ax.plot([5, 2.5], [F("epsL_5") * 1e3, F("epse_2p5") * 1e3], "gD", label="Table 5.1")
     ax.set_xlabel("eps_r"); ax.set_ylabel("F_es [mN]"); ax.legend(fontsize=7); ax.set_title("(b)")
-    sty = {"es": ("bo-", "electrostatic"), "cond": ("+-", "constant conductivity"),
-           "field": ("r*-", "Eq. 5.5, E_c = 3 MV/m, s_L = 1 um/V")}
+    sty = {"es": ("o", "tab:blue", "electrostatic"), "cond": ("+", "orange", "constant conductivity"),
+           "field": ("*", "tab:red", "Eq. 5.5, E_c = 3 MV/m, s_L = 1 um/V")}
     ax = axs[1, 0]
     for m, ys in wa.items():
-        ax.semilogy(W_A_MM, [f * 1e3 for f in ys], sty[m][0], color="orange" if m == "cond" else None,
-                    label=sty[m][1])
+        ax.semilogy(W_A_MM, [f * 1e3 for f in ys], marker=sty[m][0], ls="-", color=sty[m][1], label=sty[m][2])
     ax.set_xlabel("w_a [mm]"); ax.set_ylabel("F_es [mN]"); ax.legend(fontsize=7); ax.set_title("(c)")
     ax = axs[1, 1]
     hs = np.linspace(H_E_UM[0], H_E_UM[-1], 100)
     for m, ys in he.items():
-        c = "orange" if m == "cond" else None
-        l, = ax.semilogy(H_E_UM, [f * 1e3 for f in ys], sty[m][0][:-1], color=c, label=sty[m][1])
+        ax.semilogy(H_E_UM, [f * 1e3 for f in ys], marker=sty[m][0], ls="none", color=sty[m][1], label=sty[m][2])
         ax.semilogy(hs, [1e3 * fits[m]["A_N"] * math.exp(-h * 1e-6 / fits[m]["decay_length_m"]) for h in hs],
-                    "-", color=l.get_color(), lw=0.8)
+                    "-", color=sty[m][1], lw=0.8)
     ax.set_xlabel("h_e [um]"); ax.set_ylabel("F_es [mN]"); ax.legend(fontsize=7)
     ax.set_title("(d) lines: exponential fits, three thickest")
     fig.suptitle("fig5_8: electric parameters and geometry, 2 kV")
     return summary, fig
 
 
+def collect_fig4_9(res):
+    import numpy as np
+    gap = [g * 1e-6 for g in GAPS_UM]
+    r = [res["gap_%s" % tag(g)] for g in GAPS_UM]
+    delta = [x["delta_m"] for x in r]
+    pa = [x["protrusion_alpha_m"] for x in r]
+    pb = [x["protrusion_beta_m"] for x in r]
+    big = slice(len(gap) - N_LARGE, len(gap))
+    ea, eb, ed = slope(gap[big], pa[big]), slope(gap[big], pb[big]), slope(gap[big], delta[big])
+    summary = {
+        "sweep": "fig4_9",
+        "p_av_Pa": r[0]["p_av_Pa"],
+        "gap_m": gap, "d_p_m": [x["d_p_m"] for x in r],
+        "delta_m": delta, "protrusion_alpha_m": pa, "protrusion_beta_m": pb,
+        "exponent_large_period": eb,
+        "exponent_large_period_alpha": ea,
+        "exponent_large_period_beta": eb,
+        "exponent_large_period_delta": ed,
+        "fit_gaps_m": gap[big],
+        "thesis": {"exponent_large_period": 2.0, "note": "Fig 4.9 and Eq. 4.6: delta + Delta z ~ (d_p - 2 r_p)^2 for large periods"},
+        "exponent_rel_diff_vs_thesis": eb / 2.0 - 1,
+        "choices": FIG4_9_DOC % N_LARGE,
+    }
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    gu = [g * 1e6 for g in gap]
+    ax.loglog(gu, [x * 1e6 for x in delta], "ks-", label="delta")
+    ax.loglog(gu, [x * 1e6 for x in pa], "o-", label="delta + Delta z at alpha")
+    ax.loglog(gu, [x * 1e6 for x in pb], "^-", label="delta + Delta z at beta")
+    gg = np.array(gu[big])
+    ax.loglog(gg, pb[-1] * 1e6 * (gg / gg[-1]) ** eb * 0.5, "k--", lw=0.8,
+              label="fit (x 0.5): exponent %.3f" % eb)
+    ax.set_xlabel("d_p - 2 r_p [um]")
+    ax.set_ylabel("[um]")
+    ax.set_title("fig4_9: protrusion at constant p_av = %.3g kPa" % (r[0]["p_av_Pa"] / 1e3))
+    ax.legend(fontsize=8)
+    return summary, fig
+
+
+def collect_fig4_10(res):
+    import numpy as np
+    r = [res["dp_%s" % tag(d)] for d in DP_CONTACT_UM]
+    F1 = [x["F1_N"] for x in r]
+    F2 = [x.get("F2_N") for x in r]
+    ratio = [b / a if (a and b) else None for a, b in zip(F1, F2)]
+    rows = []
+    for d, x in zip(DP_CONTACT_UM, r):
+        t = x["steps_table"]
+        rows.append({"d_p_m": d * 1e-6, "F_p_N": t["F_p_N"], "s_cl_diag_m": t["s_cl_diag_m"],
+                     "s_cl_axis_m": t["s_cl_axis_m"], "contact_area_m2": t["contact_area_m2"],
+                     "max_overlap_over_h_p": x["max_overlap_over_h_p"]})
+    valid = [q for q in ratio if q is not None]
+    summary = {
+        "sweep": "fig4_10",
+        "d_p_m": [d * 1e-6 for d in DP_CONTACT_UM],
+        "F1_N": F1, "F2_N": F2, "F2_over_F1": ratio,
+        "F2_over_F1_grows_as_d_p_falls": all(a >= b for a, b in zip(valid, valid[1:])),
+        "max_overlap_over_h_p": max(x["max_overlap_over_h_p"] for x in r),
+        "runs": rows,
+        "thesis": {"note": "Fig 4.10: F1 and F2 similar for d_p >> 2 r_p, F2 >> F1 as d_p -> 2 r_p; s_cl along "
+                           "the diagonal tends to sqrt(2)/2 d_p - r_p, along the axis it ends at d_p/2"},
+        "choices": FIG4_10_DOC % (DELTA_OVER_DELTA1, CONTACT_STEPS, C_F_CONTACT, C_F_CONTACT),
+    }
+    plt = pyplot()
+    fig, axs = plt.subplots(1, 3, figsize=(14, 4.4))
+    ax = axs[0]
+    k17 = DP_CONTACT_UM.index(17)
+    x17 = res["dp_17"]
+    drawn = draw_contact_map(ax, x17)
+    ax.set_title("(a) d_p = 17 um: contact at %d loads" % drawn)
+    ax = axs[1]
+    for i, (d, x) in enumerate(zip(DP_CONTACT_UM, r)):
+        t = x["steps_table"]
+        l, = ax.plot([f * 1e6 for f in t["F_p_N"]], [s * 1e6 for s in t["s_cl_diag_m"]], "-", label="d_p = %g um" % d)
+        ax.plot([f * 1e6 for f in t["F_p_N"]], [s * 1e6 for s in t["s_cl_axis_m"]], "--", color=l.get_color())
+    ax.set_xscale("log")
+    ax.set_xlabel("F_p [uN]")
+    ax.set_ylabel("s_cl [um] (solid: diagonal, dashed: axis)")
+    ax.set_title("(b) extension of the dry contact")
+    ax.legend(fontsize=7)
+    ax = axs[2]
+    ax.semilogy(DP_CONTACT_UM, [f * 1e6 for f in F1], "o-", label="F1 (contact at beta)")
+    ax.semilogy(DP_CONTACT_UM, [f * 1e6 if f else float("nan") for f in F2], "s-", label="F2 (merged at alpha)")
+    ax.axvline(2 * R_P_UM, color="grey", ls=":", label="d_p = 2 r_p")
+    ax.set_xlabel("d_p [um]")
+    ax.set_ylabel("F [uN]")
+    ax.legend(fontsize=8)
+    ax.set_title("critical forces")
+    return summary, fig
+
+
+def draw_contact_map(ax, run):
+    """the dry contact region (w > 0) of the whole unit cell at a few loads, from the run's u_out table"""
+    import numpy as np
+    import matplotlib.tri as mtri
+    import meshio
+    mesh = meshio.read(run["mesh_file"], file_format="gmsh")
+    P = mesh.points
+    sol = os.path.join(os.path.dirname(run["mesh_file"]), "..")  # not used
+    d = run["d_p_m"]
+    steps = run["steps_table"]
+    # the case's u_out.txt: blocks of "count, then tag ux uy uz"
+    udir = run["_dir"]
+    blocks = []
+    with open(os.path.join(udir, "solve", "u_out.txt")) as f:
+        while True:
+            line = f.readline()
+            if not line:
+                break
+            n = int(line)
+            a = np.array([f.readline().split() for _ in range(n)], dtype=float)
+            blocks.append(a)
+    pick = sorted(set(int(round(q)) for q in np.linspace(0, len(blocks) - 1, 5)))
+    colors = ["#fde0c5", "#facba6", "#f59e72", "#eb7f54", "#d6503d"]
+    drawn = 0
+    for ci, k in enumerate(pick):
+        a = blocks[k]
+        tags = a[:, 0].astype(int) - 1
+        x, y, uz = P[tags, 0], P[tags, 1], a[:, 3]
+        w = uz - (run["h_p_m"] - steps["delta_m"][k])
+        # unfold the eighth to the whole cell (mirror in y = x, then the 4 quadrants)
+        X = np.concatenate([x, y]); Y = np.concatenate([y, x]); W = np.concatenate([w, w])
+        X = np.concatenate([X, -X, X, -X]); Y = np.concatenate([Y, Y, -Y, -Y]); W = np.concatenate([W] * 4)
+        X = np.where(X < 0, X + d, X); Y = np.where(Y < 0, Y + d, Y)  # centred on beta's cell
+        tri = mtri.Triangulation(X * 1e6, Y * 1e6)
+        if (W > 0).any():
+            ax.tricontourf(tri, W, levels=[0, 1], colors=[colors[ci % len(colors)]])
+            drawn += 1
+        ax.plot([], [], "s", color=colors[ci % len(colors)], label="F_p = %.3g uN" % (steps["F_p_N"][k] * 1e6))
+    th = np.linspace(0, 2 * np.pi, 100)
+    for cx in (0, d):
+        for cy in (0, d):
+            ax.fill(1e6 * (cx + run["r_p_m"] * np.cos(th)), 1e6 * (cy + run["r_p_m"] * np.sin(th)), color="0.6")
+    ax.set_xlim(0, d * 1e6); ax.set_ylim(0, d * 1e6); ax.set_aspect("equal")
+    ax.set_xlabel("x [um]"); ax.set_ylabel("y [um]")
+    ax.legend(fontsize=6, loc="center")
+    return drawn
+
+
 def collect(sweep):
     res = load(sweep)
-    summary, fig = {"fig5_6": collect_fig5_6, "fig5_7": collect_fig5_7, "fig5_8": collect_fig5_8}[sweep](res)
+    summary, fig = {"fig5_6": collect_fig5_6, "fig5_7": collect_fig5_7, "fig5_8": collect_fig5_8,
+                    "fig4_9": collect_fig4_9, "fig4_10": collect_fig4_10}[sweep](res)
     out = write_summary(sweep, summary, res)
     save(fig, sweep)
     print("%s: %s, %s.png" % (sweep, out, sweep))

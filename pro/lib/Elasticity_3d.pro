@@ -16,14 +16,14 @@
 //   -Delta * $Load: a rigid frictionless punch), Sur_Diag_Mec (a mirror
 //   plane with normal (1, -1, 0)/sqrt 2: u . n = 0 by a penalty, GetDP
 //   constraints cannot state it), Sur_Contact_Mec (surface that may touch
-//   the rigid plane z = Gap_Plane - Delta * $Load, i.e. at a fixed height
+//   the rigid plane z = Gap - Delta * $Load, i.e. at a fixed height
 //   Gap above the punch: pressure p = C_f w^(3/2), w = u_z - that height),
 //   Vol_Skin_Mec (elements whose stress the C layer reads: those touching
 //   the punch), Sur_Out_Mec (surface whose displacement is printed),
 // and the constants Y_Mec, nu_Mec (one homogeneous material).
 //
 // Resolution Elasticity_3d: $Load from 0 to 1 in N_Steps steps (model 1,
-// no contact, is linear: one step); each step by Newton (GenerateJac /
+// no contact, is linear: one step, one solve); each step by Newton (GenerateJac /
 // SolveJac) until |dx| / |x| < Tol_NL; a step that does not converge in
 // Max_NL iterations is retried from the last converged state with half the
 // increment (at most Max_Cut halvings).  After each converged step it
@@ -195,7 +195,7 @@ Resolution {
         While[ $It < Max_NL && !$Conv ] {
           GenerateJac[ A_Mec ]; SolveJac[ A_Mec ];
           GetNormIncrement[ A_Mec, $dx ]; GetNormSolution[ A_Mec, $xn ];
-          Evaluate[ $It = $It + 1, $Inc = $dx / ($xn + 1e-300), $Conv = ($dx / ($xn + 1e-300) < Tol_NL) ];
+          Evaluate[ $It = $It + 1, $Inc = $dx / ($xn + 1e-300), $Conv = (!Flag_Contact || $dx / ($xn + 1e-300) < Tol_NL) ];
           Print[ {$Load, $It, $Inc}, Format "load %g: Newton iteration %g, |dx|/|x| = %g" ];
           Print[ {$Load, $It, $Inc}, Format "%.10g %g %.6e", File StrCat[ ResDir, "newton.txt" ] ];
         }
