@@ -53,7 +53,7 @@ fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, F
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 PY := /usr/bin/python3
 
-.PHONY: all deps build test bench bench-electro help clean $(CASES) $(SWEEPS)
+.PHONY: all deps build test bench bench-electro bench-pillar help clean $(CASES) $(SWEEPS)
 .DELETE_ON_ERROR:
 
 all: deps build $(DEFAULT_CASE)
@@ -126,10 +126,10 @@ $(foreach p,$(SWEEP_ORDER),$(eval $(SWEEP_OUT)/$(word 1,$(subst :, ,$(p)))/summa
   $(SWEEP_OUT)/$(word 2,$(subst :, ,$(p)))/summary.json))
 
 # ---- tests
-TESTS := test_case test_analytic test_film test_elastic test_electro test_dewet
+TESTS := test_case test_analytic test_film test_elastic test_electro test_pillar test_dewet
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
-$(BUILD)/tests/%: tests/%.c tests/check_main.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
+$(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(shell pkg-config --cflags check) $< $(BUILD)/libwetad-san.a $(CHECK_LIBS) $(LDLIBS) -o $@
 
@@ -139,7 +139,7 @@ $(BUILD)/tests/%: tests/%.c tests/check_main.h $(BUILD)/libwetad-san.a $(BUILD)/
 PETSC_TESTS := test_film test_dewet
 # test_electro (gmsh and getdp, one core) runs beside the others; its
 # output is printed at the end
-BG_TESTS := test_electro
+BG_TESTS := test_electro test_pillar
 test: deps $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@fail=0; \
@@ -167,7 +167,24 @@ bench: deps $(WETAD)
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
 	  print('  fig2_9 wall %.1f s: mesh %.2f, operator %.2f, film %.1f (%d steps, %.4f s/step), post %.2f' % \
 	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['wall_per_step_s'], s['wall_post_s']))"
+	@$(MAKE) --no-print-directory bench-pillar
 	@$(MAKE) --no-print-directory bench-electro
+
+# pillar unit cell (d_p = 17 um, fresh mesh cache): one load point of the free
+# model (one solve) and of the contact model (tests/pillar_contact.case: 15
+# steps to 3 delta1; per step = its wall time / 15)
+BENCH_P := $(BUILD)/bench-pillar
+bench-pillar: deps $(WETAD)
+	@rm -rf $(BENCH_P) && mkdir -p $(BENCH_P)
+	@echo "pillar cell (d_p = 17 um, P2):"
+	@for c in cases/fig4_base.case tests/pillar_contact.case; do \
+	  n=$$(basename $$c .case); \
+	  WETAD_CACHE=$(abspath $(BENCH_P))/cache $(WETAD) run $$c -o $(BENCH_P)/$$n > $(BENCH_P)/$$n.log 2>&1 \
+	    || { tail -3 $(BENCH_P)/$$n.log; exit 1; }; \
+	  $(PY) -c "import json; s = json.load(open('$(BENCH_P)/$$n/summary.json')); n = s['steps']; \
+	    print('  %-7s model: %5.1f s for %2d load step(s), %.1f s per step (mesh %.1f s)' % \
+	    (s['model'], s['wall_solve_s'], n, s['wall_solve_s'] / n, s['wall_mesh_s']))"; \
+	done
 
 # electroadhesion: the whole fig5_6 sweep under make -j2 in a fresh directory
 # (its one mesh included), then one 2 kV point per model, alone on the

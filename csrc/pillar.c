@@ -418,6 +418,8 @@ int model_pillar_run(const case_t *c, const elastic_paths *p, char *err, size_t 
   json_object_set_new(js, "mesh_file", json_string(msh));
   json_object_set_new(js, "skin_elements", json_integer((json_int_t)nskin));
   json_object_set_new(js, "F1_N", json_real(F1));
+  json_object_set_new(js, "C_f_Pa_per_m1p5", json_real(case_num(c, "contact", "C_f")));
+  json_object_set_new(js, "solve_dir", json_string(dir));
   if (!isnan(delta1)) json_object_set_new(js, "delta1_m", json_real(delta1));
   if (contact) {
     json_object_set_new(js, "F2_N", isnan(F2) ? json_null() : json_real(F2));

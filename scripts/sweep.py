@@ -548,6 +548,10 @@ def collect_fig4_10(res):
         rows.append({"d_p_m": d * 1e-6, "F_p_N": t["F_p_N"], "s_cl_diag_m": t["s_cl_diag_m"],
                      "s_cl_axis_m": t["s_cl_axis_m"], "contact_area_m2": t["contact_area_m2"],
                      "max_overlap_over_h_p": x["max_overlap_over_h_p"]})
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import pillar_post
+    for d in DP_CONTACT_UM:  # ParaView: u, overlap and contact pressure per load step
+        pillar_post.main(res["dp_%s" % tag(d)]["_dir"])
     valid = [q for q in ratio if q is not None]
     summary = {
         "sweep": "fig4_10",
@@ -563,9 +567,7 @@ def collect_fig4_10(res):
     plt = pyplot()
     fig, axs = plt.subplots(1, 3, figsize=(14, 4.4))
     ax = axs[0]
-    k17 = DP_CONTACT_UM.index(17)
-    x17 = res["dp_17"]
-    drawn = draw_contact_map(ax, x17)
+    drawn = draw_contact_map(ax, res["dp_17"])
     ax.set_title("(a) d_p = 17 um: contact at %d loads" % drawn)
     ax = axs[1]
     for i, (d, x) in enumerate(zip(DP_CONTACT_UM, r)):
@@ -595,7 +597,6 @@ def draw_contact_map(ax, run):
     import meshio
     mesh = meshio.read(run["mesh_file"], file_format="gmsh")
     P = mesh.points
-    sol = os.path.join(os.path.dirname(run["mesh_file"]), "..")  # not used
     d = run["d_p_m"]
     steps = run["steps_table"]
     # the case's u_out.txt: blocks of "count, then tag ux uy uz"
@@ -609,8 +610,14 @@ def draw_contact_map(ax, run):
             n = int(line)
             a = np.array([f.readline().split() for _ in range(n)], dtype=float)
             blocks.append(a)
-    pick = sorted(set(int(round(q)) for q in np.linspace(0, len(blocks) - 1, 5)))
-    colors = ["#fde0c5", "#facba6", "#f59e72", "#eb7f54", "#d6503d"]
+    # five loads from first contact to the largest, log-spaced; the largest drawn first
+    wet = [k for k in range(min(len(blocks), len(steps["F_p_N"]))) if steps["contact_area_m2"][k] > 0]
+    if not wet:
+        return 0
+    F = np.array(steps["F_p_N"])
+    targets = np.geomspace(F[wet[0]], F[wet[-1]], 5)
+    pick = sorted(set(int(wet[np.argmin(abs(F[wet] - t))]) for t in targets), reverse=True)
+    colors = ["#d6503d", "#eb7f54", "#f59e72", "#facba6", "#fde0c5"]
     drawn = 0
     for ci, k in enumerate(pick):
         a = blocks[k]

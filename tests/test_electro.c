@@ -44,17 +44,13 @@
 #include "analytic.h"
 #include "case.h"
 #include "check_main.h"
+#include "run_case.h"
 #include "elastic.h"
 #include "electro.h"
 #include "models.h"
 #include "proc.h"
 
 #define EPS0 8.8541878128e-12
-
-static const char *out_dir(void) {
-  const char *o = getenv("WETAD_TEST_OUT");
-  return (o && *o) ? o : "build/test-out";
-}
 
 /* mesh GEO, solve PRO in OUT/NAME; force on the body (tag 12) and energy */
 static void run(const char *name, const char *geo, const char *pro, int dim, const electro_param *gp,
@@ -169,32 +165,7 @@ START_TEST(surface) {
 }
 END_TEST
 
-/* run a case through the model (mesh cached in OUT/cache), its summary */
-static json_t *run_case(const char *name) {
-  char path[1200], out[1024], err[4096];
-  snprintf(path, sizeof path, "%s/tests/%s.case", util_root(), name);
-  snprintf(out, sizeof out, "%s/%s", out_dir(), name);
-  char cache[1100];
-  snprintf(cache, sizeof cache, "%s/cache", out_dir());
-  setenv("WETAD_CACHE", cache, 1);
-  case_t *c = case_load(path, err, sizeof err);
-  ck_assert_msg(c, "%s", err);
-  elastic_paths p;
-  elastic_paths_init(&p, c, out);
-  ck_assert_msg(model_electro_run(c, &p, err, sizeof err) == 0, "%s", err);
-  case_free(c);
-  snprintf(path, sizeof path, "%s/summary.json", out);
-  json_error_t je;
-  json_t *js = json_load_file(path, 0, &je);
-  ck_assert_msg(js, "%s: %s", path, je.text);
-  return js;
-}
-
-static double jnum(json_t *js, const char *key) {
-  json_t *v = json_object_get(js, key);
-  ck_assert_msg(v && json_is_number(v), "summary has no number '%s'", key);
-  return json_number_value(v);
-}
+static json_t *run_case(const char *name) { return run_case_with(name, model_electro_run); }
 
 START_TEST(routes) {
   json_t *js = run_case("electro_routes");
