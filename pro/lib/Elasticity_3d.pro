@@ -26,7 +26,8 @@
 // no contact, is linear: one step, one solve); each step by Newton (GenerateJac /
 // SolveJac) until |dx| / |x| < Tol_NL; a step that does not converge in
 // Max_NL iterations is retried from the last converged state with half the
-// increment (at most Max_Cut halvings).  After each converged step it
+// increment (at most Max_Cut halvings a step; after a converged step the
+// increment doubles back towards 1/N_Steps).  After each converged step it
 // appends to ResDir:
 //   steps.txt        step, $Load, Newton iterations, last relative increment
 //   newton.txt       every Newton iteration: $Load, iteration, |dx|/|x|
@@ -200,7 +201,9 @@ Resolution {
           Print[ {$Load, $It, $Inc}, Format "%.10g %g %.6e", File StrCat[ ResDir, "newton.txt" ] ];
         }
         Test[ $Conv ] {
-          Evaluate[ $Step = $Step + 1 ];
+          // the halvings count per step; the increment grows back to 1/N_Steps
+          Evaluate[ $Step = $Step + 1, $Cuts = 0 ];
+          Evaluate[ $dLoad = (2 * $dLoad < 1. / N_Steps) ? 2 * $dLoad : 1. / N_Steps ];
           CopySolution[ A_Mec, "x_ok" ];
           Print[ {$Step, $Load, $It, $Inc}, Format "%g %.10g %g %.6e", File StrCat[ ResDir, "steps.txt" ] ];
           PostOperation[ Elasticity_3d_Step ];
