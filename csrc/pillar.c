@@ -165,7 +165,7 @@ static int group_triangles(int tag, size_t **tri, size_t *ntri) {
 /* getdp on the cell: punch indentation Delta in `steps` steps, with or
  * without contact, into dir */
 static int pillar_getdp(const case_t *c, const char *msh, const char *dir, double Delta, int contact, int steps,
-                        char *err, size_t len) {
+                        double load_start, double growth, char *err, size_t len) {
   char pro[4096];
   util_path(pro, sizeof pro, "%s/pro/pillar_cell.pro", util_root());
   char **args = NULL;
@@ -187,7 +187,9 @@ static int pillar_getdp(const case_t *c, const char *msh, const char *dir, doubl
                         {"Tol_NL", case_num(c, "contact", "tol")},
                         {"Max_NL", case_int(c, "contact", "max_newton")},
                         {"Max_Cut", case_int(c, "contact", "max_cut")},
-                        {"L_Ref", case_num(c, "cell", "r_p")}};
+                        {"L_Ref", case_num(c, "cell", "r_p")},
+                        {"Load_Start", load_start},
+                        {"Load_Growth", growth}};
   fprintf(stderr, "wetad: pillar cell, %s model, delta %.4g um, %d load step%s (getdp)\n",
           contact ? "contact" : "free", Delta * 1e6, steps, steps > 1 ? "s" : "");
   rc = getdp_solve(pro, msh, "Elasticity_3d", dir, gp, sizeof gp / sizeof gp[0], args, na, err, len);
@@ -248,18 +250,33 @@ int model_pillar_run(const case_t *c, const elastic_paths *p, char *err, size_t 
    * delta1, the indentation of first contact at beta) */
   t0 = util_now();
   util_path(dir, sizeof dir, "%s/solve", p->dir);
-  double Delta = contact ? case_num(c, "load", "delta") : 1e-6, delta1 = NAN;
+  double Delta = contact ? case_num(c, "load", "delta") : 1e-6, delta1 = NAN, load_start = 0, growth = 1;
   if (contact && case_num(c, "load", "delta_over_delta1") > 0) {
     char fdir[4400], up[4500];
     util_path(fdir, sizeof fdir, "%s/solve_free", p->dir);
-    if (pillar_getdp(c, msh, fdir, 1e-6, 0, 1, err, len)) goto done;
+    if (pillar_getdp(c, msh, fdir, 1e-6, 0, 1, 0, 1, err, len)) goto done;
     util_path(up, sizeof up, "%s/u_out.txt", fdir);
     double prot;
     if (beta_protrusion(msh, up, d_p, &prot, err, len)) goto done;
     delta1 = h_p * 1e-6 / prot;
-    Delta = case_num(c, "load", "delta_over_delta1") * delta1;
+    double ratio = case_num(c, "load", "delta_over_delta1");
+    Delta = ratio * delta1;
+    if (ratio > 1) {
+      /* one linear step to 0.99 delta1, then `steps` steps growing
+       * geometrically from 0.004 delta1: F1 and F2 (contact at alpha) lie
+       * close above delta1 for sparse arrays */
+      load_start = 0.99 / ratio;
+      double e = 0.004 / ratio, lo = 1, hi = 4;
+      if (e * steps < 1 - load_start) {
+        for (int it = 0; it < 200; it++) {
+          double g = 0.5 * (lo + hi);
+          if (e * (pow(g, steps) - 1) / (g - 1) < 1 - load_start) lo = g; else hi = g;
+        }
+        growth = 0.5 * (lo + hi);
+      }
+    }
   }
-  if (pillar_getdp(c, msh, dir, Delta, contact, steps, err, len)) goto done;
+  if (pillar_getdp(c, msh, dir, Delta, contact, steps, load_start, growth, err, len)) goto done;
   double t_solve = util_now() - t0;
 
   /* status and steps */
@@ -275,7 +292,7 @@ int model_pillar_run(const case_t *c, const elastic_paths *p, char *err, size_t 
   }
   util_path(path, sizeof path, "%s/steps.txt", dir);
   f = fopen(path, "r");
-  rows = calloc((size_t)steps * 64 + 1, sizeof *rows);
+  rows = calloc((size_t)(steps + 1) * 64 + 1, sizeof *rows);
   if (!f || !rows) {
     if (f) fclose(f);
     snprintf(err, len, "cannot read %s", path);
@@ -283,7 +300,7 @@ int model_pillar_run(const case_t *c, const elastic_paths *p, char *err, size_t 
   }
   {
     double st, ld, it, inc;
-    while (nrows < (size_t)steps * 64 && fscanf(f, "%lf %lf %lf %lf", &st, &ld, &it, &inc) == 4) {
+    while (nrows < (size_t)(steps + 1) * 64 && fscanf(f, "%lf %lf %lf %lf", &st, &ld, &it, &inc) == 4) {
       rows[nrows].load = ld, rows[nrows].its = it, rows[nrows].inc = inc;
       rows[nrows].delta = Delta * ld;
       nrows++;
@@ -421,6 +438,8 @@ int model_pillar_run(const case_t *c, const elastic_paths *p, char *err, size_t 
   json_object_set_new(js, "C_f_Pa_per_m1p5", json_real(case_num(c, "contact", "C_f")));
   json_object_set_new(js, "solve_dir", json_string(dir));
   if (!isnan(delta1)) json_object_set_new(js, "delta1_m", json_real(delta1));
+  json_object_set_new(js, "load_start", json_real(load_start));
+  json_object_set_new(js, "load_growth", json_real(growth));
   if (contact) {
     json_object_set_new(js, "F2_N", isnan(F2) ? json_null() : json_real(F2));
     json_object_set_new(js, "max_overlap_m", json_real(last->w_max));

@@ -91,7 +91,7 @@ GAPS_UM = [0.5, 1, 2, 4, 8, 16, 32, 64, 128, 256, 512]
 N_LARGE = 3  # the fit of Eq. 4.6 over the largest gaps (128 - 512 um)
 DP_CONTACT_UM = [8, 9, 10, 12, 14, 17, 21, 25]
 DELTA_OVER_DELTA1 = 3.0
-CONTACT_STEPS = 30
+CONTACT_STEPS = 40
 C_F_CONTACT = 1e19
 FIG4_9_DOC = """fig4_9: the free model (no contact with the base plane, h_p effectively
 infinite as in the thesis) at constant p_av = 20 kPa (not printed in the
@@ -101,8 +101,10 @@ lc_edge = min(0.1 um, gap / 5) at the pillar edge, lc_surf = d_p / 34 on the
 surface, lc_far = H / 8.  The exponent of delta + Delta z against the gap
 is fitted over the %d largest gaps (Eq. 4.6: delta ~ d_p^2)."""
 FIG4_10_DOC = """fig4_10: the contact model (Eq. 4.5) for d_p = 8 ... 25 um (h_p = 1 um,
-r_p = 3.5 um): indentation from 0 to %g delta1 (delta1: first contact at
-beta, from a free solve) in %d steps.  C_f = %g Pa m^-3/2 instead of the
+r_p = 3.5 um): indentation to %g delta1 (delta1: first contact at beta,
+from a free solve first): one linear step to 0.99 delta1, then %d steps
+growing geometrically from 0.004 delta1 (F2 lies within a few per cent of
+F1 for sparse arrays).  C_f = %g Pa m^-3/2 instead of the
 thesis's 1e17: with 1e17 the overlap with the base plane reaches 7.8%% of h_p
 at F_p = 117 uN (d_p = 17 um); %g keeps it below 1%% at every load of the
 sweep, and Newton still converges (about 11 iterations a step instead of 6).

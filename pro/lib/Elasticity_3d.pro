@@ -23,7 +23,9 @@
 // and the constants Y_Mec, nu_Mec (one homogeneous material).
 //
 // Resolution Elasticity_3d: $Load from 0 to 1 in N_Steps steps (model 1,
-// no contact, is linear: one step, one solve); each step by Newton (GenerateJac /
+// no contact, is linear: one step, one solve), optionally after a first
+// step straight to Load_Start, the increments growing by Load_Growth a
+// step; each step by Newton (GenerateJac /
 // SolveJac) until |dx| / |x| < Tol_NL; a step that does not converge in
 // Max_NL iterations is retried from the last converged state with half the
 // increment (at most Max_Cut halvings a step; after a converged step the
@@ -46,6 +48,8 @@ DefineConstant[
   Gap = {7e-6, Name "Input/Load/3Contact plane height above the punch [m]"},
   C_f = {1e17, Name "Input/Load/4Contact stiffness C_f [Pa m^-3/2]"},
   N_Steps = {10, Name "Input/FE/3Load steps"},
+  Load_Start = {0, Name "Input/FE/3aFirst step straight to this load (0: none)"},
+  Load_Growth = {1, Name "Input/FE/3bGrowth of the load increment per step"},
   Tol_NL = {1e-8, Name "Input/FE/4Newton tolerance |dx|/|x|"},
   Max_NL = {30, Name "Input/FE/5Newton iterations per step"},
   Max_Cut = {8, Name "Input/FE/6Step halvings"},
@@ -185,7 +189,12 @@ Resolution {
       CreateDir[ ResDir ];
       DeleteFile[ StrCat[ ResDir, "steps.txt" ] ]; DeleteFile[ StrCat[ ResDir, "newton.txt" ] ];
       DeleteFile[ StrCat[ ResDir, "S_skin.txt" ] ]; DeleteFile[ StrCat[ ResDir, "u_out.txt" ] ];
-      Evaluate[ $Load = 0, $Step = 0, $dLoad = 1. / N_Steps, $Cuts = 0, $Failed = 0 ];
+      // increments: optionally one step to Load_Start, then N_Steps steps to 1
+      // growing geometrically by Load_Growth (fine where contact begins)
+      Evaluate[ $Load = 0, $Step = 0, $Cuts = 0, $Failed = 0 ];
+      Evaluate[ $dNom = (Load_Growth == 1) ? (1 - Load_Start) / N_Steps
+                : (1 - Load_Start) * (Load_Growth - 1) / (Exp[ N_Steps * Log[ Load_Growth ] ] - 1) ];
+      Evaluate[ $dLoad = (Load_Start > 0) ? Load_Start : $dNom ];
       InitSolution[ A_Mec ];
       CopySolution[ A_Mec, "x_ok" ];
       While[ $Load < 1 - 1e-12 && !$Failed ] {
@@ -201,9 +210,10 @@ Resolution {
           Print[ {$Load, $It, $Inc}, Format "%.10g %g %.6e", File StrCat[ ResDir, "newton.txt" ] ];
         }
         Test[ $Conv ] {
-          // the halvings count per step; the increment grows back to 1/N_Steps
+          // the halvings count per step; the increment grows back to the nominal one
           Evaluate[ $Step = $Step + 1, $Cuts = 0 ];
-          Evaluate[ $dLoad = (2 * $dLoad < 1. / N_Steps) ? 2 * $dLoad : 1. / N_Steps ];
+          Evaluate[ $dNom = ($Step > 1 || Load_Start == 0) ? $dNom * Load_Growth : $dNom ];
+          Evaluate[ $dLoad = (2 * $dLoad < $dNom) ? 2 * $dLoad : $dNom ];
           CopySolution[ A_Mec, "x_ok" ];
           Print[ {$Step, $Load, $It, $Inc}, Format "%g %.10g %g %.6e", File StrCat[ ResDir, "steps.txt" ] ];
           PostOperation[ Elasticity_3d_Step ];
