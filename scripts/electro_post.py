@@ -25,6 +25,8 @@ import sys
 import h5py
 import numpy as np
 
+import xdmf_out
+
 
 def read_table(path, ncomp):
     """getdp NodeTable / ElementTable with Depth 0: count, then tag + values"""
@@ -91,19 +93,8 @@ def write_fields(run_dir, summary):
     if "E" in cell_data:
         cell_data["E_norm"] = [np.linalg.norm(b, axis=1) for b in cell_data["E"]]
     out = meshio.Mesh(mesh.points, cells, point_data={"V": Vp}, cell_data=cell_data)
-    cwd = os.getcwd()
-    os.chdir(run_dir)  # meshio writes the .h5 beside the .xdmf in the cwd
-    try:
-        meshio.write("fields.tmp.xdmf", out)
-        os.rename("fields.tmp.h5", "fields.h5") if os.path.exists("fields.tmp.h5") else None
-        with open("fields.tmp.xdmf") as f:
-            txt = f.read().replace("fields.tmp.h5", "fields.h5")
-        with open("fields.xdmf.tmp", "w") as f:
-            f.write(txt)
-        os.rename("fields.xdmf.tmp", "fields.xdmf")
-        os.unlink("fields.tmp.xdmf")
-    finally:
-        os.chdir(cwd)
+    with xdmf_out.writing(run_dir) as tmp:
+        meshio.write(tmp + ".xdmf", out)
     print("fields: %s/fields.xdmf (%d points, %d tetrahedra; V, %s)" %
           (run_dir, len(mesh.points), sum(len(c.data) for c in cells), ", ".join(cell_data)))
 

@@ -11,6 +11,8 @@ import sys
 import meshio
 import numpy as np
 
+import xdmf_out
+
 
 def read_node_table(path, npts):
     vals = np.loadtxt(path, skiprows=1)
@@ -28,16 +30,12 @@ def main(run_dir):
     mesh = meshio.read(os.path.join(run_dir, "mesh.msh"))
     tri = [c for c in mesh.cells if c.type == "triangle"]
     points = mesh.points.copy()
-    cwd = os.getcwd()
-    os.chdir(run_dir)  # meshio writes the .h5 beside the .xdmf in the cwd
-    try:
-        with meshio.xdmf.TimeSeriesWriter("fields.xdmf") as w:
+    with xdmf_out.writing(run_dir) as tmp:
+        with meshio.xdmf.TimeSeriesWriter(tmp + ".xdmf") as w:
             w.write_points_cells(points, tri)
             for f in files:
                 t = float(re.search(r"u_t([0-9.]+)\.txt$", f).group(1))
                 w.write_data(t, point_data={"u": read_node_table(f, len(points))})
-    finally:
-        os.chdir(cwd)
     print("fields: %s/fields.xdmf (%d times)" % (run_dir, len(files)))
     return 0
 

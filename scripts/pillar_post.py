@@ -17,6 +17,8 @@ import sys
 import meshio
 import numpy as np
 
+import xdmf_out
+
 
 def read_blocks(path):
     """the NodeTable blocks of a file: [(tags, values)]"""
@@ -55,10 +57,8 @@ def main(run_dir):
     with h5py.File(os.path.join(run_dir, "pillar.h5"), "r") as f:  # the run's parameters
         cf = float(np.asarray(f["parameters"].attrs["contact.C_f"]).ravel()[0])
     hp = s["h_p_m"]
-    cwd = os.getcwd()
-    os.chdir(run_dir)  # meshio writes the .h5 beside the .xdmf in the cwd
-    try:
-        with meshio.xdmf.TimeSeriesWriter("fields.xdmf") as w:
+    with xdmf_out.writing(run_dir) as tmp:
+        with meshio.xdmf.TimeSeriesWriter(tmp + ".xdmf") as w:
             w.write_points_cells(pts, [("triangle", remap[tri])])
             for k, (tags, u) in enumerate(blocks[:len(deltas)]):
                 U = np.zeros((len(pts), 3))
@@ -68,8 +68,6 @@ def main(run_dir):
                 ov = U[:, 2] - (hp - d)
                 pc = np.where(ov > 0, cf * np.maximum(ov, 0) ** 1.5, 0.0) if s["model"] == "contact" else 0 * ov
                 w.write_data(d * 1e6, point_data={"u": U, "w": ov, "p_c": pc})
-    finally:
-        os.chdir(cwd)
     print("fields: %s/fields.xdmf (%d steps, %d surface nodes)" % (run_dir, min(len(blocks), len(deltas)), len(pts)))
     return 0
 
