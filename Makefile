@@ -53,7 +53,7 @@ fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, F
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 PY := /usr/bin/python3
 
-.PHONY: all deps build test bench bench-electro bench-pillar help clean $(CASES) $(SWEEPS)
+.PHONY: all deps build test bench bench-electro bench-pillar report help clean $(CASES) $(SWEEPS)
 .DELETE_ON_ERROR:
 
 all: deps build $(DEFAULT_CASE)
@@ -207,8 +207,13 @@ bench-electro: deps $(WETAD)
 	    ', %d Newton iterations' % s['newton_iterations'] if 'newton_iterations' in s else ''))"; \
 	done
 
+# results/REPORT.md from whatever summaries exist (the targets not run yet are listed)
+report:
+	$(PY) scripts/report.py $(SWEEP_OUT)
+
 help:
 	@echo "make            deps + build + default case ($(DEFAULT_CASE))"
+	@echo "make report     results/REPORT.md: every reproduced number against the thesis's"
 	@echo "make test       test suite;  make bench  timings;  make deps  Debian packages"
 	@echo "case targets (results/<case>/):"
 	@$(foreach c,$(CASES) $(SWEEPS),printf "  make %-12s %s\n" "$(c)" "$($(c)_WHAT)";)
