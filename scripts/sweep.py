@@ -314,9 +314,25 @@ def load(sweep):
     return res
 
 
+def tool_versions(run_dir):
+    """gmsh, getdp and HDF5 versions from a case's HDF5 provenance"""
+    import glob
+    import h5py
+    for h in glob.glob(os.path.join(run_dir, "*.h5")):
+        with h5py.File(h, "r") as f:
+            v = {k: (f.attrs[k].decode() if isinstance(f.attrs[k], bytes) else str(f.attrs[k]))
+                 for k in ("gmsh_version", "getdp_version", "hdf5_version") if k in f.attrs}
+            if v:
+                return v
+    return {}
+
+
 def write_summary(sweep, summary, res):
-    summary["git_revision"] = next(iter(res.values())).get("git_revision", "unknown")
-    summary["tool_versions"] = next(iter(res.values())).get("tool_versions", {})
+    first = next(iter(res.values()))
+    summary["git_revision"] = first.get("git_revision", "unknown")
+    summary["tool_versions"] = tool_versions(first["_dir"])
+    summary["base_case"] = "cases/%s.case" % BASES[sweep]
+    summary["cases"] = {n: {"%s.%s" % k: v for k, v in o.items()} for n, o in cases(sweep).items()}
     out = os.path.join(OUT, sweep, "summary.json")
     with open(out + ".tmp", "w") as f:
         json.dump(summary, f, indent=2)
