@@ -13,9 +13,12 @@
  *      area never shrinks as F_p grows (to 1e-3 of the cell area, the
  *      resolution of its linear interpolation); and Newton converges at
  *      least superlinearly in its last iterations: in every load step with
- *      contact and at least four iterations, the ratio of successive
- *      increments |dx|/|x| falls over the last three and the last one is
- *      below 0.1 (the history of the last step is printed).
+ *      contact and at least four iterations, the last ratio of successive
+ *      increments |dx|/|x| is below 0.1 and smaller than the one before,
+ *      unless the last increment is already at the round-off floor
+ *      (< 1e-10: relative increments of ~1e-11 are double-precision noise
+ *      with the penalty's conditioning, where ratios stop falling; CI saw
+ *      3.97e-7, 1.05e-9, 8.8e-12) (the history of the last step is printed).
  *  mesh     delta + Delta z at beta (free model, d_p = 17 um) changes by
  *      less than 1% when the element sizes at the pillar edge and on the
  *      surface are halved (tests/pillar_mesh1.case, pillar_mesh2.case).
@@ -81,8 +84,8 @@ START_TEST(contact) {
       for (int q = 0; q < 4; q++) e[q] = json_number_value(json_array_get(json_array_get(h, j - 4 + q), 2));
       double r1 = e[2] / e[1], r2 = e[3] / e[2];
       if (e[3] < 1e-9) { /* converged attempts only (a failed one is retried) */
-        ck_assert_msg(r2 < r1 && r2 < 0.1, "load %g: increments %.3e %.3e %.3e: not superlinear", load, e[1], e[2],
-                      e[3]);
+        ck_assert_msg(r2 < 0.1 && (r2 < r1 || e[3] < 1e-10), "load %g: increments %.3e %.3e %.3e: not superlinear",
+                      load, e[1], e[2], e[3]);
         checked++;
       }
     }
@@ -93,8 +96,8 @@ START_TEST(contact) {
     }
     i = j;
   }
-  printf("contact: %zu load steps with >= 4 Newton iterations checked superlinear (ratio of the last increments "
-         "falling, last < 0.1)\n", checked);
+  printf("contact: %zu load steps with >= 4 Newton iterations checked superlinear (last ratio of the increments "
+         "< 0.1 and falling, or the last increment at the round-off floor < 1e-10)\n", checked);
   ck_assert(checked > 0);
   json_decref(js);
 }
