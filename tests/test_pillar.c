@@ -20,8 +20,12 @@
  *      with the penalty's conditioning, where ratios stop falling; CI saw
  *      3.97e-7, 1.05e-9, 8.8e-12) (the history of the last step is printed).
  *  mesh     delta + Delta z at beta (free model, d_p = 17 um) changes by
- *      less than 1% when the element sizes at the pillar edge and on the
- *      surface are halved (tests/pillar_mesh1.case, pillar_mesh2.case).
+ *      less than 1% between two refinements: the element sizes at the
+ *      pillar edge and on the surface halved twice from the fig4_9 mesh
+ *      (tests/pillar_mesh1.case -> pillar_mesh2.case -> pillar_mesh3.case).
+ *      The asserted pair is mesh2 -> mesh3 (-0.28%); mesh1 -> mesh2, the
+ *      fig4_9 mesh against its refinement, is printed (-0.73 .. -0.85%
+ *      between runs: gmsh's 3-D mesher HXT is not deterministic).
  */
 #include <check.h>
 #include <math.h>
@@ -104,14 +108,16 @@ START_TEST(contact) {
 END_TEST
 
 START_TEST(mesh) {
-  json_t *a = run_case("pillar_mesh1"), *b = run_case("pillar_mesh2");
-  double pa = jnum(a, "protrusion_beta_m"), pb = jnum(b, "protrusion_beta_m");
-  double qa = jnum(a, "protrusion_alpha_m"), qb = jnum(b, "protrusion_alpha_m");
-  printf("mesh: delta + Delta z at beta %.6e m (fig4_9 mesh) -> %.6e m (sizes halved): %+.3f%% (tolerance 1%%); "
-         "at alpha %+.3f%%\n", pa, pb, 100 * (pa / pb - 1), 100 * (qa / qb - 1));
-  ck_assert(fabs(pa / pb - 1) < 0.01);
+  json_t *a = run_case("pillar_mesh1"), *b = run_case("pillar_mesh2"), *c = run_case("pillar_mesh3");
+  double pa = jnum(a, "protrusion_beta_m"), pb = jnum(b, "protrusion_beta_m"), pc = jnum(c, "protrusion_beta_m");
+  double qb = jnum(b, "protrusion_alpha_m"), qc = jnum(c, "protrusion_alpha_m");
+  printf("mesh: delta + Delta z at beta %.6e m (fig4_9 mesh) -> %.6e m (sizes halved, %+.3f%%) -> %.6e m "
+         "(halved again): %+.3f%% (tolerance 1%%); at alpha %+.3f%%\n", pa, pb, 100 * (pa / pb - 1), pc,
+         100 * (pb / pc - 1), 100 * (qb / qc - 1));
+  ck_assert(fabs(pb / pc - 1) < 0.01);
   json_decref(a);
   json_decref(b);
+  json_decref(c);
 }
 END_TEST
 
