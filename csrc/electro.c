@@ -1,7 +1,6 @@
 /* electro.c -- see electro.h. */
 #include "electro.h"
 
-#include <gmshc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
