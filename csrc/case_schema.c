@@ -6,6 +6,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "case.h"
 
@@ -59,6 +60,17 @@ const case_key case_schema[] = {
     NUM("defect", "w_d", DIM_LENGTH, "10 um", 0, INF, LO, "defect width w_d (Eq. 2.13): z_d vanishes at |r - r_d| = w_d, half height at w_d/2"),
     NUM("defect", "r_d", DIM_LENGTH, "0 um", 0, INF, 0, "defect position r_d (Eq. 2.13)"),
 
+    STR("substrate", "model", "rigid", "rigid|elastic", "substrate under the film: rigid flat, or an elastomer layer on a rigid support (thesis Fig 2.14)"),
+    NUM("substrate", "Y_sub", DIM_PRESSURE, "0 Pa", 0, INF, D, "elastic substrate: Young's modulus of the layer (required when model = elastic)"),
+    NUM("substrate", "nu_sub", DIM_NONE, "0.49", -1, 0.5, D | LO | HI, "elastic substrate: Poisson's ratio of the layer"),
+    NUM("substrate", "H_sub", DIM_LENGTH, "250 um", 0, INF, G | LO, "elastic substrate: layer thickness (the experiments' flat layer: 200-300 um, thesis 2.3)"),
+    NUM("substrate", "R_sub", DIM_LENGTH, "4 mm", 0, INF, G | LO, "elastic substrate: layer radius (side free)"),
+
+    NUM("roughness", "A", DIM_LENGTH, "0 nm", 0, INF, 0, "amplitude A of the sinusoidal substrate profile (thesis 3.6.1; 0 = flat)"),
+    NUM("roughness", "lambda", DIM_LENGTH, "3 um", 0, INF, LO, "wavelength lambda of the profile"),
+    NUM("roughness", "r_start", DIM_LENGTH, "30 um", 0, INF, 0, "radius where the pattern starts (r0 of thesis 3.6.1)"),
+    INT("roughness", "periods", "4", 1, 1000, 0, "number of wavelengths of the pattern: z = A sin(2 pi (r - r_start) / lambda)"),
+
     STR("solver", "scheme", "bdf2", "bdf2|beuler", "time integrator (PETSc TSBDF order 2, or TSBEULER)"),
     NUM("solver", "rtol", DIM_NONE, "1e-3", 0, 1, LO, "relative local error tolerance on h"),
     NUM("solver", "atol_h", DIM_LENGTH, "0.01 nm", 0, INF, LO, "absolute local error tolerance on h"),
@@ -74,7 +86,8 @@ const case_key case_schema[] = {
     INT("solver", "lag_jacobian", "2", 1, 10, 0, "Newton: rebuild the Jacobian every k-th iteration (1 = every one)"),
 
     NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
-    STR("output", "stop", "rcs", "rcs|t_end|td|r_stop", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, or when r_cl reaches r_stop"),
+    STR("output", "stop", "rcs", "rcs|t_end|td|r_stop|pattern", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, when r_cl reaches r_stop, or (roughness) r_start + 3 lambda"),
+    NUM("output", "profile_dt", DIM_TIME, "0 s", 0, INF, 0, "store the full-resolution film profile every profile_dt of simulated time (0 = never)"),
     NUM("output", "r_stop", DIM_LENGTH, "50 um", 0, INF, LO, "stop = r_stop: contact-line radius that ends the run"),
     NUM("output", "checkpoint_s", DIM_TIME, "10 s", 0, INF, LO, "wall time between checkpoints of run.h5"),
     INT("output", "getdp_checks", "3", 0, 100, 0, "output times at which getdp re-solves the full elastic field"),
@@ -182,6 +195,33 @@ static int validate_dewetting(const case_t *c, char *err, size_t len) {
              c->path, n->line, n->num, m->num);
     return -1;
   }
+  const case_value *sm = case_get(c, "substrate", "model"), *ys = case_get(c, "substrate", "Y_sub");
+  if (!strcmp(sm->str, "elastic")) {
+    if (!(ys->num > 0)) {
+      snprintf(err, len, "%s:%d: [substrate] Y_sub: %s (model = elastic needs the layer's Young's modulus)",
+               c->path, ys->line ? ys->line : sm->line, ys->line ? "nonphysical value: must be > 0" : "missing required key");
+      return -1;
+    }
+    if (check_less(c, "film", "R_out", "substrate", "R_sub", err, len)) return -1;
+    if (check_less(c, "mesh", "lc_fine", "substrate", "H_sub", err, len)) return -1;
+  }
+  const case_value *A = case_get(c, "roughness", "A");
+  if (A->num > 0) {
+    const case_value *rs = case_get(c, "roughness", "r_start"), *la = case_get(c, "roughness", "lambda");
+    double end = rs->num + case_num(c, "roughness", "periods") * la->num;
+    if (!(end < ro->num)) {
+      snprintf(err, len, "%s:%d: [roughness] r_start: the pattern r_start + periods lambda = %g must end inside "
+               "the film R_out = %g (SI)", c->path, rs->line ? rs->line : A->line, end, ro->num);
+      return -1;
+    }
+    const case_value *dc = case_get(c, "film", "dr_cl");
+    if (!(10 * dc->num <= la->num)) {
+      snprintf(err, len, "%s:%d: [roughness] lambda: the film grid over the pattern (dr_cl = %g) must resolve "
+               "the wavelength lambda = %g with at least 10 nodes (SI)", c->path, la->line ? la->line : A->line,
+               dc->num, la->num);
+      return -1;
+    }
+  }
   return 0;
 }
 
@@ -213,7 +253,7 @@ static int validate_pillar(const case_t *c, char *err, size_t len) {
 const case_model case_models[] = {
     {"hertz_axi", "geometry|material|mesh|hertz",
      "elastic surface operator of the hemisphere, checked against Hertz", validate_hertz},
-    {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect|solver|output",
+    {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect|substrate|roughness|solver|output",
      "axisymmetric soft-EHL dewetting (thesis 2.2.7)", validate_dewetting},
     {"electroadhesion", "domain|layers|lens|electrodes|permittivity|conduction|emesh|eoutput",
      "lens above interdigitated electrodes, Maxwell-stress force (thesis ch. 5)", validate_electro},

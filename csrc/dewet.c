@@ -85,7 +85,18 @@ typedef struct {
   dvec snaps;         /* full-resolution snapshots for the getdp checks: t, ng, r, h, P */
   size_t nsnap;
   double *last_x;     /* full-resolution state of the last step (2 ng) */
-  const filmop *fop;  /* operator builder, for the getdp checks */
+  const filmop *fop;  /* operator builder of the lens, for the getdp checks */
+  const filmop *fsub; /* of the elastic substrate (NULL: rigid) */
+  double *Gsub;       /* the substrate's ng x ng G_z on the current grid (u_sub output) */
+  dvec U;             /* substrate surface displacement (into it) at the output radii, n per step */
+  double rA, rlam, rs; /* roughness: z = rA sin(2 pi (r - rs) / rlam) on [rs, rs + rper rlam] */
+  int rper;
+  double join;        /* a dry run starting within this distance of the line joins it (roughness) */
+  int islands;        /* wet islands left behind the line in the last state (entrapment) */
+  int islands_max;    /* most seen at once */
+  double prof_dt, prof_next; /* full-resolution profiles every prof_dt */
+  dvec prof;          /* t, ng, r, h per profile */
+  size_t nprof;
   double R, Estar, w_d, r0;
   double r_def;       /* the defect zone r <= r_d + w_d, where the dry spot nucleates */
   int stop_rcs, stop_td; /* end at t_cs, at t_d */
@@ -105,16 +116,36 @@ typedef struct {
  * leaves a droplet on the axis becomes a ring: its outer edge is still the
  * line (thesis ch. 3).  Dry regions nucleated elsewhere (the rim of the
  * contact spot) are not this line.  NAN while nothing is dry inside r_def. */
-static double contact_line(const double *h, const double *r, size_t n, double hs, double r_def) {
+/* Over a rough substrate (join > 0) a dry run that starts within `join` of
+ * the line is the line advancing by a secondary dry spot (thesis 3.6.1): it
+ * joins, and the wet gaps between joined runs are liquid left behind
+ * (*islands counts them; may be NULL). */
+static double contact_line_ex(const double *h, const double *r, size_t n, double hs, double r_def,
+                              double join, int *islands) {
   double hc = HCL * hs, edge = NAN;
-  for (size_t i = 0; i < n && r[i] <= r_def; i++) {
+  int isl = 0;
+  for (size_t i = 0; i < n; i++) {
     if (!(h[i] < hc) || (i > 0 && h[i - 1] < hc)) continue; /* not the start of a dry run */
+    double start = i == 0 ? 0 : r[i - 1] + (hc - h[i - 1]) / (h[i] - h[i - 1]) * (r[i] - r[i - 1]);
+    int chained = !isnan(edge) && start - edge <= join && r[i] > r_def;
+    if (r[i] > r_def && !chained) break;
+    if (chained) isl++;
     size_t j = i;
     while (j < n && h[j] < hc) j++;
     edge = j == n ? r[n - 1] : r[j - 1] + (hc - h[j - 1]) / (h[j] - h[j - 1]) * (r[j] - r[j - 1]);
     i = j;
   }
+  if (islands) *islands = isl;
   return edge;
+}
+
+/* substrate topography: the defect of Eq. 2.13 and the sinusoidal pattern
+ * of thesis 3.6.1 */
+static double topography(const dewet *d, double dh, double rd, double r) {
+  double z = dh * film_fhs(1 - 2 * fabs(r - rd) / d->w_d);
+  if (d->rA > 0 && r >= d->rs && r <= d->rs + d->rper * d->rlam)
+    z += d->rA * sin(2 * M_PI * (r - d->rs) / d->rlam);
+  return z;
 }
 
 /* radius of the minimum film thickness outside the defect (the rim of the
@@ -163,15 +194,26 @@ static size_t anchors(const double *hv, double scale, const double *g, size_t ng
 
 /* Fine windows [a - W, a + W] around the anchors of the film state x
  * (x[i] = h_i / h*, NULL: none), merged; the defect gets [0, W] until the
- * dry spot exists. */
+ * dry spot exists, a rough pattern is fine all along. */
 static void set_windows(dewet *d, const double *x, const double *g, size_t ng, double R_out) {
   double a[4096];
   size_t na = x ? anchors(x, d->ph.hstar, g, ng, d->ph.hstar, a, 4096) : 0, nw = 0;
   double lo[MAXWIN + 1], hi[MAXWIN + 1];
+  double plo = d->rA > 0 ? fmax(0, d->rs - d->W) : INFINITY;
+  double phi = fmin(R_out, d->rs + d->rper * d->rlam + d->W);
   if (isnan(d->t_d)) lo[nw] = 0, hi[nw++] = d->W;
-  for (size_t i = 0; i < na; i++) {
-    double l = fmax(0, a[i] - d->W), u = fmin(R_out, a[i] + d->W);
-    if (nw && l <= hi[nw - 1]) { /* anchors come sorted by r */
+  for (size_t i = 0; i <= na; i++) {
+    double l, u;
+    if (i < na && a[i] - d->W < plo) { /* anchors come sorted by r */
+      l = fmax(0, a[i] - d->W), u = fmin(R_out, a[i] + d->W);
+    } else if (isfinite(plo)) { /* the pattern's turn */
+      l = plo, u = phi, plo = INFINITY, i--;
+    } else if (i < na) {
+      l = fmax(0, a[i] - d->W), u = fmin(R_out, a[i] + d->W);
+    } else {
+      break;
+    }
+    if (nw && l <= hi[nw - 1]) {
       hi[nw - 1] = fmax(hi[nw - 1], u);
     } else if (nw < MAXWIN) {
       lo[nw] = l, hi[nw++] = u;
@@ -299,6 +341,30 @@ static int write_run(dewet *d, const char *status, const char *message) {
   size_t d2[2] = {ns, d->n};
   rc |= h5out_dataset(h.file, "h", 2, d2, d->H.v);
   rc |= h5out_dataset(h.file, "P", 2, d2, d->P.v);
+  if (d->fsub && d->U.n == ns * d->n)
+    rc |= h5out_dataset(h.file, "u_substrate", 2, d2, d->U.v);
+  if (d->nprof) { /* profiles/NNNNN: (r, h) at full resolution, attribute t */
+    hid_t pg = H5Gcreate2(h.file, "profiles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    rc |= pg < 0;
+    size_t off = 0;
+    for (size_t k = 0; pg >= 0 && k < d->nprof && !rc; k++) {
+      double tk = d->prof.v[off];
+      size_t ngk = (size_t)d->prof.v[off + 1];
+      char name[32];
+      snprintf(name, sizeof name, "%05zu", k);
+      hid_t one = H5Gcreate2(pg, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      size_t dk[2] = {ngk, 0};
+      rc |= one < 0;
+      if (one >= 0) {
+        rc |= h5out_attr_double(one, "t", tk);
+        rc |= h5out_dataset(one, "r", 1, dk, d->prof.v + off + 2);
+        rc |= h5out_dataset(one, "h", 1, dk, d->prof.v + off + 2 + ngk);
+        H5Gclose(one);
+      }
+      off += 2 + 2 * ngk;
+    }
+    if (pg >= 0) H5Gclose(pg);
+  }
   rc |= h5out_attr_double(h.file, "regrids", d->regrids);
   rc |= h5out_attr_double(h.file, "integrator_restarts", d->restarts);
   rc |= h5out_attr_double(h.file, "regrid_volume_change_max", d->vol_jump);
@@ -430,8 +496,9 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
   if (step == 0 && d->series.n > 0) return 0; /* resumed or regridded: already stored */
   double *h = malloc(ng * sizeof *h), *P = malloc(ng * sizeof *P);
   double *ho = malloc(n * sizeof *ho), *Po = malloc(n * sizeof *Po);
-  if (!h || !P || !ho || !Po) {
-    free(h), free(P), free(ho), free(Po);
+  double *us = d->Gsub ? malloc(ng * sizeof *us) : NULL, *uo = d->Gsub ? malloc(n * sizeof *uo) : NULL;
+  if (!h || !P || !ho || !Po || (d->Gsub && (!us || !uo))) {
+    free(h), free(P), free(ho), free(Po), free(us), free(uo);
     return -1;
   }
   double hmin = INFINITY, Pmax = -INFINITY;
@@ -446,9 +513,25 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
     Po[i] = interp(P, d->g, ng, d->r[i]);
   }
   film_load(&d->fm, &d->ph, x, d->q);
-  double rcl = contact_line(h, d->g, ng, d->ph.hstar, d->r_def);
+  double rcl = contact_line_ex(h, d->g, ng, d->ph.hstar, d->r_def, d->join, &d->islands);
+  if (d->islands > d->islands_max) d->islands_max = d->islands;
   double row[S_NCOL] = {t, dt, its, h[0], hmin, rcl, film_force(d, d->q), Pmax};
   int rc = dvec_push(&d->series, row, S_NCOL) || dvec_push(&d->H, ho, n) || dvec_push(&d->P, Po, n);
+  if (d->Gsub) { /* the substrate's surface: u = G_sub q, into the layer */
+    for (size_t i = 0; i < ng; i++) {
+      double u = 0;
+      for (size_t j = 0; j < ng; j++) u += d->Gsub[i * ng + j] * d->q[j];
+      us[i] = u;
+    }
+    for (size_t i = 0; i < n; i++) uo[i] = interp(us, d->g, ng, d->r[i]);
+    rc = rc || dvec_push(&d->U, uo, n);
+  }
+  if (d->prof_dt > 0 && t >= d->prof_next) { /* full-resolution profile */
+    double hdr[2] = {t, (double)ng};
+    rc = rc || dvec_push(&d->prof, hdr, 2) || dvec_push(&d->prof, d->g, ng) || dvec_push(&d->prof, h, ng);
+    d->nprof++;
+    while (d->prof_next <= t) d->prof_next += d->prof_dt;
+  }
   if (step > 0) d->steps++;
   /* dewetting onset and the contact spot radius at that moment */
   if (isnan(d->t_d) && !isnan(rcl)) {
@@ -472,7 +555,7 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
     d->last_ckpt = util_now();
     if (write_run(d, "running", NULL)) rc = -1;
   }
-  free(h), free(P), free(ho), free(Po);
+  free(h), free(P), free(ho), free(Po), free(us), free(uo);
   return rc;
 }
 
@@ -505,8 +588,24 @@ typedef struct {
   double eq21_A;            /* r_cl = A (t - t_d)^(3/4) */
   double eq22_kappa, eq22_tau, eq22_rms;
   double F_end, h_axis_end;
+  double rms_dev22;         /* RMS of r_cl/r_cs - Eq. 2.2 (kappa of Eq. 2.3), 0.1 < r_cl/r_cs < 0.9 */
+  double kappa23;           /* that kappa */
+  double v_avg;             /* roughness: 2 lambda / time from r_start + lambda to r_start + 3 lambda */
   size_t steps;
 } dewet_summary;
+
+/* first time r_cl reaches x (linear between steps); NAN if never */
+static double time_at(const double *S, size_t ns, double x) {
+  for (size_t i = 1; i < ns; i++) {
+    double r0 = S[(i - 1) * S_NCOL + S_RCL], r1 = S[i * S_NCOL + S_RCL];
+    if (!isnan(r1) && r1 >= x) {
+      double t0 = S[(i - 1) * S_NCOL + S_T], t1 = S[i * S_NCOL + S_T];
+      if (isnan(r0) || r0 >= r1) return t1;
+      return t0 + (t1 - t0) * (x - r0) / (r1 - r0);
+    }
+  }
+  return NAN;
+}
 
 static void extract(const dewet *d, dewet_summary *s) {
   size_t ns = d->series.n / S_NCOL, n = d->n;
@@ -517,6 +616,14 @@ static void extract(const dewet *d, dewet_summary *s) {
   s->steps = ns ? ns - 1 : 0;
   s->h_exp = s->rcl_exp = s->p_ratio = s->v_cl = s->h_crit = NAN;
   s->eq21_A = s->eq22_kappa = s->eq22_tau = s->eq22_rms = NAN;
+  s->rms_dev22 = s->kappa23 = s->v_avg = NAN;
+  if (d->rA > 0 && d->rper >= 3) {
+    double t1 = time_at(S, ns, d->rs + d->rlam), t2 = time_at(S, ns, d->rs + 3 * d->rlam);
+    if (t2 > t1) s->v_avg = 2 * d->rlam / (t2 - t1);
+  } else if (d->rper >= 3 && d->rlam > 0) { /* the flat reference over the same radii */
+    double t1 = time_at(S, ns, d->rs + d->rlam), t2 = time_at(S, ns, d->rs + 3 * d->rlam);
+    if (t2 > t1) s->v_avg = 2 * d->rlam / (t2 - t1);
+  }
   s->F_end = ns ? SER(ns - 1, S_F) : NAN;
   s->h_axis_end = ns ? SER(ns - 1, S_H0) : NAN;
   double *x = malloc((ns + 1) * sizeof *x), *y = malloc((ns + 1) * sizeof *y);
@@ -582,6 +689,21 @@ static void extract(const dewet *d, dewet_summary *s) {
       y[k++] = rc;
     }
     if (linfit(x, y, k, &a, &b, NULL) == 0) s->v_cl = b;
+    /* Fig 2.10: r_cl/r_cs against Eq. 2.2 in the time of the run itself,
+     * (t - t_d)/(t_cs - t_d) = I(x; kappa)/I(1; kappa), kappa of Eq. 2.3 with
+     * h = <h>_crit: no fitted parameter; RMS over 0.1 < r_cl/r_cs < 0.9 */
+    if (!isnan(d->t_cs) && d->ph.S > 0) {
+      s->kappa23 = eq2_3_kappa(s->h_crit, d->r_cs, d->R, case_num(d->c, "material", "Y"), d->ph.S);
+      double I1 = eq2_2_integral(1, s->kappa23), se = 0;
+      size_t m = 0;
+      for (size_t i = 0; i < ns; i++) {
+        double t = SER(i, S_T), xr = SER(i, S_RCL) / d->r_cs;
+        if (isnan(xr) || t <= d->t_d || xr <= 0.1 || xr >= 0.9) continue;
+        double e = xr - eq2_2_x(I1 * (t - d->t_d) / (d->t_cs - d->t_d), s->kappa23);
+        se += e * e, m++;
+      }
+      if (m) s->rms_dev22 = sqrt(se / m);
+    }
     /* Eq. 2.2: t - t_d = tau I(r_cl/r_cs; kappa), kappa by a log grid, tau by least squares */
     double best = INFINITY;
     for (int kk = 0; kk <= 120; kk++) {
@@ -635,6 +757,18 @@ static int write_summary(const dewet *d, const dewet_summary *s, double wall, do
   json_object_set_new(j, "eq2_2_kappa", jnum(s->eq22_kappa));
   json_object_set_new(j, "eq2_2_tau_s", jnum(s->eq22_tau));
   json_object_set_new(j, "eq2_2_rms_s", jnum(s->eq22_rms));
+  json_object_set_new(j, "rms_dev_eq2_2", jnum(s->rms_dev22));
+  json_object_set_new(j, "eq2_3_kappa", jnum(s->kappa23));
+  json_object_set_new(j, "substrate", json_string(d->fsub ? "elastic" : "rigid"));
+  if (d->fsub) json_object_set_new(j, "H_sub_m", jnum(case_num(d->c, "substrate", "H_sub")));
+  if (d->rA > 0 || d->rlam > 0) {
+    json_object_set_new(j, "A_m", jnum(d->rA));
+    json_object_set_new(j, "lambda_m", jnum(d->rlam));
+    json_object_set_new(j, "v_avg_m_per_s", jnum(s->v_avg));
+    json_object_set_new(j, "entrapped", json_boolean(d->islands > 0));
+    json_object_set_new(j, "islands_end", json_integer(d->islands));
+    json_object_set_new(j, "islands_max", json_integer(d->islands_max));
+  }
   json_object_set_new(j, "force_end_N", jnum(s->F_end));
   json_object_set_new(j, "h_axis_end_m", jnum(s->h_axis_end));
   json_object_set_new(j, "getdp_mismatch_rel", jnum(mismatch));
@@ -661,7 +795,8 @@ static int write_summary(const dewet *d, const dewet_summary *s, double wall, do
  * the largest relative difference of u_z at the FE nodes between getdp and
  * the film's operator (half-space + FE correction).  Each solve also writes
  * the displacement field for ParaView (fields/). */
-static double getdp_check(dewet *d, const elastic_op *op, int count, char *err, size_t len) {
+static double getdp_check(dewet *d, const filmop *fop, const elastic_op *op, int count, char *err,
+                          size_t len) {
   if (count <= 0 || d->nsnap == 0 || !d->fm.Gz) return NAN;
   double worst = 0;
   size_t off = 0, k = 0;
@@ -676,7 +811,7 @@ static double getdp_check(dewet *d, const elastic_op *op, int count, char *err, 
     k++;
     double *q = malloc(ng * sizeof *q), *Gz = malloc(ng * ng * sizeof *Gz);
     double *uz = malloc(op->n * sizeof *uz), *uf = malloc(ng * sizeof *uf);
-    if (!q || !Gz || !uz || !uf || filmop_build(d->fop, g, ng, Gz, NULL)) {
+    if (!q || !Gz || !uz || !uf || filmop_build(fop, g, ng, Gz, NULL)) {
       free(q), free(Gz), free(uz), free(uf);
       return NAN;
     }
@@ -695,8 +830,8 @@ static double getdp_check(dewet *d, const elastic_op *op, int count, char *err, 
       uf[a] = u;
     }
     double emax = 0, umax = 0;
-    for (size_t a = 0; rc == 0 && a < d->n; a++) {
-      emax = fmax(emax, fabs(interp(uf, g, ng, d->r[a]) - uz[a]));
+    for (size_t a = 0; rc == 0 && a < op->n && op->r[a] <= g[ng - 1]; a++) {
+      emax = fmax(emax, fabs(interp(uf, g, ng, op->r[a]) - uz[a]));
       umax = fmax(umax, fabs(uz[a]));
     }
     free(q), free(Gz), free(uz), free(uf);
@@ -709,7 +844,7 @@ static double getdp_check(dewet *d, const elastic_op *op, int count, char *err, 
 int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, char *err, size_t len) {
   double wall0 = util_now();
   dewet d = {.c = c, .p = p, .t_d = NAN, .r_cs = NAN, .t_cs = NAN};
-  elastic_op op = {0};
+  elastic_op op = {0}, op_sub = {0};
   int rc = -1, hit = 0;
   double *x = NULL;
   if (elastic_mesh(c, p, err, len)) return -1;
@@ -726,6 +861,21 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   d.stop_rcs = !strcmp(stop, "rcs");
   d.stop_td = !strcmp(stop, "td");
   d.r_stop = !strcmp(stop, "r_stop") ? case_num(c, "output", "r_stop") : 0;
+  if (case_get(c, "roughness", "A")->line > 0) { /* a rough (or flat reference) run */
+    d.rA = case_num(c, "roughness", "A");
+    d.rlam = case_num(c, "roughness", "lambda");
+    d.rs = case_num(c, "roughness", "r_start");
+    d.rper = case_int(c, "roughness", "periods");
+    d.join = d.rA > 0 ? d.rlam : 0;
+  }
+  if (!strcmp(stop, "pattern")) {
+    if (!(d.rlam > 0)) {
+      snprintf(err, len, "%s: [output] stop = pattern needs a [roughness] section", c->path);
+      return -1;
+    }
+    d.r_stop = d.rs + 3 * d.rlam;
+  }
+  d.prof_dt = case_num(c, "output", "profile_dt");
   double R_out = case_num(c, "film", "R_out");
   size_t n = 0;
   while (n < op.n && op.r[n] <= R_out * (1 + 1e-12)) n++;
@@ -742,12 +892,35 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   }
   memcpy(d.r, op.r, n * sizeof *d.r);
   int elastic = !strcmp(case_str(c, "film", "elastic"), "on");
-  filmop fop;
+  filmop fop, fsub = {0};
   d.fop = &fop;
   if (filmop_init(&fop, op.r, op.n, op.Gz, op.Gr, n, case_num(c, "material", "Y"),
                   case_num(c, "material", "nu"))) {
     snprintf(err, len, "out of memory");
     goto done;
+  }
+  if (!strcmp(case_str(c, "substrate", "model"), "elastic")) {
+    /* the soft substrate: its own mesh and getdp operator; the film sees
+     * G_lens + G_substrate (both positive into their solid) */
+    double t1 = util_now();
+    if (elastic_body_mesh(c, p, &elastic_substrate, err, len)) goto done_fop;
+    t_mesh += util_now() - t1;
+    t1 = util_now();
+    if (elastic_body_operator(c, p, &elastic_substrate, &op_sub, &hit, err, len)) goto done_fop;
+    t_op += util_now() - t1;
+    fprintf(stderr, "wetad: substrate operator %zu nodes (%s)\n", op_sub.n, hit ? "cache hit" : "built");
+    size_t ms = 0;
+    while (ms < op_sub.n && op_sub.r[ms] < R_out * (1 - 1e-12)) ms++;
+    if (ms + 1 > op_sub.n || ms < 10) {
+      snprintf(err, len, "%s: the substrate mesh does not reach the film edge R_out = %g m", c->path, R_out);
+      goto done_fop;
+    }
+    if (filmop_init(&fsub, op_sub.r, op_sub.n, op_sub.Gz, op_sub.Gr, ms + 1,
+                    case_num(c, "substrate", "Y_sub"), case_num(c, "substrate", "nu_sub"))) {
+      snprintf(err, len, "out of memory");
+      goto done_fop;
+    }
+    d.fsub = &fsub;
   }
   d.ph = (film_phys){.eta = case_num(c, "film", "eta"),
                      .S = case_num(c, "disjoining", "S"),
@@ -830,15 +1003,28 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
     x = malloc(2 * ng * sizeof *x);
     free(d.q);
     d.q = malloc(ng * sizeof *d.q);
-    if (!ng || !s || !zd || !x || !d.q || (elastic && (!Gz || !Gr)) ||
-        (elastic && filmop_build(&fop, d.g, ng, Gz, Gr))) {
-      free(s), free(zd), free(Gz), free(Gr);
+    free(d.Gsub);
+    d.Gsub = d.fsub ? malloc(ng * ng * sizeof *d.Gsub) : NULL;
+    double *Grs = d.fsub ? malloc(ng * ng * sizeof *Grs) : NULL;
+    if (!ng || !s || !zd || !x || !d.q || (elastic && (!Gz || !Gr)) || (d.fsub && (!d.Gsub || !Grs)) ||
+        (elastic && filmop_build(&fop, d.g, ng, Gz, Gr)) ||
+        (d.fsub && filmop_build(d.fsub, d.g, ng, d.Gsub, Grs))) {
+      free(s), free(zd), free(Gz), free(Gr), free(Grs);
       snprintf(err, len, "out of memory (film grid of %zu nodes)", ng);
       goto done_fop;
     }
+    if (d.fsub) { /* both solids open the gap; both surfaces drag the liquid (Eq. 2.18) */
+      if (!elastic) {
+        free(s), free(zd), free(Grs);
+        snprintf(err, len, "%s: [substrate] model = elastic needs [film] elastic = on", c->path);
+        goto done_fop;
+      }
+      for (size_t i = 0; i < ng * ng; i++) Gz[i] += d.Gsub[i], Gr[i] += Grs[i];
+    }
+    free(Grs);
     for (size_t i = 0; i < ng; i++) {
       s[i] = d.R - sqrt(d.R * d.R - d.g[i] * d.g[i]);
-      zd[i] = dh * film_fhs(1 - 2 * fabs(d.g[i] - rd) / d.w_d);
+      zd[i] = topography(&d, dh, rd, d.g[i]);
     }
     film_mesh_free(&d.fm);
     int frc = film_mesh_axi(&d.fm, ng, d.g, Gz, Gr, s, zd);
@@ -921,7 +1107,11 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   }
   double tp0 = util_now();
   char gerr[2048] = "";
-  double mismatch = frun ? NAN : getdp_check(&d, &op, case_int(c, "output", "getdp_checks"), gerr, sizeof gerr);
+  double mismatch = frun ? NAN : getdp_check(&d, &fop, &op, case_int(c, "output", "getdp_checks"), gerr, sizeof gerr);
+  if (d.fsub && !frun && !gerr[0]) {
+    double ms = getdp_check(&d, d.fsub, &op_sub, case_int(c, "output", "getdp_checks"), gerr, sizeof gerr);
+    mismatch = isnan(ms) ? ms : fmax(mismatch, ms);
+  }
   if (gerr[0]) fprintf(stderr, "wetad: getdp cross-check failed: %s\n", gerr);
   dewet_summary sm;
   extract(&d, &sm);
@@ -943,6 +1133,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   rc = 0;
 done_fop:
   filmop_free(&fop);
+  filmop_free(&fsub);
   free(prev_g);
   free(prev_x);
 done:
@@ -957,5 +1148,9 @@ done:
   free(d.P.v);
   film_mesh_free(&d.fm);
   elastic_op_free(&op);
+  elastic_op_free(&op_sub);
+  free(d.Gsub);
+  free(d.U.v);
+  free(d.prof.v);
   return rc;
 }

@@ -31,14 +31,40 @@ void elastic_paths_init(elastic_paths *p, const case_t *c, const char *outdir) {
   util_path(p->msh, sizeof p->msh, "%s/mesh.msh", p->dir);
 }
 
-int elastic_mesh(const case_t *c, const elastic_paths *p, char *err, size_t len) {
+const elastic_body elastic_lens = {"hemisphere", "material", "Y", "nu", 1.0};
+const elastic_body elastic_substrate = {"substrate", "substrate", "Y_sub", "nu_sub", -1.0};
+
+/* the body's mesh file: p->msh for the lens, p->dir/<name>.msh otherwise */
+static void body_msh(const elastic_paths *p, const elastic_body *b, char *out, size_t len) {
+  if (b == &elastic_lens)
+    snprintf(out, len, "%s", p->msh);
+  else
+    util_path(out, len, "%s/%s.msh", p->dir, b->name);
+}
+
+/* a per-body work directory: p->dir/<what> for the lens, p->dir/<what>_<name> */
+static void body_dir(const elastic_paths *p, const elastic_body *b, const char *what, char *out,
+                     size_t len) {
+  if (b == &elastic_lens)
+    util_path(out, len, "%s/%s", p->dir, what);
+  else
+    util_path(out, len, "%s/%s_%s", p->dir, what, b->name);
+}
+
+int elastic_body_mesh(const case_t *c, const elastic_paths *p, const elastic_body *b, char *err,
+                      size_t len) {
   if (util_mkdirs(p->dir)) {
     snprintf(err, len, "cannot create %s: %s", p->dir, strerror(errno));
     return -1;
   }
-  char geo[4096];
-  snprintf(geo, sizeof geo, "%s/geo/hemisphere_axi.geo", util_root());
-  return mesh_generate(c, geo, p->msh, 2, NULL, 0, err, len);
+  char geo[4096], msh[4096];
+  snprintf(geo, sizeof geo, "%s/geo/%s_axi.geo", util_root(), b->name);
+  body_msh(p, b, msh, sizeof msh);
+  return mesh_generate(c, geo, msh, 2, NULL, 0, err, len);
+}
+
+int elastic_mesh(const case_t *c, const elastic_paths *p, char *err, size_t len) {
+  return elastic_body_mesh(c, p, &elastic_lens, err, len);
 }
 
 void elastic_op_free(elastic_op *op) {
@@ -50,27 +76,32 @@ void elastic_op_free(elastic_op *op) {
   memset(op, 0, sizeof *op);
 }
 
-static const char *pro_sources[] = {"pro/hemisphere_axi.pro", "pro/lib/Elasticity_axi.pro",
+static const char *pro_sources[] = {NULL /* pro/<body>_axi.pro */, "pro/lib/Elasticity_axi.pro",
                                     "pro/lib/Operator_nodes.pro"};
 
 /* Cache key: mesh bytes, nu, element order, the .pro sources. */
-static int op_key(const case_t *c, const elastic_paths *p, unsigned long long *key, char *err,
-                  size_t len) {
+static int op_key(const case_t *c, const elastic_paths *p, const elastic_body *b,
+                  unsigned long long *key, char *err, size_t len) {
   size_t n;
-  char *m = util_read_file(p->msh, &n);
+  char msh[4096];
+  body_msh(p, b, msh, sizeof msh);
+  char *m = util_read_file(msh, &n);
   if (!m) {
-    snprintf(err, len, "%s: cannot read the mesh: %s", p->msh, strerror(errno));
+    snprintf(err, len, "%s: cannot read the mesh: %s", msh, strerror(errno));
     return -1;
   }
   unsigned long long h = util_hash(0, m, n);
   free(m);
   char buf[128];
-  int w = snprintf(buf, sizeof buf, "nu=%.17g order=%d", case_num(c, "material", "nu"),
+  int w = snprintf(buf, sizeof buf, "nu=%.17g order=%d", case_num(c, b->sec, b->knu),
                    case_int(c, "mesh", "FE_Order"));
   h = util_hash(h, buf, (size_t)w);
   for (size_t i = 0; i < sizeof pro_sources / sizeof pro_sources[0]; i++) {
     char path[4096];
-    snprintf(path, sizeof path, "%s/%s", util_root(), pro_sources[i]);
+    if (pro_sources[i])
+      snprintf(path, sizeof path, "%s/%s", util_root(), pro_sources[i]);
+    else
+      snprintf(path, sizeof path, "%s/pro/%s_axi.pro", util_root(), b->name);
     char *s = util_read_file(path, &n);
     if (!s) {
       snprintf(err, len, "%s: cannot read: %s", path, strerror(errno));
@@ -113,13 +144,14 @@ static int abs_dir(const char *dir, char *out, size_t len) {
   return (w < 0 || (size_t)w >= len) ? -1 : 0;
 }
 
-static int getdp_args(const case_t *c, const elastic_paths *p, const char *resolution,
-                      const char *workdir, proc_argv *a) {
-  char pro[4096];
-  snprintf(pro, sizeof pro, "%s/pro/hemisphere_axi.pro", util_root());
+static int getdp_args(const case_t *c, const elastic_paths *p, const elastic_body *b,
+                      const char *resolution, const char *workdir, proc_argv *a) {
+  char pro[4096], msh[4096];
+  snprintf(pro, sizeof pro, "%s/pro/%s_axi.pro", util_root(), b->name);
+  body_msh(p, b, msh, sizeof msh);
   if (proc_argv_add(a, "getdp") || proc_argv_add(a, pro) || proc_argv_add(a, "-msh") ||
-      proc_argv_add(a, p->msh) || proc_argv_add(a, "-name") ||
-      proc_argv_addf(a, "%shemisphere_axi", workdir) || proc_argv_add(a, "-solve") ||
+      proc_argv_add(a, msh) || proc_argv_add(a, "-name") ||
+      proc_argv_addf(a, "%s%s_axi", workdir, b->name) || proc_argv_add(a, "-solve") ||
       proc_argv_add(a, resolution) || proc_argv_add(a, "-v") || proc_argv_add(a, "3"))
     return -1;
   a->n = case_setnumber_args(c, CASE_TO_GETDP, &a->v, a->n);
@@ -132,7 +164,9 @@ static int getdp_args(const case_t *c, const elastic_paths *p, const char *resol
 static int op_nodes(const elastic_paths *p, elastic_op *op, const char *table, char *err,
                     size_t len) {
   mesh_nodes mn;
-  if (mesh_group_nodes(p->msh, 1, HEMI_FILM, &mn, err, len)) return -1;
+  char msh[4096];
+  body_msh(p, op->body, msh, sizeof msh);
+  if (mesh_group_nodes(msh, 1, HEMI_FILM, &mn, err, len)) return -1;
   op->n = mn.n;
   op->tag = malloc(mn.n * sizeof *op->tag);
   op->r = malloc(mn.n * sizeof *op->r);
@@ -150,7 +184,7 @@ static int op_nodes(const elastic_paths *p, elastic_op *op, const char *table, c
   mesh_nodes_free(&mn);
   for (size_t i = 1; i < op->n; i++)
     if (!(op->r[i] > op->r[i - 1])) {
-      snprintf(err, len, "%s: arc nodes %zu and %zu share r = %g", p->msh, op->tag[i - 1],
+      snprintf(err, len, "%s: film-side nodes %zu and %zu share r = %g", msh, op->tag[i - 1],
                op->tag[i], op->r[i]);
       return -1;
     }
@@ -243,8 +277,11 @@ static int cache_write(const char *path, const case_t *c, const elastic_op *op) 
   rc |= h5out_provenance(h.file, c);
   rc |= h5out_attr_string(h.file, "key", keys);
   rc |= h5out_attr_string(h.file, "what",
-                          "elastic surface operator of the hemisphere times Y: u_z(r_i) = "
-                          "YGz[i][j] q_j / Y for a load piecewise linear in r");
+                          op->body == &elastic_lens
+                              ? "elastic surface operator of the hemisphere times Y: u_z(r_i) = "
+                                "YGz[i][j] q_j / Y for a load piecewise linear in r (u_z > 0 into the lens)"
+                              : "elastic surface operator of the substrate layer times Y_sub: -u_z(r_i) = "
+                                "YGz[i][j] q_j / Y_sub for a load piecewise linear in r (> 0 into the layer)");
   rc |= h5out_attr_double(h.file, "nu", op->nu);
   rc |= h5out_attr_double(h.file, "FE_Order", op->fe_order);
   unsigned long long *tags = malloc(op->n * sizeof *tags);
@@ -283,7 +320,7 @@ static void op_scale(elastic_op *op, double Y) {
 static int op_build(const case_t *c, const elastic_paths *p, elastic_op *op, char *err,
                     size_t len) {
   char work[4096], workabs[4096], table[4096], cols[4096], fz[4096], log[4096];
-  util_path(work, sizeof work, "%s/operator", p->dir);
+  body_dir(p, op->body, "operator", work, sizeof work);
   if (util_mkdirs(work) || abs_dir(work, workabs, sizeof workabs)) {
     snprintf(err, len, "cannot create %s: %s", work, strerror(errno));
     return -1;
@@ -300,7 +337,7 @@ static int op_build(const case_t *c, const elastic_paths *p, elastic_op *op, cha
   FILE *fc = NULL, *ff = NULL;
   double *col = NULL, *by_tag = NULL;
   unsigned char *seen = NULL;
-  if (getdp_args(c, p, "Operator_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
+  if (getdp_args(c, p, op->body, "Operator_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
       proc_argv_add(&a, "Load_Mode") || proc_argv_add(&a, "0") ||
       proc_argv_add(&a, "-setnumber") || proc_argv_add(&a, "N_OpNodes") ||
       proc_argv_addf(&a, "%zu", op->n) || proc_argv_add(&a, "-setstring") ||
@@ -340,8 +377,9 @@ static int op_build(const case_t *c, const elastic_paths *p, elastic_op *op, cha
       snprintf(err, len, "%s: load check %zu of %zu missing", fz, j + 1, n);
       goto done;
     }
-    /* getdp integrates qn n_z r ds per radian: -F_z / (2 pi) on the lower arc */
-    double want = hat_force(op, j), got = -2 * M_PI * fzj;
+    /* getdp integrates qn n_z r ds per radian: -F_z / (2 pi) on the lens's
+     * lower arc (n_z < 0), +F_z / (2 pi) on the substrate's top */
+    double want = hat_force(op, j), got = -op->body->into * 2 * M_PI * fzj;
     if (!(fabs(got - want) <= 1e-8 * want)) {
       snprintf(err, len, "operator column %zu: getdp applied a load of %.6g N, expected %.6g N "
                          "(hat load of node %zu did not arrive)", j + 1, got, want, op->tag[j]);
@@ -349,11 +387,11 @@ static int op_build(const case_t *c, const elastic_paths *p, elastic_op *op, cha
     }
     for (size_t i = 0; i < n; i++) {
       op->Gr[i * n + j] = col[3 * i];
-      op->Gz[i * n + j] = col[3 * i + 1];
+      op->Gz[i * n + j] = op->body->into * col[3 * i + 1];
     }
   }
-  op->Y = case_num(c, "material", "Y");
-  op->nu = case_num(c, "material", "nu");
+  op->Y = case_num(c, op->body->sec, op->body->kY);
+  op->nu = case_num(c, op->body->sec, op->body->knu);
   op->fe_order = case_int(c, "mesh", "FE_Order");
   rc = 0;
 done:
@@ -368,10 +406,16 @@ done:
 
 int elastic_operator(const case_t *c, const elastic_paths *p, elastic_op *op, int *hit,
                      char *err, size_t len) {
+  return elastic_body_operator(c, p, &elastic_lens, op, hit, err, len);
+}
+
+int elastic_body_operator(const case_t *c, const elastic_paths *p, const elastic_body *b,
+                          elastic_op *op, int *hit, char *err, size_t len) {
   memset(op, 0, sizeof *op);
+  op->body = b;
   *hit = 0;
   unsigned long long key;
-  if (op_key(c, p, &key, err, len)) return -1;
+  if (op_key(c, p, b, &key, err, len)) return -1;
   char cpath[4096];
   if (cache_path(p, key, cpath, sizeof cpath)) {
     snprintf(err, len, "cache path too long");
@@ -379,9 +423,11 @@ int elastic_operator(const case_t *c, const elastic_paths *p, elastic_op *op, in
   }
   if (cache_read(cpath, key, op) == 0) {
     *hit = 1;
-    op_scale(op, case_num(c, "material", "Y"));
+    op->body = b;
+    op_scale(op, case_num(c, b->sec, b->kY));
     return 0;
   }
+  op->body = b; /* a failed cache read cleared op */
   if (op_build(c, p, op, err, len)) {
     elastic_op_free(op);
     return -1;
@@ -399,7 +445,7 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
                          const double *rl, const double *q, size_t nl, const char *tag,
                          double *uz, double *ur, double *fz, char *err, size_t len) {
   char work[4096], workabs[4096], load[4096], usurf[4096], fzp[4096], log[4096];
-  util_path(work, sizeof work, "%s/direct", p->dir);
+  body_dir(p, op->body, "direct", work, sizeof work);
   if (util_mkdirs(work) || abs_dir(work, workabs, sizeof workabs)) {
     snprintf(err, len, "cannot create %s: %s", work, strerror(errno));
     return -1;
@@ -425,7 +471,7 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
   double *u = NULL, *by_tag = NULL;
   unsigned char *seen = NULL;
   FILE *fu = NULL;
-  if (getdp_args(c, p, "Elasticity_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
+  if (getdp_args(c, p, op->body, "Elasticity_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
       proc_argv_add(&a, "Load_Mode") || proc_argv_add(&a, "1") ||
       proc_argv_add(&a, "-setstring") || proc_argv_add(&a, "LoadFile") ||
       proc_argv_add(&a, load)) {
@@ -452,7 +498,7 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
   }
   for (size_t i = 0; i < op->n; i++) {
     if (ur) ur[i] = u[3 * i];
-    if (uz) uz[i] = u[3 * i + 1];
+    if (uz) uz[i] = op->body->into * u[3 * i + 1];
   }
   FILE *ff = fopen(fzp, "r");
   double t, v;
@@ -462,12 +508,13 @@ int elastic_solve_direct(const case_t *c, const elastic_paths *p, const elastic_
     snprintf(err, len, "%s: missing load integral", fzp);
     goto done;
   }
-  if (fz) *fz = -2 * M_PI * v;
+  if (fz) *fz = -op->body->into * 2 * M_PI * v;
   if (tag) { /* keep the whole field */
     char fdir[4096], src[4200], dst[4200];
     util_path(fdir, sizeof fdir, "%s/fields", p->dir);
     util_path(src, sizeof src, "%su_vol.txt", workabs);
-    util_path(dst, sizeof dst, "%s/u_%s.txt", fdir, tag);
+    util_path(dst, sizeof dst, "%s/u_%s%s%s.txt", fdir, op->body == &elastic_lens ? "" : op->body->name,
+              op->body == &elastic_lens ? "" : "_", tag);
     if (util_mkdirs(fdir) || rename(src, dst)) {
       snprintf(err, len, "cannot keep the displacement field %s", dst);
       goto done;
