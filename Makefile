@@ -31,8 +31,24 @@ WETAD := $(BUILD)/wetad
 PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 
 # case -> thesis figure (make help)
-CASES := hertz fig2_9 table5_1
-SWEEPS := fig4_9 fig4_10 fig5_6 fig5_7 fig5_8
+CASES := hertz fig2_9 soft_dewetting table5_1
+SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8
+fig2_10_WHAT := r_cl(t) for (n, m) = (3,2), (4,3), (5,4) against Eqs 2.1-2.2, grid check (thesis Fig 2.10)
+fig2_11_WHAT := v_cl(r0) against Y and |S|, <h>_crit against Eq. 2.26 (thesis Fig 2.11)
+fig3_11_WHAT := contact line over a sinusoidal substrate: interface profiles (thesis Fig 3.11)
+fig3_12_WHAT := v_avg over a sinusoidal substrate against A and lambda, entrapment (thesis Fig 3.12)
+fig2_14_WHAT := squeeze film on a rigid and on a soft substrate, force ratio (thesis Fig 2.14)
+soft_dewetting_WHAT := dewetting on the soft substrate of Fig 2.14 with disjoining pressure (beyond the thesis)
+fig2_10_BASE := fig2_9
+fig2_11_BASE := fig2_11_base
+fig3_11_BASE := fig3_12_base
+fig3_12_BASE := fig3_12_base
+fig2_14_BASE := fig2_14_base
+fig2_10_GEO := hemisphere_axi
+fig2_11_GEO := hemisphere_axi
+fig3_11_GEO := hemisphere_axi
+fig3_12_GEO := hemisphere_axi
+fig2_14_GEO := hemisphere_axi substrate_axi
 fig4_9_WHAT := pillar unit cell, free surface: delta + Delta z vs gap at constant p_av (thesis Fig 4.9)
 fig4_10_WHAT := pillar unit cell with penalty contact: s_cl vs F_p, F1 and F2 vs d_p (thesis Fig 4.10)
 fig4_9_BASE := fig4_base
@@ -96,6 +112,11 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 	$(PY) scripts/plot_dewetting.py results/fig2_9 $@
 	$(PY) scripts/fields_xdmf.py results/fig2_9
 
+# dewetting on the soft substrate: the same panels
+soft_dewetting: results/soft_dewetting/soft_dewetting.png
+results/soft_dewetting/soft_dewetting.png: results/soft_dewetting/summary.json scripts/plot_dewetting.py
+	$(PY) scripts/plot_dewetting.py results/soft_dewetting $@
+
 # electroadhesion, Table 5.1: the force, the S_z map of Fig 5.5 and the fields
 table5_1: results/table5_1/lens_stress.png
 results/table5_1/lens_stress.png: results/table5_1/summary.json scripts/electro_post.py
@@ -110,12 +131,12 @@ export SWEEP_OUT
 define SWEEP_RULES
 $(1)_CASES := $$(shell $(PY) scripts/sweep.py list $(1) 2>/dev/null)
 .SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/cases/%.case)
-$(SWEEP_OUT)/$(1)/cases/%.case: cases/$($(1)_BASE).case scripts/sweep.py
+$(SWEEP_OUT)/$(1)/cases/%.case: cases/$($(1)_BASE).case scripts/sweep.py scripts/sweep_axi.py
 	@$(PY) scripts/sweep.py case $(1) $$*
-$(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) geo/$($(1)_GEO).geo $(PRO_SRC)
+$(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) $(foreach g,$($(1)_GEO),geo/$(g).geo) $(PRO_SRC)
 	@echo "$(1): $$* [$$$$(date +%T)]"
 	@$(WETAD) run $$< -o $$(@D) > $$(@D).log 2>&1 || (tail -3 $$(@D).log; exit 1)
-$(SWEEP_OUT)/$(1)/summary.json: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/%/summary.json) scripts/sweep.py
+$(SWEEP_OUT)/$(1)/summary.json: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/%/summary.json) scripts/sweep.py scripts/sweep_axi.py
 	$(PY) scripts/sweep.py collect $(1)
 $(1): $(SWEEP_OUT)/$(1)/summary.json
 endef

@@ -78,7 +78,7 @@ const case_key case_schema[] = {
     NUM("solver", "dt_min", DIM_TIME, "1e-9 s", 0, INF, LO, "smallest time step before giving up"),
     NUM("solver", "dt_max", DIM_TIME, "0.5 s", 0, INF, LO, "largest time step"),
     NUM("solver", "snes_rtol", DIM_NONE, "1e-9", 0, 1, LO, "Newton: relative residual decrease"),
-    NUM("solver", "snes_atol", DIM_NONE, "1e-10", 0, INF, LO, "Newton: absolute residual (scaled units)"),
+    NUM("solver", "snes_atol", DIM_NONE, "1e-7", 0, INF, LO, "Newton: absolute residual (scaled units: mass rows in 1/s = dh/dt / h*, gap rows in h*; 1e-7 is an error of h* 1e-7 = 5e-16 m in a gap and of 5e-16 m/s in dh/dt, and lies above the round-off floor of the rough-substrate runs, ~5e-8)"),
     NUM("solver", "snes_stol", DIM_NONE, "1e-14", 0, 1, LO, "Newton: also converged when the update is below this fraction of the state"),
     INT("solver", "max_steps", "0", 0, 1e9, 0, "step limit (0 = none)"),
     NUM("solver", "newton_keep", DIM_NONE, "0.5", 0, 0.99, 0, "Newton: a step keeps at least this fraction of every film thickness (0 = undamped)"),
@@ -87,7 +87,7 @@ const case_key case_schema[] = {
 
     NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
     STR("output", "stop", "rcs", "rcs|t_end|td|r_stop|pattern", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, when r_cl reaches r_stop, or (roughness) r_start + 3 lambda"),
-    NUM("output", "profile_dt", DIM_TIME, "0 s", 0, INF, 0, "store the full-resolution film profile every profile_dt of simulated time (0 = never)"),
+    NUM("output", "profile_dt", DIM_TIME, "0 s", 0, INF, 0, "store the full-resolution film profile every profile_dt of simulated time (0 = never; with [roughness]: once r_cl > r_start - lambda)"),
     NUM("output", "r_stop", DIM_LENGTH, "50 um", 0, INF, LO, "stop = r_stop: contact-line radius that ends the run"),
     NUM("output", "checkpoint_s", DIM_TIME, "10 s", 0, INF, LO, "wall time between checkpoints of run.h5"),
     INT("output", "getdp_checks", "3", 0, 100, 0, "output times at which getdp re-solves the full elastic field"),

@@ -526,7 +526,9 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
     for (size_t i = 0; i < n; i++) uo[i] = interp(us, d->g, ng, d->r[i]);
     rc = rc || dvec_push(&d->U, uo, n);
   }
-  if (d->prof_dt > 0 && t >= d->prof_next) { /* full-resolution profile */
+  /* full-resolution profiles (over a rough pattern: once the line is a
+   * wavelength from it) */
+  if (d->prof_dt > 0 && t >= d->prof_next && (!(d->rlam > 0) || rcl >= d->rs - d->rlam)) {
     double hdr[2] = {t, (double)ng};
     rc = rc || dvec_push(&d->prof, hdr, 2) || dvec_push(&d->prof, d->g, ng) || dvec_push(&d->prof, h, ng);
     d->nprof++;
