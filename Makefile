@@ -161,7 +161,7 @@ PETSC_TESTS := test_film test_dewet
 # test_electro (gmsh and getdp, one core) runs beside the others; its
 # output is printed at the end
 BG_TESTS := test_electro test_pillar
-test: deps $(TESTS:%=$(BUILD)/tests/%)
+test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@fail=0; \
 	for t in $(BG_TESTS); do \
@@ -171,7 +171,7 @@ test: deps $(TESTS:%=$(BUILD)/tests/%)
 	for t in $(filter-out $(BG_TESTS),$(TESTS)); do \
 	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
 	  echo "== $$t (leak check $$lk)"; \
-	  WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san \
+	  WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san WETAD_BIN=$(abspath $(WETAD)) \
 	    ASAN_OPTIONS=detect_leaks=$$lk \
 	    $(BUILD)/tests/$$t || fail=1; \
 	done; \

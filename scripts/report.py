@@ -20,6 +20,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def get(s, path):
     """s["a"]["b"]... for path "a.b" (keys may hold dots themselves: the
     longest key that matches wins); None if missing"""
+    if isinstance(s, list):  # "3.key": element 3 (negative counts from the end)
+        head, _, rest = path.partition(".")
+        if head.lstrip("-").isdigit() and -len(s) <= int(head) < len(s):
+            return get(s[int(head)], rest) if rest else s[int(head)]
+        return None
     if not isinstance(s, dict):
         return None
     if path in s:
@@ -48,6 +53,54 @@ SECTIONS = [
         ("v_cl at r0 = 25 um [um/s]", "v_cl_r0_m_per_s", 1e6, "um/s", None, None),
         ("<h>_crit [nm]", "h_crit_avg_m", 1e9, "nm", None, None),
         ("Eq. 2.2 fit kappa", "eq2_2_kappa", 1, "", None, None),
+    ]),
+    ("fig2_10", "Contact line for several (n, m) (thesis Fig 2.10)", "fig2_10.png", [
+        ("RMS of r_cl/r_cs - Eq. 2.2, (3, 2)", "rms_dev_eq2_2.3,2", 1, "", None, None),
+        ("RMS of r_cl/r_cs - Eq. 2.2, (4, 3)", "rms_dev_eq2_2.4,3", 1, "", None, None),
+        ("RMS of r_cl/r_cs - Eq. 2.2, (5, 4)", "rms_dev_eq2_2.5,4", 1, "", None, None),
+        ("RMS decreases with (n, m)", "rms_dev_decreases", 1, "", None, "section 2.5.1: (4,3), (5,4) converge towards Eq. 2.2"),
+        ("grid check (dr_cl halved), (3, 2)", "grid_check.3,2.rel_change", 1, "", None, "the dewetting issue: < 3%"),
+        ("grid check (dr_cl halved), (4, 3)", "grid_check.4,3.rel_change", 1, "", None, "the dewetting issue: < 3%"),
+        ("grid check (dr_cl halved), (5, 4)", "grid_check.5,4.rel_change", 1, "", None, "the dewetting issue: < 3%"),
+    ]),
+    ("fig2_11", "Dewetting speed against Y and |S| (thesis Fig 2.11)", "fig2_11.png", [
+        ("exponent of v_cl(r0) against Y", "exponent_Y", 1, "", -0.505, "section 2.5.1, Fig 2.11(c)"),
+        ("exponent of v_cl(r0) against |S|", "exponent_S", 1, "", 1.508, "section 2.5.1, Fig 2.11(d)"),
+        ("exponent of v_cl <h>^(1/3) against Y", "exponent_Y_adjusted", 1, "", -2.0 / 3, "Eq. 2.24"),
+        ("exponent of v_cl <h>^(1/3) against |S|", "exponent_S_adjusted", 1, "", 5.0 / 3, "Eq. 2.24"),
+        ("E: slope of <h>_crit against (w_d |S| / Y)^(1/2)", "E_crit", 1, "", 18.9, "Eq. 2.26, Fig 2.11(b)"),
+        ("R^2 of that linear fit", "E_crit_r2", 1, "", None, None),
+        ("its intercept [nm]", "E_crit_intercept_m", 1e9, "nm", None, None),
+    ]),
+    ("fig3_11", "Interface profiles over a sinusoidal substrate (thesis Fig 3.11)", "fig3_11.png", [
+        ("A = 50 nm, lambda = 2.86 um: entrapment", "runs.A50_l2p86.entrapped", 1, "", None, "section 3.6.1: pins, entraps liquid"),
+        ("A = 20 nm, lambda = 1.144 um: entrapment", "runs.A20_l1p144.entrapped", 1, "", None, "section 3.6.1: moves continuously"),
+        ("A = 50 nm: v_avg [um/s]", "runs.A50_l2p86.v_avg_m_per_s", 1e6, "um/s", None, None),
+        ("A = 20 nm: v_avg [um/s]", "runs.A20_l1p144.v_avg_m_per_s", 1e6, "um/s", None, None),
+    ]),
+    ("fig3_12", "Contact line speed over a sinusoidal substrate (thesis Fig 3.12)", "fig3_12.png", [
+        ("v_avg falls with A at every lambda", "v_avg_falls_with_A", 1, "", None, "section 3.6.1"),
+        ("v_avg rises with lambda at every A > 0", "v_avg_rises_with_lambda", 1, "", None, "section 3.6.1"),
+        ("flat substrate, lambda = 3 um range: v_avg [um/s]", "runs.5.v_avg_m_per_s", 1e6, "um/s", None, None),
+        ("A = 50 nm, lambda = 2 um: v_avg [um/s]", "runs.4.v_avg_m_per_s", 1e6, "um/s", None, None),
+        ("runs with entrapment", "entrapped_runs", 1, "", None, None),
+    ]),
+    ("fig2_14", "Rigid and soft substrate, S_Pi = 0 (thesis Fig 2.14)", "fig2_14.png", [
+        ("force rigid / soft at equal support displacement (t = 20 s)", "force_ratio_rigid_over_soft", 1, "", 1.19,
+         "section 2.5 appendix: 19% larger for the rigid substrate"),
+        ("the same at t = 1 s", "force_ratio_rigid_over_soft_1s", 1, "", 1.19, "(the thesis does not say when)"),
+        ("h(0, t) exponent, rigid", "runs.rigid.h0_exponent_2_20s", 1, "", -0.5, "Fig 2.14: h(0, t) ~ t^-1/2"),
+        ("h(0, t) exponent, soft", "runs.soft.h0_exponent_2_20s", 1, "", -0.5, "Fig 2.14: h(0, t) ~ t^-1/2"),
+        ("film more uniform on the soft substrate", "soft_more_uniform", 1, "", None, "section 2.5 appendix"),
+        ("layer thickness H_sub [um]", "H_sub_m", 1e6, "um", None, "our choice (experiments: 200-300 um)"),
+    ]),
+    ("soft_dewetting", "Dewetting on the soft substrate (beyond the thesis: its ALE model did not converge)",
+     "soft_dewetting.png", [
+        ("dewetting time t_d [s]", "t_d_s", 1, "s", None, None),
+        ("time to the contact-spot edge t_cs [s]", "t_cs_s", 1, "s", None, None),
+        ("contact-spot radius r_cs [um]", "r_cs_m", 1e6, "um", None, None),
+        ("v_cl at r0 = 25 um [um/s]", "v_cl_r0_m_per_s", 1e6, "um/s", None, None),
+        ("getdp cross-check of both solids (max relative)", "getdp_mismatch_rel", 1, "", None, None),
     ]),
     ("table5_1", "Electroadhesion force, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)", "lens_stress.png", [
         ("F_es, Maxwell stress [mN]", "F_es_N", -1e3, "mN", ("key", "F_energy_N"), "the energy route dW/d(delta) (independent)"),

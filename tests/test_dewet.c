@@ -15,6 +15,15 @@
  *  grid        halving the film spacing at the contact line (0.1 -> 0.05 um)
  *      changes t_cs - t_d by less than 3% (a static grid traps the front:
  *      ../shared/DESIGN.md).
+ *  scaling     the reduced fig2_11 sweep: five of its cases (scripts/sweep.py
+ *      case fig2_11 NAME: Y = 0.7, 1.365, 2.73 MPa at |S| = 2.5 mN/m and
+ *      |S| = 1.25, 2.5, 5 mN/m at Y = 1.365 MPa; the fig2_9 film until r_cl =
+ *      28 um).  Power-law fits of v_cl(r0 = 25 um) over the three points of
+ *      each series: exponents within +-0.1 of -1/2 (Y) and +3/2 (|S|), Eq.
+ *      2.27 (thesis -0.505, 1.508); <h>_crit against (w_d |S| / Y)^(1/2),
+ *      w_d = 5 um, is linear with R^2 >= 0.98 (thesis Fig 2.11(b)).  These
+ *      runs use the plain binary (WETAD_BIN) when make test gives it: the
+ *      model's code is sanitized by the four runs above.
  *  viscosity, onset and grid run tests/dewet_tcs*.case: a reduced fig2_9
  *  (R_L = 1 mm, a = 120 um, 100 nm defect) whose contact line reaches r_cs
  *  within a test's budget.  The four runs are started together, two at a
@@ -180,6 +189,93 @@ START_TEST(onset) {
 }
 END_TEST
 
+/* ---- scaling: the reduced fig2_11 sweep ---- */
+static const char *scale_names[] = {"base", "Y_0p7", "Y_2p73", "S_1p25", "S_5"};
+#define NSCALE (sizeof scale_names / sizeof scale_names[0])
+
+static void scale_paths(const char *name, char *cs, size_t lc, char *dir, size_t ld) {
+  snprintf(cs, lc, "%s/sweeps/fig2_11/cases/%s.case", out_dir(), name);
+  snprintf(dir, ld, "%s/sweeps/fig2_11/%s", out_dir(), name);
+}
+
+/* the case file from scripts/sweep.py, as `make fig2_11` writes it; 0 ok */
+static int scale_case(const char *name) {
+  char sw[1100], log[1100], err[1024];
+  snprintf(sw, sizeof sw, "%s/sweeps", out_dir());
+  snprintf(log, sizeof log, "%s/sweeps/case_%s.log", out_dir(), name);
+  if (util_mkdirs(sw)) return -1;
+  setenv("SWEEP_OUT", sw, 1);
+  proc_argv a = {0};
+  int rc = proc_argv_add(&a, "/usr/bin/python3") || proc_argv_add(&a, "scripts/sweep.py") ||
+           proc_argv_add(&a, "case") || proc_argv_add(&a, "fig2_11") || proc_argv_add(&a, name) ||
+           proc_run(&a, log, err, sizeof err);
+  proc_argv_free(&a);
+  return rc;
+}
+
+static json_t *scale_run(const char *name) {
+  char cs[1200], dir[1200], sp[1300], err[4096];
+  scale_paths(name, cs, sizeof cs, dir, sizeof dir);
+  snprintf(sp, sizeof sp, "%s/summary.json", dir);
+  if (access(sp, R_OK) != 0) { /* not prefetched: run it here */
+    ck_assert_msg(scale_case(name) == 0, "scripts/sweep.py case fig2_11 %s failed", name);
+    case_t *c = case_load(cs, err, sizeof err);
+    ck_assert_msg(c, "%s", err);
+    elastic_paths p;
+    elastic_paths_init(&p, c, dir);
+    util_path(p.cache, sizeof p.cache, "%s/cache", out_dir());
+    ck_assert_msg(model_dewetting_run(c, &p, 0, err, sizeof err) == 0, "%s: %s", name, err);
+    case_free(c);
+  }
+  json_error_t je;
+  json_t *s = json_load_file(sp, 0, &je);
+  ck_assert_msg(s, "%s: %s", sp, je.text);
+  return s;
+}
+
+/* y = a + b x: slope b and R^2 */
+static double fit_line(const double *x, const double *y, size_t n, double *r2) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  for (size_t i = 0; i < n; i++) sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i], syy += y[i] * y[i];
+  double b = (n * sxy - sx * sy) / (n * sxx - sx * sx), a = (sy - b * sx) / n, se = 0;
+  for (size_t i = 0; i < n; i++) se += (y[i] - a - b * x[i]) * (y[i] - a - b * x[i]);
+  if (r2) *r2 = 1 - se / (syy - sy * sy / n);
+  return b;
+}
+
+START_TEST(scaling) {
+  json_t *s[NSCALE];
+  for (size_t k = 0; k < NSCALE; k++) s[k] = scale_run(scale_names[k]);
+  /* Y series: Y_0p7, base, Y_2p73 at S = 2.5 mN/m; S series: S_1p25, base, S_5 at Y = 1.365 MPa */
+  const double Y[3] = {0.7e6, 1.365e6, 2.73e6}, S[3] = {1.25e-3, 2.5e-3, 5e-3};
+  const size_t iy[3] = {1, 0, 2}, is[3] = {3, 0, 4};
+  double lx[3], ly[3], lsx[3], lsy[3];
+  for (int k = 0; k < 3; k++) {
+    double vy = jget(s[iy[k]], "v_cl_r0_m_per_s"), vs = jget(s[is[k]], "v_cl_r0_m_per_s");
+    ck_assert_msg(vy > 0 && vs > 0, "no v_cl at r0 (the contact line did not pass 25 um)");
+    lx[k] = log(Y[k]), ly[k] = log(vy), lsx[k] = log(S[k]), lsy[k] = log(vs);
+  }
+  double eY = fit_line(lx, ly, 3, NULL), eS = fit_line(lsx, lsy, 3, NULL);
+  /* <h>_crit against x = (w_d |S| / Y)^(1/2), w_d = 5 um (the defect's half-width) */
+  const double Yk[NSCALE] = {1.365e6, 0.7e6, 2.73e6, 1.365e6, 1.365e6};
+  const double Sk[NSCALE] = {2.5e-3, 2.5e-3, 2.5e-3, 1.25e-3, 5e-3};
+  double x[NSCALE], h[NSCALE], r2;
+  for (size_t k = 0; k < NSCALE; k++) {
+    x[k] = sqrt(5e-6 * Sk[k] / Yk[k]);
+    h[k] = jget(s[k], "h_crit_avg_m");
+    ck_assert_msg(h[k] > 0, "%s: no <h>_crit", scale_names[k]);
+  }
+  double E = fit_line(x, h, NSCALE, &r2);
+  printf("scaling: v_cl(r0) ~ Y^%.4f (want -0.5 +- 0.1, thesis -0.505), ~ |S|^%.4f (want 1.5 +- 0.1, "
+         "thesis 1.508); <h>_crit = %.3f x + c, R^2 = %.5f (want >= 0.98; thesis slope 18.9)\n", eY, eS,
+         E, r2);
+  ck_assert_msg(fabs(eY + 0.5) <= 0.1, "Y exponent %.4f", eY);
+  ck_assert_msg(fabs(eS - 1.5) <= 0.1, "|S| exponent %.4f", eS);
+  ck_assert_msg(r2 >= 0.98, "<h>_crit not linear in (w_d S / Y)^1/2: R^2 = %.5f", r2);
+  for (size_t k = 0; k < NSCALE; k++) json_decref(s[k]);
+}
+END_TEST
+
 START_TEST(grid) {
   case_t *c1, *c2;
   elastic_paths p1, p2;
@@ -194,32 +290,47 @@ START_TEST(grid) {
 }
 END_TEST
 
-/* Start the runs the tests read, two at a time, with the sanitized binary
- * (run_case then finds their summaries).  Without WETAD_BIN_SAN the tests
- * run them in process, one after another. */
+/* Start the runs the tests read, two at a time (run_case and scale_run then
+ * find their summaries): the four dewet_* runs with the sanitized binary,
+ * the five scaling runs with the plain one (WETAD_BIN; the sanitized one
+ * without it).  Without WETAD_BIN_SAN the tests run them in process, one
+ * after another. */
 extern char **environ;
 static void prefetch(void) {
-  const char *bin = getenv("WETAD_BIN_SAN"), *only = getenv("WETAD_TEST_ONLY");
-  if (!bin || !*bin || access(bin, X_OK) != 0) return;
+  const char *san = getenv("WETAD_BIN_SAN"), *plain = getenv("WETAD_BIN"), *only = getenv("WETAD_TEST_ONLY");
+  if (!san || !*san || access(san, X_OK) != 0) return;
+  if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS"};
+  const size_t nd = sizeof names / sizeof names[0], nj = nd + NSCALE;
   char cache[1024];
   snprintf(cache, sizeof cache, "%s/cache", out_dir());
   setenv("WETAD_CACHE", cache, 1);
   pid_t run[2] = {0, 0};
-  for (size_t k = 0; k < sizeof names / sizeof names[0] + 2; k++) {
+  for (size_t k = 0; k < nj + 2; k++) {
     int slot = (int)(k % 2);
     if (run[slot] > 0) {
       int st;
       waitpid(run[slot], &st, 0);
       run[slot] = 0;
     }
-    if (k >= sizeof names / sizeof names[0]) continue;
-    if (only && !strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) continue;
-    char cs[512], dir[1024], sp[1200], log[1200];
-    snprintf(cs, sizeof cs, "tests/%s.case", names[k]);
-    snprintf(dir, sizeof dir, "%s/%s", out_dir(), names[k]);
+    if (k >= nj) continue;
+    char cs[1200], dir[1200], sp[1300], log[1300];
+    const char *bin = san;
+    if (k < nd) { /* only = squeeze: dewet_noS alone; only = scaling: none of these */
+      if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS"))))
+        continue;
+      snprintf(cs, sizeof cs, "tests/%s.case", names[k]);
+      snprintf(dir, sizeof dir, "%s/%s", out_dir(), names[k]);
+      snprintf(log, sizeof log, "%s/%s.log", out_dir(), names[k]);
+    } else {
+      const char *nm = scale_names[k - nd];
+      if (only && strcmp(only, "scaling")) continue;
+      scale_paths(nm, cs, sizeof cs, dir, sizeof dir);
+      snprintf(log, sizeof log, "%s/sweeps/fig2_11_%s.log", out_dir(), nm);
+      if (scale_case(nm)) continue; /* scale_run reports it */
+      bin = plain;
+    }
     snprintf(sp, sizeof sp, "%s/summary.json", dir);
-    snprintf(log, sizeof log, "%s/%s.log", out_dir(), names[k]);
     if (access(sp, R_OK) == 0) continue;
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
@@ -238,7 +349,8 @@ int main(void) {
       {"squeeze", squeeze},
       {"viscosity", viscosity},
       {"onset", onset},
-      {"grid", grid}};
+      {"grid", grid},
+      {"scaling", scaling}};
   prefetch();
   return check_main("dewet", 900, tests, sizeof tests / sizeof tests[0]);
 }

@@ -12,6 +12,14 @@
  *      that load, to 1e-8 relative (max norm), at Y = 0.1 MPa from the cache
  *      built at Y = 1.365 MPa (checks the exact 1/Y scaling and the cache);
  *      getdp's integral of the applied load equals the exact one to 1e-10.
+ *  substrate   the soft substrate's operator (an elastomer layer on a rigid
+ *      support, tests/substrate_thick.case: H_sub = 16 a, Y_sub = 1 MPa) under
+ *      the Hertz pressure of a = 250 um: inside the contact the surface sinks
+ *      (G_z q > 0, into the layer) with the half-space's shape
+ *      u(0) - u(r) = pi P0 r^2 / (4 a E1*), E1* = Y/(1 - nu^2), to 2% of
+ *      u(0) - u(a) (the finite layer adds a nearly rigid offset), the load
+ *      integral arrives to 1e-10, and the operator times the load equals a
+ *      direct getdp solve to 1e-8.
  */
 #include <check.h>
 #include <math.h>
@@ -221,6 +229,54 @@ START_TEST(superposition) {
 }
 END_TEST
 
+START_TEST(substrate) {
+  case_t *c = load("tests/substrate_thick.case");
+  elastic_paths p;
+  elastic_op op;
+  int hit;
+  char dir[1024], err[4096];
+  snprintf(dir, sizeof dir, "%s/%s", out_dir(), c->name);
+  elastic_paths_init(&p, c, dir);
+  util_path(p.cache, sizeof p.cache, "%s/cache", out_dir());
+  ck_assert_msg(elastic_body_mesh(c, &p, &elastic_substrate, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(elastic_body_operator(c, &p, &elastic_substrate, &op, &hit, err, sizeof err) == 0, "%s", err);
+  double Y = case_num(c, "substrate", "Y_sub"), nu = case_num(c, "substrate", "nu_sub");
+  double a = 250e-6, E1 = Y / (1 - nu * nu), P0 = 1e4;
+  size_t n = op.n;
+  double *q = malloc(n * sizeof *q), *uz = malloc(n * sizeof *uz), *dz = malloc(n * sizeof *dz);
+  for (size_t i = 0; i < n; i++) q[i] = hertz_pressure(op.r[i], a, P0);
+  elastic_op_apply(&op, q, uz, NULL);
+  double ua = 0, dev = 0;
+  for (size_t i = 0; i < n; i++)
+    if (op.r[i] <= a) ua = uz[i];
+  double span = M_PI * P0 * a / (4 * E1); /* u(0) - u(a) of the half-space */
+  size_t inside = 0;
+  for (size_t i = 0; i < n; i++)
+    if (op.r[i] < a) {
+      double want = M_PI * P0 * op.r[i] * op.r[i] / (4 * a * E1);
+      dev = fmax(dev, fabs(uz[0] - uz[i] - want));
+      inside++;
+    }
+  double fz;
+  ck_assert_msg(elastic_solve_direct(c, &p, &op, op.r, q, n, NULL, dz, NULL, &fz, err, sizeof err) == 0, "%s", err);
+  double emax = 0, umax = 0;
+  for (size_t i = 0; i < n; i++) emax = fmax(emax, fabs(uz[i] - dz[i])), umax = fmax(umax, fabs(dz[i]));
+  double F = elastic_load_force(&op, q);
+  printf("substrate: %zu nodes inside a, u(0) = %.4g um (half-space %.4g um), shape deviation %.3f%% of "
+         "u(0) - u(a) (tolerance 2%%); u(a) = %.4g um; |Gq - u_direct| / |u| = %.2e (tolerance 1e-8); "
+         "load %.8g N, getdp %.8g N\n", inside, uz[0] * 1e6, 2 * span * 1e6, 100 * dev / span, ua * 1e6,
+         emax / umax, F, fz);
+  ck_assert_uint_gt(inside, 100);
+  ck_assert_msg(uz[0] > 0, "the substrate must sink under a compressive load (G_z q > 0)");
+  ck_assert_msg(dev <= 0.02 * span, "shape deviation %.3g%%", 100 * dev / span);
+  ck_assert_msg(emax <= 1e-8 * umax, "superposition error %.3e", emax / umax);
+  ck_assert_msg(fabs(fz / F - 1) <= 1e-10, "load integral %.10g vs %.10g", fz, F);
+  free(q), free(uz), free(dz);
+  elastic_op_free(&op);
+  case_free(c);
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("elastic");
   TCase *tp = tcase_create("patch");
@@ -232,6 +288,7 @@ int main(void) {
   tcase_set_timeout(to, 600);
   tcase_add_test(to, hertz);
   tcase_add_test(to, superposition);
+  tcase_add_test(to, substrate);
   suite_add_tcase(s, to);
   SRunner *sr = srunner_create(s);
   srunner_set_fork_status(sr, CK_NOFORK); /* the operator cache is shared between tests */
