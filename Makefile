@@ -69,7 +69,7 @@ fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, F
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 PY := /usr/bin/python3
 
-.PHONY: all deps build test bench bench-electro bench-pillar report help clean $(CASES) $(SWEEPS)
+.PHONY: all deps build test bench bench-electro bench-pillar bench-sweeps report help clean $(CASES) $(SWEEPS)
 .DELETE_ON_ERROR:
 
 all: deps build $(DEFAULT_CASE)
@@ -190,6 +190,25 @@ bench: deps $(WETAD)
 	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['wall_per_step_s'], s['wall_post_s']))"
 	@$(MAKE) --no-print-directory bench-pillar
 	@$(MAKE) --no-print-directory bench-electro
+	@$(MAKE) --no-print-directory bench-sweeps
+
+# every sweep of BENCH_SWEEPS under make -j2 in a fresh results directory
+# and a fresh operator/mesh cache: its wall time, its case count and the sum
+# of the cases' own wall times (the parallel speed-up is their ratio)
+BENCH_SWEEPS ?= fig2_14 fig2_11 fig3_11 fig3_12 fig2_10
+BENCH_S := $(BUILD)/bench-sweeps
+bench-sweeps: deps $(WETAD)
+	@rm -rf $(BENCH_S) && mkdir -p $(BENCH_S)
+	@for s in $(BENCH_SWEEPS); do \
+	  echo "$$s (make -j2, fresh cache) ..."; \
+	  t0=$$(date +%s.%N); \
+	  WETAD_CACHE=$(abspath $(BENCH_S))/cache $(MAKE) --no-print-directory -j2 $$s SWEEP_OUT=$(BENCH_S) > $(BENCH_S)/$$s.log 2>&1 \
+	    || { tail -5 $(BENCH_S)/$$s.log; exit 1; }; \
+	  t1=$$(date +%s.%N); \
+	  $(PY) -c "import glob, json; w = [json.load(open(f)).get('wall_s', 0) for f in glob.glob('$(BENCH_S)/$$s/*/summary.json')]; \
+	    print('  %-8s wall %6.0f s for %2d cases (sum of case walls %6.0f s, ratio %.2f)' % \
+	    ('$$s', $$t1 - $$t0, len(w), sum(w), sum(w) / ($$t1 - $$t0)))"; \
+	done
 
 # pillar unit cell (d_p = 17 um, fresh mesh cache): one load point of the free
 # model (one solve) and of the contact model (tests/pillar_contact.case: 15

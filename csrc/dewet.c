@@ -9,6 +9,18 @@
  *   time:        PETSc TS, BDF2 with adaptive steps, Newton on the coupled
  *                film + elasticity system (filmts.c)
  *
+ * Optional sections:
+ *   [substrate] model = elastic: a soft substrate, an elastomer layer on a
+ *                rigid support (geo/substrate_axi.geo, pro/substrate_axi.pro):
+ *                its own getdp operator; the film sees G_lens + G_substrate
+ *                (gap and Couette terms), the support moves as the gap(t)
+ *                above (thesis Eq. 2.29, Fig 2.14);
+ *   [roughness]  the sinusoidal substrate profile of thesis 3.6.1 on top of
+ *                the defect, with a fine film grid over the whole pattern;
+ *                a dry spot nucleated within one wavelength ahead of the
+ *                line joins it, the wet gaps left between are entrapped
+ *                liquid (summary: v_avg, entrapped).
+ *
  * Run: wetad run cases/fig2_9.case [--resume]     (make fig2_9)
  * Out: results/<case>/run.h5 (time series of h(r), P(r), r_cl, F and every
  *      parameter), summary.json, and the getdp cross-check of the surface

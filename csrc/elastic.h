@@ -1,4 +1,7 @@
-/* elastic.h -- the elastic surface operator of the axisymmetric hemisphere.
+/* elastic.h -- the elastic surface operator of an axisymmetric body: the
+ * hemisphere (elastic_lens) or a soft substrate layer (elastic_substrate).
+ * The text below is written for the hemisphere; the layer is the same with
+ * its top z = 0 as the loaded surface and its base on the support.
  *
  * Thesis Eqs 2.4-2.7 and 2.17 (linear, quasi-static, isotropic elasticity),
  * base z = 0 clamped, traction-free except for the film load on the arc.

@@ -237,7 +237,7 @@ def collect_fig2_11(res, plt):
         i = int(np.nanargmin(np.abs(rcl - 25e-6)))
         ax[0, 0].plot(r * 1e6, H[i] * 1e9, label="|S| = %g mN/m" % sv)
     ax[0, 0].set_xlim(0, 300)
-    ax[0, 0].set_ylim(0, None)
+    ax[0, 0].set_ylim(0, 300)
     ax[0, 0].set_xlabel("r [um]")
     ax[0, 0].set_ylabel("h [nm] at r_cl = 25 um")
     ax[0, 0].legend(fontsize=7)
