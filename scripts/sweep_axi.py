@@ -318,7 +318,7 @@ def collect_fig3_11(res, plt):
             t, r, h = prof[len(prof) // 2]
             line, = ax[0].plot((r - rs) * 1e6, (zs(r) + h) * 1e9, label="A = %g nm, lambda = %g um: z_e, t = %.3f s" % (a, lam, t))
             ax[0].plot((r - rs) * 1e6, zs(r) * 1e9, "-.", color=line.get_color(), lw=1)
-            for t, r, h in prof[:: max(1, len(prof) // 25)]:
+            for t, r, h in prof[:: max(1, len(prof) // 12)]:
                 ax[1].plot((r - rs) / L, (zs(r) + h) / A, color=line.get_color(), lw=0.6,
                            ls="-" if a == 50 else "--")
         out[n] = {"profiles": len(prof), "profile_dt": dt, "entrapped": bool(res[n].get("entrapped")),
