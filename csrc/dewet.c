@@ -638,10 +638,7 @@ static void extract(const dewet *d, dewet_summary *s) {
   s->h_exp = s->rcl_exp = s->p_ratio = s->v_cl = s->h_crit = NAN;
   s->eq21_A = s->eq22_kappa = s->eq22_tau = s->eq22_rms = NAN;
   s->rms_dev22 = s->kappa23 = s->v_avg = NAN;
-  if (d->rA > 0 && d->rper >= 3) {
-    double t1 = time_at(S, ns, d->rs + d->rlam), t2 = time_at(S, ns, d->rs + 3 * d->rlam);
-    if (t2 > t1) s->v_avg = 2 * d->rlam / (t2 - t1);
-  } else if (d->rper >= 3 && d->rlam > 0) { /* the flat reference over the same radii */
+  if (d->rlam > 0 && d->rper >= 3) { /* a rough run, or its flat reference (A = 0) over the same radii */
     double t1 = time_at(S, ns, d->rs + d->rlam), t2 = time_at(S, ns, d->rs + 3 * d->rlam);
     if (t2 > t1) s->v_avg = 2 * d->rlam / (t2 - t1);
   }
