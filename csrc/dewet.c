@@ -152,6 +152,11 @@ static double contact_line_ex(const double *h, const double *r, size_t n, double
   return edge;
 }
 
+double dewet_contact_line(const double *h, const double *r, size_t n, double hstar, double r_def,
+                          double join, int *islands) {
+  return contact_line_ex(h, r, n, hstar, r_def, join, islands);
+}
+
 /* substrate topography: the defect of Eq. 2.13 and the sinusoidal pattern
  * of thesis 3.6.1 */
 static double topography(const dewet *d, double dh, double rd, double r) {

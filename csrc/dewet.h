@@ -11,4 +11,13 @@
  * last step stored in DIR/run.h5. */
 int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, char *err, size_t len);
 
+/* The receding contact line of the dry spot nucleated in the defect zone
+ * r <= r_def on the film h(r) (n nodes): the outer edge (h = 1.5 h*) of the
+ * outermost dry region that starts there; a dry region that starts within
+ * `join` of that edge joins it (a secondary dry spot over a rough substrate),
+ * and *islands (may be NULL) counts the wet gaps so left behind (entrapped
+ * liquid).  NAN while nothing inside r_def is dry. */
+double dewet_contact_line(const double *h, const double *r, size_t n, double hstar, double r_def,
+                          double join, int *islands);
+
 #endif

@@ -24,6 +24,11 @@
  *      w_d = 5 um, is linear with R^2 >= 0.98 (thesis Fig 2.11(b)).  These
  *      runs use the plain binary (WETAD_BIN) when make test gives it: the
  *      model's code is sanitized by the four runs above.
+ *  chain       the receding line over a rough substrate (dewet_contact_line)
+ *      on synthetic films: a dry run from the axis ends at the line (exact
+ *      crossing of h = 1.5 h*, to 1e-12 m); a dry spot starting within
+ *      `join` of it joins it and leaves one wet island (entrapped liquid);
+ *      one starting farther away does not; join = 0 is the flat rule.
  *  viscosity, onset and grid run tests/dewet_tcs*.case: a reduced fig2_9
  *  (R_L = 1 mm, a = 120 um, 100 nm defect) whose contact line reaches r_cs
  *  within a test's budget.  The four runs are started together, two at a
@@ -276,6 +281,33 @@ START_TEST(scaling) {
 }
 END_TEST
 
+START_TEST(chain) {
+  /* nodes every 0.1 um; h* = 5 nm, dry = 5 nm, wet = 100 nm */
+  enum { N = 401 };
+  double r[N], h[N], hs = 5e-9;
+  for (size_t i = 0; i < N; i++) r[i] = 0.1e-6 * (double)i;
+  /* dry 0-10 um, wet 10-12 um, dry 12-15 um, wet beyond 15 um */
+  for (size_t i = 0; i < N; i++) h[i] = (i < 100 || (i >= 120 && i < 150)) ? hs : 100e-9;
+  int isl = -1;
+  /* the line from the axis alone: the crossing between 9.9 and 10.0 um */
+  double want = 9.9e-6 + (1.5 * hs - hs) / (100e-9 - hs) * 0.1e-6;
+  double l0 = dewet_contact_line(h, r, N, hs, 5e-6, 0, &isl);
+  printf("chain: flat rule %.6f um (want %.6f), islands %d\n", l0 * 1e6, want * 1e6, isl);
+  ck_assert_msg(fabs(l0 - want) < 1e-12 && isl == 0, "flat rule: %g m, %d islands", l0, isl);
+  /* join = 3 um: the dry spot 2 um ahead joins, one island left behind */
+  double want2 = 14.9e-6 + (1.5 * hs - hs) / (100e-9 - hs) * 0.1e-6;
+  double l1 = dewet_contact_line(h, r, N, hs, 5e-6, 3e-6, &isl);
+  printf("chain: join 3 um %.6f um (want %.6f), islands %d (want 1)\n", l1 * 1e6, want2 * 1e6, isl);
+  ck_assert_msg(fabs(l1 - want2) < 1e-12 && isl == 1, "join: %g m, %d islands", l1, isl);
+  /* join = 1 um: the spot 2 um ahead stays separate */
+  double l2 = dewet_contact_line(h, r, N, hs, 5e-6, 1e-6, &isl);
+  ck_assert_msg(fabs(l2 - want) < 1e-12 && isl == 0, "short join: %g m, %d islands", l2, isl);
+  /* nothing dry in the defect zone: no line, whatever is dry farther out */
+  for (size_t i = 0; i < 60; i++) h[i] = 100e-9;
+  ck_assert(isnan(dewet_contact_line(h, r, N, hs, 5e-6, 3e-6, &isl)));
+}
+END_TEST
+
 START_TEST(grid) {
   case_t *c1, *c2;
   elastic_paths p1, p2;
@@ -350,7 +382,8 @@ int main(void) {
       {"viscosity", viscosity},
       {"onset", onset},
       {"grid", grid},
-      {"scaling", scaling}};
+      {"scaling", scaling},
+      {"chain", chain}};
   prefetch();
   return check_main("dewet", 900, tests, sizeof tests / sizeof tests[0]);
 }
