@@ -77,7 +77,7 @@ void elastic_op_free(elastic_op *op) {
 }
 
 static const char *pro_sources[] = {NULL /* pro/<body>_axi.pro */, "pro/lib/Elasticity_axi.pro",
-                                    "pro/lib/Operator_nodes.pro"};
+                                    "pro/lib/Surface_load_axi.pro", "pro/lib/Operator_nodes.pro"};
 
 /* Cache key: mesh bytes, nu, element order, the .pro sources. */
 static int op_key(const case_t *c, const elastic_paths *p, const elastic_body *b,
