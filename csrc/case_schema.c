@@ -41,6 +41,7 @@ const case_key case_schema[] = {
     NUM("film", "dr", DIM_LENGTH, "1 um", 0, INF, LO, "film grid spacing away from the contact line"),
     NUM("film", "dr_cl", DIM_LENGTH, "0.1 um", 0, INF, LO, "film grid spacing in the window at the contact line"),
     NUM("film", "cl_window", DIM_LENGTH, "3 um", 0, INF, LO, "half-width of the fine window around every contact line"),
+    NUM("film", "thin_window", DIM_NONE, "10", 1.5, INF, LO, "a wet film thinner than this many h* gets a fine window of cl_window too, where a dry spot may nucleate (fig2_10's (4,3) and (5,4) runs: 3, so that their fine contact-line grid does not cover the whole ~45 nm contact film)"),
     NUM("film", "pinch_window", DIM_NONE, "0", 0, INF, 0, "also refine (window of cl_window) where a film thinner than 100 h* changes by more than this fraction between neighbouring nodes (0 = off; soft_dewetting: 0.3)"),
     NUM("film", "grid_growth", DIM_NONE, "1.15", 1, 3, LO, "spacing growth per node out of the window"),
 

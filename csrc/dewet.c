@@ -50,7 +50,6 @@
 #include "proc.h"
 
 #define HCL 1.5 /* contact line at h = 1.5 h* (thesis 2.5.1) */
-#define HTHIN 10.0 /* wet film thinner than 10 h* gets a fine window too (nucleation) */
 #define MAXWIN 64
 
 /* growable arrays of doubles */
@@ -104,6 +103,7 @@ typedef struct {
   double rA, rlam, rs; /* roughness: z = rA sin(2 pi (r - rs) / rlam) on [rs, rs + rper rlam] */
   int rper;
   double join;        /* a dry run starting within this distance of the line joins it (roughness) */
+  double thin;        /* [film] thin_window: a wet film thinner than thin h* gets a window (nucleation watch) */
   double jump;        /* [film] pinch_window: relative jump between nodes that anchors a window (0: off) */
   int islands;        /* wet islands left behind the line in the last state (entrapment) */
   int islands_max;    /* most seen at once */
@@ -195,17 +195,17 @@ static double film_force(const dewet *d, const double *q) {
 }
 
 /* Anchors of fine windows: every crossing of h = 1.5 h* (a contact line),
- * every wet node thinner than 10 h* (a film about to dewet) and, with
+ * every wet node thinner than `thin` h* (a film about to dewet) and, with
  * jump > 0, every node of a film thinner than 100 h* whose neighbour
  * differs from it by more than `jump` of the thinner one (a steep pinch the
  * coarse grid does not resolve: the rim of a soft contact). */
 static size_t anchors(const double *hv, double scale, const double *g, size_t ng, double hs,
-                      double jump, double *a, size_t max) {
+                      double thin, double jump, double *a, size_t max) {
   size_t k = 0;
   double hc = HCL * hs;
   for (size_t i = 0; i < ng && k < max; i++) {
 #define h(j) (scale * hv[j])
-    if (h(i) >= hc && h(i) < HTHIN * hs) a[k++] = g[i];
+    if (h(i) >= hc && h(i) < thin * hs) a[k++] = g[i];
     else if (jump > 0 && i + 1 < ng && h(i) < 100 * hs && h(i) >= hc &&
              fabs(h(i + 1) - h(i)) > jump * fmin(h(i), h(i + 1)) && k < max)
       a[k++] = g[i];
@@ -221,7 +221,7 @@ static size_t anchors(const double *hv, double scale, const double *g, size_t ng
  * dry spot exists, a rough pattern is fine all along. */
 static void set_windows(dewet *d, const double *x, const double *g, size_t ng, double R_out) {
   double a[4096];
-  size_t na = x ? anchors(x, d->ph.hstar, g, ng, d->ph.hstar, d->jump, a, 4096) : 0, nw = 0;
+  size_t na = x ? anchors(x, d->ph.hstar, g, ng, d->ph.hstar, d->thin, d->jump, a, 4096) : 0, nw = 0;
   double lo[MAXWIN + 1], hi[MAXWIN + 1];
   double plo = d->rA > 0 ? fmax(0, d->rs - d->W) : INFINITY;
   double phi = fmin(R_out, d->rs + d->rper * d->rlam + d->W);
@@ -254,7 +254,7 @@ static void set_windows(dewet *d, const double *x, const double *g, size_t ng, d
 static int regrid_due(const dewet *d, const double *h) {
   if (d->W <= 0) return 0;
   double a[4096], m = 0.5 * d->W;
-  size_t na = anchors(h, 1.0, d->g, d->ng, d->ph.hstar, d->jump, a, 4096);
+  size_t na = anchors(h, 1.0, d->g, d->ng, d->ph.hstar, d->thin, d->jump, a, 4096);
   for (size_t i = 0; i < na; i++) {
     int ok = 0;
     for (size_t w = 0; w < d->nfine && !ok; w++) {
@@ -900,6 +900,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   }
   d.prof_dt = case_num(c, "output", "profile_dt");
   d.jump = case_num(c, "film", "pinch_window");
+  d.thin = case_num(c, "film", "thin_window");
   double R_out = case_num(c, "film", "R_out");
   size_t n = 0;
   while (n < op.n && op.r[n] <= R_out * (1 + 1e-12)) n++;
