@@ -49,6 +49,7 @@
 #include "h5out.h"
 #include "proc.h"
 
+#define FIXED_STEPS 100 /* fixed steps after a failure at dt_min (see the restart loop) */
 #define HCL 1.5 /* contact line at h = 1.5 h* (thesis 2.5.1) */
 #define MAXWIN 64
 
@@ -92,6 +93,7 @@ typedef struct {
   int regrid;         /* set by the step callback: a contact line neared a window's edge */
   int regrids;
   int restarts;       /* time integrator restarts after a failure at dt_min */
+  int stopped;        /* the step callback ended the run (t_cs, r_stop, t_d; not a regrid) */
   double vol_jump;    /* largest relative volume change at a regrid */
   dvec snaps;         /* full-resolution snapshots for the getdp checks: t, ng, r, h, P */
   size_t nsnap;
@@ -571,6 +573,7 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
     if (d->stop_rcs) *stop = 1;
   }
   if ((d->stop_td && !isnan(d->t_d)) || (d->r_stop > 0 && rcl >= d->r_stop)) *stop = 1;
+  d->stopped = *stop;
   /* the fine windows follow the contact lines */
   if (!*stop && regrid_due(d, h)) {
     d->regrid = 1;
@@ -1081,16 +1084,29 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
     }
     d.regrid = 0;
     /* A TS that fails even at dt_min is restarted from its last accepted
-     * state (first order, the last accepted dt): measured, the BDF2
-     * history is what fails there; a run that still cannot go on stops. */
-    for (int tries = 0;; tries++) {
+     * state with FIXED_STEPS steps of a tenth of the last accepted dt and
+     * no error control, then adaptive again.  Measured: where the rim of a
+     * (4, 3) contact ruptures (h 18 -> 5 nm in ~3 ms), BDF2's error
+     * estimate stayed at ~3 tolerances from dt = 1e-3 s down to 1e-10 s
+     * (Newton converging in 4-5 iterations at every dt) and the run stopped;
+     * fixed steps of 1e-4 s went through with 3 Newton iterations each.
+     * A run that still cannot go on after three restarts stops. */
+    for (int tries = 0;;) {
       frun = d.o.t_end > d.o.t0 ? filmts_run(&d.fm, &d.ph, &d.o, x, &t, on_step, &d, ferr, sizeof ferr) : 0;
-      if (!frun || tries == 3 || d.series.n == 0) break;
       size_t ns = d.series.n / S_NCOL;
-      fprintf(stderr, "%swetad: %s; restarting the time integrator at t = %.6g s\n", d.tty ? "\n" : "",
-              ferr, t);
+      if (!frun && d.o.fixed_steps > 0 && !d.regrid && !d.stopped && t < d.o.t_end) {
+        d.o.fixed_steps = 0; /* through the hard part: adaptive again */
+        d.o.t0 = t;
+        d.o.dt0 = d.series.v[(ns - 1) * S_NCOL + S_DT];
+        continue;
+      }
+      d.o.fixed_steps = 0;
+      if (!frun || tries++ == 3 || d.series.n == 0) break;
+      fprintf(stderr, "%swetad: %s; restarting the time integrator at t = %.6g s with %d fixed steps\n",
+              d.tty ? "\n" : "", ferr, t, FIXED_STEPS);
       d.o.t0 = t;
-      d.o.dt0 = d.series.v[(ns - 1) * S_NCOL + S_DT];
+      d.o.dt0 = fmax(0.1 * d.series.v[(ns - 1) * S_NCOL + S_DT], d.o.dt_min * 10);
+      d.o.fixed_steps = FIXED_STEPS;
       d.restarts++;
     }
     if (frun || !d.regrid) break;

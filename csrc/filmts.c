@@ -465,6 +465,7 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   CHK(TSSetMaxTime(ts, o->t_end));
   CHK(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));
   if (o->max_steps > 0) CHK(TSSetMaxSteps(ts, o->max_steps));
+  if (o->fixed_steps > 0) CHK(TSSetMaxSteps(ts, o->max_steps > 0 && o->max_steps < o->fixed_steps ? o->max_steps : o->fixed_steps));
   CHK(TSSetMaxSNESFailures(ts, -1)); /* dt_min ends a hopeless retry loop (ifunction) */
   CHK(TSSetMaxStepRejections(ts, -1));
   /* local error control on h only; p is algebraic and follows */
@@ -477,7 +478,7 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   CHK(TSSetTolerances(ts, 0.0, atol, o->rtol, NULL));
   TSAdapt adapt;
   CHK(TSGetAdapt(ts, &adapt));
-  CHK(TSAdaptSetType(adapt, TSADAPTBASIC));
+  CHK(TSAdaptSetType(adapt, o->fixed_steps > 0 ? TSADAPTNONE : TSADAPTBASIC));
   CHK(TSAdaptSetStepLimits(adapt, o->dt_min, o->dt_max));
   SNES snes;
   CHK(TSGetSNES(ts, &snes));

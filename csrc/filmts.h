@@ -23,6 +23,7 @@ typedef struct {
   double snes_atol;       /* Newton absolute residual [-] */
   double snes_stol;       /* Newton converged when the update is below this fraction of the state (0: 1e-14) */
   int max_steps;          /* 0 = unlimited */
+  int fixed_steps;        /* > 0: this many steps of the fixed size dt0 (no error control), then return */
   double newton_keep;     /* a Newton step keeps at least this fraction of every h (0 = off) */
   int lag_jacobian;       /* rebuild the Jacobian every k-th Newton iteration (1 = Newton) */
   filmts_scheme scheme;
