@@ -42,6 +42,7 @@ const case_key case_schema[] = {
     NUM("film", "dr_cl", DIM_LENGTH, "0.1 um", 0, INF, LO, "film grid spacing in the window at the contact line"),
     NUM("film", "cl_window", DIM_LENGTH, "3 um", 0, INF, LO, "half-width of the fine window around every contact line"),
     NUM("film", "thin_window", DIM_NONE, "10", 1.5, INF, LO, "a wet film thinner than this many h* gets a fine window of cl_window too, where a dry spot may nucleate (fig2_10's (4,3) and (5,4) runs: 3, so that their fine contact-line grid does not cover the whole ~45 nm contact film)"),
+    NUM("film", "dr_watch", DIM_LENGTH, "0 um", 0, INF, 0, "film spacing in the nucleation-watch windows (thin_window, pinch_window) away from the contact lines, the spacing growing from dr_cl over a margin round each contact-line window (0 = dr_cl; soft_dewetting: 0.1 um with dr_cl = 4 nm)"),
     NUM("film", "pinch_window", DIM_NONE, "0", 0, INF, 0, "also refine (window of cl_window) where a film thinner than 100 h* changes by more than this fraction between neighbouring nodes (0 = off; soft_dewetting: 0.3)"),
     NUM("film", "grid_growth", DIM_NONE, "1.15", 1, 3, LO, "spacing growth per node out of the window"),
 
@@ -206,6 +207,12 @@ static int validate_dewetting(const case_t *c, char *err, size_t len) {
     }
     if (check_less(c, "film", "R_out", "substrate", "R_sub", err, len)) return -1;
     if (check_less(c, "mesh", "lc_fine", "substrate", "H_sub", err, len)) return -1;
+  }
+  const case_value *dw = case_get(c, "film", "dr_watch"), *dcl = case_get(c, "film", "dr_cl");
+  if (dw->num > 0 && dw->num < dcl->num) {
+    snprintf(err, len, "%s:%d: [film] dr_watch: the nucleation watch's spacing %g must not be finer than "
+             "dr_cl = %g (0 = dr_cl) (SI)", c->path, dw->line, dw->num, dcl->num);
+    return -1;
   }
   const case_value *A = case_get(c, "roughness", "A");
   if (A->num > 0) {

@@ -53,6 +53,10 @@
 #define HCL 1.5 /* contact line at h = 1.5 h* (thesis 2.5.1) */
 #define MAXWIN 64
 
+typedef struct {
+  double lo, hi, s; /* a film grid window [lo, hi] [m] with node spacing s [m] */
+} gwin;
+
 /* growable arrays of doubles */
 typedef struct {
   double *v;
@@ -90,6 +94,9 @@ typedef struct {
   double W;           /* half-width of a fine window around a contact line [m]; 0 = none */
   double fine[2 * MAXWIN]; /* fine windows [lo, hi] of the current grid, sorted */
   size_t nfine;
+  gwin gw[MAXWIN];    /* the same as grid windows, each with its spacing */
+  size_t ngw;
+  double dr_cl, dr_watch, growth; /* [film] dr_cl, dr_watch, grid_growth */
   int regrid;         /* set by the step callback: a contact line neared a window's edge */
   int regrids;
   int restarts;       /* time integrator restarts after a failure at dt_min */
@@ -202,34 +209,35 @@ static double film_force(const dewet *d, const double *q) {
  * differs from it by more than `jump` of the thinner one (a steep pinch the
  * coarse grid does not resolve: the rim of a soft contact). */
 static size_t anchors(const double *hv, double scale, const double *g, size_t ng, double hs,
-                      double thin, double jump, double *a, size_t max) {
+                      double thin, double jump, double *a, int *watch, size_t max) {
   size_t k = 0;
   double hc = HCL * hs;
   for (size_t i = 0; i < ng && k < max; i++) {
 #define h(j) (scale * hv[j])
-    if (h(i) >= hc && h(i) < thin * hs) a[k++] = g[i];
+    if (h(i) >= hc && h(i) < thin * hs) watch[k] = 1, a[k++] = g[i];
     else if (jump > 0 && i + 1 < ng && h(i) < 100 * hs && h(i) >= hc &&
              fabs(h(i + 1) - h(i)) > jump * fmin(h(i), h(i + 1)) && k < max)
-      a[k++] = g[i];
+      watch[k] = 1, a[k++] = g[i];
     if (i + 1 < ng && (h(i) - hc) * (h(i + 1) - hc) < 0 && k < max)
-      a[k++] = g[i] + (hc - h(i)) / (h(i + 1) - h(i)) * (g[i + 1] - g[i]);
+      watch[k] = 0, a[k++] = g[i] + (hc - h(i)) / (h(i + 1) - h(i)) * (g[i + 1] - g[i]);
   }
 #undef h
   return k;
 }
 
-/* Fine windows [a - W, a + W] around the anchors of the film state x
- * (x[i] = h_i / h*, NULL: none), merged; the defect gets [0, W] until the
- * dry spot exists, a rough pattern is fine all along. */
-static void set_windows(dewet *d, const double *x, const double *g, size_t ng, double R_out) {
-  double a[4096];
-  size_t na = x ? anchors(x, d->ph.hstar, g, ng, d->ph.hstar, d->thin, d->jump, a, 4096) : 0, nw = 0;
-  double lo[MAXWIN + 1], hi[MAXWIN + 1];
-  double plo = d->rA > 0 ? fmax(0, d->rs - d->W) : INFINITY;
+/* Windows [a - W, a + W] round the anchors a[i] whose class watch[i] is
+ * `want` (want < 0: all), merged, into lo/hi (MAXWIN at most); with
+ * `special`, also the defect's [0, W] (until the dry spot exists) and a
+ * rough pattern [plo, phi]. */
+static size_t merge_windows(const dewet *d, const double *a, const int *watch, size_t na, int want,
+                            int special, double R_out, double *lo, double *hi) {
+  size_t nw = 0;
+  double plo = special && d->rA > 0 ? fmax(0, d->rs - d->W) : INFINITY;
   double phi = fmin(R_out, d->rs + d->rper * d->rlam + d->W);
-  if (isnan(d->t_d)) lo[nw] = 0, hi[nw++] = d->W;
+  if (special && isnan(d->t_d)) lo[nw] = 0, hi[nw++] = d->W;
   for (size_t i = 0; i <= na; i++) {
     double l, u;
+    if (i < na && want >= 0 && watch[i] != want) continue;
     if (i < na && a[i] - d->W < plo) { /* anchors come sorted by r */
       l = fmax(0, a[i] - d->W), u = fmin(R_out, a[i] + d->W);
     } else if (isfinite(plo)) { /* the pattern's turn */
@@ -247,8 +255,51 @@ static void set_windows(dewet *d, const double *x, const double *g, size_t ng, d
       hi[nw - 1] = fmax(hi[nw - 1], u);
     }
   }
+  return nw;
+}
+
+/* Fine windows [a - W, a + W] around the anchors of the film state x
+ * (x[i] = h_i / h*, NULL: none), merged; the defect gets [0, W] until the
+ * dry spot exists, a rough pattern is fine all along.  d->fine holds them
+ * all (the regrid test); the grid windows d->gw give them their spacing:
+ * dr_cl everywhere, or with dr_watch > dr_cl, dr_watch in the nucleation
+ * watch (thin and pinch anchors) outside the contact-line windows and a
+ * margin round them in which the spacing grows from dr_cl to dr_watch. */
+static void set_windows(dewet *d, const double *x, const double *g, size_t ng, double R_out) {
+  static double a[4096];
+  static int watch[4096];
+  size_t na = x ? anchors(x, d->ph.hstar, g, ng, d->ph.hstar, d->thin, d->jump, a, watch, 4096) : 0;
+  double lo[MAXWIN + 1], hi[MAXWIN + 1];
+  size_t nw = merge_windows(d, a, watch, na, -1, 1, R_out, lo, hi);
   d->nfine = nw;
   for (size_t i = 0; i < nw; i++) d->fine[2 * i] = lo[i], d->fine[2 * i + 1] = hi[i];
+  d->ngw = 0;
+  if (!(d->dr_watch > d->dr_cl)) {
+    for (size_t i = 0; i < nw; i++) d->gw[d->ngw++] = (gwin){lo[i], hi[i], d->dr_cl};
+    return;
+  }
+  double clo[MAXWIN + 1], chi[MAXWIN + 1], wlo[MAXWIN + 1], whi[MAXWIN + 1];
+  size_t nc = merge_windows(d, a, watch, na, 0, 1, R_out, clo, chi);
+  size_t nwt = merge_windows(d, a, watch, na, 1, 0, R_out, wlo, whi);
+  double m = (d->dr_watch - d->dr_cl) / (d->growth - 1); /* dr_cl grows to dr_watch over m */
+  gwin tmp[2 * MAXWIN + 2];
+  size_t nt = 0;
+  for (size_t i = 0; i < nc; i++) tmp[nt++] = (gwin){clo[i], chi[i], d->dr_cl};
+  for (size_t j = 0; j < nwt; j++) { /* the watch minus the contact-line windows and their margins */
+    double l = wlo[j];
+    for (size_t i = 0; i <= nc && l < whi[j]; i++) {
+      double cut_lo = i < nc ? clo[i] - m : INFINITY, cut_hi = i < nc ? chi[i] + m : INFINITY;
+      double u = fmin(whi[j], cut_lo);
+      if (u - l >= 2 * d->dr_watch && nt < 2 * MAXWIN) tmp[nt++] = (gwin){l, u, d->dr_watch};
+      l = fmax(l, cut_hi);
+    }
+  }
+  for (size_t i = 1; i < nt; i++) /* sort by lo (a few dozen at most) */
+    for (size_t k = i; k > 0 && tmp[k].lo < tmp[k - 1].lo; k--) {
+      gwin t = tmp[k];
+      tmp[k] = tmp[k - 1], tmp[k - 1] = t;
+    }
+  for (size_t i = 0; i < nt && d->ngw < MAXWIN; i++) d->gw[d->ngw++] = tmp[i];
 }
 
 /* A regrid is due when an anchor is less than W/2 from the edge of its
@@ -256,7 +307,8 @@ static void set_windows(dewet *d, const double *x, const double *g, size_t ng, d
 static int regrid_due(const dewet *d, const double *h) {
   if (d->W <= 0) return 0;
   double a[4096], m = 0.5 * d->W;
-  size_t na = anchors(h, 1.0, d->g, d->ng, d->ph.hstar, d->thin, d->jump, a, 4096);
+  static int watch[4096];
+  size_t na = anchors(h, 1.0, d->g, d->ng, d->ph.hstar, d->thin, d->jump, a, watch, 4096);
   for (size_t i = 0; i < na; i++) {
     int ok = 0;
     for (size_t w = 0; w < d->nfine && !ok; w++) {
@@ -268,12 +320,12 @@ static int regrid_due(const dewet *d, const double *h) {
   return 0;
 }
 
-/* Film grid on [0, R_out]: spacing dr_cl inside the windows, on the global
- * lattice k dr_cl (so that successive grids share their nodes there and a
- * regrid interpolates nothing near a contact line), growing by the factor
- * `growth` per node to dr away from them. */
-static size_t make_grid(double R_out, double dr, double dr_cl, double growth, const double *fine,
-                        size_t nfine, double **out) {
+/* Film grid on [0, R_out]: inside each window w its spacing s_w, on the
+ * global lattice k s_w (so that successive grids share their nodes there
+ * and a regrid interpolates nothing near a contact line), growing by the
+ * factor `growth` per node to dr away from them. */
+static size_t make_grid(double R_out, double dr, double dr_cl, double growth, const gwin *gw,
+                        size_t ngw, double **out) {
   size_t cap = 1024, n = 0;
   double *r = malloc(cap * sizeof *r);
   if (!r) return 0;
@@ -289,28 +341,30 @@ static size_t make_grid(double R_out, double dr, double dr_cl, double growth, co
     }                                                                 \
     r[n++] = (v);                                                     \
   } while (0)
-  if (dr_cl >= dr) nfine = 0;
+  if (dr_cl >= dr) ngw = 0;
   double x = 0;
   PUSH(0.0);
-  for (size_t w = 0; w <= nfine; w++) {
+  for (size_t w = 0; w <= ngw; w++) {
     /* graded stretch from x up to the next window (or R_out) */
-    double lo = w < nfine ? floor(fine[2 * w] / dr_cl) * dr_cl : R_out;
-    double hi = w < nfine ? fmin(ceil(fine[2 * w + 1] / dr_cl) * dr_cl, R_out) : R_out;
-    double prev_hi = w ? x : -INFINITY;
+    double s = w < ngw ? gw[w].s : ngw ? gw[ngw - 1].s : dr_cl;
+    double lo = w < ngw ? floor(gw[w].lo / s) * s : R_out;
+    double hi = w < ngw ? fmin(ceil(gw[w].hi / s) * s, R_out) : R_out;
+    double prev_hi = x, s_prev = w ? gw[w - 1].s : dr;
     while (x < lo) {
-      double dist = fmin(x - prev_hi, w < nfine ? lo - x : INFINITY);
-      double h = nfine ? fmin(dr, dr_cl + (growth - 1) * fmax(dist, 0)) : dr;
-      if (x + h > lo - 0.5 * fmin(h, dr_cl)) {
+      double h = dr;
+      if (w > 0) h = fmin(h, s_prev + (growth - 1) * fmax(x - prev_hi, 0));
+      if (w < ngw) h = fmin(h, s + (growth - 1) * fmax(lo - x, 0));
+      if (x + h > lo - 0.5 * fmin(h, s)) {
         x = lo;
       } else {
         x += h;
       }
       PUSH(x);
     }
-    if (w == nfine) break;
-    long k0 = (long)llround(fmax(lo, x) / dr_cl) + 1; /* snapped windows may touch */
-    for (long k = k0; k * dr_cl <= hi * (1 + 1e-14); k++) {
-      x = k * dr_cl;
+    if (w == ngw) break;
+    long k0 = (long)llround(fmax(lo, x) / s) + 1; /* snapped windows may touch */
+    for (long k = k0; k * s <= hi * (1 + 1e-14); k++) {
+      x = k * s;
       PUSH(x);
     }
     x = r[n - 1];
@@ -980,6 +1034,8 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
   double dr = case_num(c, "film", "dr"), dr_cl = case_num(c, "film", "dr_cl");
   double growth = case_num(c, "film", "grid_growth");
   d.W = dr_cl < dr ? case_num(c, "film", "cl_window") : 0;
+  d.dr_cl = dr_cl, d.growth = growth;
+  d.dr_watch = case_num(c, "film", "dr_watch") > 0 ? case_num(c, "film", "dr_watch") : dr_cl;
   double dh = case_num(c, "defect", "dh"), rd = case_num(c, "defect", "r_d");
   d.r_def = dh > 0 ? rd + d.w_d : INFINITY;
   double *prev_g = NULL, *prev_x = NULL;
@@ -1021,7 +1077,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
       if (d.g) memcpy(d.g, prev_g, prev_ng * sizeof *d.g);
       set_windows(&d, prev_x, prev_g, prev_ng, R_out);
     } else {
-      d.ng = make_grid(R_out, dr, dr_cl, growth, d.fine, d.nfine, &d.g);
+      d.ng = make_grid(R_out, dr, dr_cl, growth, d.gw, d.ngw, &d.g);
     }
     size_t ng = d.ng;
     double *s = malloc(ng * sizeof *s), *zd = malloc(ng * sizeof *zd);

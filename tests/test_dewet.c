@@ -15,6 +15,11 @@
  *  grid        halving the film spacing at the contact line (0.1 -> 0.05 um)
  *      changes t_cs - t_d by less than 3% (a static grid traps the front:
  *      ../shared/DESIGN.md).
+ *  grid43      the same with (n, m) = (4, 3), whose cohesive zone at the
+ *      contact line is ~18 nm (~80 nm for (3, 2)): from dr_cl = 0.025 to
+ *      0.0125 um the time from t_d to r_cl = 30 um and v_cl at r0 = 25 um
+ *      change by less than 3% each (tests/dewet_tcs43*.case; at 0.05 um,
+ *      fig2_10's (4, 3) runs 12% slower than at 0.025 um).
  *  scaling     the reduced fig2_11 sweep: five of its cases (scripts/sweep.py
  *      case fig2_11 NAME: Y = 0.7, 1.365, 2.73 MPa at |S| = 2.5 mN/m and
  *      |S| = 1.25, 2.5, 5 mN/m at Y = 1.365 MPa; the fig2_9 film until r_cl =
@@ -322,6 +327,37 @@ START_TEST(grid) {
 }
 END_TEST
 
+/* first time r_cl reaches x, linear between steps (NAN if never) */
+static double time_at(const run_data *d, double x) {
+  for (size_t i = 1; i < d->ns; i++)
+    if (d->rcl[i] >= x && !isnan(d->rcl[i - 1]))
+      return d->t[i - 1] + (d->t[i] - d->t[i - 1]) * (x - d->rcl[i - 1]) / (d->rcl[i] - d->rcl[i - 1]);
+  return NAN;
+}
+
+START_TEST(grid43) {
+  case_t *c1, *c2;
+  elastic_paths p1, p2;
+  json_t *s1 = run_case("dewet_tcs43", &c1, &p1), *s2 = run_case("dewet_tcs43_fine", &c2, &p2);
+  run_data d1, d2;
+  read_run_h5(&p1, &d1);
+  read_run_h5(&p2, &d2);
+  double r_stop = case_num(c1, "output", "r_stop");
+  double T1 = time_at(&d1, r_stop) - jget(s1, "t_d_s"), T2 = time_at(&d2, r_stop) - jget(s2, "t_d_s");
+  double v1 = jget(s1, "v_cl_r0_m_per_s"), v2 = jget(s2, "v_cl_r0_m_per_s");
+  printf("grid43: (4, 3), t(r_cl = %.3g um) - t_d = %.5g s (dr_cl 0.025 um), %.5g s (0.0125 um): %+.2f%%; "
+         "v_cl(r0) %.5g / %.5g um/s: %+.2f%% (tolerance 3%% each)\n", r_stop * 1e6, T1, T2,
+         100 * (T2 / T1 - 1), v1 * 1e6, v2 * 1e6, 100 * (v2 / v1 - 1));
+  ck_assert_msg(isfinite(T1) && isfinite(T2) && T1 > 0, "the contact line did not reach r_stop");
+  ck_assert_msg(fabs(T2 / T1 - 1) <= 0.03, "t(r_stop) - t_d changed by %.3g%%", 100 * (T2 / T1 - 1));
+  ck_assert_msg(isfinite(v1) && isfinite(v2) && fabs(v2 / v1 - 1) <= 0.03, "v_cl(r0) changed by %.3g%%",
+                100 * (v2 / v1 - 1));
+  free_run(&d1), free_run(&d2);
+  json_decref(s1), json_decref(s2);
+  case_free(c1), case_free(c2);
+}
+END_TEST
+
 /* Start the runs the tests read, two at a time (run_case and scale_run then
  * find their summaries): the four dewet_* runs with the sanitized binary,
  * the five scaling runs with the plain one (WETAD_BIN; the sanitized one
@@ -332,8 +368,10 @@ static void prefetch(void) {
   const char *san = getenv("WETAD_BIN_SAN"), *plain = getenv("WETAD_BIN"), *only = getenv("WETAD_TEST_ONLY");
   if (!san || !*san || access(san, X_OK) != 0) return;
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
-  const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS"};
-  const size_t nd = sizeof names / sizeof names[0], nj = nd + NSCALE;
+  /* the sanitized runs, then the plain ones: (4, 3) at fine spacings and the scaling cases */
+  const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS", "dewet_tcs43",
+                         "dewet_tcs43_fine"};
+  const size_t nd = sizeof names / sizeof names[0], nsan = 4, nj = nd + NSCALE;
   char cache[1024];
   snprintf(cache, sizeof cache, "%s/cache", out_dir());
   setenv("WETAD_CACHE", cache, 1);
@@ -348,9 +386,12 @@ static void prefetch(void) {
     if (k >= nj) continue;
     char cs[1200], dir[1200], sp[1300], log[1300];
     const char *bin = san;
-    if (k < nd) { /* only = squeeze: dewet_noS alone; only = scaling: none of these */
-      if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS"))))
+    if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = scaling: none */
+      int is43 = k >= nsan;
+      if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
+                   ((!strcmp(only, "grid43")) != is43)))
         continue;
+      if (is43) bin = plain;
       snprintf(cs, sizeof cs, "tests/%s.case", names[k]);
       snprintf(dir, sizeof dir, "%s/%s", out_dir(), names[k]);
       snprintf(log, sizeof log, "%s/%s.log", out_dir(), names[k]);
@@ -382,6 +423,7 @@ int main(void) {
       {"viscosity", viscosity},
       {"onset", onset},
       {"grid", grid},
+      {"grid43", grid43},
       {"scaling", scaling},
       {"chain", chain}};
   prefetch();
