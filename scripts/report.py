@@ -97,9 +97,8 @@ SECTIONS = [
     ("soft_dewetting", "Dewetting on the soft substrate (beyond the thesis: its ALE model did not converge)",
      "soft_dewetting.png", [
         ("dewetting time t_d [s]", "t_d_s", 1, "s", None, None),
-        ("time to the contact-spot edge t_cs [s]", "t_cs_s", 1, "s", None, None),
         ("contact-spot radius r_cs [um]", "r_cs_m", 1e6, "um", None, None),
-        ("v_cl at r0 = 25 um [um/s]", "v_cl_r0_m_per_s", 1e6, "um/s", None, None),
+        ("v_cl at r0 = 5 um [um/s] (the run stops at r_cl = 10 um)", "v_cl_r0_m_per_s", 1e6, "um/s", None, None),
         ("getdp cross-check of both solids (max relative)", "getdp_mismatch_rel", 1, "", None, None),
     ]),
     ("table5_1", "Electroadhesion force, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)", "lens_stress.png", [

@@ -16,14 +16,29 @@ MESH_KEYS = {"geometry", "mesh", ("substrate", "H_sub"), ("substrate", "R_sub")}
 
 # ---------------------------------------------------------------- fig2_10
 NM = [(3, 2), (4, 3), (5, 4)]
-DR_CL_UM = {(3, 2): 0.1, (4, 3): 0.1, (5, 4): 0.1}
+# The contact line's cohesive zone (where Pi acts, l ~ E* |S| / Pi_max^2, the
+# Maugis-Dugdale length) is ~80 nm for (3, 2), ~18 nm for (4, 3), ~8 nm for
+# (5, 4): dr_cl follows it.  Measured, t_d -> r_cl = 20 um of (4, 3) changes
+# by -12% from 0.05 to 0.025 um, -0.5% to 0.0125 um, +0.06% to 0.00625 um;
+# t_d -> r_cl = 15 um of (5, 4) by -18% from 0.025 to 0.0125 um and -3.3%
+# to 0.00625 um.
+DR_CL_UM = {(3, 2): 0.1, (4, 3): 0.025, (5, 4): 0.00625}
+# The fine (4, 3) and (5, 4) grids are affordable only in narrow windows: a
+# 1 um half-width round each contact line (instead of 3 um) and a
+# nucleation watch only where the wet film is thinner than 3 h* (instead of
+# 10 h*, which covers the whole ~45 nm contact film of these runs).  (4, 3)
+# at 0.05 um: 2.967 s from t_d to 20 um with these windows, 2.983 s with the
+# wide ones (-0.5%), 60x faster.  (3, 2) keeps fig2_9's windows.
+WINDOWS = {(4, 3): ("1 um", "3"), (5, 4): ("1 um", "3")}
 GRID_TOL = 0.03  # the dewetting issue's grid check: within 3% on halving dr_cl
 R_GRID_UM = 50   # the halved-spacing runs stop at r_cl = 50 um
 FIG2_10_DOC = """fig2_10: the fig2_9 case for (n, m) = (3, 2), (4, 3), (5, 4), each also
 with the contact-line spacing dr_cl halved up to r_cl = 50 um (the grid
-check: the time from t_d to r_cl = 50 um may change by less than 3%%; the
-halved runs stop there because a (5, 4) run to r_cs takes an hour at the
-coarser spacing already).  r_cl/r_cs is compared with Eq. 2.2 in the run's
+check: the time from t_d to r_cl = 50 um may change by less than 3%%).
+dr_cl follows the cohesive zone of the contact line, which shrinks with n
+and m; (4, 3) and (5, 4) use fine windows of half-width 1 um round the
+contact lines and a nucleation watch where h < 3 h* ([film] cl_window,
+thin_window), (3, 2) fig2_9's 3 um and 10 h*.  r_cl/r_cs is compared with Eq. 2.2 in the run's
 own time, (t - t_d)/(t_cs - t_d) = I(x; kappa)/I(1; kappa), with kappa of
 Eq. 2.3 evaluated with h = <h>_crit and the run's r_cs: no fitted
 parameter.  rms_dev_eq2_2 is the RMS of r_cl/r_cs minus that curve over
@@ -87,6 +102,14 @@ def cases(sweep):
                 dr = DR_CL_UM[(n, m)] / (2 if fine else 1)
                 o = {("disjoining", "n"): "%d" % n, ("disjoining", "m"): "%d" % m,
                      ("film", "dr_cl"): "%g um" % dr, ("output", "getdp_checks"): "0"}
+                if (n, m) in WINDOWS:
+                    o[("film", "cl_window")], o[("film", "thin_window")] = WINDOWS[(n, m)]
+                if fine and (n, m) == (5, 4):
+                    # at 3 nm cells under the approaching 0.7 um film the flux
+                    # rows carry terms of ~1e12: Newton stalled at |F| ~ 3e-3
+                    # (their rounding) and the run stopped at t = 0.27 s; it
+                    # ends there when the update is below 1e-10 of the state
+                    o[("solver", "snes_stol")] = "1e-10"
                 if fine:
                     o[("output", "stop")] = "r_stop"
                     o[("output", "r_stop")] = "%g um" % R_GRID_UM
