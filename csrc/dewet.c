@@ -266,8 +266,8 @@ static size_t merge_windows(const dewet *d, const double *a, const int *watch, s
  * watch (thin and pinch anchors) outside the contact-line windows and a
  * margin round them in which the spacing grows from dr_cl to dr_watch. */
 static void set_windows(dewet *d, const double *x, const double *g, size_t ng, double R_out) {
-  static double a[4096];
-  static int watch[4096];
+  double a[4096];
+  int watch[4096];
   size_t na = x ? anchors(x, d->ph.hstar, g, ng, d->ph.hstar, d->thin, d->jump, a, watch, 4096) : 0;
   double lo[MAXWIN + 1], hi[MAXWIN + 1];
   size_t nw = merge_windows(d, a, watch, na, -1, 1, R_out, lo, hi);
@@ -307,7 +307,7 @@ static void set_windows(dewet *d, const double *x, const double *g, size_t ng, d
 static int regrid_due(const dewet *d, const double *h) {
   if (d->W <= 0) return 0;
   double a[4096], m = 0.5 * d->W;
-  static int watch[4096];
+  int watch[4096];
   size_t na = anchors(h, 1.0, d->g, d->ng, d->ph.hstar, d->thin, d->jump, a, watch, 4096);
   for (size_t i = 0; i < na; i++) {
     int ok = 0;
