@@ -31,10 +31,13 @@ DR_CL_UM = {(3, 2): 0.1, (4, 3): 0.025, (5, 4): 0.00625}
 # wide ones (-0.5%), 60x faster.  (3, 2) keeps fig2_9's windows.
 WINDOWS = {(4, 3): ("1 um", "3"), (5, 4): ("1 um", "3")}
 GRID_TOL = 0.03  # the dewetting issue's grid check: within 3% on halving dr_cl
-R_GRID_UM = 50   # the halved-spacing runs stop at r_cl = 50 um
+# the halved-spacing runs stop at r_cl = 50 um; (5, 4)'s at 15 um: at
+# 3 nm it advanced ~0.5 um a minute on a shared core
+R_GRID_UM = {(3, 2): 50, (4, 3): 50, (5, 4): 15}
 FIG2_10_DOC = """fig2_10: the fig2_9 case for (n, m) = (3, 2), (4, 3), (5, 4), each also
-with the contact-line spacing dr_cl halved up to r_cl = 50 um (the grid
-check: the time from t_d to r_cl = 50 um may change by less than 3%%).
+with the contact-line spacing dr_cl halved up to r_cl = 50 um (15 um for
+(5, 4), whose halved spacing is 3 nm; the grid check: the time from t_d to
+that r_cl may change by less than 3%%).
 dr_cl follows the cohesive zone of the contact line, which shrinks with n
 and m; (4, 3) and (5, 4) use fine windows of half-width 1 um round the
 contact lines and a nucleation watch where h < 3 h* ([film] cl_window,
@@ -112,7 +115,7 @@ def cases(sweep):
                     o[("solver", "snes_stol")] = "1e-10"
                 if fine:
                     o[("output", "stop")] = "r_stop"
-                    o[("output", "r_stop")] = "%g um" % R_GRID_UM
+                    o[("output", "r_stop")] = "%g um" % R_GRID_UM[(n, m)]
                 out["nm%d%d%s" % (n, m, "_fine" if fine else "")] = o
     elif sweep == "fig2_11":
         for y in Y_MPA:
@@ -199,10 +202,11 @@ def collect_fig2_10(res, plt):
         key = "%d,%d" % (n, m)
         rms[key] = s.get("rms_dev_eq2_2")
         kap[key] = s.get("eq2_3_kappa")
-        d0 = time_at(res, k, R_GRID_UM * 1e-6) - num(s["t_d_s"])
-        d1 = time_at(res, kf, R_GRID_UM * 1e-6) - num(sf["t_d_s"])
-        grid[key] = {"dr_cl_m": DR_CL_UM[(n, m)] * 1e-6, "t_to_50um_minus_td_s": d0,
-                     "t_to_50um_minus_td_half_dr_cl_s": d1, "rel_change": rel(d1, d0),
+        rg = R_GRID_UM[(n, m)] * 1e-6
+        d0 = time_at(res, k, rg) - num(s["t_d_s"])
+        d1 = time_at(res, kf, rg) - num(sf["t_d_s"])
+        grid[key] = {"dr_cl_m": DR_CL_UM[(n, m)] * 1e-6, "r_cl_m": rg, "t_to_r_cl_minus_td_s": d0,
+                     "t_to_r_cl_minus_td_half_dr_cl_s": d1, "rel_change": rel(d1, d0),
                      "converged": bool(abs(rel(d1, d0)) < GRID_TOL)}
         with run_h5(res, k) as f:
             t, rcl = f["series/t"][:], f["series/r_cl"][:]
