@@ -336,7 +336,10 @@ def tool_versions(run_dir):
 
 def write_summary(sweep, summary, res):
     first = next(iter(res.values()))
-    summary["git_revision"] = first.get("git_revision", "unknown")
+    revs = {n: r.get("git_revision", "unknown") for n, r in res.items()}
+    # one revision when every case agrees, else the revision of each case
+    summary["git_revision"] = first.get("git_revision", "unknown") if len(set(revs.values())) == 1 else "mixed"
+    summary["case_git_revisions"] = revs
     summary["tool_versions"] = tool_versions(first["_dir"])
     summary["base_case"] = "cases/%s.case" % BASES[sweep]
     summary["cases"] = {n: {"%s.%s" % k: v for k, v in o.items()} for n, o in cases(sweep).items()}
