@@ -678,11 +678,11 @@ typedef struct {
 } dewet_summary;
 
 /* first time r_cl reaches x (linear between steps); NAN if never */
-static double time_at(const double *S, size_t ns, double x) {
-  for (size_t i = 1; i < ns; i++) {
-    double r0 = S[(i - 1) * S_NCOL + S_RCL], r1 = S[i * S_NCOL + S_RCL];
+double dewet_time_at(const double *t, const double *rcl, size_t n, size_t stride, double x) {
+  for (size_t i = 1; i < n; i++) {
+    double r0 = rcl[(i - 1) * stride], r1 = rcl[i * stride];
     if (!isnan(r1) && r1 >= x) {
-      double t0 = S[(i - 1) * S_NCOL + S_T], t1 = S[i * S_NCOL + S_T];
+      double t0 = t[(i - 1) * stride], t1 = t[i * stride];
       if (isnan(r0) || r0 >= r1) return t1;
       return t0 + (t1 - t0) * (x - r0) / (r1 - r0);
     }
@@ -701,7 +701,8 @@ static void extract(const dewet *d, dewet_summary *s) {
   s->eq21_A = s->eq22_kappa = s->eq22_tau = s->eq22_rms = NAN;
   s->rms_dev22 = s->kappa23 = s->v_avg = NAN;
   if (d->rlam > 0 && d->rper >= 3) { /* a rough run, or its flat reference (A = 0) over the same radii */
-    double t1 = time_at(S, ns, d->rs + d->rlam), t2 = time_at(S, ns, d->rs + 3 * d->rlam);
+    double t1 = dewet_time_at(S + S_T, S + S_RCL, ns, S_NCOL, d->rs + d->rlam),
+           t2 = dewet_time_at(S + S_T, S + S_RCL, ns, S_NCOL, d->rs + 3 * d->rlam);
     if (t2 > t1) s->v_avg = 2 * d->rlam / (t2 - t1);
   }
   s->F_end = ns ? SER(ns - 1, S_F) : NAN;

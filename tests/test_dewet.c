@@ -37,7 +37,8 @@
  *  viscosity, onset and grid run tests/dewet_tcs*.case: a reduced fig2_9
  *  (R_L = 1 mm, a = 120 um, 100 nm defect) whose contact line reaches r_cs
  *  within a test's budget.  The four runs are started together, two at a
- *  time, by the sanitized binary (WETAD_BIN_SAN) before the tests read them.
+ *  time, by the sanitized binary (WETAD_BIN_SAN) before the tests read them;
+ *  grid43's two (tests/dewet_tcs43*.case) by the plain one, as scaling's.
  */
 #include <check.h>
 #include <hdf5.h>
@@ -327,14 +328,6 @@ START_TEST(grid) {
 }
 END_TEST
 
-/* first time r_cl reaches x, linear between steps (NAN if never) */
-static double time_at(const run_data *d, double x) {
-  for (size_t i = 1; i < d->ns; i++)
-    if (d->rcl[i] >= x && !isnan(d->rcl[i - 1]))
-      return d->t[i - 1] + (d->t[i] - d->t[i - 1]) * (x - d->rcl[i - 1]) / (d->rcl[i] - d->rcl[i - 1]);
-  return NAN;
-}
-
 START_TEST(grid43) {
   case_t *c1, *c2;
   elastic_paths p1, p2;
@@ -343,7 +336,8 @@ START_TEST(grid43) {
   read_run_h5(&p1, &d1);
   read_run_h5(&p2, &d2);
   double r_stop = case_num(c1, "output", "r_stop");
-  double T1 = time_at(&d1, r_stop) - jget(s1, "t_d_s"), T2 = time_at(&d2, r_stop) - jget(s2, "t_d_s");
+  double T1 = dewet_time_at(d1.t, d1.rcl, d1.ns, 1, r_stop) - jget(s1, "t_d_s");
+  double T2 = dewet_time_at(d2.t, d2.rcl, d2.ns, 1, r_stop) - jget(s2, "t_d_s");
   double v1 = jget(s1, "v_cl_r0_m_per_s"), v2 = jget(s2, "v_cl_r0_m_per_s");
   printf("grid43: (4, 3), t(r_cl = %.3g um) - t_d = %.5g s (dr_cl 0.025 um), %.5g s (0.0125 um): %+.2f%%; "
          "v_cl(r0) %.5g / %.5g um/s: %+.2f%% (tolerance 3%% each)\n", r_stop * 1e6, T1, T2,
@@ -359,9 +353,9 @@ START_TEST(grid43) {
 END_TEST
 
 /* Start the runs the tests read, two at a time (run_case and scale_run then
- * find their summaries): the four dewet_* runs with the sanitized binary,
- * the five scaling runs with the plain one (WETAD_BIN; the sanitized one
- * without it).  Without WETAD_BIN_SAN the tests run them in process, one
+ * find their summaries): the four dewet_tcs/noS runs with the sanitized
+ * binary, the two (4, 3) runs and the five scaling runs with the plain one
+ * (WETAD_BIN; the sanitized one without it).  Without WETAD_BIN_SAN the tests run them in process, one
  * after another. */
 extern char **environ;
 static void prefetch(void) {
