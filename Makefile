@@ -136,15 +136,30 @@ $(SWEEP_OUT)/$(1)/cases/%.case: cases/$($(1)_BASE).case scripts/sweep.py scripts
 $(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) $(foreach g,$($(1)_GEO),geo/$(g).geo) $(PRO_SRC)
 	@echo "$(1): $$* [$$$$(date +%T)]"
 	@$(WETAD) run $$< -o $$(@D) > $$(@D).log 2>&1 || (tail -3 $$(@D).log; exit 1)
+$(SWEEP_OUT)/$(1)/.prep/%: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) $(foreach g,$($(1)_GEO),geo/$(g).geo) $(PRO_SRC)
+	@mkdir -p $$(@D)
+	@$(WETAD) operator $$< -o $$@.d > $$@.log 2>&1 || (tail -3 $$@.log; exit 1)
+	@touch $$@
+.SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/.prep/%)
 $(SWEEP_OUT)/$(1)/summary.json: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/%/summary.json) scripts/sweep.py scripts/sweep_axi.py
 	$(PY) scripts/sweep.py collect $(1)
 $(1): $(SWEEP_OUT)/$(1)/summary.json
 endef
 $(foreach s,$(SWEEPS),$(eval $(call SWEEP_RULES,$(s))))
-# "sweep/case:sweep/leader": the case waits for the leader's mesh
+# "sweep/case:sweep/leader": the case waits for the leader's mesh.  In the
+# axisymmetric sweeps (PREP_SWEEPS) the leader and the cases that share its
+# mesh wait only for `wetad operator` on the leader's case (mesh and elastic
+# operator into the cache, .prep/<leader>), then run side by side; elsewhere
+# they wait for the leader's whole run (its mesh is made inside the run).
+PREP_SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14
 SWEEP_ORDER := $(shell $(PY) scripts/sweep.py order $(SWEEPS) 2>/dev/null)
+sweep_of = $(word 1,$(subst /, ,$(1)))
+sweep_wait = $(if $(filter $(call sweep_of,$(2)),$(PREP_SWEEPS)),$(SWEEP_OUT)/$(call sweep_of,$(2))/.prep/$(notdir $(2)),$(SWEEP_OUT)/$(2)/summary.json)
 $(foreach p,$(SWEEP_ORDER),$(eval $(SWEEP_OUT)/$(word 1,$(subst :, ,$(p)))/summary.json: | \
-  $(SWEEP_OUT)/$(word 2,$(subst :, ,$(p)))/summary.json))
+  $(call sweep_wait,$(word 1,$(subst :, ,$(p))),$(word 2,$(subst :, ,$(p))))))
+# and the leaders themselves
+$(foreach l,$(sort $(foreach p,$(SWEEP_ORDER),$(word 2,$(subst :, ,$(p))))),$(if $(filter $(call sweep_of,$(l)),$(PREP_SWEEPS)),\
+  $(eval $(SWEEP_OUT)/$(l)/summary.json: | $(call sweep_wait,$(l),$(l)))))
 
 # ---- tests
 TESTS := test_case test_analytic test_film test_elastic test_electro test_pillar test_dewet
