@@ -84,6 +84,10 @@ SECTIONS = [
         ("flat substrate, lambda = 3 um range: v_avg [um/s]", "runs.5.v_avg_m_per_s", 1e6, "um/s", None, None),
         ("A = 50 nm, lambda = 2 um: v_avg [um/s]", "runs.4.v_avg_m_per_s", 1e6, "um/s", None, None),
         ("runs with entrapment", "entrapped_runs", 1, "", None, None),
+        ("runs whose line hopped (a secondary dry spot ahead joined it)", "hopping_runs", 1, "", None,
+         "section 3.6.1: the pinned line advances by nucleating at the adjacent apex"),
+        ("A = 20 nm, lambda = 2 um: longest pinning [s]", "runs.2.longest_pin_s", 1, "s", None, None),
+        ("A = 50 nm, lambda = 2 um: longest pinning [s]", "runs.4.longest_pin_s", 1, "s", None, None),
     ]),
     ("fig2_14", "Rigid and soft substrate, S_Pi = 0 (thesis Fig 2.14)", "fig2_14.png", [
         ("force rigid / soft at equal support displacement (t = 20 s)", "force_ratio_rigid_over_soft", 1, "", 1.19,

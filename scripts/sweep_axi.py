@@ -77,7 +77,14 @@ wavelengths after the first.  A = 0 is the flat reference over the same
 radii.  Over the pattern a dry spot nucleated within one wavelength ahead of
 the line joins it (the line "advances by nucleating a secondary dry spot");
 liquid entrapment = wet islands left between the joined dry regions at the
-end of the run."""
+end of the run.  Per run: hops = jumps of r_cl by more than lambda / 4 in one
+step inside the v_avg window (the line advancing by a secondary dry spot),
+longest_pin_s = the longest time the line stayed within lambda / 4 of one
+radius there, v_avg_over_flat = v_avg / v_avg of the A = 0 run of the same
+lambda.  Measured: once the line hops, the wait for the next apex to
+nucleate shortens as A grows (the apex is closer to the elastomer), so
+v_avg(A) has a minimum where hopping sets in instead of falling on (the
+thesis's Fig 3.12 falls over its range of A)."""
 FIG3_11 = {"A50_l2p86": (50, 2.86, "10 ms"), "A20_l1p144": (20, 1.144, "1 ms")}
 FIG3_11_DOC = """fig3_11: A = 50 nm, lambda = 2.86 um and A = 20 nm, lambda = 1.144 um (the
 same A / lambda, thesis Fig 3.11), dr_cl = 0.05 um; full-resolution profiles
@@ -100,7 +107,9 @@ def tag(x):
 def cases(sweep):
     out = {}
     if sweep == "fig2_10":
-        for (n, m) in NM:
+        # the longest run first: make -j starts the cases in this order, and
+        # (5,4) alone takes ~45 min (the rest ~30 min on the other core)
+        for (n, m) in reversed(NM):
             for fine in (0, 1):
                 dr = DR_CL_UM[(n, m)] / (2 if fine else 1)
                 o = {("disjoining", "n"): "%d" % n, ("disjoining", "m"): "%d" % m,
@@ -295,15 +304,44 @@ def collect_fig2_11(res, plt):
     return summary, fig
 
 
+def hops(res, name, lam_um):
+    """how the line crossed the v_avg window [r_start + lambda, r_start + 3 lambda]:
+    the jumps of r_cl by more than lambda / 4 in one step (a secondary dry spot
+    ahead joining it) and the longest time the line stayed within lambda / 4
+    of one radius there (a pinned line)"""
+    with run_h5(res, name) as f:
+        t, r = f["series/t"][:], f["series/r_cl"][:]
+        rs = float(f["parameters"].attrs["roughness.r_start"])
+    lam = lam_um * 1e-6
+    lo, hi = rs + lam, rs + 3 * lam
+    ok = np.isfinite(r)
+    t, r = t[ok], r[ok]
+    win = (r >= lo) & (r <= hi)
+    dr = np.diff(r)
+    n_hops = int(np.sum((dr > lam / 4) & win[1:]))
+    pin, i0 = 0.0, None
+    for i in np.flatnonzero(win):
+        if i0 is None or r[i] - r[i0] > lam / 4:
+            i0 = i
+        pin = max(pin, t[i] - t[i0])
+    return n_hops, pin
+
+
 def collect_fig3_12(res, plt):
     runs = []
     for lam in LAM_UM:
         for a in A_NM:
             n = "A%s_l%s" % (tag(a), tag(lam))
             s = res[n]
+            nh, pin = hops(res, n, lam)
             runs.append({"case": n, "A_m": a * 1e-9, "lambda_m": lam * 1e-6,
                          "v_avg_m_per_s": s.get("v_avg_m_per_s"), "entrapped": bool(s.get("entrapped")),
-                         "islands_max": s.get("islands_max"), "status": s.get("status")})
+                         "islands_max": s.get("islands_max"), "status": s.get("status"),
+                         "hops": nh, "longest_pin_s": pin})
+    for r in runs:  # against the flat reference over the same radii
+        flat = [f for f in runs if f["A_m"] == 0 and f["lambda_m"] == r["lambda_m"]]
+        r["v_avg_over_flat"] = (num(r["v_avg_m_per_s"]) / num(flat[0]["v_avg_m_per_s"])
+                                if flat and flat[0]["v_avg_m_per_s"] else None)
     fig, ax = plt.subplots(figsize=(6.5, 4.8))
     falls, rises = True, True
     for lam in LAM_UM:
@@ -325,6 +363,7 @@ def collect_fig3_12(res, plt):
     ax.set_title("Fig 3.12: contact line speed over a sinusoidal substrate")
     summary = {"runs": runs, "v_avg_falls_with_A": bool(falls), "v_avg_rises_with_lambda": bool(rises),
                "entrapped_runs": [r["case"] for r in runs if r["entrapped"]],
+               "hopping_runs": [r["case"] for r in runs if r["hops"] > 0],
                "thesis": {"statement": "v_avg falls strongly with A, faster for small lambda; filled = entrapment"},
                "choices": FIG3_12_DOC}
     return summary, fig
