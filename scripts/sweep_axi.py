@@ -68,10 +68,12 @@ the fit through the origin."""
 # ---------------------------------------------------------------- fig3_12
 A_NM = [0, 10, 20, 35, 50]
 LAM_UM = [2.0, 3.0, 6.0]
-FIG3_12_DOC = """fig3_12: the fig2_9 case (lc_fine = 2 um) with the substrate profile
+FIG3_12_DOC = """fig3_12: the fig2_9 case (lc_fine = 2 um) with |S| = 8 mN/m (chapter 3's
+measured S = -8 +- 2 mN/m, Eq. 3.2; fig2_9 has 2.5) and the substrate profile
 z = A sin(2 pi (r - r_start) / lambda) on r_start = 30 um ... r_start + 4 lambda
 (thesis 3.6.1 leaves r_start, the number of periods and its sign open);
-dr_cl = 0.1 um over the whole pattern (at least 20 nodes a wavelength).
+dr_cl = 0.05 um over the whole pattern (the cohesive zone is ~25 nm at
+8 mN/m; at least 40 nodes a wavelength).
 v_avg = 2 lambda / (time from r_start + lambda to r_start + 3 lambda): two
 wavelengths after the first.  A = 0 is the flat reference over the same
 radii.  Over the pattern a dry spot nucleated within one wavelength ahead of
@@ -81,10 +83,9 @@ end of the run.  Per run: hops = jumps of r_cl by more than lambda / 4 in one
 step inside the v_avg window (the line advancing by a secondary dry spot),
 longest_pin_s = the longest time the line stayed within lambda / 4 of one
 radius there, v_avg_over_flat = v_avg / v_avg of the A = 0 run of the same
-lambda.  Measured: once the line hops, the wait for the next apex to
-nucleate shortens as A grows (the apex is closer to the elastomer), so
-v_avg(A) has a minimum where hopping sets in instead of falling on (the
-thesis's Fig 3.12 falls over its range of A)."""
+lambda.  With fig2_9's |S| = 2.5 mN/m the line already hops at A = 20 nm,
+lambda = 2 um, and once it hops the wait for the next apex shortens as A
+grows (v_avg 4.36 / 1.82 / 2.58 um/s at A = 0 / 20 / 50 nm, not monotonic)."""
 FIG3_11 = {"A50_l2p86": (50, 2.86, "10 ms"), "A20_l1p144": (20, 1.144, "1 ms")}
 FIG3_11_DOC = """fig3_11: A = 50 nm, lambda = 2.86 um and A = 20 nm, lambda = 1.144 um (the
 same A / lambda, thesis Fig 3.11), dr_cl = 0.05 um; full-resolution profiles
