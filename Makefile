@@ -154,12 +154,13 @@ $(foreach s,$(SWEEPS),$(eval $(call SWEEP_RULES,$(s))))
 PREP_SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14
 SWEEP_ORDER := $(shell $(PY) scripts/sweep.py order $(SWEEPS) 2>/dev/null)
 sweep_of = $(word 1,$(subst /, ,$(1)))
-sweep_wait = $(if $(filter $(call sweep_of,$(2)),$(PREP_SWEEPS)),$(SWEEP_OUT)/$(call sweep_of,$(2))/.prep/$(notdir $(2)),$(SWEEP_OUT)/$(2)/summary.json)
+# what a case of leader $(1) ("sweep/case") waits for
+sweep_wait = $(if $(filter $(call sweep_of,$(1)),$(PREP_SWEEPS)),$(SWEEP_OUT)/$(call sweep_of,$(1))/.prep/$(notdir $(1)),$(SWEEP_OUT)/$(1)/summary.json)
 $(foreach p,$(SWEEP_ORDER),$(eval $(SWEEP_OUT)/$(word 1,$(subst :, ,$(p)))/summary.json: | \
-  $(call sweep_wait,$(word 1,$(subst :, ,$(p))),$(word 2,$(subst :, ,$(p))))))
+  $(call sweep_wait,$(word 2,$(subst :, ,$(p))))))
 # and the leaders themselves
 $(foreach l,$(sort $(foreach p,$(SWEEP_ORDER),$(word 2,$(subst :, ,$(p))))),$(if $(filter $(call sweep_of,$(l)),$(PREP_SWEEPS)),\
-  $(eval $(SWEEP_OUT)/$(l)/summary.json: | $(call sweep_wait,$(l),$(l)))))
+  $(eval $(SWEEP_OUT)/$(l)/summary.json: | $(call sweep_wait,$(l)))))
 
 # ---- tests
 TESTS := test_case test_analytic test_film test_elastic test_electro test_pillar test_dewet
