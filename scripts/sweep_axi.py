@@ -305,7 +305,7 @@ def collect_fig2_11(res, plt):
     return summary, fig
 
 
-def hops(res, name, lam_um):
+def hops(res, name):
     """how the line crossed the v_avg window [r_start + lambda, r_start + 3 lambda]:
     the jumps of r_cl by more than lambda / 4 in one step (a secondary dry spot
     ahead joining it) and the longest time the line stayed within lambda / 4
@@ -313,7 +313,7 @@ def hops(res, name, lam_um):
     with run_h5(res, name) as f:
         t, r = f["series/t"][:], f["series/r_cl"][:]
         rs = float(f["parameters"].attrs["roughness.r_start"])
-    lam = lam_um * 1e-6
+        lam = float(f["parameters"].attrs["roughness.lambda"])
     lo, hi = rs + lam, rs + 3 * lam
     ok = np.isfinite(r)
     t, r = t[ok], r[ok]
@@ -334,7 +334,7 @@ def collect_fig3_12(res, plt):
         for a in A_NM:
             n = "A%s_l%s" % (tag(a), tag(lam))
             s = res[n]
-            nh, pin = hops(res, n, lam)
+            nh, pin = hops(res, n)
             runs.append({"case": n, "A_m": a * 1e-9, "lambda_m": lam * 1e-6,
                          "v_avg_m_per_s": s.get("v_avg_m_per_s"), "entrapped": bool(s.get("entrapped")),
                          "islands_max": s.get("islands_max"), "status": s.get("status"),
