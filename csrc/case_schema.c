@@ -73,6 +73,7 @@ const case_key case_schema[] = {
     NUM("roughness", "lambda", DIM_LENGTH, "3 um", 0, INF, LO, "wavelength lambda of the profile"),
     NUM("roughness", "r_start", DIM_LENGTH, "30 um", 0, INF, 0, "radius where the pattern starts (r0 of thesis 3.6.1)"),
     INT("roughness", "periods", "4", 1, 1000, 0, "number of wavelengths of the pattern: z = A sin(2 pi (r - r_start) / lambda)"),
+    NUM("roughness", "dr", DIM_LENGTH, "0 um", 0, INF, 0, "film spacing over the pattern [r_start - cl_window, its end + cl_window] away from the contact-line and watch windows, the spacing growing from theirs over a margin (0 = dr_cl all along; fig3_12: lambda / 40, at least dr_cl)"),
 
     STR("solver", "scheme", "bdf2", "bdf2|beuler", "time integrator (PETSc TSBDF order 2, or TSBEULER)"),
     NUM("solver", "rtol", DIM_NONE, "1e-3", 0, 1, LO, "relative local error tolerance on h"),
@@ -223,11 +224,18 @@ static int validate_dewetting(const case_t *c, char *err, size_t len) {
                "the film R_out = %g (SI)", c->path, rs->line ? rs->line : A->line, end, ro->num);
       return -1;
     }
-    const case_value *dc = case_get(c, "film", "dr_cl");
-    if (!(10 * dc->num <= la->num)) {
-      snprintf(err, len, "%s:%d: [roughness] lambda: the film grid over the pattern (dr_cl = %g) must resolve "
-               "the wavelength lambda = %g with at least 10 nodes (SI)", c->path, la->line ? la->line : A->line,
-               dc->num, la->num);
+    const case_value *dc = case_get(c, "film", "dr_cl"), *dp = case_get(c, "roughness", "dr");
+    if (dp->num > 0 && dp->num < dc->num) {
+      snprintf(err, len, "%s:%d: [roughness] dr: the pattern's spacing %g must not be finer than dr_cl = %g "
+               "(0 = dr_cl) (SI)", c->path, dp->line, dp->num, dc->num);
+      return -1;
+    }
+    double sp = dp->num > 0 ? dp->num : dc->num;
+    if (!(10 * sp <= la->num)) {
+      snprintf(err, len, "%s:%d: [roughness] %s: the film grid over the pattern (%s = %g) must resolve "
+               "the wavelength lambda = %g with at least 10 nodes (SI)", c->path,
+               dp->num > 0 ? dp->line : la->line ? la->line : A->line, dp->num > 0 ? "dr" : "lambda",
+               dp->num > 0 ? "[roughness] dr" : "dr_cl", sp, la->num);
       return -1;
     }
   }

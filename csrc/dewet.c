@@ -97,6 +97,7 @@ typedef struct {
   gwin gw[MAXWIN];    /* the same as grid windows, each with its spacing */
   size_t ngw;
   double dr_cl, dr_watch, growth; /* [film] dr_cl, dr_watch, grid_growth */
+  double dr_pat;      /* [roughness] dr: film spacing over the pattern away from the windows */
   int regrid;         /* set by the step callback: a contact line neared a window's edge */
   int regrids;
   int restarts;       /* time integrator restarts after a failure at dt_min */
@@ -227,14 +228,15 @@ static size_t anchors(const double *hv, double scale, const double *g, size_t ng
 
 /* Windows [a - W, a + W] round the anchors a[i] whose class watch[i] is
  * `want` (want < 0: all), merged, into lo/hi (MAXWIN at most); with
- * `special`, also the defect's [0, W] (until the dry spot exists) and a
- * rough pattern [plo, phi]. */
+ * `special` & WIN_DEFECT, also the defect's [0, W] (until the dry spot
+ * exists), with `special` & WIN_PATTERN a rough pattern [plo, phi]. */
+enum { WIN_DEFECT = 1, WIN_PATTERN = 2 };
 static size_t merge_windows(const dewet *d, const double *a, const int *watch, size_t na, int want,
                             int special, double R_out, double *lo, double *hi) {
   size_t nw = 0;
-  double plo = special && d->rA > 0 ? fmax(0, d->rs - d->W) : INFINITY;
+  double plo = (special & WIN_PATTERN) && d->rA > 0 ? fmax(0, d->rs - d->W) : INFINITY;
   double phi = fmin(R_out, d->rs + d->rper * d->rlam + d->W);
-  if (special && isnan(d->t_d)) lo[nw] = 0, hi[nw++] = d->W;
+  if ((special & WIN_DEFECT) && isnan(d->t_d)) lo[nw] = 0, hi[nw++] = d->W;
   for (size_t i = 0; i <= na; i++) {
     double l, u;
     if (i < na && want >= 0 && watch[i] != want) continue;
@@ -258,47 +260,67 @@ static size_t merge_windows(const dewet *d, const double *a, const int *watch, s
   return nw;
 }
 
+/* Adds the windows [lo[j], hi[j]] of spacing s to the grid windows out[0..*nt)
+ * (all finer than s), less every one of them widened by the margin over
+ * which the spacing grows from its own to s; pieces shorter than 2 s go. */
+static void carve_windows(const double *lo, const double *hi, size_t nw, double s, double growth,
+                          gwin *out, size_t *nt, size_t cap) {
+  size_t n0 = *nt;
+  for (size_t j = 0; j < nw; j++) {
+    double l = lo[j];
+    for (size_t i = 0; i <= n0 && l < hi[j]; i++) {
+      double m = i < n0 ? (s - out[i].s) / (growth - 1) : 0;
+      double cut_lo = i < n0 ? out[i].lo - m : INFINITY, cut_hi = i < n0 ? out[i].hi + m : INFINITY;
+      if (cut_hi <= l) continue;
+      double u = fmin(hi[j], cut_lo);
+      if (u - l >= 2 * s && *nt < cap) out[(*nt)++] = (gwin){l, u, s};
+      l = fmax(l, cut_hi);
+    }
+  }
+  for (size_t i = 1; i < *nt; i++) /* sort by lo (a few dozen at most) */
+    for (size_t k = i; k > 0 && out[k].lo < out[k - 1].lo; k--) {
+      gwin t = out[k];
+      out[k] = out[k - 1], out[k - 1] = t;
+    }
+}
+
 /* Fine windows [a - W, a + W] around the anchors of the film state x
  * (x[i] = h_i / h*, NULL: none), merged; the defect gets [0, W] until the
- * dry spot exists, a rough pattern is fine all along.  d->fine holds them
- * all (the regrid test); the grid windows d->gw give them their spacing:
- * dr_cl everywhere, or with dr_watch > dr_cl, dr_watch in the nucleation
- * watch (thin and pinch anchors) outside the contact-line windows and a
- * margin round them in which the spacing grows from dr_cl to dr_watch. */
+ * dry spot exists.  d->fine holds the windows a contact line or a watch
+ * anchor must stay inside (the regrid test); the grid windows d->gw give
+ * them their spacing: dr_cl round the contact lines; with dr_watch > dr_cl,
+ * dr_watch in the nucleation watch (thin and pinch anchors); a rough
+ * pattern [r_start - W, its end + W] at [roughness] dr (0: dr_cl, and then
+ * it is a fine window all along).  A window keeps its spacing; a coarser
+ * one loses where it meets it plus the margin over which the spacing grows
+ * from the finer to the coarser (finest first: dr_cl, then the coarser of
+ * the watch and the pattern). */
 static void set_windows(dewet *d, const double *x, const double *g, size_t ng, double R_out) {
   double a[4096];
   int watch[4096];
   size_t na = x ? anchors(x, d->ph.hstar, g, ng, d->ph.hstar, d->thin, d->jump, a, watch, 4096) : 0;
+  int pat = d->rA > 0 && d->dr_pat > d->dr_cl; /* the pattern has its own spacing */
+  int sp = WIN_DEFECT | (pat ? 0 : WIN_PATTERN);
   double lo[MAXWIN + 1], hi[MAXWIN + 1];
-  size_t nw = merge_windows(d, a, watch, na, -1, 1, R_out, lo, hi);
+  size_t nw = merge_windows(d, a, watch, na, -1, sp, R_out, lo, hi);
   d->nfine = nw;
   for (size_t i = 0; i < nw; i++) d->fine[2 * i] = lo[i], d->fine[2 * i + 1] = hi[i];
   d->ngw = 0;
-  if (!(d->dr_watch > d->dr_cl)) {
+  if (!(d->dr_watch > d->dr_cl) && !pat) {
     for (size_t i = 0; i < nw; i++) d->gw[d->ngw++] = (gwin){lo[i], hi[i], d->dr_cl};
     return;
   }
+  gwin tmp[3 * MAXWIN + 3];
+  size_t nt = 0, cap = sizeof tmp / sizeof tmp[0];
+  int wt = d->dr_watch > d->dr_cl; /* the watch has its own spacing */
   double clo[MAXWIN + 1], chi[MAXWIN + 1], wlo[MAXWIN + 1], whi[MAXWIN + 1];
-  size_t nc = merge_windows(d, a, watch, na, 0, 1, R_out, clo, chi);
-  size_t nwt = merge_windows(d, a, watch, na, 1, 0, R_out, wlo, whi);
-  double m = (d->dr_watch - d->dr_cl) / (d->growth - 1); /* dr_cl grows to dr_watch over m */
-  gwin tmp[2 * MAXWIN + 2];
-  size_t nt = 0;
-  for (size_t i = 0; i < nc; i++) tmp[nt++] = (gwin){clo[i], chi[i], d->dr_cl};
-  for (size_t j = 0; j < nwt; j++) { /* the watch minus the contact-line windows and their margins */
-    double l = wlo[j];
-    for (size_t i = 0; i <= nc && l < whi[j]; i++) {
-      double cut_lo = i < nc ? clo[i] - m : INFINITY, cut_hi = i < nc ? chi[i] + m : INFINITY;
-      double u = fmin(whi[j], cut_lo);
-      if (u - l >= 2 * d->dr_watch && nt < 2 * MAXWIN) tmp[nt++] = (gwin){l, u, d->dr_watch};
-      l = fmax(l, cut_hi);
-    }
-  }
-  for (size_t i = 1; i < nt; i++) /* sort by lo (a few dozen at most) */
-    for (size_t k = i; k > 0 && tmp[k].lo < tmp[k - 1].lo; k--) {
-      gwin t = tmp[k];
-      tmp[k] = tmp[k - 1], tmp[k - 1] = t;
-    }
+  size_t nc = merge_windows(d, a, watch, na, wt ? 0 : -1, sp, R_out, clo, chi);
+  carve_windows(clo, chi, nc, d->dr_cl, d->growth, tmp, &nt, cap);
+  size_t nwt = wt ? merge_windows(d, a, watch, na, 1, 0, R_out, wlo, whi) : 0;
+  double plo = fmax(0, d->rs - d->W), phi = fmin(R_out, d->rs + d->rper * d->rlam + d->W);
+  if (pat && d->dr_pat <= d->dr_watch) carve_windows(&plo, &phi, 1, d->dr_pat, d->growth, tmp, &nt, cap);
+  if (nwt) carve_windows(wlo, whi, nwt, d->dr_watch, d->growth, tmp, &nt, cap);
+  if (pat && d->dr_pat > d->dr_watch) carve_windows(&plo, &phi, 1, d->dr_pat, d->growth, tmp, &nt, cap);
   for (size_t i = 0; i < nt && d->ngw < MAXWIN; i++) d->gw[d->ngw++] = tmp[i];
 }
 
@@ -378,6 +400,24 @@ static size_t make_grid(double R_out, double dr, double dr_cl, double growth, co
     }
   *out = r;
   return n;
+}
+
+size_t dewet_grid(const dewet_grid_opts *o, const double *h, const double *r, size_t n, double **out) {
+  dewet *d = calloc(1, sizeof *d);
+  double *x = malloc((n ? n : 1) * sizeof *x);
+  size_t ng = 0;
+  if (d && x) {
+    d->ph.hstar = o->hstar, d->thin = o->thin, d->jump = o->jump, d->W = o->W;
+    d->dr_cl = o->dr_cl, d->dr_watch = o->dr_watch > 0 ? o->dr_watch : o->dr_cl, d->growth = o->growth;
+    d->rA = o->rA, d->rlam = o->rlam, d->rs = o->rs, d->rper = o->rper, d->dr_pat = o->dr_pat;
+    d->t_d = 0; /* the dry spot exists */
+    for (size_t i = 0; i < n; i++) x[i] = h[i] / o->hstar;
+    set_windows(d, x, r, n, o->R_out);
+    ng = make_grid(o->R_out, o->dr, o->dr_cl, o->growth, d->gw, d->ngw, out);
+  }
+  free(x);
+  free(d);
+  return ng;
 }
 
 static int snapshot(dewet *d, double t, const double *x) {
@@ -948,6 +988,7 @@ int model_dewetting_run(const case_t *c, const elastic_paths *p, int resume, cha
     d.rs = case_num(c, "roughness", "r_start");
     d.rper = case_int(c, "roughness", "periods");
     d.join = d.rA > 0 ? d.rlam : 0;
+    d.dr_pat = case_num(c, "roughness", "dr");
   }
   if (!strcmp(stop, "pattern")) {
     if (!(d.rlam > 0)) {

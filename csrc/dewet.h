@@ -25,4 +25,17 @@ double dewet_time_at(const double *t, const double *rcl, size_t n, size_t stride
 double dewet_contact_line(const double *h, const double *r, size_t n, double hstar, double r_def,
                           double join, int *islands);
 
+/* The film grid the model puts on [0, R_out] for the film h(r) (n nodes):
+ * what a regrid makes of it (fine windows round its contact lines and
+ * nucleation watch, a rough pattern at its own spacing; see set_windows).
+ * The keys are the case's, in SI; dr_watch, dr_pat 0 = dr_cl; rA = 0: no
+ * pattern.  The dry spot is taken to exist (no defect window).  Returns
+ * the node count and *out (malloc'd), 0 on failure. */
+typedef struct {
+  double R_out, dr, dr_cl, dr_watch, growth, W, hstar, thin, jump;
+  double rA, rlam, rs, dr_pat;
+  int rper;
+} dewet_grid_opts;
+size_t dewet_grid(const dewet_grid_opts *o, const double *h, const double *r, size_t n, double **out);
+
 #endif

@@ -72,8 +72,10 @@ FIG3_12_DOC = """fig3_12: the fig2_9 case (lc_fine = 2 um) with |S| = 8 mN/m (ch
 measured S = -8 +- 2 mN/m, Eq. 3.2; fig2_9 has 2.5) and the substrate profile
 z = A sin(2 pi (r - r_start) / lambda) on r_start = 30 um ... r_start + 4 lambda
 (thesis 3.6.1 leaves r_start, the number of periods and its sign open);
-dr_cl = 0.05 um over the whole pattern (the cohesive zone is ~25 nm at
-8 mN/m; at least 40 nodes a wavelength).
+dr_cl = 0.05 um round the contact lines and the nucleation watch (the
+cohesive zone is ~25 nm at 8 mN/m), [roughness] dr = max(dr_cl, lambda / 40)
+over the rest of the pattern (40 nodes a wavelength: 0.05 / 0.075 / 0.15 um
+at lambda = 2 / 3 / 6 um).
 v_avg = 2 lambda / (time from r_start + lambda to r_start + 3 lambda): two
 wavelengths after the first.  A = 0 is the flat reference over the same
 radii.  Over the pattern a dry spot nucleated within one wavelength ahead of
@@ -86,6 +88,14 @@ radius there, v_avg_over_flat = v_avg / v_avg of the A = 0 run of the same
 lambda.  With fig2_9's |S| = 2.5 mN/m the line already hops at A = 20 nm,
 lambda = 2 um, and once it hops the wait for the next apex shortens as A
 grows (v_avg 4.36 / 1.82 / 2.58 um/s at A = 0 / 20 / 50 nm, not monotonic)."""
+DR_CL_FIG3_12_UM = 0.05
+
+
+def fig3_12_dr(lam_um):
+    """[roughness] dr of a fig3_12 run: 40 nodes a wavelength, never finer than dr_cl"""
+    return max(DR_CL_FIG3_12_UM, lam_um / 40)
+
+
 FIG3_11 = {"A50_l2p86": (50, 2.86, "10 ms"), "A20_l1p144": (20, 1.144, "1 ms")}
 FIG3_11_DOC = """fig3_11: A = 50 nm, lambda = 2.86 um and A = 20 nm, lambda = 1.144 um (the
 same A / lambda, thesis Fig 3.11), dr_cl = 0.05 um; full-resolution profiles
@@ -137,7 +147,8 @@ def cases(sweep):
         for lam in LAM_UM:
             for a in A_NM:
                 out["A%s_l%s" % (tag(a), tag(lam))] = {("roughness", "A"): "%g nm" % a,
-                                                      ("roughness", "lambda"): "%g um" % lam}
+                                                      ("roughness", "lambda"): "%g um" % lam,
+                                                      ("roughness", "dr"): "%g um" % fig3_12_dr(lam)}
     elif sweep == "fig3_11":
         for name, (a, lam, dt) in FIG3_11.items():
             out[name] = {("roughness", "A"): "%g nm" % a, ("roughness", "lambda"): "%g um" % lam,

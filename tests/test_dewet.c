@@ -34,6 +34,17 @@
  *      crossing of h = 1.5 h*, to 1e-12 m); a dry spot starting within
  *      `join` of it joins it and leaves one wet island (entrapped liquid);
  *      one starting farther away does not; join = 0 is the flat rule.
+ *  patgrid     the film grid over a rough pattern (dewet_grid) on a
+ *      synthetic film dry up to a line at 40 um inside a lambda = 6 um, 4
+ *      period pattern from 30 um (fig3_12's A*_l6): with [roughness] dr =
+ *      0.15 um the window [line - W, line + W] keeps dr_cl = 0.05 um exactly
+ *      (1e-12 relative), the pattern away from it and from the margin over
+ *      which the spacing grows (dr_pat - dr_cl) / (growth - 1) has dr_pat
+ *      exactly, on the lattice k dr_pat (regrids share those nodes);
+ *      neighbouring spacings differ by at most the factor 2 (growth 1.15,
+ *      and a window's edge snapped to its lattice within half a spacing);
+ *      dr = dr_cl gives the grid of dr = 0 node for node; the pattern holds
+ *      fewer nodes by at least 2x (the dense LU's cost goes as their cube).
  *  viscosity, onset and grid run tests/dewet_tcs*.case: a reduced fig2_9
  *  (R_L = 1 mm, a = 120 um, 100 nm defect) whose contact line reaches r_cs
  *  within a test's budget.  The four runs are started together, two at a
@@ -314,6 +325,63 @@ START_TEST(chain) {
 }
 END_TEST
 
+/* the spacings of g[0..n) whose both nodes lie in [lo, hi] all equal s (relative 1e-12) */
+static int spacing_is(const double *g, size_t n, double lo, double hi, double s, size_t *count) {
+  size_t k = 0;
+  for (size_t i = 0; i + 1 < n; i++)
+    if (g[i] >= lo && g[i + 1] <= hi) {
+      k++;
+      if (fabs(g[i + 1] - g[i] - s) > 1e-12 * s) {
+        printf("patgrid: spacing %.6g um at %.6g um, want %.6g um\n", (g[i + 1] - g[i]) * 1e6, g[i] * 1e6, s * 1e6);
+        return 0;
+      }
+    }
+  *count = k;
+  return k > 0;
+}
+
+START_TEST(patgrid) {
+  enum { N = 35001 };
+  double *r = malloc(N * sizeof *r), *h = malloc(N * sizeof *h), line = 40e-6, hs = 5e-9;
+  ck_assert(r && h);
+  for (size_t i = 0; i < N; i++) r[i] = 0.01e-6 * (double)i, h[i] = r[i] < line ? hs : 100e-9;
+  dewet_grid_opts o = {.R_out = 350e-6, .dr = 2e-6, .dr_cl = 0.05e-6, .growth = 1.15, .W = 3e-6,
+                       .hstar = hs, .thin = 10, .rA = 50e-9, .rlam = 6e-6, .rs = 30e-6, .rper = 4,
+                       .dr_pat = 0.15e-6};
+  double *g1 = NULL, *g0 = NULL, *ge = NULL;
+  size_t n1 = dewet_grid(&o, h, r, N, &g1);
+  o.dr_pat = 0;
+  size_t n0 = dewet_grid(&o, h, r, N, &g0);
+  o.dr_pat = o.dr_cl;
+  size_t ne = dewet_grid(&o, h, r, N, &ge);
+  ck_assert(n1 && n0 && ne);
+  /* the line: crossing of 1.5 h* between the nodes round 40 um */
+  double a = line - 0.01e-6 + 0.5 * hs / (100e-9 - hs) * 0.01e-6, m = (0.15e-6 - 0.05e-6) / (1.15 - 1);
+  double plo = o.rs - o.W, phi = o.rs + o.rper * o.rlam + o.W;
+  size_t kc, kl, kr, kp0, kp1 = 0;
+  ck_assert_msg(spacing_is(g1, n1, a - o.W, a + o.W, o.dr_cl, &kc), "contact-line window not at dr_cl");
+  ck_assert_msg(spacing_is(g1, n1, plo + 0.15e-6, a - o.W - m - 0.15e-6, 0.15e-6, &kl), "pattern (inner) not at dr");
+  ck_assert_msg(spacing_is(g1, n1, a + o.W + m + 0.15e-6, phi - 0.15e-6, 0.15e-6, &kr), "pattern (outer) not at dr");
+  for (size_t i = 0; i < n1; i++)
+    if ((g1[i] > plo + 0.15e-6 && g1[i] < a - o.W - m - 0.15e-6) || (g1[i] > a + o.W + m + 0.15e-6 && g1[i] < phi - 0.15e-6))
+      ck_assert_msg(fabs(g1[i] / 0.15e-6 - round(g1[i] / 0.15e-6)) < 1e-9, "node %.9g um off the dr lattice", g1[i] * 1e6);
+  double worst = 1;
+  for (size_t i = 1; i + 1 < n1; i++) {
+    double q = (g1[i + 1] - g1[i]) / (g1[i] - g1[i - 1]);
+    worst = fmax(worst, fmax(q, 1 / q));
+  }
+  ck_assert_msg(spacing_is(g0, n0, plo, phi, o.dr_cl, &kp0), "dr = 0: the pattern not at dr_cl all along");
+  for (size_t i = 0; i < n1; i++) kp1 += g1[i] >= plo && g1[i] <= phi;
+  printf("patgrid: %zu nodes (dr = 0: %zu); pattern %zu nodes (dr = 0: %zu); window %zu, pattern at dr %zu + %zu "
+         "spacings; worst neighbour ratio %.3f\n", n1, n0, kp1, kp0 + 1, kc, kl, kr, worst);
+  ck_assert_msg(worst <= 2, "neighbouring spacings differ by %.3f", worst);
+  ck_assert_msg(2 * kp1 <= kp0 + 1, "the pattern holds %zu nodes, not half of %zu", kp1, kp0 + 1);
+  ck_assert_msg(ne == n0, "dr = dr_cl: %zu nodes, dr = 0: %zu", ne, n0);
+  for (size_t i = 0; i < ne; i++) ck_assert(ge[i] == g0[i]);
+  free(g0), free(g1), free(ge), free(r), free(h);
+}
+END_TEST
+
 START_TEST(grid) {
   case_t *c1, *c2;
   elastic_paths p1, p2;
@@ -361,6 +429,7 @@ extern char **environ;
 static void prefetch(void) {
   const char *san = getenv("WETAD_BIN_SAN"), *plain = getenv("WETAD_BIN"), *only = getenv("WETAD_TEST_ONLY");
   if (!san || !*san || access(san, X_OK) != 0) return;
+  if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid"))) return; /* no runs */
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the sanitized runs, then the plain ones: (4, 3) at fine spacings and the scaling cases */
   const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS", "dewet_tcs43",
@@ -419,7 +488,7 @@ int main(void) {
       {"grid", grid},
       {"grid43", grid43},
       {"scaling", scaling},
-      {"chain", chain}};
+      {"chain", chain}, {"patgrid", patgrid}};
   prefetch();
   return check_main("dewet", 900, tests, sizeof tests / sizeof tests[0]);
 }
