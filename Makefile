@@ -263,8 +263,9 @@ bench-electro: deps $(WETAD)
 	    ', %d Newton iterations' % s['newton_iterations'] if 'newton_iterations' in s else ''))"; \
 	done
 
-# results/REPORT.md from whatever summaries exist (the targets not run yet are listed)
-report:
+# results/REPORT.md from whatever summaries exist (the targets not run yet are
+# listed); `make -j2 fig2_10 ... report` writes it after the other goals
+report: $(filter $(CASES) $(SWEEPS),$(MAKECMDGOALS))
 	$(PY) scripts/report.py $(SWEEP_OUT)
 
 help:
