@@ -198,7 +198,8 @@ def main(res):
     with open(dst + ".tmp", "w") as f:
         f.write("\n".join(out))
     os.rename(dst + ".tmp", dst)
-    print("report: %s (%d sections, %d not run)" % (dst, len(SECTIONS) - len(missing), len(missing)))
+    ran = len(SECTIONS) - len(missing)
+    print("report: %s (%d section%s, %d not run)" % (dst, ran, "" if ran == 1 else "s", len(missing)))
     return 0
 
 
