@@ -231,11 +231,16 @@ static size_t anchors(const double *hv, double scale, const double *g, size_t ng
  * `special` & WIN_DEFECT, also the defect's [0, W] (until the dry spot
  * exists), with `special` & WIN_PATTERN a rough pattern [plo, phi]. */
 enum { WIN_DEFECT = 1, WIN_PATTERN = 2 };
+/* the rough pattern's window [r_start - W, its end + W] within [0, R_out] */
+static void pattern_span(const dewet *d, double R_out, double *lo, double *hi) {
+  *lo = fmax(0, d->rs - d->W), *hi = fmin(R_out, d->rs + d->rper * d->rlam + d->W);
+}
 static size_t merge_windows(const dewet *d, const double *a, const int *watch, size_t na, int want,
                             int special, double R_out, double *lo, double *hi) {
   size_t nw = 0;
-  double plo = (special & WIN_PATTERN) && d->rA > 0 ? fmax(0, d->rs - d->W) : INFINITY;
-  double phi = fmin(R_out, d->rs + d->rper * d->rlam + d->W);
+  double plo, phi;
+  pattern_span(d, R_out, &plo, &phi);
+  if (!((special & WIN_PATTERN) && d->rA > 0)) plo = INFINITY;
   if ((special & WIN_DEFECT) && isnan(d->t_d)) lo[nw] = 0, hi[nw++] = d->W;
   for (size_t i = 0; i <= na; i++) {
     double l, u;
@@ -317,7 +322,8 @@ static void set_windows(dewet *d, const double *x, const double *g, size_t ng, d
   size_t nc = merge_windows(d, a, watch, na, wt ? 0 : -1, sp, R_out, clo, chi);
   carve_windows(clo, chi, nc, d->dr_cl, d->growth, tmp, &nt, cap);
   size_t nwt = wt ? merge_windows(d, a, watch, na, 1, 0, R_out, wlo, whi) : 0;
-  double plo = fmax(0, d->rs - d->W), phi = fmin(R_out, d->rs + d->rper * d->rlam + d->W);
+  double plo, phi;
+  pattern_span(d, R_out, &plo, &phi);
   if (pat && d->dr_pat <= d->dr_watch) carve_windows(&plo, &phi, 1, d->dr_pat, d->growth, tmp, &nt, cap);
   if (nwt) carve_windows(wlo, whi, nwt, d->dr_watch, d->growth, tmp, &nt, cap);
   if (pat && d->dr_pat > d->dr_watch) carve_windows(&plo, &phi, 1, d->dr_pat, d->growth, tmp, &nt, cap);

@@ -342,12 +342,12 @@ static int spacing_is(const double *g, size_t n, double lo, double hi, double s,
 
 START_TEST(patgrid) {
   enum { N = 35001 };
-  double *r = malloc(N * sizeof *r), *h = malloc(N * sizeof *h), line = 40e-6, hs = 5e-9;
+  double *r = malloc(N * sizeof *r), *h = malloc(N * sizeof *h), line = 40e-6, hs = 5e-9, dp = 0.15e-6;
   ck_assert(r && h);
   for (size_t i = 0; i < N; i++) r[i] = 0.01e-6 * (double)i, h[i] = r[i] < line ? hs : 100e-9;
   dewet_grid_opts o = {.R_out = 350e-6, .dr = 2e-6, .dr_cl = 0.05e-6, .growth = 1.15, .W = 3e-6,
                        .hstar = hs, .thin = 10, .rA = 50e-9, .rlam = 6e-6, .rs = 30e-6, .rper = 4,
-                       .dr_pat = 0.15e-6};
+                       .dr_pat = dp};
   double *g1 = NULL, *g0 = NULL, *ge = NULL;
   size_t n1 = dewet_grid(&o, h, r, N, &g1);
   o.dr_pat = 0;
@@ -356,15 +356,15 @@ START_TEST(patgrid) {
   size_t ne = dewet_grid(&o, h, r, N, &ge);
   ck_assert(n1 && n0 && ne);
   /* the line: crossing of 1.5 h* between the nodes round 40 um */
-  double a = line - 0.01e-6 + 0.5 * hs / (100e-9 - hs) * 0.01e-6, m = (0.15e-6 - 0.05e-6) / (1.15 - 1);
+  double a = line - 0.01e-6 + 0.5 * hs / (100e-9 - hs) * 0.01e-6, m = (dp - o.dr_cl) / (o.growth - 1);
   double plo = o.rs - o.W, phi = o.rs + o.rper * o.rlam + o.W;
   size_t kc, kl, kr, kp0, kp1 = 0;
   ck_assert_msg(spacing_is(g1, n1, a - o.W, a + o.W, o.dr_cl, &kc), "contact-line window not at dr_cl");
-  ck_assert_msg(spacing_is(g1, n1, plo + 0.15e-6, a - o.W - m - 0.15e-6, 0.15e-6, &kl), "pattern (inner) not at dr");
-  ck_assert_msg(spacing_is(g1, n1, a + o.W + m + 0.15e-6, phi - 0.15e-6, 0.15e-6, &kr), "pattern (outer) not at dr");
+  ck_assert_msg(spacing_is(g1, n1, plo + dp, a - o.W - m - dp, dp, &kl), "pattern (inner) not at dr");
+  ck_assert_msg(spacing_is(g1, n1, a + o.W + m + dp, phi - dp, dp, &kr), "pattern (outer) not at dr");
   for (size_t i = 0; i < n1; i++)
-    if ((g1[i] > plo + 0.15e-6 && g1[i] < a - o.W - m - 0.15e-6) || (g1[i] > a + o.W + m + 0.15e-6 && g1[i] < phi - 0.15e-6))
-      ck_assert_msg(fabs(g1[i] / 0.15e-6 - round(g1[i] / 0.15e-6)) < 1e-9, "node %.9g um off the dr lattice", g1[i] * 1e6);
+    if ((g1[i] > plo + dp && g1[i] < a - o.W - m - dp) || (g1[i] > a + o.W + m + dp && g1[i] < phi - dp))
+      ck_assert_msg(fabs(g1[i] / dp - round(g1[i] / dp)) < 1e-9, "node %.9g um off the dr lattice", g1[i] * 1e6);
   double worst = 1;
   for (size_t i = 1; i + 1 < n1; i++) {
     double q = (g1[i + 1] - g1[i]) / (g1[i] - g1[i - 1]);
