@@ -22,9 +22,10 @@ LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -lm
 SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 CHECK_LIBS = $(shell pkg-config --libs check)
 
-LIB_SRC := $(addprefix csrc/,units.c case.c case_schema.c proc.c h5out.c mesh.c \
-             elastic.c analytic.c hertz.c film.c filmts.c dewet.c halfspace.c filmop.c electro.c electro_model.c skin.c pillar.c)
-HDR := $(wildcard csrc/*.h)
+# the library: every C file under csrc/ except the command's main
+# (csrc/app/wetad.c); layers and what they may include: csrc/README.md
+LIB_SRC := $(sort $(filter-out csrc/app/wetad.c,$(wildcard csrc/*/*.c csrc/*/*/*.c)))
+HDR := $(wildcard csrc/*/*.h csrc/*/*/*.h)
 LIB_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/obj/%.o)
 LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
 WETAD := $(BUILD)/wetad
@@ -94,10 +95,10 @@ $(BUILD)/libwetad.a: $(LIB_OBJ)
 $(BUILD)/libwetad-san.a: $(LIB_SAN_OBJ)
 	ar rcs $@ $^
 
-$(WETAD): csrc/wetad.c $(BUILD)/libwetad.a
+$(WETAD): csrc/app/wetad.c $(BUILD)/libwetad.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) $< $(BUILD)/libwetad.a $(LDLIBS) -o $@
 
-$(BUILD)/wetad-san: csrc/wetad.c $(BUILD)/libwetad-san.a
+$(BUILD)/wetad-san: csrc/app/wetad.c $(BUILD)/libwetad-san.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $< $(BUILD)/libwetad-san.a $(LDLIBS) -o $@
 
 # ---- cases: results/<case>/summary.json from cases/<case>.case

@@ -8,12 +8,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "app/registry.h"
+
 typedef struct {
   const char *name;
   const TTest *test;
 } named_test;
 
 static int check_main(const char *suite, double timeout, const named_test *t, size_t n) {
+  if (wetad_registry_init()) return EXIT_FAILURE; /* the case schema, before any case_load */
   Suite *s = suite_create(suite);
   TCase *tc = tcase_create(suite);
   tcase_set_timeout(tc, timeout);

@@ -10,16 +10,15 @@
 
 #include <jansson.h>
 
-#include "case.h"
-#include "elastic.h"
-#include "proc.h"
+#include "base/case.h"
+#include "models/model.h"
+#include "base/util.h"
+#include "tools/proc.h"
 
 static const char *out_dir(void) {
   const char *o = getenv("WETAD_TEST_OUT");
   return (o && *o) ? o : "build/test-out";
 }
-
-typedef int (*model_run_fn)(const case_t *c, const elastic_paths *p, char *err, size_t len);
 
 /* run tests/NAME.case through the model; its summary.json */
 static json_t *run_case_with(const char *name, model_run_fn run) {
@@ -30,9 +29,9 @@ static json_t *run_case_with(const char *name, model_run_fn run) {
   setenv("WETAD_CACHE", cache, 1);
   case_t *c = case_load(path, err, sizeof err);
   ck_assert_msg(c, "%s", err);
-  elastic_paths p;
-  elastic_paths_init(&p, c, out);
-  ck_assert_msg(run(c, &p, err, sizeof err) == 0, "%s", err);
+  run_paths p;
+  run_paths_init(&p, c, out);
+  ck_assert_msg(run(c, &p, 0, err, sizeof err) == 0, "%s", err);
   case_free(c);
   snprintf(path, sizeof path, "%s/summary.json", out);
   json_error_t je;

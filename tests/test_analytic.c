@@ -27,7 +27,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "analytic.h"
+#include "analytic/analytic.h"
 #include "check_main.h"
 
 START_TEST(eq2_2_limit) {

@@ -14,9 +14,11 @@
 #include <string.h>
 #include <sys/wait.h>
 
-#include "case.h"
-#include "proc.h"
-#include "units.h"
+#include "app/registry.h"
+#include "base/case.h"
+#include "base/util.h"
+#include "tools/proc.h"
+#include "base/units.h"
 
 #define REL_EQ(a, b) ck_assert_msg(fabs((a) - (b)) <= 1e-15 * fabs(b), "%.17g != %.17g", (a), (b))
 
@@ -145,6 +147,7 @@ START_TEST(bad_command) {
 END_TEST
 
 int main(void) {
+  if (wetad_registry_init()) return EXIT_FAILURE; /* the case schema */
   Suite *s = suite_create("case");
   TCase *tc = tcase_create("parser");
   tcase_set_timeout(tc, 60);

@@ -63,13 +63,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "analytic.h"
-#include "case.h"
+#include "analytic/analytic.h"
+#include "base/case.h"
 #include "check_main.h"
-#include "dewet.h"
-#include "elastic.h"
-#include "h5out.h"
-#include "proc.h"
+#include "models/dewetting/dewet.h"
+#include "solid/elastic.h"
+#include "base/h5out.h"
+#include "base/util.h"
+#include "tools/proc.h"
 
 static const char *out_dir(void) {
   const char *o = getenv("WETAD_TEST_OUT");
@@ -78,13 +79,13 @@ static const char *out_dir(void) {
 
 /* run a case into WETAD_TEST_OUT/<name> (once per test session: make test
  * empties WETAD_TEST_OUT first); returns the summary */
-static json_t *run_case(const char *name, case_t **cp, elastic_paths *p) {
+static json_t *run_case(const char *name, case_t **cp, run_paths *p) {
   char path[512], dir[1024], err[4096];
   snprintf(path, sizeof path, "tests/%s.case", name);
   case_t *c = case_load(path, err, sizeof err);
   ck_assert_msg(c, "%s", err);
   snprintf(dir, sizeof dir, "%s/%s", out_dir(), name);
-  elastic_paths_init(p, c, dir);
+  run_paths_init(p, c, dir);
   util_path(p->cache, sizeof p->cache, "%s/cache", out_dir());
   char sp[1200];
   snprintf(sp, sizeof sp, "%s/summary.json", dir);
@@ -107,7 +108,7 @@ typedef struct {
   double *t, *h0, *rcl, *r, *H, *P;
 } run_data;
 
-static void read_run_h5(const elastic_paths *p, run_data *d) {
+static void read_run_h5(const run_paths *p, run_data *d) {
   char path[4200];
   util_path(path, sizeof path, "%s/run.h5", p->dir);
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -131,7 +132,7 @@ static void free_run(run_data *d) {
 
 START_TEST(squeeze) {
   case_t *c;
-  elastic_paths p;
+  run_paths p;
   json_t *s = run_case("dewet_noS", &c, &p);
   run_data d;
   read_run_h5(&p, &d);
@@ -166,7 +167,7 @@ END_TEST
 
 START_TEST(viscosity) {
   case_t *c1, *c2;
-  elastic_paths p1, p2;
+  run_paths p1, p2;
   json_t *s1 = run_case("dewet_tcs", &c1, &p1), *s2 = run_case("dewet_tcs_2eta", &c2, &p2);
   double t1 = jget(s1, "t_d_s"), t2 = jget(s2, "t_d_s");
   double u1 = jget(s1, "t_cs_s"), u2 = jget(s2, "t_cs_s");
@@ -183,7 +184,7 @@ END_TEST
 
 START_TEST(onset) {
   case_t *c;
-  elastic_paths p;
+  run_paths p;
   json_t *s = run_case("dewet_tcs", &c, &p);
   run_data d;
   read_run_h5(&p, &d);
@@ -243,8 +244,8 @@ static json_t *scale_run(const char *name) {
     ck_assert_msg(scale_case(name) == 0, "scripts/sweep.py case fig2_11 %s failed", name);
     case_t *c = case_load(cs, err, sizeof err);
     ck_assert_msg(c, "%s", err);
-    elastic_paths p;
-    elastic_paths_init(&p, c, dir);
+    run_paths p;
+    run_paths_init(&p, c, dir);
     util_path(p.cache, sizeof p.cache, "%s/cache", out_dir());
     ck_assert_msg(model_dewetting_run(c, &p, 0, err, sizeof err) == 0, "%s: %s", name, err);
     case_free(c);
@@ -384,7 +385,7 @@ END_TEST
 
 START_TEST(grid) {
   case_t *c1, *c2;
-  elastic_paths p1, p2;
+  run_paths p1, p2;
   json_t *s1 = run_case("dewet_tcs", &c1, &p1), *s2 = run_case("dewet_tcs_fine", &c2, &p2);
   double T1 = jget(s1, "t_cs_s") - jget(s1, "t_d_s"), T2 = jget(s2, "t_cs_s") - jget(s2, "t_d_s");
   printf("grid: t_cs - t_d = %.5g s (dr_cl 0.1 um), %.5g s (0.05 um): %+.2f%% (tolerance 3%%)\n",
@@ -398,7 +399,7 @@ END_TEST
 
 START_TEST(grid43) {
   case_t *c1, *c2;
-  elastic_paths p1, p2;
+  run_paths p1, p2;
   json_t *s1 = run_case("dewet_tcs43", &c1, &p1), *s2 = run_case("dewet_tcs43_fine", &c2, &p2);
   run_data d1, d2;
   read_run_h5(&p1, &d1);

@@ -27,11 +27,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "analytic.h"
-#include "case.h"
-#include "elastic.h"
-#include "mesh.h"
-#include "proc.h"
+#include "analytic/analytic.h"
+#include "base/case.h"
+#include "solid/elastic.h"
+#include "tools/mesh.h"
+#include "base/util.h"
+#include "tools/proc.h"
 
 static const char *out_dir(void) {
   const char *o = getenv("WETAD_TEST_OUT");
@@ -132,10 +133,10 @@ static case_t *load(const char *path) {
   return c;
 }
 
-static void get_operator(case_t *c, elastic_paths *p, elastic_op *op, int *hit) {
+static void get_operator(case_t *c, run_paths *p, elastic_op *op, int *hit) {
   char dir[1024], err[4096];
   snprintf(dir, sizeof dir, "%s/%s", out_dir(), c->name);
-  elastic_paths_init(p, c, dir);
+  run_paths_init(p, c, dir);
   util_path(p->cache, sizeof p->cache, "%s/cache", out_dir());
   ck_assert_msg(elastic_mesh(c, p, err, sizeof err) == 0, "%s", err);
   ck_assert_msg(elastic_operator(c, p, op, hit, err, sizeof err) == 0, "%s", err);
@@ -143,7 +144,7 @@ static void get_operator(case_t *c, elastic_paths *p, elastic_op *op, int *hit) 
 
 START_TEST(hertz) {
   case_t *c = load("tests/good_hertz.case");
-  elastic_paths p;
+  run_paths p;
   elastic_op op;
   int hit;
   get_operator(c, &p, &op, &hit);
@@ -179,12 +180,12 @@ END_TEST
 START_TEST(superposition) {
   /* build (or reuse) at Y = 1.365 MPa, then the same mesh at Y = 0.1 MPa */
   case_t *c1 = load("tests/good_hertz.case");
-  elastic_paths p1;
+  run_paths p1;
   elastic_op op1;
   int hit1;
   get_operator(c1, &p1, &op1, &hit1);
   case_t *c = load("tests/hertz_softY.case");
-  elastic_paths p;
+  run_paths p;
   elastic_op op;
   int hit;
   get_operator(c, &p, &op, &hit);
@@ -231,12 +232,12 @@ END_TEST
 
 START_TEST(substrate) {
   case_t *c = load("tests/substrate_thick.case");
-  elastic_paths p;
+  run_paths p;
   elastic_op op;
   int hit;
   char dir[1024], err[4096];
   snprintf(dir, sizeof dir, "%s/%s", out_dir(), c->name);
-  elastic_paths_init(&p, c, dir);
+  run_paths_init(&p, c, dir);
   util_path(p.cache, sizeof p.cache, "%s/cache", out_dir());
   ck_assert_msg(elastic_body_mesh(c, &p, &elastic_substrate, err, sizeof err) == 0, "%s", err);
   ck_assert_msg(elastic_body_operator(c, &p, &elastic_substrate, &op, &hit, err, sizeof err) == 0, "%s", err);

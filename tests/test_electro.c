@@ -41,14 +41,15 @@
 
 #include <jansson.h>
 
-#include "analytic.h"
-#include "case.h"
+#include "analytic/analytic.h"
+#include "base/case.h"
 #include "check_main.h"
 #include "run_case.h"
-#include "elastic.h"
-#include "electro.h"
-#include "models.h"
-#include "proc.h"
+#include "solid/elastic.h"
+#include "models/electro/electro.h"
+#include "models/model.h"
+#include "base/util.h"
+#include "tools/proc.h"
 
 #define EPS0 8.8541878128e-12
 

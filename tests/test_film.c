@@ -29,8 +29,9 @@
 #include <string.h>
 
 #include "check_main.h"
-#include "film.h"
-#include "filmts.h"
+#include "base/num.h"
+#include "film/film.h"
+#include "film/filmts.h"
 
 /* graded radii: r_0 = 0, dr0, growth g, up to rmax */
 static size_t graded(double dr0, double g, double rmax, double **r) {
@@ -214,7 +215,7 @@ static double reynolds_force(double h0_over_R, int sphere, double *F_exact) {
   ck_assert_msg(filmts_run(&fm, &ph, &o, x, &t, NULL, NULL, err, sizeof err) == 0, "%s", err);
   ck_assert_msg(fabs(t - tend) <= 1e-9 * tend, "ended at %g, not %g", t, tend);
   double F = 0;
-  for (size_t j = 0; j < n; j++) F += ph.P_ref * x[n + j] * film_axi_hat_force(r, n, j);
+  for (size_t j = 0; j < n; j++) F += ph.P_ref * x[n + j] * num_axi_hat_force(r, n, j);
   *F_exact = 6 * M_PI * eta * V * lubrication_integral(R, h0, Rout, sphere);
   free(x), free(s), free(zd), free(r);
   film_mesh_free(&fm);

@@ -34,12 +34,12 @@
 
 #include <jansson.h>
 
-#include "case.h"
+#include "base/case.h"
 #include "check_main.h"
 #include "run_case.h"
-#include "elastic.h"
-#include "models.h"
-#include "proc.h"
+#include "solid/elastic.h"
+#include "models/model.h"
+#include "tools/proc.h"
 
 static json_t *run_case(const char *name) { return run_case_with(name, model_pillar_run); }
 

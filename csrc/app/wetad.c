@@ -1,0 +1,157 @@
+/* wetad.c -- the wetadhesion command.
+ *
+ *   wetad check CASE          parse and validate a case file, print its SI values
+ *   wetad mesh CASE           mesh the geometry of the case (gmsh)
+ *   wetad operator CASE       elastic surface operator (getdp, cached)
+ *   wetad run CASE            run the case's model
+ *   wetad bench CASE          wall times: mesh, operator build, cache hit
+ *   wetad models              list the models
+ * Options: -o DIR  output directory (default results/<case name>)
+ *          --resume  (run) continue from the last step stored in DIR/run.h5
+ *
+ * Exit status: 0 success, 1 a tool or solver failed, 2 bad input.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app/registry.h"
+#include "base/case.h"
+#include "base/util.h"
+#include "solid/elastic.h"
+
+static void usage(FILE *f) {
+  fprintf(f,
+          "usage: wetad check|mesh|operator|run|bench CASE [-o DIR] [--resume]\n"
+          "       wetad models\n"
+          "exit status: 0 ok, 1 tool or solver failure, 2 bad input\n");
+}
+
+static int print_case(const case_t *c) {
+  printf("case %s (model %s: %s)\n", c->name, c->model->name, c->model->what);
+  for (size_t i = 0; i < c->nval; i++) {
+    const case_value *v = &c->val[i];
+    if (!case_uses(c, v->key->section)) continue;
+    if (v->key->kind == CASE_STR)
+      printf("  [%s] %-12s = %-24s %s\n", v->key->section, v->key->key, v->str, v->line ? "" : "(default)");
+    else
+      printf("  [%s] %-12s = %-24.10g %s\n", v->key->section, v->key->key, v->num,
+             v->line ? "" : "(default)");
+  }
+  return 0;
+}
+
+/* Benchmark (prints times, asserts nothing): mesh, operator build into a
+ * fresh cache, cache hit. */
+static int bench(const case_t *c, run_paths *p, char *err, size_t len) {
+  char cache[4096];
+  util_path(cache, sizeof cache, "%s/bench-cache", p->dir);
+  util_path(p->cache, sizeof p->cache, "%s", cache);
+  double t0 = util_now();
+  if (elastic_mesh(c, p, err, len)) return 1;
+  double t_mesh = util_now() - t0;
+  char cpath[4200];
+  elastic_op op;
+  int hit;
+  t0 = util_now();
+  if (elastic_operator(c, p, &op, &hit, err, len)) return 1;
+  double t_build = util_now() - t0;
+  size_t n = op.n;
+  util_path(cpath, sizeof cpath, "%s/operator-%016llx.h5", cache, op.key);
+  elastic_op_free(&op);
+  if (hit) {
+    snprintf(err, len, "bench: the fresh operator cache was not empty");
+    return 1;
+  }
+  t0 = util_now();
+  if (elastic_operator(c, p, &op, &hit, err, len)) return 1;
+  double t_hit = util_now() - t0;
+  elastic_op_free(&op);
+  remove(cpath);
+  printf("bench %s (%zu operator nodes, FE order %d)\n", c->name, n, case_int(c, "mesh", "FE_Order"));
+  printf("  mesh (gmsh)              %8.3f s\n", t_mesh);
+  printf("  operator build (getdp)   %8.3f s   %.4f s per column\n", t_build, t_build / (double)n);
+  printf("  operator cache hit       %8.3f s   build/hit = %.0f\n", t_hit, t_build / t_hit);
+  return hit ? 0 : 1;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
+  const char *cmd = argv[1];
+  if (!strcmp(cmd, "-h") || !strcmp(cmd, "--help") || !strcmp(cmd, "help")) {
+    usage(stdout);
+    return 0;
+  }
+  if (!strcmp(cmd, "models")) {
+    for (size_t i = 0; i < wetad_models_len; i++)
+      printf("%-16s %s (sections: %s)\n", wetad_models[i]->schema.name, wetad_models[i]->schema.what,
+             wetad_models[i]->schema.sections);
+    return 0;
+  }
+  const char *path = NULL, *outdir = NULL;
+  int resume = 0;
+  for (int i = 2; i < argc; i++) {
+    if (!strcmp(argv[i], "-o") && i + 1 < argc)
+      outdir = argv[++i];
+    else if (!strcmp(argv[i], "--resume"))
+      resume = 1;
+    else if (argv[i][0] == '-') {
+      fprintf(stderr, "wetad: unknown option '%s'\n", argv[i]);
+      usage(stderr);
+      return 2;
+    } else if (!path)
+      path = argv[i];
+    else {
+      fprintf(stderr, "wetad: more than one case file ('%s', '%s')\n", path, argv[i]);
+      return 2;
+    }
+  }
+  if (!path) {
+    usage(stderr);
+    return 2;
+  }
+  char err[4096];
+  if (wetad_registry_init()) {
+    fprintf(stderr, "wetad: out of memory (model registry)\n");
+    return 1;
+  }
+  case_t *c = case_load(path, err, sizeof err);
+  if (!c) {
+    fprintf(stderr, "wetad: %s\n", err);
+    return 2;
+  }
+  int rc = 0;
+  run_paths p;
+  run_paths_init(&p, c, outdir);
+  if (!strcmp(cmd, "check")) {
+    print_case(c);
+  } else if (!strcmp(cmd, "mesh")) {
+    if (elastic_mesh(c, &p, err, sizeof err)) rc = 1;
+    else printf("mesh: %s\n", p.msh);
+  } else if (!strcmp(cmd, "operator")) {
+    elastic_op op;
+    int hit;
+    double t0 = util_now();
+    if (elastic_mesh(c, &p, err, sizeof err) || elastic_operator(c, &p, &op, &hit, err, sizeof err))
+      rc = 1;
+    else {
+      printf("operator: %zu nodes, %s, %.2f s\n", op.n, hit ? "cache hit" : "built", util_now() - t0);
+      elastic_op_free(&op);
+    }
+  } else if (!strcmp(cmd, "bench")) {
+    rc = bench(c, &p, err, sizeof err);
+  } else if (!strcmp(cmd, "run")) {
+    const wetad_model *m = model_of(c);
+    if (m->run(c, &p, resume, err, sizeof err)) rc = 1;
+  } else {
+    fprintf(stderr, "wetad: unknown command '%s'\n", cmd);
+    usage(stderr);
+    rc = 2;
+  }
+  if (rc) fprintf(stderr, "wetad: %s\n", err);
+  case_free(c);
+  return rc;
+}

@@ -1,0 +1,171 @@
+/* util.c -- see util.h. */
+#define _GNU_SOURCE
+#include "base/util.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+extern char **environ;
+
+int util_spawn_wait(char *const argv[], posix_spawn_file_actions_t *fa, char *err, size_t errlen) {
+  pid_t pid;
+  /* The child gets stdin/stdout/stderr only: an inherited descriptor (an
+   * open HDF5 file, say) would share its lock with getdp's MPI helpers,
+   * which can outlive the child. */
+  posix_spawn_file_actions_addclosefrom_np(fa, 3);
+  int rc = posix_spawnp(&pid, argv[0], fa, NULL, argv, environ);
+  if (rc) {
+    snprintf(err, errlen, "cannot start %s: %s (is it installed? try `make deps`)", argv[0],
+             strerror(rc));
+    return -1;
+  }
+  int st;
+  while (waitpid(pid, &st, 0) < 0)
+    if (errno != EINTR) {
+      snprintf(err, errlen, "waitpid %s: %s", argv[0], strerror(errno));
+      return -1;
+    }
+  if (WIFSIGNALED(st)) {
+    snprintf(err, errlen, "%s died from signal %d", argv[0], WTERMSIG(st));
+    return -1;
+  }
+  return WEXITSTATUS(st);
+}
+
+int util_capture(const char *const argv[], char *out, size_t len) {
+  char tmpl[] = "/tmp/wetad-capture-XXXXXX";
+  int fd = mkstemp(tmpl);
+  if (fd < 0) return -1;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&fa, fd, 1);
+  posix_spawn_file_actions_adddup2(&fa, fd, 2);
+  char err[256];
+  int rc = util_spawn_wait((char *const *)argv, &fa, err, sizeof err);
+  posix_spawn_file_actions_destroy(&fa);
+  close(fd);
+  FILE *f = fopen(tmpl, "r");
+  out[0] = '\0';
+  if (f) {
+    if (!fgets(out, (int)len, f)) out[0] = '\0';
+    fclose(f);
+  }
+  unlink(tmpl);
+  out[strcspn(out, "\r\n")] = '\0';
+  return rc;
+}
+
+int util_path(char *out, size_t len, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int w = vsnprintf(out, len, fmt, ap);
+  va_end(ap);
+  return (w < 0 || (size_t)w >= len) ? -1 : 0;
+}
+
+int util_mkdirs(const char *path) {
+  char buf[4096];
+  if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf) return -1;
+  for (char *p = buf + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = '\0';
+    if (mkdir(buf, 0755) && errno != EEXIST) return -1;
+    *p = '/';
+  }
+  if (mkdir(buf, 0755) && errno != EEXIST) return -1;
+  return 0;
+}
+
+int util_write_file(const char *path, const char *data, size_t len) {
+  char tmp[4096];
+  snprintf(tmp, sizeof tmp, "%s.tmp.%d", path, (int)getpid());
+  FILE *f = fopen(tmp, "wb");
+  if (!f) return -1;
+  int ok = fwrite(data, 1, len, f) == len;
+  ok = (fclose(f) == 0) && ok;
+  if (!ok || rename(tmp, path)) {
+    unlink(tmp);
+    return -1;
+  }
+  return 0;
+}
+
+char *util_read_file(const char *path, size_t *len) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  size_t cap = 1 << 16, n = 0, got;
+  char *buf = malloc(cap);
+  while (buf && (got = fread(buf + n, 1, cap - n - 1, f)) > 0) {
+    n += got;
+    if (n + 1 == cap) {
+      char *nb = realloc(buf, cap *= 2);
+      if (!nb) free(buf);
+      buf = nb;
+    }
+  }
+  fclose(f);
+  if (!buf) return NULL;
+  buf[n] = '\0';
+  if (len) *len = n;
+  return buf;
+}
+
+unsigned long long util_hash(unsigned long long h, const void *data, size_t len) {
+  const unsigned char *p = data;
+  if (h == 0) h = 14695981039346656037ULL;
+  for (size_t i = 0; i < len; i++) {
+    h ^= p[i];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+#ifndef WETAD_ROOT
+#define WETAD_ROOT "."
+#endif
+
+const char *util_root(void) {
+  const char *e = getenv("WETAD_ROOT");
+  return (e && *e) ? e : WETAD_ROOT;
+}
+
+static const char *cached(char *buf, size_t len, const char *const argv[]) {
+  if (!buf[0]) {
+    if (util_capture(argv, buf, len) != 0 || !buf[0]) snprintf(buf, len, "unknown");
+  }
+  return buf;
+}
+
+const char *util_gmsh_version(void) {
+  static char v[128];
+  const char *argv[] = {"gmsh", "--version", NULL};
+  return cached(v, sizeof v, argv);
+}
+
+const char *util_getdp_version(void) {
+  static char v[128];
+  const char *argv[] = {"getdp", "--version", NULL};
+  return cached(v, sizeof v, argv);
+}
+
+const char *util_git_revision(void) {
+  static char v[128];
+  const char *argv[] = {"git", "-C", util_root(), "describe", "--always", "--dirty", "--abbrev=12", NULL};
+  return cached(v, sizeof v, argv);
+}
+
+double util_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}

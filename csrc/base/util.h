@@ -1,0 +1,35 @@
+/* util.h -- the small utilities every layer needs: paths, whole files
+ * written atomically, hashes, the source root, tool and git versions,
+ * wall-clock time, and spawning a program to capture its first line. */
+#ifndef WETAD_UTIL_H
+#define WETAD_UTIL_H
+
+#include <spawn.h>
+#include <stddef.h>
+
+/* posix_spawnp argv with the file actions fa and wait; the exit status,
+ * or -1 if it could not start or died from a signal (message in err). */
+int util_spawn_wait(char *const argv[], posix_spawn_file_actions_t *fa, char *err, size_t errlen);
+/* Run and capture the first line of stdout (for --version queries). */
+int util_capture(const char *const argv[], char *out, size_t len);
+
+/* snprintf into a path buffer; -1 if it did not fit. */
+int util_path(char *out, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* mkdir -p. 0 or -1. */
+int util_mkdirs(const char *path);
+/* Write a whole file atomically: path.tmp.PID then rename. */
+int util_write_file(const char *path, const char *data, size_t len);
+/* Read a whole file (malloc'd, NUL-terminated); NULL on error. */
+char *util_read_file(const char *path, size_t *len);
+/* 64-bit FNV-1a hash over bytes, chained from h (start with 0). */
+unsigned long long util_hash(unsigned long long h, const void *data, size_t len);
+/* Path of the toolkit's source tree (for pro/, geo/, git revision). */
+const char *util_root(void);
+/* Versions: gmsh, getdp, toolkit git revision ("unknown" on failure). */
+const char *util_gmsh_version(void);
+const char *util_getdp_version(void);
+const char *util_git_revision(void);
+/* Seconds since an arbitrary origin (monotonic). */
+double util_now(void);
+
+#endif

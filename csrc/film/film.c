@@ -1,0 +1,365 @@
+/* film.c -- Reynolds + disjoining-pressure film on a node/edge graph,
+ * coupled to an elastic surface operator (see film.h for the equations). */
+#include "film/film.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void film_phys_init(film_phys *ph) {
+  ph->C = (ph->S > 0 && ph->n > ph->m)
+              ? ph->S * (ph->n - 1) * (ph->m - 1) / (ph->hstar * (ph->n - ph->m))
+              : 0.0;
+}
+
+double film_fhs(double x) {
+  if (x < -1) return 0;
+  if (x > 1) return 1;
+  double x2 = x * x;
+  return 0.5 + x * (15.0 / 16.0 - x2 * (5.0 / 8.0 - x2 * 3.0 / 16.0));
+}
+
+double film_gap(const film_phys *ph, double t) {
+  if (ph->gap_mode == GAP_LINEAR) return ph->h0 - ph->V * t;
+  return ph->b0 + (ph->b1 - ph->b0) * film_fhs(2 * t / ph->t_c - 1);
+}
+
+void film_pi(const film_phys *ph, double h, double *pi, double *dpi, double *d2pi) {
+  if (ph->C == 0) {
+    *pi = *dpi = *d2pi = 0;
+    return;
+  }
+  double u = ph->hstar / h, un = pow(u, ph->n), um = pow(u, ph->m);
+  int n = ph->n, m = ph->m;
+  *pi = ph->C * (un - um);
+  *dpi = ph->C * (-n * un + m * um) / h;
+  *d2pi = ph->C * (n * (n + 1) * un - m * (m + 1) * um) / (h * h);
+}
+
+void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q) {
+  for (size_t i = 0; i < fm->n; i++) {
+    double pi, d1, d2;
+    film_pi(ph, ph->hstar * x[i], &pi, &d1, &d2);
+    q[i] = ph->P_ref * x[fm->n + i] + pi;
+  }
+}
+
+/* Per-node values shared by residual and Jacobian. */
+typedef struct {
+  double *h, *pi, *dpi, *d2pi, *q, *qdot, *v;
+} work;
+
+static int work_fill(const film_mesh *fm, const film_phys *ph, const double *x,
+                     const double *xdot, work *w) {
+  size_t n = fm->n;
+  double *buf = malloc((6 * n + fm->ne) * sizeof *buf);
+  if (!buf) return -1;
+  w->h = buf;
+  w->pi = buf + n;
+  w->dpi = buf + 2 * n;
+  w->d2pi = buf + 3 * n;
+  w->q = buf + 4 * n;
+  w->qdot = buf + 5 * n;
+  w->v = buf + 6 * n;
+  for (size_t i = 0; i < n; i++) {
+    w->h[i] = ph->hstar * x[i];
+    if (!(w->h[i] > 0)) {
+      free(buf);
+      return 1;
+    }
+    film_pi(ph, w->h[i], &w->pi[i], &w->dpi[i], &w->d2pi[i]);
+    w->q[i] = ph->P_ref * x[n + i] + w->pi[i];
+    w->qdot[i] = xdot ? ph->P_ref * xdot[n + i] + w->dpi[i] * ph->hstar * xdot[i] : 0;
+  }
+  for (size_t e = 0; e < fm->ne; e++) {
+    double s = 0;
+    if (fm->Gv && xdot) {
+      const double *g = &fm->Gv[e * n];
+      for (size_t j = 0; j < n; j++) s += g[j] * w->qdot[j];
+    }
+    w->v[e] = s;
+  }
+  return 0;
+}
+
+/* Face values of edge (L, R): thickness hf (Couette term) and the mean of
+ * h^3 (Poiseuille mobility).  Both film forms and their Jacobians use it;
+ * d hf / d h_L = 1/2, d h3 / d h_L = 3 h_L^2 / 2. */
+static void edge_h(const double *h, size_t L, size_t R, double *hf, double *h3) {
+  *hf = 0.5 * (h[L] + h[R]);
+  *h3 = 0.5 * (h[L] * h[L] * h[L] + h[R] * h[R] * h[R]);
+}
+
+/* Volume flux along edge e from L to R [m^3/s] (per radian if axisymmetric). */
+static double edge_flux(const film_mesh *fm, const film_phys *ph, const work *w, const double *x,
+                        size_t e) {
+  size_t L = fm->e[2 * e], R = fm->e[2 * e + 1], n = fm->n;
+  double hf, h3;
+  edge_h(w->h, L, R, &hf, &h3);
+  double dP = ph->P_ref * (x[n + R] - x[n + L]);
+  return fm->lf[e] * hf * w->v[e] * 0.5 - fm->w[e] * h3 * dP / (12 * ph->eta);
+}
+
+int film_residual(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                  const double *xdot, double *F) {
+  size_t n = fm->n;
+  work w;
+  int rc = work_fill(fm, ph, x, xdot, &w);
+  if (rc) return rc;
+  double gap = film_gap(ph, t);
+  /* mass */
+  for (size_t i = 0; i < n; i++) F[i] = fm->dirichlet[i] ? x[n + i] : xdot[i];
+  for (size_t e = 0; e < fm->ne; e++) {
+    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
+    double Q = edge_flux(fm, ph, &w, x, e);
+    if (!fm->dirichlet[L]) F[L] += Q / (fm->a[L] * ph->hstar);
+    if (!fm->dirichlet[R]) F[R] -= Q / (fm->a[R] * ph->hstar);
+  }
+  /* elastic gap */
+  for (size_t i = 0; i < n; i++) {
+    double u = 0;
+    if (fm->Gz) {
+      const double *g = &fm->Gz[i * n];
+      for (size_t j = 0; j < n; j++) u += g[j] * w.q[j];
+    }
+    F[n + i] = (w.h[i] - gap - fm->s[i] + fm->zd[i] - u) / ph->hstar;
+  }
+  free(w.h);
+  return 0;
+}
+
+void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                          const double *xdot, double shift, double *A, double *B, double *S,
+                          double *dpi) {
+  size_t n = fm->n;
+  if (A) memset(A, 0, n * n * sizeof *A);
+  memset(B, 0, n * n * sizeof *B);
+  if (S) memset(S, 0, n * n * sizeof *S);
+  work w;
+  if (work_fill(fm, ph, x, xdot, &w)) return; /* caller checked the domain */
+  double hs = ph->hstar, Pr = ph->P_ref, c0 = hs / Pr;
+  const double *K = S ? fm->K : NULL;
+  /* dq/dg_k = Pi'(h_k) h*,  dqdot/dgdot_k = Pi'(h_k) h*,  dqdot/dg_k = Pi'' h*^2 gdot_k */
+  double *dqdot_dg = malloc(n * sizeof *dqdot_dg);
+  if (!dqdot_dg) {
+    free(w.h);
+    return;
+  }
+  for (size_t k = 0; k < n; k++) {
+    dqdot_dg[k] = w.d2pi[k] * hs * hs * (xdot ? xdot[k] : 0);
+    if (dpi) dpi[k] = w.dpi[k];
+  }
+  /* S = A - B D^-1 C with C = I - Gz diag(Pi'), D = -Gz Pr/h*, so
+   * D^-1 C = -(h* / Pr)(K - diag(Pi')): a row b of B adds (h* / Pr) b (K - diag Pi') */
+#define S_ADD_KROW(row, coef, j)                                              \
+  do {                                                                        \
+    double cf_ = c0 * (coef);                                                 \
+    const double *kj_ = &K[(j) * n];                                          \
+    double *Sr_ = &S[(row) * n];                                              \
+    for (size_t k_ = 0; k_ < n; k_++) Sr_[k_] += cf_ * kj_[k_];               \
+    Sr_[j] -= cf_ * w.dpi[j];                                                 \
+  } while (0)
+  for (size_t i = 0; i < n; i++) {
+    if (fm->dirichlet[i]) {
+      B[i * n + i] = 1;
+      if (S) S_ADD_KROW(i, 1.0, i);
+    } else {
+      if (A) A[i * n + i] = shift;
+      if (S) S[i * n + i] = shift;
+    }
+  }
+  for (size_t e = 0; e < fm->ne; e++) {
+    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
+    double hf, h3;
+    edge_h(w.h, L, R, &hf, &h3);
+    double dP = Pr * (x[n + R] - x[n + L]);
+    double c = fm->w[e] / (12 * ph->eta);
+    /* dQ/dg_L, dQ/dg_R (local part), dQ/dp_L, dQ/dp_R */
+    double dQ_dgL = fm->lf[e] * 0.5 * w.v[e] * 0.5 * hs - c * 1.5 * w.h[L] * w.h[L] * hs * dP;
+    double dQ_dgR = fm->lf[e] * 0.5 * w.v[e] * 0.5 * hs - c * 1.5 * w.h[R] * w.h[R] * hs * dP;
+    double dQ_dpL = c * h3 * Pr, dQ_dpR = -c * h3 * Pr;
+    double coup = fm->lf[e] * hf * 0.5; /* dQ/dv_e */
+    for (int side = 0; side < 2; side++) {
+      size_t row = side ? R : L;
+      if (fm->dirichlet[row]) continue;
+      double sgn = (side ? -1.0 : 1.0) / (fm->a[row] * hs);
+      double *Ay = A ? &A[row * n] : NULL, *By = &B[row * n], *Sy = S ? &S[row * n] : NULL;
+      if (A) {
+        Ay[L] += sgn * dQ_dgL;
+        Ay[R] += sgn * dQ_dgR;
+      }
+      By[L] += sgn * dQ_dpL;
+      By[R] += sgn * dQ_dpR;
+      if (S) {
+        Sy[L] += sgn * dQ_dgL;
+        Sy[R] += sgn * dQ_dgR;
+        S_ADD_KROW(row, sgn * dQ_dpL, L);
+        S_ADD_KROW(row, sgn * dQ_dpR, R);
+      }
+      if (fm->Gv && xdot) {
+        const double *g = &fm->Gv[e * n];
+        double cs = sgn * coup;
+        double bs = cs * shift * Pr;
+        for (size_t k = 0; k < n; k++) By[k] += bs * g[k];
+        for (size_t k = 0; A && k < n; k++) Ay[k] += cs * g[k] * (shift * w.dpi[k] * hs + dqdot_dg[k]);
+        if (S) { /* A part + (h* / Pr) (B part)(K - diag Pi'), with Gv K precomputed */
+          const double *gk = &fm->GvK[e * n];
+          for (size_t k = 0; k < n; k++) Sy[k] += cs * (g[k] * dqdot_dg[k] + hs * shift * gk[k]);
+        }
+      }
+    }
+  }
+#undef S_ADD_KROW
+  free(dqdot_dg);
+  free(w.h);
+}
+
+void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                   const double *xdot, double shift, double *J) {
+  size_t n = fm->n, N = 2 * n;
+  double *A = malloc(2 * n * n * sizeof *A), *B = A ? A + n * n : NULL;
+  double *dpi = malloc(n * sizeof *dpi);
+  memset(J, 0, N * N * sizeof *J);
+  if (!A || !dpi) {
+    free(A), free(dpi);
+    return;
+  }
+  film_jacobian_blocks(fm, ph, t, x, xdot, shift, A, B, NULL, dpi);
+  for (size_t i = 0; i < n; i++) {
+    memcpy(&J[i * N], &A[i * n], n * sizeof *J);
+    memcpy(&J[i * N + n], &B[i * n], n * sizeof *J);
+  }
+  /* elastic gap rows: C = I - Gz diag(Pi'), D = -Gz Pr/h* */
+  for (size_t i = 0; i < n; i++) {
+    double *Jp = &J[(n + i) * N];
+    Jp[i] += 1.0;
+    if (!fm->Gz) continue;
+    const double *g = &fm->Gz[i * n];
+    for (size_t k = 0; k < n; k++) {
+      Jp[k] -= g[k] * dpi[k];
+      Jp[n + k] -= g[k] * ph->P_ref / ph->hstar;
+    }
+  }
+  free(A), free(dpi);
+}
+
+double film_volume(const film_mesh *fm, const film_phys *ph, const double *x) {
+  double V = 0;
+  for (size_t i = 0; i < fm->n; i++)
+    if (!fm->dirichlet[i]) V += fm->a[i] * ph->hstar * x[i];
+  return V;
+}
+
+double film_outflow(const film_mesh *fm, const film_phys *ph, const double *x, const double *xdot) {
+  work w;
+  if (work_fill(fm, ph, x, xdot, &w)) return NAN;
+  double Q = 0;
+  for (size_t e = 0; e < fm->ne; e++) {
+    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
+    if (fm->dirichlet[L] == fm->dirichlet[R]) continue;
+    double f = edge_flux(fm, ph, &w, x, e);
+    Q += fm->dirichlet[R] ? f : -f;
+  }
+  free(w.h);
+  return Q;
+}
+
+int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x) {
+  size_t n = fm->n;
+  double gap = film_gap(ph, t);
+  double *q = malloc(n * sizeof *q);
+  if (!q) return -1;
+  for (size_t i = 0; i < n; i++) {
+    x[n + i] = 0;
+    x[i] = (gap + fm->s[i] - fm->zd[i]) / ph->hstar;
+    if (!(x[i] > 0)) {
+      free(q);
+      return -1;
+    }
+  }
+  /* fixed point h = gap + s - zd + Gz Pi(h): converges while |Gz Pi'| << 1 */
+  int ok = fm->Gz == NULL || ph->C == 0;
+  for (int it = 0; !ok && it < 200; it++) {
+    for (size_t i = 0; i < n; i++) {
+      double pi, d1, d2;
+      film_pi(ph, ph->hstar * x[i], &pi, &d1, &d2);
+      q[i] = pi;
+    }
+    double dmax = 0;
+    for (size_t i = 0; i < n; i++) {
+      double u = 0;
+      for (size_t j = 0; j < n; j++) u += fm->Gz[i * n + j] * q[j];
+      double g = (gap + fm->s[i] - fm->zd[i] + u) / ph->hstar;
+      if (!(g > 0)) {
+        free(q);
+        return -1;
+      }
+      dmax = fmax(dmax, fabs(g - x[i]) / g);
+      x[i] = g;
+    }
+    ok = dmax < 1e-14;
+  }
+  free(q);
+  return ok ? 0 : -1;
+}
+
+
+int film_mesh_axi(film_mesh *fm, size_t n, const double *r, const double *Gz, const double *Gr,
+                  const double *s, const double *zd) {
+  memset(fm, 0, sizeof *fm);
+  if (n < 3) return -1;
+  fm->n = n;
+  fm->ne = n - 1;
+  fm->a = calloc(n, sizeof *fm->a);
+  fm->x = calloc(2 * n, sizeof *fm->x);
+  fm->e = malloc(2 * fm->ne * sizeof *fm->e);
+  fm->w = malloc(fm->ne * sizeof *fm->w);
+  fm->lf = malloc(fm->ne * sizeof *fm->lf);
+  fm->s = malloc(n * sizeof *fm->s);
+  fm->zd = malloc(n * sizeof *fm->zd);
+  fm->dirichlet = calloc(n, 1);
+  if (Gz) fm->Gz = malloc(n * n * sizeof *fm->Gz);
+  if (Gr) fm->Gv = malloc(fm->ne * n * sizeof *fm->Gv);
+  if (!fm->a || !fm->x || !fm->e || !fm->w || !fm->lf || !fm->s || !fm->zd || !fm->dirichlet ||
+      (Gz && !fm->Gz) || (Gr && !fm->Gv)) {
+    film_mesh_free(fm);
+    return -1;
+  }
+  for (size_t i = 0; i < n; i++) {
+    double rl = i ? 0.5 * (r[i - 1] + r[i]) : 0.0;
+    double rr = i + 1 < n ? 0.5 * (r[i] + r[i + 1]) : r[i];
+    fm->a[i] = 0.5 * (rr * rr - rl * rl);
+    fm->x[2 * i] = r[i];
+    fm->s[i] = s[i];
+    fm->zd[i] = zd[i];
+  }
+  fm->dirichlet[n - 1] = 1;
+  for (size_t e = 0; e < fm->ne; e++) {
+    fm->e[2 * e] = e;
+    fm->e[2 * e + 1] = e + 1;
+    fm->lf[e] = 0.5 * (r[e] + r[e + 1]);
+    fm->w[e] = fm->lf[e] / (r[e + 1] - r[e]);
+  }
+  if (Gz) memcpy(fm->Gz, Gz, n * n * sizeof *Gz);
+  if (Gr)
+    for (size_t e = 0; e < fm->ne; e++)
+      for (size_t j = 0; j < n; j++)
+        fm->Gv[e * n + j] = 0.5 * (Gr[e * n + j] + Gr[(e + 1) * n + j]);
+  return 0;
+}
+
+void film_mesh_free(film_mesh *fm) {
+  free(fm->a);
+  free(fm->x);
+  free(fm->e);
+  free(fm->w);
+  free(fm->lf);
+  free(fm->Gz);
+  free(fm->Gv);
+  free(fm->s);
+  free(fm->zd);
+  free(fm->dirichlet);
+  free(fm->K);
+  free(fm->GvK);
+  memset(fm, 0, sizeof *fm);
+}

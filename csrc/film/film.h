@@ -1,0 +1,108 @@
+/* film.h -- the thin liquid film between an elastic solid and a rigid
+ * substrate: Reynolds equation with disjoining pressure, coupled to the
+ * solid through its elastic surface operator (thesis Eqs 2.8-2.16, 2.18).
+ *
+ *   dh/dt + div( h v_e / 2 - h^3 / (12 eta) grad P ) = 0          (2.8, 2.18)
+ *   h = gap(t) + s(r) - z_d(r) + sum_j Gz_ij q_j,  q = P + Pi(h)    (2.12, 2.15, 2.16)
+ *   Pi(h) = C [ (h* / h)^n - (h* / h)^m ],  C = |S| (n-1)(m-1) / (h* (n-m))   (2.9, 2.10)
+ *   v_e = d/dt (tangential surface displacement) = Gv dq/dt,  v_s = 0
+ *
+ * The film lives on a graph of nodes and edges (vertex-centred finite
+ * volumes), so the same code serves the axisymmetric line of nodes
+ * (film_mesh_axi) and a 2-D surface mesh: node i has control volume a_i,
+ * edge e joins nodes (L, R) with transmissibility w_e = face length / edge
+ * length and face length l_e; Gv has one row per edge (displacement along
+ * the edge per nodal load).  Nodes flagged dirichlet have P = 0 (the outer
+ * edge of the film, Eq. 2.19's P_f = 0 outside the contact).
+ *
+ * Unknowns (2n): g_i = h_i / h* and p_i = P_i / P_ref (linear in h, so the
+ * liquid volume is conserved exactly by any linear multistep integrator).
+ * Residuals, implicit DAE form F(t, x, xdot) = 0:
+ *   F_h,i = gdot_i + (net volume outflux of node i) / (a_i h*)   [1/s]  (mass)
+ *   F_p,i = (h_i - gap - s_i + zd_i - (Gz q)_i) / h*             [-]    (elastic gap)
+ *   (dirichlet nodes: F_h,i = p_i).  h <= 0 is outside the domain.
+ * In the axisymmetric case areas and face lengths are per radian.
+ */
+#ifndef WETAD_FILM_H
+#define WETAD_FILM_H
+
+#include <stddef.h>
+
+typedef struct {
+  size_t n;              /* nodes */
+  double *a;             /* control-volume area [m^2] (axisymmetric: int r dr) */
+  double *x;             /* node coordinates, 2 per node [m] (axisymmetric: r, 0) */
+  size_t ne;             /* edges */
+  size_t *e;             /* 2 ne node indices (L, R) */
+  double *w;             /* face length / edge length [-] */
+  double *lf;            /* face length [m] */
+  double *Gz;            /* n x n [m/Pa] normal displacement per nodal load; NULL = rigid */
+  double *Gv;            /* ne x n [m/Pa] displacement along edge e per nodal load; NULL = none */
+  double *s;             /* undeformed gap shape without the approach [m] */
+  double *zd;            /* substrate topography (defect) [m] */
+  unsigned char *dirichlet; /* 1: P = 0 at this node */
+  /* Schur complement of the Jacobian (filmts_schur; NULL = not set up):
+   * K = Gz^-1 and Gv K, so that the 2n x 2n Newton system is solved with
+   * one n x n LU (8x fewer flops) and the residual stays the full,
+   * conservative one. */
+  double *K;             /* n x n [Pa/m] */
+  double *GvK;           /* ne x n [-] Gv K */
+} film_mesh;
+
+typedef enum { GAP_FHS = 0, GAP_LINEAR = 1 } film_gap_mode;
+
+typedef struct {
+  double eta;            /* viscosity [Pa s] */
+  double S;              /* |S_Pi| [N/m]; 0 switches the disjoining pressure off */
+  double hstar;          /* h* [m] */
+  int n, m;              /* exponents of Eq. 2.9 */
+  double C;              /* prefactor of Eq. 2.10 [Pa] (derived) */
+  film_gap_mode gap_mode;
+  double b0, b1, t_c;    /* GAP_FHS: gap(t) = b0 + (b1 - b0) f_hs(2t/t_c - 1) [m, m, s] */
+  double h0, V;          /* GAP_LINEAR: gap(t) = h0 - V t [m, m/s] */
+  double P_ref;          /* pressure scale of the unknowns p [Pa] */
+} film_phys;
+
+void film_phys_init(film_phys *ph);          /* derive C */
+double film_fhs(double x);                   /* smooth Heaviside, Eq. 2.14 */
+double film_gap(const film_phys *ph, double t);
+/* Pi(h), dPi/dh, d2Pi/dh2 */
+void film_pi(const film_phys *ph, double h, double *pi, double *dpi, double *d2pi);
+
+/* Residual F(t, x, xdot) (2n); x, xdot, F as in the header comment.
+ * Returns 0, or 1 if some h <= 0 (F is then not computed). */
+int film_residual(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                   const double *xdot, double *F);
+/* Dense Jacobian J = dF/dx + shift dF/dxdot, row-major 2n x 2n. */
+void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                   const double *xdot, double shift, double *J);
+
+/* The Jacobian's blocks J = [A B; C D] of the mass rows (n x n each,
+ * row-major): A = d(mass)/dg, B = d(mass)/dp; the elastic rows are
+ * C = I - Gz diag(Pi'), D = -Gz P_ref/h*.  If S is not NULL (fm->K set), also
+ * the Schur complement S = A - B D^-1 C, built in O(n ne) from K and Gv K.
+ * A may be NULL (not built); dpi (n, may be NULL) receives Pi'(h). */
+void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                          const double *xdot, double shift, double *A, double *B, double *S,
+                          double *dpi);
+
+/* Liquid volume sum a_i h_i over non-dirichlet nodes [m^3] (axisymmetric: per radian). */
+double film_volume(const film_mesh *fm, const film_phys *ph, const double *x);
+/* Volume flux leaving through edges into dirichlet nodes [m^3/s]. */
+double film_outflow(const film_mesh *fm, const film_phys *ph, const double *x, const double *xdot);
+/* (the force of an axisymmetric load: num_axi_hat_force, base/num.h) */
+/* Load q = P + Pi(h) at every node [Pa]. */
+void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q);
+
+/* Consistent initial state at time t with P = 0 (solves the elastic gap
+ * equation for h by Newton).  0, or -1 if it did not converge. */
+int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x);
+
+/* Axisymmetric mesh from radii r[0] = 0 < ... < r[n-1] (last node dirichlet),
+ * with operators Gz, Gr (n x n, rows/columns in the same order; NULL = rigid)
+ * and the gap shape s, defect zd. Copies everything. */
+int film_mesh_axi(film_mesh *fm, size_t n, const double *r, const double *Gz, const double *Gr,
+                  const double *s, const double *zd);
+void film_mesh_free(film_mesh *fm);
+
+#endif

@@ -1,0 +1,553 @@
+/* filmts.c -- PETSc TS driver for the film DAE (see filmts.h). */
+#include "film/filmts.h"
+
+#include <petscts.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+  const film_mesh *fm;
+  const film_phys *ph;
+  const filmts_opts *o;
+  filmts_cb cb;
+  void *ctx;
+  size_t N;           /* unknowns: 2n */
+  double *J;          /* dense Jacobian scratch, row-major (no Schur) */
+  int stop, cb_err, too_small;
+  /* Schur complement solve (fm->K set): the row-major blocks B and S of
+   * film_jacobian_blocks, seen by PETSc as the column-major matrices B^T and
+   * S^T (Bm, Sm: no copies), the LU factor of S^T, K and Gz */
+  double *B, *S, *dpi;
+  Mat Bm, Sm, Sf, Km, Gzm;
+  Vec w1, w2, dpiv;   /* n-vector scratch, Pi' */
+  Vec in1, in2, out1, out2; /* array-less n-vectors: views of the halves of a 2n-vector */
+  int lu_failed;
+  double *last;       /* last accepted state */
+  double t_last;
+  double *prev, t_prev; /* the accepted state before last (log predictor) */
+  int nacc;             /* accepted states so far */
+  TS ts;
+  char msg[512];
+} ts_ctx;
+
+static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void *vctx) {
+  ts_ctx *c = vctx;
+  const PetscScalar *x, *xd;
+  PetscScalar *f;
+  PetscFunctionBeginUser;
+  PetscReal dt;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  if (dt < c->o->dt_min) {
+    c->too_small = 1;
+    snprintf(c->msg, sizeof c->msg, "no step from t = %.6g s was accepted down to dt = %.3g s "
+             "< dt_min = %.3g s (Newton failures or local-error rejections)", c->t_last, (double)dt,
+             c->o->dt_min);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "dt below dt_min");
+  }
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArrayRead(Xdot, &xd));
+  PetscCall(VecGetArray(F, &f));
+  int dom = film_residual(c->fm, c->ph, t, x, xd, f);
+  PetscCall(VecRestoreArray(F, &f));
+  PetscCall(VecRestoreArrayRead(Xdot, &xd));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  if (dom) {
+    SNES snes;
+    PetscCall(TSGetSNES(ts, &snes));
+    PetscCall(SNESSetFunctionDomainError(snes));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* row-major n x n array into a SeqDense (column-major) matrix */
+static PetscErrorCode dense_fill(Mat M, const double *a, size_t n) {
+  PetscScalar *m;
+  PetscFunctionBeginUser;
+  PetscCall(MatDenseGetArray(M, &m));
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) m[j * n + i] = a[i * n + j];
+  PetscCall(MatDenseRestoreArray(M, &m));
+  PetscCall(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal shift, Mat A,
+                                Mat B, void *vctx) {
+  ts_ctx *c = vctx;
+  const PetscScalar *x, *xd;
+  size_t N = c->N, n = c->fm->n;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArrayRead(Xdot, &xd));
+  for (size_t i = 0; i < n; i++)
+    if (!(x[i] > 0)) { /* outside the domain: leave the matrix, SNES will fail the step */
+      PetscCall(VecRestoreArrayRead(Xdot, &xd));
+      PetscCall(VecRestoreArrayRead(X, &x));
+      PetscFunctionReturn(0);
+    }
+  if (c->fm->K) {
+    film_jacobian_blocks(c->fm, c->ph, t, x, xd, shift, NULL, c->B, c->S, c->dpi);
+    PetscCall(VecRestoreArrayRead(Xdot, &xd));
+    PetscCall(VecRestoreArrayRead(X, &x));
+    PetscScalar *m; /* new values in place: get/restore marks the matrices changed */
+    PetscCall(MatDenseGetArray(c->Bm, &m));
+    PetscCall(MatDenseRestoreArray(c->Bm, &m));
+    PetscCall(MatDenseGetArray(c->Sm, &m));
+    PetscCall(MatDenseRestoreArray(c->Sm, &m));
+    PetscScalar *d;
+    PetscCall(VecGetArray(c->dpiv, &d));
+    for (size_t i = 0; i < n; i++) d[i] = c->dpi[i];
+    PetscCall(VecRestoreArray(c->dpiv, &d));
+    MatFactorInfo info;
+    PetscCall(MatFactorInfoInitialize(&info));
+    /* a singular S fails this Newton step (PC apply), as PCLU would */
+    c->lu_failed = MatLUFactorNumeric(c->Sf, c->Sm, &info) != 0;
+  } else {
+    film_jacobian(c->fm, c->ph, t, x, xd, shift, c->J);
+    PetscCall(VecRestoreArrayRead(Xdot, &xd));
+    PetscCall(VecRestoreArrayRead(X, &x));
+    PetscCall(dense_fill(B, c->J, N));
+  }
+  if (A != B) {
+    PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* Point in1, in2 at the halves of X and out1, out2 at those of Y (halves_end
+ * undoes it). */
+static PetscErrorCode halves_begin(ts_ctx *c, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
+  size_t n = c->fm->n;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(X, x));
+  PetscCall(VecGetArray(Y, y));
+  PetscCall(VecPlaceArray(c->in1, *x));
+  PetscCall(VecPlaceArray(c->in2, *x + n));
+  PetscCall(VecPlaceArray(c->out1, *y));
+  PetscCall(VecPlaceArray(c->out2, *y + n));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode halves_end(ts_ctx *c, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
+  PetscFunctionBeginUser;
+  PetscCall(VecResetArray(c->in1));
+  PetscCall(VecResetArray(c->in2));
+  PetscCall(VecResetArray(c->out1));
+  PetscCall(VecResetArray(c->out2));
+  PetscCall(VecRestoreArray(Y, y));
+  PetscCall(VecRestoreArrayRead(X, x));
+  PetscFunctionReturn(0);
+}
+
+/* y = J x with J = [A B; C D], C = I - Gz diag(Pi'), D = -Gz P_ref/h*
+ * (the line search's slope; the Newton step itself comes from pc_schur).
+ * A is not stored: A x1 = S x1 - (h* / P_ref) B (K x1 - Pi' x1). */
+static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
+  ts_ctx *c;
+  const PetscScalar *x;
+  PetscScalar *y;
+  PetscFunctionBeginUser;
+  PetscCall(MatShellGetContext(J, &c));
+  PetscCall(halves_begin(c, X, Y, &x, &y));
+  Vec x1 = c->in1, x2 = c->in2, y1 = c->out1, y2 = c->out2;
+  double c0 = c->ph->hstar / c->ph->P_ref;
+  PetscCall(MatMult(c->Km, x1, c->w1));
+  PetscCall(VecPointwiseMult(c->w2, c->dpiv, x1));
+  PetscCall(VecAXPY(c->w1, -1.0, c->w2));                /* (K - diag Pi') x1 */
+  PetscCall(VecAYPX(c->w1, -c0, x2));                    /* x2 - c0 (K - Pi') x1 */
+  PetscCall(MatMultTranspose(c->Bm, c->w1, y1));         /* B (...) */
+  PetscCall(MatMultTransposeAdd(c->Sm, x1, y1, y1));     /* + S x1 */
+  PetscCall(VecPointwiseMult(c->w1, c->dpiv, x1));
+  PetscCall(VecAXPY(c->w1, c->ph->P_ref / c->ph->hstar, x2));
+  PetscCall(MatMult(c->Gzm, c->w1, y2));
+  PetscCall(VecAYPX(y2, -1.0, x1));
+  PetscCall(halves_end(c, X, Y, &x, &y));
+  PetscFunctionReturn(0);
+}
+
+/* The exact Newton step by the Schur complement: J (y1, y2) = (r1, r2) with
+ * D^-1 = -(h* / P_ref) K:
+ *   S y1 = r1 + (h* / P_ref) B K r2,   y2 = -(h* / P_ref) K (r2 - C y1). */
+static PetscErrorCode pc_schur(PC pc, Vec R, Vec Y) {
+  ts_ctx *c;
+  const PetscScalar *r;
+  PetscScalar *y;
+  PetscFunctionBeginUser;
+  PetscCall(PCShellGetContext(pc, &c));
+  if (c->lu_failed) {
+    PetscCall(PCSetFailedReason(pc, PC_FACTOR_NUMERIC_ZEROPIVOT));
+    PetscCall(VecSet(Y, 0.0));
+    PetscFunctionReturn(0);
+  }
+  double c0 = c->ph->hstar / c->ph->P_ref;
+  PetscCall(halves_begin(c, R, Y, &r, &y));
+  Vec r1 = c->in1, r2 = c->in2, y1 = c->out1, y2 = c->out2;
+  PetscCall(MatMult(c->Km, r2, c->w1));              /* K r2 */
+  PetscCall(MatMultTranspose(c->Bm, c->w1, c->w2));  /* B K r2 */
+  PetscCall(VecAYPX(c->w2, c0, r1));                 /* r1 + c0 B K r2 */
+  PetscCall(MatSolveTranspose(c->Sf, c->w2, y1));    /* the factor is of S^T */
+  PetscCall(VecPointwiseMult(c->w1, c->dpiv, y1));   /* C y1 = y1 - Gz (Pi' y1) */
+  PetscCall(MatMult(c->Gzm, c->w1, c->w2));
+  PetscCall(VecAXPY(c->w2, -1.0, y1));               /* -C y1 */
+  PetscCall(VecAXPY(c->w2, 1.0, r2));                /* r2 - C y1 */
+  PetscCall(MatMult(c->Km, c->w2, y2));
+  PetscCall(VecScale(y2, -c0));
+  PetscCall(halves_end(c, R, Y, &r, &y));
+  PetscFunctionReturn(0);
+}
+
+/* Newton step damping that keeps every iterate inside the domain: the
+ * update X - lambda Y may shrink any h/h* by at most the factor
+ * (1 - keep) (a fraction-to-the-boundary rule).  Without it, Newton steps
+ * through the stiff repulsive branch of Pi (Pi ~ h^-n near h*) overshoot
+ * to h <= 0 and the whole time step is rejected as a domain error. */
+static PetscErrorCode precheck(SNESLineSearch ls, Vec X, Vec Y, PetscBool *changed, void *vctx) {
+  ts_ctx *c = vctx;
+  const PetscScalar *x;
+  PetscScalar *y;
+  PetscFunctionBeginUser;
+  (void)ls;
+  const double keep = c->o->newton_keep;
+  *changed = PETSC_FALSE;
+  if (!(keep > 0)) PetscFunctionReturn(0);
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArray(Y, &y));
+  double alpha = 1;
+  for (size_t i = 0; i < c->fm->n; i++) /* X_new = X - Y */
+    if (y[i] > (1 - keep) * x[i]) alpha = fmin(alpha, (1 - keep) * x[i] / y[i]);
+  if (alpha < 1) {
+    for (size_t i = 0; i < c->N; i++) y[i] *= alpha;
+    *changed = PETSC_TRUE;
+  }
+  PetscCall(VecRestoreArray(Y, &y));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscFunctionReturn(0);
+}
+
+/* Newton's initial guess.  TSBDF extrapolates the last states linearly in
+ * time; at a moving contact line h changes by factors within a step, and
+ * the linear extrapolation can even cross zero (the whole step is then lost
+ * as a domain error before Newton starts).  From the second accepted state
+ * on, h is extrapolated geometrically instead, h_n (h_n / h_n-1)^(dt/dt_n),
+ * and P linearly (measured on tests/dewet_tcs.case: 7.5 instead of 8.7
+ * Newton iterations per step).  Then every h is kept at or above newton_keep
+ * times its last accepted value.  The converged solution does not depend on
+ * the guess. */
+static PetscErrorCode initial_guess(SNES snes, Vec X, void *vctx) {
+  ts_ctx *c = vctx;
+  PetscScalar *x;
+  size_t n = c->fm->n;
+  PetscFunctionBeginUser;
+  (void)snes;
+  const double keep = c->o->newton_keep;
+  PetscCall(VecGetArray(X, &x));
+  if (c->nacc >= 2 && c->t_last > c->t_prev) {
+    PetscReal dt;
+    PetscCall(TSGetTimeStep(c->ts, &dt));
+    double r = dt / (c->t_last - c->t_prev);
+    for (size_t i = 0; i < n; i++) {
+      x[i] = c->last[i] * pow(c->last[i] / c->prev[i], r);
+      x[n + i] = c->last[n + i] + r * (c->last[n + i] - c->prev[n + i]);
+    }
+  }
+  if (keep > 0)
+    for (size_t i = 0; i < n; i++) x[i] = fmax(x[i], keep * c->last[i]);
+  PetscCall(VecRestoreArray(X, &x));
+  PetscFunctionReturn(0);
+}
+
+/* The step callback runs after every accepted step (TSPostStep, where a
+ * TSSetConvergedReason ends TSSolve) and once for the initial state. */
+static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
+  const PetscScalar *x;
+  PetscReal dt, t;
+  PetscInt its = 0;
+  SNES snes;
+  Vec X;
+  PetscFunctionBeginUser;
+  PetscCall(TSGetSolution(ts, &X));
+  PetscCall(TSGetTime(ts, &t));
+  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(TSGetSNES(ts, &snes));
+  if (step > 0) {
+    PetscCall(SNESGetIterationNumber(snes, &its));
+    PetscCall(TSGetPrevTime(ts, &dt));
+    dt = t - dt; /* the step just taken */
+  }
+  PetscCall(VecGetArrayRead(X, &x));
+  memcpy(c->prev, c->last, 2 * c->fm->n * sizeof *x);
+  c->t_prev = c->t_last;
+  memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
+  c->nacc++;
+  PetscCall(VecRestoreArrayRead(X, &x));
+  c->t_last = t;
+  int stop = 0;
+  if (c->cb && c->cb(c->ctx, (int)step, t, dt, (int)its, c->last, &stop)) c->cb_err = 1;
+  if (stop || c->cb_err) {
+    c->stop = 1;
+    PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
+  }
+  PetscFunctionReturn(0);
+}
+
+static ts_ctx *poststep_ctx; /* TSPostStep has no context argument */
+
+static PetscErrorCode poststep(TS ts) {
+  PetscInt step;
+  PetscFunctionBeginUser;
+  PetscCall(TSGetStepNumber(ts, &step));
+  PetscCall(call_back(ts, poststep_ctx, step));
+  PetscFunctionReturn(0);
+}
+
+static int petsc_ready;
+
+/* OpenBLAS, when it is the BLAS behind PETSc: its threads cost more than they
+ * save on these dense systems of a few hundred unknowns (measured: a
+ * 166-node film ran 5x faster on one thread). */
+extern void openblas_set_num_threads(int) __attribute__((weak));
+
+static void petsc_done(void) {
+  if (petsc_ready) PetscFinalize();
+}
+
+int filmts_init(void) {
+  if (petsc_ready) return 0;
+  int argc = 1;
+  char *args[] = {"wetad", NULL}, **argv = args;
+  if (openblas_set_num_threads) {
+    const char *e = getenv("WETAD_BLAS_THREADS");
+    openblas_set_num_threads(e && atoi(e) > 0 ? atoi(e) : 1);
+  }
+  if (PetscInitialize(&argc, &argv, NULL, NULL)) return -1;
+  PetscPushErrorHandler(PetscReturnErrorHandler, NULL); /* errors come back as codes */
+  petsc_ready = 1;
+  atexit(petsc_done);
+  return 0;
+}
+
+int filmts_schur(film_mesh *fm, char *err, size_t len) {
+  size_t n = fm->n, ne = fm->ne;
+  Mat A = NULL, Id = NULL, Kinv = NULL;
+  int rc = -1;
+  if (!fm->Gz) {
+    snprintf(err, len, "Schur solve: no elastic operator (a rigid film has no D block)");
+    return -1;
+  }
+  if (filmts_init()) {
+    snprintf(err, len, "PETSc initialisation failed");
+    return -1;
+  }
+  free(fm->K), free(fm->GvK);
+  fm->K = malloc(n * n * sizeof *fm->K);
+  fm->GvK = fm->Gv ? malloc(ne * n * sizeof *fm->GvK) : NULL;
+  if (!fm->K || (fm->Gv && !fm->GvK)) {
+    snprintf(err, len, "out of memory (%zu x %zu operator inverse)", n, n);
+    goto done;
+  }
+  /* K = Gz^-1 by PETSc's dense LU (LAPACK getrf/getrs) */
+  PetscScalar *a;
+  if (MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, NULL, &A) ||
+      MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, NULL, &Id) ||
+      MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, NULL, &Kinv) ||
+      MatDenseGetArray(A, &a)) {
+    snprintf(err, len, "Schur solve: PETSc dense matrices");
+    goto done;
+  }
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) a[j * n + i] = fm->Gz[i * n + j];
+  MatDenseRestoreArray(A, &a);
+  for (size_t i = 0; i < n; i++) MatSetValue(Id, (PetscInt)i, (PetscInt)i, 1.0, INSERT_VALUES);
+  MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY);
+  MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY);
+  MatAssemblyBegin(Id, MAT_FINAL_ASSEMBLY);
+  MatAssemblyEnd(Id, MAT_FINAL_ASSEMBLY);
+  if (MatLUFactor(A, NULL, NULL, NULL) || MatMatSolve(A, Id, Kinv)) {
+    snprintf(err, len, "Schur solve: the elastic operator Gz (%zu x %zu) is singular", n, n);
+    goto done;
+  }
+  MatDenseGetArray(Kinv, &a);
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) fm->K[i * n + j] = a[j * n + i];
+  MatDenseRestoreArray(Kinv, &a);
+  for (size_t e = 0; fm->Gv && e < ne; e++) {
+    const double *gv = &fm->Gv[e * n];
+    double *out = &fm->GvK[e * n];
+    for (size_t j = 0; j < n; j++) out[j] = 0;
+    for (size_t k = 0; k < n; k++) {
+      if (gv[k] == 0) continue;
+      const double *kk = &fm->K[k * n];
+      for (size_t j = 0; j < n; j++) out[j] += gv[k] * kk[j];
+    }
+  }
+  rc = 0;
+done:
+  if (A) MatDestroy(&A);
+  if (Id) MatDestroy(&Id);
+  if (Kinv) MatDestroy(&Kinv);
+  if (rc) {
+    free(fm->K), free(fm->GvK);
+    fm->K = fm->GvK = NULL;
+  }
+  return rc;
+}
+
+#define CHK(call)                                                         \
+  do {                                                                    \
+    if (call) {                                                           \
+      snprintf(err, len, "PETSc call failed: %s", #call);                 \
+      goto done;                                                          \
+    }                                                                     \
+  } while (0)
+
+int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, double *x,
+               double *t, filmts_cb cb, void *ctx, char *err, size_t len) {
+  size_t n = fm->n, N = 2 * n;
+  int rc = -1;
+  ts_ctx c = {.fm = fm, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
+  c.J = fm->K ? malloc(2 * n * n * sizeof *c.J) : malloc(N * N * sizeof *c.J);
+  c.dpi = malloc(n * sizeof *c.dpi);
+  c.last = malloc(2 * n * sizeof *c.last);
+  if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
+  c.t_last = o->t0;
+  c.prev = malloc(2 * n * sizeof *c.prev);
+  TS ts = NULL;
+  Vec X = NULL, atol = NULL;
+  Mat J = NULL;
+  if (!c.J || !c.last || !c.prev || !c.dpi) {
+    snprintf(err, len, "out of memory (%zu x %zu Jacobian)", N, N);
+    goto done;
+  }
+  if (filmts_init()) {
+    snprintf(err, len, "PETSc initialisation failed");
+    goto done;
+  }
+  CHK(VecCreateSeq(PETSC_COMM_SELF, (PetscInt)N, &X));
+  PetscScalar *xa;
+  CHK(VecGetArray(X, &xa));
+  memcpy(xa, x, N * sizeof *x);
+  CHK(VecRestoreArray(X, &xa));
+  if (fm->K) { /* Schur complement: n x n blocks, J itself only as a shell for J x */
+    c.B = c.J, c.S = c.J + n * n;
+    for (size_t i = 0; i < 2 * n * n; i++) c.J[i] = 0;
+    PetscInt ni = (PetscInt)n;
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c.B, &c.Bm));
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c.S, &c.Sm));
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c.Km));
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c.Gzm));
+    CHK(dense_fill(c.Km, fm->K, n));
+    CHK(dense_fill(c.Gzm, fm->Gz, n));
+    MatFactorInfo info;
+    CHK(MatFactorInfoInitialize(&info));
+    CHK(MatGetFactor(c.Sm, MATSOLVERPETSC, MAT_FACTOR_LU, &c.Sf));
+    CHK(MatLUFactorSymbolic(c.Sf, c.Sm, NULL, NULL, &info));
+    CHK(VecCreateSeq(PETSC_COMM_SELF, ni, &c.w1));
+    CHK(VecDuplicate(c.w1, &c.w2));
+    CHK(VecDuplicate(c.w1, &c.dpiv));
+    Vec *views[] = {&c.in1, &c.in2, &c.out1, &c.out2};
+    for (size_t i = 0; i < 4; i++) CHK(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, ni, NULL, views[i]));
+    CHK(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, &c, &J));
+    CHK(MatShellSetOperation(J, MATOP_MULT, (void (*)(void))mat_schur_mult));
+  } else
+    CHK(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, NULL, &J));
+  CHK(TSCreate(PETSC_COMM_SELF, &ts));
+  c.ts = ts;
+  CHK(TSSetType(ts, o->scheme == FILMTS_BEULER ? TSBEULER : TSBDF));
+  if (o->scheme == FILMTS_BDF2) CHK(TSBDFSetOrder(ts, 2));
+  CHK(TSSetIFunction(ts, NULL, ifunction, &c));
+  CHK(TSSetIJacobian(ts, J, J, ijacobian, &c));
+  CHK(TSSetTime(ts, o->t0));
+  CHK(TSSetTimeStep(ts, o->dt0));
+  CHK(TSSetMaxTime(ts, o->t_end));
+  CHK(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));
+  if (o->max_steps > 0) CHK(TSSetMaxSteps(ts, o->max_steps));
+  if (o->fixed_steps > 0) CHK(TSSetMaxSteps(ts, o->max_steps > 0 && o->max_steps < o->fixed_steps ? o->max_steps : o->fixed_steps));
+  CHK(TSSetMaxSNESFailures(ts, -1)); /* dt_min ends a hopeless retry loop (ifunction) */
+  CHK(TSSetMaxStepRejections(ts, -1));
+  /* local error control on h only; p is algebraic and follows */
+  CHK(VecDuplicate(X, &atol));
+  PetscScalar *at;
+  CHK(VecGetArray(atol, &at));
+  for (size_t i = 0; i < n; i++) at[i] = o->atol_h / ph->hstar;
+  for (size_t i = n; i < N; i++) at[i] = 1e30;
+  CHK(VecRestoreArray(atol, &at));
+  CHK(TSSetTolerances(ts, 0.0, atol, o->rtol, NULL));
+  TSAdapt adapt;
+  CHK(TSGetAdapt(ts, &adapt));
+  CHK(TSAdaptSetType(adapt, o->fixed_steps > 0 ? TSADAPTNONE : TSADAPTBASIC));
+  CHK(TSAdaptSetStepLimits(adapt, o->dt_min, o->dt_max));
+  SNES snes;
+  CHK(TSGetSNES(ts, &snes));
+  CHK(SNESSetType(snes, SNESNEWTONLS));
+  CHK(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
+  if (o->lag_jacobian > 1) CHK(SNESSetLagJacobian(snes, o->lag_jacobian));
+  SNESLineSearch ls;
+  CHK(SNESGetLineSearch(snes, &ls));
+  CHK(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  CHK(SNESLineSearchSetPreCheck(ls, precheck, &c));
+  CHK(SNESSetComputeInitialGuess(snes, initial_guess, &c));
+  KSP ksp;
+  CHK(SNESGetKSP(snes, &ksp));
+  CHK(KSPSetType(ksp, KSPPREONLY));
+  PC pc;
+  CHK(KSPGetPC(ksp, &pc));
+  if (fm->K) {
+    CHK(PCSetType(pc, PCSHELL));
+    CHK(PCShellSetContext(pc, &c));
+    CHK(PCShellSetApply(pc, pc_schur));
+    CHK(PCShellSetName(pc, "film Schur complement (n x n dense LU)"));
+  } else
+    CHK(PCSetType(pc, PCLU));
+  poststep_ctx = &c;
+  CHK(TSSetPostStep(ts, poststep));
+  CHK(TSSetFromOptions(ts));
+  CHK(TSSetSolution(ts, X));
+  CHK(TSSetUp(ts));
+  CHK(call_back(ts, &c, 0));
+  PetscErrorCode perr = c.stop ? 0 : TSSolve(ts, X);
+  TSConvergedReason reason;
+  TSGetConvergedReason(ts, &reason);
+  memcpy(x, c.last, 2 * n * sizeof *x);
+  *t = c.t_last;
+  if (perr && c.too_small) {
+    snprintf(err, len, "%s", c.msg);
+    goto done;
+  }
+  if (perr) {
+    snprintf(err, len, "time integration failed at t = %.6g s (PETSc error %d)", c.t_last, (int)perr);
+    goto done;
+  }
+  if (c.cb_err) {
+    snprintf(err, len, "stopped at t = %.6g s by the step callback", c.t_last);
+    goto done;
+  }
+  if (reason < 0) {
+    PetscReal dt;
+    TSGetTimeStep(ts, &dt);
+    snprintf(err, len, "time integration diverged at t = %.6g s (TS reason %s, dt = %.3g s): "
+                       "Newton did not converge even at the smallest step",
+             c.t_last, TSConvergedReasons[reason], dt);
+    goto done;
+  }
+  rc = 0;
+done:
+  if (ts) TSDestroy(&ts);
+  if (X) VecDestroy(&X);
+  if (atol) VecDestroy(&atol);
+  if (J) MatDestroy(&J);
+  Mat *mats[] = {&c.Bm, &c.Sm, &c.Sf, &c.Km, &c.Gzm};
+  for (size_t i = 0; i < sizeof mats / sizeof *mats; i++)
+    if (*mats[i]) MatDestroy(mats[i]);
+  Vec *vecs[] = {&c.w1, &c.w2, &c.dpiv, &c.in1, &c.in2, &c.out1, &c.out2};
+  for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
+    if (*vecs[i]) VecDestroy(vecs[i]);
+  free(c.J);
+  free(c.dpi);
+  free(c.last);
+  free(c.prev);
+  return rc;
+}

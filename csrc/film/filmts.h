@@ -1,0 +1,52 @@
+/* filmts.h -- implicit adaptive time integration of a film (film.h) with
+ * PETSc TS (BDF2 or backward Euler, TSAdapt step control), SNES Newton with
+ * a backtracking line search, and dense LU (LAPACK through PETSc) for the
+ * coupled film + elasticity Jacobian, directly (2n x 2n) or through its
+ * Schur complement on the film rows (n x n, filmts_schur).  A Newton failure or an h <= 0 trial
+ * state makes TS retry the step with a smaller dt. */
+#ifndef WETAD_FILMTS_H
+#define WETAD_FILMTS_H
+
+#include <stddef.h>
+
+#include "film/film.h"
+
+typedef enum { FILMTS_BDF2 = 0, FILMTS_BEULER = 1 } filmts_scheme;
+
+typedef struct {
+  double t0, t_end;       /* time span [s] */
+  double dt0;             /* first step [s] */
+  double dt_min, dt_max;  /* step limits [s] */
+  double rtol;            /* relative local error tolerance on h [-] */
+  double atol_h;          /* absolute local error tolerance on h [m] */
+  double snes_rtol;       /* Newton relative residual decrease [-] */
+  double snes_atol;       /* Newton absolute residual [-] */
+  double snes_stol;       /* Newton converged when the update is below this fraction of the state (0: 1e-14) */
+  int max_steps;          /* 0 = unlimited */
+  int fixed_steps;        /* > 0: this many steps of the fixed size dt0 (no error control), then return */
+  double newton_keep;     /* a Newton step keeps at least this fraction of every h (0 = off) */
+  int lag_jacobian;       /* rebuild the Jacobian every k-th Newton iteration (1 = Newton) */
+  filmts_scheme scheme;
+} filmts_opts;
+
+/* Called after every accepted step (and once at t0 with step 0).  Set *stop
+ * to end the run early.  Return nonzero to abort with an error. */
+typedef int (*filmts_cb)(void *ctx, int step, double t, double dt, int newton_its,
+                         const double *x, int *stop);
+
+/* Integrate from x (2 n, consistent at opts->t0) to t_end or a stop.  x and
+ * *t hold the last accepted state on return, also after a failure (0 ok,
+ * -1 failure with the reason in err). */
+int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *opts, double *x,
+               double *t, filmts_cb cb, void *ctx, char *err, size_t len);
+
+/* Set up the Schur-complement Newton solve (film.h): K = Gz^-1 and Gv K by
+ * PETSc's dense LU, once per grid.  filmts_run then solves each Newton
+ * system with one n x n LU instead of a 2n x 2n one; the unknowns and the
+ * residual stay the full (g, p) form.  0, or -1 with the reason in err. */
+int filmts_schur(film_mesh *fm, char *err, size_t len);
+
+/* PETSc lifetime (idempotent; finalised at exit). */
+int filmts_init(void);
+
+#endif

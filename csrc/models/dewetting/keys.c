@@ -1,0 +1,113 @@
+/* keys.c -- the case keys of model dewetting_axi: [kinematics] (Eq. 2.16),
+ * [defect] (Eq. 2.13), [substrate] (Fig 2.14's layer), [roughness]
+ * (thesis 3.6.1), [output]; and the cross-key checks of a dewetting case. */
+#include <stdio.h>
+#include <string.h>
+
+#include "base/case_keys.h"
+#include "models/dewetting/dewet.h"
+#include "film/keys.h"
+#include "solid/keys.h"
+
+/* the approach, the defect, the substrate, its roughness */
+static const case_key dewet_keys_k[] = {
+    STR("kinematics", "mode", "fhs", "fhs|linear", "substrate motion: Eq. 2.16 (fhs) or constant speed (linear)"),
+    NUM("kinematics", "b0", DIM_LENGTH, "0 um", -INF, INF, 0, "gap at the apex at t = 0, b0 of Eq. 2.16 (see README)"),
+    NUM("kinematics", "b1", DIM_LENGTH, "0 um", -INF, INF, 0, "final gap at the apex (negative: indentation), b1 of Eq. 2.16"),
+    NUM("kinematics", "t_c", DIM_TIME, "0.3 s", 0, INF, LO, "approach time constant t_c (Eq. 2.16)"),
+    NUM("kinematics", "h0", DIM_LENGTH, "1 um", 0, INF, LO, "linear mode: gap at t = 0"),
+    NUM("kinematics", "V", DIM_VELOCITY, "0 um/s", 0, INF, 0, "linear mode: approach speed"),
+    NUM("kinematics", "t_end", DIM_TIME, NULL, 0, INF, LO, "end of the simulated time"),
+    NUM("defect", "dh", DIM_LENGTH, "0 nm", 0, INF, 0, "defect height Delta h_d (Eq. 2.13)"),
+    NUM("defect", "w_d", DIM_LENGTH, "10 um", 0, INF, LO, "defect width w_d (Eq. 2.13): z_d vanishes at |r - r_d| = w_d, half height at w_d/2"),
+    NUM("defect", "r_d", DIM_LENGTH, "0 um", 0, INF, 0, "defect position r_d (Eq. 2.13)"),
+    STR("substrate", "model", "rigid", "rigid|elastic", "substrate under the film: rigid flat, or an elastomer layer on a rigid support (thesis Fig 2.14)"),
+    NUM("substrate", "Y_sub", DIM_PRESSURE, "0 Pa", 0, INF, D, "elastic substrate: Young's modulus of the layer (required when model = elastic)"),
+    NUM("substrate", "nu_sub", DIM_NONE, "0.49", -1, 0.5, D | LO | HI, "elastic substrate: Poisson's ratio of the layer"),
+    NUM("substrate", "H_sub", DIM_LENGTH, "250 um", 0, INF, G | LO, "elastic substrate: layer thickness (the experiments' flat layer: 200-300 um, thesis 2.3)"),
+    NUM("substrate", "R_sub", DIM_LENGTH, "4 mm", 0, INF, G | LO, "elastic substrate: layer radius (side free)"),
+    NUM("roughness", "A", DIM_LENGTH, "0 nm", 0, INF, 0, "amplitude A of the sinusoidal substrate profile (thesis 3.6.1; 0 = flat)"),
+    NUM("roughness", "lambda", DIM_LENGTH, "3 um", 0, INF, LO, "wavelength lambda of the profile"),
+    NUM("roughness", "r_start", DIM_LENGTH, "30 um", 0, INF, 0, "radius where the pattern starts (r0 of thesis 3.6.1)"),
+    INT("roughness", "periods", "4", 1, 1000, 0, "number of wavelengths of the pattern: z = A sin(2 pi (r - r_start) / lambda)"),
+    NUM("roughness", "dr", DIM_LENGTH, "0 um", 0, INF, 0, "film spacing over the pattern [r_start - cl_window, its end + cl_window] away from the contact-line and watch windows, the spacing growing from theirs over a margin (0 = dr_cl all along; fig3_12: lambda / 40, at least dr_cl)"),
+};
+const case_keys dewet_keys = CASE_KEYS(dewet_keys_k);
+
+/* what the run records and when it stops */
+static const case_key dewet_output_keys_k[] = {
+    NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
+    STR("output", "stop", "rcs", "rcs|t_end|td|r_stop|pattern", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, when r_cl reaches r_stop, or (roughness) r_start + 3 lambda"),
+    NUM("output", "profile_dt", DIM_TIME, "0 s", 0, INF, 0, "store the full-resolution film profile every profile_dt of simulated time (0 = never; with [roughness]: once r_cl > r_start - lambda)"),
+    NUM("output", "r_stop", DIM_LENGTH, "50 um", 0, INF, LO, "stop = r_stop: contact-line radius that ends the run"),
+    NUM("output", "checkpoint_s", DIM_TIME, "10 s", 0, INF, LO, "wall time between checkpoints of run.h5"),
+    INT("output", "getdp_checks", "3", 0, 100, 0, "output times at which getdp re-solves the full elastic field"),
+};
+const case_keys dewet_output_keys = CASE_KEYS(dewet_output_keys_k);
+
+int dewet_validate(const case_t *c, char *err, size_t len) {
+  if (solid_validate_mesh(c, err, len)) return -1;
+  const case_value *n = case_get(c, "disjoining", "n"), *m = case_get(c, "disjoining", "m");
+  const case_value *ro = case_get(c, "film", "R_out"), *rf = case_get(c, "mesh", "r_fine");
+  if (ro->num > rf->num) {
+    const case_value *at = ro->line ? ro : rf;
+    snprintf(err, len, "%s:%d: [%s] %s: the film edge R_out = %g must lie in the finely meshed "
+             "region r_fine = %g (SI)", c->path, at->line, at->key->section, at->key->key,
+             ro->num, rf->num);
+    return -1;
+  }
+  if (!(n->num > m->num)) {
+    snprintf(err, len, "%s:%d: [disjoining] n: nonphysical value: Eq. 2.9 needs n > m, got n = %g, m = %g",
+             c->path, n->line, n->num, m->num);
+    return -1;
+  }
+  const case_value *sm = case_get(c, "substrate", "model"), *ys = case_get(c, "substrate", "Y_sub");
+  if (!strcmp(sm->str, "elastic")) {
+    if (!(ys->num > 0)) {
+      snprintf(err, len, "%s:%d: [substrate] Y_sub: %s (model = elastic needs the layer's Young's modulus)",
+               c->path, ys->line ? ys->line : sm->line, ys->line ? "nonphysical value: must be > 0" : "missing required key");
+      return -1;
+    }
+    if (case_check_less(c, "film", "R_out", "substrate", "R_sub", err, len)) return -1;
+    if (case_check_less(c, "mesh", "lc_fine", "substrate", "H_sub", err, len)) return -1;
+  }
+  const case_value *dw = case_get(c, "film", "dr_watch"), *dcl = case_get(c, "film", "dr_cl");
+  if (dw->num > 0 && dw->num < dcl->num) {
+    snprintf(err, len, "%s:%d: [film] dr_watch: the nucleation watch's spacing %g must not be finer than "
+             "dr_cl = %g (0 = dr_cl) (SI)", c->path, dw->line, dw->num, dcl->num);
+    return -1;
+  }
+  const case_value *A = case_get(c, "roughness", "A");
+  if (A->num > 0) {
+    const case_value *rs = case_get(c, "roughness", "r_start"), *la = case_get(c, "roughness", "lambda");
+    double end = rs->num + case_num(c, "roughness", "periods") * la->num;
+    if (!(end < ro->num)) {
+      snprintf(err, len, "%s:%d: [roughness] r_start: the pattern r_start + periods lambda = %g must end inside "
+               "the film R_out = %g (SI)", c->path, rs->line ? rs->line : A->line, end, ro->num);
+      return -1;
+    }
+    const case_value *dc = case_get(c, "film", "dr_cl"), *dp = case_get(c, "roughness", "dr");
+    if (dp->num > 0 && dp->num < dc->num) {
+      snprintf(err, len, "%s:%d: [roughness] dr: the pattern's spacing %g must not be finer than dr_cl = %g "
+               "(0 = dr_cl) (SI)", c->path, dp->line, dp->num, dc->num);
+      return -1;
+    }
+    double sp = dp->num > 0 ? dp->num : dc->num;
+    if (!(10 * sp <= la->num)) {
+      snprintf(err, len, "%s:%d: [roughness] %s: the film grid over the pattern (%s = %g) must resolve "
+               "the wavelength lambda = %g with at least 10 nodes (SI)", c->path,
+               dp->num > 0 ? dp->line : la->line ? la->line : A->line, dp->num > 0 ? "dr" : "lambda",
+               dp->num > 0 ? "[roughness] dr" : "dr_cl", sp, la->num);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static const case_keys *const dewet_tables[] = {&solid_lens_keys,  &solid_material_keys, &solid_mesh_keys,
+                                                &film_keys,        &dewet_keys,          &film_solver_keys,
+                                                &dewet_output_keys, NULL};
+const wetad_model model_dewetting_axi = {
+    {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect|substrate|roughness|solver|output",
+     "axisymmetric soft-EHL dewetting (thesis 2.2.7)", dewet_validate, dewet_tables},
+    model_dewetting_run};

@@ -1,0 +1,33 @@
+/* model.h -- what a model is to the `wetad` command: its case schema
+ * (name, sections, key tables, cross-key checks; base/case.h) and its run.
+ *
+ * A model lives in its own folder csrc/models/<model>/: it reads its case
+ * once, at its own boundary, into typed structs with SI values, and hands
+ * the lower layers (solid/, film/, tools/) values, never the case.  It
+ * defines one `const wetad_model model_<name>` and app/registry.c lists
+ * it: that line is all the registration there is.
+ *
+ * May include: base/, analytic/, tools/, solid/, film/ and its own folder;
+ * never another model's folder or app/. */
+#ifndef WETAD_MODEL_H
+#define WETAD_MODEL_H
+
+#include <stddef.h>
+
+#include "base/case.h"
+#include "base/paths.h"
+
+/* Run the case: mesh, operators, solve, extraction; results in p->dir.
+ * resume = continue from the last checkpoint in p->dir (models without
+ * one refuse it).  0, or -1 with the reason in err. */
+typedef int (*model_run_fn)(const case_t *c, const run_paths *p, int resume, char *err, size_t len);
+
+typedef struct wetad_model {
+  case_model schema;  /* first: the case's c->model points here */
+  model_run_fn run;
+} wetad_model;
+
+/* The model of a loaded case (c->model is the schema of a wetad_model). */
+static inline const wetad_model *model_of(const case_t *c) { return (const wetad_model *)c->model; }
+
+#endif

@@ -1,0 +1,523 @@
+/* elastic.c -- the hemisphere's elastic surface operator (see elastic.h).
+ *
+ * getdp pro/hemisphere_axi.pro -msh mesh.msh -solve Operator_axi
+ *   -setnumber Y .. -setnumber nu .. -setnumber FE_Order .. -setnumber R_L ..
+ *   -setnumber N_OpNodes N -setstring OpNodesFile opnodes.txt -setstring ResDir DIR/
+ */
+#define _GNU_SOURCE
+#include "solid/elastic.h"
+
+#include <errno.h>
+#include <hdf5.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "base/num.h"
+#include "base/h5out.h"
+#include "tools/mesh.h"
+#include "base/util.h"
+#include "tools/proc.h"
+
+
+const elastic_body elastic_lens = {"hemisphere", "material", "Y", "nu", 1.0};
+const elastic_body elastic_substrate = {"substrate", "substrate", "Y_sub", "nu_sub", -1.0};
+
+/* the body's mesh file: p->msh for the lens, p->dir/<name>.msh otherwise */
+static void body_msh(const run_paths *p, const elastic_body *b, char *out, size_t len) {
+  if (b == &elastic_lens)
+    snprintf(out, len, "%s", p->msh);
+  else
+    util_path(out, len, "%s/%s.msh", p->dir, b->name);
+}
+
+/* a per-body work directory: p->dir/<what> for the lens, p->dir/<what>_<name> */
+static void body_dir(const run_paths *p, const elastic_body *b, const char *what, char *out,
+                     size_t len) {
+  if (b == &elastic_lens)
+    util_path(out, len, "%s/%s", p->dir, what);
+  else
+    util_path(out, len, "%s/%s_%s", p->dir, what, b->name);
+}
+
+int elastic_body_mesh(const case_t *c, const run_paths *p, const elastic_body *b, char *err,
+                      size_t len) {
+  if (util_mkdirs(p->dir)) {
+    snprintf(err, len, "cannot create %s: %s", p->dir, strerror(errno));
+    return -1;
+  }
+  char geo[4096], msh[4096];
+  snprintf(geo, sizeof geo, "%s/geo/%s_axi.geo", util_root(), b->name);
+  body_msh(p, b, msh, sizeof msh);
+  return mesh_generate(c, geo, msh, 2, NULL, 0, err, len);
+}
+
+int elastic_mesh(const case_t *c, const run_paths *p, char *err, size_t len) {
+  return elastic_body_mesh(c, p, &elastic_lens, err, len);
+}
+
+void elastic_op_free(elastic_op *op) {
+  free(op->tag);
+  free(op->r);
+  free(op->z);
+  free(op->Gz);
+  free(op->Gr);
+  memset(op, 0, sizeof *op);
+}
+
+static const char *pro_sources[] = {NULL /* pro/<body>_axi.pro */, "pro/lib/Elasticity_axi.pro",
+                                    "pro/lib/Surface_load_axi.pro", "pro/lib/Operator_nodes.pro"};
+
+/* Cache key: mesh bytes, nu, element order, the .pro sources. */
+static int op_key(const case_t *c, const run_paths *p, const elastic_body *b,
+                  unsigned long long *key, char *err, size_t len) {
+  size_t n;
+  char msh[4096];
+  body_msh(p, b, msh, sizeof msh);
+  char *m = util_read_file(msh, &n);
+  if (!m) {
+    snprintf(err, len, "%s: cannot read the mesh: %s", msh, strerror(errno));
+    return -1;
+  }
+  unsigned long long h = util_hash(0, m, n);
+  free(m);
+  char buf[128];
+  int w = snprintf(buf, sizeof buf, "nu=%.17g order=%d", case_num(c, b->sec, b->knu),
+                   case_int(c, "mesh", "FE_Order"));
+  h = util_hash(h, buf, (size_t)w);
+  for (size_t i = 0; i < sizeof pro_sources / sizeof pro_sources[0]; i++) {
+    char path[4096];
+    if (pro_sources[i])
+      snprintf(path, sizeof path, "%s/%s", util_root(), pro_sources[i]);
+    else
+      snprintf(path, sizeof path, "%s/pro/%s_axi.pro", util_root(), b->name);
+    char *s = util_read_file(path, &n);
+    if (!s) {
+      snprintf(err, len, "%s: cannot read: %s", path, strerror(errno));
+      return -1;
+    }
+    h = util_hash(h, s, n);
+    free(s);
+  }
+  *key = h;
+  return 0;
+}
+
+/* Read one NodeTable block into out[3 i] for operator node i; -1 if
+ * malformed or a node is missing.  Scratch: by_tag (3 (maxtag+1)), seen. */
+static int read_op_table(FILE *f, const elastic_op *op, size_t maxtag, double *by_tag,
+                         unsigned char *seen, double *out) {
+  memset(seen, 0, maxtag + 1);
+  if (mesh_read_node_table(f, maxtag, by_tag, seen)) return -1;
+  for (size_t i = 0; i < op->n; i++) {
+    if (!seen[op->tag[i]]) return -1;
+    memcpy(&out[3 * i], &by_tag[3 * op->tag[i]], 3 * sizeof(double));
+  }
+  return 0;
+}
+
+static size_t op_maxtag(const elastic_op *op) {
+  size_t mt = 0;
+  for (size_t i = 0; i < op->n; i++)
+    if (op->tag[i] > mt) mt = op->tag[i];
+  return mt;
+}
+
+/* Absolute directory path with trailing slash (getdp resolves relative
+ * paths against the .pro file's directory). */
+static int abs_dir(const char *dir, char *out, size_t len) {
+  char *r = realpath(dir, NULL);
+  if (!r) return -1;
+  int w = snprintf(out, len, "%s/", r);
+  free(r);
+  return (w < 0 || (size_t)w >= len) ? -1 : 0;
+}
+
+static int getdp_args(const case_t *c, const run_paths *p, const elastic_body *b,
+                      const char *resolution, const char *workdir, proc_argv *a) {
+  char pro[4096], msh[4096];
+  snprintf(pro, sizeof pro, "%s/pro/%s_axi.pro", util_root(), b->name);
+  body_msh(p, b, msh, sizeof msh);
+  if (proc_argv_add(a, "getdp") || proc_argv_add(a, pro) || proc_argv_add(a, "-msh") ||
+      proc_argv_add(a, msh) || proc_argv_add(a, "-name") ||
+      proc_argv_addf(a, "%s%s_axi", workdir, b->name) || proc_argv_add(a, "-solve") ||
+      proc_argv_add(a, resolution) || proc_argv_add(a, "-v") || proc_argv_add(a, "3"))
+    return -1;
+  a->n = case_setnumber_args(c, CASE_TO_GETDP, &a->v, a->n);
+  if (a->n < 0) return -1;
+  return proc_argv_add(a, "-setstring") || proc_argv_add(a, "ResDir") ||
+         proc_argv_add(a, workdir);
+}
+
+/* Operator nodes from the mesh; writes the hat table. */
+static int op_nodes(const run_paths *p, elastic_op *op, const char *table, char *err,
+                    size_t len) {
+  mesh_nodes mn;
+  char msh[4096];
+  body_msh(p, op->body, msh, sizeof msh);
+  if (mesh_group_nodes(msh, 1, HEMI_FILM, &mn, err, len)) return -1;
+  op->n = mn.n;
+  op->tag = malloc(mn.n * sizeof *op->tag);
+  op->r = malloc(mn.n * sizeof *op->r);
+  op->z = malloc(mn.n * sizeof *op->z);
+  if (!op->tag || !op->r || !op->z) {
+    mesh_nodes_free(&mn);
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  for (size_t i = 0; i < mn.n; i++) {
+    op->tag[i] = mn.tag[i];
+    op->r[i] = mn.x[3 * i];
+    op->z[i] = mn.x[3 * i + 1];
+  }
+  mesh_nodes_free(&mn);
+  for (size_t i = 1; i < op->n; i++)
+    if (!(op->r[i] > op->r[i - 1])) {
+      snprintf(err, len, "%s: film-side nodes %zu and %zu share r = %g", msh, op->tag[i - 1],
+               op->tag[i], op->r[i]);
+      return -1;
+    }
+  if (!table) return 0;
+  FILE *f = fopen(table, "w");
+  if (!f) {
+    snprintf(err, len, "cannot write %s: %s", table, strerror(errno));
+    return -1;
+  }
+  fprintf(f, "0 -1\n");
+  for (size_t i = 0; i < op->n; i++) fprintf(f, "%zu %.17g\n", i + 1, op->r[i]);
+  fprintf(f, "%zu 1000\n", op->n + 1);
+  if (fclose(f)) {
+    snprintf(err, len, "cannot write %s", table);
+    return -1;
+  }
+  return 0;
+}
+
+/* Exact 2 pi int hat_j r dr for the piecewise-linear hat of node j. */
+static double hat_force(const elastic_op *op, size_t j) { return num_axi_hat_force(op->r, op->n, j); }
+
+double elastic_load_force(const elastic_op *op, const double *q) {
+  double F = 0;
+  for (size_t j = 0; j < op->n; j++) F += q[j] * hat_force(op, j);
+  return F;
+}
+
+void elastic_op_apply(const elastic_op *op, const double *q, double *uz, double *ur) {
+  size_t n = op->n;
+  for (size_t i = 0; i < n; i++) {
+    double sz = 0, sr = 0;
+    const double *gz = &op->Gz[i * n], *gr = &op->Gr[i * n];
+    for (size_t j = 0; j < n; j++) {
+      sz += gz[j] * q[j];
+      sr += gr[j] * q[j];
+    }
+    if (uz) uz[i] = sz;
+    if (ur) ur[i] = sr;
+  }
+}
+
+static int cache_path(const run_paths *p, unsigned long long key, char *out, size_t len) {
+  int w = snprintf(out, len, "%s/operator-%016llx.h5", p->cache, key);
+  return (w < 0 || (size_t)w >= len) ? -1 : 0;
+}
+
+static int cache_read(const char *path, unsigned long long key, elastic_op *op) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  if (access(path, R_OK)) return -1;
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return -1;
+  int rc = -1, rank;
+  size_t d[2], nt;
+  double kd = 0, nu = 0, order = 0;
+  unsigned long long *tags = NULL;
+  char keys[32], want[32];
+  snprintf(want, sizeof want, "%016llx", key);
+  if (h5in_attr_string(f, "key", keys, sizeof keys) || strcmp(keys, want) ||
+      h5in_attr_double(f, "nu", &nu) || h5in_attr_double(f, "FE_Order", &order))
+    goto done;
+  (void)kd;
+  if (h5in_dataset_u64(f, "tag", &nt, &tags)) goto done;
+  op->n = nt;
+  op->tag = malloc(nt * sizeof *op->tag);
+  if (!op->tag) goto done;
+  for (size_t i = 0; i < nt; i++) op->tag[i] = (size_t)tags[i];
+  if (h5in_dataset(f, "r", &rank, d, &op->r) || d[0] != nt) goto done;
+  if (h5in_dataset(f, "z", &rank, d, &op->z) || d[0] != nt) goto done;
+  if (h5in_dataset(f, "YGz", &rank, d, &op->Gz) || rank != 2 || d[0] != nt || d[1] != nt) goto done;
+  if (h5in_dataset(f, "YGr", &rank, d, &op->Gr) || rank != 2 || d[0] != nt || d[1] != nt) goto done;
+  op->nu = nu;
+  op->fe_order = (int)order;
+  op->Y = 1.0;
+  op->key = key;
+  rc = 0;
+done:
+  free(tags);
+  H5Fclose(f);
+  if (rc) elastic_op_free(op);
+  return rc;
+}
+
+static int cache_write(const char *path, const case_t *c, const elastic_op *op) {
+  h5out h;
+  if (h5out_open(&h, path)) return -1;
+  int rc = 0;
+  char keys[32];
+  snprintf(keys, sizeof keys, "%016llx", op->key);
+  rc |= h5out_provenance(h.file, c);
+  rc |= h5out_attr_string(h.file, "key", keys);
+  rc |= h5out_attr_string(h.file, "what",
+                          op->body == &elastic_lens
+                              ? "elastic surface operator of the hemisphere times Y: u_z(r_i) = "
+                                "YGz[i][j] q_j / Y for a load piecewise linear in r (u_z > 0 into the lens)"
+                              : "elastic surface operator of the substrate layer times Y_sub: -u_z(r_i) = "
+                                "YGz[i][j] q_j / Y_sub for a load piecewise linear in r (> 0 into the layer)");
+  rc |= h5out_attr_double(h.file, "nu", op->nu);
+  rc |= h5out_attr_double(h.file, "FE_Order", op->fe_order);
+  unsigned long long *tags = malloc(op->n * sizeof *tags);
+  if (!tags) rc = -1;
+  for (size_t i = 0; tags && i < op->n; i++) tags[i] = op->tag[i];
+  size_t d1[2] = {op->n, 0}, d2[2] = {op->n, op->n};
+  if (tags) rc |= h5out_dataset_u64(h.file, "tag", op->n, tags);
+  free(tags);
+  rc |= h5out_dataset(h.file, "r", 1, d1, op->r);
+  rc |= h5out_dataset(h.file, "z", 1, d1, op->z);
+  /* stored at Y = 1 Pa */
+  double *tmp = malloc(op->n * op->n * sizeof *tmp);
+  if (!tmp) rc = -1;
+  for (int k = 0; tmp && k < 2; k++) {
+    const double *G = k ? op->Gr : op->Gz;
+    for (size_t i = 0; i < op->n * op->n; i++) tmp[i] = G[i] * op->Y;
+    rc |= h5out_dataset(h.file, k ? "YGr" : "YGz", 2, d2, tmp);
+  }
+  free(tmp);
+  if (rc) {
+    h5out_abort(&h);
+    return -1;
+  }
+  return h5out_commit(&h);
+}
+
+static void op_scale(elastic_op *op, double Y) {
+  double s = op->Y / Y;
+  for (size_t i = 0; i < op->n * op->n; i++) {
+    op->Gz[i] *= s;
+    op->Gr[i] *= s;
+  }
+  op->Y = Y;
+}
+
+static int op_build(const case_t *c, const run_paths *p, elastic_op *op, char *err,
+                    size_t len) {
+  char work[4096], workabs[4096], table[4096], cols[4096], fz[4096], log[4096];
+  body_dir(p, op->body, "operator", work, sizeof work);
+  if (util_mkdirs(work) || abs_dir(work, workabs, sizeof workabs)) {
+    snprintf(err, len, "cannot create %s: %s", work, strerror(errno));
+    return -1;
+  }
+  util_path(table, sizeof table, "%sopnodes.txt", workabs);
+  util_path(cols, sizeof cols, "%sop_cols.txt", workabs);
+  util_path(fz, sizeof fz, "%sop_fz.txt", workabs);
+  util_path(log, sizeof log, "%sgetdp.log", workabs);
+  if (op_nodes(p, op, table, err, len)) return -1;
+  unlink(cols);
+  unlink(fz);
+  proc_argv a = {0};
+  int rc = -1;
+  FILE *fc = NULL, *ff = NULL;
+  double *col = NULL, *by_tag = NULL;
+  unsigned char *seen = NULL;
+  if (getdp_args(c, p, op->body, "Operator_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
+      proc_argv_add(&a, "Load_Mode") || proc_argv_add(&a, "0") ||
+      proc_argv_add(&a, "-setnumber") || proc_argv_add(&a, "N_OpNodes") ||
+      proc_argv_addf(&a, "%zu", op->n) || proc_argv_add(&a, "-setstring") ||
+      proc_argv_add(&a, "OpNodesFile") || proc_argv_add(&a, table)) {
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  char e2[2048];
+  if (proc_run(&a, log, e2, sizeof e2)) {
+    snprintf(err, len, "operator build failed: %s", e2);
+    goto done;
+  }
+  size_t n = op->n, maxtag = op_maxtag(op);
+  op->Gz = malloc(n * n * sizeof *op->Gz);
+  op->Gr = malloc(n * n * sizeof *op->Gr);
+  col = malloc(3 * n * sizeof *col);
+  by_tag = malloc(3 * (maxtag + 1) * sizeof *by_tag);
+  seen = malloc(maxtag + 1);
+  if (!op->Gz || !op->Gr || !col || !by_tag || !seen) {
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  fc = fopen(cols, "r");
+  ff = fopen(fz, "r");
+  if (!fc || !ff) {
+    snprintf(err, len, "getdp wrote no operator columns (%s)", log);
+    goto done;
+  }
+  for (size_t j = 0; j < n; j++) {
+    double t, fzj;
+    if (read_op_table(fc, op, maxtag, by_tag, seen, col)) {
+      snprintf(err, len, "%s: column %zu of %zu is missing, malformed or lacks a node", cols,
+               j + 1, n);
+      goto done;
+    }
+    if (fscanf(ff, "%lf %lf", &t, &fzj) != 2) {
+      snprintf(err, len, "%s: load check %zu of %zu missing", fz, j + 1, n);
+      goto done;
+    }
+    /* getdp integrates qn n_z r ds per radian: -F_z / (2 pi) on the lens's
+     * lower arc (n_z < 0), +F_z / (2 pi) on the substrate's top */
+    double want = hat_force(op, j), got = -op->body->into * 2 * M_PI * fzj;
+    if (!(fabs(got - want) <= 1e-8 * want)) {
+      snprintf(err, len, "operator column %zu: getdp applied a load of %.6g N, expected %.6g N "
+                         "(hat load of node %zu did not arrive)", j + 1, got, want, op->tag[j]);
+      goto done;
+    }
+    for (size_t i = 0; i < n; i++) {
+      op->Gr[i * n + j] = col[3 * i];
+      op->Gz[i * n + j] = op->body->into * col[3 * i + 1];
+    }
+  }
+  op->Y = case_num(c, op->body->sec, op->body->kY);
+  op->nu = case_num(c, op->body->sec, op->body->knu);
+  op->fe_order = case_int(c, "mesh", "FE_Order");
+  rc = 0;
+done:
+  if (fc) fclose(fc);
+  if (ff) fclose(ff);
+  free(col);
+  free(by_tag);
+  free(seen);
+  proc_argv_free(&a);
+  return rc;
+}
+
+int elastic_operator(const case_t *c, const run_paths *p, elastic_op *op, int *hit,
+                     char *err, size_t len) {
+  return elastic_body_operator(c, p, &elastic_lens, op, hit, err, len);
+}
+
+int elastic_body_operator(const case_t *c, const run_paths *p, const elastic_body *b,
+                          elastic_op *op, int *hit, char *err, size_t len) {
+  memset(op, 0, sizeof *op);
+  op->body = b;
+  *hit = 0;
+  unsigned long long key;
+  if (op_key(c, p, b, &key, err, len)) return -1;
+  char cpath[4096];
+  if (cache_path(p, key, cpath, sizeof cpath)) {
+    snprintf(err, len, "cache path too long");
+    return -1;
+  }
+  if (cache_read(cpath, key, op) == 0) {
+    *hit = 1;
+    op->body = b;
+    op_scale(op, case_num(c, b->sec, b->kY));
+    return 0;
+  }
+  op->body = b; /* a failed cache read cleared op */
+  if (op_build(c, p, op, err, len)) {
+    elastic_op_free(op);
+    return -1;
+  }
+  op->key = key;
+  if (util_mkdirs(p->cache) || cache_write(cpath, c, op)) {
+    snprintf(err, len, "cannot write the operator cache %s", cpath);
+    elastic_op_free(op);
+    return -1;
+  }
+  return 0;
+}
+
+int elastic_solve_direct(const case_t *c, const run_paths *p, const elastic_op *op,
+                         const double *rl, const double *q, size_t nl, const char *tag,
+                         double *uz, double *ur, double *fz, char *err, size_t len) {
+  char work[4096], workabs[4096], load[4096], usurf[4096], fzp[4096], log[4096];
+  body_dir(p, op->body, "direct", work, sizeof work);
+  if (util_mkdirs(work) || abs_dir(work, workabs, sizeof workabs)) {
+    snprintf(err, len, "cannot create %s: %s", work, strerror(errno));
+    return -1;
+  }
+  util_path(load, sizeof load, "%sload.txt", workabs);
+  util_path(usurf, sizeof usurf, "%su_surf.txt", workabs);
+  util_path(fzp, sizeof fzp, "%sfz_load.txt", workabs);
+  util_path(log, sizeof log, "%sgetdp.log", workabs);
+  FILE *f = fopen(load, "w");
+  if (!f) {
+    snprintf(err, len, "cannot write %s: %s", load, strerror(errno));
+    return -1;
+  }
+  for (size_t i = 0; i < nl; i++) fprintf(f, "%.17g %.17g\n", rl[i], q[i]);
+  if (fclose(f)) {
+    snprintf(err, len, "cannot write %s", load);
+    return -1;
+  }
+  unlink(usurf);
+  unlink(fzp);
+  proc_argv a = {0};
+  int rc = -1;
+  double *u = NULL, *by_tag = NULL;
+  unsigned char *seen = NULL;
+  FILE *fu = NULL;
+  if (getdp_args(c, p, op->body, "Elasticity_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
+      proc_argv_add(&a, "Load_Mode") || proc_argv_add(&a, "1") ||
+      proc_argv_add(&a, "-setstring") || proc_argv_add(&a, "LoadFile") ||
+      proc_argv_add(&a, load)) {
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  char e2[2048];
+  if (proc_run(&a, log, e2, sizeof e2)) {
+    snprintf(err, len, "direct elastic solve failed: %s", e2);
+    goto done;
+  }
+  size_t maxtag = op_maxtag(op);
+  u = malloc(3 * op->n * sizeof *u);
+  by_tag = malloc(3 * (maxtag + 1) * sizeof *by_tag);
+  seen = malloc(maxtag + 1);
+  if (!u || !by_tag || !seen) {
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  fu = fopen(usurf, "r");
+  if (!fu || read_op_table(fu, op, maxtag, by_tag, seen, u)) {
+    snprintf(err, len, "%s: missing or malformed surface displacement", usurf);
+    goto done;
+  }
+  for (size_t i = 0; i < op->n; i++) {
+    if (ur) ur[i] = u[3 * i];
+    if (uz) uz[i] = op->body->into * u[3 * i + 1];
+  }
+  FILE *ff = fopen(fzp, "r");
+  double t, v;
+  int ok = ff && fscanf(ff, "%lf %lf", &t, &v) == 2;
+  if (ff) fclose(ff);
+  if (!ok) {
+    snprintf(err, len, "%s: missing load integral", fzp);
+    goto done;
+  }
+  if (fz) *fz = -op->body->into * 2 * M_PI * v;
+  if (tag) { /* keep the whole field */
+    char fdir[4096], src[4200], dst[4200];
+    util_path(fdir, sizeof fdir, "%s/fields", p->dir);
+    util_path(src, sizeof src, "%su_vol.txt", workabs);
+    util_path(dst, sizeof dst, "%s/u_%s%s%s.txt", fdir, op->body == &elastic_lens ? "" : op->body->name,
+              op->body == &elastic_lens ? "" : "_", tag);
+    if (util_mkdirs(fdir) || rename(src, dst)) {
+      snprintf(err, len, "cannot keep the displacement field %s", dst);
+      goto done;
+    }
+  }
+  rc = 0;
+done:
+  if (fu) fclose(fu);
+  free(u);
+  free(by_tag);
+  free(seen);
+  proc_argv_free(&a);
+  return rc;
+}

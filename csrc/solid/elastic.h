@@ -1,0 +1,91 @@
+/* elastic.h -- the elastic surface operator of an axisymmetric body: the
+ * hemisphere (elastic_lens) or a soft substrate layer (elastic_substrate).
+ * The text below is written for the hemisphere; the layer is the same with
+ * its top z = 0 as the loaded surface and its base on the support.
+ *
+ * Thesis Eqs 2.4-2.7 and 2.17 (linear, quasi-static, isotropic elasticity),
+ * base z = 0 clamped, traction-free except for the film load on the arc.
+ * A normal pressure q(r) on the contact arc (positive = compressive, the load
+ * P_f + Pi of Eq. 2.12), piecewise linear in r over the operator nodes
+ * r_1 < ... < r_N (the arc's mesh nodes), gives the surface displacement
+ *
+ *     u_z(r_i) = sum_j Gz[i][j] q_j,     u_r(r_i) = sum_j Gr[i][j] q_j .
+ *
+ * Column j is one getdp solve with a unit load in the hat function of node
+ * j; all N columns come from one getdp run that reuses the factorisation
+ * (pro/hemisphere_axi.pro, resolution Operator_axi).  At fixed nu the
+ * operator scales exactly as 1/Y: it is cached (results/cache/) as Y*G,
+ * keyed by the mesh file, nu, the element order and the .pro sources.
+ */
+#ifndef WETAD_ELASTIC_H
+#define WETAD_ELASTIC_H
+
+#include <stddef.h>
+
+#include "base/case.h"
+#include "base/paths.h"
+
+/* Physical tags of geo/hemisphere_axi.geo and geo/substrate_axi.geo (also
+ * in pro/hemisphere_axi.pro, pro/substrate_axi.pro). */
+enum { HEMI_VOL = 1, HEMI_FILM = 11, HEMI_BASE = 12, HEMI_AXIS = 13 };
+
+/* An axisymmetric elastic body under the film: its gmsh script, its getdp
+ * formulation (both bound to lib/Elasticity_axi.pro), the case keys of its
+ * material, and the direction of its film surface.  G_z is stored so that
+ * u > 0 goes into the solid: up for the lens (u_z), down for the substrate
+ * (-u_z); a compressive load then opens the gap on both sides by G_z q. */
+typedef struct {
+  const char *name;          /* "hemisphere", "substrate": file and directory names */
+  const char *sec, *kY, *knu;/* case section and keys of Y and nu */
+  double into;               /* +1: u_z > 0 is into the solid (lens); -1 (substrate) */
+} elastic_body;
+extern const elastic_body elastic_lens, elastic_substrate;
+
+typedef struct {
+  const elastic_body *body;  /* which solid */
+  size_t n;                  /* number of operator nodes */
+  size_t *tag;               /* gmsh node tags */
+  double *r, *z;             /* node coordinates [m], r increasing */
+  double *Gz, *Gr;           /* n x n row-major [m/Pa]: u at node i per unit q_j */
+  double Y;                  /* Young's modulus the operator is scaled to [Pa] */
+  double nu;                 /* Poisson's ratio [-] */
+  int fe_order;              /* finite element order */
+  unsigned long long key;    /* cache key */
+} elastic_op;
+
+/* The paths of a run: base/paths.h. */
+
+/* Mesh the hemisphere for the case (geo/hemisphere_axi.geo). */
+int elastic_mesh(const case_t *c, const run_paths *p, char *err, size_t len);
+/* Mesh any body (geo/<name>_axi.geo) into p->dir/<mesh file>. */
+int elastic_body_mesh(const case_t *c, const run_paths *p, const elastic_body *b, char *err,
+                      size_t len);
+
+/* Operator for the case's mesh and material: from the cache when present
+ * (*hit = 1), else built with getdp and cached.  Timing of the getdp run in
+ * *seconds (0 on a hit).  The mesh must exist (elastic_mesh). */
+int elastic_operator(const case_t *c, const run_paths *p, elastic_op *op, int *hit,
+                     char *err, size_t len);
+int elastic_body_operator(const case_t *c, const run_paths *p, const elastic_body *b,
+                          elastic_op *op, int *hit, char *err, size_t len);
+void elastic_op_free(elastic_op *op);
+
+/* u = G q (uz, ur may be NULL). */
+void elastic_op_apply(const elastic_op *op, const double *q, double *uz, double *ur);
+
+/* Axial force 2 pi int q r dr of a load piecewise linear in r over the
+ * operator nodes (exact for that interpolant) [N]. */
+double elastic_load_force(const elastic_op *op, const double *q);
+
+/* One direct getdp solve (resolution Elasticity_axi) with the load q
+ * piecewise linear in r over the table rl[0..nl-1] (the operator nodes, or
+ * any finer grid): surface displacement at the operator nodes and getdp's
+ * own integral of the applied axial force [N] (a check that the load
+ * arrived).  The body is op->body.  Files in p->dir/direct/ (the lens) or
+ * p->dir/direct_<body>/; with a tag, the displacement field of
+ * the whole solid is also kept as p->dir/fields/u_TAG.txt (NodeTable). */
+int elastic_solve_direct(const case_t *c, const run_paths *p, const elastic_op *op,
+                         const double *rl, const double *q, size_t nl, const char *tag,
+                         double *uz, double *ur, double *fz, char *err, size_t len);
+
+#endif

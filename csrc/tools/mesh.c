@@ -1,0 +1,173 @@
+/* mesh.c -- see mesh.h. */
+#include "tools/mesh.h"
+
+#include <gmshc.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "base/util.h"
+#include "tools/proc.h"
+
+int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *const *extra,
+                  int n_extra, char *err, size_t len) {
+  proc_argv a = {0};
+  int rc = -1;
+  char log[4096];
+  snprintf(log, sizeof log, "%s.log", msh);
+  if (proc_argv_add(&a, "gmsh") || proc_argv_add(&a, geo) || proc_argv_addf(&a, "-%d", dim) ||
+      proc_argv_add(&a, "-format") || proc_argv_add(&a, "msh22") || proc_argv_add(&a, "-o") ||
+      proc_argv_add(&a, msh)) {
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  if (c) {
+    a.n = case_setnumber_args(c, CASE_TO_GMSH, &a.v, a.n);
+    if (a.n < 0) {
+      snprintf(err, len, "out of memory");
+      a.n = 0;
+      goto done;
+    }
+  }
+  for (int i = 0; i < n_extra; i++)
+    if (proc_argv_add(&a, extra[i])) {
+      snprintf(err, len, "out of memory");
+      goto done;
+    }
+  char e2[1024];
+  if (proc_run(&a, log, e2, sizeof e2)) {
+    snprintf(err, len, "meshing %s failed: %s", geo, e2);
+    goto done;
+  }
+  rc = 0;
+done:
+  proc_argv_free(&a);
+  return rc;
+}
+
+static int gmsh_ready;
+
+static const double *sort_x;
+static int cmp_idx(const void *a, const void *b) {
+  double xa = sort_x[3 * *(const size_t *)a], xb = sort_x[3 * *(const size_t *)b];
+  return (xa > xb) - (xa < xb);
+}
+
+int mesh_cached(const case_t *c, const char *name, int dim, const char *cache, const char *what,
+                char *msh, size_t mlen, int *hit, char *err, size_t len) {
+  char geo[4096];
+  util_path(geo, sizeof geo, "%s/geo/%s.geo", util_root(), name);
+  size_t gl = 0;
+  char *gtxt = util_read_file(geo, &gl);
+  if (!gtxt) {
+    snprintf(err, len, "cannot read %s", geo);
+    return -1;
+  }
+  char **args = NULL;
+  int na = case_setnumber_args(c, CASE_TO_GMSH, &args, 0);
+  unsigned long long h = util_hash(0, gtxt, gl);
+  for (int i = 0; i < na; i++) h = util_hash(h, args[i], strlen(args[i]) + 1);
+  for (int i = 0; i < na; i++) free(args[i]);
+  free(args);
+  free(gtxt);
+  if (na < 0 || util_mkdirs(cache)) {
+    snprintf(err, len, "cannot prepare the mesh cache %s", cache);
+    return -1;
+  }
+  snprintf(msh, mlen, "%s/%s-%016llx.msh", cache, name, h);
+  struct stat st;
+  *hit = stat(msh, &st) == 0;
+  if (*hit) return 0;
+  char tmp[4400];
+  snprintf(tmp, sizeof tmp, "%s.tmp%ld", msh, (long)getpid());
+  fprintf(stderr, "wetad: meshing %s\n", what);
+  if (mesh_generate(c, geo, tmp, dim, NULL, 0, err, len)) return -1;
+  if (rename(tmp, msh)) {
+    snprintf(err, len, "cannot move %s into place", tmp);
+    return -1;
+  }
+  return 0;
+}
+
+int mesh_open(const char *msh, char *err, size_t len) {
+  int ierr = 0;
+  if (!gmsh_ready) {
+    char *argv[] = {"wetad", NULL};
+    gmshInitialize(1, argv, 0, &ierr);
+    if (ierr) {
+      snprintf(err, len, "cannot initialise the gmsh API");
+      return -1;
+    }
+    gmshOptionSetNumber("General.Terminal", 0, &ierr);
+    gmsh_ready = 1;
+  }
+  gmshClear(&ierr);
+  gmshOpen(msh, &ierr);
+  if (ierr) {
+    snprintf(err, len, "%s: gmsh cannot read the mesh", msh);
+    return -1;
+  }
+  return 0;
+}
+
+int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len) {
+  int ierr = 0;
+  memset(out, 0, sizeof *out);
+  if (mesh_open(msh, err, len)) return -1;
+  size_t *tags = NULL, nt = 0, nc = 0;
+  double *coord = NULL;
+  gmshModelMeshGetNodesForPhysicalGroup(dim, tag, &tags, &nt, &coord, &nc, &ierr);
+  if (ierr || nt == 0 || nc != 3 * nt) {
+    snprintf(err, len, "%s: no nodes in physical group (dim %d, tag %d)", msh, dim, tag);
+    gmshFree(tags);
+    gmshFree(coord);
+    return -1;
+  }
+  size_t *idx = malloc(nt * sizeof *idx);
+  out->tag = malloc(nt * sizeof *out->tag);
+  out->x = malloc(3 * nt * sizeof *out->x);
+  if (!idx || !out->tag || !out->x) {
+    snprintf(err, len, "out of memory");
+    free(idx);
+    mesh_nodes_free(out);
+    gmshFree(tags);
+    gmshFree(coord);
+    return -1;
+  }
+  for (size_t i = 0; i < nt; i++) idx[i] = i;
+  sort_x = coord;
+  qsort(idx, nt, sizeof *idx, cmp_idx);
+  for (size_t i = 0; i < nt; i++) {
+    out->tag[i] = tags[idx[i]];
+    memcpy(&out->x[3 * i], &coord[3 * idx[i]], 3 * sizeof(double));
+  }
+  out->n = nt;
+  free(idx);
+  gmshFree(tags);
+  gmshFree(coord);
+  return 0;
+}
+
+void mesh_nodes_free(mesh_nodes *m) {
+  free(m->tag);
+  free(m->x);
+  m->tag = NULL;
+  m->x = NULL;
+  m->n = 0;
+}
+
+int mesh_read_node_table(FILE *f, size_t maxtag, double *by_tag, unsigned char *seen) {
+  long count;
+  if (fscanf(f, "%ld", &count) != 1 || count <= 0) return -1;
+  for (long k = 0; k < count; k++) {
+    double t, v[3];
+    if (fscanf(f, "%lf %lf %lf %lf", &t, &v[0], &v[1], &v[2]) != 4) return -1;
+    if (!(t >= 0 && t <= (double)maxtag)) continue;
+    size_t tag = (size_t)t;
+    memcpy(&by_tag[3 * tag], v, sizeof v);
+    seen[tag] = 1;
+  }
+  return 0;
+}

@@ -1,0 +1,46 @@
+/* mesh.h -- gmsh meshes: generation from a geo/ script with the case's
+ * parameters (-setnumber), and node lists of physical groups (gmsh C API). */
+#ifndef WETAD_MESH_H
+#define WETAD_MESH_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "base/case.h"
+
+typedef struct {
+  size_t n;
+  size_t *tag;    /* gmsh node tags */
+  double *x;      /* 3 n coordinates [m] */
+} mesh_nodes;
+
+/* gmsh GEO -DIM -format msh22 -o MSH with every CASE_TO_GMSH key of the
+ * case (c may be NULL) and then the arguments extra[0..n_extra-1] (may be
+ * NULL).  Log in MSH.log. */
+int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *const *extra,
+                  int n_extra, char *err, size_t len);
+
+/* The mesh of geo/NAME.geo with the case's CASE_TO_GMSH keys, cached in
+ * CACHE/NAME-<hash>.msh keyed by the geo text and those arguments (written
+ * to a temporary file and renamed: runs in parallel may share the cache).
+ * The path in msh, *hit = 1 if it was there; `what` is shown while meshing.
+ * 0, or -1 with err. */
+int mesh_cached(const case_t *c, const char *name, int dim, const char *cache, const char *what,
+                char *msh, size_t mlen, int *hit, char *err, size_t len);
+
+/* Load msh into the gmsh API's model (initialising the API once); the
+ * gmsh C API then answers about it.  0, or -1 with the reason in err. */
+int mesh_open(const char *msh, char *err, size_t len);
+
+/* Nodes of physical group (dim, tag), sorted by increasing x[0] (the radius
+ * r in axisymmetric meshes). */
+int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len);
+void mesh_nodes_free(mesh_nodes *m);
+
+/* Read one getdp `Format NodeTable` block of a vector field from f: the
+ * count, then "tag v1 v2 v3" lines.  Values go to by_tag[3 * tag] for tags
+ * <= maxtag (others are skipped) and seen[tag] is set.  0, or -1 if the
+ * block is malformed. */
+int mesh_read_node_table(FILE *f, size_t maxtag, double *by_tag, unsigned char *seen);
+
+#endif
