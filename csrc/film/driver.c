@@ -1,0 +1,74 @@
+/* driver.c -- see driver.h. */
+#include "film/driver.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "base/util.h"
+
+typedef struct {
+  const film_hooks *h;
+  const film_drive_opts *o;
+  double last_dt;        /* dt of the last recorded step */
+  double last_ckpt;      /* wall clock of the last checkpoint */
+  film_action act;       /* what the last step asked for */
+} drive_ctx;
+
+static int on_step(void *vctx, int step, double t, double dt, int its, const double *x, int *stop) {
+  drive_ctx *d = vctx;
+  film_action act = FILM_GO;
+  /* step 0 of a stretch is recorded only as the run's very first state */
+  if (step > 0 || isnan(d->last_dt)) d->last_dt = dt;
+  int rc = d->h->step(d->h->ctx, step, t, dt, its, x, &act);
+  if (step > 0 || act != FILM_GO) d->act = act;
+  *stop = act != FILM_GO;
+  if (d->h->checkpoint && util_now() - d->last_ckpt > d->o->checkpoint_s) {
+    d->last_ckpt = util_now();
+    if (d->h->checkpoint(d->h->ctx)) rc = -1;
+  }
+  return rc;
+}
+
+/* one stretch on one grid: the integrator, restarted after failures */
+static int stretch(const film_phys *ph, filmts_opts *o, drive_ctx *d, film_mesh *fm, double *x,
+                   film_drive_result *res, char *ferr, size_t len) {
+  int frun = 0;
+  for (int tries = 0;;) {
+    frun = o->t_end > o->t0 ? filmts_run(fm, ph, o, x, &res->t, on_step, d, ferr, len) : 0;
+    if (!frun && o->fixed_steps > 0 && d->act == FILM_GO && res->t < o->t_end) {
+      o->fixed_steps = 0; /* through the hard part: adaptive again */
+      o->t0 = res->t;
+      o->dt0 = d->last_dt;
+      continue;
+    }
+    o->fixed_steps = 0;
+    if (!frun || tries++ == d->o->max_restarts || isnan(d->last_dt)) break;
+    fprintf(stderr, "%swetad: %s; restarting the time integrator at t = %.6g s with %d fixed steps\n",
+            d->o->tty ? "\n" : "", ferr, res->t, d->o->fixed_steps);
+    o->t0 = res->t;
+    o->dt0 = fmax(0.1 * d->last_dt, o->dt_min * 10);
+    o->fixed_steps = d->o->fixed_steps;
+    res->restarts++;
+  }
+  return frun;
+}
+
+int film_drive(const film_phys *ph, filmts_opts *o, const film_drive_opts *dopt, const film_hooks *h,
+               film_drive_result *res, char *err, size_t len) {
+  drive_ctx d = {.h = h, .o = dopt, .last_dt = dopt->last_dt, .last_ckpt = util_now()};
+  res->t = o->t0;
+  res->failed = 0;
+  while (1) {
+    film_mesh *fm = NULL;
+    double *x = NULL;
+    if (h->grid(h->ctx, res->t, &fm, &x, err, len)) return -1;
+    d.act = FILM_GO;
+    res->failed = stretch(ph, o, &d, fm, x, res, err, len) != 0;
+    if (res->failed || d.act != FILM_REGRID) break;
+    if (h->regrid(h->ctx, res->t, x, err, len)) return -1;
+    o->t0 = res->t;
+    o->dt0 = d.last_dt;
+    res->regrids++;
+  }
+  return 0;
+}

@@ -1,0 +1,79 @@
+/* recorder.h -- what a film run keeps: a time series (named columns, one
+ * row per accepted step), fields on fixed output nodes (one row of each per
+ * step), frames at full resolution (profiles for run.h5, snapshots for
+ * cross-checks: a time, a grid and k arrays on it), and the full state of
+ * the last step for --resume.  Written to run.h5 atomically (base/h5out.h);
+ * read back for --resume.
+ *
+ * run.h5 layout: /r (output nodes), /series/<column>, /<field> (steps x
+ * nodes), /profiles/NNNNN/{r, <array>...} with attribute t, /state/{r, x};
+ * the model adds its own attributes (provenance, status, ...) through the
+ * `attrs` hook of rec_write.  Model-independent: the 3-D film engine writes
+ * the same layout with its own columns and fields.
+ */
+#ifndef WETAD_RECORDER_H
+#define WETAD_RECORDER_H
+
+#include <hdf5.h>
+#include <stddef.h>
+
+#include "base/num.h"
+
+#define REC_MAXF 4 /* fields per step, arrays per frame */
+
+/* frames: t, n, then k arrays of n (the first is the grid) */
+typedef struct {
+  int k;                       /* arrays per frame, the grid included */
+  const char *names[REC_MAXF]; /* their dataset names (profiles) */
+  dvec v;
+  size_t count;
+} rec_frames;
+
+typedef struct {
+  size_t ncol;               /* series columns */
+  const char *const *cols;   /* their names */
+  dvec series;               /* ncol per accepted step */
+  size_t nout;               /* output nodes */
+  double *r_out;             /* their coordinates (owned) */
+  size_t nfield;             /* fields recorded on them */
+  const char *fields[REC_MAXF];
+  dvec field[REC_MAXF];      /* nout per step each */
+  rec_frames prof;           /* profiles (written to run.h5) */
+  rec_frames snap;           /* snapshots (kept in memory) */
+  size_t ng;                 /* full state of the last step: grid */
+  double *g;                 /* ng coordinates */
+  double *x;                 /* 2 ng unknowns */
+} recorder;
+
+/* cols and field names are borrowed (static strings); r_out is copied. */
+int rec_init(recorder *r, size_t ncol, const char *const *cols, size_t nout, const double *r_out,
+             size_t nfield, const char *const *fields);
+void rec_free(recorder *r);
+size_t rec_steps(const recorder *r);                       /* rows of the series */
+const double *rec_row(const recorder *r, size_t i);        /* row i (ncol values) */
+double rec_last(const recorder *r, size_t col);            /* last row's column (NAN if none) */
+/* the field row of step i */
+const double *rec_field(const recorder *r, size_t f, size_t i);
+/* append a step: the row (ncol) and one array of nout per field (a field
+ * whose pointer is NULL is not recorded this step) */
+int rec_push(recorder *r, const double *row, const double *const *fields);
+/* the full state of the last step (copied) */
+int rec_set_state(recorder *r, const double *g, size_t ng, const double *x);
+/* a frame: time t, grid g (n), then f->k - 1 arrays of n; 0 or -1 */
+int rec_frame(rec_frames *f, double t, const double *g, size_t n, const double *const *arrays);
+/* frame i: its time, size and arrays (the grid first); frames are walked in order */
+typedef struct {
+  double t;
+  size_t n;
+  const double *a[REC_MAXF];
+} rec_frame_view;
+void rec_frames_get(const rec_frames *f, size_t i, rec_frame_view *out);
+
+/* Write path atomically; attrs(file, ctx) adds the model's attributes
+ * (may be NULL).  0 or -1. */
+int rec_write(const recorder *r, const char *path, int (*attrs)(hid_t file, void *ctx), void *ctx);
+/* Read back the series, the fields and the last state of a run.h5 written
+ * by rec_write on the same output nodes (to r_tol); -1 with err. */
+int rec_read(recorder *r, const char *path, double r_tol, char *err, size_t len);
+
+#endif

@@ -1,0 +1,99 @@
+/* params.c -- a dewetting case read once into dewet_params (SI): the only
+ * place of the model that looks keys up in the case. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "analytic/analytic.h"
+#include "models/dewetting/dewet_int.h"
+
+static void read_grid(const case_t *c, dewet_params *pr) {
+  dewet_grid_opts *g = &pr->grid;
+  g->dr = case_num(c, "film", "dr");
+  g->dr_cl = case_num(c, "film", "dr_cl");
+  g->growth = case_num(c, "film", "grid_growth");
+  g->W = g->dr_cl < g->dr ? case_num(c, "film", "cl_window") : 0;
+  g->dr_watch = case_num(c, "film", "dr_watch") > 0 ? case_num(c, "film", "dr_watch") : g->dr_cl;
+  g->thin = case_num(c, "film", "thin_window");
+  g->jump = case_num(c, "film", "pinch_window");
+  g->hstar = case_num(c, "disjoining", "h_star");
+  if (case_get(c, "roughness", "A")->line > 0) { /* a rough (or flat reference) run */
+    g->rA = case_num(c, "roughness", "A");
+    g->rlam = case_num(c, "roughness", "lambda");
+    g->rs = case_num(c, "roughness", "r_start");
+    g->rper = case_int(c, "roughness", "periods");
+    g->dr_pat = case_num(c, "roughness", "dr");
+    pr->join = g->rA > 0 ? g->rlam : 0;
+  }
+}
+
+static void read_solver(const case_t *c, dewet_params *pr) {
+  pr->ph = (film_phys){.eta = case_num(c, "film", "eta"),
+                       .S = case_num(c, "disjoining", "S"),
+                       .hstar = case_num(c, "disjoining", "h_star"),
+                       .n = case_int(c, "disjoining", "n"),
+                       .m = case_int(c, "disjoining", "m"),
+                       .gap_mode = strcmp(case_str(c, "kinematics", "mode"), "linear") ? GAP_FHS : GAP_LINEAR,
+                       .b0 = case_num(c, "kinematics", "b0"),
+                       .b1 = case_num(c, "kinematics", "b1"),
+                       .t_c = case_num(c, "kinematics", "t_c"),
+                       .h0 = case_num(c, "kinematics", "h0"),
+                       .V = case_num(c, "kinematics", "V"),
+                       .P_ref = pr->Estar};
+  film_phys_init(&pr->ph);
+  pr->o = (filmts_opts){.t0 = 0,
+                        .t_end = case_num(c, "kinematics", "t_end"),
+                        .dt0 = case_num(c, "solver", "dt0"),
+                        .dt_min = case_num(c, "solver", "dt_min"),
+                        .dt_max = case_num(c, "solver", "dt_max"),
+                        .rtol = case_num(c, "solver", "rtol"),
+                        .atol_h = case_num(c, "solver", "atol_h"),
+                        .snes_rtol = case_num(c, "solver", "snes_rtol"),
+                        .snes_atol = case_num(c, "solver", "snes_atol"),
+                        .snes_stol = case_num(c, "solver", "snes_stol"),
+                        .max_steps = case_int(c, "solver", "max_steps"),
+                        .lag_jacobian = case_int(c, "solver", "lag_jacobian"),
+                        .newton_keep = case_num(c, "solver", "newton_keep"),
+                        .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
+  pr->schur = !strcmp(case_str(c, "solver", "linear"), "schur");
+}
+
+int dewet_params_read(const case_t *c, dewet_params *pr, char *err, size_t len) {
+  memset(pr, 0, sizeof *pr);
+  pr->R = case_num(c, "geometry", "R_L");
+  pr->Y = case_num(c, "material", "Y");
+  pr->nu = case_num(c, "material", "nu");
+  pr->Estar = hertz_estar(pr->Y, pr->nu);
+  pr->w_d = case_num(c, "defect", "w_d");
+  pr->dh = case_num(c, "defect", "dh");
+  pr->r_d = case_num(c, "defect", "r_d");
+  pr->r_def = pr->dh > 0 ? pr->r_d + pr->w_d : INFINITY;
+  pr->r0 = case_num(c, "output", "r0");
+  const char *stop = case_str(c, "output", "stop");
+  pr->stop_rcs = !strcmp(stop, "rcs");
+  pr->stop_td = !strcmp(stop, "td");
+  pr->r_stop = !strcmp(stop, "r_stop") ? case_num(c, "output", "r_stop") : 0;
+  pr->prof_dt = case_num(c, "output", "profile_dt");
+  pr->checkpoint_s = case_num(c, "output", "checkpoint_s");
+  pr->getdp_checks = case_int(c, "output", "getdp_checks");
+  pr->R_out = case_num(c, "film", "R_out");
+  pr->elastic = !strcmp(case_str(c, "film", "elastic"), "on");
+  pr->sub = !strcmp(case_str(c, "substrate", "model"), "elastic");
+  pr->Y_sub = case_num(c, "substrate", "Y_sub");
+  pr->nu_sub = case_num(c, "substrate", "nu_sub");
+  pr->H_sub = case_num(c, "substrate", "H_sub");
+  read_grid(c, pr);
+  if (!strcmp(stop, "pattern")) {
+    if (!(pr->grid.rlam > 0)) {
+      snprintf(err, len, "%s: [output] stop = pattern needs a [roughness] section", c->path);
+      return -1;
+    }
+    pr->r_stop = pr->grid.rs + 3 * pr->grid.rlam;
+  }
+  if (pr->sub && !pr->elastic) {
+    snprintf(err, len, "%s: [substrate] model = elastic needs [film] elastic = on", c->path);
+    return -1;
+  }
+  read_solver(c, pr);
+  return 0;
+}
