@@ -54,8 +54,8 @@
 #define EPS0 8.8541878128e-12
 
 /* mesh GEO, solve PRO in OUT/NAME; force on the body (tag 12) and energy */
-static void run(const char *name, const char *geo, const char *pro, int dim, const electro_param *gp,
-                size_t ngp, const electro_param *sp, size_t nsp, double epsr, double F[3], double *W) {
+static void run(const char *name, const char *geo, const char *pro, int dim, const tool_param *gp,
+                size_t ngp, const tool_param *sp, size_t nsp, double epsr, double F[3], double *W) {
   char dir[1024], msh[1100], g[1100], p[1100], err[4096];
   snprintf(dir, sizeof dir, "%s/%s", out_dir(), name);
   ck_assert(util_mkdirs(dir) == 0);
@@ -64,7 +64,7 @@ static void run(const char *name, const char *geo, const char *pro, int dim, con
   snprintf(msh, sizeof msh, "%s/mesh.msh", abs);
   snprintf(g, sizeof g, "%s/tests/getdp/%s", util_root(), geo);
   snprintf(p, sizeof p, "%s/tests/getdp/%s", util_root(), pro);
-  ck_assert_msg(electro_mesh(g, dim, msh, gp, ngp, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(mesh_generate_params(g, dim, msh, gp, ngp, err, sizeof err) == 0, "%s", err);
   ck_assert_msg(electro_solve(p, msh, abs, sp, nsp, NULL, 0, err, sizeof err) == 0, "%s", err);
   char tab[1200];
   snprintf(tab, sizeof tab, "%s/E_skin.txt", abs);
@@ -80,7 +80,7 @@ static void run(const char *name, const char *geo, const char *pro, int dim, con
 
 START_TEST(plate) {
   const double L = 1e-3, d = 100e-6, epsr = 3, V = 100;
-  electro_param sp[] = {{"epsr_d", epsr}, {"V_p", V}};
+  tool_param sp[] = {{"epsr_d", epsr}, {"V_p", V}};
   double F[3], W;
   run("electro_plate", "plate.geo", "plate.pro", 3, NULL, 0, sp, 2, epsr, F, &W);
   double Fx = -es_plate_force(EPS0 * epsr, L * L, V, d); /* the top plate is pulled down */
@@ -100,8 +100,8 @@ START_TEST(sphere) {
     char name[64];
     snprintf(name, sizeof name, "electro_sphere_%d", k);
     /* geometry in mm: gap mesh size 1/100 of the gap */
-    electro_param gp[] = {{"a", 1}, {"s", gaps[k]}, {"lc_gap", gaps[k] / 100}};
-    electro_param sp[] = {{"Flag_Axi", 1}, {"FE_Order", 2}, {"V_p", V}};
+    tool_param gp[] = {{"a", 1}, {"s", gaps[k]}, {"lc_gap", gaps[k] / 100}};
+    tool_param sp[] = {{"Flag_Axi", 1}, {"FE_Order", 2}, {"V_p", V}};
     double F[3], W;
     run(name, "sphere_axi.geo", "sphere_axi.pro", 2, gp, 3, sp, 3, 1.0, F, &W);
     double dctr = a * (1 + gaps[k]);
@@ -146,11 +146,11 @@ START_TEST(surface) {
   snprintf(g, sizeof g, "%s/tests/getdp/sphere_field_axi.geo", util_root());
   snprintf(p, sizeof p, "%s/tests/getdp/sphere_field_axi.pro", util_root());
   snprintf(probe, sizeof probe, "%s/probe.txt", abs);
-  ck_assert_msg(electro_mesh(g, 2, msh, NULL, 0, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(mesh_generate_params(g, 2, msh, NULL, 0, err, sizeof err) == 0, "%s", err);
   const double ss[2] = {0, 2e-3}; /* 2 sigma_s / a = 0 and 4 sigma_o */
   double K[2];
   for (int k = 0; k < 2; k++) {
-    electro_param sp[] = {{"Flag_Axi", 1}, {"FE_Order", 2}, {"Model_Ele", 1}, {"V_p", 1},
+    tool_param sp[] = {{"Flag_Axi", 1}, {"FE_Order", 2}, {"Model_Ele", 1}, {"V_p", 1},
                           {"sig_o", so}, {"sig_i", si}, {"sig_s", ss[k]}, {"rho1", r1}, {"rho2", r2}};
     char *extra[] = {"-pos", "Probe"};
     ck_assert_msg(electro_solve(p, msh, abs, sp, sizeof sp / sizeof sp[0], extra, 2, err, sizeof err) == 0,

@@ -25,6 +25,7 @@
 #include <stddef.h>
 
 #include "models/model.h"
+#include "tools/getdp.h"
 
 extern const case_keys electro_keys;
 int electro_validate(const case_t *c, char *err, size_t len);
@@ -54,38 +55,14 @@ typedef struct {
  * reason in err (a field table that does not match the mesh, no skin). */
 int electro_force(const electro_force_in *in, double F[3], size_t *n_skin, char *err, size_t len);
 
-/* Copy the msh 2.2 file IN to OUT with every node moved up by
- * dz * clamp((z - z_lo) / (z_hi - z_lo), 0, 1): above z_hi everything
- * translates rigidly, the layer between stretches.  For the energy route
- * to the force (F_z = dW/dz at fixed potentials) the topology, and so the
- * discretisation error away from the layer, stays the same.  0 or -1. */
-int electro_morph(const char *in, const char *out, double z_lo, double z_hi, double dz, char *err,
-                  size_t len);
 
-/* -setnumber pairs for gmsh and getdp */
-typedef struct {
-  const char *name;
-  double value;
-} electro_param;
 
-/* gmsh GEO -DIM -format msh22 -o MSH with the parameters; log in MSH.log. */
-int electro_mesh(const char *geo, int dim, const char *msh, const electro_param *p, size_t np,
-                 char *err, size_t len);
-/* getdp PRO -msh MSH -solve Electrostatics_V with the parameters (and the
+/* getdp_solve (tools/getdp.h) with resolution Electrostatics_V: getdp PRO -msh MSH -solve Electrostatics_V with the parameters (and the
  * ready-made arguments extra[0..n_extra-1], may be NULL), the results in
  * directory RESDIR (created; ElementTable E_skin.txt, energy.txt),
  * log in RESDIR/getdp.log. */
-int electro_solve(const char *pro, const char *msh, const char *resdir, const electro_param *p,
+int electro_solve(const char *pro, const char *msh, const char *resdir, const tool_param *p,
                   size_t np, char *const *extra, int n_extra, char *err, size_t len);
-/* the same for any resolution of any .pro: getdp PRO -msh MSH -solve
- * RESOLUTION -setstring ResDir RESDIR/ -name RESDIR/getdp, the parameters
- * (-setnumber) and extra[]; log in RESDIR/getdp.log. */
-int getdp_solve(const char *pro, const char *msh, const char *resolution, const char *resdir,
-                const electro_param *p, size_t np, char *const *extra, int n_extra, char *err, size_t len);
-/* The nonlinear (Newton) iterations of a field-dependent solve, from RESDIR/getdp.log:
- * *converged (getdp's IterativeLoop criterion met), the iteration count and
- * the last relative increment.  0, or -1 if the log has no IterativeLoop. */
-int electro_picard(const char *resdir, int *converged, int *its, double *inc, char *err, size_t len);
 /* The field energy getdp wrote to RESDIR/energy.txt [J] (axi: per radian). */
 int electro_energy(const char *resdir, double *W, char *err, size_t len);
 

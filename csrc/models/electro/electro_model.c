@@ -56,7 +56,7 @@ static int solve_force(const case_t *c, const char *msh, const char *dir, int mo
       na = -1;
     }
   }
-  electro_param ep[] = {{"Model_Ele", model},
+  tool_param ep[] = {{"Model_Ele", model},
                         {"phi", phi},
                         {"Tol_NL", case_num(c, "conduction", "tol")},
                         {"Relax_NL", case_num(c, "conduction", "relax")}};
@@ -105,7 +105,7 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
   int nl_its = 0, nl_conv = 0;
   double nl_res = NAN;
   if (model == 2) {
-    if (electro_picard(dir, &nl_conv, &nl_its, &nl_res, err, len)) goto done;
+    if (getdp_iterations(dir, &nl_conv, &nl_its, &nl_res, err, len)) goto done;
     if (!nl_conv) {
       snprintf(err, len, "%s: the Newton iterations of Eq. 5.5 did not converge to [conduction] "
                "tol = %g in %d iterations (last relative increment %.3g, see %s/getdp.log); "
@@ -125,7 +125,7 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
       size_t ns;
       util_path(mm, sizeof mm, "%s/morph%c.msh", p->dir, s ? 'm' : 'p');
       util_path(dd_dir, sizeof dd_dir, "%s/solve_morph%c", p->dir, s ? 'm' : 'p');
-      if (util_mkdirs(p->dir) || electro_morph(msh, mm, z_lo, z_hi, s ? -dd : dd, err, len) ||
+      if (util_mkdirs(p->dir) || mesh_morph_z(msh, mm, z_lo, z_hi, s ? -dd : dd, err, len) ||
           solve_force(c, mm, dd_dir, 0, phi, &Fs, &Wpm[s], &ns, NULL, NULL, 0, err, len))
         goto done;
       unlink(mm);

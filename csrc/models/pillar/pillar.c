@@ -36,7 +36,7 @@
 
 #include <gmshc.h>
 
-#include "models/electro/electro.h"
+#include "tools/getdp.h"
 #include "base/h5out.h"
 #include "tools/mesh.h"
 #include "models/pillar/pillar.h"
@@ -181,7 +181,7 @@ static int pillar_getdp(const case_t *c, const char *msh, const char *dir, doubl
    * ~250, and the insertions then dominate (9 s instead of 0.6 s at 15k DOFs) */
   args[na] = strdup("-petsc_prealloc"), args[na + 1] = strdup("400");
   na += 2;
-  electro_param gp[] = {{"Delta", Delta},
+  tool_param gp[] = {{"Delta", Delta},
                         {"Flag_Contact", contact},
                         {"Gap", case_num(c, "cell", "h_p")},
                         {"N_Steps", steps},
