@@ -21,10 +21,7 @@
 #include "tools/proc.h"
 
 int model_hertz_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
-  if (resume) {
-    snprintf(err, len, "%s: model %s has no --resume (its runs are short)", c->path, c->model->name);
-    return -1;
-  }
+  if (model_no_resume(c, resume, err, len)) return -1;
   double t0 = util_now();
   if (elastic_mesh(c, p, err, len)) return -1;
   double t_mesh = util_now() - t0;

@@ -228,10 +228,7 @@ typedef struct {
 #define STEP_COLS 14
 
 int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
-  if (resume) {
-    snprintf(err, len, "%s: model %s has no --resume (its runs are short)", c->path, c->model->name);
-    return -1;
-  }
+  if (model_no_resume(c, resume, err, len)) return -1;
   double t0 = util_now();
   char msh[4300], dir[4300], path[4400];
   int hit, rc = -1;
