@@ -180,7 +180,8 @@ PETSC_TESTS := test_film test_dewet
 BG_TESTS := test_electro test_pillar
 test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
-	@fail=0; \
+	@echo "== layers (scripts/check_layers.py: includes only downwards, folder notes, sizes)"
+	@fail=0; $(PY) scripts/check_layers.py || fail=1; \
 	for t in $(BG_TESTS); do \
 	  (WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=1 \
 	    $(BUILD)/tests/$$t > $(BUILD)/test-out/$$t.out 2>&1; echo $$? > $(BUILD)/test-out/$$t.rc) & \

@@ -28,6 +28,7 @@
 #include <string.h>
 
 #include "analytic/analytic.h"
+#include "app/registry.h"
 #include "base/case.h"
 #include "solid/elastic.h"
 #include "tools/mesh.h"
@@ -279,6 +280,7 @@ START_TEST(substrate) {
 END_TEST
 
 int main(void) {
+  if (wetad_registry_init()) return EXIT_FAILURE; /* the case schema */
   Suite *s = suite_create("elastic");
   TCase *tp = tcase_create("patch");
   tcase_set_timeout(tp, 120);

@@ -47,7 +47,7 @@
 #include "run_case.h"
 #include "solid/elastic.h"
 #include "models/electro/electro.h"
-#include "models/model.h"
+#include "models/electro/electro.h"
 #include "base/util.h"
 #include "tools/proc.h"
 

@@ -38,7 +38,7 @@
 #include "check_main.h"
 #include "run_case.h"
 #include "solid/elastic.h"
-#include "models/model.h"
+#include "models/pillar/pillar.h"
 #include "tools/proc.h"
 
 static json_t *run_case(const char *name) { return run_case_with(name, model_pillar_run); }

@@ -306,6 +306,103 @@ static PetscErrorCode poststep(TS ts) {
 
 static int petsc_ready;
 
+/* the Newton matrices: with the Schur complement (fm->K) n x n blocks and
+ * J itself only as a shell for J x, else the dense 2n x 2n J */
+static PetscErrorCode matrices_setup(ts_ctx *cp, Mat *Jp) {
+  ts_ctx *c = cp;
+  const film_mesh *fm = c->fm;
+  size_t n = fm->n, N = 2 * n;
+  if (fm->K) { /* Schur complement: n x n blocks, J itself only as a shell for J x */
+    c->B = c->J, c->S = c->J + n * n;
+    for (size_t i = 0; i < 2 * n * n; i++) c->J[i] = 0;
+    PetscInt ni = (PetscInt)n;
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c->B, &c->Bm));
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c->S, &c->Sm));
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c->Km));
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c->Gzm));
+    PetscCall(dense_fill(c->Km, fm->K, n));
+    PetscCall(dense_fill(c->Gzm, fm->Gz, n));
+    MatFactorInfo info;
+    PetscCall(MatFactorInfoInitialize(&info));
+    PetscCall(MatGetFactor(c->Sm, MATSOLVERPETSC, MAT_FACTOR_LU, &c->Sf));
+    PetscCall(MatLUFactorSymbolic(c->Sf, c->Sm, NULL, NULL, &info));
+    PetscCall(VecCreateSeq(PETSC_COMM_SELF, ni, &c->w1));
+    PetscCall(VecDuplicate(c->w1, &c->w2));
+    PetscCall(VecDuplicate(c->w1, &c->dpiv));
+    Vec *views[] = {&c->in1, &c->in2, &c->out1, &c->out2};
+    for (size_t i = 0; i < 4; i++) PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, ni, NULL, views[i]));
+    PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, c, Jp));
+    PetscCall(MatShellSetOperation(*Jp, MATOP_MULT, (void (*)(void))mat_schur_mult));
+  } else
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, NULL, Jp));
+  return 0;
+}
+
+/* TS (BDF2 or backward Euler, local error on h only), SNES (Newton with a
+ * backtracking line search, the damping pre-check, the initial guess) and
+ * the linear solve (the Schur PCSHELL or dense LU) */
+static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp) {
+  const film_mesh *fm = c->fm;
+  const film_phys *ph = c->ph;
+  const filmts_opts *o = c->o;
+  size_t n = fm->n, N = 2 * n;
+  PetscCall(TSCreate(PETSC_COMM_SELF, tsp));
+  TS ts = *tsp;
+  c->ts = ts;
+  PetscCall(TSSetType(ts, o->scheme == FILMTS_BEULER ? TSBEULER : TSBDF));
+  if (o->scheme == FILMTS_BDF2) PetscCall(TSBDFSetOrder(ts, 2));
+  PetscCall(TSSetIFunction(ts, NULL, ifunction, c));
+  PetscCall(TSSetIJacobian(ts, J, J, ijacobian, c));
+  PetscCall(TSSetTime(ts, o->t0));
+  PetscCall(TSSetTimeStep(ts, o->dt0));
+  PetscCall(TSSetMaxTime(ts, o->t_end));
+  PetscCall(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));
+  if (o->max_steps > 0) PetscCall(TSSetMaxSteps(ts, o->max_steps));
+  if (o->fixed_steps > 0) PetscCall(TSSetMaxSteps(ts, o->max_steps > 0 && o->max_steps < o->fixed_steps ? o->max_steps : o->fixed_steps));
+  PetscCall(TSSetMaxSNESFailures(ts, -1)); /* dt_min ends a hopeless retry loop (ifunction) */
+  PetscCall(TSSetMaxStepRejections(ts, -1));
+  /* local error control on h only; p is algebraic and follows */
+  PetscCall(VecDuplicate(X, atolp));
+  PetscScalar *at;
+  PetscCall(VecGetArray(*atolp, &at));
+  for (size_t i = 0; i < n; i++) at[i] = o->atol_h / ph->hstar;
+  for (size_t i = n; i < N; i++) at[i] = 1e30;
+  PetscCall(VecRestoreArray(*atolp, &at));
+  PetscCall(TSSetTolerances(ts, 0.0, *atolp, o->rtol, NULL));
+  TSAdapt adapt;
+  PetscCall(TSGetAdapt(ts, &adapt));
+  PetscCall(TSAdaptSetType(adapt, o->fixed_steps > 0 ? TSADAPTNONE : TSADAPTBASIC));
+  PetscCall(TSAdaptSetStepLimits(adapt, o->dt_min, o->dt_max));
+  SNES snes;
+  PetscCall(TSGetSNES(ts, &snes));
+  PetscCall(SNESSetType(snes, SNESNEWTONLS));
+  PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
+  if (o->lag_jacobian > 1) PetscCall(SNESSetLagJacobian(snes, o->lag_jacobian));
+  SNESLineSearch ls;
+  PetscCall(SNESGetLineSearch(snes, &ls));
+  PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  PetscCall(SNESLineSearchSetPreCheck(ls, precheck, c));
+  PetscCall(SNESSetComputeInitialGuess(snes, initial_guess, c));
+  KSP ksp;
+  PetscCall(SNESGetKSP(snes, &ksp));
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PC pc;
+  PetscCall(KSPGetPC(ksp, &pc));
+  if (fm->K) {
+    PetscCall(PCSetType(pc, PCSHELL));
+    PetscCall(PCShellSetContext(pc, c));
+    PetscCall(PCShellSetApply(pc, pc_schur));
+    PetscCall(PCShellSetName(pc, "film Schur complement (n x n dense LU)"));
+  } else
+    PetscCall(PCSetType(pc, PCLU));
+  poststep_ctx = c;
+  PetscCall(TSSetPostStep(ts, poststep));
+  PetscCall(TSSetFromOptions(ts));
+  PetscCall(TSSetSolution(ts, X));
+  PetscCall(TSSetUp(ts));
+  return 0;
+}
+
 /* OpenBLAS, when it is the BLAS behind PETSc: its threads cost more than they
  * save on these dense systems of a few hundred unknowns (measured: a
  * 166-node film ran 5x faster on one thread). */
@@ -431,82 +528,8 @@ int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, d
   CHK(VecGetArray(X, &xa));
   memcpy(xa, x, N * sizeof *x);
   CHK(VecRestoreArray(X, &xa));
-  if (fm->K) { /* Schur complement: n x n blocks, J itself only as a shell for J x */
-    c.B = c.J, c.S = c.J + n * n;
-    for (size_t i = 0; i < 2 * n * n; i++) c.J[i] = 0;
-    PetscInt ni = (PetscInt)n;
-    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c.B, &c.Bm));
-    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c.S, &c.Sm));
-    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c.Km));
-    CHK(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c.Gzm));
-    CHK(dense_fill(c.Km, fm->K, n));
-    CHK(dense_fill(c.Gzm, fm->Gz, n));
-    MatFactorInfo info;
-    CHK(MatFactorInfoInitialize(&info));
-    CHK(MatGetFactor(c.Sm, MATSOLVERPETSC, MAT_FACTOR_LU, &c.Sf));
-    CHK(MatLUFactorSymbolic(c.Sf, c.Sm, NULL, NULL, &info));
-    CHK(VecCreateSeq(PETSC_COMM_SELF, ni, &c.w1));
-    CHK(VecDuplicate(c.w1, &c.w2));
-    CHK(VecDuplicate(c.w1, &c.dpiv));
-    Vec *views[] = {&c.in1, &c.in2, &c.out1, &c.out2};
-    for (size_t i = 0; i < 4; i++) CHK(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, ni, NULL, views[i]));
-    CHK(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, &c, &J));
-    CHK(MatShellSetOperation(J, MATOP_MULT, (void (*)(void))mat_schur_mult));
-  } else
-    CHK(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, NULL, &J));
-  CHK(TSCreate(PETSC_COMM_SELF, &ts));
-  c.ts = ts;
-  CHK(TSSetType(ts, o->scheme == FILMTS_BEULER ? TSBEULER : TSBDF));
-  if (o->scheme == FILMTS_BDF2) CHK(TSBDFSetOrder(ts, 2));
-  CHK(TSSetIFunction(ts, NULL, ifunction, &c));
-  CHK(TSSetIJacobian(ts, J, J, ijacobian, &c));
-  CHK(TSSetTime(ts, o->t0));
-  CHK(TSSetTimeStep(ts, o->dt0));
-  CHK(TSSetMaxTime(ts, o->t_end));
-  CHK(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));
-  if (o->max_steps > 0) CHK(TSSetMaxSteps(ts, o->max_steps));
-  if (o->fixed_steps > 0) CHK(TSSetMaxSteps(ts, o->max_steps > 0 && o->max_steps < o->fixed_steps ? o->max_steps : o->fixed_steps));
-  CHK(TSSetMaxSNESFailures(ts, -1)); /* dt_min ends a hopeless retry loop (ifunction) */
-  CHK(TSSetMaxStepRejections(ts, -1));
-  /* local error control on h only; p is algebraic and follows */
-  CHK(VecDuplicate(X, &atol));
-  PetscScalar *at;
-  CHK(VecGetArray(atol, &at));
-  for (size_t i = 0; i < n; i++) at[i] = o->atol_h / ph->hstar;
-  for (size_t i = n; i < N; i++) at[i] = 1e30;
-  CHK(VecRestoreArray(atol, &at));
-  CHK(TSSetTolerances(ts, 0.0, atol, o->rtol, NULL));
-  TSAdapt adapt;
-  CHK(TSGetAdapt(ts, &adapt));
-  CHK(TSAdaptSetType(adapt, o->fixed_steps > 0 ? TSADAPTNONE : TSADAPTBASIC));
-  CHK(TSAdaptSetStepLimits(adapt, o->dt_min, o->dt_max));
-  SNES snes;
-  CHK(TSGetSNES(ts, &snes));
-  CHK(SNESSetType(snes, SNESNEWTONLS));
-  CHK(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
-  if (o->lag_jacobian > 1) CHK(SNESSetLagJacobian(snes, o->lag_jacobian));
-  SNESLineSearch ls;
-  CHK(SNESGetLineSearch(snes, &ls));
-  CHK(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
-  CHK(SNESLineSearchSetPreCheck(ls, precheck, &c));
-  CHK(SNESSetComputeInitialGuess(snes, initial_guess, &c));
-  KSP ksp;
-  CHK(SNESGetKSP(snes, &ksp));
-  CHK(KSPSetType(ksp, KSPPREONLY));
-  PC pc;
-  CHK(KSPGetPC(ksp, &pc));
-  if (fm->K) {
-    CHK(PCSetType(pc, PCSHELL));
-    CHK(PCShellSetContext(pc, &c));
-    CHK(PCShellSetApply(pc, pc_schur));
-    CHK(PCShellSetName(pc, "film Schur complement (n x n dense LU)"));
-  } else
-    CHK(PCSetType(pc, PCLU));
-  poststep_ctx = &c;
-  CHK(TSSetPostStep(ts, poststep));
-  CHK(TSSetFromOptions(ts));
-  CHK(TSSetSolution(ts, X));
-  CHK(TSSetUp(ts));
+  CHK(matrices_setup(&c, &J));
+  CHK(solver_setup(&c, J, X, &ts, &atol));
   CHK(call_back(ts, &c, 0));
   PetscErrorCode perr = c.stop ? 0 : TSSolve(ts, X);
   TSConvergedReason reason;

@@ -227,39 +227,19 @@ typedef struct {
 } step_row;
 #define STEP_COLS 14
 
-int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
-  if (model_no_resume(c, resume, err, len)) return -1;
-  double t0 = util_now();
-  char msh[4300], dir[4300], path[4400];
-  int hit, rc = -1;
-  skin_mesh m = {0};
-  FILE *fs = NULL, *fu = NULL;
-  step_row *rows = NULL;
-  size_t nrows = 0, *tri = NULL, ntri = 0;
-  double *u = NULL, *w = NULL;
-  unsigned char *seen = NULL;
-  line_nodes Ld = {0}, La = {0};
-  json_t *js = NULL;
-  char *txt = NULL;
-  if (mesh_cached(c, "pillar_cell", 3, p->cache, "the pillar cell", msh, sizeof msh, &hit, err, len)) return -1;
-  double t_mesh = util_now() - t0;
-  const double d_p = case_num(c, "cell", "d_p"), r_p = case_num(c, "cell", "r_p");
-  const double h_p = case_num(c, "cell", "h_p");
-  const int contact = !strcmp(case_str(c, "load", "model"), "contact");
-  const int steps = contact ? case_int(c, "load", "steps") : 1;
-
-  /* 2. getdp (contact with [load] delta_over_delta1: a free solve first gives
-   * delta1, the indentation of first contact at beta) */
-  t0 = util_now();
-  util_path(dir, sizeof dir, "%s/solve", p->dir);
+/* the load protocol (contact with [load] delta_over_delta1: a free solve
+ * first gives delta1, the indentation of first contact at beta) */
+static int load_plan(const case_t *c, const char *msh, const run_paths *p, int contact, int steps, double d_p,
+                     double h_p, double *Delta_, double *delta1_, double *load_start_, double *growth_, char *err,
+                     size_t len) {
   double Delta = contact ? case_num(c, "load", "delta") : 1e-6, delta1 = NAN, load_start = 0, growth = 1;
   if (contact && case_num(c, "load", "delta_over_delta1") > 0) {
     char fdir[4400], up[4500];
     util_path(fdir, sizeof fdir, "%s/solve_free", p->dir);
-    if (pillar_getdp(c, msh, fdir, 1e-6, 0, 1, 0, 1, err, len)) goto done;
+    if (pillar_getdp(c, msh, fdir, 1e-6, 0, 1, 0, 1, err, len)) return -1;
     util_path(up, sizeof up, "%s/u_out.txt", fdir);
     double prot;
-    if (beta_protrusion(msh, up, d_p, &prot, err, len)) goto done;
+    if (beta_protrusion(msh, up, d_p, &prot, err, len)) return -1;
     delta1 = h_p * 1e-6 / prot;
     double ratio = case_num(c, "load", "delta_over_delta1");
     Delta = ratio * delta1;
@@ -278,19 +258,25 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
       }
     }
   }
-  if (pillar_getdp(c, msh, dir, Delta, contact, steps, load_start, growth, err, len)) goto done;
-  double t_solve = util_now() - t0;
+  *Delta_ = Delta, *delta1_ = delta1, *load_start_ = load_start, *growth_ = growth;
+  return 0;
+}
 
-  /* status and steps */
+/* getdp's status and the converged load steps */
+static int read_steps(const char *dir, int steps, double Delta, step_row **rows_, size_t *nrows_, int *converged_,
+                      double *load_reached_, char *err, size_t len) {
+  char path[4400];
   int converged = 0;
   double load_reached = 0;
+  size_t nrows = 0;
+  step_row *rows = NULL;
   util_path(path, sizeof path, "%s/status.txt", dir);
   FILE *f = fopen(path, "r");
   int ok = f && fscanf(f, "converged %d load %lf", &converged, &load_reached) == 2;
   if (f) fclose(f);
   if (!ok) {
     snprintf(err, len, "%s: no status from getdp (see %s/getdp.log)", path, dir);
-    goto done;
+    { free(rows); return -1; }
   }
   util_path(path, sizeof path, "%s/steps.txt", dir);
   f = fopen(path, "r");
@@ -298,7 +284,7 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
   if (!f || !rows) {
     if (f) fclose(f);
     snprintf(err, len, "cannot read %s", path);
-    goto done;
+    { free(rows); return -1; }
   }
   {
     double st, ld, it, inc;
@@ -311,10 +297,25 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
   }
   if (nrows == 0) {
     snprintf(err, len, "getdp converged no load step (see %s/getdp.log)", dir);
-    goto done;
+    { free(rows); return -1; }
   }
 
-  /* 3. per step */
+  *rows_ = rows, *nrows_ = nrows, *converged_ = converged, *load_reached_ = load_reached;
+  return 0;
+}
+
+/* per step: the punch force (skin reaction), the surface and its overlap
+ * with the base plane (protrusions, contact-line extents, contact area) */
+static int post_steps(const char *msh, const char *dir, double d_p, double r_p, double h_p, int contact,
+                      step_row *rows, size_t nrows, size_t *nskin_, char *err, size_t len) {
+  char path[4400];
+  int rc = -1;
+  skin_mesh m = {0};
+  FILE *fs = NULL, *fu = NULL;
+  size_t *tri = NULL, ntri = 0;
+  double *u = NULL, *w = NULL;
+  unsigned char *seen = NULL;
+  line_nodes Ld = {0}, La = {0};
   int foot = FOOT;
   if (skin_mesh_open(&m, msh, &foot, 1, 0, err, len)) goto done;
   if (group_triangles(FREE, &tri, &ntri) || ntri == 0) {
@@ -337,6 +338,7 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
   const double tdiag[3] = {-M_SQRT1_2, -M_SQRT1_2, 0}, taxis[3] = {0, -1, 0};
   const double sdiag_max = M_SQRT2 * d_p / 2 - r_p, saxis_max = d_p / 2;
   size_t ia = 0, ib = 0, nskin = 0;
+  *nskin_ = 0;
   for (size_t k = 0; k < nrows; k++) {
     step_row *r = &rows[k];
     double R[3];
@@ -381,8 +383,23 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
   }
   if (contact) printf("\n");
 
+  *nskin_ = nskin;
+  rc = 0;
+done:
+  if (fs) fclose(fs);
+  if (fu) fclose(fu);
+  skin_mesh_free(&m);
+  free(u), free(w), free(seen), free(tri);
+  free(Ld.node), free(Ld.s), free(La.node), free(La.s);
+  return rc;
+}
+
+/* F1 (first contact at beta) and F2 (at alpha); the free model, linear,
+ * scaled to p_av */
+static void pillar_forces(step_row *rows, size_t nrows, int contact, double h_p, double p_target, double *scale_,
+                          double *F1_, double *F2_) {
   /* the free model is linear: scale to p_av */
-  double scale = 1, p_target = case_num(c, "load", "p_av");
+  double scale = 1;
   if (!contact) {
     scale = p_target / rows[0].p_av;
     step_row *r = &rows[0];
@@ -402,6 +419,30 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
       break;
     }
 
+  *scale_ = scale, *F1_ = F1, *F2_ = F2;
+}
+
+typedef struct {
+  const char *msh, *dir;
+  double d_p, r_p, h_p, t_mesh, t_solve, delta1, load_start, growth, scale, F1, F2, load_reached;
+  int hit, contact, converged;
+  size_t nskin;
+} pillar_out;
+
+/* pillar.h5, summary.json and the line on stdout */
+static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *o, const step_row *rows,
+                         size_t nrows, char *err, size_t len) {
+  char path[4400];
+  int rc = -1, contact = o->contact;
+  const char *msh = o->msh, *dir = o->dir;
+  double d_p = o->d_p, r_p = o->r_p, h_p = o->h_p, F1 = o->F1, F2 = o->F2, scale = o->scale;
+  double t_solve = o->t_solve, t_mesh = o->t_mesh, delta1 = o->delta1, load_start = o->load_start;
+  double growth = o->growth, load_reached = o->load_reached;
+  int converged = o->converged, hit = o->hit;
+  size_t nskin = o->nskin;
+  json_t *js = NULL;
+  char *txt = NULL;
+  FILE *f;
   /* out */
   util_path(path, sizeof path, "%s/pillar.h5", p->dir);
   h5out h;
@@ -424,7 +465,7 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
     snprintf(err, len, "cannot write %s", path);
     goto done;
   }
-  step_row *last = &rows[nrows - 1];
+  const step_row *last = &rows[nrows - 1];
   js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:f, s:b, s:f, s:i, s:f, s:f, s:f, s:f, s:f, s:f, s:s}", "case",
                  c->name, "model", contact ? "contact" : "free", "d_p_m", d_p, "r_p_m", r_p, "h_p_m", h_p, "H_m",
                  case_num(c, "cell", "H"), "converged", converged, "load_reached", load_reached, "steps",
@@ -455,7 +496,7 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
                            "contact_area_m2", "newton_iterations", "newton_last_increment"};
     for (int col = 0; col < STEP_COLS; col++) {
       json_t *arr = json_array();
-      for (size_t k = 0; k < nrows; k++) json_array_append_new(arr, json_real(((double *)&rows[k])[col]));
+      for (size_t k = 0; k < nrows; k++) json_array_append_new(arr, json_real(((const double *)&rows[k])[col]));
       json_object_set_new(tab, names[col], arr);
     }
     json_object_set_new(js, "steps_table", tab);
@@ -491,12 +532,37 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
   }
   rc = 0;
 done:
-  if (fs) fclose(fs);
-  if (fu) fclose(fu);
-  skin_mesh_free(&m);
-  free(rows), free(u), free(w), free(seen), free(tri);
-  free(Ld.node), free(Ld.s), free(La.node), free(La.s);
   free(txt);
   json_decref(js);
+  return rc;
+}
+
+int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
+  if (model_no_resume(c, resume, err, len)) return -1;
+  double t0 = util_now();
+  char msh[4300], dir[4300];
+  pillar_out o = {.msh = msh, .dir = dir};
+  step_row *rows = NULL;
+  size_t nrows = 0;
+  if (mesh_cached(c, "pillar_cell", 3, p->cache, "the pillar cell", msh, sizeof msh, &o.hit, err, len)) return -1;
+  o.t_mesh = util_now() - t0;
+  o.d_p = case_num(c, "cell", "d_p"), o.r_p = case_num(c, "cell", "r_p"), o.h_p = case_num(c, "cell", "h_p");
+  o.contact = !strcmp(case_str(c, "load", "model"), "contact");
+  const int steps = o.contact ? case_int(c, "load", "steps") : 1;
+  t0 = util_now();
+  util_path(dir, sizeof dir, "%s/solve", p->dir);
+  double Delta;
+  int rc = -1;
+  if (load_plan(c, msh, p, o.contact, steps, o.d_p, o.h_p, &Delta, &o.delta1, &o.load_start, &o.growth, err, len) ||
+      pillar_getdp(c, msh, dir, Delta, o.contact, steps, o.load_start, o.growth, err, len))
+    goto done;
+  o.t_solve = util_now() - t0;
+  if (read_steps(dir, steps, Delta, &rows, &nrows, &o.converged, &o.load_reached, err, len) ||
+      post_steps(msh, dir, o.d_p, o.r_p, o.h_p, o.contact, rows, nrows, &o.nskin, err, len))
+    goto done;
+  pillar_forces(rows, nrows, o.contact, o.h_p, case_num(c, "load", "p_av"), &o.scale, &o.F1, &o.F2);
+  rc = write_outputs(c, p, &o, rows, nrows, err, len);
+done:
+  free(rows);
   return rc;
 }
