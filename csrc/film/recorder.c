@@ -44,8 +44,7 @@ const double *rec_field(const recorder *r, size_t f, size_t i) { return r->field
 
 int rec_push(recorder *r, const double *row, const double *const *fields) {
   int rc = dvec_push(&r->series, row, r->ncol);
-  for (size_t f = 0; f < r->nfield && !rc; f++)
-    if (fields[f]) rc = dvec_push(&r->field[f], fields[f], r->nout);
+  for (size_t f = 0; f < r->nfield && !rc; f++) rc = dvec_push(&r->field[f], fields[f], r->nout);
   return rc;
 }
 
@@ -118,8 +117,7 @@ int rec_write(const recorder *r, const char *path, int (*attrs)(hid_t file, void
   free(col);
   if (g >= 0) H5Gclose(g);
   size_t d2[2] = {ns, r->nout};
-  for (size_t f = 0; f < r->nfield; f++) /* a field recorded at every step */
-    if (r->field[f].n == ns * r->nout) rc |= h5out_dataset(h.file, r->fields[f], 2, d2, r->field[f].v);
+  for (size_t f = 0; f < r->nfield; f++) rc |= h5out_dataset(h.file, r->fields[f], 2, d2, r->field[f].v);
   rc |= write_profiles(r, h.file);
   if (r->x && r->g) { /* full-resolution state of the last step, for --resume */
     hid_t st = H5Gcreate2(h.file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -143,7 +141,8 @@ static int read_series(recorder *r, hid_t f, const char *path, double r_tol, cha
   int rc = -1, rank;
   size_t dims[2], ns = 0;
   double *ro = NULL, *fv[REC_MAXF] = {0}, **col = calloc(r->ncol, sizeof *col);
-  if (!col || h5in_dataset(f, "r", &rank, dims, &ro) || dims[0] != r->nout) {
+  double *row = malloc(r->ncol * sizeof *row);
+  if (!col || !row || h5in_dataset(f, "r", &rank, dims, &ro) || dims[0] != r->nout) {
     snprintf(err, len, "--resume: %s was computed on another film mesh", path);
     goto done;
   }
@@ -168,17 +167,16 @@ static int read_series(recorder *r, hid_t f, const char *path, double r_tol, cha
     snprintf(err, len, "--resume: %s holds no step", path);
     goto done;
   }
-  for (size_t k = 0; k < r->nfield; k++) /* fields recorded at every step (absent: not resumed) */
-    if (H5Lexists(f, r->fields[k], H5P_DEFAULT) > 0 &&
-        (h5in_dataset(f, r->fields[k], &rank, dims, &fv[k]) || dims[0] != ns || dims[1] != r->nout)) {
-      snprintf(err, len, "--resume: %s has no fields", path);
+  for (size_t k = 0; k < r->nfield; k++) /* every field is recorded at every step */
+    if (H5Lexists(f, r->fields[k], H5P_DEFAULT) <= 0 ||
+        h5in_dataset(f, r->fields[k], &rank, dims, &fv[k]) || dims[0] != ns || dims[1] != r->nout) {
+      snprintf(err, len, "--resume: %s has no field %s of %zu steps", path, r->fields[k], ns);
       goto done;
     }
   for (size_t i = 0; i < ns; i++) {
-    double row[64];
     const double *rows[REC_MAXF];
-    for (size_t k = 0; k < r->ncol && k < 64; k++) row[k] = col[k][i];
-    for (size_t k = 0; k < r->nfield; k++) rows[k] = fv[k] ? fv[k] + i * r->nout : NULL;
+    for (size_t k = 0; k < r->ncol; k++) row[k] = col[k][i];
+    for (size_t k = 0; k < r->nfield; k++) rows[k] = fv[k] + i * r->nout;
     if (rec_push(r, row, rows)) {
       snprintf(err, len, "out of memory");
       goto done;
@@ -187,6 +185,7 @@ static int read_series(recorder *r, hid_t f, const char *path, double r_tol, cha
   rc = 0;
 done:
   free(ro);
+  free(row);
   for (size_t k = 0; k < REC_MAXF; k++) free(fv[k]);
   for (size_t k = 0; col && k < r->ncol; k++) free(col[k]);
   free(col);
@@ -198,11 +197,6 @@ int rec_read(recorder *r, const char *path, double r_tol, char *err, size_t len)
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) {
     snprintf(err, len, "--resume: cannot open %s", path);
-    return -1;
-  }
-  if (!(r->ncol <= 64) || (r->nfield && H5Lexists(f, r->fields[0], H5P_DEFAULT) <= 0)) {
-    snprintf(err, len, "--resume: %s has no fields", path);
-    H5Fclose(f);
     return -1;
   }
   int rc = read_series(r, f, path, r_tol, err, len);

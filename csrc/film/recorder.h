@@ -54,8 +54,8 @@ const double *rec_row(const recorder *r, size_t i);        /* row i (ncol values
 double rec_last(const recorder *r, size_t col);            /* last row's column (NAN if none) */
 /* the field row of step i */
 const double *rec_field(const recorder *r, size_t f, size_t i);
-/* append a step: the row (ncol) and one array of nout per field (a field
- * whose pointer is NULL is not recorded this step) */
+/* append a step: the row (ncol) and one array of nout per field (every
+ * field is recorded at every step) */
 int rec_push(recorder *r, const double *row, const double *const *fields);
 /* the full state of the last step (copied) */
 int rec_set_state(recorder *r, const double *g, size_t ng, const double *x);
