@@ -11,7 +11,7 @@ typedef struct {
   const film_drive_opts *o;
   double last_dt;        /* dt of the last recorded step */
   double last_ckpt;      /* wall clock of the last checkpoint */
-  film_action act;       /* what the last step asked for */
+  film_action act;       /* a stop or regrid asked for in this stretch (FILM_GO: none) */
 } drive_ctx;
 
 static int on_step(void *vctx, int step, double t, double dt, int its, const double *x, int *stop) {
@@ -20,7 +20,9 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
   /* step 0 of a stretch is recorded only as the run's very first state */
   if (step > 0 || isnan(d->last_dt)) d->last_dt = dt;
   int rc = d->h->step(d->h->ctx, step, t, dt, its, x, &act);
-  if (step > 0 || act != FILM_GO) d->act = act;
+  /* a stop or regrid asked for holds for the rest of the stretch: the step 0
+   * of an integrator restarted after a failure must not clear it */
+  if (act != FILM_GO) d->act = act;
   *stop = act != FILM_GO;
   if (d->h->checkpoint && util_now() - d->last_ckpt > d->o->checkpoint_s) {
     d->last_ckpt = util_now();

@@ -13,6 +13,7 @@
 #define WETAD_MODEL_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "base/case.h"
 #include "base/paths.h"
@@ -31,7 +32,6 @@ typedef struct wetad_model {
 static inline const wetad_model *model_of(const case_t *c) { return (const wetad_model *)c->model; }
 
 /* for models without --resume: 0, or -1 with the reason */
-#include <stdio.h>
 static inline int model_no_resume(const case_t *c, int resume, char *err, size_t len) {
   if (!resume) return 0;
   snprintf(err, len, "%s: model %s has no --resume (its runs are short)", c->path, c->model->name);

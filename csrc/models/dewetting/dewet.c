@@ -65,6 +65,7 @@ typedef struct {
   size_t ng;
   double *x;            /* current state (2 ng) */
   double *q;            /* scratch: the load on the grid [Pa] */
+  double *h;            /* scratch: the film thickness of the last recorded step on the grid [m] */
   const filmop *fop;    /* operator builder of the lens */
   const filmop *fsub;   /* of the elastic substrate (NULL: rigid) */
   double *Gsub;         /* the substrate's ng x ng G_z on the current grid (u_sub output) */
@@ -170,11 +171,11 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, double **x, char *err,
   } else {
     d->ng = dewet_make_grid(go->R_out, go->dr, go->dr_cl, go->growth, d->gp.gw, d->gp.ngw, &d->g);
   }
-  free(d->x);
-  free(d->q);
+  free(d->x), free(d->q), free(d->h);
   d->x = malloc(2 * (d->ng ? d->ng : 1) * sizeof *d->x);
   d->q = malloc((d->ng ? d->ng : 1) * sizeof *d->q);
-  if (!d->g || !d->x || !d->q) {
+  d->h = malloc((d->ng ? d->ng : 1) * sizeof *d->h);
+  if (!d->g || !d->x || !d->q || !d->h) {
     snprintf(err, len, "out of memory (film grid of %zu nodes)", d->ng);
     return -1;
   }
@@ -184,22 +185,29 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, double **x, char *err,
   return 0;
 }
 
-/* driver hook: before a regrid, from the last accepted state */
-static int hook_regrid(void *ctx, double t, const double *x, char *err, size_t len) {
-  dewet *d = ctx;
+/* a full-resolution snapshot (g, h, P) of the state x on the current grid,
+ * for the getdp checks */
+static int snapshot(dewet *d, double t, const double *x) {
   size_t ng = d->ng;
   double *h = malloc(ng * sizeof *h), *P = malloc(ng * sizeof *P);
-  free(d->prev_g), free(d->prev_x);
-  d->prev_g = malloc(ng * sizeof *d->prev_g);
-  d->prev_x = malloc(2 * ng * sizeof *d->prev_x);
   int rc = -1;
-  if (h && P && d->prev_g && d->prev_x) {
+  if (h && P) {
     for (size_t i = 0; i < ng; i++) h[i] = d->pr->ph.hstar * x[i], P[i] = d->pr->ph.P_ref * x[ng + i];
     const double *hp[2] = {h, P};
     rc = rec_frame(&d->rec.snap, t, d->g, ng, hp);
   }
-  if (rc) {
-    free(h), free(P);
+  free(h), free(P);
+  return rc;
+}
+
+/* driver hook: before a regrid, from the last accepted state */
+static int hook_regrid(void *ctx, double t, const double *x, char *err, size_t len) {
+  dewet *d = ctx;
+  size_t ng = d->ng;
+  free(d->prev_g), free(d->prev_x);
+  d->prev_g = malloc(ng * sizeof *d->prev_g);
+  d->prev_x = malloc(2 * ng * sizeof *d->prev_x);
+  if (!d->prev_g || !d->prev_x || snapshot(d, t, x)) {
     snprintf(err, len, "out of memory");
     return -1;
   }
@@ -207,7 +215,6 @@ static int hook_regrid(void *ctx, double t, const double *x, char *err, size_t l
   memcpy(d->prev_x, x, 2 * ng * sizeof *d->prev_x);
   d->prev_ng = ng;
   dewet_set_windows(&d->gp, x, d->g, ng, d->pr->grid.R_out);
-  free(h), free(P);
   return 0;
 }
 
@@ -228,15 +235,16 @@ static void progress(dewet *d, double t, double dt, int its, double hmin, double
 }
 
 /* record one accepted step: the series row, h, P (and the substrate's
- * surface) on the output radii, a profile when due; *rcl its contact line */
+ * surface) on the output radii, a profile when due; *rcl its contact line,
+ * d->h its film on the grid */
 static int record_step(dewet *d, double t, double dt, int its, const double *x, double *rcl, double *hmin) {
   size_t n = d->rec.nout, ng = d->ng;
   const double *r = d->rec.r_out;
-  double *h = malloc(ng * sizeof *h), *P = malloc(ng * sizeof *P);
+  double *h = d->h, *P = malloc(ng * sizeof *P);
   double *ho = malloc(n * sizeof *ho), *Po = malloc(n * sizeof *Po);
   double *us = d->Gsub ? malloc(ng * sizeof *us) : NULL, *uo = d->Gsub ? malloc(n * sizeof *uo) : NULL;
   int rc = -1;
-  if (!h || !P || !ho || !Po || (d->Gsub && (!us || !uo))) goto done;
+  if (!P || !ho || !Po || (d->Gsub && (!us || !uo))) goto done;
   double Pmax = -INFINITY;
   *hmin = INFINITY;
   for (size_t i = 0; i < ng; i++) {
@@ -270,7 +278,7 @@ static int record_step(dewet *d, double t, double dt, int its, const double *x, 
     while (d->prof_next <= t) d->prof_next += d->pr->prof_dt;
   }
 done:
-  free(h), free(P), free(ho), free(Po), free(us), free(uo);
+  free(P), free(ho), free(Po), free(us), free(uo);
   return rc;
 }
 
@@ -287,13 +295,7 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   d->gp.dry = !isnan(d->ev.t_d);
   *act = stop ? FILM_STOP : FILM_GO;
   /* the fine windows follow the contact lines */
-  if (!stop) {
-    double *h = malloc(d->ng * sizeof *h);
-    if (!h) return -1;
-    for (size_t i = 0; i < d->ng; i++) h[i] = pr->ph.hstar * x[i];
-    if (dewet_regrid_due(&d->gp, d->g, d->ng, h)) *act = FILM_REGRID;
-    free(h);
-  }
+  if (!stop && dewet_regrid_due(&d->gp, d->g, d->ng, d->h)) *act = FILM_REGRID;
   progress(d, t, dt, its, hmin, rcl, 0);
   return 0;
 }
@@ -465,7 +467,7 @@ static void free_run(dewet *d, dewet_solids *s) {
   elastic_op_free(&s->op_sub);
   rec_free(&d->rec);
   film_mesh_free(&d->fm);
-  free(d->g), free(d->x), free(d->q), free(d->Gsub), free(d->prev_g), free(d->prev_x);
+  free(d->g), free(d->x), free(d->q), free(d->h), free(d->Gsub), free(d->prev_g), free(d->prev_x);
 }
 
 /* after the film run: run.h5, the getdp checks, the numbers, summary.json */
@@ -537,13 +539,7 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
     snprintf(err, len, "%s", ferr);
     goto done;
   }
-  const double *hp[2] = {NULL, NULL}; /* the last state, for the getdp checks */
-  double *hh = malloc(d.ng * sizeof *hh), *PP = malloc(d.ng * sizeof *PP);
-  for (size_t i = 0; hh && PP && i < d.ng; i++) hh[i] = pr.ph.hstar * d.x[i], PP[i] = pr.ph.P_ref * d.x[d.ng + i];
-  hp[0] = hh, hp[1] = PP;
-  int fr = !hh || !PP || rec_frame(&d.rec.snap, res.t, d.g, d.ng, hp);
-  free(hh), free(PP);
-  if (fr) {
+  if (snapshot(&d, res.t, d.x)) { /* the last state, for the getdp checks */
     snprintf(err, len, "out of memory");
     goto done;
   }

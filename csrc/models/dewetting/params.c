@@ -13,7 +13,7 @@ static void read_grid(const case_t *c, dewet_params *pr) {
   g->dr_cl = case_num(c, "film", "dr_cl");
   g->growth = case_num(c, "film", "grid_growth");
   g->W = g->dr_cl < g->dr ? case_num(c, "film", "cl_window") : 0;
-  g->dr_watch = case_num(c, "film", "dr_watch") > 0 ? case_num(c, "film", "dr_watch") : g->dr_cl;
+  g->dr_watch = case_num(c, "film", "dr_watch"); /* 0 = dr_cl (dewet_gridpol_init) */
   g->thin = case_num(c, "film", "thin_window");
   g->jump = case_num(c, "film", "pinch_window");
   g->hstar = case_num(c, "disjoining", "h_star");
