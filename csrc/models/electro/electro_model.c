@@ -30,6 +30,7 @@
 
 #include "models/electro/electro.h"
 #include "base/h5out.h"
+#include "base/summary.h"
 #include "tools/mesh.h"
 #include "models/model.h"
 #include "base/util.h"
@@ -83,7 +84,6 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
   double *tr = NULL;
   size_t ntr = 0;
   json_t *js = NULL;
-  char *txt = NULL;
   if (mesh_cached(c, "electrode", 3, p->cache, "the electrode domain (gmsh, minutes)", msh, sizeof msh, &hit,
                   err, len))
     return -1;
@@ -155,11 +155,11 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
     snprintf(err, len, "cannot write %s", path);
     goto done;
   }
-  js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:i, s:f, s:b, s:f, s:f, s:f, s:s}", "case",
+  js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:i, s:f, s:b, s:f, s:f, s:f}", "case",
                          c->name, "model", mname, "V0_V", case_num(c, "electrodes", "V0"),
                          "F_es_N", F, "phi", phi, "skin_elements", (int)nskin, "energy_quarter_J",
                          W, "mesh_cache_hit", hit, "wall_mesh_s", t_mesh, "wall_solve_s", t_solve,
-                         "wall_energy_route_s", t_energy, "git_revision", util_git_revision());
+                         "wall_energy_route_s", t_energy);
   if (js && !isnan(Fe)) {
     json_object_set_new(js, "F_energy_N", json_real(Fe));
     json_object_set_new(js, "routes_rel_diff", json_real(F / Fe - 1));
@@ -176,10 +176,10 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
     json_object_set_new(js, "traction_facets", json_integer((json_int_t)ntr));
   }
   if (js && fields) json_object_set_new(js, "fields_dir", json_string(dir));
-  txt = js ? json_dumps(js, JSON_INDENT(2) | JSON_REAL_PRECISION(10)) : NULL;
-  util_path(path, sizeof path, "%s/summary.json", p->dir);
-  if (!txt || util_write_file(path, txt, strlen(txt))) {
-    snprintf(err, len, "cannot write %s", path);
+  int wr = summary_write(js, p->dir); /* frees js */
+  js = NULL;
+  if (wr) {
+    snprintf(err, len, "cannot write %s/summary.json", p->dir);
     goto done;
   }
   printf("electroadhesion (%s, V0 = %g V): F_es = %.6g N on the whole lens (Maxwell stress, %zu skin "
@@ -188,7 +188,6 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
   printf("\nresults: %s/electro.h5, %s/summary.json\n", p->dir, p->dir);
   rc = 0;
 done:
-  free(txt);
   free(tr);
   json_decref(js);
   return rc;

@@ -15,6 +15,7 @@
 
 #include "analytic/analytic.h"
 #include "base/h5out.h"
+#include "base/summary.h"
 #include "models/hertz/hertz.h"
 #include "solid/elastic.h"
 #include "base/util.h"
@@ -77,21 +78,15 @@ int model_hertz_run(const case_t *c, const run_paths *p, int resume, char *err, 
     snprintf(err, len, "cannot write %s", path);
     goto done;
   }
-  json_t *js = json_pack("{s:s, s:i, s:f, s:f, s:f, s:f, s:f, s:f, s:b, s:f, s:f, s:s}",
+  json_t *js = json_pack("{s:s, s:i, s:f, s:f, s:f, s:f, s:f, s:f, s:b, s:f, s:f}",
                          "case", c->name, "operator_nodes", (int)n, "P0_Pa", P0, "force_N", F,
                          "force_hertz_N", FH, "force_rel_err", F / FH - 1, "shape_dev_rel",
                          shape_rel, "u_z_apex_m", uz[0], "operator_cache_hit", hit, "mesh_s",
-                         t_mesh, "operator_s", t_op, "git_revision", util_git_revision());
-  char *txt = js ? json_dumps(js, JSON_INDENT(2) | JSON_REAL_PRECISION(10)) : NULL;
-  util_path(path, sizeof path, "%s/summary.json", p->dir);
-  if (!txt || util_write_file(path, txt, strlen(txt))) {
-    snprintf(err, len, "cannot write %s", path);
-    free(txt);
-    json_decref(js);
+                         t_mesh, "operator_s", t_op);
+  if (summary_write(js, p->dir)) {
+    snprintf(err, len, "cannot write %s/summary.json", p->dir);
     goto done;
   }
-  free(txt);
-  json_decref(js);
   printf("hertz: P0 = %.6g Pa, force %.6g N (Hertz %.6g N, %+.3f%%), shape deviation %.3f%% of "
          "a^2/2R\n", P0, F, FH, 100 * (F / FH - 1), 100 * shape_rel);
   printf("results: %s/hertz.h5, %s/summary.json\n", p->dir, p->dir);

@@ -38,6 +38,7 @@
 
 #include "tools/getdp.h"
 #include "base/h5out.h"
+#include "base/summary.h"
 #include "tools/mesh.h"
 #include "models/pillar/pillar.h"
 #include "base/util.h"
@@ -441,7 +442,6 @@ static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *
   int converged = o->converged, hit = o->hit;
   size_t nskin = o->nskin;
   json_t *js = NULL;
-  char *txt = NULL;
   FILE *f;
   /* out */
   util_path(path, sizeof path, "%s/pillar.h5", p->dir);
@@ -466,12 +466,12 @@ static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *
     goto done;
   }
   const step_row *last = &rows[nrows - 1];
-  js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:f, s:b, s:f, s:i, s:f, s:f, s:f, s:f, s:f, s:f, s:s}", "case",
+  js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:f, s:b, s:f, s:i, s:f, s:f, s:f, s:f, s:f, s:f}", "case",
                  c->name, "model", contact ? "contact" : "free", "d_p_m", d_p, "r_p_m", r_p, "h_p_m", h_p, "H_m",
                  case_num(c, "cell", "H"), "converged", converged, "load_reached", load_reached, "steps",
                  (int)nrows, "delta_m", last->delta, "F_p_N", last->F_p, "p_av_Pa", last->p_av,
                  "protrusion_alpha_m", last->prot_alpha, "protrusion_beta_m", last->prot_beta, "wall_solve_s",
-                 t_solve, "git_revision", util_git_revision());
+                 t_solve);
   if (!js) goto done;
   json_object_set_new(js, "wall_mesh_s", json_real(t_mesh));
   json_object_set_new(js, "mesh_cache_hit", json_boolean(hit));
@@ -512,10 +512,10 @@ static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *
     json_object_set_new(js, "scaled_from_delta_1um", json_real(scale));
     json_object_set_new(js, "delta_over_F_m_per_N", json_real(last->delta / last->F_p));
   }
-  txt = json_dumps(js, JSON_INDENT(2) | JSON_REAL_PRECISION(10));
-  util_path(path, sizeof path, "%s/summary.json", p->dir);
-  if (!txt || util_write_file(path, txt, strlen(txt))) {
-    snprintf(err, len, "cannot write %s", path);
+  wr = summary_write(js, p->dir); /* frees js */
+  js = NULL;
+  if (wr) {
+    snprintf(err, len, "cannot write %s/summary.json", p->dir);
     goto done;
   }
   printf("pillar cell (%s, d_p = %.4g um): delta %.4g um, F_p = %.5g uN (p_av %.4g kPa), delta + Delta z: "
@@ -532,7 +532,6 @@ static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *
   }
   rc = 0;
 done:
-  free(txt);
   json_decref(js);
   return rc;
 }
