@@ -63,18 +63,16 @@ START_TEST(good_dewetting) {
   ck_assert_int_eq(case_get(c, "material", "Y")->line, 7);
   ck_assert_str_eq(c->name, "good_dewetting");
   /* -setnumber pairs reach gmsh for geometry/mesh keys only */
-  char **argv = NULL;
-  int n = case_setnumber_args(c, CASE_TO_GMSH, &argv, 0);
-  ck_assert_int_eq(n % 3, 0);
+  size_t n;
+  tool_param *tp = case_params(c, CASE_TO_GMSH, NULL, 0, &n);
+  ck_assert(tp != NULL);
   int saw_RL = 0, saw_Y = 0;
-  for (int i = 0; i < n; i += 3) {
-    ck_assert_str_eq(argv[i], "-setnumber");
-    if (!strcmp(argv[i + 1], "R_L")) saw_RL = (strtod(argv[i + 2], NULL) == 1.7e-3);
-    if (!strcmp(argv[i + 1], "Y")) saw_Y = 1;
+  for (size_t i = 0; i < n; i++) {
+    if (!strcmp(tp[i].name, "R_L")) saw_RL = (tp[i].value == 1.7e-3);
+    if (!strcmp(tp[i].name, "Y")) saw_Y = 1;
   }
   ck_assert(saw_RL && !saw_Y);
-  for (int i = 0; i < n; i++) free(argv[i]);
-  free(argv);
+  free(tp);
   case_free(c);
 }
 END_TEST

@@ -49,6 +49,7 @@
 #include "models/electro/electro.h"
 #include "models/electro/electro.h"
 #include "base/util.h"
+#include "tools/mesh.h"
 #include "tools/proc.h"
 
 #define EPS0 8.8541878128e-12
@@ -64,7 +65,7 @@ static void run(const char *name, const char *geo, const char *pro, int dim, con
   snprintf(msh, sizeof msh, "%s/mesh.msh", abs);
   snprintf(g, sizeof g, "%s/tests/getdp/%s", util_root(), geo);
   snprintf(p, sizeof p, "%s/tests/getdp/%s", util_root(), pro);
-  ck_assert_msg(mesh_generate_params(g, dim, msh, gp, ngp, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(mesh_generate(g, msh, dim, gp, ngp, NULL, 0, err, sizeof err) == 0, "%s", err);
   ck_assert_msg(electro_solve(p, msh, abs, sp, nsp, NULL, 0, err, sizeof err) == 0, "%s", err);
   char tab[1200];
   snprintf(tab, sizeof tab, "%s/E_skin.txt", abs);
@@ -146,7 +147,7 @@ START_TEST(surface) {
   snprintf(g, sizeof g, "%s/tests/getdp/sphere_field_axi.geo", util_root());
   snprintf(p, sizeof p, "%s/tests/getdp/sphere_field_axi.pro", util_root());
   snprintf(probe, sizeof probe, "%s/probe.txt", abs);
-  ck_assert_msg(mesh_generate_params(g, 2, msh, NULL, 0, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(mesh_generate(g, msh, 2, NULL, 0, NULL, 0, err, sizeof err) == 0, "%s", err);
   const double ss[2] = {0, 2e-3}; /* 2 sigma_s / a = 0 and 4 sigma_o */
   double K[2];
   for (int k = 0; k < 2; k++) {

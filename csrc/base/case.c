@@ -418,22 +418,16 @@ const char *case_str(const case_t *c, const char *section, const char *key) {
   return case_get(c, section, key)->str;
 }
 
-int case_setnumber_args(const case_t *c, unsigned flag, char ***argv, int argc) {
+tool_param *case_params(const case_t *c, unsigned flag, const tool_param *pre, size_t npre, size_t *n) {
+  tool_param *p = malloc((npre + c->nval + 1) * sizeof *p);
+  if (!p) return NULL;
+  size_t k = 0;
+  for (; k < npre; k++) p[k] = pre[k];
   for (size_t i = 0; i < c->nval; i++) {
     const case_value *v = &c->val[i];
-    if (!(v->key->flags & flag) || !case_uses(c, v->key->section) || v->key->kind == CASE_STR)
-      continue;
-    char **na = realloc(*argv, (size_t)(argc + 4) * sizeof *na);
-    if (!na) return -1;
-    *argv = na;
-    char num[40];
-    snprintf(num, sizeof num, "%.17g", v->num);
-    na[argc] = xstrdup("-setnumber");
-    na[argc + 1] = xstrdup(v->key->key);
-    na[argc + 2] = xstrdup(num);
-    na[argc + 3] = NULL;
-    if (!na[argc] || !na[argc + 1] || !na[argc + 2]) return -1;
-    argc += 3;
+    if ((v->key->flags & flag) && case_uses(c, v->key->section) && v->key->kind != CASE_STR)
+      p[k++] = (tool_param){v->key->key, v->num};
   }
-  return argc;
+  *n = k;
+  return p;
 }

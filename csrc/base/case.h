@@ -99,10 +99,16 @@ const case_value *case_get(const case_t *c, const char *section, const char *key
 /* True if the model uses the section of this key. */
 int case_uses(const case_t *c, const char *section);
 
-/* Append "-setnumber KEY VALUE" pairs for every key with flag (CASE_TO_GMSH or
- * CASE_TO_GETDP) in the sections the model uses.  argv grows (malloc'd
- * strings); returns the new argc or -1 on allocation failure. */
-int case_setnumber_args(const case_t *c, unsigned flag, char ***argv, int argc);
+/* A named number for gmsh or getdp: -setnumber NAME VALUE. */
+typedef struct {
+  const char *name;
+  double value;
+} tool_param;
+
+/* pre[0..npre-1], then every key with flag (CASE_TO_GMSH or CASE_TO_GETDP)
+ * in the sections the model uses, as tool_params (malloc'd, *n of them; the
+ * names are the schema's).  NULL on out of memory. */
+tool_param *case_params(const case_t *c, unsigned flag, const tool_param *pre, size_t npre, size_t *n);
 
 /* Cross-key check for validators: (s1, k1) < (s2, k2), else -1 with
  * "file:line: [section] key: ..." in err (the line of the first key set). */

@@ -14,9 +14,11 @@
 
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "base/case.h"
 #include "base/paths.h"
+#include "tools/mesh.h"
 
 /* Run the case: mesh, operators, solve, extraction; results in p->dir.
  * resume = continue from the last checkpoint in p->dir (models without
@@ -30,6 +32,18 @@ typedef struct wetad_model {
 
 /* The model of a loaded case (c->model is the schema of a wetad_model). */
 static inline const wetad_model *model_of(const case_t *c) { return (const wetad_model *)c->model; }
+
+/* the mesh of geo/NAME.geo with the case's gmsh keys, from the mesh cache
+ * (tools/mesh.h: mesh_cached) */
+static inline int model_mesh_cached(const case_t *c, const char *name, int dim, const char *cache, const char *what,
+                                    char *msh, size_t mlen, int *hit, char *err, size_t len) {
+  size_t np;
+  tool_param *tp = case_params(c, CASE_TO_GMSH, NULL, 0, &np);
+  int rc = tp ? mesh_cached(tp, np, name, dim, cache, what, msh, mlen, hit, err, len) : -1;
+  if (!tp) snprintf(err, len, "out of memory");
+  free(tp);
+  return rc;
+}
 
 /* for models without --resume: 0, or -1 with the reason */
 static inline int model_no_resume(const case_t *c, int resume, char *err, size_t len) {

@@ -18,6 +18,7 @@
 
 #include "base/num.h"
 #include "base/h5out.h"
+#include "tools/getdp.h"
 #include "tools/mesh.h"
 #include "base/util.h"
 #include "tools/proc.h"
@@ -52,7 +53,15 @@ int elastic_body_mesh(const case_t *c, const run_paths *p, const elastic_body *b
   char geo[4096], msh[4096];
   snprintf(geo, sizeof geo, "%s/geo/%s_axi.geo", util_root(), b->name);
   body_msh(p, b, msh, sizeof msh);
-  return mesh_generate(c, geo, msh, 2, NULL, 0, err, len);
+  size_t np;
+  tool_param *tp = case_params(c, CASE_TO_GMSH, NULL, 0, &np);
+  if (!tp) {
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  int rc = mesh_generate(geo, msh, 2, tp, np, NULL, 0, err, len);
+  free(tp);
+  return rc;
 }
 
 int elastic_mesh(const case_t *c, const run_paths *p, char *err, size_t len) {
@@ -136,20 +145,25 @@ static int abs_dir(const char *dir, char *out, size_t len) {
   return (w < 0 || (size_t)w >= len) ? -1 : 0;
 }
 
-static int getdp_args(const case_t *c, const run_paths *p, const elastic_body *b,
-                      const char *resolution, const char *workdir, proc_argv *a) {
-  char pro[4096], msh[4096];
+/* getdp on the body's .pro and mesh: `resolution` into workdir, with the
+ * run's own parameters pre[], the case's getdp keys and extra[] (verbosity,
+ * file names); "<what> failed: ..." in err */
+static int body_getdp(const case_t *c, const run_paths *p, const elastic_body *b, const char *resolution,
+                      const char *workdir, const tool_param *pre, size_t npre, char *const *extra, int n_extra,
+                      const char *what, char *err, size_t len) {
+  char pro[4096], msh[4096], e2[2048];
   snprintf(pro, sizeof pro, "%s/pro/%s_axi.pro", util_root(), b->name);
   body_msh(p, b, msh, sizeof msh);
-  if (proc_argv_add(a, "getdp") || proc_argv_add(a, pro) || proc_argv_add(a, "-msh") ||
-      proc_argv_add(a, msh) || proc_argv_add(a, "-name") ||
-      proc_argv_addf(a, "%s%s_axi", workdir, b->name) || proc_argv_add(a, "-solve") ||
-      proc_argv_add(a, resolution) || proc_argv_add(a, "-v") || proc_argv_add(a, "3"))
+  size_t np;
+  tool_param *tp = case_params(c, CASE_TO_GETDP, pre, npre, &np);
+  if (!tp) {
+    snprintf(err, len, "out of memory");
     return -1;
-  a->n = case_setnumber_args(c, CASE_TO_GETDP, &a->v, a->n);
-  if (a->n < 0) return -1;
-  return proc_argv_add(a, "-setstring") || proc_argv_add(a, "ResDir") ||
-         proc_argv_add(a, workdir);
+  }
+  int rc = getdp_solve(pro, msh, resolution, workdir, tp, np, extra, n_extra, e2, sizeof e2);
+  free(tp);
+  if (rc) snprintf(err, len, "%s failed: %s", what, e2);
+  return rc;
 }
 
 /* Operator nodes from the mesh; writes the hat table. */
@@ -324,24 +338,14 @@ static int op_build(const case_t *c, const run_paths *p, elastic_op *op, char *e
   if (op_nodes(p, op, table, err, len)) return -1;
   unlink(cols);
   unlink(fz);
-  proc_argv a = {0};
   int rc = -1;
   FILE *fc = NULL, *ff = NULL;
   double *col = NULL, *by_tag = NULL;
   unsigned char *seen = NULL;
-  if (getdp_args(c, p, op->body, "Operator_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
-      proc_argv_add(&a, "Load_Mode") || proc_argv_add(&a, "0") ||
-      proc_argv_add(&a, "-setnumber") || proc_argv_add(&a, "N_OpNodes") ||
-      proc_argv_addf(&a, "%zu", op->n) || proc_argv_add(&a, "-setstring") ||
-      proc_argv_add(&a, "OpNodesFile") || proc_argv_add(&a, table)) {
-    snprintf(err, len, "out of memory");
+  tool_param pre[] = {{"Load_Mode", 0}, {"N_OpNodes", (double)op->n}};
+  char *extra[] = {"-v", "3", "-setstring", "OpNodesFile", table};
+  if (body_getdp(c, p, op->body, "Operator_axi", workabs, pre, 2, extra, 5, "operator build", err, len))
     goto done;
-  }
-  char e2[2048];
-  if (proc_run(&a, log, e2, sizeof e2)) {
-    snprintf(err, len, "operator build failed: %s", e2);
-    goto done;
-  }
   size_t n = op->n, maxtag = op_maxtag(op);
   op->Gz = malloc(n * n * sizeof *op->Gz);
   op->Gr = malloc(n * n * sizeof *op->Gr);
@@ -392,7 +396,6 @@ done:
   free(col);
   free(by_tag);
   free(seen);
-  proc_argv_free(&a);
   return rc;
 }
 
@@ -458,23 +461,14 @@ int elastic_solve_direct(const case_t *c, const run_paths *p, const elastic_op *
   }
   unlink(usurf);
   unlink(fzp);
-  proc_argv a = {0};
   int rc = -1;
   double *u = NULL, *by_tag = NULL;
   unsigned char *seen = NULL;
   FILE *fu = NULL;
-  if (getdp_args(c, p, op->body, "Elasticity_axi", workabs, &a) || proc_argv_add(&a, "-setnumber") ||
-      proc_argv_add(&a, "Load_Mode") || proc_argv_add(&a, "1") ||
-      proc_argv_add(&a, "-setstring") || proc_argv_add(&a, "LoadFile") ||
-      proc_argv_add(&a, load)) {
-    snprintf(err, len, "out of memory");
+  tool_param pre[] = {{"Load_Mode", 1}};
+  char *extra[] = {"-v", "3", "-setstring", "LoadFile", load};
+  if (body_getdp(c, p, op->body, "Elasticity_axi", workabs, pre, 1, extra, 5, "direct elastic solve", err, len))
     goto done;
-  }
-  char e2[2048];
-  if (proc_run(&a, log, e2, sizeof e2)) {
-    snprintf(err, len, "direct elastic solve failed: %s", e2);
-    goto done;
-  }
   size_t maxtag = op_maxtag(op);
   u = malloc(3 * op->n * sizeof *u);
   by_tag = malloc(3 * (maxtag + 1) * sizeof *by_tag);
@@ -518,6 +512,5 @@ done:
   free(u);
   free(by_tag);
   free(seen);
-  proc_argv_free(&a);
   return rc;
 }

@@ -11,26 +11,6 @@
 #include "tools/mesh.h"
 #include "tools/proc.h"
 
-int tool_argv_params(proc_argv *a, const tool_param *p, size_t np) {
-  for (size_t i = 0; i < np; i++)
-    if (proc_argv_add(a, "-setnumber") || proc_argv_add(a, p[i].name) ||
-        proc_argv_addf(a, "%.17g", p[i].value))
-      return -1;
-  return 0;
-}
-
-int mesh_generate_params(const char *geo, int dim, const char *msh, const tool_param *p, size_t np,
-                 char *err, size_t len) {
-  proc_argv a = {0};
-  int rc = -1;
-  if (tool_argv_params(&a, p, np))
-    snprintf(err, len, "out of memory");
-  else
-    rc = mesh_generate(NULL, geo, msh, dim, a.v, a.n, err, len);
-  proc_argv_free(&a);
-  return rc;
-}
-
 int getdp_solve(const char *pro, const char *msh, const char *resolution, const char *resdir,
                 const tool_param *p, size_t np, char *const *extra, int n_extra, char *err, size_t len) {
   proc_argv a = {0};
@@ -49,7 +29,7 @@ int getdp_solve(const char *pro, const char *msh, const char *resolution, const 
       proc_argv_add(&a, "ResDir") || proc_argv_addf(&a, "%s/", resdir) ||
       /* getdp's .pre and .res go to the run's directory, not beside the .pro
        * (runs in parallel on one .pro would overwrite each other's) */
-      proc_argv_add(&a, "-name") || proc_argv_addf(&a, "%s/getdp", resdir) || tool_argv_params(&a, p, np)) {
+      proc_argv_add(&a, "-name") || proc_argv_addf(&a, "%s/getdp", resdir) || proc_argv_params(&a, p, np)) {
     snprintf(err, len, "out of memory");
     goto done;
   }

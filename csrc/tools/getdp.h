@@ -1,7 +1,7 @@
-/* getdp.h -- running getdp (and gmsh with named parameters): one argv
- * builder for -setnumber pairs, a solve of any resolution of any .pro into
- * its own result directory, the IterativeLoop report of its log, and the
- * msh-file morphing the energy routes use. */
+/* getdp.h -- running getdp: a solve of any resolution of any .pro into its
+ * own result directory (its -setnumber arguments from tool_params through
+ * proc_argv_params), the IterativeLoop report of its log, and the msh-file
+ * morphing the energy routes use. */
 #ifndef WETAD_GETDP_H
 #define WETAD_GETDP_H
 
@@ -9,18 +9,7 @@
 
 #include "tools/proc.h"
 
-/* -setnumber pairs for gmsh and getdp */
-typedef struct {
-  const char *name;
-  double value;
-} tool_param;
-
-/* append "-setnumber NAME VALUE" (%.17g) for each; 0 or -1 */
-int tool_argv_params(proc_argv *a, const tool_param *p, size_t np);
-
-/* gmsh GEO -DIM -format msh22 -o MSH with the parameters (-setnumber); log in MSH.log. */
-int mesh_generate_params(const char *geo, int dim, const char *msh, const tool_param *p, size_t np,
-                 char *err, size_t len);
+/* (parameters: tool_param, base/case.h; gmsh with parameters: mesh_generate, tools/mesh.h) */
 
 /* any resolution of any .pro: getdp PRO -msh MSH -solve
  * RESOLUTION -setstring ResDir RESDIR/ -name RESDIR/getdp, the parameters

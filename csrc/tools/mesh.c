@@ -11,25 +11,17 @@
 #include "base/util.h"
 #include "tools/proc.h"
 
-int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *const *extra,
-                  int n_extra, char *err, size_t len) {
+int mesh_generate(const char *geo, const char *msh, int dim, const tool_param *p, size_t np,
+                  char *const *extra, int n_extra, char *err, size_t len) {
   proc_argv a = {0};
   int rc = -1;
   char log[4096];
   snprintf(log, sizeof log, "%s.log", msh);
   if (proc_argv_add(&a, "gmsh") || proc_argv_add(&a, geo) || proc_argv_addf(&a, "-%d", dim) ||
       proc_argv_add(&a, "-format") || proc_argv_add(&a, "msh22") || proc_argv_add(&a, "-o") ||
-      proc_argv_add(&a, msh)) {
+      proc_argv_add(&a, msh) || proc_argv_params(&a, p, np)) {
     snprintf(err, len, "out of memory");
     goto done;
-  }
-  if (c) {
-    a.n = case_setnumber_args(c, CASE_TO_GMSH, &a.v, a.n);
-    if (a.n < 0) {
-      snprintf(err, len, "out of memory");
-      a.n = 0;
-      goto done;
-    }
   }
   for (int i = 0; i < n_extra; i++)
     if (proc_argv_add(&a, extra[i])) {
@@ -55,8 +47,8 @@ static int cmp_idx(const void *a, const void *b) {
   return (xa > xb) - (xa < xb);
 }
 
-int mesh_cached(const case_t *c, const char *name, int dim, const char *cache, const char *what,
-                char *msh, size_t mlen, int *hit, char *err, size_t len) {
+int mesh_cached(const tool_param *p, size_t np, const char *name, int dim, const char *cache,
+                const char *what, char *msh, size_t mlen, int *hit, char *err, size_t len) {
   char geo[4096];
   util_path(geo, sizeof geo, "%s/geo/%s.geo", util_root(), name);
   size_t gl = 0;
@@ -65,14 +57,13 @@ int mesh_cached(const case_t *c, const char *name, int dim, const char *cache, c
     snprintf(err, len, "cannot read %s", geo);
     return -1;
   }
-  char **args = NULL;
-  int na = case_setnumber_args(c, CASE_TO_GMSH, &args, 0);
+  proc_argv args = {0};
+  int bad = proc_argv_params(&args, p, np);
   unsigned long long h = util_hash(0, gtxt, gl);
-  for (int i = 0; i < na; i++) h = util_hash(h, args[i], strlen(args[i]) + 1);
-  for (int i = 0; i < na; i++) free(args[i]);
-  free(args);
+  for (int i = 0; i < args.n; i++) h = util_hash(h, args.v[i], strlen(args.v[i]) + 1);
+  proc_argv_free(&args);
   free(gtxt);
-  if (na < 0 || util_mkdirs(cache)) {
+  if (bad || util_mkdirs(cache)) {
     snprintf(err, len, "cannot prepare the mesh cache %s", cache);
     return -1;
   }
@@ -83,7 +74,7 @@ int mesh_cached(const case_t *c, const char *name, int dim, const char *cache, c
   char tmp[4400];
   snprintf(tmp, sizeof tmp, "%s.tmp%ld", msh, (long)getpid());
   fprintf(stderr, "wetad: meshing %s\n", what);
-  if (mesh_generate(c, geo, tmp, dim, NULL, 0, err, len)) return -1;
+  if (mesh_generate(geo, tmp, dim, p, np, NULL, 0, err, len)) return -1;
   if (rename(tmp, msh)) {
     snprintf(err, len, "cannot move %s into place", tmp);
     return -1;

@@ -14,19 +14,19 @@ typedef struct {
   double *x;      /* 3 n coordinates [m] */
 } mesh_nodes;
 
-/* gmsh GEO -DIM -format msh22 -o MSH with every CASE_TO_GMSH key of the
- * case (c may be NULL) and then the arguments extra[0..n_extra-1] (may be
- * NULL).  Log in MSH.log. */
-int mesh_generate(const case_t *c, const char *geo, const char *msh, int dim, char *const *extra,
-                  int n_extra, char *err, size_t len);
+/* gmsh GEO -DIM -format msh22 -o MSH with the parameters p[0..np-1]
+ * (-setnumber; a case's: case_params(c, CASE_TO_GMSH, ...)) and then the
+ * arguments extra[0..n_extra-1] (may be NULL).  Log in MSH.log. */
+int mesh_generate(const char *geo, const char *msh, int dim, const tool_param *p, size_t np,
+                  char *const *extra, int n_extra, char *err, size_t len);
 
-/* The mesh of geo/NAME.geo with the case's CASE_TO_GMSH keys, cached in
+/* The mesh of geo/NAME.geo with the parameters p[0..np-1], cached in
  * CACHE/NAME-<hash>.msh keyed by the geo text and those arguments (written
  * to a temporary file and renamed: runs in parallel may share the cache).
  * The path in msh, *hit = 1 if it was there; `what` is shown while meshing.
  * 0, or -1 with err. */
-int mesh_cached(const case_t *c, const char *name, int dim, const char *cache, const char *what,
-                char *msh, size_t mlen, int *hit, char *err, size_t len);
+int mesh_cached(const tool_param *p, size_t np, const char *name, int dim, const char *cache,
+                const char *what, char *msh, size_t mlen, int *hit, char *err, size_t len);
 
 /* Load msh into the gmsh API's model (initialising the API once); the
  * gmsh C API then answers about it.  0, or -1 with the reason in err. */

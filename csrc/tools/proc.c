@@ -38,6 +38,13 @@ int proc_argv_addf(proc_argv *a, const char *fmt, ...) {
   return proc_argv_add(a, buf);
 }
 
+int proc_argv_params(proc_argv *a, const tool_param *p, size_t np) {
+  for (size_t i = 0; i < np; i++)
+    if (proc_argv_add(a, "-setnumber") || proc_argv_add(a, p[i].name) || proc_argv_addf(a, "%.17g", p[i].value))
+      return -1;
+  return 0;
+}
+
 void proc_argv_free(proc_argv *a) {
   for (int i = 0; i < a->n; i++) free(a->v[i]);
   free(a->v);

@@ -5,6 +5,8 @@
 
 #include <stddef.h>
 
+#include "base/case.h"
+
 /* Growable argv (NULL-terminated). */
 typedef struct {
   char **v;
@@ -14,6 +16,9 @@ typedef struct {
 int proc_argv_add(proc_argv *a, const char *s);
 int proc_argv_addf(proc_argv *a, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void proc_argv_free(proc_argv *a);
+/* append "-setnumber NAME VALUE" (%.17g) for each of p[0..np-1]: the one
+ * place where parameters become gmsh/getdp arguments; 0 or -1 */
+int proc_argv_params(proc_argv *a, const tool_param *p, size_t np);
 
 /* Run argv[0] (PATH lookup) with stdout+stderr to logpath (truncated) and
  * stdin from /dev/null.  Returns the exit status, or -1 if it could not start

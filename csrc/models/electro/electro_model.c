@@ -45,25 +45,16 @@ static int solve_force(const case_t *c, const char *msh, const char *dir, int mo
                        char *err, size_t len) {
   char pro[4096], tab[4400];
   util_path(pro, sizeof pro, "%s/pro/electroadhesion.pro", util_root());
-  char **args = NULL;
-  int na = case_setnumber_args(c, CASE_TO_GETDP, &args, 0);
-  if (na >= 0 && fields) { /* the whole fields too (scripts/electro_xdmf.py) */
-    char **a2 = realloc(args, (size_t)(na + 2) * sizeof *a2);
-    if (a2) {
-      args = a2;
-      args[na] = strdup("-pos"), args[na + 1] = strdup("Ele_Fields");
-      na = args[na] && args[na + 1] ? na + 2 : (free(args[na]), free(args[na + 1]), -1);
-    } else {
-      na = -1;
-    }
-  }
   tool_param ep[] = {{"Model_Ele", model},
-                        {"phi", phi},
-                        {"Tol_NL", case_num(c, "conduction", "tol")},
-                        {"Relax_NL", case_num(c, "conduction", "relax")}};
-  int rc = na < 0 ? -1 : electro_solve(pro, msh, dir, ep, 4, args, na, err, len);
-  for (int i = 0; i < na; i++) free(args[i]);
-  free(args);
+                     {"phi", phi},
+                     {"Tol_NL", case_num(c, "conduction", "tol")},
+                     {"Relax_NL", case_num(c, "conduction", "relax")}};
+  size_t np;
+  tool_param *tp = case_params(c, CASE_TO_GETDP, ep, 4, &np);
+  char *pos[] = {"-pos", "Ele_Fields"}; /* the whole fields too (scripts/electro_xdmf.py) */
+  if (!tp) snprintf(err, len, "out of memory");
+  int rc = tp ? electro_solve(pro, msh, dir, tp, np, pos, fields ? 2 : 0, err, len) : -1;
+  free(tp);
   if (rc) return -1;
   snprintf(tab, sizeof tab, "%s/E_skin.txt", dir);
   int body = 14;
@@ -84,7 +75,7 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
   double *tr = NULL;
   size_t ntr = 0;
   json_t *js = NULL;
-  if (mesh_cached(c, "electrode", 3, p->cache, "the electrode domain (gmsh, minutes)", msh, sizeof msh, &hit,
+  if (model_mesh_cached(c, "electrode", 3, p->cache, "the electrode domain (gmsh, minutes)", msh, sizeof msh, &hit,
                   err, len))
     return -1;
   double t_mesh = util_now() - t0;

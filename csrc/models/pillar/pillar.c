@@ -170,18 +170,6 @@ static int pillar_getdp(const case_t *c, const char *msh, const char *dir, doubl
                         double load_start, double growth, char *err, size_t len) {
   char pro[4096];
   util_path(pro, sizeof pro, "%s/pro/pillar_cell.pro", util_root());
-  char **args = NULL;
-  int na = case_setnumber_args(c, CASE_TO_GETDP, &args, 0), rc = -1;
-  char **a2 = na < 0 ? NULL : realloc(args, (size_t)(na + 2) * sizeof *a2);
-  if (!a2) {
-    snprintf(err, len, "out of memory");
-    goto done;
-  }
-  args = a2;
-  /* getdp preallocates 100 nonzeros per row by default: P2 elasticity has
-   * ~250, and the insertions then dominate (9 s instead of 0.6 s at 15k DOFs) */
-  args[na] = strdup("-petsc_prealloc"), args[na + 1] = strdup("400");
-  na += 2;
   tool_param gp[] = {{"Delta", Delta},
                         {"Flag_Contact", contact},
                         {"Gap", case_num(c, "cell", "h_p")},
@@ -194,10 +182,14 @@ static int pillar_getdp(const case_t *c, const char *msh, const char *dir, doubl
                         {"Load_Growth", growth}};
   fprintf(stderr, "wetad: pillar cell, %s model, delta %.4g um, %d load step%s (getdp)\n",
           contact ? "contact" : "free", Delta * 1e6, steps, steps > 1 ? "s" : "");
-  rc = getdp_solve(pro, msh, "Elasticity_3d", dir, gp, sizeof gp / sizeof gp[0], args, na, err, len);
-done:
-  for (int i = 0; i < na; i++) free(args[i]);
-  free(args);
+  /* getdp preallocates 100 nonzeros per row by default: P2 elasticity has
+   * ~250, and the insertions then dominate (9 s instead of 0.6 s at 15k DOFs) */
+  char *prealloc[] = {"-petsc_prealloc", "400"};
+  size_t np;
+  tool_param *tp = case_params(c, CASE_TO_GETDP, gp, sizeof gp / sizeof gp[0], &np);
+  if (!tp) snprintf(err, len, "out of memory");
+  int rc = tp ? getdp_solve(pro, msh, "Elasticity_3d", dir, tp, np, prealloc, 2, err, len) : -1;
+  free(tp);
   return rc;
 }
 
@@ -543,7 +535,7 @@ int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err,
   pillar_out o = {.msh = msh, .dir = dir};
   step_row *rows = NULL;
   size_t nrows = 0;
-  if (mesh_cached(c, "pillar_cell", 3, p->cache, "the pillar cell", msh, sizeof msh, &o.hit, err, len)) return -1;
+  if (model_mesh_cached(c, "pillar_cell", 3, p->cache, "the pillar cell", msh, sizeof msh, &o.hit, err, len)) return -1;
   o.t_mesh = util_now() - t0;
   o.d_p = case_num(c, "cell", "d_p"), o.r_p = case_num(c, "cell", "r_p"), o.h_p = case_num(c, "cell", "h_p");
   o.contact = !strcmp(case_str(c, "load", "model"), "contact");
