@@ -16,8 +16,6 @@
 #include "models/dewetting/grid.h"
 #include "solid/filmop.h"
 
-#define HCL 1.5 /* contact line at h = 1.5 h* (thesis 2.5.1) */
-
 /* the series columns of run.h5 */
 enum { S_T, S_DT, S_ITS, S_H0, S_HMIN, S_RCL, S_F, S_PMAX, S_NCOL };
 /* the fields on the output radii */

@@ -12,8 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define HCL 1.5 /* contact line at h = 1.5 h* (thesis 2.5.1) */
-
 /* Anchors of fine windows: every crossing of h = 1.5 h* (a contact line),
  * every wet node thinner than `thin` h* (a film about to dewet) and, with
  * jump > 0, every node of a film thinner than 100 h* whose neighbour
