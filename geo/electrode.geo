@@ -14,13 +14,15 @@
 // Lengths in um (OpenCASCADE), the mesh is written in m.  Every dimension
 // is a DefineConstant, set from the case file with -setnumber.
 //
-// Physical groups:
-//   volumes   1 ceramic, 2 elastomer, 3 pillar layer, 4 lens, 5 air
-//   surfaces  11 electrodes k odd (V = +V0/2), 12 electrodes k even
-//             (V = -V0/2), 13 the antisymmetry plane x = 0 (V = 0),
-//             14 the lens surface (its boundary towards the air and the
-//             antisymmetry/symmetry planes excluded: the body for the force)
+// Physical groups: tags from pro/electroadhesion_data.pro (shared with
+// pro/electroadhesion.pro), named here (the C layer finds them by name):
+//   volumes   ceramic, elastomer, pillar layer, lens, air
+//   surfaces  electrodes k odd (V = +V0/2), electrodes k even
+//             (V = -V0/2), the antisymmetry plane x = 0 (V = 0),
+//             "Lens_Sur" the lens surface (its boundary towards the air and
+//             the antisymmetry/symmetry planes excluded: the body for the force)
 SetFactory("OpenCASCADE");
+Include "../pro/electroadhesion_data.pro";
 
 // inputs in SI units (the case file's values), converted to um below
 DefineConstant[
@@ -69,11 +71,11 @@ pil() = Volume In BoundingBox{-e, -e, He - e, Lx + e, Ly + e, z_p + e};
 lens() = Volume In BoundingBox{-1000, -1000, z0 - 1000, AL + 1000, AL + 1000, z0 + HL + 1000}; // OCC pads a sphere's box loosely
 air() = Volume In BoundingBox{-e, -e, z_p - e, Lx + e, Ly + e, Lz - Hc + e};
 air() -= lens();
-Physical Volume(1) = {cer()};
-Physical Volume(2) = {ela()};
-Physical Volume(3) = {pil()};
-Physical Volume(4) = {lens()};
-Physical Volume(5) = {air()};
+Physical Volume("Ceramic", CERAMIC) = {cer()};
+Physical Volume("Elastomer", ELASTOMER) = {ela()};
+Physical Volume("Pillars", PILLARS) = {pil()};
+Physical Volume("Lens", LENS) = {lens()};
+Physical Volume("Air", AIR) = {air()};
 
 pos() = {}; neg() = {};
 For k In {1 : n_q}
@@ -85,15 +87,15 @@ For k In {1 : n_q}
     neg() += s();
   EndIf
 EndFor
-Physical Surface(11) = {pos()};
-Physical Surface(12) = {neg()};
-Physical Surface(13) = Surface In BoundingBox{-e, -e, -Hc - e, e, Ly + e, Lz - Hc + e};
+Physical Surface("El_Pos", EL_POS) = {pos()};
+Physical Surface("El_Neg", EL_NEG) = {neg()};
+Physical Surface("Antisym", ANTISYM) = Surface In BoundingBox{-e, -e, -Hc - e, e, Ly + e, Lz - Hc + e};
 lsur() = Abs(Boundary{ Volume{lens()}; });
 lx0() = Surface In BoundingBox{-e, -e, -e, e, Ly + e, Lz};
 ly0() = Surface In BoundingBox{-e, -e, -e, Lx + e, e, Lz};
 lsur() -= lx0();
 lsur() -= ly0();
-Physical Surface(14) = {lsur()};
+Physical Surface("Lens_Sur", LENS_SUR) = {lsur()};
 
 // sizes: electrode edges, electrodes, the lens near its apex, far field
 el_curves() = Abs(Boundary{ Surface{pos(), neg()}; });

@@ -9,19 +9,17 @@
 //
 // Run: gmsh geo/hemisphere_axi.geo -2 -format msh22 -o mesh.msh \
 //        -setnumber R_L 1.7e-3 -setnumber lc_fine 1e-6 ...
-// Physical groups (tags shared with pro/hemisphere_axi.pro):
-//   VOL_MEC = 1 (the solid), SUR_FILM = 11 (arc), SUR_BASE = 12 (z = 0),
-//   SUR_AXIS = 13 (r = 0), PNT_APEX = 21.
+// Physical groups: tags and R_L from pro/hemisphere_axi_data.pro (shared
+// with pro/hemisphere_axi.pro); the names below are what the C layer reads.
+
+Include "../pro/hemisphere_axi_data.pro";
 
 DefineConstant[
-  R_L     = {1.7e-3, Name "Input/Geometry/1Lens radius [m]"},
   r_fine  = {4.0e-4, Name "Input/Mesh/1Fine region radius [m]"},
   lc_fine = {1.0e-6, Name "Input/Mesh/2Fine size on the arc [m]"},
   growth  = {0.15,   Name "Input/Mesh/3Growth rate [-]"},
   lc_far  = {1.5e-4, Name "Input/Mesh/4Far size [m]"}
 ];
-
-VOL_MEC = 1; SUR_FILM = 11; SUR_BASE = 12; SUR_AXIS = 13; PNT_APEX = 21;
 
 Point(1) = {0, 0, 0, lc_far};       // centre of the base
 Point(2) = {R_L, 0, 0, lc_far};     // equator

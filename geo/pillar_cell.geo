@@ -8,14 +8,15 @@
 // Lengths in um (OpenCASCADE), the mesh is written in m.  Every dimension
 // is a DefineConstant, set from the case file with -setnumber.
 //
-// Physical groups:
-//   volume    1 elastomer
-//   surfaces  11 pillar-top footprint (z = 0, r < r_p), 12 free surface
-//             (z = 0, r > r_p), 13 support z = -H, 14 mirror plane y = 0,
-//             15 mirror plane x = d_p/2, 16 mirror plane y = x (diagonal)
+// Physical groups: tags from pro/pillar_cell_data.pro (shared with
+// pro/pillar_cell.pro), named here ("Foot", "Free", ...: the C layer finds
+// them by name): the elastomer, the pillar-top footprint (z = 0, r < r_p),
+// the free surface (z = 0, r > r_p), the support z = -H, the mirror planes
+// y = 0, x = d_p/2 and y = x (diagonal).
 // Mesh: lc_edge at the footprint's edge r = r_p, growing by `grow` per unit
 // distance from it, at most lc_surf on the surface z = 0 and lc_far below.
 SetFactory("OpenCASCADE");
+Include "../pro/pillar_cell_data.pro";
 
 DefineConstant[
   d_p = 14e-6, r_p = 3.5e-6, H = 140e-6,
@@ -71,13 +72,13 @@ For i In {0 : #diag() - 1}
   EndIf
 EndFor
 
-Physical Volume(1) = {vols()};
-Physical Surface(11) = {foot()};
-Physical Surface(12) = {top()};
-Physical Surface(13) = {bot()};
-Physical Surface(14) = {ymir()};
-Physical Surface(15) = {xmir()};
-Physical Surface(16) = {diag2()};
+Physical Volume("Elastomer", ELASTOMER) = {vols()};
+Physical Surface("Foot", FOOT) = {foot()};
+Physical Surface("Free", FREE) = {top()};
+Physical Surface("Support", SUPPORT) = {bot()};
+Physical Surface("Mirror_y0", YMIR) = {ymir()};
+Physical Surface("Mirror_x", XMIR) = {xmir()};
+Physical Surface("Mirror_diag", DIAG) = {diag2()};
 
 // sizes: fine at the footprint edge, graded away from it
 Field[1] = Distance;

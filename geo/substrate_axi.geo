@@ -12,9 +12,10 @@
 //
 // Run: gmsh geo/substrate_axi.geo -2 -format msh22 -o substrate.msh \
 //        -setnumber H_sub 250e-6 -setnumber R_sub 4e-3 -setnumber lc_fine 1e-6 ...
-// Physical groups (tags shared with pro/substrate_axi.pro and csrc/elastic.h):
-//   VOL_MEC = 1, SUR_FILM = 11 (top), SUR_BASE = 12 (bottom),
-//   SUR_AXIS = 13 (r = 0), SUR_SIDE = 14 (r = R_sub, free).
+// Physical groups: tags from pro/substrate_axi_data.pro (shared with
+// pro/substrate_axi.pro); the names below are what the C layer reads.
+
+Include "../pro/substrate_axi_data.pro";
 
 DefineConstant[
   H_sub   = {250e-6, Name "Input/Geometry/2Substrate layer thickness [m]"},
@@ -24,8 +25,6 @@ DefineConstant[
   growth  = {0.15,   Name "Input/Mesh/3Growth rate [-]"},
   lc_far  = {1.5e-4, Name "Input/Mesh/4Far size [m]"}
 ];
-
-VOL_MEC = 1; SUR_FILM = 11; SUR_BASE = 12; SUR_AXIS = 13; SUR_SIDE = 14;
 
 lc_b = Min[lc_far, H_sub / 4];
 Point(1) = {0, 0, 0, lc_fine};       // top, on the axis (under the apex)

@@ -34,8 +34,7 @@ DefineConstant[
 ];
 V_p = V0 / 2; V_n = V0 / 2;
 
-CERAMIC = 1; ELASTOMER = 2; PILLARS = 3; LENS = 4; AIR = 5;
-EL_POS = 11; EL_NEG = 12; ANTISYM = 13; LENS_SUR = 14;
+Include "electroadhesion_data.pro";
 
 Group {
   Ceramic = Region[ CERAMIC ]; Elastomer = Region[ ELASTOMER ]; Pillars = Region[ PILLARS ];

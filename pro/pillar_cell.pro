@@ -1,5 +1,7 @@
 // pillar_cell.pro -- one eighth of a pillar-array unit cell (geo/pillar_cell.geo)
-// bound to lib/Elasticity_3d.pro (thesis section 4.3.2).
+// bound to the template lib/Elasticity.pro through the loading protocol
+// lib/Punch_contact_3d.pro (thesis section 4.3.2); tags from
+// pillar_cell_data.pro, shared with the .geo.
 //
 // The rigid pillar tops push the elastomer down: u_z = -delta on the
 // footprint r < r_p, without shear (frictionless).  u = 0 on the support
@@ -16,7 +18,7 @@ DefineConstant[
   nu = {0.499, Name "Input/Material/2Poisson's ratio"}
 ];
 
-ELASTOMER = 1; FOOT = 11; FREE = 12; SUPPORT = 13; YMIR = 14; XMIR = 15; DIAG = 16;
+Include "pillar_cell_data.pro";
 
 Group {
   Vol_Mec = Region[ ELASTOMER ];
@@ -24,7 +26,7 @@ Group {
   Sur_Fix_x_Mec = Region[ {SUPPORT, XMIR} ];
   Sur_Fix_y_Mec = Region[ {SUPPORT, YMIR} ];
   Sur_Fix_z_Mec = Region[ SUPPORT ];
-  Sur_Punch_Mec = Region[ FOOT ];
+  Sur_Imposed_Mec = Region[ FOOT ];   // the punch
   Sur_Diag_Mec = Region[ DIAG ];
   Sur_Contact_Mec = Region[ FREE ];
   Sur_Out_Mec = Region[ {FOOT, FREE} ];
@@ -33,4 +35,4 @@ Group {
 
 Y_Mec = Y; nu_Mec = nu;
 
-Include "lib/Elasticity_3d.pro";
+Include "lib/Punch_contact_3d.pro";

@@ -16,19 +16,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def eq2_2(x, kappa):
-    """int_0^x xi^(1/3) / (1 + kappa xi^2 (1 - xi^2)^(-1/2)) dxi (Simpson)."""
-    xi = np.linspace(0, x, 401)
-    f = np.cbrt(xi) / (1 + kappa * xi**2 / np.sqrt(np.maximum(1 - xi**2, 1e-12)))
-    w = np.ones_like(xi)
-    w[1:-1:2], w[2:-1:2] = 4, 2
-    return (x / 400) / 3 * np.sum(w * f)
-
-
 def main(run_dir, out):
     with h5py.File(os.path.join(run_dir, "run.h5"), "r") as f:
         r, t, H, P = f["r"][:], f["series/t"][:], f["h"][:], f["P"][:]
         rcl = f["series/r_cl"][:]
+        # Eq. 2.2 with the fitted kappa, tau, as the run evaluated it (csrc: dewet_write_eq2_2)
+        eq22 = (f["eq2_2/x"][:], f["eq2_2/t_fit_s"][:]) if "eq2_2" in f else None
         R = f["parameters"].attrs["geometry.R_L"]
         Es = f.attrs["E_star_Pa"]
         name = f.attrs["case_name"]
@@ -65,10 +58,11 @@ def main(run_dir, out):
         a.loglog(tt, rcl[m] * 1e6, "o", ms=2, label="simulation")
         if s.get("eq2_1_prefactor_m_per_s34"):
             a.loglog(tt, s["eq2_1_prefactor_m_per_s34"] * tt**0.75 * 1e6, "-.", label="Eq. 2.1 (r ~ t^3/4)")
-        if s.get("eq2_2_kappa") and rcs:
+        if s.get("eq2_2_kappa") and rcs and eq22 is not None:
             k, tau = s["eq2_2_kappa"], s["eq2_2_tau_s"]
-            xs = np.linspace(0.01, 0.95, 60)
-            a.loglog([tau * eq2_2(x, k) for x in xs], xs * rcs * 1e6, "--",
+            x22, t22 = eq22
+            sel = (x22 >= 0.01) & (x22 <= 0.95)
+            a.loglog(t22[sel] - td, x22[sel] * rcs * 1e6, "--",
                      label="Eq. 2.2, kappa = %.3g, tau = %.3g s" % (k, tau))
         a.axhline(rcs * 1e6, color="gray", lw=0.8)
     a.set(xlabel="t - t_d [s]", ylabel="r_cl [um]", title="(d) contact line")

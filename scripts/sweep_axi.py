@@ -204,15 +204,6 @@ def rel(ours, thesis):
     return (ours - thesis) / abs(thesis)
 
 
-def eq2_2_curve(kappa, n=200):
-    """x = r_cl/r_cs against s = I(x)/I(1), Eq. 2.2"""
-    xs = np.linspace(0, 1, n + 1)
-    xi = np.linspace(0, 1, 4001)
-    f = np.cbrt(xi) / (1 + kappa * xi ** 2 / np.sqrt(np.maximum(1 - xi ** 2, 1e-12)))
-    I = np.concatenate([[0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(xi))])
-    return np.interp(xs, xi, I) / I[-1], xs
-
-
 # ---------------------------------------------------------------- collectors
 def collect_fig2_10(res, plt):
     rms, grid, kap = {}, {}, {}
@@ -231,10 +222,11 @@ def collect_fig2_10(res, plt):
                      "converged": bool(abs(rel(d1, d0)) < GRID_TOL)}
         with run_h5(res, k) as f:
             t, rcl = f["series/t"][:], f["series/r_cl"][:]
+            # Eq. 2.2 with the run's kappa of Eq. 2.3, as the run evaluated it (csrc: dewet_write_eq2_2)
+            sc, xs = f["eq2_2/t_scaled_eq2_3"][:], f["eq2_2/x"][:]
         td, tcs, rcs = num(s["t_d_s"]), num(s["t_cs_s"]), num(s["r_cs_m"])
         sel = (t > td) & ~np.isnan(rcl)
         line, = ax[0].plot((t[sel] - td) / (tcs - td), rcl[sel] / rcs, label="(n, m) = (%d, %d)" % (n, m))
-        sc, xs = eq2_2_curve(num(kap[key]))
         ax[0].plot(sc, xs, ":", color=line.get_color(), lw=1)
         ax[1].plot(t[sel] / tcs, rcl[sel] * 1e6, color=line.get_color(), label="(%d, %d)" % (n, m))
     s1 = np.linspace(0, 1, 101)

@@ -31,6 +31,7 @@
 #include "app/registry.h"
 #include "base/case.h"
 #include "solid/elastic.h"
+#include "solid/keys.h"
 #include "tools/mesh.h"
 #include "base/util.h"
 #include "tools/proc.h"
@@ -90,9 +91,9 @@ static void patch(int order) {
   /* boundary nodes (top, bottom, sides) and their coordinates */
   size_t maxtag = 0, total = 0;
   mesh_nodes g[3];
-  int tags[3] = {11, 12, 13};
+  const char *groups[3] = {"Top", "Bottom", "Sides"};
   for (int k = 0; k < 3; k++) {
-    ck_assert_msg(mesh_group_nodes(msh, 1, tags[k], &g[k], err, sizeof err) == 0, "%s", err);
+    ck_assert_msg(mesh_group_nodes(msh, 1, groups[k], &g[k], err, sizeof err) == 0, "%s", err);
     for (size_t i = 0; i < g[k].n; i++)
       if (g[k].tag[i] > maxtag) maxtag = g[k].tag[i];
     total += g[k].n;
@@ -134,13 +135,23 @@ static case_t *load(const char *path) {
   return c;
 }
 
+/* the body's values from the case, as a model reads them */
+static elastic_setup setup(const case_t *c, const elastic_body *b) {
+  elastic_setup s;
+  char err[256];
+  ck_assert_msg(solid_setup_read(c, b, &s, err, sizeof err) == 0, "%s", err);
+  return s;
+}
+
 static void get_operator(case_t *c, run_paths *p, elastic_op *op, int *hit) {
   char dir[1024], err[4096];
+  elastic_setup s = setup(c, &elastic_lens);
   snprintf(dir, sizeof dir, "%s/%s", out_dir(), c->name);
   run_paths_init(p, c, dir);
   util_path(p->cache, sizeof p->cache, "%s/cache", out_dir());
-  ck_assert_msg(elastic_mesh(c, p, err, sizeof err) == 0, "%s", err);
-  ck_assert_msg(elastic_operator(c, p, op, hit, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(elastic_mesh(&s, p, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(elastic_operator(&s, p, op, hit, err, sizeof err) == 0, "%s", err);
+  elastic_setup_free(&s);
 }
 
 START_TEST(hertz) {
@@ -202,7 +213,9 @@ START_TEST(superposition) {
   elastic_op_apply(&op, q, uz, ur);
   char err[4096];
   double fz;
-  ck_assert_msg(elastic_solve_direct(c, &p, &op, op.r, q, op.n, NULL, dz, dr, &fz, err, sizeof err) == 0, "%s", err);
+  elastic_setup sl = setup(c, &elastic_lens);
+  ck_assert_msg(elastic_solve_direct(&sl, &p, &op, op.r, q, op.n, NULL, dz, dr, &fz, err, sizeof err) == 0, "%s", err);
+  elastic_setup_free(&sl);
   double emax = 0, umax = 0;
   for (size_t i = 0; i < n; i++) {
     emax = fmax(emax, fmax(fabs(uz[i] - dz[i]), fabs(ur[i] - dr[i])));
@@ -240,8 +253,9 @@ START_TEST(substrate) {
   snprintf(dir, sizeof dir, "%s/%s", out_dir(), c->name);
   run_paths_init(&p, c, dir);
   util_path(p.cache, sizeof p.cache, "%s/cache", out_dir());
-  ck_assert_msg(elastic_body_mesh(c, &p, &elastic_substrate, err, sizeof err) == 0, "%s", err);
-  ck_assert_msg(elastic_body_operator(c, &p, &elastic_substrate, &op, &hit, err, sizeof err) == 0, "%s", err);
+  elastic_setup ss = setup(c, &elastic_substrate);
+  ck_assert_msg(elastic_mesh(&ss, &p, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(elastic_operator(&ss, &p, &op, &hit, err, sizeof err) == 0, "%s", err);
   double Y = case_num(c, "substrate", "Y_sub"), nu = case_num(c, "substrate", "nu_sub");
   double a = 250e-6, E1 = Y / (1 - nu * nu), P0 = 1e4;
   size_t n = op.n;
@@ -260,7 +274,8 @@ START_TEST(substrate) {
       inside++;
     }
   double fz;
-  ck_assert_msg(elastic_solve_direct(c, &p, &op, op.r, q, n, NULL, dz, NULL, &fz, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(elastic_solve_direct(&ss, &p, &op, op.r, q, n, NULL, dz, NULL, &fz, err, sizeof err) == 0, "%s", err);
+  elastic_setup_free(&ss);
   double emax = 0, umax = 0;
   for (size_t i = 0; i < n; i++) emax = fmax(emax, fabs(uz[i] - dz[i])), umax = fmax(umax, fabs(dz[i]));
   double F = elastic_load_force(&op, q);

@@ -69,8 +69,8 @@ static void run(const char *name, const char *geo, const char *pro, int dim, con
   ck_assert_msg(electro_solve(p, msh, abs, sp, nsp, NULL, 0, err, sizeof err) == 0, "%s", err);
   char tab[1200];
   snprintf(tab, sizeof tab, "%s/E_skin.txt", abs);
-  int body = 12;
-  electro_force_in in = {.msh = msh, .body_tags = &body, .n_body_tags = 1, .e_table = tab,
+  const char *body = "Body";
+  electro_force_in in = {.msh = msh, .body = &body, .n_body = 1, .e_table = tab,
                          .epsr = epsr, .axi = dim == 2};
   size_t nskin;
   ck_assert_msg(electro_force(&in, F, &nskin, err, sizeof err) == 0, "%s", err);

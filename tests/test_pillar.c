@@ -1,5 +1,5 @@
 /* test_pillar.c -- the pillar unit cell (model pillar_cell: geo/pillar_cell.geo,
- * pro/pillar_cell.pro on pro/lib/Elasticity_3d.pro, csrc/pillar.c; thesis
+ * pro/pillar_cell.pro on pro/lib/Elasticity.pro (lib/Punch_contact_3d.pro), csrc/pillar.c; thesis
  * section 4.3.2).
  *
  *  sneddon  a rigid frictionless flat punch (r_p = 3.5 um) on a thick layer

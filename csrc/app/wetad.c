@@ -19,6 +19,7 @@
 #include "base/case.h"
 #include "base/util.h"
 #include "solid/elastic.h"
+#include "solid/keys.h"
 
 static void usage(FILE *f) {
   fprintf(f,
@@ -43,18 +44,18 @@ static int print_case(const case_t *c) {
 
 /* Benchmark (prints times, asserts nothing): mesh, operator build into a
  * fresh cache, cache hit. */
-static int bench(const case_t *c, run_paths *p, char *err, size_t len) {
+static int bench(const case_t *c, const elastic_setup *lens, run_paths *p, char *err, size_t len) {
   char cache[4096];
   util_path(cache, sizeof cache, "%s/bench-cache", p->dir);
   util_path(p->cache, sizeof p->cache, "%s", cache);
   double t0 = util_now();
-  if (elastic_mesh(c, p, err, len)) return 1;
+  if (elastic_mesh(lens, p, err, len)) return 1;
   double t_mesh = util_now() - t0;
   char cpath[4200];
   elastic_op op;
   int hit;
   t0 = util_now();
-  if (elastic_operator(c, p, &op, &hit, err, len)) return 1;
+  if (elastic_operator(lens, p, &op, &hit, err, len)) return 1;
   double t_build = util_now() - t0;
   size_t n = op.n;
   util_path(cpath, sizeof cpath, "%s/operator-%016llx.h5", cache, op.key);
@@ -64,11 +65,11 @@ static int bench(const case_t *c, run_paths *p, char *err, size_t len) {
     return 1;
   }
   t0 = util_now();
-  if (elastic_operator(c, p, &op, &hit, err, len)) return 1;
+  if (elastic_operator(lens, p, &op, &hit, err, len)) return 1;
   double t_hit = util_now() - t0;
   elastic_op_free(&op);
   remove(cpath);
-  printf("bench %s (%zu operator nodes, FE order %d)\n", c->name, n, case_int(c, "mesh", "FE_Order"));
+  printf("bench %s (%zu operator nodes, FE order %d)\n", c->name, n, lens->fe_order);
   printf("  mesh (gmsh)              %8.3f s\n", t_mesh);
   printf("  operator build (getdp)   %8.3f s   %.4f s per column\n", t_build, t_build / (double)n);
   printf("  operator cache hit       %8.3f s   build/hit = %.0f\n", t_hit, t_build / t_hit);
@@ -126,23 +127,31 @@ int main(int argc, char **argv) {
   int rc = 0;
   run_paths p;
   run_paths_init(&p, c, outdir);
+  /* the lens's values, for the commands that mesh it and build its operator */
+  elastic_setup lens = {0};
+  int need_lens = !strcmp(cmd, "mesh") || !strcmp(cmd, "operator") || !strcmp(cmd, "bench");
+  if (need_lens && solid_setup_read(c, &elastic_lens, &lens, err, sizeof err)) {
+    fprintf(stderr, "wetad: %s\n", err);
+    case_free(c);
+    return 1;
+  }
   if (!strcmp(cmd, "check")) {
     print_case(c);
   } else if (!strcmp(cmd, "mesh")) {
-    if (elastic_mesh(c, &p, err, sizeof err)) rc = 1;
+    if (elastic_mesh(&lens, &p, err, sizeof err)) rc = 1;
     else printf("mesh: %s\n", p.msh);
   } else if (!strcmp(cmd, "operator")) {
     elastic_op op;
     int hit;
     double t0 = util_now();
-    if (elastic_mesh(c, &p, err, sizeof err) || elastic_operator(c, &p, &op, &hit, err, sizeof err))
+    if (elastic_mesh(&lens, &p, err, sizeof err) || elastic_operator(&lens, &p, &op, &hit, err, sizeof err))
       rc = 1;
     else {
       printf("operator: %zu nodes, %s, %.2f s\n", op.n, hit ? "cache hit" : "built", util_now() - t0);
       elastic_op_free(&op);
     }
   } else if (!strcmp(cmd, "bench")) {
-    rc = bench(c, &p, err, sizeof err);
+    rc = bench(c, &lens, &p, err, sizeof err);
   } else if (!strcmp(cmd, "run")) {
     const wetad_model *m = model_of(c);
     if (m->run(c, &p, resume, err, sizeof err)) rc = 1;
@@ -152,6 +161,7 @@ int main(int argc, char **argv) {
     rc = 2;
   }
   if (rc) fprintf(stderr, "wetad: %s\n", err);
+  elastic_setup_free(&lens);
   case_free(c);
   return rc;
 }

@@ -418,6 +418,15 @@ const char *case_str(const case_t *c, const char *section, const char *key) {
   return case_get(c, section, key)->str;
 }
 
+tool_param *tool_params_join(const tool_param *a, size_t na, const tool_param *b, size_t nb, size_t *n) {
+  tool_param *p = malloc((na + nb + 1) * sizeof *p);
+  if (!p) return NULL;
+  if (na) memcpy(p, a, na * sizeof *p);
+  if (nb) memcpy(p + na, b, nb * sizeof *p);
+  *n = na + nb;
+  return p;
+}
+
 tool_param *case_params(const case_t *c, unsigned flag, const tool_param *pre, size_t npre, size_t *n) {
   tool_param *p = malloc((npre + c->nval + 1) * sizeof *p);
   if (!p) return NULL;

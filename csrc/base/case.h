@@ -110,6 +110,9 @@ typedef struct {
  * names are the schema's).  NULL on out of memory. */
 tool_param *case_params(const case_t *c, unsigned flag, const tool_param *pre, size_t npre, size_t *n);
 
+/* a[0..na-1] then b[0..nb-1] (malloc'd, *n of them); NULL on out of memory. */
+tool_param *tool_params_join(const tool_param *a, size_t na, const tool_param *b, size_t nb, size_t *n);
+
 /* Cross-key check for validators: (s1, k1) < (s2, k2), else -1 with
  * "file:line: [section] key: ..." in err (the line of the first key set). */
 int case_check_less(const case_t *c, const char *s1, const char *k1, const char *s2,

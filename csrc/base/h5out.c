@@ -187,3 +187,12 @@ int h5in_dataset_u64(hid_t loc, const char *name, size_t *n, unsigned long long 
   H5Dclose(ds);
   return rc;
 }
+
+int h5out_tool_params(hid_t loc, const char *name, const tool_param *p, size_t n) {
+  hid_t g = H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) return -1;
+  int rc = 0;
+  for (size_t i = 0; i < n; i++) rc |= h5out_attr_double(g, p[i].name, p[i].value);
+  H5Gclose(g);
+  return rc;
+}

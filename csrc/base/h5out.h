@@ -37,4 +37,8 @@ int h5in_attr_string(hid_t loc, const char *name, char *buf, size_t len);
 int h5in_dataset(hid_t loc, const char *name, int *rank, size_t dims[2], double **data);
 int h5in_dataset_u64(hid_t loc, const char *name, size_t *n, unsigned long long **data);
 
+/* Parameters p[0..n-1] as double attributes of a new group `name` of loc
+ * (the -setnumber a file was made with).  0 or -1. */
+int h5out_tool_params(hid_t loc, const char *name, const tool_param *p, size_t n);
+
 #endif

@@ -120,6 +120,48 @@ char *util_read_file(const char *path, size_t *len) {
   return buf;
 }
 
+static int hash_source(unsigned long long *h, const char *path, int depth, char *err, size_t len) {
+  size_t n = 0;
+  char *s = util_read_file(path, &n);
+  if (!s) {
+    snprintf(err, len, "cannot read %s: %s", path, strerror(errno));
+    return -1;
+  }
+  if (depth > 16) {
+    snprintf(err, len, "%s: includes nested deeper than 16 (a cycle?)", path);
+    free(s);
+    return -1;
+  }
+  *h = util_hash(*h, s, n);
+  const char *slash = strrchr(path, '/');
+  int dlen = slash ? (int)(slash - path) : 1;
+  const char *dir = slash ? path : ".";
+  int rc = 0;
+  for (char *q = s; rc == 0 && (q = strstr(q, "Include")) != NULL; q += 7) {
+    char *line = q;
+    while (line > s && line[-1] != '\n') line--;
+    char *cm = strstr(line, "//");
+    if (cm && cm < q) continue; /* inside a comment */
+    char *a = q + 7;
+    while (*a == ' ' || *a == '\t') a++;
+    if (*a != '"') continue;
+    char *b = strchr(a + 1, '"');
+    if (!b) continue;
+    char inc[4096];
+    if (snprintf(inc, sizeof inc, "%.*s/%.*s", dlen, dir, (int)(b - a - 1), a + 1) >= (int)sizeof inc) {
+      snprintf(err, len, "%s: include path too long", path);
+      rc = -1;
+    } else
+      rc = hash_source(h, inc, depth + 1, err, len);
+  }
+  free(s);
+  return rc;
+}
+
+int util_hash_source(unsigned long long *h, const char *path, char *err, size_t len) {
+  return hash_source(h, path, 0, err, len);
+}
+
 unsigned long long util_hash(unsigned long long h, const void *data, size_t len) {
   const unsigned char *p = data;
   if (h == 0) h = 14695981039346656037ULL;

@@ -23,6 +23,11 @@ int util_write_file(const char *path, const char *data, size_t len);
 char *util_read_file(const char *path, size_t *len);
 /* 64-bit FNV-1a hash over bytes, chained from h (start with 0). */
 unsigned long long util_hash(unsigned long long h, const void *data, size_t len);
+/* Chain into *h the bytes of the gmsh/getdp source `path` and, depth
+ * first, of every file it names in an `Include "file"` line (relative to
+ * its own folder, as gmsh and getdp resolve them), so that a cache keyed by
+ * a .geo or .pro changes when a file it includes does.  0, or -1 with err. */
+int util_hash_source(unsigned long long *h, const char *path, char *err, size_t len);
 /* Path of the toolkit's source tree (for pro/, geo/, git revision). */
 const char *util_root(void);
 /* Versions: gmsh, getdp, toolkit git revision ("unknown" on failure). */

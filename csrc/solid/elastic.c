@@ -44,28 +44,21 @@ static void body_dir(const run_paths *p, const elastic_body *b, const char *what
     util_path(out, len, "%s/%s_%s", p->dir, what, b->name);
 }
 
-int elastic_body_mesh(const case_t *c, const run_paths *p, const elastic_body *b, char *err,
-                      size_t len) {
+int elastic_mesh(const elastic_setup *s, const run_paths *p, char *err, size_t len) {
   if (util_mkdirs(p->dir)) {
     snprintf(err, len, "cannot create %s: %s", p->dir, strerror(errno));
     return -1;
   }
   char geo[4096], msh[4096];
-  snprintf(geo, sizeof geo, "%s/geo/%s_axi.geo", util_root(), b->name);
-  body_msh(p, b, msh, sizeof msh);
-  size_t np;
-  tool_param *tp = case_params(c, CASE_TO_GMSH, NULL, 0, &np);
-  if (!tp) {
-    snprintf(err, len, "out of memory");
-    return -1;
-  }
-  int rc = mesh_generate(geo, msh, 2, tp, np, NULL, 0, err, len);
-  free(tp);
-  return rc;
+  snprintf(geo, sizeof geo, "%s/geo/%s_axi.geo", util_root(), s->body->name);
+  body_msh(p, s->body, msh, sizeof msh);
+  return mesh_generate(geo, msh, 2, s->gmsh, s->n_gmsh, NULL, 0, err, len);
 }
 
-int elastic_mesh(const case_t *c, const run_paths *p, char *err, size_t len) {
-  return elastic_body_mesh(c, p, &elastic_lens, err, len);
+void elastic_setup_free(elastic_setup *s) {
+  free(s->gmsh);
+  free(s->getdp);
+  memset(s, 0, sizeof *s);
 }
 
 void elastic_op_free(elastic_op *op) {
@@ -77,12 +70,11 @@ void elastic_op_free(elastic_op *op) {
   memset(op, 0, sizeof *op);
 }
 
-static const char *pro_sources[] = {NULL /* pro/<body>_axi.pro */, "pro/lib/Elasticity_axi.pro",
-                                    "pro/lib/Surface_load_axi.pro", "pro/lib/Operator_nodes.pro"};
-
-/* Cache key: mesh bytes, nu, element order, the .pro sources. */
-static int op_key(const case_t *c, const run_paths *p, const elastic_body *b,
-                  unsigned long long *key, char *err, size_t len) {
+/* Cache key: mesh bytes, nu, element order, the .pro sources (the body's
+ * pro/<body>_axi.pro and every file it includes). */
+static int op_key(const elastic_setup *st, const run_paths *p, unsigned long long *key, char *err,
+                  size_t len) {
+  const elastic_body *b = st->body;
   size_t n;
   char msh[4096];
   body_msh(p, b, msh, sizeof msh);
@@ -94,23 +86,11 @@ static int op_key(const case_t *c, const run_paths *p, const elastic_body *b,
   unsigned long long h = util_hash(0, m, n);
   free(m);
   char buf[128];
-  int w = snprintf(buf, sizeof buf, "nu=%.17g order=%d", case_num(c, b->sec, b->knu),
-                   case_int(c, "mesh", "FE_Order"));
+  int w = snprintf(buf, sizeof buf, "nu=%.17g order=%d", st->nu, st->fe_order);
   h = util_hash(h, buf, (size_t)w);
-  for (size_t i = 0; i < sizeof pro_sources / sizeof pro_sources[0]; i++) {
-    char path[4096];
-    if (pro_sources[i])
-      snprintf(path, sizeof path, "%s/%s", util_root(), pro_sources[i]);
-    else
-      snprintf(path, sizeof path, "%s/pro/%s_axi.pro", util_root(), b->name);
-    char *s = util_read_file(path, &n);
-    if (!s) {
-      snprintf(err, len, "%s: cannot read: %s", path, strerror(errno));
-      return -1;
-    }
-    h = util_hash(h, s, n);
-    free(s);
-  }
+  char path[4096];
+  util_path(path, sizeof path, "%s/pro/%s_axi.pro", util_root(), b->name);
+  if (util_hash_source(&h, path, err, len)) return -1;
   *key = h;
   return 0;
 }
@@ -148,14 +128,14 @@ static int abs_dir(const char *dir, char *out, size_t len) {
 /* getdp on the body's .pro and mesh: `resolution` into workdir, with the
  * run's own parameters pre[], the case's getdp keys and extra[] (verbosity,
  * file names); "<what> failed: ..." in err */
-static int body_getdp(const case_t *c, const run_paths *p, const elastic_body *b, const char *resolution,
+static int body_getdp(const elastic_setup *s, const run_paths *p, const char *resolution,
                       const char *workdir, const tool_param *pre, size_t npre, char *const *extra, int n_extra,
                       const char *what, char *err, size_t len) {
   char pro[4096], msh[4096], e2[2048];
-  snprintf(pro, sizeof pro, "%s/pro/%s_axi.pro", util_root(), b->name);
-  body_msh(p, b, msh, sizeof msh);
+  snprintf(pro, sizeof pro, "%s/pro/%s_axi.pro", util_root(), s->body->name);
+  body_msh(p, s->body, msh, sizeof msh);
   size_t np;
-  tool_param *tp = case_params(c, CASE_TO_GETDP, pre, npre, &np);
+  tool_param *tp = tool_params_join(pre, npre, s->getdp, s->n_getdp, &np);
   if (!tp) {
     snprintf(err, len, "out of memory");
     return -1;
@@ -172,7 +152,7 @@ static int op_nodes(const run_paths *p, elastic_op *op, const char *table, char 
   mesh_nodes mn;
   char msh[4096];
   body_msh(p, op->body, msh, sizeof msh);
-  if (mesh_group_nodes(msh, 1, HEMI_FILM, &mn, err, len)) return -1;
+  if (mesh_group_nodes(msh, 1, "Sur_Film", &mn, err, len)) return -1;
   op->n = mn.n;
   op->tag = malloc(mn.n * sizeof *op->tag);
   op->r = malloc(mn.n * sizeof *op->r);
@@ -274,14 +254,16 @@ done:
   return rc;
 }
 
-static int cache_write(const char *path, const case_t *c, const elastic_op *op) {
+static int cache_write(const char *path, const elastic_setup *st, const elastic_op *op) {
   h5out h;
   if (h5out_open(&h, path)) return -1;
   int rc = 0;
   char keys[32];
   snprintf(keys, sizeof keys, "%016llx", op->key);
-  rc |= h5out_provenance(h.file, c);
+  rc |= h5out_provenance(h.file, NULL);
   rc |= h5out_attr_string(h.file, "key", keys);
+  rc |= h5out_tool_params(h.file, "gmsh_parameters", st->gmsh, st->n_gmsh);
+  rc |= h5out_tool_params(h.file, "getdp_parameters", st->getdp, st->n_getdp);
   rc |= h5out_attr_string(h.file, "what",
                           op->body == &elastic_lens
                               ? "elastic surface operator of the hemisphere times Y: u_z(r_i) = "
@@ -323,7 +305,7 @@ static void op_scale(elastic_op *op, double Y) {
   op->Y = Y;
 }
 
-static int op_build(const case_t *c, const run_paths *p, elastic_op *op, char *err,
+static int op_build(const elastic_setup *st, const run_paths *p, elastic_op *op, char *err,
                     size_t len) {
   char work[4096], workabs[4096], table[4096], cols[4096], fz[4096], log[4096];
   body_dir(p, op->body, "operator", work, sizeof work);
@@ -344,7 +326,7 @@ static int op_build(const case_t *c, const run_paths *p, elastic_op *op, char *e
   unsigned char *seen = NULL;
   tool_param pre[] = {{"Load_Mode", 0}, {"N_OpNodes", (double)op->n}};
   char *extra[] = {"-v", "3", "-setstring", "OpNodesFile", table};
-  if (body_getdp(c, p, op->body, "Operator_axi", workabs, pre, 2, extra, 5, "operator build", err, len))
+  if (body_getdp(st, p, "Operator_axi", workabs, pre, 2, extra, 5, "operator build", err, len))
     goto done;
   size_t n = op->n, maxtag = op_maxtag(op);
   op->Gz = malloc(n * n * sizeof *op->Gz);
@@ -386,9 +368,9 @@ static int op_build(const case_t *c, const run_paths *p, elastic_op *op, char *e
       op->Gz[i * n + j] = op->body->into * col[3 * i + 1];
     }
   }
-  op->Y = case_num(c, op->body->sec, op->body->kY);
-  op->nu = case_num(c, op->body->sec, op->body->knu);
-  op->fe_order = case_int(c, "mesh", "FE_Order");
+  op->Y = st->Y;
+  op->nu = st->nu;
+  op->fe_order = st->fe_order;
   rc = 0;
 done:
   if (fc) fclose(fc);
@@ -399,18 +381,14 @@ done:
   return rc;
 }
 
-int elastic_operator(const case_t *c, const run_paths *p, elastic_op *op, int *hit,
-                     char *err, size_t len) {
-  return elastic_body_operator(c, p, &elastic_lens, op, hit, err, len);
-}
-
-int elastic_body_operator(const case_t *c, const run_paths *p, const elastic_body *b,
-                          elastic_op *op, int *hit, char *err, size_t len) {
+int elastic_operator(const elastic_setup *st, const run_paths *p, elastic_op *op, int *hit, char *err,
+                     size_t len) {
+  const elastic_body *b = st->body;
   memset(op, 0, sizeof *op);
   op->body = b;
   *hit = 0;
   unsigned long long key;
-  if (op_key(c, p, b, &key, err, len)) return -1;
+  if (op_key(st, p, &key, err, len)) return -1;
   char cpath[4096];
   if (cache_path(p, key, cpath, sizeof cpath)) {
     snprintf(err, len, "cache path too long");
@@ -419,16 +397,16 @@ int elastic_body_operator(const case_t *c, const run_paths *p, const elastic_bod
   if (cache_read(cpath, key, op) == 0) {
     *hit = 1;
     op->body = b;
-    op_scale(op, case_num(c, b->sec, b->kY));
+    op_scale(op, st->Y);
     return 0;
   }
   op->body = b; /* a failed cache read cleared op */
-  if (op_build(c, p, op, err, len)) {
+  if (op_build(st, p, op, err, len)) {
     elastic_op_free(op);
     return -1;
   }
   op->key = key;
-  if (util_mkdirs(p->cache) || cache_write(cpath, c, op)) {
+  if (util_mkdirs(p->cache) || cache_write(cpath, st, op)) {
     snprintf(err, len, "cannot write the operator cache %s", cpath);
     elastic_op_free(op);
     return -1;
@@ -436,10 +414,15 @@ int elastic_body_operator(const case_t *c, const run_paths *p, const elastic_bod
   return 0;
 }
 
-int elastic_solve_direct(const case_t *c, const run_paths *p, const elastic_op *op,
+int elastic_solve_direct(const elastic_setup *s, const run_paths *p, const elastic_op *op,
                          const double *rl, const double *q, size_t nl, const char *tag,
                          double *uz, double *ur, double *fz, char *err, size_t len) {
   char work[4096], workabs[4096], load[4096], usurf[4096], fzp[4096], log[4096];
+  if (op->body != s->body) {
+    snprintf(err, len, "direct elastic solve: the operator is the %s's, the setup the %s's", op->body->name,
+             s->body->name);
+    return -1;
+  }
   body_dir(p, op->body, "direct", work, sizeof work);
   if (util_mkdirs(work) || abs_dir(work, workabs, sizeof workabs)) {
     snprintf(err, len, "cannot create %s: %s", work, strerror(errno));
@@ -467,7 +450,7 @@ int elastic_solve_direct(const case_t *c, const run_paths *p, const elastic_op *
   FILE *fu = NULL;
   tool_param pre[] = {{"Load_Mode", 1}};
   char *extra[] = {"-v", "3", "-setstring", "LoadFile", load};
-  if (body_getdp(c, p, op->body, "Elasticity_axi", workabs, pre, 1, extra, 5, "direct elastic solve", err, len))
+  if (body_getdp(s, p, "Elasticity_axi", workabs, pre, 1, extra, 5, "direct elastic solve", err, len))
     goto done;
   size_t maxtag = op_maxtag(op);
   u = malloc(3 * op->n * sizeof *u);

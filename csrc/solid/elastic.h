@@ -22,24 +22,37 @@
 
 #include <stddef.h>
 
-#include "base/case.h"
+#include "base/case.h" /* tool_param */
 #include "base/paths.h"
 
-/* Physical tags of geo/hemisphere_axi.geo and geo/substrate_axi.geo (also
- * in pro/hemisphere_axi.pro, pro/substrate_axi.pro). */
-enum { HEMI_VOL = 1, HEMI_FILM = 11, HEMI_BASE = 12, HEMI_AXIS = 13 };
-
 /* An axisymmetric elastic body under the film: its gmsh script, its getdp
- * formulation (both bound to lib/Elasticity_axi.pro), the case keys of its
+ * formulation (bound to lib/Elasticity.pro through lib/Surface_load_axi.pro;
+ * the film surface is the physical group named "Sur_Film"), the case keys of its
  * material, and the direction of its film surface.  G_z is stored so that
  * u > 0 goes into the solid: up for the lens (u_z), down for the substrate
  * (-u_z); a compressive load then opens the gap on both sides by G_z q. */
 typedef struct {
   const char *name;          /* "hemisphere", "substrate": file and directory names */
-  const char *sec, *kY, *knu;/* case section and keys of Y and nu */
+  const char *sec, *kY, *knu;/* case section and keys of Y and nu (read by solid_setup_read) */
   double into;               /* +1: u_z > 0 is into the solid (lens); -1 (substrate) */
 } elastic_body;
 extern const elastic_body elastic_lens, elastic_substrate;
+
+/* What the layer needs to mesh a body and build or apply its operator, as
+ * values: the model fills it once at its boundary (solid_setup_read in
+ * solid/keys.h reads it from a case) and the functions below never see the
+ * case.  The parameter arrays are the -setnumber of the body's .geo and
+ * .pro, in order (the cache keys hash them). */
+typedef struct {
+  const elastic_body *body;
+  double Y, nu;              /* [Pa], [-] */
+  int fe_order;              /* 1 or 2 */
+  tool_param *gmsh;          /* geo/<body>_axi.geo parameters (malloc'd) */
+  size_t n_gmsh;
+  tool_param *getdp;         /* pro/<body>_axi.pro parameters (malloc'd) */
+  size_t n_getdp;
+} elastic_setup;
+void elastic_setup_free(elastic_setup *s);
 
 typedef struct {
   const elastic_body *body;  /* which solid */
@@ -55,19 +68,15 @@ typedef struct {
 
 /* The paths of a run: base/paths.h. */
 
-/* Mesh the hemisphere for the case (geo/hemisphere_axi.geo). */
-int elastic_mesh(const case_t *c, const run_paths *p, char *err, size_t len);
-/* Mesh any body (geo/<name>_axi.geo) into p->dir/<mesh file>. */
-int elastic_body_mesh(const case_t *c, const run_paths *p, const elastic_body *b, char *err,
-                      size_t len);
+/* Mesh the body (geo/<name>_axi.geo) into its mesh file: p->msh for the
+ * lens, p->dir/<name>.msh otherwise. */
+int elastic_mesh(const elastic_setup *s, const run_paths *p, char *err, size_t len);
 
-/* Operator for the case's mesh and material: from the cache when present
- * (*hit = 1), else built with getdp and cached.  Timing of the getdp run in
- * *seconds (0 on a hit).  The mesh must exist (elastic_mesh). */
-int elastic_operator(const case_t *c, const run_paths *p, elastic_op *op, int *hit,
-                     char *err, size_t len);
-int elastic_body_operator(const case_t *c, const run_paths *p, const elastic_body *b,
-                          elastic_op *op, int *hit, char *err, size_t len);
+/* Operator for the body's mesh and material: from the cache when present
+ * (*hit = 1), else built with getdp and cached.  The mesh must exist
+ * (elastic_mesh). */
+int elastic_operator(const elastic_setup *s, const run_paths *p, elastic_op *op, int *hit, char *err,
+                     size_t len);
 void elastic_op_free(elastic_op *op);
 
 /* u = G q (uz, ur may be NULL). */
@@ -81,10 +90,10 @@ double elastic_load_force(const elastic_op *op, const double *q);
  * piecewise linear in r over the table rl[0..nl-1] (the operator nodes, or
  * any finer grid): surface displacement at the operator nodes and getdp's
  * own integral of the applied axial force [N] (a check that the load
- * arrived).  The body is op->body.  Files in p->dir/direct/ (the lens) or
+ * arrived).  The body is s->body (op must be its operator).  Files in p->dir/direct/ (the lens) or
  * p->dir/direct_<body>/; with a tag, the displacement field of
  * the whole solid is also kept as p->dir/fields/u_TAG.txt (NodeTable). */
-int elastic_solve_direct(const case_t *c, const run_paths *p, const elastic_op *op,
+int elastic_solve_direct(const elastic_setup *s, const run_paths *p, const elastic_op *op,
                          const double *rl, const double *q, size_t nl, const char *tag,
                          double *uz, double *ur, double *fz, char *err, size_t len);
 

@@ -36,3 +36,19 @@ int solid_validate_mesh(const case_t *c, char *err, size_t len) {
   if (case_check_less(c, "mesh", "r_fine", "geometry", "R_L", err, len)) return -1;
   return 0;
 }
+
+int solid_setup_read(const case_t *c, const elastic_body *b, elastic_setup *s, char *err, size_t len) {
+  memset(s, 0, sizeof *s);
+  s->body = b;
+  s->Y = case_num(c, b->sec, b->kY);
+  s->nu = case_num(c, b->sec, b->knu);
+  s->fe_order = case_int(c, "mesh", "FE_Order");
+  s->gmsh = case_params(c, CASE_TO_GMSH, NULL, 0, &s->n_gmsh);
+  s->getdp = case_params(c, CASE_TO_GETDP, NULL, 0, &s->n_getdp);
+  if (!s->gmsh || !s->getdp) {
+    elastic_setup_free(s);
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  return 0;
+}

@@ -51,18 +51,12 @@ int mesh_cached(const tool_param *p, size_t np, const char *name, int dim, const
                 const char *what, char *msh, size_t mlen, int *hit, char *err, size_t len) {
   char geo[4096];
   util_path(geo, sizeof geo, "%s/geo/%s.geo", util_root(), name);
-  size_t gl = 0;
-  char *gtxt = util_read_file(geo, &gl);
-  if (!gtxt) {
-    snprintf(err, len, "cannot read %s", geo);
-    return -1;
-  }
+  unsigned long long h = 0;
+  if (util_hash_source(&h, geo, err, len)) return -1;
   proc_argv args = {0};
   int bad = proc_argv_params(&args, p, np);
-  unsigned long long h = util_hash(0, gtxt, gl);
   for (int i = 0; i < args.n; i++) h = util_hash(h, args.v[i], strlen(args.v[i]) + 1);
   proc_argv_free(&args);
-  free(gtxt);
   if (bad || util_mkdirs(cache)) {
     snprintf(err, len, "cannot prepare the mesh cache %s", cache);
     return -1;
@@ -103,15 +97,35 @@ int mesh_open(const char *msh, char *err, size_t len) {
   return 0;
 }
 
-int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len) {
-  int ierr = 0;
+int mesh_physical(const char *msh, int dim, const char *name, int *tag, char *err, size_t len) {
+  int *dt = NULL, ierr = 0, found = 0;
+  size_t ndt = 0, have = 0;
+  char names[512] = "";
+  gmshModelGetPhysicalGroups(&dt, &ndt, dim, &ierr);
+  for (size_t i = 0; !ierr && !found && i + 1 < ndt; i += 2) {
+    char *pn = NULL;
+    gmshModelGetPhysicalName(dt[i], dt[i + 1], &pn, &ierr);
+    if (!ierr && pn && strcmp(pn, name) == 0) *tag = dt[i + 1], found = 1;
+    if (!ierr && pn && have + strlen(pn) + 3 < sizeof names)
+      have += (size_t)snprintf(names + have, sizeof names - have, "%s\"%s\"", have ? ", " : "", pn);
+    gmshFree(pn);
+  }
+  gmshFree(dt);
+  if (!found)
+    snprintf(err, len, "%s: no physical group of dimension %d named \"%s\" (it has: %s)", msh, dim, name,
+             have ? names : "no named groups");
+  return found ? 0 : -1;
+}
+
+int mesh_group_nodes(const char *msh, int dim, const char *name, mesh_nodes *out, char *err, size_t len) {
+  int ierr = 0, tag;
   memset(out, 0, sizeof *out);
-  if (mesh_open(msh, err, len)) return -1;
+  if (mesh_open(msh, err, len) || mesh_physical(msh, dim, name, &tag, err, len)) return -1;
   size_t *tags = NULL, nt = 0, nc = 0;
   double *coord = NULL;
   gmshModelMeshGetNodesForPhysicalGroup(dim, tag, &tags, &nt, &coord, &nc, &ierr);
   if (ierr || nt == 0 || nc != 3 * nt) {
-    snprintf(err, len, "%s: no nodes in physical group (dim %d, tag %d)", msh, dim, tag);
+    snprintf(err, len, "%s: no nodes in physical group \"%s\" (dim %d, tag %d)", msh, name, dim, tag);
     gmshFree(tags);
     gmshFree(coord);
     return -1;

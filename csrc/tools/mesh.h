@@ -21,7 +21,8 @@ int mesh_generate(const char *geo, const char *msh, int dim, const tool_param *p
                   char *const *extra, int n_extra, char *err, size_t len);
 
 /* The mesh of geo/NAME.geo with the parameters p[0..np-1], cached in
- * CACHE/NAME-<hash>.msh keyed by the geo text and those arguments (written
+ * CACHE/NAME-<hash>.msh keyed by the geo text (with the files it
+ * includes: util_hash_source) and those arguments (written
  * to a temporary file and renamed: runs in parallel may share the cache).
  * The path in msh, *hit = 1 if it was there; `what` is shown while meshing.
  * 0, or -1 with err. */
@@ -32,9 +33,15 @@ int mesh_cached(const tool_param *p, size_t np, const char *name, int dim, const
  * gmsh C API then answers about it.  0, or -1 with the reason in err. */
 int mesh_open(const char *msh, char *err, size_t len);
 
-/* Nodes of physical group (dim, tag), sorted by increasing x[0] (the radius
- * r in axisymmetric meshes). */
-int mesh_group_nodes(const char *msh, int dim, int tag, mesh_nodes *out, char *err, size_t len);
+/* The tag of the physical group of dimension dim named `name` in the model
+ * mesh_open loaded (the .geo names its groups, `Physical Curve("Sur_Film",
+ * SUR_FILM)`, and the tag numbers live only in pro/<model>_data.pro).
+ * 0, or -1 with err naming the mesh, the group and the names it has. */
+int mesh_physical(const char *msh, int dim, const char *name, int *tag, char *err, size_t len);
+
+/* Nodes of the physical group of dimension dim named `name`, sorted by
+ * increasing x[0] (the radius r in axisymmetric meshes). */
+int mesh_group_nodes(const char *msh, int dim, const char *name, mesh_nodes *out, char *err, size_t len);
 void mesh_nodes_free(mesh_nodes *m);
 
 /* Read one getdp `Format NodeTable` block of a vector field from f: the

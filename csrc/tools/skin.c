@@ -65,7 +65,7 @@ static int hat_gradients(const double *X, int nv, double g[4][3], double *meas) 
   return 0;
 }
 
-int skin_mesh_open(skin_mesh *m, const char *msh, const int *body_tags, size_t n_body_tags, int axi,
+int skin_mesh_open(skin_mesh *m, const char *msh, const char *const *body, size_t n_body, int axi,
                    char *err, size_t len) {
   int ierr = 0, rc = -1;
   size_t *ntag = NULL, nn = 0, nc = 0, np = 0;
@@ -86,12 +86,14 @@ int skin_mesh_open(skin_mesh *m, const char *msh, const int *body_tags, size_t n
     goto done;
   }
   for (size_t i = 0; i < nn; i++) memcpy(&m->X[3 * ntag[i]], &coord[3 * i], 3 * sizeof *m->X);
-  for (size_t b = 0; b < n_body_tags; b++) {
+  for (size_t b = 0; b < n_body; b++) {
     size_t *bt = NULL, nb = 0, nbc = 0;
     double *bc = NULL;
-    gmshModelMeshGetNodesForPhysicalGroup(axi ? 1 : 2, body_tags[b], &bt, &nb, &bc, &nbc, &ierr);
+    int tag;
+    if (mesh_physical(msh, axi ? 1 : 2, body[b], &tag, err, len)) goto done;
+    gmshModelMeshGetNodesForPhysicalGroup(axi ? 1 : 2, tag, &bt, &nb, &bc, &nbc, &ierr);
     if (ierr || nb == 0) {
-      snprintf(err, len, "%s: no nodes in the body's physical group %d", msh, body_tags[b]);
+      snprintf(err, len, "%s: no nodes in the body's physical group \"%s\"", msh, body[b]);
       gmshFree(bt), gmshFree(bc);
       goto done;
     }

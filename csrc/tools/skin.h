@@ -27,9 +27,9 @@ typedef struct {
   int axi;                /* 1: (r, z) triangles; 0: tetrahedra */
 } skin_mesh;
 
-/* Load msh (gmsh msh 2.2) and mark the nodes of the physical groups
- * body_tags (surfaces in 3-D, lines in axi).  0, or -1 with err. */
-int skin_mesh_open(skin_mesh *m, const char *msh, const int *body_tags, size_t n_body_tags, int axi,
+/* Load msh (gmsh msh 2.2) and mark the nodes of the physical groups named
+ * body[0..n_body-1] (surfaces in 3-D, lines in axi).  0, or -1 with err. */
+int skin_mesh_open(skin_mesh *m, const char *msh, const char *const *body, size_t n_body, int axi,
                    char *err, size_t len);
 void skin_mesh_free(skin_mesh *m);
 

@@ -1,27 +1,33 @@
-// Surface_load_axi.pro -- the film load on an axisymmetric body, shared by
-// hemisphere_axi.pro and substrate_axi.pro.  The including file defines the
-// tags VOL_MEC, SUR_FILM, SUR_BASE, SUR_AXIS of its mesh before it includes
-// this file, then Y[], nu[] and the outward normal n_out[], then includes
-// lib/Elasticity_axi.pro.
+// Surface_load_axi.pro -- loading protocol: the film load on an
+// axisymmetric elastic body (hemisphere_axi.pro, substrate_axi.pro), on
+// the template Elasticity.pro (Flag_Axi = 1), which it includes.
+//
+// The including file binds its mesh tags to the template's groups (Vol_Mec,
+// Sur_Load_Mec: where the film presses, Sur_Clamp_Mec, Sur_Fix_x_Mec: the
+// axis, Sur_Out_Mec: where the displacement is read), sets Y_Mec, nu_Mec
+// and the outward normal n_out[], then includes this file.
 //
 // Loads (qn: normal pressure [Pa], positive pushes into the solid):
-//   Load_Mode = 0  unit hat load of operator node $OpNode (resolution Operator_axi)
-//   Load_Mode = 1  table (r, q) read from LoadFile ("count, then r q pairs"),
-//                  linearly interpolated in r (resolution Elasticity_axi)
+//   Load_Mode = 0  unit hat load of operator node $OpNode (resolution
+//                  Operator_axi): for every node j of Sur_Load_Mec a unit
+//                  load in its hat function (piecewise linear in r over the
+//                  nodes listed in OpNodesFile, "count, then j r_j" pairs),
+//                  one factorisation, one right-hand side per node; appends
+//                  each column to op_cols.txt and its applied force to op_fz.txt
+//   Load_Mode = 1  table (r, q) read from LoadFile ("r q" pairs, one a
+//                  line), linearly interpolated in r (resolution
+//                  Elasticity_axi): one solve, writes u_surf.txt (surface
+//                  displacement), fz_load.txt (applied axial force per
+//                  radian), u_vol.txt (the displacement of the whole solid)
+//   Load_Mode = 2  qn[] defined by the including file (resolution
+//                  Elasticity_axi, the same outputs)
 
 DefineConstant[
-  Load_Mode = {0, Choices{0 = "operator hat loads", 1 = "load table"}, Name "Input/Load/1Mode"},
-  LoadFile = {"load.txt", Name "Input/Load/2Load table (r q)", Visible 0}
+  Load_Mode = {0, Choices{0 = "operator hat loads", 1 = "load table", 2 = "qn[] of the model file"}, Name "Input/Load/1Mode"},
+  LoadFile = {"load.txt", Name "Input/Load/2Load table (r q)", Visible 0},
+  N_OpNodes = {0, Name "Input/FE/3Operator nodes", Visible 0}
 ];
-
-Group {
-  Vol_Mec       = Region[ VOL_MEC ];
-  Sur_Load_Mec  = Region[ SUR_FILM ];   // the film presses here
-  Sur_Clamp_Mec = Region[ SUR_BASE ];   // clamped (the lens's base, the substrate's support)
-  Sur_Fix_r_Mec = Region[ SUR_AXIS ];   // u_r = 0 on the axis
-  Sur_Fix_z_Mec = Region[ {} ];
-  Sur_Out_Mec   = Region[ SUR_FILM ];   // where the displacement is read
-}
+Flag_Axi = 1;
 
 If(Load_Mode == 0)
   Include "Operator_nodes.pro";
@@ -31,7 +37,48 @@ Function {
   If(Load_Mode == 1)
     load_tbl() = ListFromFile[ LoadFile ];
     qn[] = InterpolationLinear[ X[] ]{ load_tbl() };
-  Else
+  ElseIf(Load_Mode == 0)
     qn[] = OpHat[];
   EndIf
+}
+
+Include "Elasticity.pro";
+
+Resolution {
+  { Name Elasticity_axi;
+    System { { Name A_Mec; NameOfFormulation Elasticity_Mec; } }
+    Operation {
+      Generate[A_Mec]; Solve[A_Mec]; SaveSolution[A_Mec];
+      PostOperation[Elasticity_axi];
+    }
+  }
+  { Name Operator_axi;
+    System { { Name A_Mec; NameOfFormulation Elasticity_Mec; } }
+    Operation {
+      Evaluate[ $OpNode = 1 ];
+      Generate[A_Mec]; Solve[A_Mec];
+      PostOperation[Operator_axi];
+      While[ $OpNode < N_OpNodes ] {
+        Evaluate[ $OpNode = $OpNode + 1 ];
+        GenerateRHSGroup[A_Mec, Sur_Load_Mec]; SolveAgain[A_Mec];
+        PostOperation[Operator_axi];
+      }
+    }
+  }
+}
+
+PostOperation {
+  { Name Elasticity_axi; NameOfPostProcessing Elasticity_Mec;
+    Operation {
+      Print[ u_surf, OnElementsOf Sur_Out_Mec, Format NodeTable, File StrCat[ResDir, "u_surf.txt"] ];
+      Print[ Fz_load[Sur_Load_Mec], OnGlobal, Format Table, File StrCat[ResDir, "fz_load.txt"] ];
+      Print[ u, OnElementsOf Vol_Mec, Format NodeTable, File StrCat[ResDir, "u_vol.txt"] ];
+    }
+  }
+  { Name Operator_axi; NameOfPostProcessing Elasticity_Mec;
+    Operation {
+      Print[ u_surf, OnElementsOf Sur_Out_Mec, Format NodeTable, File >> StrCat[ResDir, "op_cols.txt"] ];
+      Print[ Fz_load[Sur_Load_Mec], OnGlobal, Format Table, File >> StrCat[ResDir, "op_fz.txt"] ];
+    }
+  }
 }

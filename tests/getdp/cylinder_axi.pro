@@ -1,4 +1,6 @@
-// cylinder_axi.pro -- uniaxial patch test of pro/lib/Elasticity_axi.pro.
+// cylinder_axi.pro -- uniaxial patch test of pro/lib/Elasticity.pro
+// (Flag_Axi = 1, through the loading protocol pro/lib/Surface_load_axi.pro
+// with the model's own load, Load_Mode = 2).
 // A hollow cylinder under a uniform axial tension sigma on its top, rollers
 // (u_z = 0) at the bottom, traction-free sides.  Exact solution, linear in
 // (r, z), reproduced by P1 and P2 elements to round-off:
@@ -12,17 +14,14 @@ DefineConstant[
 Group {
   Vol_Mec = Region[ 1 ];
   Sur_Load_Mec = Region[ 11 ];
-  Sur_Clamp_Mec = Region[ {} ];
-  Sur_Fix_r_Mec = Region[ {} ];
-  Sur_Fix_z_Mec = Region[ 12 ];
+  Sur_Fix_y_Mec = Region[ 12 ];   // u_z = 0 (axi: y is the axial coordinate)
   Sur_Out_Mec = Region[ {11, 12, 13} ];
 }
+Y_Mec = Y; nu_Mec = nu;
 Function {
-  Y_mat = Y; nu_mat = nu;
-  Y[] = Y_mat;
-  nu[] = nu_mat;
   // outward normal of the top z = L is +z
   n_out[] = Normal[] * ((CompY[Normal[]] >= 0.) ? 1. : -1.);
   qn[] = -sigma; // a tension is a negative pressure
 }
-Include "../../pro/lib/Elasticity_axi.pro";
+Load_Mode = 2;
+Include "../../pro/lib/Surface_load_axi.pro";

@@ -10,4 +10,4 @@ Mesh.ScalingFactor = 1e-6;
 eps = 1e-3; // above OCC's bounding-box padding
 Physical Volume(1) = {1};
 Physical Surface(11) = Surface In BoundingBox{-eps, -eps, -eps, L + eps, L + eps, eps};
-Physical Surface(12) = Surface In BoundingBox{-eps, -eps, d - eps, L + eps, L + eps, d + eps};
+Physical Surface("Body", 12) = Surface In BoundingBox{-eps, -eps, d - eps, L + eps, L + eps, d + eps};

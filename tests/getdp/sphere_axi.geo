@@ -23,7 +23,7 @@ far() -= axis();
 far() -= sph();
 Physical Surface(1) = {5};
 Physical Curve(11) = {plane(), far()};
-Physical Curve(12) = {sph()};
+Physical Curve("Body", 12) = {sph()};
 Physical Curve(13) = {axis()};
 // fine in the gap, growing linearly away from it
 Field[1] = MathEval;

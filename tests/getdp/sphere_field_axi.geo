@@ -24,7 +24,7 @@ arc() -= axis();
 Physical Surface(1) = {out_s()};
 Physical Surface(2) = {sph_s()};
 Physical Curve(11) = {bot()};
-Physical Curve(12) = {top()};
+Physical Curve("Body", 12) = {top()};
 Physical Curve(13) = {axis()};
 Physical Curve(14) = {arc()};
 // fine on the sphere, growing linearly away from it

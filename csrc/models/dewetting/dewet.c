@@ -305,6 +305,7 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
 typedef struct {
   const dewet *d;
   const char *status, *message;
+  const dewet_summary *sm; /* the final numbers (NULL at checkpoints) */
 } run_attrs;
 
 static int write_attrs(hid_t file, void *ctx) {
@@ -318,17 +319,18 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "regrids", d->drive ? d->drive->regrids : 0);
   rc |= h5out_attr_double(file, "integrator_restarts", d->drive ? d->drive->restarts : 0);
   rc |= h5out_attr_double(file, "regrid_volume_change_max", d->vol_jump);
+  if (a->sm) rc |= dewet_write_eq2_2(file, a->sm);
   return rc;
 }
 
-static int write_run(const dewet *d, const char *status, const char *message) {
+static int write_run(const dewet *d, const char *status, const char *message, const dewet_summary *sm) {
   char path[4200];
   util_path(path, sizeof path, "%s/run.h5", d->p->dir);
-  run_attrs a = {d, status, message};
+  run_attrs a = {d, status, message, sm};
   return rec_write(&d->rec, path, write_attrs, &a);
 }
 
-static int hook_checkpoint(void *ctx) { return write_run(ctx, "running", NULL); }
+static int hook_checkpoint(void *ctx) { return write_run(ctx, "running", NULL, NULL); }
 
 /* --resume: the stored series, the events found before the stop, the last
  * full state to go on from */
@@ -393,7 +395,7 @@ static double getdp_check(const dewet *d, const filmop *fop, const elastic_op *o
     char tag[64];
     snprintf(tag, sizeof tag, "t%09.4f", fv.t);
     double fz;
-    int rc = elastic_solve_direct(d->c, d->p, op, g, q, ng, tag, uz, NULL, &fz, err, len);
+    int rc = elastic_solve_direct(&d->pr->lens, d->p, op, g, q, ng, tag, uz, NULL, &fz, err, len);
     num_matvec(Gz, ng, ng, q, uf); /* the film operator's u_z on the film grid */
     double emax = 0, umax = 0;
     for (size_t a = 0; rc == 0 && a < op->n && op->r[a] <= g[ng - 1]; a++) {
@@ -421,9 +423,9 @@ static int setup_solids(const case_t *c, const run_paths *p, dewet_params *pr, d
                         char *err, size_t len) {
   int hit = 0;
   double t0 = util_now();
-  if (elastic_mesh(c, p, err, len)) return -1;
+  if (elastic_mesh(&pr->lens, p, err, len)) return -1;
   s->t_mesh = util_now() - t0, t0 = util_now();
-  if (elastic_operator(c, p, &s->op, &hit, err, len)) return -1;
+  if (elastic_operator(&pr->lens, p, &s->op, &hit, err, len)) return -1;
   s->t_op = util_now() - t0;
   fprintf(stderr, "wetad: operator %zu nodes (%s, %.2f s)\n", s->op.n, hit ? "cache hit" : "built", s->t_op);
   *n = 0;
@@ -441,9 +443,9 @@ static int setup_solids(const case_t *c, const run_paths *p, dewet_params *pr, d
   /* the soft substrate: its own mesh and getdp operator; the film sees
    * G_lens + G_substrate (both positive into their solid) */
   t0 = util_now();
-  if (elastic_body_mesh(c, p, &elastic_substrate, err, len)) return -1;
+  if (elastic_mesh(&pr->substrate, p, err, len)) return -1;
   s->t_mesh += util_now() - t0, t0 = util_now();
-  if (elastic_body_operator(c, p, &elastic_substrate, &s->op_sub, &hit, err, len)) return -1;
+  if (elastic_operator(&pr->substrate, p, &s->op_sub, &hit, err, len)) return -1;
   s->t_op += util_now() - t0;
   fprintf(stderr, "wetad: substrate operator %zu nodes (%s)\n", s->op_sub.n, hit ? "cache hit" : "built");
   size_t ms = 0;
@@ -474,7 +476,9 @@ static void free_run(dewet *d, dewet_solids *s) {
 static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const char *ferr, double wall0,
                   double t_film, char *err, size_t len) {
   const char *status = res->failed ? "failed" : "done";
-  if (write_run(d, status, res->failed ? ferr : NULL)) {
+  dewet_summary sm;
+  dewet_extract(d->pr, &d->rec, &d->ev, &sm);
+  if (write_run(d, status, res->failed ? ferr : NULL, &sm)) {
     snprintf(err, len, "cannot write %s/run.h5", d->p->dir);
     return -1;
   }
@@ -486,8 +490,6 @@ static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const
     mismatch = isnan(ms) ? ms : fmax(mismatch, ms);
   }
   if (gerr[0]) fprintf(stderr, "wetad: getdp cross-check failed: %s\n", gerr);
-  dewet_summary sm;
-  dewet_extract(d->pr, &d->rec, &d->ev, &sm);
   dewet_run_info ri = {status, util_now() - wall0, s->t_mesh, s->t_op, t_film, util_now() - tp0,
                        mismatch, d->islands, d->islands_max};
   if (dewet_write_summary(d->c, d->p, d->pr, d->rec.nout, &sm, &ri)) {
@@ -552,5 +554,6 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
   rc = finish(&d, &s, &res, ferr, wall0, t_film, err, len);
 done:
   free_run(&d, &s);
+  dewet_params_free(&pr);
   return rc;
 }

@@ -7,6 +7,8 @@
 
 #include <stddef.h>
 
+#include <hdf5.h>
+
 #include "base/case.h"
 #include "base/paths.h"
 #include "film/film.h"
@@ -14,6 +16,7 @@
 #include "film/recorder.h"
 #include "models/dewetting/dewet.h"
 #include "models/dewetting/grid.h"
+#include "solid/elastic.h"
 #include "solid/filmop.h"
 
 /* the series columns of run.h5 */
@@ -41,9 +44,11 @@ typedef struct {
   film_phys ph;              /* the film's physics */
   filmts_opts o;             /* the time stepper */
   dewet_grid_opts grid;      /* the grid policy (R_out set by the run) */
+  elastic_setup lens, substrate; /* the solids' values (substrate when sub) */
 } dewet_params;
 
 int dewet_params_read(const case_t *c, dewet_params *pr, char *err, size_t len);
+void dewet_params_free(dewet_params *pr);
 
 /* the events of a run: NAN until found */
 typedef struct {
@@ -74,6 +79,13 @@ typedef struct {
 } dewet_summary;
 
 void dewet_extract(const dewet_params *pr, const recorder *rec, const dewet_events *ev, dewet_summary *s);
+/* The group /eq2_2 of run.h5: Eq. 2.2 evaluated on x = r_cl/r_cs in [0, 1]
+ * (EQ22_POINTS points) for the run's own kappa of Eq. 2.3,
+ * (t - t_d)/(t_cs - t_d) = I(x)/I(1), and for the fitted kappa, tau,
+ * t = t_d + tau I(x) [s]: the curves the plots draw, so that no script
+ * re-implements the integral.  Nothing when t_cs was not reached.  0 or -1. */
+#define EQ22_POINTS 201
+int dewet_write_eq2_2(hid_t file, const dewet_summary *s);
 
 /* what summary.json records besides the extracted numbers */
 typedef struct {

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "analytic/analytic.h"
+#include "base/h5out.h"
 #include "base/num.h"
 #include "base/summary.h"
 #include "models/dewetting/dewet_int.h"
@@ -189,6 +190,33 @@ static void extract_eq22(const dewet_params *pr, const recorder *rec, const dewe
       s->eq22_kappa = kap, s->eq22_tau = tau, s->eq22_rms = sqrt(se / m);
     }
   }
+}
+
+int dewet_write_eq2_2(hid_t file, const dewet_summary *s) {
+  if (isnan(s->t_cs) || isnan(s->kappa23)) return 0;
+  double x[EQ22_POINTS], s23[EQ22_POINTS], tfit[EQ22_POINTS];
+  double I1 = eq2_2_integral(1, s->kappa23);
+  for (int i = 0; i < EQ22_POINTS; i++) {
+    x[i] = (double)i / (EQ22_POINTS - 1);
+    s23[i] = eq2_2_integral(x[i], s->kappa23) / I1;
+    tfit[i] = isnan(s->eq22_kappa) ? NAN : s->t_d + s->eq22_tau * eq2_2_integral(x[i], s->eq22_kappa);
+  }
+  hid_t g = H5Gcreate2(file, "eq2_2", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) return -1;
+  size_t d[2] = {EQ22_POINTS, 0};
+  int rc = h5out_dataset(g, "x", 1, d, x);
+  rc |= h5out_dataset(g, "t_scaled_eq2_3", 1, d, s23);
+  rc |= h5out_dataset(g, "t_fit_s", 1, d, tfit);
+  rc |= h5out_attr_string(g, "what", "Eq. 2.2, t/tau = I(x; kappa) = int_0^x xi^(1/3) / (1 + kappa xi^2 "
+                                     "(1 - xi^2)^(-1/2)) dxi, x = r_cl/r_cs: t_scaled_eq2_3 = (t - t_d)/(t_cs - "
+                                     "t_d) = I(x)/I(1) with kappa of Eq. 2.3 (no fitted parameter); t_fit_s = "
+                                     "t_d + tau I(x) with the fitted kappa, tau");
+  rc |= h5out_attr_double(g, "kappa_eq2_3", s->kappa23);
+  rc |= h5out_attr_double(g, "kappa_fit", s->eq22_kappa);
+  rc |= h5out_attr_double(g, "tau_fit_s", s->eq22_tau);
+  rc |= h5out_attr_double(g, "r_cs_m", s->r_cs);
+  H5Gclose(g);
+  return rc;
 }
 
 void dewet_extract(const dewet_params *pr, const recorder *rec, const dewet_events *ev, dewet_summary *s) {

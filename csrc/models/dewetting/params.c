@@ -6,6 +6,7 @@
 
 #include "analytic/analytic.h"
 #include "models/dewetting/dewet_int.h"
+#include "solid/keys.h"
 
 static void read_grid(const case_t *c, dewet_params *pr) {
   dewet_grid_opts *g = &pr->grid;
@@ -95,5 +96,15 @@ int dewet_params_read(const case_t *c, dewet_params *pr, char *err, size_t len) 
     return -1;
   }
   read_solver(c, pr);
+  if (solid_setup_read(c, &elastic_lens, &pr->lens, err, len) ||
+      (pr->sub && solid_setup_read(c, &elastic_substrate, &pr->substrate, err, len))) {
+    dewet_params_free(pr);
+    return -1;
+  }
   return 0;
+}
+
+void dewet_params_free(dewet_params *pr) {
+  elastic_setup_free(&pr->lens);
+  elastic_setup_free(&pr->substrate);
 }

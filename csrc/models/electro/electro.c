@@ -72,7 +72,7 @@ int electro_force(const electro_force_in *in, double F[3], size_t *n_skin, char 
   if (in->traction) *in->traction = NULL, *in->n_traction = 0;
   F[0] = F[1] = F[2] = 0;
   *n_skin = 0;
-  if (skin_mesh_open(&m, in->msh, in->body_tags, in->n_body_tags, in->axi, err, len)) return -1;
+  if (skin_mesh_open(&m, in->msh, in->body, in->n_body, in->axi, err, len)) return -1;
   FILE *f = fopen(in->e_table, "r");
   int rc = -1;
   if (!f)

@@ -35,8 +35,8 @@ extern const wetad_model model_electroadhesion;
 
 typedef struct {
   const char *msh;        /* the mesh getdp solved on (gmsh msh 2.2) */
-  const int *body_tags;   /* physical surfaces (3-D) or lines (axi) bounding the body */
-  size_t n_body_tags;
+  const char *const *body;  /* names of the physical surfaces (3-D) or lines (axi) bounding the body */
+  size_t n_body;
   const char *e_table;    /* ElementTable of E on the skin elements */
   double epsr;            /* relative permittivity of the skin (outside the body) */
   int axi;                /* 1: (r, z) mesh, axisymmetric about r = 0 */

@@ -38,28 +38,61 @@
 
 static int model_code(const char *m) { return !strcmp(m, "electrostatic") ? 0 : !strcmp(m, "conduction") ? 1 : 2; }
 
+/* every number of an electroadhesion case, SI, read once at the model's boundary */
+typedef struct {
+  const char *mname;         /* [conduction] model */
+  int model;                 /* 0 electrostatic, 1 conduction, 2 field-dependent (Eq. 5.5) */
+  double tol, relax;         /* [conduction] Newton tolerance and relaxation */
+  double eps_air;            /* [permittivity] eps_air: the medium of the Maxwell stress */
+  double phi;                /* pillar filling ratio from [layers] r_p, d_p (thesis 5.4.6) */
+  double V0;                 /* [electrodes] V0 [V] */
+  int fields, energy_check;  /* [eoutput] */
+  double d_delta;            /* [eoutput] the energy route's gap change [m] */
+  double z_lo, z_hi;         /* the air layer the energy route stretches: pillar tops, lens apex [m] */
+  tool_param *getdp;         /* the case's getdp parameters (malloc'd) */
+  size_t n_getdp;
+} electro_params;
+
+static int electro_params_read(const case_t *c, electro_params *ep, char *err, size_t len) {
+  memset(ep, 0, sizeof *ep);
+  ep->mname = case_str(c, "conduction", "model");
+  ep->model = model_code(ep->mname);
+  ep->tol = case_num(c, "conduction", "tol"), ep->relax = case_num(c, "conduction", "relax");
+  ep->eps_air = case_num(c, "permittivity", "eps_air");
+  double rp = case_num(c, "layers", "r_p"), dp = case_num(c, "layers", "d_p");
+  ep->phi = M_PI * sqrt(3.0) / 6 * (2 * rp / dp) * (2 * rp / dp); /* thesis 5.4.6 */
+  ep->V0 = case_num(c, "electrodes", "V0");
+  ep->fields = case_int(c, "eoutput", "fields");
+  ep->energy_check = case_int(c, "eoutput", "energy_check");
+  ep->d_delta = case_num(c, "eoutput", "d_delta");
+  ep->z_lo = case_num(c, "layers", "h_e") + case_num(c, "layers", "h_p");
+  ep->z_hi = ep->z_lo + case_num(c, "lens", "delta");
+  ep->getdp = case_params(c, CASE_TO_GETDP, NULL, 0, &ep->n_getdp);
+  if (!ep->getdp) {
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  return 0;
+}
+
 /* one getdp solve of the case's model on msh into dir; the force on the
  * whole lens and the field energy of the quarter */
-static int solve_force(const case_t *c, const char *msh, const char *dir, int model, double phi,
-                       double *F, double *W, size_t *nskin, double **tr, size_t *ntr, int fields,
-                       char *err, size_t len) {
+static int solve_force(const electro_params *ep, const char *msh, const char *dir, int model, double *F,
+                       double *W, size_t *nskin, double **tr, size_t *ntr, int fields, char *err, size_t len) {
   char pro[4096], tab[4400];
   util_path(pro, sizeof pro, "%s/pro/electroadhesion.pro", util_root());
-  tool_param ep[] = {{"Model_Ele", model},
-                     {"phi", phi},
-                     {"Tol_NL", case_num(c, "conduction", "tol")},
-                     {"Relax_NL", case_num(c, "conduction", "relax")}};
+  tool_param pre[] = {{"Model_Ele", model}, {"phi", ep->phi}, {"Tol_NL", ep->tol}, {"Relax_NL", ep->relax}};
   size_t np;
-  tool_param *tp = case_params(c, CASE_TO_GETDP, ep, 4, &np);
+  tool_param *tp = tool_params_join(pre, 4, ep->getdp, ep->n_getdp, &np);
   char *pos[] = {"-pos", "Ele_Fields"}; /* the whole fields too (scripts/electro_xdmf.py) */
   if (!tp) snprintf(err, len, "out of memory");
   int rc = tp ? electro_solve(pro, msh, dir, tp, np, pos, fields ? 2 : 0, err, len) : -1;
   free(tp);
   if (rc) return -1;
   snprintf(tab, sizeof tab, "%s/E_skin.txt", dir);
-  int body = 14;
-  electro_force_in in = {.msh = msh, .body_tags = &body, .n_body_tags = 1, .e_table = tab,
-                         .epsr = case_num(c, "permittivity", "eps_air"), .axi = 0, .traction = tr,
+  const char *body = "Lens_Sur";
+  electro_force_in in = {.msh = msh, .body = &body, .n_body = 1, .e_table = tab,
+                         .epsr = ep->eps_air, .axi = 0, .traction = tr,
                          .n_traction = ntr};
   double Fq[3];
   if (electro_force(&in, Fq, nskin, err, len)) return -1;
@@ -67,8 +100,18 @@ static int solve_force(const case_t *c, const char *msh, const char *dir, int mo
   return electro_energy(dir, W, err, len);
 }
 
+static int electro_run(const case_t *c, const run_paths *p, const electro_params *ep, char *err, size_t len);
+
 int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
   if (model_no_resume(c, resume, err, len)) return -1;
+  electro_params ep;
+  if (electro_params_read(c, &ep, err, len)) return -1;
+  int rc = electro_run(c, p, &ep, err, len);
+  free(ep.getdp);
+  return rc;
+}
+
+static int electro_run(const case_t *c, const run_paths *p, const electro_params *ep, char *err, size_t len) {
   double t0 = util_now();
   char msh[4300], dir[4300], path[4300];
   int hit, rc = -1;
@@ -79,16 +122,15 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
                   err, len))
     return -1;
   double t_mesh = util_now() - t0;
-  double rp = case_num(c, "layers", "r_p"), dp = case_num(c, "layers", "d_p");
-  double phi = M_PI * sqrt(3.0) / 6 * (2 * rp / dp) * (2 * rp / dp); /* thesis 5.4.6 */
-  const char *mname = case_str(c, "conduction", "model");
-  int model = model_code(mname);
+  const double phi = ep->phi;
+  const char *mname = ep->mname;
+  const int model = ep->model;
   double F, W, Fe = NAN, t_solve, t_energy = 0;
   size_t nskin;
   t0 = util_now();
   util_path(dir, sizeof dir, "%s/solve", p->dir);
-  int fields = case_int(c, "eoutput", "fields");
-  if (solve_force(c, msh, dir, model, phi, &F, &W, &nskin, &tr, &ntr, fields, err, len)) goto done;
+  const int fields = ep->fields;
+  if (solve_force(ep, msh, dir, model, &F, &W, &nskin, &tr, &ntr, fields, err, len)) goto done;
   t_solve = util_now() - t0;
   int nl_its = 0, nl_conv = 0;
   double nl_res = NAN;
@@ -97,16 +139,14 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
     if (!nl_conv) {
       snprintf(err, len, "%s: the Newton iterations of Eq. 5.5 did not converge to [conduction] "
                "tol = %g in %d iterations (last relative increment %.3g, see %s/getdp.log); "
-               "lower [conduction] relax", c->path, case_num(c, "conduction", "tol"), nl_its,
+               "lower [conduction] relax", c->path, ep->tol, nl_its,
                nl_res, dir);
       goto done;
     }
   }
-  if (model == 0 && case_int(c, "eoutput", "energy_check")) {
+  if (model == 0 && ep->energy_check) {
     t0 = util_now();
-    double dd = case_num(c, "eoutput", "d_delta"), Wpm[2];
-    double z_lo = case_num(c, "layers", "h_e") + case_num(c, "layers", "h_p");
-    double z_hi = z_lo + case_num(c, "lens", "delta");
+    double dd = ep->d_delta, Wpm[2], z_lo = ep->z_lo, z_hi = ep->z_hi;
     for (int s = 0; s < 2; s++) {
       char mm[4400], dd_dir[4400];
       double Fs;
@@ -114,7 +154,7 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
       util_path(mm, sizeof mm, "%s/morph%c.msh", p->dir, s ? 'm' : 'p');
       util_path(dd_dir, sizeof dd_dir, "%s/solve_morph%c", p->dir, s ? 'm' : 'p');
       if (util_mkdirs(p->dir) || mesh_morph_z(msh, mm, z_lo, z_hi, s ? -dd : dd, err, len) ||
-          solve_force(c, mm, dd_dir, 0, phi, &Fs, &Wpm[s], &ns, NULL, NULL, 0, err, len))
+          solve_force(ep, mm, dd_dir, 0, &Fs, &Wpm[s], &ns, NULL, NULL, 0, err, len))
         goto done;
       unlink(mm);
     }
@@ -147,7 +187,7 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
     goto done;
   }
   js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:i, s:f, s:b, s:f, s:f, s:f}", "case",
-                         c->name, "model", mname, "V0_V", case_num(c, "electrodes", "V0"),
+                         c->name, "model", mname, "V0_V", ep->V0,
                          "F_es_N", F, "phi", phi, "skin_elements", (int)nskin, "energy_quarter_J",
                          W, "mesh_cache_hit", hit, "wall_mesh_s", t_mesh, "wall_solve_s", t_solve,
                          "wall_energy_route_s", t_energy);
@@ -174,7 +214,7 @@ int model_electro_run(const case_t *c, const run_paths *p, int resume, char *err
     goto done;
   }
   printf("electroadhesion (%s, V0 = %g V): F_es = %.6g N on the whole lens (Maxwell stress, %zu skin "
-         "elements)", mname, case_num(c, "electrodes", "V0"), F, nskin);
+         "elements)", mname, ep->V0, F, nskin);
   if (!isnan(Fe)) printf("; energy route %.6g N (%+.2f%%)", Fe, 100 * (F / Fe - 1));
   printf("\nresults: %s/electro.h5, %s/summary.json\n", p->dir, p->dir);
   rc = 0;

@@ -18,24 +18,49 @@
 #include "base/summary.h"
 #include "models/hertz/hertz.h"
 #include "solid/elastic.h"
+#include "solid/keys.h"
 #include "base/util.h"
 #include "tools/proc.h"
 
+/* the case's values, read once */
+typedef struct {
+  double R, a, Y, nu; /* lens radius, contact radius [m], lens material [Pa, -] */
+  elastic_setup lens;
+} hertz_params;
+
+static int hertz_params_read(const case_t *c, hertz_params *hp, char *err, size_t len) {
+  hp->R = case_num(c, "geometry", "R_L");
+  hp->a = case_num(c, "hertz", "a");
+  hp->Y = case_num(c, "material", "Y");
+  hp->nu = case_num(c, "material", "nu");
+  return solid_setup_read(c, &elastic_lens, &hp->lens, err, len);
+}
+
+static int hertz_run(const case_t *c, const run_paths *p, const hertz_params *hp, char *err, size_t len);
+
 int model_hertz_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
   if (model_no_resume(c, resume, err, len)) return -1;
+  hertz_params hp;
+  if (hertz_params_read(c, &hp, err, len)) return -1;
+  int rc = hertz_run(c, p, &hp, err, len);
+  elastic_setup_free(&hp.lens);
+  return rc;
+}
+
+static int hertz_run(const case_t *c, const run_paths *p, const hertz_params *hp, char *err, size_t len) {
   double t0 = util_now();
-  if (elastic_mesh(c, p, err, len)) return -1;
+  if (elastic_mesh(&hp->lens, p, err, len)) return -1;
   double t_mesh = util_now() - t0;
   elastic_op op;
   int hit;
   t0 = util_now();
-  if (elastic_operator(c, p, &op, &hit, err, len)) return -1;
+  if (elastic_operator(&hp->lens, p, &op, &hit, err, len)) return -1;
   double t_op = util_now() - t0;
   fprintf(stderr, "wetad: operator %zu x %zu nodes (%s, %.2f s)\n", op.n, op.n,
           hit ? "cache hit" : "built with getdp", t_op);
 
-  double R = case_num(c, "geometry", "R_L"), a = case_num(c, "hertz", "a");
-  double Es = hertz_estar(case_num(c, "material", "Y"), case_num(c, "material", "nu"));
+  double R = hp->R, a = hp->a;
+  double Es = hertz_estar(hp->Y, hp->nu);
   double P0 = hertz_p0(a, R, Es);
   size_t n = op.n;
   double *q = malloc(n * sizeof *q), *uz = malloc(n * sizeof *uz), *ur = malloc(n * sizeof *ur);

@@ -2,7 +2,7 @@
 /* pillar.c -- model pillar_cell (thesis section 4.3.2, Figs 4.9-4.10): one
  * eighth of a unit cell of a rigid square micropillar array pressed into a
  * soft elastic layer (geo/pillar_cell.geo, pro/pillar_cell.pro on
- * pro/lib/Elasticity_3d.pro).
+ * pro/lib/Elasticity.pro through lib/Punch_contact_3d.pro).
  *
  *   1. mesh the eighth cell (cached in results/cache by the geometry);
  *   2. getdp: the pillar top pushes u_z = -delta (frictionless), the support
@@ -45,7 +45,41 @@
 #include "tools/proc.h"
 #include "tools/skin.h"
 
-enum { FOOT = 11, FREE = 12 };
+/* the physical groups of geo/pillar_cell.geo the C layer reads (by name) */
+static const char *const FOOT = "Foot", *const FREE = "Free";
+
+/* every number of a pillar-cell case, SI, read once at the model's boundary */
+typedef struct {
+  double d_p, r_p, h_p, H;   /* [cell] pitch, pillar radius and height, layer thickness [m] */
+  int contact;               /* [load] model = contact (2) or free (1) */
+  int steps;                 /* load steps (1 without contact) */
+  double delta;              /* [load] delta: the indentation [m] */
+  double ratio;              /* [load] delta_over_delta1 (0: delta as given) */
+  double p_av;               /* [load] p_av: the mean pressure F1, F2 are scaled to [Pa] */
+  double tol, C_f;           /* [contact] Newton tolerance, penalty stiffness [Pa m^-3/2] */
+  int max_newton, max_cut;   /* [contact] Newton iterations and halvings per step */
+  tool_param *getdp;         /* the case's getdp parameters (malloc'd) */
+  size_t n_getdp;
+} pillar_params;
+
+static int pillar_params_read(const case_t *c, pillar_params *pp, char *err, size_t len) {
+  memset(pp, 0, sizeof *pp);
+  pp->d_p = case_num(c, "cell", "d_p"), pp->r_p = case_num(c, "cell", "r_p"), pp->h_p = case_num(c, "cell", "h_p");
+  pp->H = case_num(c, "cell", "H");
+  pp->contact = !strcmp(case_str(c, "load", "model"), "contact");
+  pp->steps = pp->contact ? case_int(c, "load", "steps") : 1;
+  pp->delta = case_num(c, "load", "delta");
+  pp->ratio = case_num(c, "load", "delta_over_delta1");
+  pp->p_av = case_num(c, "load", "p_av");
+  pp->tol = case_num(c, "contact", "tol"), pp->C_f = case_num(c, "contact", "C_f");
+  pp->max_newton = case_int(c, "contact", "max_newton"), pp->max_cut = case_int(c, "contact", "max_cut");
+  pp->getdp = case_params(c, CASE_TO_GETDP, NULL, 0, &pp->n_getdp);
+  if (!pp->getdp) {
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  return 0;
+}
 
 /* the weak reaction of the footprint: out_z += s_z . grad w dV */
 static void reaction_kernel(const double *s, int nc, const double x[3], const double gw[3], double dv,
@@ -134,10 +168,11 @@ static size_t nearest_node(const skin_mesh *m, const unsigned char *seen, const 
 }
 
 /* the triangles of physical surface tag: 3 node tags each (malloc'ed) */
-static int group_triangles(int tag, size_t **tri, size_t *ntri) {
-  int *ent = NULL, ierr = 0;
+static int group_triangles(const char *msh, const char *name, size_t **tri, size_t *ntri, char *err, size_t len) {
+  int *ent = NULL, ierr = 0, tag;
   size_t nent = 0;
   *tri = NULL, *ntri = 0;
+  if (mesh_physical(msh, 2, name, &tag, err, len)) return -1;
   gmshModelGetEntitiesForPhysicalGroup(2, tag, &ent, &nent, &ierr);
   if (ierr) return -1;
   size_t cap = 0;
@@ -166,18 +201,18 @@ static int group_triangles(int tag, size_t **tri, size_t *ntri) {
 
 /* getdp on the cell: punch indentation Delta in `steps` steps, with or
  * without contact, into dir */
-static int pillar_getdp(const case_t *c, const char *msh, const char *dir, double Delta, int contact, int steps,
-                        double load_start, double growth, char *err, size_t len) {
+static int pillar_getdp(const pillar_params *pp, const char *msh, const char *dir, double Delta, int contact,
+                        int steps, double load_start, double growth, char *err, size_t len) {
   char pro[4096];
   util_path(pro, sizeof pro, "%s/pro/pillar_cell.pro", util_root());
   tool_param gp[] = {{"Delta", Delta},
                         {"Flag_Contact", contact},
-                        {"Gap", case_num(c, "cell", "h_p")},
+                        {"Gap", pp->h_p},
                         {"N_Steps", steps},
-                        {"Tol_NL", case_num(c, "contact", "tol")},
-                        {"Max_NL", case_int(c, "contact", "max_newton")},
-                        {"Max_Cut", case_int(c, "contact", "max_cut")},
-                        {"L_Ref", case_num(c, "cell", "r_p")},
+                        {"Tol_NL", pp->tol},
+                        {"Max_NL", pp->max_newton},
+                        {"Max_Cut", pp->max_cut},
+                        {"L_Ref", pp->r_p},
                         {"Load_Start", load_start},
                         {"Load_Growth", growth}};
   fprintf(stderr, "wetad: pillar cell, %s model, delta %.4g um, %d load step%s (getdp)\n",
@@ -186,7 +221,7 @@ static int pillar_getdp(const case_t *c, const char *msh, const char *dir, doubl
    * ~250, and the insertions then dominate (9 s instead of 0.6 s at 15k DOFs) */
   char *prealloc[] = {"-petsc_prealloc", "400"};
   size_t np;
-  tool_param *tp = case_params(c, CASE_TO_GETDP, gp, sizeof gp / sizeof gp[0], &np);
+  tool_param *tp = tool_params_join(gp, sizeof gp / sizeof gp[0], pp->getdp, pp->n_getdp, &np);
   if (!tp) snprintf(err, len, "out of memory");
   int rc = tp ? getdp_solve(pro, msh, "Elasticity_3d", dir, tp, np, prealloc, 2, err, len) : -1;
   free(tp);
@@ -196,8 +231,8 @@ static int pillar_getdp(const case_t *c, const char *msh, const char *dir, doubl
 /* u_z + delta at beta of the first block of a u_out table (free model, delta = 1 um) */
 static int beta_protrusion(const char *msh, const char *utab, double d_p, double *prot, char *err, size_t len) {
   skin_mesh m;
-  int foot = FOOT, rc = -1;
-  if (skin_mesh_open(&m, msh, &foot, 1, 0, err, len)) return -1;
+  int rc = -1;
+  if (skin_mesh_open(&m, msh, &FOOT, 1, 0, err, len)) return -1;
   double *u = calloc(3 * (m.maxtag + 1), sizeof *u);
   unsigned char *seen = calloc(m.maxtag + 1, 1);
   FILE *f = fopen(utab, "r");
@@ -222,19 +257,20 @@ typedef struct {
 
 /* the load protocol (contact with [load] delta_over_delta1: a free solve
  * first gives delta1, the indentation of first contact at beta) */
-static int load_plan(const case_t *c, const char *msh, const run_paths *p, int contact, int steps, double d_p,
-                     double h_p, double *Delta_, double *delta1_, double *load_start_, double *growth_, char *err,
-                     size_t len) {
-  double Delta = contact ? case_num(c, "load", "delta") : 1e-6, delta1 = NAN, load_start = 0, growth = 1;
-  if (contact && case_num(c, "load", "delta_over_delta1") > 0) {
+static int load_plan(const pillar_params *pp, const char *msh, const run_paths *p, double *Delta_, double *delta1_,
+                     double *load_start_, double *growth_, char *err, size_t len) {
+  const int contact = pp->contact, steps = pp->steps;
+  const double d_p = pp->d_p, h_p = pp->h_p;
+  double Delta = contact ? pp->delta : 1e-6, delta1 = NAN, load_start = 0, growth = 1;
+  if (contact && pp->ratio > 0) {
     char fdir[4400], up[4500];
     util_path(fdir, sizeof fdir, "%s/solve_free", p->dir);
-    if (pillar_getdp(c, msh, fdir, 1e-6, 0, 1, 0, 1, err, len)) return -1;
+    if (pillar_getdp(pp, msh, fdir, 1e-6, 0, 1, 0, 1, err, len)) return -1;
     util_path(up, sizeof up, "%s/u_out.txt", fdir);
     double prot;
     if (beta_protrusion(msh, up, d_p, &prot, err, len)) return -1;
     delta1 = h_p * 1e-6 / prot;
-    double ratio = case_num(c, "load", "delta_over_delta1");
+    double ratio = pp->ratio;
     Delta = ratio * delta1;
     if (ratio > 1) {
       /* one linear step to 0.99 delta1, then `steps` steps growing
@@ -309,10 +345,10 @@ static int post_steps(const char *msh, const char *dir, double d_p, double r_p, 
   double *u = NULL, *w = NULL;
   unsigned char *seen = NULL;
   line_nodes Ld = {0}, La = {0};
-  int foot = FOOT;
-  if (skin_mesh_open(&m, msh, &foot, 1, 0, err, len)) goto done;
-  if (group_triangles(FREE, &tri, &ntri) || ntri == 0) {
-    snprintf(err, len, "%s: no triangles on the free surface (physical %d)", msh, FREE);
+  if (skin_mesh_open(&m, msh, &FOOT, 1, 0, err, len)) goto done;
+  if (group_triangles(msh, FREE, &tri, &ntri, err, len)) goto done;
+  if (ntri == 0) {
+    snprintf(err, len, "%s: no triangles on the free surface (physical group \"%s\")", msh, FREE);
     goto done;
   }
   u = calloc(3 * (m.maxtag + 1), sizeof *u);
@@ -416,6 +452,7 @@ static void pillar_forces(step_row *rows, size_t nrows, int contact, double h_p,
 }
 
 typedef struct {
+  const pillar_params *pp;
   const char *msh, *dir;
   double d_p, r_p, h_p, t_mesh, t_solve, delta1, load_start, growth, scale, F1, F2, load_reached;
   int hit, contact, converged;
@@ -460,7 +497,7 @@ static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *
   const step_row *last = &rows[nrows - 1];
   js = json_pack("{s:s, s:s, s:f, s:f, s:f, s:f, s:b, s:f, s:i, s:f, s:f, s:f, s:f, s:f, s:f}", "case",
                  c->name, "model", contact ? "contact" : "free", "d_p_m", d_p, "r_p_m", r_p, "h_p_m", h_p, "H_m",
-                 case_num(c, "cell", "H"), "converged", converged, "load_reached", load_reached, "steps",
+                 o->pp->H, "converged", converged, "load_reached", load_reached, "steps",
                  (int)nrows, "delta_m", last->delta, "F_p_N", last->F_p, "p_av_Pa", last->p_av,
                  "protrusion_alpha_m", last->prot_alpha, "protrusion_beta_m", last->prot_beta, "wall_solve_s",
                  t_solve);
@@ -470,7 +507,7 @@ static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *
   json_object_set_new(js, "mesh_file", json_string(msh));
   json_object_set_new(js, "skin_elements", json_integer((json_int_t)nskin));
   json_object_set_new(js, "F1_N", json_real(F1));
-  json_object_set_new(js, "C_f_Pa_per_m1p5", json_real(case_num(c, "contact", "C_f")));
+  json_object_set_new(js, "C_f_Pa_per_m1p5", json_real(o->pp->C_f));
   json_object_set_new(js, "solve_dir", json_string(dir));
   if (!isnan(delta1)) json_object_set_new(js, "delta1_m", json_real(delta1));
   json_object_set_new(js, "load_start", json_real(load_start));
@@ -518,7 +555,7 @@ static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *
   printf("\nresults: %s/pillar.h5, %s/summary.json\n", p->dir, p->dir);
   if (!converged) {
     snprintf(err, len, "%s: load step %zu did not converge after %d halvings (load %.4g of 1 reached; the "
-             "converged steps are kept in %s)", c->path, nrows + 1, case_int(c, "contact", "max_cut"),
+             "converged steps are kept in %s)", c->path, nrows + 1, o->pp->max_cut,
              load_reached, p->dir);
     goto done;
   }
@@ -528,30 +565,40 @@ done:
   return rc;
 }
 
+static int pillar_run(const case_t *c, const run_paths *p, const pillar_params *pp, char *err, size_t len);
+
 int model_pillar_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
   if (model_no_resume(c, resume, err, len)) return -1;
+  pillar_params pp;
+  if (pillar_params_read(c, &pp, err, len)) return -1;
+  int rc = pillar_run(c, p, &pp, err, len);
+  free(pp.getdp);
+  return rc;
+}
+
+static int pillar_run(const case_t *c, const run_paths *p, const pillar_params *pp, char *err, size_t len) {
   double t0 = util_now();
   char msh[4300], dir[4300];
-  pillar_out o = {.msh = msh, .dir = dir};
+  pillar_out o = {.pp = pp, .msh = msh, .dir = dir};
   step_row *rows = NULL;
   size_t nrows = 0;
   if (model_mesh_cached(c, "pillar_cell", 3, p->cache, "the pillar cell", msh, sizeof msh, &o.hit, err, len)) return -1;
   o.t_mesh = util_now() - t0;
-  o.d_p = case_num(c, "cell", "d_p"), o.r_p = case_num(c, "cell", "r_p"), o.h_p = case_num(c, "cell", "h_p");
-  o.contact = !strcmp(case_str(c, "load", "model"), "contact");
-  const int steps = o.contact ? case_int(c, "load", "steps") : 1;
+  o.d_p = pp->d_p, o.r_p = pp->r_p, o.h_p = pp->h_p;
+  o.contact = pp->contact;
+  const int steps = pp->steps;
   t0 = util_now();
   util_path(dir, sizeof dir, "%s/solve", p->dir);
   double Delta;
   int rc = -1;
-  if (load_plan(c, msh, p, o.contact, steps, o.d_p, o.h_p, &Delta, &o.delta1, &o.load_start, &o.growth, err, len) ||
-      pillar_getdp(c, msh, dir, Delta, o.contact, steps, o.load_start, o.growth, err, len))
+  if (load_plan(pp, msh, p, &Delta, &o.delta1, &o.load_start, &o.growth, err, len) ||
+      pillar_getdp(pp, msh, dir, Delta, o.contact, steps, o.load_start, o.growth, err, len))
     goto done;
   o.t_solve = util_now() - t0;
   if (read_steps(dir, steps, Delta, &rows, &nrows, &o.converged, &o.load_reached, err, len) ||
       post_steps(msh, dir, o.d_p, o.r_p, o.h_p, o.contact, rows, nrows, &o.nskin, err, len))
     goto done;
-  pillar_forces(rows, nrows, o.contact, o.h_p, case_num(c, "load", "p_av"), &o.scale, &o.F1, &o.F2);
+  pillar_forces(rows, nrows, o.contact, o.h_p, pp->p_av, &o.scale, &o.F1, &o.F2);
   rc = write_outputs(c, p, &o, rows, nrows, err, len);
 done:
   free(rows);
