@@ -145,11 +145,12 @@ START_TEST(schur_complement) {
   double *x, *xd;
   size_t n = jac_setup(&fm, &ph, &x, &xd), N = 2 * n;
   char err[256];
-  ck_assert_msg(filmts_schur(&fm, err, sizeof err) == 0, "%s", err);
+  filmts_factors sc = {0};
+  ck_assert_msg(filmts_schur(&fm, &sc, err, sizeof err) == 0, "%s", err);
   double t = 0.2, shift = 37.0, c0 = ph.hstar / ph.P_ref;
   double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B), *S = malloc(n * n * sizeof *S);
   double *dpi = malloc(n * sizeof *dpi), *J = malloc(N * N * sizeof *J);
-  film_jacobian_blocks(&fm, &ph, t, x, xd, shift, A, B, S, dpi);
+  film_jacobian_blocks(&fm, &ph, t, x, xd, shift, A, B, S, sc.K, sc.GvK, dpi);
   film_jacobian(&fm, &ph, t, x, xd, shift, J);
   double blk = 0, worst = 0;
   for (size_t i = 0; i < n; i++)
@@ -160,7 +161,7 @@ START_TEST(schur_complement) {
     for (size_t j = 0; j < n; j++) {
       double sum = A[i * n + j], mag = fabs(sum);
       for (size_t k = 0; k < n; k++) {
-        double term = c0 * B[i * n + k] * (fm.K[k * n + j] - (k == j ? dpi[k] : 0));
+        double term = c0 * B[i * n + k] * (sc.K[k * n + j] - (k == j ? dpi[k] : 0));
         sum += term, mag = fmax(mag, fabs(term));
       }
       big = fmax(big, mag);
@@ -173,6 +174,7 @@ START_TEST(schur_complement) {
   ck_assert_msg(blk == 0, "blocks differ from the full Jacobian by %.3e", blk);
   ck_assert_msg(worst <= 1e-9, "Schur complement off by %.3e", worst);
   free(A), free(B), free(S), free(dpi), free(J), free(x), free(xd);
+  filmts_factors_free(&sc);
   film_mesh_free(&fm);
 }
 END_TEST
@@ -212,7 +214,7 @@ static double reynolds_force(double h0_over_R, int sphere, double *F_exact) {
                    .scheme = FILMTS_BDF2};
   char err[1024];
   double t;
-  ck_assert_msg(filmts_run(&fm, &ph, &o, x, &t, NULL, NULL, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(filmts_run(&fm, NULL, &ph, &o, x, &t, NULL, NULL, err, sizeof err) == 0, "%s", err);
   ck_assert_msg(fabs(t - tend) <= 1e-9 * tend, "ended at %g, not %g", t, tend);
   double F = 0;
   for (size_t j = 0; j < n; j++) F += ph.P_ref * x[n + j] * num_axi_hat_force(r, n, j);
@@ -247,7 +249,7 @@ typedef struct {
 
 static int vol_cb(void *vctx, int step, double t, double dt, int its, const double *x, int *stop) {
   vol_ctx *c = vctx;
-  size_t N = 2 * c->fm->n;
+  size_t N = 2 * c->fm->g.n;
   if (step == 0) {
     c->V0 = film_volume(c->fm, c->ph, x);
   } else {
@@ -276,7 +278,8 @@ static size_t volume_run(int schur, double **xout) {
   film_mesh fm;
   ck_assert(film_mesh_axi(&fm, n, r, Gz, Gr, s, zd) == 0);
   char err[1024];
-  if (schur) ck_assert_msg(filmts_schur(&fm, err, sizeof err) == 0, "%s", err);
+  filmts_factors sc = {0};
+  if (schur) ck_assert_msg(filmts_schur(&fm, &sc, err, sizeof err) == 0, "%s", err);
   film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS,
                   .b0 = 2e-6, .b1 = 0.3e-6, .t_c = 0.3, .P_ref = 1e5};
   film_phys_init(&ph);
@@ -287,7 +290,7 @@ static size_t volume_run(int schur, double **xout) {
                    .rtol = 1e-4, .atol_h = 1e-10, .snes_rtol = 1e-12, .snes_atol = 1e-14,
                    .scheme = FILMTS_BEULER};
   double t;
-  ck_assert_msg(filmts_run(&fm, &ph, &o, x, &t, vol_cb, &c, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(filmts_run(&fm, schur ? &sc : NULL, &ph, &o, x, &t, vol_cb, &c, err, sizeof err) == 0, "%s", err);
   double V1 = film_volume(&fm, &ph, x);
   double bal = (c.V0 - V1 - c.outflow) / c.V0;
   printf("volume (%s solve): %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance %.2e of V0 "
@@ -295,6 +298,7 @@ static size_t volume_run(int schur, double **xout) {
   ck_assert(V1 < 0.99 * c.V0); /* liquid was squeezed out */
   ck_assert_msg(fabs(bal) <= 1e-8, "volume imbalance %.3e", bal);
   free(c.prev), free(s), free(zd), free(Gz), free(Gr), free(r);
+  filmts_factors_free(&sc);
   film_mesh_free(&fm);
   *xout = x;
   return n;

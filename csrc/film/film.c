@@ -37,22 +37,22 @@ void film_pi(const film_phys *ph, double h, double *pi, double *dpi, double *d2p
 }
 
 void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q) {
-  for (size_t i = 0; i < fm->n; i++) {
+  for (size_t i = 0; i < fm->g.n; i++) {
     double pi, d1, d2;
     film_pi(ph, ph->hstar * x[i], &pi, &d1, &d2);
-    q[i] = ph->P_ref * x[fm->n + i] + pi;
+    q[i] = ph->P_ref * x[fm->g.n + i] + pi;
   }
 }
 
 /* Per-node values shared by residual and Jacobian. */
 typedef struct {
-  double *h, *pi, *dpi, *d2pi, *q, *qdot, *v;
+  double *h, *pi, *dpi, *d2pi, *q, *qdot, *u, *v; /* u: scratch for Gz q */
 } work;
 
 static int work_fill(const film_mesh *fm, const film_phys *ph, const double *x,
                      const double *xdot, work *w) {
-  size_t n = fm->n;
-  double *buf = malloc((6 * n + fm->ne) * sizeof *buf);
+  size_t n = fm->g.n;
+  double *buf = malloc((7 * n + fm->g.ne) * sizeof *buf);
   if (!buf) return -1;
   w->h = buf;
   w->pi = buf + n;
@@ -60,7 +60,8 @@ static int work_fill(const film_mesh *fm, const film_phys *ph, const double *x,
   w->d2pi = buf + 3 * n;
   w->q = buf + 4 * n;
   w->qdot = buf + 5 * n;
-  w->v = buf + 6 * n;
+  w->u = buf + 6 * n;
+  w->v = buf + 7 * n;
   for (size_t i = 0; i < n; i++) {
     w->h[i] = ph->hstar * x[i];
     if (!(w->h[i] > 0)) {
@@ -71,14 +72,10 @@ static int work_fill(const film_mesh *fm, const film_phys *ph, const double *x,
     w->q[i] = ph->P_ref * x[n + i] + w->pi[i];
     w->qdot[i] = xdot ? ph->P_ref * xdot[n + i] + w->dpi[i] * ph->hstar * xdot[i] : 0;
   }
-  for (size_t e = 0; e < fm->ne; e++) {
-    double s = 0;
-    if (fm->Gv && xdot) {
-      const double *g = &fm->Gv[e * n];
-      for (size_t j = 0; j < n; j++) s += g[j] * w->qdot[j];
-    }
-    w->v[e] = s;
-  }
+  if (fm->op && fm->op->apply_t && xdot)
+    fm->op->apply_t(fm->op, w->qdot, w->v);
+  else
+    memset(w->v, 0, fm->g.ne * sizeof *w->v);
   return 0;
 }
 
@@ -93,52 +90,49 @@ static void edge_h(const double *h, size_t L, size_t R, double *hf, double *h3) 
 /* Volume flux along edge e from L to R [m^3/s] (per radian if axisymmetric). */
 static double edge_flux(const film_mesh *fm, const film_phys *ph, const work *w, const double *x,
                         size_t e) {
-  size_t L = fm->e[2 * e], R = fm->e[2 * e + 1], n = fm->n;
+  size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1], n = fm->g.n;
   double hf, h3;
   edge_h(w->h, L, R, &hf, &h3);
   double dP = ph->P_ref * (x[n + R] - x[n + L]);
-  return fm->lf[e] * hf * w->v[e] * 0.5 - fm->w[e] * h3 * dP / (12 * ph->eta);
+  return fm->g.lf[e] * hf * w->v[e] * 0.5 - fm->g.w[e] * h3 * dP / (12 * ph->eta);
 }
 
 int film_residual(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                   const double *xdot, double *F) {
-  size_t n = fm->n;
+  size_t n = fm->g.n;
   work w;
   int rc = work_fill(fm, ph, x, xdot, &w);
   if (rc) return rc;
   double gap = film_gap(ph, t);
   /* mass */
-  for (size_t i = 0; i < n; i++) F[i] = fm->dirichlet[i] ? x[n + i] : xdot[i];
-  for (size_t e = 0; e < fm->ne; e++) {
-    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
+  for (size_t i = 0; i < n; i++) F[i] = fm->g.dirichlet[i] ? x[n + i] : xdot[i];
+  for (size_t e = 0; e < fm->g.ne; e++) {
+    size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1];
     double Q = edge_flux(fm, ph, &w, x, e);
-    if (!fm->dirichlet[L]) F[L] += Q / (fm->a[L] * ph->hstar);
-    if (!fm->dirichlet[R]) F[R] -= Q / (fm->a[R] * ph->hstar);
+    if (!fm->g.dirichlet[L]) F[L] += Q / (fm->g.a[L] * ph->hstar);
+    if (!fm->g.dirichlet[R]) F[R] -= Q / (fm->g.a[R] * ph->hstar);
   }
   /* elastic gap */
-  for (size_t i = 0; i < n; i++) {
-    double u = 0;
-    if (fm->Gz) {
-      const double *g = &fm->Gz[i * n];
-      for (size_t j = 0; j < n; j++) u += g[j] * w.q[j];
-    }
-    F[n + i] = (w.h[i] - gap - fm->s[i] + fm->zd[i] - u) / ph->hstar;
-  }
+  if (fm->op)
+    fm->op->apply(fm->op, w.q, w.u);
+  else
+    memset(w.u, 0, n * sizeof *w.u);
+  for (size_t i = 0; i < n; i++) F[n + i] = (w.h[i] - gap - fm->topo.s[i] + fm->topo.zd[i] - w.u[i]) / ph->hstar;
   free(w.h);
   return 0;
 }
 
 void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                           const double *xdot, double shift, double *A, double *B, double *S,
-                          double *dpi) {
-  size_t n = fm->n;
+                          const double *K, const double *GvK, double *dpi) {
+  size_t n = fm->g.n;
   if (A) memset(A, 0, n * n * sizeof *A);
   memset(B, 0, n * n * sizeof *B);
   if (S) memset(S, 0, n * n * sizeof *S);
   work w;
   if (work_fill(fm, ph, x, xdot, &w)) return; /* caller checked the domain */
   double hs = ph->hstar, Pr = ph->P_ref, c0 = hs / Pr;
-  const double *K = S ? fm->K : NULL;
+  const double *Gv = fm->op ? fm->op->Gv : NULL;
   /* dq/dg_k = Pi'(h_k) h*,  dqdot/dgdot_k = Pi'(h_k) h*,  dqdot/dg_k = Pi'' h*^2 gdot_k */
   double *dqdot_dg = malloc(n * sizeof *dqdot_dg);
   if (!dqdot_dg) {
@@ -160,7 +154,7 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
     Sr_[j] -= cf_ * w.dpi[j];                                                 \
   } while (0)
   for (size_t i = 0; i < n; i++) {
-    if (fm->dirichlet[i]) {
+    if (fm->g.dirichlet[i]) {
       B[i * n + i] = 1;
       if (S) S_ADD_KROW(i, 1.0, i);
     } else {
@@ -168,21 +162,21 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
       if (S) S[i * n + i] = shift;
     }
   }
-  for (size_t e = 0; e < fm->ne; e++) {
-    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
+  for (size_t e = 0; e < fm->g.ne; e++) {
+    size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1];
     double hf, h3;
     edge_h(w.h, L, R, &hf, &h3);
     double dP = Pr * (x[n + R] - x[n + L]);
-    double c = fm->w[e] / (12 * ph->eta);
+    double c = fm->g.w[e] / (12 * ph->eta);
     /* dQ/dg_L, dQ/dg_R (local part), dQ/dp_L, dQ/dp_R */
-    double dQ_dgL = fm->lf[e] * 0.5 * w.v[e] * 0.5 * hs - c * 1.5 * w.h[L] * w.h[L] * hs * dP;
-    double dQ_dgR = fm->lf[e] * 0.5 * w.v[e] * 0.5 * hs - c * 1.5 * w.h[R] * w.h[R] * hs * dP;
+    double dQ_dgL = fm->g.lf[e] * 0.5 * w.v[e] * 0.5 * hs - c * 1.5 * w.h[L] * w.h[L] * hs * dP;
+    double dQ_dgR = fm->g.lf[e] * 0.5 * w.v[e] * 0.5 * hs - c * 1.5 * w.h[R] * w.h[R] * hs * dP;
     double dQ_dpL = c * h3 * Pr, dQ_dpR = -c * h3 * Pr;
-    double coup = fm->lf[e] * hf * 0.5; /* dQ/dv_e */
+    double coup = fm->g.lf[e] * hf * 0.5; /* dQ/dv_e */
     for (int side = 0; side < 2; side++) {
       size_t row = side ? R : L;
-      if (fm->dirichlet[row]) continue;
-      double sgn = (side ? -1.0 : 1.0) / (fm->a[row] * hs);
+      if (fm->g.dirichlet[row]) continue;
+      double sgn = (side ? -1.0 : 1.0) / (fm->g.a[row] * hs);
       double *Ay = A ? &A[row * n] : NULL, *By = &B[row * n], *Sy = S ? &S[row * n] : NULL;
       if (A) {
         Ay[L] += sgn * dQ_dgL;
@@ -196,14 +190,14 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
         S_ADD_KROW(row, sgn * dQ_dpL, L);
         S_ADD_KROW(row, sgn * dQ_dpR, R);
       }
-      if (fm->Gv && xdot) {
-        const double *g = &fm->Gv[e * n];
+      if (Gv && xdot) {
+        const double *g = &Gv[e * n];
         double cs = sgn * coup;
         double bs = cs * shift * Pr;
         for (size_t k = 0; k < n; k++) By[k] += bs * g[k];
         for (size_t k = 0; A && k < n; k++) Ay[k] += cs * g[k] * (shift * w.dpi[k] * hs + dqdot_dg[k]);
         if (S) { /* A part + (h* / Pr) (B part)(K - diag Pi'), with Gv K precomputed */
-          const double *gk = &fm->GvK[e * n];
+          const double *gk = &GvK[e * n];
           for (size_t k = 0; k < n; k++) Sy[k] += cs * (g[k] * dqdot_dg[k] + hs * shift * gk[k]);
         }
       }
@@ -216,7 +210,7 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
 
 void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                    const double *xdot, double shift, double *J) {
-  size_t n = fm->n, N = 2 * n;
+  size_t n = fm->g.n, N = 2 * n;
   double *A = malloc(2 * n * n * sizeof *A), *B = A ? A + n * n : NULL;
   double *dpi = malloc(n * sizeof *dpi);
   memset(J, 0, N * N * sizeof *J);
@@ -224,7 +218,7 @@ void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const dou
     free(A), free(dpi);
     return;
   }
-  film_jacobian_blocks(fm, ph, t, x, xdot, shift, A, B, NULL, dpi);
+  film_jacobian_blocks(fm, ph, t, x, xdot, shift, A, B, NULL, NULL, NULL, dpi);
   for (size_t i = 0; i < n; i++) {
     memcpy(&J[i * N], &A[i * n], n * sizeof *J);
     memcpy(&J[i * N + n], &B[i * n], n * sizeof *J);
@@ -233,8 +227,8 @@ void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const dou
   for (size_t i = 0; i < n; i++) {
     double *Jp = &J[(n + i) * N];
     Jp[i] += 1.0;
-    if (!fm->Gz) continue;
-    const double *g = &fm->Gz[i * n];
+    if (!fm->op) continue;
+    const double *g = &fm->op->Gz[i * n];
     for (size_t k = 0; k < n; k++) {
       Jp[k] -= g[k] * dpi[k];
       Jp[n + k] -= g[k] * ph->P_ref / ph->hstar;
@@ -245,8 +239,8 @@ void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const dou
 
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x) {
   double V = 0;
-  for (size_t i = 0; i < fm->n; i++)
-    if (!fm->dirichlet[i]) V += fm->a[i] * ph->hstar * x[i];
+  for (size_t i = 0; i < fm->g.n; i++)
+    if (!fm->g.dirichlet[i]) V += fm->g.a[i] * ph->hstar * x[i];
   return V;
 }
 
@@ -254,31 +248,32 @@ double film_outflow(const film_mesh *fm, const film_phys *ph, const double *x, c
   work w;
   if (work_fill(fm, ph, x, xdot, &w)) return NAN;
   double Q = 0;
-  for (size_t e = 0; e < fm->ne; e++) {
-    size_t L = fm->e[2 * e], R = fm->e[2 * e + 1];
-    if (fm->dirichlet[L] == fm->dirichlet[R]) continue;
+  for (size_t e = 0; e < fm->g.ne; e++) {
+    size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1];
+    if (fm->g.dirichlet[L] == fm->g.dirichlet[R]) continue;
     double f = edge_flux(fm, ph, &w, x, e);
-    Q += fm->dirichlet[R] ? f : -f;
+    Q += fm->g.dirichlet[R] ? f : -f;
   }
   free(w.h);
   return Q;
 }
 
 int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x) {
-  size_t n = fm->n;
+  size_t n = fm->g.n;
   double gap = film_gap(ph, t);
-  double *q = malloc(n * sizeof *q);
-  if (!q) return -1;
-  for (size_t i = 0; i < n; i++) {
+  double *q = calloc(n, sizeof *q), *u = malloc(n * sizeof *u);
+  int ok = q && u;
+  for (size_t i = 0; ok && i < n; i++) {
     x[n + i] = 0;
-    x[i] = (gap + fm->s[i] - fm->zd[i]) / ph->hstar;
-    if (!(x[i] > 0)) {
-      free(q);
-      return -1;
-    }
+    x[i] = (gap + fm->topo.s[i] - fm->topo.zd[i]) / ph->hstar;
+    ok = x[i] > 0;
+  }
+  if (!ok) {
+    free(q), free(u);
+    return -1;
   }
   /* fixed point h = gap + s - zd + Gz Pi(h): converges while |Gz Pi'| << 1 */
-  int ok = fm->Gz == NULL || ph->C == 0;
+  ok = fm->op == NULL || ph->C == 0;
   for (int it = 0; !ok && it < 200; it++) {
     for (size_t i = 0; i < n; i++) {
       double pi, d1, d2;
@@ -286,12 +281,11 @@ int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x) 
       q[i] = pi;
     }
     double dmax = 0;
+    fm->op->apply(fm->op, q, u);
     for (size_t i = 0; i < n; i++) {
-      double u = 0;
-      for (size_t j = 0; j < n; j++) u += fm->Gz[i * n + j] * q[j];
-      double g = (gap + fm->s[i] - fm->zd[i] + u) / ph->hstar;
+      double g = (gap + fm->topo.s[i] - fm->topo.zd[i] + u[i]) / ph->hstar;
       if (!(g > 0)) {
-        free(q);
+        free(q), free(u);
         return -1;
       }
       dmax = fmax(dmax, fabs(g - x[i]) / g);
@@ -299,7 +293,7 @@ int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x) 
     }
     ok = dmax < 1e-14;
   }
-  free(q);
+  free(q), free(u);
   return ok ? 0 : -1;
 }
 
@@ -308,58 +302,62 @@ int film_mesh_axi(film_mesh *fm, size_t n, const double *r, const double *Gz, co
                   const double *s, const double *zd) {
   memset(fm, 0, sizeof *fm);
   if (n < 3) return -1;
-  fm->n = n;
-  fm->ne = n - 1;
-  fm->a = calloc(n, sizeof *fm->a);
-  fm->x = calloc(2 * n, sizeof *fm->x);
-  fm->e = malloc(2 * fm->ne * sizeof *fm->e);
-  fm->w = malloc(fm->ne * sizeof *fm->w);
-  fm->lf = malloc(fm->ne * sizeof *fm->lf);
-  fm->s = malloc(n * sizeof *fm->s);
-  fm->zd = malloc(n * sizeof *fm->zd);
-  fm->dirichlet = calloc(n, 1);
-  if (Gz) fm->Gz = malloc(n * n * sizeof *fm->Gz);
-  if (Gr) fm->Gv = malloc(fm->ne * n * sizeof *fm->Gv);
-  if (!fm->a || !fm->x || !fm->e || !fm->w || !fm->lf || !fm->s || !fm->zd || !fm->dirichlet ||
-      (Gz && !fm->Gz) || (Gr && !fm->Gv)) {
+  film_graph *g = &fm->g;
+  g->n = n;
+  g->ne = n - 1;
+  g->a = calloc(n, sizeof *g->a);
+  g->x = calloc(2 * n, sizeof *g->x);
+  g->e = malloc(2 * g->ne * sizeof *g->e);
+  g->w = malloc(g->ne * sizeof *g->w);
+  g->lf = malloc(g->ne * sizeof *g->lf);
+  g->dirichlet = calloc(n, 1);
+  fm->topo.s = malloc(n * sizeof *fm->topo.s);
+  fm->topo.zd = malloc(n * sizeof *fm->topo.zd);
+  double *Gv = (Gz && Gr) ? malloc(g->ne * n * sizeof *Gv) : NULL;
+  if (!g->a || !g->x || !g->e || !g->w || !g->lf || !fm->topo.s || !fm->topo.zd || !g->dirichlet ||
+      (Gz && Gr && !Gv)) {
+    free(Gv);
     film_mesh_free(fm);
     return -1;
   }
   for (size_t i = 0; i < n; i++) {
     double rl = i ? 0.5 * (r[i - 1] + r[i]) : 0.0;
     double rr = i + 1 < n ? 0.5 * (r[i] + r[i + 1]) : r[i];
-    fm->a[i] = 0.5 * (rr * rr - rl * rl);
-    fm->x[2 * i] = r[i];
-    fm->s[i] = s[i];
-    fm->zd[i] = zd[i];
+    g->a[i] = 0.5 * (rr * rr - rl * rl);
+    g->x[2 * i] = r[i];
+    fm->topo.s[i] = s[i];
+    fm->topo.zd[i] = zd[i];
   }
-  fm->dirichlet[n - 1] = 1;
-  for (size_t e = 0; e < fm->ne; e++) {
-    fm->e[2 * e] = e;
-    fm->e[2 * e + 1] = e + 1;
-    fm->lf[e] = 0.5 * (r[e] + r[e + 1]);
-    fm->w[e] = fm->lf[e] / (r[e + 1] - r[e]);
+  g->dirichlet[n - 1] = 1;
+  for (size_t e = 0; e < g->ne; e++) {
+    g->e[2 * e] = e;
+    g->e[2 * e + 1] = e + 1;
+    g->lf[e] = 0.5 * (r[e] + r[e + 1]);
+    g->w[e] = g->lf[e] / (r[e + 1] - r[e]);
   }
-  if (Gz) memcpy(fm->Gz, Gz, n * n * sizeof *Gz);
-  if (Gr)
-    for (size_t e = 0; e < fm->ne; e++)
-      for (size_t j = 0; j < n; j++)
-        fm->Gv[e * n + j] = 0.5 * (Gr[e * n + j] + Gr[(e + 1) * n + j]);
+  for (size_t e = 0; Gv && e < g->ne; e++)
+    for (size_t j = 0; j < n; j++) Gv[e * n + j] = 0.5 * (Gr[e * n + j] + Gr[(e + 1) * n + j]);
+  if (Gz) {
+    fm->op = surfop_dense(n, g->ne, Gz, Gv);
+    free(Gv);
+    if (!fm->op) {
+      film_mesh_free(fm);
+      return -1;
+    }
+  }
   return 0;
 }
 
 void film_mesh_free(film_mesh *fm) {
-  free(fm->a);
-  free(fm->x);
-  free(fm->e);
-  free(fm->w);
-  free(fm->lf);
-  free(fm->Gz);
-  free(fm->Gv);
-  free(fm->s);
-  free(fm->zd);
-  free(fm->dirichlet);
-  free(fm->K);
-  free(fm->GvK);
+  film_graph *g = &fm->g;
+  free(g->a);
+  free(g->x);
+  free(g->e);
+  free(g->w);
+  free(g->lf);
+  free(g->dirichlet);
+  free(fm->topo.s);
+  free(fm->topo.zd);
+  surfop_free(fm->op);
   memset(fm, 0, sizeof *fm);
 }

@@ -28,6 +28,10 @@
 
 #include <stddef.h>
 
+#include "solid/surfop.h"
+
+/* Where the film lives: the node/edge graph of the vertex-centred finite
+ * volumes. */
 typedef struct {
   size_t n;              /* nodes */
   double *a;             /* control-volume area [m^2] (axisymmetric: int r dr) */
@@ -36,17 +40,23 @@ typedef struct {
   size_t *e;             /* 2 ne node indices (L, R) */
   double *w;             /* face length / edge length [-] */
   double *lf;            /* face length [m] */
-  double *Gz;            /* n x n [m/Pa] normal displacement per nodal load; NULL = rigid */
-  double *Gv;            /* ne x n [m/Pa] displacement along edge e per nodal load; NULL = none */
+  unsigned char *dirichlet; /* 1: P = 0 at this node */
+} film_graph;
+
+/* What the gap is made of besides the approach and the deformation, at the
+ * nodes. */
+typedef struct {
   double *s;             /* undeformed gap shape without the approach [m] */
   double *zd;            /* substrate topography (defect) [m] */
-  unsigned char *dirichlet; /* 1: P = 0 at this node */
-  /* Schur complement of the Jacobian (filmts_schur; NULL = not set up):
-   * K = Gz^-1 and Gv K, so that the 2n x 2n Newton system is solved with
-   * one n x n LU (8x fewer flops) and the residual stays the full,
-   * conservative one. */
-  double *K;             /* n x n [Pa/m] */
-  double *GvK;           /* ne x n [-] Gv K */
+} film_topo;
+
+/* A film: its graph, its topography and the elastic surface operator on its
+ * nodes (NULL = rigid; tangential rows, when present, per edge).  The
+ * solver's factors are not here: they belong to the solver (filmts.h). */
+typedef struct {
+  film_graph g;
+  film_topo topo;
+  surfop *op;            /* owned: film_mesh_free frees it */
 } film_mesh;
 
 typedef enum { GAP_FHS = 0, GAP_LINEAR = 1 } film_gap_mode;
@@ -73,18 +83,21 @@ void film_pi(const film_phys *ph, double h, double *pi, double *dpi, double *d2p
  * Returns 0, or 1 if some h <= 0 (F is then not computed). */
 int film_residual(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                    const double *xdot, double *F);
-/* Dense Jacobian J = dF/dx + shift dF/dxdot, row-major 2n x 2n. */
+/* Dense Jacobian J = dF/dx + shift dF/dxdot, row-major 2n x 2n (needs the
+ * operator's dense forms). */
 void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                    const double *xdot, double shift, double *J);
 
 /* The Jacobian's blocks J = [A B; C D] of the mass rows (n x n each,
  * row-major): A = d(mass)/dg, B = d(mass)/dp; the elastic rows are
- * C = I - Gz diag(Pi'), D = -Gz P_ref/h*.  If S is not NULL (fm->K set), also
- * the Schur complement S = A - B D^-1 C, built in O(n ne) from K and Gv K.
- * A may be NULL (not built); dpi (n, may be NULL) receives Pi'(h). */
+ * C = I - Gz diag(Pi'), D = -Gz P_ref/h*.  If S is not NULL, also the Schur
+ * complement S = A - B D^-1 C, built in O(n ne) from K = Gz^-1 (n x n) and
+ * GvK = Gv K (ne x n; NULL without a tangential part), the solver's
+ * factors.  A may be NULL (not built); dpi (n, may be NULL) receives Pi'(h).
+ * The tangential terms use the operator's dense Gv. */
 void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                           const double *xdot, double shift, double *A, double *B, double *S,
-                          double *dpi);
+                          const double *K, const double *GvK, double *dpi);
 
 /* Liquid volume sum a_i h_i over non-dirichlet nodes [m^3] (axisymmetric: per radian). */
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x);
@@ -98,9 +111,11 @@ void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double
  * equation for h by Newton).  0, or -1 if it did not converge. */
 int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x);
 
-/* Axisymmetric mesh from radii r[0] = 0 < ... < r[n-1] (last node dirichlet),
- * with operators Gz, Gr (n x n, rows/columns in the same order; NULL = rigid)
- * and the gap shape s, defect zd. Copies everything. */
+/* Axisymmetric film from radii r[0] = 0 < ... < r[n-1] (last node
+ * dirichlet): the graph, the topography s, zd and a dense surface operator
+ * from Gz, Gr (n x n, rows/columns in the same order; Gz NULL = rigid, Gr
+ * NULL = no tangential part; Gv = Gr averaged onto the edges).  Copies
+ * everything. */
 int film_mesh_axi(film_mesh *fm, size_t n, const double *r, const double *Gz, const double *Gr,
                   const double *s, const double *zd);
 void film_mesh_free(film_mesh *fm);

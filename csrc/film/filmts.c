@@ -9,6 +9,7 @@
 
 typedef struct {
   const film_mesh *fm;
+  const filmts_factors *sc; /* Schur factors, or NULL (the 2n x 2n solve) */
   const film_phys *ph;
   const filmts_opts *o;
   filmts_cb cb;
@@ -16,7 +17,7 @@ typedef struct {
   size_t N;           /* unknowns: 2n */
   double *J;          /* dense Jacobian scratch, row-major (no Schur) */
   int stop, cb_err, too_small;
-  /* Schur complement solve (fm->K set): the row-major blocks B and S of
+  /* Schur complement solve (sc set): the row-major blocks B and S of
    * film_jacobian_blocks, seen by PETSc as the column-major matrices B^T and
    * S^T (Bm, Sm: no copies), the LU factor of S^T, K and Gz */
   double *B, *S, *dpi;
@@ -78,7 +79,7 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
                                 Mat B, void *vctx) {
   ts_ctx *c = vctx;
   const PetscScalar *x, *xd;
-  size_t N = c->N, n = c->fm->n;
+  size_t N = c->N, n = c->fm->g.n;
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayRead(Xdot, &xd));
@@ -88,8 +89,8 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
       PetscCall(VecRestoreArrayRead(X, &x));
       PetscFunctionReturn(0);
     }
-  if (c->fm->K) {
-    film_jacobian_blocks(c->fm, c->ph, t, x, xd, shift, NULL, c->B, c->S, c->dpi);
+  if (c->sc) {
+    film_jacobian_blocks(c->fm, c->ph, t, x, xd, shift, NULL, c->B, c->S, c->sc->K, c->sc->GvK, c->dpi);
     PetscCall(VecRestoreArrayRead(Xdot, &xd));
     PetscCall(VecRestoreArrayRead(X, &x));
     PetscScalar *m; /* new values in place: get/restore marks the matrices changed */
@@ -121,7 +122,7 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
 /* Point in1, in2 at the halves of X and out1, out2 at those of Y (halves_end
  * undoes it). */
 static PetscErrorCode halves_begin(ts_ctx *c, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
-  size_t n = c->fm->n;
+  size_t n = c->fm->g.n;
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(X, x));
   PetscCall(VecGetArray(Y, y));
@@ -217,7 +218,7 @@ static PetscErrorCode precheck(SNESLineSearch ls, Vec X, Vec Y, PetscBool *chang
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArray(Y, &y));
   double alpha = 1;
-  for (size_t i = 0; i < c->fm->n; i++) /* X_new = X - Y */
+  for (size_t i = 0; i < c->fm->g.n; i++) /* X_new = X - Y */
     if (y[i] > (1 - keep) * x[i]) alpha = fmin(alpha, (1 - keep) * x[i] / y[i]);
   if (alpha < 1) {
     for (size_t i = 0; i < c->N; i++) y[i] *= alpha;
@@ -240,7 +241,7 @@ static PetscErrorCode precheck(SNESLineSearch ls, Vec X, Vec Y, PetscBool *chang
 static PetscErrorCode initial_guess(SNES snes, Vec X, void *vctx) {
   ts_ctx *c = vctx;
   PetscScalar *x;
-  size_t n = c->fm->n;
+  size_t n = c->fm->g.n;
   PetscFunctionBeginUser;
   (void)snes;
   const double keep = c->o->newton_keep;
@@ -279,9 +280,9 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
     dt = t - dt; /* the step just taken */
   }
   PetscCall(VecGetArrayRead(X, &x));
-  memcpy(c->prev, c->last, 2 * c->fm->n * sizeof *x);
+  memcpy(c->prev, c->last, 2 * c->fm->g.n * sizeof *x);
   c->t_prev = c->t_last;
-  memcpy(c->last, x, 2 * c->fm->n * sizeof *x);
+  memcpy(c->last, x, 2 * c->fm->g.n * sizeof *x);
   c->nacc++;
   PetscCall(VecRestoreArrayRead(X, &x));
   c->t_last = t;
@@ -306,13 +307,13 @@ static PetscErrorCode poststep(TS ts) {
 
 static int petsc_ready;
 
-/* the Newton matrices: with the Schur complement (fm->K) n x n blocks and
+/* the Newton matrices: with the Schur complement (c->sc) n x n blocks and
  * J itself only as a shell for J x, else the dense 2n x 2n J */
 static PetscErrorCode matrices_setup(ts_ctx *cp, Mat *Jp) {
   ts_ctx *c = cp;
   const film_mesh *fm = c->fm;
-  size_t n = fm->n, N = 2 * n;
-  if (fm->K) { /* Schur complement: n x n blocks, J itself only as a shell for J x */
+  size_t n = fm->g.n, N = 2 * n;
+  if (c->sc) { /* Schur complement: n x n blocks, J itself only as a shell for J x */
     c->B = c->J, c->S = c->J + n * n;
     for (size_t i = 0; i < 2 * n * n; i++) c->J[i] = 0;
     PetscInt ni = (PetscInt)n;
@@ -320,8 +321,8 @@ static PetscErrorCode matrices_setup(ts_ctx *cp, Mat *Jp) {
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c->S, &c->Sm));
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c->Km));
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c->Gzm));
-    PetscCall(dense_fill(c->Km, fm->K, n));
-    PetscCall(dense_fill(c->Gzm, fm->Gz, n));
+    PetscCall(dense_fill(c->Km, c->sc->K, n));
+    PetscCall(dense_fill(c->Gzm, fm->op->Gz, n));
     MatFactorInfo info;
     PetscCall(MatFactorInfoInitialize(&info));
     PetscCall(MatGetFactor(c->Sm, MATSOLVERPETSC, MAT_FACTOR_LU, &c->Sf));
@@ -345,7 +346,7 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   const film_mesh *fm = c->fm;
   const film_phys *ph = c->ph;
   const filmts_opts *o = c->o;
-  size_t n = fm->n, N = 2 * n;
+  size_t n = fm->g.n, N = 2 * n;
   PetscCall(TSCreate(PETSC_COMM_SELF, tsp));
   TS ts = *tsp;
   c->ts = ts;
@@ -388,7 +389,7 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PC pc;
   PetscCall(KSPGetPC(ksp, &pc));
-  if (fm->K) {
+  if (c->sc) {
     PetscCall(PCSetType(pc, PCSHELL));
     PetscCall(PCShellSetContext(pc, c));
     PetscCall(PCShellSetApply(pc, pc_schur));
@@ -427,22 +428,33 @@ int filmts_init(void) {
   return 0;
 }
 
-int filmts_schur(film_mesh *fm, char *err, size_t len) {
-  size_t n = fm->n, ne = fm->ne;
+void filmts_factors_free(filmts_factors *sc) {
+  free(sc->K), free(sc->GvK);
+  memset(sc, 0, sizeof *sc);
+}
+
+int filmts_schur(const film_mesh *fm, filmts_factors *sc, char *err, size_t len) {
+  size_t n = fm->g.n, ne = fm->g.ne;
   Mat A = NULL, Id = NULL, Kinv = NULL;
   int rc = -1;
-  if (!fm->Gz) {
+  filmts_factors_free(sc);
+  if (!fm->op) {
     snprintf(err, len, "Schur solve: no elastic operator (a rigid film has no D block)");
     return -1;
   }
+  if (!fm->op->Gz) {
+    snprintf(err, len, "Schur solve: the surface operator has no dense form");
+    return -1;
+  }
+  const double *Gz = fm->op->Gz, *Gv = fm->op->Gv;
   if (filmts_init()) {
     snprintf(err, len, "PETSc initialisation failed");
     return -1;
   }
-  free(fm->K), free(fm->GvK);
-  fm->K = malloc(n * n * sizeof *fm->K);
-  fm->GvK = fm->Gv ? malloc(ne * n * sizeof *fm->GvK) : NULL;
-  if (!fm->K || (fm->Gv && !fm->GvK)) {
+  sc->n = n, sc->ne = Gv ? ne : 0;
+  sc->K = malloc(n * n * sizeof *sc->K);
+  sc->GvK = Gv ? malloc(ne * n * sizeof *sc->GvK) : NULL;
+  if (!sc->K || (Gv && !sc->GvK)) {
     snprintf(err, len, "out of memory (%zu x %zu operator inverse)", n, n);
     goto done;
   }
@@ -456,7 +468,7 @@ int filmts_schur(film_mesh *fm, char *err, size_t len) {
     goto done;
   }
   for (size_t i = 0; i < n; i++)
-    for (size_t j = 0; j < n; j++) a[j * n + i] = fm->Gz[i * n + j];
+    for (size_t j = 0; j < n; j++) a[j * n + i] = Gz[i * n + j];
   MatDenseRestoreArray(A, &a);
   for (size_t i = 0; i < n; i++) MatSetValue(Id, (PetscInt)i, (PetscInt)i, 1.0, INSERT_VALUES);
   MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY);
@@ -469,15 +481,15 @@ int filmts_schur(film_mesh *fm, char *err, size_t len) {
   }
   MatDenseGetArray(Kinv, &a);
   for (size_t i = 0; i < n; i++)
-    for (size_t j = 0; j < n; j++) fm->K[i * n + j] = a[j * n + i];
+    for (size_t j = 0; j < n; j++) sc->K[i * n + j] = a[j * n + i];
   MatDenseRestoreArray(Kinv, &a);
-  for (size_t e = 0; fm->Gv && e < ne; e++) {
-    const double *gv = &fm->Gv[e * n];
-    double *out = &fm->GvK[e * n];
+  for (size_t e = 0; Gv && e < ne; e++) {
+    const double *gv = &Gv[e * n];
+    double *out = &sc->GvK[e * n];
     for (size_t j = 0; j < n; j++) out[j] = 0;
     for (size_t k = 0; k < n; k++) {
       if (gv[k] == 0) continue;
-      const double *kk = &fm->K[k * n];
+      const double *kk = &sc->K[k * n];
       for (size_t j = 0; j < n; j++) out[j] += gv[k] * kk[j];
     }
   }
@@ -486,10 +498,7 @@ done:
   if (A) MatDestroy(&A);
   if (Id) MatDestroy(&Id);
   if (Kinv) MatDestroy(&Kinv);
-  if (rc) {
-    free(fm->K), free(fm->GvK);
-    fm->K = fm->GvK = NULL;
-  }
+  if (rc) filmts_factors_free(sc);
   return rc;
 }
 
@@ -501,12 +510,21 @@ done:
     }                                                                     \
   } while (0)
 
-int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *o, double *x,
-               double *t, filmts_cb cb, void *ctx, char *err, size_t len) {
-  size_t n = fm->n, N = 2 * n;
+int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *ph, const filmts_opts *o,
+               double *x, double *t, filmts_cb cb, void *ctx, char *err, size_t len) {
+  size_t n = fm->g.n, N = 2 * n;
+  if (fm->op && !fm->op->Gz) {
+    snprintf(err, len, "the Newton solve needs the surface operator's dense form (a matrix-free operator "
+                       "needs a matrix-free solve)");
+    return -1;
+  }
+  if (sc && (sc->n != n || !sc->K)) {
+    snprintf(err, len, "the Schur factors are not those of this film (%zu nodes, film %zu)", sc->n, n);
+    return -1;
+  }
   int rc = -1;
-  ts_ctx c = {.fm = fm, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
-  c.J = fm->K ? malloc(2 * n * n * sizeof *c.J) : malloc(N * N * sizeof *c.J);
+  ts_ctx c = {.fm = fm, .sc = sc, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
+  c.J = sc ? malloc(2 * n * n * sizeof *c.J) : malloc(N * N * sizeof *c.J);
   c.dpi = malloc(n * sizeof *c.dpi);
   c.last = malloc(2 * n * sizeof *c.last);
   if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);

@@ -34,17 +34,27 @@ typedef struct {
 typedef int (*filmts_cb)(void *ctx, int step, double t, double dt, int newton_its,
                          const double *x, int *stop);
 
-/* Integrate from x (2 n, consistent at opts->t0) to t_end or a stop.  x and
- * *t hold the last accepted state on return, also after a failure (0 ok,
- * -1 failure with the reason in err). */
-int filmts_run(const film_mesh *fm, const film_phys *ph, const filmts_opts *opts, double *x,
-               double *t, filmts_cb cb, void *ctx, char *err, size_t len);
+/* The solver's factors for the Schur-complement Newton solve (film.h): K =
+ * Gz^-1 (n x n) and Gv K (ne x n, NULL without a tangential part), built
+ * once per grid by filmts_schur and owned by whoever keeps the grid. */
+typedef struct {
+  size_t n, ne;
+  double *K, *GvK;
+} filmts_factors;
 
-/* Set up the Schur-complement Newton solve (film.h): K = Gz^-1 and Gv K by
- * PETSc's dense LU, once per grid.  filmts_run then solves each Newton
- * system with one n x n LU instead of a 2n x 2n one; the unknowns and the
- * residual stay the full (g, p) form.  0, or -1 with the reason in err. */
-int filmts_schur(film_mesh *fm, char *err, size_t len);
+/* Integrate from x (2 n, consistent at opts->t0) to t_end or a stop.  With
+ * sc (filmts_schur of this fm) each Newton system is solved with one n x n
+ * LU instead of a 2n x 2n one; the unknowns and the residual stay the full
+ * (g, p) form.  Both solves need the operator's dense forms.  x and *t hold
+ * the last accepted state on return, also after a failure (0 ok, -1 failure
+ * with the reason in err). */
+int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *ph, const filmts_opts *opts,
+               double *x, double *t, filmts_cb cb, void *ctx, char *err, size_t len);
+
+/* The Schur factors of fm's dense operator by PETSc's dense LU (into sc,
+ * freed first).  0, or -1 with the reason in err. */
+int filmts_schur(const film_mesh *fm, filmts_factors *sc, char *err, size_t len);
+void filmts_factors_free(filmts_factors *sc);
 
 /* PETSc lifetime (idempotent; finalised at exit). */
 int filmts_init(void);

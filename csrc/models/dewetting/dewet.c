@@ -61,6 +61,7 @@ typedef struct {
   dewet_gridpol gp;     /* the film grid policy and its current windows */
   dewet_events ev;
   film_mesh fm;         /* the film on its current grid */
+  filmts_factors sc;    /* the Schur solve's factors for it ([solver] linear = schur) */
   double *g;            /* current film grid radii [m] */
   size_t ng;
   double *x;            /* current state (2 ng) */
@@ -122,7 +123,7 @@ static int build_film(dewet *d, char *err, size_t len) {
     goto done;
   }
   char ferr[1024];
-  if (d->fm.Gz && d->pr->schur && filmts_schur(&d->fm, ferr, sizeof ferr)) {
+  if (d->fm.op && d->pr->schur && filmts_schur(&d->fm, &d->sc, ferr, sizeof ferr)) {
     snprintf(err, len, "%s: %s", d->c->path, ferr);
     goto done;
   }
@@ -157,7 +158,8 @@ static int move_state(dewet *d, char *err, size_t len) {
 }
 
 /* driver hook: the film for the next stretch */
-static int hook_grid(void *ctx, double t, film_mesh **fm, double **x, char *err, size_t len) {
+static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors **sc, double **x, char *err,
+                     size_t len) {
   dewet *d = ctx;
   const dewet_grid_opts *go = &d->pr->grid;
   free(d->g);
@@ -181,6 +183,7 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, double **x, char *err,
   }
   if (build_film(d, err, len) || move_state(d, err, len)) return -1;
   *fm = &d->fm;
+  *sc = d->sc.K ? &d->sc : NULL;
   *x = d->x;
   return 0;
 }
@@ -370,7 +373,7 @@ static int resume_run(dewet *d, filmts_opts *o, double *last_dt, char *err, size
 static double getdp_check(const dewet *d, const filmop *fop, const elastic_op *op, int count, char *err,
                           size_t len) {
   const rec_frames *sn = &d->rec.snap;
-  if (count <= 0 || sn->count == 0 || !d->fm.Gz) return NAN;
+  if (count <= 0 || sn->count == 0 || !d->fm.op) return NAN;
   double worst = 0;
   for (size_t sidx = 0, k = 0; sidx < sn->count; sidx++) {
     /* evenly spaced snapshots, always the last */
@@ -469,6 +472,7 @@ static void free_run(dewet *d, dewet_solids *s) {
   elastic_op_free(&s->op_sub);
   rec_free(&d->rec);
   film_mesh_free(&d->fm);
+  filmts_factors_free(&d->sc);
   free(d->g), free(d->x), free(d->q), free(d->h), free(d->Gsub), free(d->prev_g), free(d->prev_x);
 }
 
