@@ -121,29 +121,50 @@ static size_t jac_setup(film_mesh *fm, film_phys *ph, double **x, double **xd) {
   return n;
 }
 
-START_TEST(jacobian) {
+/* moving nodes (ALE) at time t: reference areas off the current ones by up
+ * to 20%, faces sweeping at up to 10 um/s, a previous tangential
+ * displacement for the Couette backward difference */
+static void make_moving(film_mesh *fm, double t) {
+  ck_assert(film_ale_init(fm) == 0);
+  for (size_t i = 0; i < fm->g.n; i++) fm->ale.abar[i] *= 1 + 0.2 * sin(1.3 * (double)i);
+  for (size_t e = 0; e < fm->g.ne; e++) {
+    fm->ale.sweep[e] = 1e-5 * sin(0.7 * (double)e) * fm->g.lf[e];
+    fm->ale.u_prev[e] = 1e-9 * cos(0.9 * (double)e);
+  }
+  fm->ale.t_prev = t - 0.01;
+}
+
+/* The exact Jacobian against central differences of the residual, on fixed
+ * and on moving nodes. */
+static void jacobian_check(int moving) {
   film_mesh fm;
   film_phys ph;
-  double *x, *xd;
+  double *x, *xd, t = 0.2;
   size_t n = jac_setup(&fm, &ph, &x, &xd), N = 2 * n, col = 0;
-  double worst = fd_worst(&fm, &ph, 0.2, x, xd, N, 37.0, film_residual, film_jacobian, &col);
-  printf("jacobian: %zu x %zu, worst column %zu: ||J - Jfd|| / ||J|| = %.2e (tolerance 1e-6)\n", N,
-         N, col, worst);
+  if (moving) make_moving(&fm, t);
+  double worst = fd_worst(&fm, &ph, t, x, xd, N, 37.0, film_residual, film_jacobian, &col);
+  printf("jacobian%s: %zu x %zu, worst column %zu: ||J - Jfd|| / ||J|| = %.2e (tolerance 1e-6)\n",
+         moving ? " (moving nodes)" : "", N, N, col, worst);
   ck_assert_msg(worst <= 1e-6, "Jacobian column %zu off by %.3e", col, worst);
   free(x), free(xd);
   film_mesh_free(&fm);
 }
+
+START_TEST(jacobian) { jacobian_check(0); }
+END_TEST
+START_TEST(jacobian_moving) { jacobian_check(1); }
 END_TEST
 
 /* The Schur complement of the Newton system: S from film_jacobian_blocks
  * (built in O(n ne) from K = Gz^-1 and Gv K) equals A - B D^-1 C formed
  * densely from the blocks, D^-1 C = -(h* / P_ref)(K - diag Pi'), to 1e-9 of
  * each row's largest term; and the blocks are the full Jacobian's. */
-START_TEST(schur_complement) {
+static void schur_check(int moving) {
   film_mesh fm;
   film_phys ph;
   double *x, *xd;
   size_t n = jac_setup(&fm, &ph, &x, &xd), N = 2 * n;
+  if (moving) make_moving(&fm, 0.2);
   char err[256];
   filmts_factors sc = {0};
   ck_assert_msg(filmts_schur(&fm, &sc, err, sizeof err) == 0, "%s", err);
@@ -161,7 +182,9 @@ START_TEST(schur_complement) {
     for (size_t j = 0; j < n; j++) {
       double sum = A[i * n + j], mag = fabs(sum);
       for (size_t k = 0; k < n; k++) {
-        double term = c0 * B[i * n + k] * (sc.K[k * n + j] - (k == j ? dpi[k] : 0));
+        /* moving nodes: D^-1 C = -(h* / P_ref)(K - diag Pi') diag(c), dpi = Pi' c */
+        double cj = moving ? fm.ale.abar[j] / fm.g.a[j] : 1.0;
+        double term = c0 * B[i * n + k] * (sc.K[k * n + j] * cj - (k == j ? dpi[k] : 0));
         sum += term, mag = fmax(mag, fabs(term));
       }
       big = fmax(big, mag);
@@ -169,14 +192,18 @@ START_TEST(schur_complement) {
     }
     worst = fmax(worst, dev / big);
   }
-  printf("schur: %zu nodes, blocks vs full Jacobian %.2e (exact), S vs A - B D^-1 C %.2e of the "
-         "largest term (tolerance 1e-9)\n", n, blk, worst);
+  printf("schur%s: %zu nodes, blocks vs full Jacobian %.2e (exact), S vs A - B D^-1 C %.2e of the "
+         "largest term (tolerance 1e-9)\n", moving ? " (moving nodes)" : "", n, blk, worst);
   ck_assert_msg(blk == 0, "blocks differ from the full Jacobian by %.3e", blk);
   ck_assert_msg(worst <= 1e-9, "Schur complement off by %.3e", worst);
   free(A), free(B), free(S), free(dpi), free(J), free(x), free(xd);
   filmts_factors_free(&sc);
   film_mesh_free(&fm);
 }
+
+START_TEST(schur_complement) { schur_check(0); }
+END_TEST
+START_TEST(schur_moving) { schur_check(1); }
 END_TEST
 
 /* lubrication force of gap h0 + s(r) on [0, Rout] (parabolic or sphere) */
@@ -256,7 +283,7 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
     /* backward Euler: xdot = (x - x_prev) / dt, the rate the residual used */
     double h = t - c->t_prev, *xd = malloc(N * sizeof *xd);
     for (size_t i = 0; i < N; i++) xd[i] = (x[i] - c->prev[i]) / h;
-    c->outflow += h * film_outflow(c->fm, c->ph, x, xd);
+    c->outflow += h * film_outflow(c->fm, c->ph, t, x, xd);
     free(xd);
   }
   memcpy(c->prev, x, N * sizeof *x);
@@ -318,11 +345,159 @@ START_TEST(volume) {
 }
 END_TEST
 
+/* ---- moving nodes: conservation and consistency --------------------- */
+
+/* The nodes of the volume run swing out and back once: r_i(t) = xi_i +
+ * A sin(2 pi t / T) phi(xi_i), phi = sin^2(pi xi / 300 um) inside 300 um
+ * (the axis and the edge stay), A = 20 um (|A phi'| <= 0.21: the order of
+ * the nodes holds), T = t_end = 1 s. */
+typedef struct {
+  size_t n;
+  double *xi, *phi, *abar;      /* reference radii, motion shape, reference areas */
+  int schur;
+  film_mesh fm;                 /* the film at t_geo */
+  filmts_factors sc;
+  double *rf, *Uf, t_acc;       /* the last accepted state's face radii and tangential displacement */
+  const film_phys *ph;
+  double *prev, t_prev, V0, outflow;
+  int steps;
+} mv_ctx;
+
+static const double MV_A = 20e-6, MV_T = 1.0;
+
+static int mv_geometry_build(mv_ctx *m, double t) {
+  size_t n = m->n;
+  double *r = malloc(n * sizeof *r), *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
+  double *Gz = malloc(n * n * sizeof *Gz), *Gr = malloc(n * n * sizeof *Gr), *w = malloc(n * sizeof *w);
+  double om = 2 * M_PI / MV_T;
+  for (size_t i = 0; i < n; i++) {
+    r[i] = m->xi[i] + MV_A * sin(om * t) * m->phi[i];
+    w[i] = MV_A * om * cos(om * t) * m->phi[i];
+  }
+  sphere_gap(r, n, 1.7e-3, s);
+  synthetic_ops(r, n, Gz, Gr);
+  film_mesh_free(&m->fm);
+  int rc = film_mesh_axi(&m->fm, n, r, Gz, Gr, s, zd) || film_ale_init(&m->fm);
+  if (!rc) {
+    memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
+    for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] = m->fm.g.lf[e] * 0.5 * (w[e] + w[e + 1]);
+    if (m->rf) film_ale_prev_axi(&m->fm, m->rf, m->Uf, n - 1, m->t_acc);
+    char err[256];
+    if (m->schur) rc = filmts_schur(&m->fm, &m->sc, err, sizeof err);
+  }
+  free(r), free(s), free(zd), free(Gz), free(Gr), free(w);
+  return rc;
+}
+
+static int mv_geometry(void *ctx, double t, const film_mesh **fm, const filmts_factors **sc) {
+  mv_ctx *m = ctx;
+  if (mv_geometry_build(m, t)) return -1;
+  *fm = &m->fm;
+  *sc = m->schur ? &m->sc : NULL;
+  return 0;
+}
+
+/* after an accepted step (geometry at t): the backward-Euler outflow, and
+ * the faces' tangential displacement for the next step's Couette term */
+static int mv_cb(void *ctx, int step, double t, double dt, int its, const double *x, int *stop) {
+  mv_ctx *m = ctx;
+  size_t n = m->n, N = 2 * n;
+  if (step == 0) {
+    m->V0 = film_volume(&m->fm, m->ph, x);
+  } else {
+    double h = t - m->t_prev, *xd = malloc(N * sizeof *xd);
+    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - m->prev[i]) / h;
+    m->outflow += h * film_outflow(&m->fm, m->ph, t, x, xd);
+    free(xd);
+  }
+  double *q = malloc(n * sizeof *q);
+  film_load(&m->fm, m->ph, x, q);
+  film_face_radii(&m->fm, m->rf);
+  m->fm.op->apply_t(m->fm.op, q, m->Uf);
+  m->t_acc = t;
+  free(q);
+  memcpy(m->prev, x, N * sizeof *x);
+  m->t_prev = t;
+  m->steps++;
+  return 0;
+}
+
+/* the volume run's film on moving nodes; the final h / h* (nodes back at
+ * xi) to *hout */
+static void volume_moving_run(int schur, double **hout, size_t *nout, double *bal) {
+  mv_ctx m = {.schur = schur};
+  size_t n = graded(2e-6, 1.05, 400e-6, &m.xi);
+  m.n = n;
+  m.phi = malloc(n * sizeof *m.phi);
+  m.abar = malloc(n * sizeof *m.abar);
+  m.rf = NULL;
+  m.Uf = malloc(n * sizeof *m.Uf);
+  m.prev = malloc(2 * n * sizeof *m.prev);
+  for (size_t i = 0; i < n; i++) m.phi[i] = m.xi[i] < 300e-6 ? pow(sin(M_PI * m.xi[i] / 300e-6), 2) : 0;
+  film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS,
+                  .b0 = 2e-6, .b1 = 0.3e-6, .t_c = 0.3, .P_ref = 1e5};
+  film_phys_init(&ph);
+  m.ph = &ph;
+  ck_assert(mv_geometry_build(&m, 0) == 0);
+  memcpy(m.abar, m.fm.g.a, n * sizeof *m.abar);
+  memcpy(m.fm.ale.abar, m.abar, n * sizeof *m.abar);
+  m.rf = malloc(n * sizeof *m.rf);
+  double *x = malloc(2 * n * sizeof *x);
+  ck_assert(film_initial(&m.fm, &ph, 0, x) == 0);
+  filmts_motion mv = {.ctx = &m, .prestep = NULL, .geometry = mv_geometry};
+  filmts_opts o = {.t0 = 0, .t_end = MV_T, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02,
+                   .rtol = 1e-4, .atol_h = 1e-10, .snes_rtol = 1e-12, .snes_atol = 1e-14,
+                   .scheme = FILMTS_BEULER};
+  double t;
+  char err[1024];
+  ck_assert_msg(filmts_run_moving(&m.fm, schur ? &m.sc : NULL, &mv, &ph, &o, x, &t, mv_cb, &m, err, sizeof err) == 0,
+                "%s", err);
+  double V1 = film_volume(&m.fm, &ph, x);
+  *bal = (m.V0 - V1 - m.outflow) / m.V0;
+  printf("volume on moving nodes (%s solve): %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance "
+         "%.2e of V0 (tolerance 1e-10)\n", schur ? "Schur" : "dense", m.steps, m.V0, V1, m.outflow, *bal);
+  *hout = malloc(n * sizeof **hout);
+  film_thickness(&m.fm, x, 1.0, *hout);
+  *nout = n;
+  free(x), free(m.xi), free(m.phi), free(m.abar), free(m.rf), free(m.Uf), free(m.prev);
+  filmts_factors_free(&m.sc);
+  film_mesh_free(&m.fm);
+}
+
+/* Moving nodes conserve the liquid: the volume changes by the outflow to
+ * 1e-10 of itself over a run in which every node inside 300 um swings 20 um
+ * out and back; the nodes carry the same film as fixed ones: back at their
+ * start the final h agrees with the fixed-node run's to 1e-6 (measured
+ * 2e-9: the film under this squeeze is smooth on the node spacing, so the
+ * paths hardly matter; a wrong sweep or area term shows at 1e-3 and more);
+ * the Schur and the dense solve agree. */
+START_TEST(volume_moving) {
+  double *hm, *hd, *hf, bal_s, bal_d;
+  size_t n, nd;
+  volume_moving_run(1, &hm, &n, &bal_s);
+  volume_moving_run(0, &hd, &nd, &bal_d);
+  ck_assert(nd == n);
+  size_t nf = volume_run(1, &hf);
+  ck_assert(nf == n);
+  double dev = 0, dsd = 0;
+  for (size_t i = 0; i < n; i++) dev = fmax(dev, fabs(hm[i] / hf[i] - 1)), dsd = fmax(dsd, fabs(hm[i] / hd[i] - 1));
+  printf("volume on moving nodes: final h against the fixed-node run %.2e relative (tolerance 1e-6), Schur "
+         "against dense %.2e (tolerance 1e-7)\n", dev, dsd);
+  ck_assert_msg(fabs(bal_s) <= 1e-10 && fabs(bal_d) <= 1e-10, "volume imbalance %.3e / %.3e", bal_s, bal_d);
+  ck_assert_msg(dev <= 1e-6, "moving and fixed nodes differ by %.3e", dev);
+  ck_assert_msg(dsd <= 1e-7, "Schur and dense differ by %.3e", dsd);
+  free(hm), free(hd), free(hf);
+}
+END_TEST
+
 int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
+      {"jacobian_moving", jacobian_moving},
       {"schur", schur_complement},
+      {"schur_moving", schur_moving},
       {"reynolds", reynolds},
-      {"volume", volume}};
+      {"volume", volume},
+      {"volume_moving", volume_moving}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
 }

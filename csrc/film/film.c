@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/num.h"
+
 void film_phys_init(film_phys *ph) {
   ph->C = (ph->S > 0 && ph->n > ph->m)
               ? ph->S * (ph->n - 1) * (ph->m - 1) / (ph->hstar * (ph->n - ph->m))
@@ -36,23 +38,67 @@ void film_pi(const film_phys *ph, double h, double *pi, double *dpi, double *d2p
   *d2pi = ph->C * (n * (n + 1) * un - m * (m + 1) * um) / (h * h);
 }
 
-void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q) {
+void film_thickness(const film_mesh *fm, const double *x, double hstar, double *h) {
+  const double *abar = fm->ale.abar;
   for (size_t i = 0; i < fm->g.n; i++) {
-    double pi, d1, d2;
-    film_pi(ph, ph->hstar * x[i], &pi, &d1, &d2);
+    h[i] = hstar * x[i];
+    if (abar) h[i] *= abar[i] / fm->g.a[i];
+  }
+}
+
+int film_ale_init(film_mesh *fm) {
+  size_t n = fm->g.n, ne = fm->g.ne;
+  free(fm->ale.abar), free(fm->ale.sweep), free(fm->ale.u_prev);
+  fm->ale.abar = malloc(n * sizeof *fm->ale.abar);
+  fm->ale.sweep = calloc(ne, sizeof *fm->ale.sweep);
+  int tang = fm->op && fm->op->apply_t;
+  fm->ale.u_prev = tang ? calloc(ne, sizeof *fm->ale.u_prev) : NULL;
+  if (!fm->ale.abar || !fm->ale.sweep || (tang && !fm->ale.u_prev)) {
+    free(fm->ale.abar), free(fm->ale.sweep), free(fm->ale.u_prev);
+    memset(&fm->ale, 0, sizeof fm->ale);
+    return -1;
+  }
+  memcpy(fm->ale.abar, fm->g.a, n * sizeof *fm->ale.abar);
+  fm->ale.t_prev = NAN;
+  return 0;
+}
+
+void film_face_radii(const film_mesh *fm, double *rf) {
+  for (size_t e = 0; e < fm->g.ne; e++) rf[e] = 0.5 * (fm->g.x[2 * fm->g.e[2 * e]] + fm->g.x[2 * fm->g.e[2 * e + 1]]);
+}
+
+void film_ale_prev_axi(film_mesh *fm, const double *rf, const double *Uf, size_t nf, double t_prev) {
+  fm->ale.t_prev = t_prev;
+  if (!fm->ale.u_prev) return;
+  for (size_t e = 0; e < fm->g.ne; e++) {
+    double r = 0.5 * (fm->g.x[2 * fm->g.e[2 * e]] + fm->g.x[2 * fm->g.e[2 * e + 1]]);
+    fm->ale.u_prev[e] = num_interp(Uf, rf, nf, r);
+  }
+}
+
+void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q) {
+  const double *abar = fm->ale.abar;
+  for (size_t i = 0; i < fm->g.n; i++) {
+    double pi, d1, d2, h = ph->hstar * x[i];
+    if (abar) h *= abar[i] / fm->g.a[i];
+    film_pi(ph, h, &pi, &d1, &d2);
     q[i] = ph->P_ref * x[fm->g.n + i] + pi;
   }
 }
 
-/* Per-node values shared by residual and Jacobian. */
+/* Per-node values shared by residual and Jacobian; c_i = dh_i / d(h* x_i)
+ * (1 on fixed nodes, abar_i / a_i on moving ones), A the areas the mass
+ * rows are scaled by (a, or abar on moving nodes). */
 typedef struct {
-  double *h, *pi, *dpi, *d2pi, *q, *qdot, *u, *v; /* u: scratch for Gz q */
+  double *h, *pi, *dpi, *d2pi, *q, *qdot, *u, *v, *c; /* u: scratch for Gz q */
+  const double *A;
 } work;
 
-static int work_fill(const film_mesh *fm, const film_phys *ph, const double *x,
+static int work_fill(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                      const double *xdot, work *w) {
   size_t n = fm->g.n;
-  double *buf = malloc((7 * n + fm->g.ne) * sizeof *buf);
+  const double *abar = fm->ale.abar;
+  double *buf = malloc((8 * n + fm->g.ne) * sizeof *buf);
   if (!buf) return -1;
   w->h = buf;
   w->pi = buf + n;
@@ -61,21 +107,31 @@ static int work_fill(const film_mesh *fm, const film_phys *ph, const double *x,
   w->q = buf + 4 * n;
   w->qdot = buf + 5 * n;
   w->u = buf + 6 * n;
-  w->v = buf + 7 * n;
+  w->c = buf + 7 * n;
+  w->v = buf + 8 * n;
+  w->A = abar ? abar : fm->g.a;
   for (size_t i = 0; i < n; i++) {
+    w->c[i] = abar ? abar[i] / fm->g.a[i] : 1.0;
     w->h[i] = ph->hstar * x[i];
+    if (abar) w->h[i] *= w->c[i];
     if (!(w->h[i] > 0)) {
       free(buf);
       return 1;
     }
     film_pi(ph, w->h[i], &w->pi[i], &w->dpi[i], &w->d2pi[i]);
     w->q[i] = ph->P_ref * x[n + i] + w->pi[i];
-    w->qdot[i] = xdot ? ph->P_ref * xdot[n + i] + w->dpi[i] * ph->hstar * xdot[i] : 0;
+    w->qdot[i] = xdot && !abar ? ph->P_ref * xdot[n + i] + w->dpi[i] * ph->hstar * xdot[i] : 0;
   }
-  if (fm->op && fm->op->apply_t && xdot)
+  int tang = fm->op && fm->op->apply_t;
+  if (tang && abar && xdot && t > fm->ale.t_prev) { /* backward difference at the moving faces */
+    fm->op->apply_t(fm->op, w->q, w->v);
+    double rt = 1 / (t - fm->ale.t_prev);
+    for (size_t e = 0; e < fm->g.ne; e++) w->v[e] = (w->v[e] - fm->ale.u_prev[e]) * rt;
+  } else if (tang && !abar && xdot) {
     fm->op->apply_t(fm->op, w->qdot, w->v);
-  else
+  } else {
     memset(w->v, 0, fm->g.ne * sizeof *w->v);
+  }
   return 0;
 }
 
@@ -94,14 +150,16 @@ static double edge_flux(const film_mesh *fm, const film_phys *ph, const work *w,
   double hf, h3;
   edge_h(w->h, L, R, &hf, &h3);
   double dP = ph->P_ref * (x[n + R] - x[n + L]);
-  return fm->g.lf[e] * hf * w->v[e] * 0.5 - fm->g.w[e] * h3 * dP / (12 * ph->eta);
+  double Q = fm->g.lf[e] * hf * w->v[e] * 0.5 - fm->g.w[e] * h3 * dP / (12 * ph->eta);
+  if (fm->ale.abar) Q -= hf * fm->ale.sweep[e]; /* relative to the moving face */
+  return Q;
 }
 
 int film_residual(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                   const double *xdot, double *F) {
   size_t n = fm->g.n;
   work w;
-  int rc = work_fill(fm, ph, x, xdot, &w);
+  int rc = work_fill(fm, ph, t, x, xdot, &w);
   if (rc) return rc;
   double gap = film_gap(ph, t);
   /* mass */
@@ -109,8 +167,8 @@ int film_residual(const film_mesh *fm, const film_phys *ph, double t, const doub
   for (size_t e = 0; e < fm->g.ne; e++) {
     size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1];
     double Q = edge_flux(fm, ph, &w, x, e);
-    if (!fm->g.dirichlet[L]) F[L] += Q / (fm->g.a[L] * ph->hstar);
-    if (!fm->g.dirichlet[R]) F[R] -= Q / (fm->g.a[R] * ph->hstar);
+    if (!fm->g.dirichlet[L]) F[L] += Q / (w.A[L] * ph->hstar);
+    if (!fm->g.dirichlet[R]) F[R] -= Q / (w.A[R] * ph->hstar);
   }
   /* elastic gap */
   if (fm->op)
@@ -130,19 +188,25 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
   memset(B, 0, n * n * sizeof *B);
   if (S) memset(S, 0, n * n * sizeof *S);
   work w;
-  if (work_fill(fm, ph, x, xdot, &w)) return; /* caller checked the domain */
+  if (work_fill(fm, ph, t, x, xdot, &w)) return; /* caller checked the domain */
   double hs = ph->hstar, Pr = ph->P_ref, c0 = hs / Pr;
   const double *Gv = fm->op ? fm->op->Gv : NULL;
-  /* dq/dg_k = Pi'(h_k) h*,  dqdot/dgdot_k = Pi'(h_k) h*,  dqdot/dg_k = Pi'' h*^2 gdot_k */
-  double *dqdot_dg = malloc(n * sizeof *dqdot_dg);
+  const int ale = fm->ale.abar != NULL;
+  /* the Couette term's dq: q-dot (fixed nodes, shift) or the backward
+   * difference (moving nodes, 1 / (t - t_prev)) */
+  const double kq = ale ? (t > fm->ale.t_prev ? 1 / (t - fm->ale.t_prev) : 0) : shift;
+  /* dq/dg_k = Pi'(h_k) h* c_k,  dqdot/dgdot_k = Pi'(h_k) h*,  dqdot/dg_k = Pi'' h*^2 gdot_k */
+  double *dqdot_dg = malloc(2 * n * sizeof *dqdot_dg), *hsk = dqdot_dg ? dqdot_dg + n : NULL;
   if (!dqdot_dg) {
     free(w.h);
     return;
   }
   for (size_t k = 0; k < n; k++) {
-    dqdot_dg[k] = w.d2pi[k] * hs * hs * (xdot ? xdot[k] : 0);
-    if (dpi) dpi[k] = w.dpi[k];
+    dqdot_dg[k] = ale ? 0 : w.d2pi[k] * hs * hs * (xdot ? xdot[k] : 0);
+    hsk[k] = hs * w.c[k];
+    if (dpi) dpi[k] = w.dpi[k] * w.c[k];
   }
+  const double *cc = w.c;
   /* S = A - B D^-1 C with C = I - Gz diag(Pi'), D = -Gz Pr/h*, so
    * D^-1 C = -(h* / Pr)(K - diag(Pi')): a row b of B adds (h* / Pr) b (K - diag Pi') */
 #define S_ADD_KROW(row, coef, j)                                              \
@@ -150,8 +214,8 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
     double cf_ = c0 * (coef);                                                 \
     const double *kj_ = &K[(j) * n];                                          \
     double *Sr_ = &S[(row) * n];                                              \
-    for (size_t k_ = 0; k_ < n; k_++) Sr_[k_] += cf_ * kj_[k_];               \
-    Sr_[j] -= cf_ * w.dpi[j];                                                 \
+    for (size_t k_ = 0; k_ < n; k_++) Sr_[k_] += cf_ * kj_[k_] * cc[k_];      \
+    Sr_[j] -= cf_ * w.dpi[j] * cc[j];                                         \
   } while (0)
   for (size_t i = 0; i < n; i++) {
     if (fm->g.dirichlet[i]) {
@@ -169,14 +233,15 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
     double dP = Pr * (x[n + R] - x[n + L]);
     double c = fm->g.w[e] / (12 * ph->eta);
     /* dQ/dg_L, dQ/dg_R (local part), dQ/dp_L, dQ/dp_R */
-    double dQ_dgL = fm->g.lf[e] * 0.5 * w.v[e] * 0.5 * hs - c * 1.5 * w.h[L] * w.h[L] * hs * dP;
-    double dQ_dgR = fm->g.lf[e] * 0.5 * w.v[e] * 0.5 * hs - c * 1.5 * w.h[R] * w.h[R] * hs * dP;
+    double dQ_dgL = fm->g.lf[e] * 0.5 * w.v[e] * 0.5 * hsk[L] - c * 1.5 * w.h[L] * w.h[L] * hsk[L] * dP;
+    double dQ_dgR = fm->g.lf[e] * 0.5 * w.v[e] * 0.5 * hsk[R] - c * 1.5 * w.h[R] * w.h[R] * hsk[R] * dP;
+    if (ale) dQ_dgL -= 0.5 * hsk[L] * fm->ale.sweep[e], dQ_dgR -= 0.5 * hsk[R] * fm->ale.sweep[e];
     double dQ_dpL = c * h3 * Pr, dQ_dpR = -c * h3 * Pr;
     double coup = fm->g.lf[e] * hf * 0.5; /* dQ/dv_e */
     for (int side = 0; side < 2; side++) {
       size_t row = side ? R : L;
       if (fm->g.dirichlet[row]) continue;
-      double sgn = (side ? -1.0 : 1.0) / (fm->g.a[row] * hs);
+      double sgn = (side ? -1.0 : 1.0) / (w.A[row] * hs);
       double *Ay = A ? &A[row * n] : NULL, *By = &B[row * n], *Sy = S ? &S[row * n] : NULL;
       if (A) {
         Ay[L] += sgn * dQ_dgL;
@@ -193,12 +258,12 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
       if (Gv && xdot) {
         const double *g = &Gv[e * n];
         double cs = sgn * coup;
-        double bs = cs * shift * Pr;
+        double bs = cs * kq * Pr;
         for (size_t k = 0; k < n; k++) By[k] += bs * g[k];
-        for (size_t k = 0; A && k < n; k++) Ay[k] += cs * g[k] * (shift * w.dpi[k] * hs + dqdot_dg[k]);
-        if (S) { /* A part + (h* / Pr) (B part)(K - diag Pi'), with Gv K precomputed */
+        for (size_t k = 0; A && k < n; k++) Ay[k] += cs * g[k] * (kq * w.dpi[k] * hsk[k] + dqdot_dg[k]);
+        if (S) { /* A part + (h* / Pr) (B part)(K - diag Pi') diag(c), with Gv K precomputed */
           const double *gk = &GvK[e * n];
-          for (size_t k = 0; k < n; k++) Sy[k] += cs * (g[k] * dqdot_dg[k] + hs * shift * gk[k]);
+          for (size_t k = 0; k < n; k++) Sy[k] += cs * (g[k] * dqdot_dg[k] + hs * kq * gk[k] * cc[k]);
         }
       }
     }
@@ -223,10 +288,11 @@ void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const dou
     memcpy(&J[i * N], &A[i * n], n * sizeof *J);
     memcpy(&J[i * N + n], &B[i * n], n * sizeof *J);
   }
-  /* elastic gap rows: C = I - Gz diag(Pi'), D = -Gz Pr/h* */
+  /* elastic gap rows: C = diag(c) - Gz diag(Pi' c), D = -Gz Pr/h* (dpi holds Pi' c) */
+  const double *abar = fm->ale.abar;
   for (size_t i = 0; i < n; i++) {
     double *Jp = &J[(n + i) * N];
-    Jp[i] += 1.0;
+    Jp[i] += abar ? abar[i] / fm->g.a[i] : 1.0;
     if (!fm->op) continue;
     const double *g = &fm->op->Gz[i * n];
     for (size_t k = 0; k < n; k++) {
@@ -238,15 +304,16 @@ void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const dou
 }
 
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x) {
+  const double *A = fm->ale.abar ? fm->ale.abar : fm->g.a;
   double V = 0;
   for (size_t i = 0; i < fm->g.n; i++)
-    if (!fm->g.dirichlet[i]) V += fm->g.a[i] * ph->hstar * x[i];
+    if (!fm->g.dirichlet[i]) V += A[i] * ph->hstar * x[i];
   return V;
 }
 
-double film_outflow(const film_mesh *fm, const film_phys *ph, const double *x, const double *xdot) {
+double film_outflow(const film_mesh *fm, const film_phys *ph, double t, const double *x, const double *xdot) {
   work w;
-  if (work_fill(fm, ph, x, xdot, &w)) return NAN;
+  if (work_fill(fm, ph, t, x, xdot, &w)) return NAN;
   double Q = 0;
   for (size_t e = 0; e < fm->g.ne; e++) {
     size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1];
@@ -262,8 +329,9 @@ int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x) 
   size_t n = fm->g.n;
   double gap = film_gap(ph, t);
   double *q = calloc(n, sizeof *q), *u = malloc(n * sizeof *u);
+  const double *abar = fm->ale.abar;
   int ok = q && u;
-  for (size_t i = 0; ok && i < n; i++) {
+  for (size_t i = 0; ok && i < n; i++) { /* h / h* first, the unknown at the end */
     x[n + i] = 0;
     x[i] = (gap + fm->topo.s[i] - fm->topo.zd[i]) / ph->hstar;
     ok = x[i] > 0;
@@ -293,6 +361,7 @@ int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x) 
     }
     ok = dmax < 1e-14;
   }
+  for (size_t i = 0; ok && abar && i < n; i++) x[i] *= fm->g.a[i] / abar[i];
   free(q), free(u);
   return ok ? 0 : -1;
 }
@@ -359,5 +428,6 @@ void film_mesh_free(film_mesh *fm) {
   free(fm->topo.s);
   free(fm->topo.zd);
   surfop_free(fm->op);
+  free(fm->ale.abar), free(fm->ale.sweep), free(fm->ale.u_prev);
   memset(fm, 0, sizeof *fm);
 }

@@ -50,14 +50,53 @@ typedef struct {
   double *zd;            /* substrate topography (defect) [m] */
 } film_topo;
 
+/* Moving nodes (ALE: the co-moving contact line).  The graph, topography
+ * and operator are those of the nodes' positions at the time the residual
+ * is evaluated (the caller updates them).  The mass unknown of node i is
+ * then its liquid volume over a fixed reference area,
+ *   x_i = a_i(t) h_i / (abar_i h*),
+ * linear in the state, so that any linear multistep integrator conserves
+ * the volume sum abar_i x_i h* exactly; face e (edge L -> R) moves along its
+ * edge and sweeps area at the rate sweep_e = l_e w_e [m^2/s] (axisymmetric:
+ * per radian), taking the volume h_e sweep_e from R's control volume into
+ * L's.  The solid's tangential surface velocity of the Couette term is the
+ * backward difference (Gv q - u_prev) / (t - t_prev) of the displacement
+ * along the edges at the faces' current positions, u_prev being that of the
+ * last accepted state (t_prev) there: a node-following derivative G q-dot
+ * would miss the motion of the load pattern under the solid (first order in
+ * time; the term carries (1 - 2 nu) and is small for these elastomers). */
+typedef struct {
+  double *abar;          /* n reference areas; NULL: the nodes are fixed and x_i = h_i / h* */
+  double *sweep;         /* ne face sweep rates [m^2/s] */
+  double *u_prev;        /* ne (when the operator has a tangential part) [m] */
+  double t_prev;         /* [s] */
+} film_ale;
+
 /* A film: its graph, its topography and the elastic surface operator on its
- * nodes (NULL = rigid; tangential rows, when present, per edge).  The
- * solver's factors are not here: they belong to the solver (filmts.h). */
+ * nodes (NULL = rigid; tangential rows, when present, per edge), and the
+ * motion of its nodes.  The solver's factors are not here: they belong to
+ * the solver (filmts.h). */
 typedef struct {
   film_graph g;
   film_topo topo;
   surfop *op;            /* owned: film_mesh_free frees it */
+  film_ale ale;          /* owned; ale.abar NULL: fixed nodes */
 } film_mesh;
+
+/* Axisymmetric moving nodes: u_prev at the faces' current positions from
+ * the tangential displacement Uf[0..nf-1] of the last accepted state
+ * (time t_prev) at its own face radii rf[0..nf-1] (increasing), linear in
+ * between; with moving nodes and a tangential part only. */
+void film_ale_prev_axi(film_mesh *fm, const double *rf, const double *Uf, size_t nf, double t_prev);
+/* The faces' radii (ne) of an axisymmetric film: mid-edge. */
+void film_face_radii(const film_mesh *fm, double *rf);
+
+/* h_i = h* x_i (fixed nodes) or h* x_i abar_i / a_i (moving) [m] */
+void film_thickness(const film_mesh *fm, const double *x, double hstar, double *h);
+/* Set the nodes moving with reference areas abar = the current areas (x is
+ * then h / h* at this instant) and zero sweep; u_prev allocated when the
+ * operator has a tangential part.  0, or -1 on out of memory. */
+int film_ale_init(film_mesh *fm);
 
 typedef enum { GAP_FHS = 0, GAP_LINEAR = 1 } film_gap_mode;
 
@@ -99,10 +138,12 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
                           const double *xdot, double shift, double *A, double *B, double *S,
                           const double *K, const double *GvK, double *dpi);
 
-/* Liquid volume sum a_i h_i over non-dirichlet nodes [m^3] (axisymmetric: per radian). */
+/* Liquid volume sum a_i h_i over non-dirichlet nodes [m^3] (axisymmetric:
+ * per radian); with moving nodes, sum abar_i h* x_i (the same). */
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x);
-/* Volume flux leaving through edges into dirichlet nodes [m^3/s]. */
-double film_outflow(const film_mesh *fm, const film_phys *ph, const double *x, const double *xdot);
+/* Volume flux leaving through edges into dirichlet nodes [m^3/s] (with
+ * moving nodes, relative to the moving faces). */
+double film_outflow(const film_mesh *fm, const film_phys *ph, double t, const double *x, const double *xdot);
 /* (the force of an axisymmetric load: num_axi_hat_force, base/num.h) */
 /* Load q = P + Pi(h) at every node [Pa]. */
 void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q);

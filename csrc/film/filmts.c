@@ -10,6 +10,10 @@
 typedef struct {
   const film_mesh *fm;
   const filmts_factors *sc; /* Schur factors, or NULL (the 2n x 2n solve) */
+  const filmts_motion *mv;  /* moving nodes, or NULL */
+  double t_geo;             /* the time fm, sc are at (moving nodes) */
+  int geo_err;
+  Vec cv;                   /* moving nodes: c_i = abar_i / a_i (Schur solve) */
   const film_phys *ph;
   const filmts_opts *o;
   filmts_cb cb;
@@ -33,11 +37,38 @@ typedef struct {
   char msg[512];
 } ts_ctx;
 
+static PetscErrorCode dense_fill(Mat M, const double *a, size_t n);
+
+/* moving nodes: the film at time t (its matrices refreshed for the Schur solve) */
+static PetscErrorCode geometry_at(ts_ctx *c, double t) {
+  PetscFunctionBeginUser;
+  if (!c->mv || t == c->t_geo) PetscFunctionReturn(0);
+  const film_mesh *fm = c->fm;
+  const filmts_factors *sc = c->sc;
+  if (c->mv->geometry(c->mv->ctx, t, &fm, &sc) || fm->g.n != c->fm->g.n || (!sc) != (!c->sc)) {
+    c->geo_err = 1;
+    snprintf(c->msg, sizeof c->msg, "the moving film's geometry at t = %.9g s could not be built", t);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "geometry");
+  }
+  c->fm = fm, c->sc = sc, c->t_geo = t;
+  if (c->sc) {
+    size_t n = fm->g.n;
+    PetscCall(dense_fill(c->Km, c->sc->K, n));
+    PetscCall(dense_fill(c->Gzm, fm->op->Gz, n));
+    PetscScalar *cv;
+    PetscCall(VecGetArray(c->cv, &cv));
+    for (size_t i = 0; i < n; i++) cv[i] = fm->ale.abar[i] / fm->g.a[i];
+    PetscCall(VecRestoreArray(c->cv, &cv));
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void *vctx) {
   ts_ctx *c = vctx;
   const PetscScalar *x, *xd;
   PetscScalar *f;
   PetscFunctionBeginUser;
+  PetscCall(geometry_at(c, t));
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
   if (dt < c->o->dt_min) {
@@ -81,6 +112,7 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
   const PetscScalar *x, *xd;
   size_t N = c->N, n = c->fm->g.n;
   PetscFunctionBeginUser;
+  PetscCall(geometry_at(c, t));
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayRead(Xdot, &xd));
   for (size_t i = 0; i < n; i++)
@@ -156,7 +188,13 @@ static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
   PetscCall(halves_begin(c, X, Y, &x, &y));
   Vec x1 = c->in1, x2 = c->in2, y1 = c->out1, y2 = c->out2;
   double c0 = c->ph->hstar / c->ph->P_ref;
-  PetscCall(MatMult(c->Km, x1, c->w1));
+  /* moving nodes: C = diag(c) - Gz diag(Pi' c), S = A + c0 B (K - Pi') diag(c); dpiv holds Pi' c */
+  if (c->mv) {
+    PetscCall(VecPointwiseMult(c->w2, c->cv, x1));
+    PetscCall(MatMult(c->Km, c->w2, c->w1));
+  } else {
+    PetscCall(MatMult(c->Km, x1, c->w1));
+  }
   PetscCall(VecPointwiseMult(c->w2, c->dpiv, x1));
   PetscCall(VecAXPY(c->w1, -1.0, c->w2));                /* (K - diag Pi') x1 */
   PetscCall(VecAYPX(c->w1, -c0, x2));                    /* x2 - c0 (K - Pi') x1 */
@@ -165,7 +203,12 @@ static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
   PetscCall(VecPointwiseMult(c->w1, c->dpiv, x1));
   PetscCall(VecAXPY(c->w1, c->ph->P_ref / c->ph->hstar, x2));
   PetscCall(MatMult(c->Gzm, c->w1, y2));
-  PetscCall(VecAYPX(y2, -1.0, x1));
+  if (c->mv) {
+    PetscCall(VecPointwiseMult(c->w2, c->cv, x1));
+    PetscCall(VecAYPX(y2, -1.0, c->w2));
+  } else {
+    PetscCall(VecAYPX(y2, -1.0, x1));
+  }
   PetscCall(halves_end(c, X, Y, &x, &y));
   PetscFunctionReturn(0);
 }
@@ -191,9 +234,14 @@ static PetscErrorCode pc_schur(PC pc, Vec R, Vec Y) {
   PetscCall(MatMultTranspose(c->Bm, c->w1, c->w2));  /* B K r2 */
   PetscCall(VecAYPX(c->w2, c0, r1));                 /* r1 + c0 B K r2 */
   PetscCall(MatSolveTranspose(c->Sf, c->w2, y1));    /* the factor is of S^T */
-  PetscCall(VecPointwiseMult(c->w1, c->dpiv, y1));   /* C y1 = y1 - Gz (Pi' y1) */
+  PetscCall(VecPointwiseMult(c->w1, c->dpiv, y1));   /* C y1 = y1 - Gz (Pi' y1) (moving: c y1 - Gz (Pi' c y1)) */
   PetscCall(MatMult(c->Gzm, c->w1, c->w2));
-  PetscCall(VecAXPY(c->w2, -1.0, y1));               /* -C y1 */
+  if (c->mv) {
+    PetscCall(VecPointwiseMult(c->w1, c->cv, y1));
+    PetscCall(VecAXPY(c->w2, -1.0, c->w1));
+  } else {
+    PetscCall(VecAXPY(c->w2, -1.0, y1));             /* -C y1 */
+  }
   PetscCall(VecAXPY(c->w2, 1.0, r2));                /* r2 - C y1 */
   PetscCall(MatMult(c->Km, c->w2, y2));
   PetscCall(VecScale(y2, -c0));
@@ -295,7 +343,19 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
   PetscFunctionReturn(0);
 }
 
-static ts_ctx *poststep_ctx; /* TSPostStep has no context argument */
+static ts_ctx *poststep_ctx; /* TSPostStep and TSPreStep have no context argument */
+
+static PetscErrorCode prestep(TS ts) {
+  ts_ctx *c = poststep_ctx;
+  PetscFunctionBeginUser;
+  (void)ts;
+  if (c->mv && c->mv->prestep && c->mv->prestep(c->mv->ctx, c->t_last, c->last)) {
+    c->geo_err = 1;
+    snprintf(c->msg, sizeof c->msg, "the moving film's node paths from t = %.9g s could not be set", c->t_last);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "prestep");
+  }
+  PetscFunctionReturn(0);
+}
 
 static PetscErrorCode poststep(TS ts) {
   PetscInt step;
@@ -330,6 +390,13 @@ static PetscErrorCode matrices_setup(ts_ctx *cp, Mat *Jp) {
     PetscCall(VecCreateSeq(PETSC_COMM_SELF, ni, &c->w1));
     PetscCall(VecDuplicate(c->w1, &c->w2));
     PetscCall(VecDuplicate(c->w1, &c->dpiv));
+    if (c->mv) {
+      PetscCall(VecDuplicate(c->w1, &c->cv));
+      PetscScalar *cv;
+      PetscCall(VecGetArray(c->cv, &cv));
+      for (size_t i = 0; i < n; i++) cv[i] = fm->ale.abar[i] / fm->g.a[i];
+      PetscCall(VecRestoreArray(c->cv, &cv));
+    }
     Vec *views[] = {&c->in1, &c->in2, &c->out1, &c->out2};
     for (size_t i = 0; i < 4; i++) PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, ni, NULL, views[i]));
     PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, c, Jp));
@@ -398,6 +465,7 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
     PetscCall(PCSetType(pc, PCLU));
   poststep_ctx = c;
   PetscCall(TSSetPostStep(ts, poststep));
+  if (c->mv) PetscCall(TSSetPreStep(ts, prestep));
   PetscCall(TSSetFromOptions(ts));
   PetscCall(TSSetSolution(ts, X));
   PetscCall(TSSetUp(ts));
@@ -512,7 +580,17 @@ done:
 
 int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *ph, const filmts_opts *o,
                double *x, double *t, filmts_cb cb, void *ctx, char *err, size_t len) {
+  return filmts_run_moving(fm, sc, NULL, ph, o, x, t, cb, ctx, err, len);
+}
+
+int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmts_motion *mv,
+                      const film_phys *ph, const filmts_opts *o, double *x, double *t, filmts_cb cb,
+                      void *ctx, char *err, size_t len) {
   size_t n = fm->g.n, N = 2 * n;
+  if (mv && !fm->ale.abar) {
+    snprintf(err, len, "moving nodes without reference areas (film_ale_init)");
+    return -1;
+  }
   if (fm->op && !fm->op->Gz) {
     snprintf(err, len, "the Newton solve needs the surface operator's dense form (a matrix-free operator "
                        "needs a matrix-free solve)");
@@ -523,7 +601,7 @@ int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *p
     return -1;
   }
   int rc = -1;
-  ts_ctx c = {.fm = fm, .sc = sc, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
+  ts_ctx c = {.fm = fm, .sc = sc, .mv = mv, .t_geo = o->t0, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
   c.J = sc ? malloc(2 * n * n * sizeof *c.J) : malloc(N * N * sizeof *c.J);
   c.dpi = malloc(n * sizeof *c.dpi);
   c.last = malloc(2 * n * sizeof *c.last);
@@ -554,7 +632,7 @@ int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *p
   TSGetConvergedReason(ts, &reason);
   memcpy(x, c.last, 2 * n * sizeof *x);
   *t = c.t_last;
-  if (perr && c.too_small) {
+  if (perr && (c.too_small || c.geo_err)) {
     snprintf(err, len, "%s", c.msg);
     goto done;
   }
@@ -583,7 +661,7 @@ done:
   Mat *mats[] = {&c.Bm, &c.Sm, &c.Sf, &c.Km, &c.Gzm};
   for (size_t i = 0; i < sizeof mats / sizeof *mats; i++)
     if (*mats[i]) MatDestroy(mats[i]);
-  Vec *vecs[] = {&c.w1, &c.w2, &c.dpiv, &c.in1, &c.in2, &c.out1, &c.out2};
+  Vec *vecs[] = {&c.w1, &c.w2, &c.dpiv, &c.cv, &c.in1, &c.in2, &c.out1, &c.out2};
   for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
     if (*vecs[i]) VecDestroy(vecs[i]);
   free(c.J);

@@ -51,6 +51,25 @@ typedef struct {
 int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *ph, const filmts_opts *opts,
                double *x, double *t, filmts_cb cb, void *ctx, char *err, size_t len);
 
+/* Moving nodes (film.h, film_ale): the caller moves the film's nodes along
+ * paths it chooses step by step.  prestep runs before every step from the
+ * last accepted state (t, x) and fixes the nodes' paths over the step;
+ * geometry(t) makes *fm (graph, topography, operator, sweep rates, u_prev)
+ * and *sc (Schur factors, or NULL) those of the nodes at time t within the
+ * step (the solver calls it whenever the residual's time changes, and keeps
+ * no copy of the previous geometry).  The node count stays fixed. */
+typedef struct {
+  void *ctx;
+  int (*prestep)(void *ctx, double t, const double *x);
+  int (*geometry)(void *ctx, double t, const film_mesh **fm, const filmts_factors **sc);
+} filmts_motion;
+
+/* filmts_run on moving nodes (mv NULL: filmts_run).  fm and sc are those at
+ * opts->t0. */
+int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmts_motion *mv,
+                      const film_phys *ph, const filmts_opts *opts, double *x, double *t, filmts_cb cb,
+                      void *ctx, char *err, size_t len);
+
 /* The Schur factors of fm's dense operator by PETSc's dense LU (into sc,
  * freed first).  0, or -1 with the reason in err. */
 int filmts_schur(const film_mesh *fm, filmts_factors *sc, char *err, size_t len);
