@@ -18,7 +18,7 @@ PKG = petsc hdf5-openmpi inih jansson
 CPPFLAGS = -Icsrc -DWETAD_ROOT='"$(ROOT)"' $(shell pkg-config --cflags $(PKG))
 CFLAGS ?= -O2 -g
 CFLAGS += -std=gnu11 -Wall -Wextra -Wshadow -Wno-unused-parameter
-LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -lm
+LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -lblas -lm
 SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 CHECK_LIBS = $(shell pkg-config --libs check)
 

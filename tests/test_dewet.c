@@ -421,6 +421,69 @@ START_TEST(grid43) {
 }
 END_TEST
 
+/* The contact line's default resolution follows its cohesive zone l =
+ * (pi/8) E* |S| / Pi_max^2 (README, "Resolution"): dewet_l1 (l = 80 nm) and
+ * dewet_l4 (4 x |S|: l = 20 nm), on co-moving nodes, get spacings l/2 that
+ * differ by 4x (to 2e-9: l is a closed form, summary.json keeps 10
+ * digits) and both are converged:
+ * halving the spacing changes the time from t_d to r_cl = 15 um by less
+ * than 1%. */
+START_TEST(resolution) {
+  const char *nm[4] = {"dewet_l1", "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
+  case_t *c[4];
+  run_paths p[4];
+  json_t *s[4];
+  double T[4], dr[4], l[4];
+  for (int k = 0; k < 4; k++) {
+    s[k] = run_case(nm[k], &c[k], &p[k]);
+    run_data d;
+    read_run_h5(&p[k], &d);
+    T[k] = dewet_time_at(d.t, d.rcl, d.ns, 1, 15e-6) - jget(s[k], "t_d_s");
+    dr[k] = jget(s[k], "dr_cl_m"), l[k] = jget(s[k], "cohesive_zone_m");
+    free_run(&d);
+  }
+  double ratio = dr[0] / dr[2];
+  printf("resolution: l = %.4g / %.4g nm, dr_cl = %.4g / %.4g nm (ratio %.12g, tolerance 2e-9); t(15 um) - t_d "
+         "= %.5g s at l/2, %.5g s at l/4 (%+.3f%%); with 4 x |S| %.5g / %.5g s (%+.3f%%) (tolerance 1%%)\n",
+         l[0] * 1e9, l[2] * 1e9, dr[0] * 1e9, dr[2] * 1e9, ratio, T[0], T[1], 100 * (T[1] / T[0] - 1), T[2], T[3],
+         100 * (T[3] / T[2] - 1));
+  ck_assert_msg(fabs(l[0] / l[2] / 4 - 1) <= 2e-9 && fabs(ratio / 4 - 1) <= 2e-9, "spacings %g, %g: not 4x", dr[0],
+                dr[2]);
+  ck_assert_msg(fabs(dr[0] / l[0] / 0.5 - 1) <= 2e-9 && fabs(dr[1] / l[1] / 0.25 - 1) <= 2e-9, "dr_cl is not l/2, l/4");
+  for (int k = 0; k < 4; k += 2) {
+    ck_assert_msg(isfinite(T[k]) && isfinite(T[k + 1]) && T[k] > 0, "%s: the line did not reach 15 um", nm[k]);
+    ck_assert_msg(fabs(T[k + 1] / T[k] - 1) < 0.01, "%s: halving dr_cl changed t(15 um) - t_d by %.3g%%", nm[k],
+                  100 * (T[k + 1] / T[k] - 1));
+  }
+  for (int k = 0; k < 4; k++) json_decref(s[k]), case_free(c[k]);
+}
+END_TEST
+
+/* The co-moving grid: the nodes follow the line (comoving steps in every
+ * run), halving the spacing at the line changes t_cs - t_d by less than 1%
+ * (dewet_cm, dewet_cm_half); over a backward-Euler run on moving nodes
+ * the film's volume changes by the outflow the residual carries to 1e-10
+ * of itself within every stretch (dewet_cm_bal). */
+START_TEST(comoving) {
+  case_t *c1, *c2, *c3;
+  run_paths p1, p2, p3;
+  json_t *s1 = run_case("dewet_cm", &c1, &p1), *s2 = run_case("dewet_cm_half", &c2, &p2);
+  json_t *s3 = run_case("dewet_cm_bal", &c3, &p3);
+  double T1 = jget(s1, "t_cs_s") - jget(s1, "t_d_s"), T2 = jget(s2, "t_cs_s") - jget(s2, "t_d_s");
+  double bal = jget(s3, "volume_balance_max");
+  double m1 = jget(s1, "comoving_steps"), m2 = jget(s2, "comoving_steps"), m3 = jget(s3, "comoving_steps");
+  printf("comoving: t_cs - t_d = %.5g s at l/2 (%g steps, %g on moving nodes), %.5g s at l/4 (%g, %g): %+.3f%% "
+         "(tolerance 1%%); volume balance on moving nodes %.2e (tolerance 1e-10, %g moving steps)\n", T1,
+         jget(s1, "steps"), m1, T2, jget(s2, "steps"), m2, 100 * (T2 / T1 - 1), bal, m3);
+  ck_assert_msg(m1 > 0 && m2 > 0 && m3 > 0, "the nodes did not move");
+  ck_assert_msg(isfinite(T1) && isfinite(T2) && T1 > 0, "the contact line did not reach r_cs");
+  ck_assert_msg(fabs(T2 / T1 - 1) < 0.01, "halving dr_cl changed t_cs - t_d by %.3g%%", 100 * (T2 / T1 - 1));
+  ck_assert_msg(isfinite(bal) && bal <= 1e-10, "volume imbalance %.3e", bal);
+  json_decref(s1), json_decref(s2), json_decref(s3);
+  case_free(c1), case_free(c2), case_free(c3);
+}
+END_TEST
+
 /* Start the runs the tests read, two at a time (run_case and scale_run then
  * find their summaries): the four dewet_tcs/noS runs with the sanitized
  * binary, the two (4, 3) runs and the five scaling runs with the plain one
@@ -434,8 +497,9 @@ static void prefetch(void) {
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the sanitized runs, then the plain ones: (4, 3) at fine spacings and the scaling cases */
   const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS", "dewet_tcs43",
-                         "dewet_tcs43_fine"};
-  const size_t nd = sizeof names / sizeof names[0], nsan = 4, nj = nd + NSCALE;
+                         "dewet_tcs43_fine", "dewet_cm", "dewet_cm_half", "dewet_l1", "dewet_l1_half",
+                         "dewet_l4", "dewet_l4_half", "dewet_cm_bal"};
+  const size_t nd = sizeof names / sizeof names[0], nsan = 4, n43 = 6, nj = nd + NSCALE;
   char cache[1024];
   snprintf(cache, sizeof cache, "%s/cache", out_dir());
   setenv("WETAD_CACHE", cache, 1);
@@ -450,12 +514,14 @@ static void prefetch(void) {
     if (k >= nj) continue;
     char cs[1200], dir[1200], sp[1300], log[1300];
     const char *bin = san;
-    if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = scaling: none */
-      int is43 = k >= nsan;
+    if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving or
+                   * resolution: theirs; only = scaling: none */
+      int is43 = k >= nsan && k < n43, iscm = k >= n43 && (names[k][6] == 'c'), isl = k >= n43 && !iscm;
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
-                   ((!strcmp(only, "grid43")) != is43)))
+                   ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
+                   ((!strcmp(only, "resolution")) != isl)))
         continue;
-      if (is43) bin = plain;
+      if (k >= nsan) bin = plain;
       snprintf(cs, sizeof cs, "tests/%s.case", names[k]);
       snprintf(dir, sizeof dir, "%s/%s", out_dir(), names[k]);
       snprintf(log, sizeof log, "%s/%s.log", out_dir(), names[k]);
@@ -488,6 +554,8 @@ int main(void) {
       {"onset", onset},
       {"grid", grid},
       {"grid43", grid43},
+      {"resolution", resolution},
+      {"comoving", comoving},
       {"scaling", scaling},
       {"chain", chain}, {"patgrid", patgrid}};
   prefetch();

@@ -43,6 +43,18 @@ double eq2_2_x(double s, double kappa) {
   return 0.5 * (lo + hi);
 }
 
+double disjoining_pi_max(double S, double hstar, int n, int m) {
+  if (!(S > 0) || n <= m) return 0;
+  double C = S * (n - 1) * (m - 1) / (hstar * (n - m));
+  double u = pow((double)m / n, 1.0 / (n - m));
+  return C * (pow(u, m) - pow(u, n));
+}
+
+double cohesive_length(double Estar, double S, double hstar, int n, int m) {
+  double pm = disjoining_pi_max(S, hstar, n, m);
+  return pm > 0 ? M_PI / 8 * Estar * S / (pm * pm) : INFINITY;
+}
+
 double eq2_3_kappa(double h, double r_cs, double R_L, double Y, double S) {
   return h * r_cs * Y / (M_PI * R_L * S);
 }

@@ -19,6 +19,13 @@ double eq2_1_rcl(double S, double eta, double Y, double h, double t);
 double eq2_2_integral(double x, double kappa);
 /* Eq. 2.2 inverted: x = r_cl / r_cs at t / tau = s (bisection); 1 if s >= I(1) */
 double eq2_2_x(double s, double kappa);
+/* The largest attraction of Eq. 2.9, |Pi|_max = C (u^m - u^n) at
+ * u = h* / h = (m/n)^(1/(n-m)), C of Eq. 2.10 [Pa]; 0 if S = 0 or n <= m. */
+double disjoining_pi_max(double S, double hstar, int n, int m);
+/* The contact line's cohesive zone, the Maugis-Dugdale length
+ * l = (pi/8) E* |S| / Pi_max^2 [m] (E* the contact's effective modulus,
+ * 1/E* = sum of the bodies' 1/E*); INFINITY without disjoining pressure. */
+double cohesive_length(double Estar, double S, double hstar, int n, int m);
 /* Eq. 2.3: kappa = h r_cs Y / (pi R_L S) */
 double eq2_3_kappa(double h, double r_cs, double R_L, double Y, double S);
 /* Eq. 2.21: v_cl(r_cs) = alpha^(1/beta) beta r_cs^(1 - 1/beta) for r_cl = alpha t^beta */

@@ -33,10 +33,10 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
 
 /* one stretch on one grid: the integrator, restarted after failures */
 static int stretch(const film_phys *ph, filmts_opts *o, drive_ctx *d, film_mesh *fm, const filmts_factors *sc,
-                   double *x, film_drive_result *res, char *ferr, size_t len) {
+                   const filmts_motion *mv, double *x, film_drive_result *res, char *ferr, size_t len) {
   int frun = 0;
   for (int tries = 0;;) {
-    frun = o->t_end > o->t0 ? filmts_run(fm, sc, ph, o, x, &res->t, on_step, d, ferr, len) : 0;
+    frun = o->t_end > o->t0 ? filmts_run_moving(fm, sc, mv, ph, o, x, &res->t, on_step, d, ferr, len) : 0;
     if (!frun && o->fixed_steps > 0 && d->act == FILM_GO && res->t < o->t_end) {
       o->fixed_steps = 0; /* through the hard part: adaptive again */
       o->t0 = res->t;
@@ -63,10 +63,11 @@ int film_drive(const film_phys *ph, filmts_opts *o, const film_drive_opts *dopt,
   while (1) {
     film_mesh *fm = NULL;
     const filmts_factors *sc = NULL;
+    const filmts_motion *mv = NULL;
     double *x = NULL;
-    if (h->grid(h->ctx, res->t, &fm, &sc, &x, err, len)) return -1;
+    if (h->grid(h->ctx, res->t, &fm, &sc, &mv, &x, err, len)) return -1;
     d.act = FILM_GO;
-    res->failed = stretch(ph, o, &d, fm, sc, x, res, err, len) != 0;
+    res->failed = stretch(ph, o, &d, fm, sc, mv, x, res, err, len) != 0;
     if (res->failed || d.act != FILM_REGRID) break;
     if (h->regrid(h->ctx, res->t, x, err, len)) return -1;
     o->t0 = res->t;

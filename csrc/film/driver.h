@@ -27,10 +27,11 @@ typedef enum { FILM_GO = 0, FILM_STOP = 1, FILM_REGRID = 2 } film_action;
 typedef struct {
   void *ctx;
   /* the film for the next stretch, consistent at t: *fm, the solver's
-   * factors *sc for it (filmts_schur; NULL: the 2n x 2n solve) and *x (2 n)
-   * stay the model's (it frees them); called first at the start */
-  int (*grid)(void *ctx, double t, film_mesh **fm, const filmts_factors **sc, double **x, char *err,
-              size_t len);
+   * factors *sc for it (filmts_schur; NULL: the 2n x 2n solve), the motion
+   * of its nodes *mv (NULL: fixed) and *x (2 n) stay the model's (it frees
+   * them); called first at the start */
+  int (*grid)(void *ctx, double t, film_mesh **fm, const filmts_factors **sc, const filmts_motion **mv,
+              double **x, char *err, size_t len);
   /* an accepted step (step 0: the stretch's first state, already recorded
    * unless it is the run's very first); set *act */
   int (*step)(void *ctx, int step, double t, double dt, int its, const double *x, film_action *act);

@@ -2,6 +2,7 @@
 #include "film/filmts.h"
 
 #include <petscts.h>
+#include <petscblaslapack.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -348,8 +349,9 @@ static ts_ctx *poststep_ctx; /* TSPostStep and TSPreStep have no context argumen
 static PetscErrorCode prestep(TS ts) {
   ts_ctx *c = poststep_ctx;
   PetscFunctionBeginUser;
-  (void)ts;
-  if (c->mv && c->mv->prestep && c->mv->prestep(c->mv->ctx, c->t_last, c->last)) {
+  PetscReal dt;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  if (c->mv && c->mv->prestep && c->mv->prestep(c->mv->ctx, c->t_last, dt, c->last)) {
     c->geo_err = 1;
     snprintf(c->msg, sizeof c->msg, "the moving film's node paths from t = %.9g s could not be set", c->t_last);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "prestep");
@@ -538,7 +540,10 @@ int filmts_schur(const film_mesh *fm, filmts_factors *sc, char *err, size_t len)
   for (size_t i = 0; i < n; i++)
     for (size_t j = 0; j < n; j++) a[j * n + i] = Gz[i * n + j];
   MatDenseRestoreArray(A, &a);
-  for (size_t i = 0; i < n; i++) MatSetValue(Id, (PetscInt)i, (PetscInt)i, 1.0, INSERT_VALUES);
+  PetscScalar *id;
+  MatDenseGetArray(Id, &id);
+  for (size_t i = 0; i < n; i++) id[i * n + i] = 1.0;
+  MatDenseRestoreArray(Id, &id);
   MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY);
   MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY);
   MatAssemblyBegin(Id, MAT_FINAL_ASSEMBLY);
@@ -551,15 +556,10 @@ int filmts_schur(const film_mesh *fm, filmts_factors *sc, char *err, size_t len)
   for (size_t i = 0; i < n; i++)
     for (size_t j = 0; j < n; j++) sc->K[i * n + j] = a[j * n + i];
   MatDenseRestoreArray(Kinv, &a);
-  for (size_t e = 0; Gv && e < ne; e++) {
-    const double *gv = &Gv[e * n];
-    double *out = &sc->GvK[e * n];
-    for (size_t j = 0; j < n; j++) out[j] = 0;
-    for (size_t k = 0; k < n; k++) {
-      if (gv[k] == 0) continue;
-      const double *kk = &sc->K[k * n];
-      for (size_t j = 0; j < n; j++) out[j] += gv[k] * kk[j];
-    }
+  if (Gv) { /* Gv K (row-major ne x n) by BLAS: column-major, (Gv K)^T = K^T Gv^T */
+    PetscBLASInt bn = (PetscBLASInt)n, bne = (PetscBLASInt)ne;
+    PetscScalar one = 1, zero = 0;
+    BLASgemm_("N", "N", &bn, &bne, &bn, &one, sc->K, &bn, Gv, &bn, &zero, sc->GvK, &bn);
   }
   rc = 0;
 done:
@@ -601,7 +601,7 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     return -1;
   }
   int rc = -1;
-  ts_ctx c = {.fm = fm, .sc = sc, .mv = mv, .t_geo = o->t0, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
+  ts_ctx c = {.fm = fm, .sc = sc, .mv = mv, .t_geo = NAN, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
   c.J = sc ? malloc(2 * n * n * sizeof *c.J) : malloc(N * N * sizeof *c.J);
   c.dpi = malloc(n * sizeof *c.dpi);
   c.last = malloc(2 * n * sizeof *c.last);
@@ -625,6 +625,10 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
   memcpy(xa, x, N * sizeof *x);
   CHK(VecRestoreArray(X, &xa));
   CHK(matrices_setup(&c, &J));
+  if (mv && geometry_at(&c, o->t0)) { /* the film may be at a failed trial time of the last run */
+    snprintf(err, len, "%s", c.msg);
+    goto done;
+  }
   CHK(solver_setup(&c, J, X, &ts, &atol));
   CHK(call_back(ts, &c, 0));
   PetscErrorCode perr = c.stop ? 0 : TSSolve(ts, X);

@@ -52,15 +52,16 @@ int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *p
                double *x, double *t, filmts_cb cb, void *ctx, char *err, size_t len);
 
 /* Moving nodes (film.h, film_ale): the caller moves the film's nodes along
- * paths it chooses step by step.  prestep runs before every step from the
- * last accepted state (t, x) and fixes the nodes' paths over the step;
+ * paths it chooses step by step.  prestep runs before every step of size dt
+ * from the last accepted state (t, x) and fixes the nodes' paths over the
+ * step (a retry with a smaller dt keeps them);
  * geometry(t) makes *fm (graph, topography, operator, sweep rates, u_prev)
  * and *sc (Schur factors, or NULL) those of the nodes at time t within the
  * step (the solver calls it whenever the residual's time changes, and keeps
  * no copy of the previous geometry).  The node count stays fixed. */
 typedef struct {
   void *ctx;
-  int (*prestep)(void *ctx, double t, const double *x);
+  int (*prestep)(void *ctx, double t, double dt, const double *x);
   int (*geometry)(void *ctx, double t, const film_mesh **fm, const filmts_factors **sc);
 } filmts_motion;
 

@@ -27,6 +27,16 @@ static const double GW[10] = {0.1527533871307258, 0.1491729864726037, 0.14209610
                               0.0832767415767048, 0.0626720483341091, 0.0406014298003869,
                               0.0176140071391521};
 
+/* 8- and 4-point Gauss-Legendre (the positive nodes) for elements far from
+ * the field point: the integrand is analytic on a Bernstein ellipse of
+ * parameter rho = x0 + (x0^2 - 1)^1/2, x0 = 1 + 2 dist / L, and an m-point
+ * rule errs by ~rho^-2m: below 1e-15 at dist >= 2 L with 8 points, below
+ * 1e-12 at dist >= 8 L with 4 (the kernel itself is good to 2e-8) */
+static const double GX8[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+static const double GW8[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+static const double GX4[2] = {0.3399810435848563, 0.8611363115940526};
+static const double GW4[2] = {0.6521451548625461, 0.3478548451374538};
+
 /* pieces of the kernel s/(r+s) K(k) = A(s) - B(s) ln|r - s| with
  * A = s/(r+s) [P(m1) + 2 Q(m1) ln(r+s)], B = 2 s/(r+s) Q(m1) */
 static void kernel_parts(double r, double s, double *A, double *B) {
@@ -44,44 +54,59 @@ static void kernel_parts(double r, double s, double *A, double *B) {
 /* F(x) = x ln|x| - x, an antiderivative of ln|x| */
 static double Flog(double x) { return x == 0 ? 0 : x * log(fabs(x)) - x; }
 
-/* int_a^b phi(s) s/(r+s) K ds with phi linear, phi(a) = fa, phi(b) = fb,
- * and r not inside (a, b) (the caller splits there). */
-static double piece(double r, double a, double b, double fa, double fb) {
+/* int_a^b phi(s) s/(r+s) K ds for two linear phi on the same element at
+ * once (the two hats sharing it), one evaluation of the kernel per point:
+ * phi1 = (fa1 -> fb1), phi2 = (fa2 -> fb2), r not inside (a, b) (the
+ * caller splits there); near the log singularity phi B at the nearest end
+ * is subtracted and integrated in closed form */
+static void piece2(double r, double a, double b, double fa1, double fb1, double fa2, double fb2, double *I1,
+                   double *I2) {
   double L = b - a;
-  if (L <= 0) return 0;
+  *I1 = *I2 = 0;
+  if (L <= 0) return;
   double dist = r < a ? a - r : (r > b ? r - b : 0);
-  int near = dist < L; /* the log is (nearly) singular at an end */
-  double c = r <= a ? a : b, Bc = 0, fc = r <= a ? fa : fb, Ac;
+  int near = dist < L;
+  double c = r <= a ? a : b, Bc = 0, Ac;
+  double fc1 = r <= a ? fa1 : fb1, fc2 = r <= a ? fa2 : fb2;
   if (near) kernel_parts(r, c, &Ac, &Bc);
-  double gc = fc * Bc; /* phi B at the end nearest to r */
-  double sum = 0;
-  for (int k = 0; k < 20; k++) {
-    double u = k < 10 ? -GX[9 - k] : GX[k - 10], wq = k < 10 ? GW[9 - k] : GW[k - 10];
-    double s = a + 0.5 * (u + 1) * L, phi = fa + (fb - fa) * (s - a) / L, A, B;
+  double gc1 = fc1 * Bc, gc2 = fc2 * Bc;
+  double sum1 = 0, sum2 = 0;
+  int half = dist >= 8 * L ? 2 : dist >= 2 * L ? 4 : 10;
+  const double *X = half == 2 ? GX4 : half == 4 ? GX8 : GX, *Wt = half == 2 ? GW4 : half == 4 ? GW8 : GW;
+  for (int k = 0; k < 2 * half; k++) {
+    double u = k < half ? -X[half - 1 - k] : X[k - half], wq = k < half ? Wt[half - 1 - k] : Wt[k - half];
+    double s = a + 0.5 * (u + 1) * L, A, B, w = (s - a) / L;
+    double phi1 = fa1 + (fb1 - fa1) * w, phi2 = fa2 + (fb2 - fa2) * w;
     kernel_parts(r, s, &A, &B);
     double lg = log(fabs(r - s));
-    sum += wq * (phi * A - (phi * B - (near ? gc : 0)) * lg);
+    sum1 += wq * (phi1 * A - (phi1 * B - (near ? gc1 : 0)) * lg);
+    sum2 += wq * (phi2 * A - (phi2 * B - (near ? gc2 : 0)) * lg);
   }
-  sum *= 0.5 * L;
-  if (near) sum -= gc * (Flog(b - r) - Flog(a - r));
-  return sum;
+  sum1 *= 0.5 * L, sum2 *= 0.5 * L;
+  if (near) {
+    double F = Flog(b - r) - Flog(a - r);
+    sum1 -= gc1 * F, sum2 -= gc2 * F;
+  }
+  *I1 = sum1, *I2 = sum2;
 }
 
-/* int over the support of hat j of phi_j(s) s/(r+s) K ds */
-static double hat_integral(const double *rn, size_t n, size_t j, double r) {
-  double I = 0;
-  for (int side = 0; side < 2; side++) {
-    size_t lo = side ? j : j - 1, hi = side ? j + 1 : j;
-    if ((side == 0 && j == 0) || (side == 1 && j + 1 >= n)) continue;
-    double a = rn[lo], b = rn[hi], fa = side ? 1 : 0, fb = side ? 0 : 1;
-    if (r > a && r < b) { /* split at the singularity */
-      double fr = fa + (fb - fa) * (r - a) / (b - a);
-      I += piece(r, a, r, fa, fr) + piece(r, r, b, fr, fb);
+/* row i of the compliance: element by element, each element's two hat
+ * halves from one set of kernel evaluations (split at r when it is inside) */
+static void compliance_row(const double *rn, size_t n, double r, double *row) {
+  memset(row, 0, n * sizeof *row);
+  for (size_t e = 0; e + 1 < n; e++) {
+    double a = rn[e], b = rn[e + 1], fall, rise;
+    if (r > a && r < b) {
+      double fr = (b - r) / (b - a), f1, r1, f2, r2;
+      piece2(r, a, r, 1, fr, 0, 1 - fr, &f1, &r1);
+      piece2(r, r, b, fr, 0, 1 - fr, 1, &f2, &r2);
+      fall = f1 + f2, rise = r1 + r2;
     } else {
-      I += piece(r, a, b, fa, fb);
+      piece2(r, a, b, 1, 0, 0, 1, &fall, &rise);
     }
+    row[e] += fall;
+    row[e + 1] += rise;
   }
-  return I;
 }
 
 /* int_0^r phi_j(s) s ds for the hat of node j (exact) */
@@ -104,9 +129,12 @@ void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, do
                               double *Gr) {
   double Estar = Y / (1 - nu * nu), cz = 4 / (M_PI * Estar);
   double cr = -(1 - 2 * nu) * (1 + nu) / Y;
-  for (size_t i = 0; i < n; i++)
+  for (size_t i = 0; i < n; i++) {
+    double *row = &Gz[i * n];
+    compliance_row(r, n, r[i], row);
     for (size_t j = 0; j < n; j++) {
-      Gz[i * n + j] = cz * hat_integral(r, n, j, r[i]);
+      row[j] *= cz;
       if (Gr) Gr[i * n + j] = r[i] > 0 ? cr * hat_moment(r, n, j, r[i]) / r[i] : 0;
     }
+  }
 }

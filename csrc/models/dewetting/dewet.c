@@ -53,33 +53,6 @@
 static const char *series_names[S_NCOL] = {"t", "dt", "newton", "h_axis", "h_min", "r_cl", "force", "P_max"};
 static const char *field_names[F_NFIELD] = {"h", "P", "u_substrate"};
 
-typedef struct {
-  const case_t *c;
-  const run_paths *p;
-  const dewet_params *pr;
-  recorder rec;         /* series, fields h, P (u_substrate) on the output radii, frames, state */
-  dewet_gridpol gp;     /* the film grid policy and its current windows */
-  dewet_events ev;
-  film_mesh fm;         /* the film on its current grid */
-  filmts_factors sc;    /* the Schur solve's factors for it ([solver] linear = schur) */
-  double *g;            /* current film grid radii [m] */
-  size_t ng;
-  double *x;            /* current state (2 ng) */
-  double *q;            /* scratch: the load on the grid [Pa] */
-  double *h;            /* scratch: the film thickness of the last recorded step on the grid [m] */
-  const filmop *fop;    /* operator builder of the lens */
-  const filmop *fsub;   /* of the elastic substrate (NULL: rigid) */
-  double *Gsub;         /* the substrate's ng x ng G_z on the current grid (u_sub output) */
-  double *prev_g, *prev_x; /* the state the next grid starts from (NULL: the initial film) */
-  size_t prev_ng;
-  int resume_grid;      /* the first grid is the stored one (resume) */
-  double vol_jump;      /* largest relative volume change at a regrid */
-  int islands, islands_max; /* wet islands left behind the line: now, most at once (entrapment) */
-  double prof_next;     /* next full-resolution profile [s] */
-  const film_drive_result *drive; /* restarts and regrids so far */
-  int tty, steps;
-  double last_print;
-} dewet;
 
 /* ---- the film on one grid ------------------------------------------------- */
 
@@ -95,7 +68,7 @@ static double topography(const dewet_params *pr, double r) {
 
 /* the operators on the grid d->g: the lens's (+ the substrate's) G_z, G_r,
  * then the film mesh with its gap shape and topography */
-static int build_film(dewet *d, char *err, size_t len) {
+int dewet_build_film(dewet *d, char *err, size_t len) {
   size_t ng = d->ng;
   int elastic = d->pr->elastic;
   double *s = malloc(ng * sizeof *s), *zd = malloc(ng * sizeof *zd);
@@ -158,8 +131,8 @@ static int move_state(dewet *d, char *err, size_t len) {
 }
 
 /* driver hook: the film for the next stretch */
-static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors **sc, double **x, char *err,
-                     size_t len) {
+static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors **sc, const filmts_motion **mv,
+                     double **x, char *err, size_t len) {
   dewet *d = ctx;
   const dewet_grid_opts *go = &d->pr->grid;
   free(d->g);
@@ -181,7 +154,9 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors *
     snprintf(err, len, "out of memory (film grid of %zu nodes)", d->ng);
     return -1;
   }
-  if (build_film(d, err, len) || move_state(d, err, len)) return -1;
+  if (dewet_build_film(d, err, len) || move_state(d, err, len)) return -1;
+  double rcl = rec_steps(&d->rec) ? rec_row(&d->rec, rec_steps(&d->rec) - 1)[S_RCL] : NAN;
+  if (dewet_moving_start(d, t, rcl, mv, err, len)) return -1;
   *fm = &d->fm;
   *sc = d->sc.K ? &d->sc : NULL;
   *x = d->x;
@@ -204,9 +179,10 @@ static int snapshot(dewet *d, double t, const double *x) {
 }
 
 /* driver hook: before a regrid, from the last accepted state */
-static int hook_regrid(void *ctx, double t, const double *x, char *err, size_t len) {
+static int hook_regrid(void *ctx, double t, const double *xa, char *err, size_t len) {
   dewet *d = ctx;
   size_t ng = d->ng;
+  const double *x = dewet_state_phys(d, xa); /* h / h*, p on the current positions */
   free(d->prev_g), free(d->prev_x);
   d->prev_g = malloc(ng * sizeof *d->prev_g);
   d->prev_x = malloc(2 * ng * sizeof *d->prev_x);
@@ -237,10 +213,11 @@ static void progress(dewet *d, double t, double dt, int its, double hmin, double
   fflush(stderr);
 }
 
-/* record one accepted step: the series row, h, P (and the substrate's
- * surface) on the output radii, a profile when due; *rcl its contact line,
- * d->h its film on the grid */
-static int record_step(dewet *d, double t, double dt, int its, const double *x, double *rcl, double *hmin) {
+/* record one accepted step (the solver's state xa, as h / h*, p: x): the
+ * series row, h, P (and the substrate's surface) on the output radii, a
+ * profile when due; *rcl its contact line, d->h its film on the grid */
+static int record_step(dewet *d, double t, double dt, int its, const double *xa, const double *x, double *rcl,
+                       double *hmin) {
   size_t n = d->rec.nout, ng = d->ng;
   const double *r = d->rec.r_out;
   double *h = d->h, *P = malloc(ng * sizeof *P);
@@ -260,7 +237,7 @@ static int record_step(dewet *d, double t, double dt, int its, const double *x, 
     ho[i] = num_interp(h, d->g, ng, r[i]);
     Po[i] = num_interp(P, d->g, ng, r[i]);
   }
-  film_load(&d->fm, &d->pr->ph, x, d->q);
+  film_load(&d->fm, &d->pr->ph, xa, d->q);
   *rcl = dewet_contact_line(h, d->g, ng, d->pr->ph.hstar, d->pr->r_def, d->pr->join, &d->islands);
   if (d->islands > d->islands_max) d->islands_max = d->islands;
   double F = 0;
@@ -285,20 +262,24 @@ done:
   return rc;
 }
 
-static int hook_step(void *ctx, int step, double t, double dt, int its, const double *x, film_action *act) {
+static int hook_step(void *ctx, int step, double t, double dt, int its, const double *xa, film_action *act) {
   dewet *d = ctx;
   const dewet_params *pr = d->pr;
-  if (rec_set_state(&d->rec, d->g, d->ng, x)) return -1;
+  const double *x = dewet_state_phys(d, xa); /* h / h*, p on the current positions */
+  if (rec_set_state(&d->rec, d->g, d->ng, x) || dewet_balance_step(d, step, t, xa)) return -1;
   if (step == 0 && rec_steps(&d->rec) > 0) return 0; /* resumed or regridded: already stored */
   double rcl, hmin;
-  if (record_step(d, t, dt, its, x, &rcl, &hmin)) return -1;
-  if (step > 0) d->steps++;
+  if (record_step(d, t, dt, its, xa, x, &rcl, &hmin)) return -1;
+  dewet_moving_accept(d, t, xa);
+  if (step > 0) d->steps++, d->moving_steps += d->cm.on;
   int stop = dewet_events_step(&d->ev, &d->rec, rec_steps(&d->rec) - 1, pr->w_d) && pr->stop_rcs;
   if ((pr->stop_td && !isnan(d->ev.t_d)) || (pr->r_stop > 0 && rcl >= pr->r_stop)) stop = 1;
   d->gp.dry = !isnan(d->ev.t_d);
   *act = stop ? FILM_STOP : FILM_GO;
   /* the fine windows follow the contact lines */
-  if (!stop && dewet_regrid_due(&d->gp, d->g, d->ng, d->h)) *act = FILM_REGRID;
+  if (!stop && (d->cm.on ? comove_regrid_due(&d->cm, t, rcl, pr->comove_strain)
+                         : dewet_regrid_due(&d->gp, d->g, d->ng, d->h)))
+    *act = FILM_REGRID;
   progress(d, t, dt, its, hmin, rcl, 0);
   return 0;
 }
@@ -473,6 +454,7 @@ static void free_run(dewet *d, dewet_solids *s) {
   rec_free(&d->rec);
   film_mesh_free(&d->fm);
   filmts_factors_free(&d->sc);
+  dewet_moving_free(d);
   free(d->g), free(d->x), free(d->q), free(d->h), free(d->Gsub), free(d->prev_g), free(d->prev_x);
 }
 
@@ -495,7 +477,9 @@ static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const
   }
   if (gerr[0]) fprintf(stderr, "wetad: getdp cross-check failed: %s\n", gerr);
   dewet_run_info ri = {status, util_now() - wall0, s->t_mesh, s->t_op, t_film, util_now() - tp0,
-                       mismatch, d->islands, d->islands_max};
+                       mismatch, d->islands, d->islands_max,
+                       d->pr->o.scheme == FILMTS_BEULER ? d->bal_max : NAN, d->moving_steps,
+                       d->drive ? d->drive->regrids : 0};
   if (dewet_write_summary(d->c, d->p, d->pr, d->rec.nout, &sm, &ri)) {
     snprintf(err, len, "cannot write %s/summary.json", d->p->dir);
     return -1;
@@ -545,7 +529,7 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
     snprintf(err, len, "%s", ferr);
     goto done;
   }
-  if (snapshot(&d, res.t, d.x)) { /* the last state, for the getdp checks */
+  if (snapshot(&d, res.t, dewet_state_phys(&d, d.x))) { /* the last state, for the getdp checks */
     snprintf(err, len, "out of memory");
     goto done;
   }

@@ -13,8 +13,10 @@
 #include "base/paths.h"
 #include "film/film.h"
 #include "film/filmts.h"
+#include "film/driver.h"
 #include "film/recorder.h"
 #include "models/dewetting/dewet.h"
+#include "models/dewetting/comove.h"
 #include "models/dewetting/grid.h"
 #include "solid/elastic.h"
 #include "solid/filmop.h"
@@ -30,8 +32,11 @@ typedef struct {
   double w_d, dh, r_d;       /* defect of Eq. 2.13: width, height, position [m] */
   double r_def;              /* the defect zone r <= r_d + w_d where the dry spot nucleates [m] */
   double R_out;              /* film edge asked for [m] (the run puts it on an FE node) */
+  double l_cz;               /* the contact line's cohesive zone (pi/8) E* |S| / Pi_max^2 [m] */
   int elastic;               /* elastic lens (0: rigid sphere, tests) */
   int schur;                 /* Schur-complement Newton solve */
+  int comoving;              /* [film] motion = comoving */
+  double comove_strain;      /* its rebuild strain */
   int sub;                   /* elastic substrate layer */
   double Y_sub, nu_sub, H_sub; /* its material [Pa, -] and thickness [m] */
   double r0;                 /* radius at which v_cl is reported [m] */
@@ -48,6 +53,7 @@ typedef struct {
 } dewet_params;
 
 int dewet_params_read(const case_t *c, dewet_params *pr, char *err, size_t len);
+
 void dewet_params_free(dewet_params *pr);
 
 /* the events of a run: NAN until found */
@@ -65,6 +71,64 @@ int dewet_events_step(dewet_events *ev, const recorder *rec, size_t i, double w_
 /* radius of the minimum film thickness outside rmin (the rim of the dimple,
  * the contact spot radius), refined by a parabola */
 double dewet_rim_radius(const double *h, const double *r, size_t n, double rmin);
+
+/* the state of a run (dewet.c; the moving nodes: moving.c) */
+typedef struct {
+  const case_t *c;
+  const run_paths *p;
+  const dewet_params *pr;
+  recorder rec;         /* series, fields h, P (u_substrate) on the output radii, frames, state */
+  dewet_gridpol gp;     /* the film grid policy and its current windows */
+  dewet_events ev;
+  film_mesh fm;         /* the film on its current grid */
+  filmts_factors sc;    /* the Schur solve's factors for it ([solver] linear = schur) */
+  double *g;            /* current film grid radii [m] */
+  size_t ng;
+  double *x;            /* current state (2 ng) */
+  double *q;            /* scratch: the load on the grid [Pa] */
+  double *h;            /* scratch: the film thickness of the last recorded step on the grid [m] */
+  const filmop *fop;    /* operator builder of the lens */
+  const filmop *fsub;   /* of the elastic substrate (NULL: rigid) */
+  double *Gsub;         /* the substrate's ng x ng G_z on the current grid (u_sub output) */
+  double *prev_g, *prev_x; /* the state the next grid starts from (NULL: the initial film) */
+  size_t prev_ng;
+  int resume_grid;      /* the first grid is the stored one (resume) */
+  double vol_jump;      /* largest relative volume change at a regrid */
+  int islands, islands_max; /* wet islands left behind the line: now, most at once (entrapment) */
+  double prof_next;     /* next full-resolution profile [s] */
+  const film_drive_result *drive; /* restarts and regrids so far */
+  int tty, steps;
+  double last_print;
+  /* [film] motion = comoving (moving.c) */
+  dewet_comove cm;      /* this stretch's node motion (cm.on = 0: fixed nodes) */
+  filmts_motion motion; /* its hooks for the solver */
+  double *abar;         /* the reference areas of the stretch */
+  double *rf, *Uf, t_acc; /* the last accepted state's face radii and tangential displacement */
+  double *xg;           /* the state as h / h*, p on the current positions (moving nodes) */
+  /* the volume balance of each stretch (backward Euler runs): V(start) -
+   * V(now) - the outflow since, over V(start); its largest magnitude */
+  double *bal_x, bal_t, bal_V0, bal_out, bal_max;
+  int moving_steps;     /* accepted steps on moving nodes */
+} dewet;
+
+/* the operators, gap shape and topography on the grid d->g: d->fm (dewet.c) */
+int dewet_build_film(dewet *d, char *err, size_t len);
+/* The co-moving contact line (moving.c).  At a new stretch (d->fm and d->x
+ * on the grid d->g at t, r_cl the line): the nodes move with the line when
+ * [film] motion = comoving and there is one contact line with room to move;
+ * *mv the motion (NULL: fixed nodes). */
+int dewet_moving_start(dewet *d, double t, double rcl, const filmts_motion **mv, char *err, size_t len);
+/* after an accepted step on moving nodes: the faces' displacement */
+void dewet_moving_accept(dewet *d, double t, const double *x);
+/* x as h / h*, p on the current positions (x itself on fixed nodes) */
+const double *dewet_state_phys(dewet *d, const double *x);
+void dewet_moving_free(dewet *d);
+/* The volume balance after an accepted state x at t (step 0: a stretch
+ * starts): with backward Euler the film's volume changes by exactly the
+ * outflow the residual carries, sum dt Q(x_n, (x_n - x_n-1)/dt), moving
+ * nodes or not (the rebuilds between stretches interpolate and are
+ * accounted for apart: regrid_volume_change_max).  0, or -1 on out of memory. */
+int dewet_balance_step(dewet *d, int step, double t, const double *x);
 
 /* the extracted numbers (extract.c) */
 typedef struct {
@@ -92,6 +156,8 @@ typedef struct {
   const char *status;
   double wall, t_mesh, t_op, t_film, t_post, mismatch;
   int islands, islands_max;
+  double balance;           /* dewet_balance_step's largest imbalance (NAN: not backward Euler) */
+  int moving_steps, regrids;
 } dewet_run_info;
 int dewet_write_summary(const case_t *c, const run_paths *p, const dewet_params *pr, size_t n_out,
                         const dewet_summary *s, const dewet_run_info *ri);

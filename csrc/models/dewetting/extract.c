@@ -295,6 +295,14 @@ int dewet_write_summary(const case_t *c, const run_paths *p, const dewet_params 
   summary_num(j, "force_end_N", s->F_end);
   summary_num(j, "h_axis_end_m", s->h_axis_end);
   summary_num(j, "getdp_mismatch_rel", ri->mismatch);
+  /* the contact line's resolution and the film's motion (README, "Resolution") */
+  summary_num(j, "cohesive_zone_m", isfinite(pr->l_cz) ? pr->l_cz : NAN);
+  summary_num(j, "dr_cl_m", pr->grid.dr_cl);
+  summary_num(j, "cl_window_m", pr->grid.W);
+  json_object_set_new(j, "motion", json_string(pr->comoving ? "comoving" : "fixed"));
+  json_object_set_new(j, "comoving_steps", json_integer(ri->moving_steps));
+  json_object_set_new(j, "regrids", json_integer(ri->regrids));
+  if (isfinite(ri->balance)) summary_num(j, "volume_balance_max", ri->balance);
   json_object_set_new(j, "film_nodes", json_integer((json_int_t)n_out));
   json_object_set_new(j, "steps", json_integer((json_int_t)s->steps));
   summary_num(j, "wall_s", ri->wall);

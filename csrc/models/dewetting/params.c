@@ -8,12 +8,40 @@
 #include "models/dewetting/dewet_int.h"
 #include "solid/keys.h"
 
+/* The contact line's spacing and window from its cohesive zone l (E* of
+ * both bodies when the substrate is elastic): dr_cl = cl_resolution l
+ * (l/2), cl_window = 25 l unless the case sets them; a set spacing coarser
+ * than l is warned about (README, "Resolution"). */
+#define WINDOW_PER_L 25.0
+static void line_resolution(const case_t *c, dewet_params *pr) {
+  dewet_grid_opts *g = &pr->grid;
+  double Es = pr->Estar;
+  if (pr->sub) Es = 1 / (1 / Es + 1 / hertz_estar(pr->Y_sub, pr->nu_sub));
+  pr->l_cz = cohesive_length(Es, case_num(c, "disjoining", "S"), case_num(c, "disjoining", "h_star"),
+                             case_int(c, "disjoining", "n"), case_int(c, "disjoining", "m"));
+  g->dr_cl = case_num(c, "film", "dr_cl");
+  double W = case_num(c, "film", "cl_window");
+  double per_l = case_num(c, "film", "cl_resolution");
+  if (!(g->dr_cl > 0)) g->dr_cl = isfinite(pr->l_cz) ? per_l * pr->l_cz : g->dr;
+  if (!(W > 0)) W = isfinite(pr->l_cz) ? WINDOW_PER_L * pr->l_cz : 0;
+  g->W = g->dr_cl < g->dr ? W : 0;
+  if (isfinite(pr->l_cz) && g->dr_cl > pr->l_cz) {
+    const case_value *v = case_get(c, "film", "dr_cl");
+    fprintf(stderr, "wetad: warning: %s:%d: [film] dr_cl = %.4g um is coarser than the contact line's cohesive "
+            "zone l = %.3g nm (E* %.4g MPa, |S| %.3g mN/m, Pi_max %.4g MPa): the line speed is not converged "
+            "(the default, l/2 = %.3g nm, is)\n", c->path, v->line, g->dr_cl * 1e6, pr->l_cz * 1e9, Es / 1e6,
+            case_num(c, "disjoining", "S") * 1e3,
+            disjoining_pi_max(case_num(c, "disjoining", "S"), case_num(c, "disjoining", "h_star"),
+                              case_int(c, "disjoining", "n"), case_int(c, "disjoining", "m")) / 1e6,
+            0.5 * pr->l_cz * 1e9);
+  }
+}
+
 static void read_grid(const case_t *c, dewet_params *pr) {
   dewet_grid_opts *g = &pr->grid;
   g->dr = case_num(c, "film", "dr");
-  g->dr_cl = case_num(c, "film", "dr_cl");
   g->growth = case_num(c, "film", "grid_growth");
-  g->W = g->dr_cl < g->dr ? case_num(c, "film", "cl_window") : 0;
+  line_resolution(c, pr);
   g->dr_watch = case_num(c, "film", "dr_watch"); /* 0 = dr_cl (dewet_gridpol_init) */
   g->thin = case_num(c, "film", "thin_window");
   g->jump = case_num(c, "film", "pinch_window");
@@ -79,11 +107,13 @@ int dewet_params_read(const case_t *c, dewet_params *pr, char *err, size_t len) 
   pr->getdp_checks = case_int(c, "output", "getdp_checks");
   pr->R_out = case_num(c, "film", "R_out");
   pr->elastic = !strcmp(case_str(c, "film", "elastic"), "on");
+  pr->comoving = !strcmp(case_str(c, "film", "motion"), "comoving");
+  pr->comove_strain = case_num(c, "film", "comove_strain");
   pr->sub = !strcmp(case_str(c, "substrate", "model"), "elastic");
   pr->Y_sub = case_num(c, "substrate", "Y_sub");
   pr->nu_sub = case_num(c, "substrate", "nu_sub");
   pr->H_sub = case_num(c, "substrate", "H_sub");
-  read_grid(c, pr);
+  read_grid(c, pr); /* after the materials: the line's resolution follows them */
   if (!strcmp(stop, "pattern")) {
     if (!(pr->grid.rlam > 0)) {
       snprintf(err, len, "%s: [output] stop = pattern needs a [roughness] section", c->path);
