@@ -32,7 +32,7 @@ WETAD := $(BUILD)/wetad
 PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 
 # case -> thesis figure (make help)
-CASES := hertz fig2_9 soft_dewetting table5_1
+CASES := hertz fig2_9 fig2_9_comoving soft_dewetting table5_1
 SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8
 fig2_10_WHAT := r_cl(t) for (n, m) = (3,2), (4,3), (5,4) against Eqs 2.1-2.2, grid check (thesis Fig 2.10)
 fig2_11_WHAT := v_cl(r0) against Y and |S|, <h>_crit against Eq. 2.26 (thesis Fig 2.11)
@@ -67,6 +67,7 @@ fig5_7_WHAT := F_es vs lens bulk and surface conductivity, Eq. 5.9 fits, lambda 
 fig5_8_WHAT := F_es vs sigma_air, sigma_e, eps_L, eps_e, w_a, h_e (thesis Fig 5.8)
 hertz_WHAT := elastic surface operator of the hemisphere vs Hertz (thesis 2.2.3, 2.2.7; Hertz ref. 73)
 fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, Fig 2.10)
+fig2_9_comoving_WHAT := fig2_9 on co-moving nodes at the contact-line resolution derived from its cohesive zone
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 PY := /usr/bin/python3
 
@@ -112,6 +113,11 @@ fig2_9: results/fig2_9/fig2_9.png
 results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py scripts/fields_xdmf.py
 	$(PY) scripts/plot_dewetting.py results/fig2_9 $@
 	$(PY) scripts/fields_xdmf.py results/fig2_9
+
+# fig2_9 on co-moving nodes: the same panels
+fig2_9_comoving: results/fig2_9_comoving/fig2_9_comoving.png
+results/fig2_9_comoving/fig2_9_comoving.png: results/fig2_9_comoving/summary.json scripts/plot_dewetting.py
+	$(PY) scripts/plot_dewetting.py results/fig2_9_comoving $@
 
 # dewetting on the soft substrate: the same panels
 soft_dewetting: results/soft_dewetting/soft_dewetting.png
@@ -206,6 +212,12 @@ bench: deps $(WETAD)
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
 	  print('  fig2_9 wall %.1f s: mesh %.2f, operator %.2f, film %.1f (%d steps, %.4f s/step), post %.2f' % \
 	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['wall_per_step_s'], s['wall_post_s']))"
+	@echo "fig2_9 on co-moving nodes at the derived resolution (cases/fig2_9_comoving.case):"
+	@rm -rf $(BUILD)/bench-fig2_9c && $(WETAD) run cases/fig2_9_comoving.case -o $(BUILD)/bench-fig2_9c 2>/dev/null | tail -2
+	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9c/summary.json')); f = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
+	  print('  fig2_9_comoving wall %.1f s: film %.1f (%d steps, %d on moving nodes, %d regrids, %.4f s/step), post %.2f; against the fixed lattice: steps %.2f x, film wall %.2f x' % \
+	  (s['wall_s'], s['wall_film_s'], s['steps'], s['comoving_steps'], s['regrids'], s['wall_per_step_s'], s['wall_post_s'], \
+	   s['steps'] / f['steps'], s['wall_film_s'] / f['wall_film_s']))"
 	@$(MAKE) --no-print-directory bench-pillar
 	@$(MAKE) --no-print-directory bench-electro
 	@$(MAKE) --no-print-directory bench-sweeps
