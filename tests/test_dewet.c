@@ -459,7 +459,7 @@ START_TEST(resolution) {
 }
 END_TEST
 
-/* The co-moving grid: the nodes follow the line (comoving steps in every
+/* The co-moving grid (1 um windows: test time): the nodes follow the line (comoving steps in every
  * run), halving the spacing at the line changes t_cs - t_d by less than 1%
  * (dewet_cm, dewet_cm_half); over a backward-Euler run on moving nodes
  * the film's volume changes by the outflow the residual carries to 1e-10
@@ -485,9 +485,10 @@ START_TEST(comoving) {
 END_TEST
 
 /* Start the runs the tests read, two at a time (run_case and scale_run then
- * find their summaries): the four dewet_tcs/noS runs with the sanitized
- * binary, the two (4, 3) runs and the five scaling runs with the plain one
- * (WETAD_BIN; the sanitized one without it).  Without WETAD_BIN_SAN the tests run them in process, one
+ * find their summaries): the four dewet_tcs/noS runs and the co-moving
+ * balance run with the sanitized binary, the two (4, 3) runs, the other
+ * co-moving and resolution runs and the five scaling runs with the plain
+ * one (WETAD_BIN; the sanitized one without it).  Without WETAD_BIN_SAN the tests run them in process, one
  * after another. */
 extern char **environ;
 static void prefetch(void) {
@@ -496,10 +497,12 @@ static void prefetch(void) {
   if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid"))) return; /* no runs */
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the sanitized runs, then the plain ones: (4, 3) at fine spacings and the scaling cases */
-  const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS", "dewet_tcs43",
-                         "dewet_tcs43_fine", "dewet_cm", "dewet_cm_half", "dewet_l1", "dewet_l1_half",
-                         "dewet_l4", "dewet_l4_half", "dewet_cm_bal"};
-  const size_t nd = sizeof names / sizeof names[0], nsan = 4, n43 = 6, nj = nd + NSCALE;
+  /* sanitized: the four fixed-lattice runs and dewet_cm_bal (the co-moving
+   * nodes under ASan/UBSan); plain: the rest */
+  const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS", "dewet_cm_bal",
+                         "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm", "dewet_cm_half", "dewet_l1",
+                         "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
+  const size_t nd = sizeof names / sizeof names[0], nsan = 5, n43 = 7, nj = nd + NSCALE;
   char cache[1024];
   snprintf(cache, sizeof cache, "%s/cache", out_dir());
   setenv("WETAD_CACHE", cache, 1);
@@ -516,7 +519,7 @@ static void prefetch(void) {
     const char *bin = san;
     if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving or
                    * resolution: theirs; only = scaling: none */
-      int is43 = k >= nsan && k < n43, iscm = k >= n43 && (names[k][6] == 'c'), isl = k >= n43 && !iscm;
+      int is43 = k >= nsan && k < n43, iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
                    ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
                    ((!strcmp(only, "resolution")) != isl)))

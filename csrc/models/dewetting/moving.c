@@ -102,7 +102,10 @@ int dewet_moving_start(dewet *d, double t, double rcl, const filmts_motion **mv,
   d->cm.on = 0;
   /* one contact line, no other fine window (a watch, the defect, a rough
    * pattern stay in the lab frame: those stretches run on fixed nodes) */
-  if (!d->pr->comoving || !isfinite(rcl) || !d->gp.dry || d->islands > 0) return 0;
+  /* and a line with room inside: near the axis (r_cl < 5 cl_window) the
+   * dry ramp would be rebuilt every fraction of a micron, each rebuild
+   * interpolating the film: the line starts on fixed nodes */
+  if (!d->pr->comoving || !isfinite(rcl) || !d->gp.dry || d->islands > 0 || rcl < 5 * go->W) return 0;
   /* the pattern: the line's window and, outside, the margin over which the
    * spacing grows to dr; the ramps end at the axis and R_out or at the
    * graded margin of the nearest fixed window (a watch stays put) */
