@@ -294,6 +294,38 @@ START_TEST(substrate) {
 }
 END_TEST
 
+/* A run does not depend on the operator cache's state: the operator just
+ * built (a miss, in a fresh cache) and the same one read back (a hit) are
+ * equal bit for bit. */
+START_TEST(cache_state) {
+  case_t *c = load("tests/good_hertz.case");
+  char dir[1024], cache[1100], err[4096];
+  snprintf(dir, sizeof dir, "%s/cache_state", out_dir());
+  snprintf(cache, sizeof cache, "%s/fresh-cache", dir);
+  elastic_setup s = setup(c, &elastic_lens);
+  run_paths p;
+  run_paths_init(&p, c, dir);
+  util_path(p.cache, sizeof p.cache, "%s", cache);
+  elastic_op miss, hit;
+  int h1 = 1, h2 = 0;
+  ck_assert_msg(elastic_mesh(&s, &p, err, sizeof err) == 0, "%s", err);
+  char cmd[1300];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", cache);
+  ck_assert(system(cmd) == 0);
+  ck_assert_msg(elastic_operator(&s, &p, &miss, &h1, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(elastic_operator(&s, &p, &hit, &h2, err, sizeof err) == 0, "%s", err);
+  size_t nn = miss.n * miss.n, dz = 0, dr = 0;
+  ck_assert(!h1 && h2 && hit.n == miss.n);
+  for (size_t i = 0; i < nn; i++) dz += miss.Gz[i] != hit.Gz[i], dr += miss.Gr[i] != hit.Gr[i];
+  printf("cache_state: %zu x %zu operator, built vs read back: %zu / %zu entries differ (G_z / G_r; tolerance 0)\n",
+         miss.n, miss.n, dz, dr);
+  ck_assert_msg(dz == 0 && dr == 0, "a cache miss and a hit give different operators");
+  elastic_op_free(&miss), elastic_op_free(&hit);
+  elastic_setup_free(&s);
+  case_free(c);
+}
+END_TEST
+
 int main(void) {
   if (wetad_registry_init()) return EXIT_FAILURE; /* the case schema */
   Suite *s = suite_create("elastic");
@@ -307,6 +339,7 @@ int main(void) {
   tcase_add_test(to, hertz);
   tcase_add_test(to, superposition);
   tcase_add_test(to, substrate);
+  tcase_add_test(to, cache_state);
   suite_add_tcase(s, to);
   SRunner *sr = srunner_create(s);
   srunner_set_fork_status(sr, CK_NOFORK); /* the operator cache is shared between tests */

@@ -411,6 +411,13 @@ int elastic_operator(const elastic_setup *st, const run_paths *p, elastic_op *op
     elastic_op_free(op);
     return -1;
   }
+  /* the operator a cache hit gives: stored as Y G, read back with Y = 1
+   * and scaled by 1/Y, so that a run does not depend on the cache's state
+   * (a fresh G and (Y G)/Y differ in the last bit: 2308 vs 2340 steps on
+   * tests/dewet_tcs.case) */
+  for (size_t i = 0; i < op->n * op->n; i++) op->Gz[i] *= op->Y, op->Gr[i] *= op->Y;
+  op->Y = 1.0;
+  op_scale(op, st->Y);
   return 0;
 }
 
