@@ -38,12 +38,20 @@ void film_pi(const film_phys *ph, double h, double *pi, double *dpi, double *d2p
   *d2pi = ph->C * (n * (n + 1) * un - m * (m + 1) * um) / (h * h);
 }
 
+/* the radius of face e of an axisymmetric film: mid-edge */
+static double face_r(const film_mesh *fm, size_t e) {
+  return 0.5 * (fm->g.x[2 * fm->g.e[2 * e]] + fm->g.x[2 * fm->g.e[2 * e + 1]]);
+}
+
+/* h_i from the state: h* x_i, times abar_i / a_i on moving nodes */
+static double node_h(const film_mesh *fm, const double *x, size_t i, double hstar) {
+  double h = hstar * x[i];
+  if (fm->ale.abar) h *= fm->ale.abar[i] / fm->g.a[i];
+  return h;
+}
+
 void film_thickness(const film_mesh *fm, const double *x, double hstar, double *h) {
-  const double *abar = fm->ale.abar;
-  for (size_t i = 0; i < fm->g.n; i++) {
-    h[i] = hstar * x[i];
-    if (abar) h[i] *= abar[i] / fm->g.a[i];
-  }
+  for (size_t i = 0; i < fm->g.n; i++) h[i] = node_h(fm, x, i, hstar);
 }
 
 int film_ale_init(film_mesh *fm) {
@@ -64,24 +72,19 @@ int film_ale_init(film_mesh *fm) {
 }
 
 void film_face_radii(const film_mesh *fm, double *rf) {
-  for (size_t e = 0; e < fm->g.ne; e++) rf[e] = 0.5 * (fm->g.x[2 * fm->g.e[2 * e]] + fm->g.x[2 * fm->g.e[2 * e + 1]]);
+  for (size_t e = 0; e < fm->g.ne; e++) rf[e] = face_r(fm, e);
 }
 
 void film_ale_prev_axi(film_mesh *fm, const double *rf, const double *Uf, size_t nf, double t_prev) {
   fm->ale.t_prev = t_prev;
   if (!fm->ale.u_prev) return;
-  for (size_t e = 0; e < fm->g.ne; e++) {
-    double r = 0.5 * (fm->g.x[2 * fm->g.e[2 * e]] + fm->g.x[2 * fm->g.e[2 * e + 1]]);
-    fm->ale.u_prev[e] = num_interp(Uf, rf, nf, r);
-  }
+  for (size_t e = 0; e < fm->g.ne; e++) fm->ale.u_prev[e] = num_interp(Uf, rf, nf, face_r(fm, e));
 }
 
 void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q) {
-  const double *abar = fm->ale.abar;
   for (size_t i = 0; i < fm->g.n; i++) {
-    double pi, d1, d2, h = ph->hstar * x[i];
-    if (abar) h *= abar[i] / fm->g.a[i];
-    film_pi(ph, h, &pi, &d1, &d2);
+    double pi, d1, d2;
+    film_pi(ph, node_h(fm, x, i, ph->hstar), &pi, &d1, &d2);
     q[i] = ph->P_ref * x[fm->g.n + i] + pi;
   }
 }
@@ -112,8 +115,7 @@ static int work_fill(const film_mesh *fm, const film_phys *ph, double t, const d
   w->A = abar ? abar : fm->g.a;
   for (size_t i = 0; i < n; i++) {
     w->c[i] = abar ? abar[i] / fm->g.a[i] : 1.0;
-    w->h[i] = ph->hstar * x[i];
-    if (abar) w->h[i] *= w->c[i];
+    w->h[i] = node_h(fm, x, i, ph->hstar);
     if (!(w->h[i] > 0)) {
       free(buf);
       return 1;

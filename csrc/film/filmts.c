@@ -177,6 +177,17 @@ static PetscErrorCode halves_end(ts_ctx *c, Vec X, Vec Y, const PetscScalar **x,
   PetscFunctionReturn(0);
 }
 
+/* diag(c) v into tmp on moving nodes (c_i = abar_i / a_i), v itself on fixed ones */
+static PetscErrorCode with_c(ts_ctx *c, Vec v, Vec tmp, Vec *out) {
+  PetscFunctionBeginUser;
+  *out = v;
+  if (c->mv) {
+    PetscCall(VecPointwiseMult(tmp, c->cv, v));
+    *out = tmp;
+  }
+  PetscFunctionReturn(0);
+}
+
 /* y = J x with J = [A B; C D], C = I - Gz diag(Pi'), D = -Gz P_ref/h*
  * (the line search's slope; the Newton step itself comes from pc_schur).
  * A is not stored: A x1 = S x1 - (h* / P_ref) B (K x1 - Pi' x1). */
@@ -190,12 +201,9 @@ static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
   Vec x1 = c->in1, x2 = c->in2, y1 = c->out1, y2 = c->out2;
   double c0 = c->ph->hstar / c->ph->P_ref;
   /* moving nodes: C = diag(c) - Gz diag(Pi' c), S = A + c0 B (K - Pi') diag(c); dpiv holds Pi' c */
-  if (c->mv) {
-    PetscCall(VecPointwiseMult(c->w2, c->cv, x1));
-    PetscCall(MatMult(c->Km, c->w2, c->w1));
-  } else {
-    PetscCall(MatMult(c->Km, x1, c->w1));
-  }
+  Vec cx;
+  PetscCall(with_c(c, x1, c->w2, &cx));
+  PetscCall(MatMult(c->Km, cx, c->w1));
   PetscCall(VecPointwiseMult(c->w2, c->dpiv, x1));
   PetscCall(VecAXPY(c->w1, -1.0, c->w2));                /* (K - diag Pi') x1 */
   PetscCall(VecAYPX(c->w1, -c0, x2));                    /* x2 - c0 (K - Pi') x1 */
@@ -204,12 +212,8 @@ static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
   PetscCall(VecPointwiseMult(c->w1, c->dpiv, x1));
   PetscCall(VecAXPY(c->w1, c->ph->P_ref / c->ph->hstar, x2));
   PetscCall(MatMult(c->Gzm, c->w1, y2));
-  if (c->mv) {
-    PetscCall(VecPointwiseMult(c->w2, c->cv, x1));
-    PetscCall(VecAYPX(y2, -1.0, c->w2));
-  } else {
-    PetscCall(VecAYPX(y2, -1.0, x1));
-  }
+  PetscCall(with_c(c, x1, c->w2, &cx));
+  PetscCall(VecAYPX(y2, -1.0, cx));
   PetscCall(halves_end(c, X, Y, &x, &y));
   PetscFunctionReturn(0);
 }
@@ -237,12 +241,9 @@ static PetscErrorCode pc_schur(PC pc, Vec R, Vec Y) {
   PetscCall(MatSolveTranspose(c->Sf, c->w2, y1));    /* the factor is of S^T */
   PetscCall(VecPointwiseMult(c->w1, c->dpiv, y1));   /* C y1 = y1 - Gz (Pi' y1) (moving: c y1 - Gz (Pi' c y1)) */
   PetscCall(MatMult(c->Gzm, c->w1, c->w2));
-  if (c->mv) {
-    PetscCall(VecPointwiseMult(c->w1, c->cv, y1));
-    PetscCall(VecAXPY(c->w2, -1.0, c->w1));
-  } else {
-    PetscCall(VecAXPY(c->w2, -1.0, y1));             /* -C y1 */
-  }
+  Vec cy;
+  PetscCall(with_c(c, y1, c->w1, &cy));
+  PetscCall(VecAXPY(c->w2, -1.0, cy));               /* -C y1 */
   PetscCall(VecAXPY(c->w2, 1.0, r2));                /* r2 - C y1 */
   PetscCall(MatMult(c->Km, c->w2, y2));
   PetscCall(VecScale(y2, -c0));
@@ -392,13 +393,7 @@ static PetscErrorCode matrices_setup(ts_ctx *cp, Mat *Jp) {
     PetscCall(VecCreateSeq(PETSC_COMM_SELF, ni, &c->w1));
     PetscCall(VecDuplicate(c->w1, &c->w2));
     PetscCall(VecDuplicate(c->w1, &c->dpiv));
-    if (c->mv) {
-      PetscCall(VecDuplicate(c->w1, &c->cv));
-      PetscScalar *cv;
-      PetscCall(VecGetArray(c->cv, &cv));
-      for (size_t i = 0; i < n; i++) cv[i] = fm->ale.abar[i] / fm->g.a[i];
-      PetscCall(VecRestoreArray(c->cv, &cv));
-    }
+    if (c->mv) PetscCall(VecDuplicate(c->w1, &c->cv)); /* filled by geometry_at at t0 */
     Vec *views[] = {&c->in1, &c->in2, &c->out1, &c->out2};
     for (size_t i = 0; i < 4; i++) PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, ni, NULL, views[i]));
     PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, c, Jp));

@@ -125,6 +125,19 @@ static int abs_dir(const char *dir, char *out, size_t len) {
   return (w < 0 || (size_t)w >= len) ? -1 : 0;
 }
 
+/* the body's work directory p->dir/<what>[_<body>]/, created, as an
+ * absolute path with a trailing slash; "cannot create" in err */
+static int work_dir(const run_paths *p, const elastic_body *b, const char *what, char *out, size_t olen, char *err,
+                    size_t len) {
+  char work[4096];
+  body_dir(p, b, what, work, sizeof work);
+  if (util_mkdirs(work) || abs_dir(work, out, olen)) {
+    snprintf(err, len, "cannot create %s: %s", work, strerror(errno));
+    return -1;
+  }
+  return 0;
+}
+
 /* getdp on the body's .pro and mesh: `resolution` into workdir, with the
  * run's own parameters pre[], the case's getdp keys and extra[] (verbosity,
  * file names); "<what> failed: ..." in err */
@@ -280,20 +293,20 @@ static int cache_write(const char *path, const elastic_setup *st, const elastic_
   free(tags);
   rc |= h5out_dataset(h.file, "r", 1, d1, op->r);
   rc |= h5out_dataset(h.file, "z", 1, d1, op->z);
-  /* stored at Y = 1 Pa */
-  double *tmp = malloc(op->n * op->n * sizeof *tmp);
-  if (!tmp) rc = -1;
-  for (int k = 0; tmp && k < 2; k++) {
-    const double *G = k ? op->Gr : op->Gz;
-    for (size_t i = 0; i < op->n * op->n; i++) tmp[i] = G[i] * op->Y;
-    rc |= h5out_dataset(h.file, k ? "YGr" : "YGz", 2, d2, tmp);
-  }
-  free(tmp);
+  /* op is in its stored form, scaled to Y = 1 Pa (to_stored) */
+  rc |= h5out_dataset(h.file, "YGz", 2, d2, op->Gz);
+  rc |= h5out_dataset(h.file, "YGr", 2, d2, op->Gr);
   if (rc) {
     h5out_abort(&h);
     return -1;
   }
   return h5out_commit(&h);
+}
+
+/* the operator scaled to Y = 1 Pa, the form the cache stores */
+static void to_stored(elastic_op *op) {
+  for (size_t i = 0; i < op->n * op->n; i++) op->Gz[i] *= op->Y, op->Gr[i] *= op->Y;
+  op->Y = 1.0;
 }
 
 static void op_scale(elastic_op *op, double Y) {
@@ -307,12 +320,8 @@ static void op_scale(elastic_op *op, double Y) {
 
 static int op_build(const elastic_setup *st, const run_paths *p, elastic_op *op, char *err,
                     size_t len) {
-  char work[4096], workabs[4096], table[4096], cols[4096], fz[4096], log[4096];
-  body_dir(p, op->body, "operator", work, sizeof work);
-  if (util_mkdirs(work) || abs_dir(work, workabs, sizeof workabs)) {
-    snprintf(err, len, "cannot create %s: %s", work, strerror(errno));
-    return -1;
-  }
+  char workabs[4096], table[4096], cols[4096], fz[4096], log[4096];
+  if (work_dir(p, op->body, "operator", workabs, sizeof workabs, err, len)) return -1;
   util_path(table, sizeof table, "%sopnodes.txt", workabs);
   util_path(cols, sizeof cols, "%sop_cols.txt", workabs);
   util_path(fz, sizeof fz, "%sop_fz.txt", workabs);
@@ -406,17 +415,15 @@ int elastic_operator(const elastic_setup *st, const run_paths *p, elastic_op *op
     return -1;
   }
   op->key = key;
+  /* stored as Y G and scaled back by 1/Y, as a cache hit reads it: a run
+   * does not depend on the cache's state (a fresh G and (Y G)/Y differ in
+   * the last bit: 2308 vs 2340 steps on tests/dewet_tcs.case) */
+  to_stored(op);
   if (util_mkdirs(p->cache) || cache_write(cpath, st, op)) {
     snprintf(err, len, "cannot write the operator cache %s", cpath);
     elastic_op_free(op);
     return -1;
   }
-  /* the operator a cache hit gives: stored as Y G, read back with Y = 1
-   * and scaled by 1/Y, so that a run does not depend on the cache's state
-   * (a fresh G and (Y G)/Y differ in the last bit: 2308 vs 2340 steps on
-   * tests/dewet_tcs.case) */
-  for (size_t i = 0; i < op->n * op->n; i++) op->Gz[i] *= op->Y, op->Gr[i] *= op->Y;
-  op->Y = 1.0;
   op_scale(op, st->Y);
   return 0;
 }
@@ -424,17 +431,13 @@ int elastic_operator(const elastic_setup *st, const run_paths *p, elastic_op *op
 int elastic_solve_direct(const elastic_setup *s, const run_paths *p, const elastic_op *op,
                          const double *rl, const double *q, size_t nl, const char *tag,
                          double *uz, double *ur, double *fz, char *err, size_t len) {
-  char work[4096], workabs[4096], load[4096], usurf[4096], fzp[4096], log[4096];
+  char workabs[4096], load[4096], usurf[4096], fzp[4096], log[4096];
   if (op->body != s->body) {
     snprintf(err, len, "direct elastic solve: the operator is the %s's, the setup the %s's", op->body->name,
              s->body->name);
     return -1;
   }
-  body_dir(p, op->body, "direct", work, sizeof work);
-  if (util_mkdirs(work) || abs_dir(work, workabs, sizeof workabs)) {
-    snprintf(err, len, "cannot create %s: %s", work, strerror(errno));
-    return -1;
-  }
+  if (work_dir(p, op->body, "direct", workabs, sizeof workabs, err, len)) return -1;
   util_path(load, sizeof load, "%sload.txt", workabs);
   util_path(usurf, sizeof usurf, "%su_surf.txt", workabs);
   util_path(fzp, sizeof fzp, "%sfz_load.txt", workabs);

@@ -89,9 +89,6 @@ static int prestep(void *ctx, double t, double dt, const double *x) {
   double rcl, v;
   line_speed(d, &rcl, &v);
   comove_prestep(&d->cm, t, dt, rcl, v);
-  if (getenv("WETAD_DEBUG_COMOVE"))
-    fprintf(stderr, "\nprestep t=%.6g dt=%.3g rcl=%.5g um v=%.4g um/s w=%.4g um/s lag=%.4g um\n", t, dt, rcl * 1e6,
-            v * 1e6, d->cm.w * 1e6, (rcl - d->cm.c0 - d->cm.delta_n) * 1e6);
   return 0;
 }
 
@@ -117,9 +114,6 @@ int dewet_moving_start(dewet *d, double t, double rcl, const filmts_motion **mv,
     else if (wh < rcl) lo = fmax(lo, wh + margin);
     else hi = fmin(hi, wl - margin);
   }
-  if (getenv("WETAD_DEBUG_COMOVE"))
-    fprintf(stderr, "\ncomove start t=%.6g rcl=%.4g um nfine=%zu lo %.4g hi %.4g um\n", t, rcl * 1e6, d->gp.nfine,
-            lo * 1e6, hi * 1e6);
   if (!own || comove_start(&d->cm, d->g, ng, rcl, go->W, go->W + margin, lo, hi, t)) {
     if (own) goto oom;
     return 0;

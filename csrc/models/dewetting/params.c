@@ -17,8 +17,8 @@ static void line_resolution(const case_t *c, dewet_params *pr) {
   dewet_grid_opts *g = &pr->grid;
   double Es = pr->Estar;
   if (pr->sub) Es = 1 / (1 / Es + 1 / hertz_estar(pr->Y_sub, pr->nu_sub));
-  pr->l_cz = cohesive_length(Es, case_num(c, "disjoining", "S"), case_num(c, "disjoining", "h_star"),
-                             case_int(c, "disjoining", "n"), case_int(c, "disjoining", "m"));
+  const film_phys *ph = &pr->ph; /* read_solver's */
+  pr->l_cz = cohesive_length(Es, ph->S, ph->hstar, ph->n, ph->m);
   g->dr_cl = case_num(c, "film", "dr_cl");
   double W = case_num(c, "film", "cl_window");
   double per_l = case_num(c, "film", "cl_resolution");
@@ -30,10 +30,7 @@ static void line_resolution(const case_t *c, dewet_params *pr) {
     fprintf(stderr, "wetad: warning: %s:%d: [film] dr_cl = %.4g um is coarser than the contact line's cohesive "
             "zone l = %.3g nm (E* %.4g MPa, |S| %.3g mN/m, Pi_max %.4g MPa): the line speed is not converged "
             "(the default, l/2 = %.3g nm, is)\n", c->path, v->line, g->dr_cl * 1e6, pr->l_cz * 1e9, Es / 1e6,
-            case_num(c, "disjoining", "S") * 1e3,
-            disjoining_pi_max(case_num(c, "disjoining", "S"), case_num(c, "disjoining", "h_star"),
-                              case_int(c, "disjoining", "n"), case_int(c, "disjoining", "m")) / 1e6,
-            0.5 * pr->l_cz * 1e9);
+            ph->S * 1e3, disjoining_pi_max(ph->S, ph->hstar, ph->n, ph->m) / 1e6, 0.5 * pr->l_cz * 1e9);
   }
 }
 
@@ -113,7 +110,8 @@ int dewet_params_read(const case_t *c, dewet_params *pr, char *err, size_t len) 
   pr->Y_sub = case_num(c, "substrate", "Y_sub");
   pr->nu_sub = case_num(c, "substrate", "nu_sub");
   pr->H_sub = case_num(c, "substrate", "H_sub");
-  read_grid(c, pr); /* after the materials: the line's resolution follows them */
+  read_solver(c, pr);
+  read_grid(c, pr); /* after the materials and the disjoining pressure: the line's resolution follows them */
   if (!strcmp(stop, "pattern")) {
     if (!(pr->grid.rlam > 0)) {
       snprintf(err, len, "%s: [output] stop = pattern needs a [roughness] section", c->path);
@@ -125,7 +123,6 @@ int dewet_params_read(const case_t *c, dewet_params *pr, char *err, size_t len) 
     snprintf(err, len, "%s: [substrate] model = elastic needs [film] elastic = on", c->path);
     return -1;
   }
-  read_solver(c, pr);
   if (solid_setup_read(c, &elastic_lens, &pr->lens, err, len) ||
       (pr->sub && solid_setup_read(c, &elastic_substrate, &pr->substrate, err, len))) {
     dewet_params_free(pr);

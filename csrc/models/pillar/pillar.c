@@ -454,8 +454,8 @@ static void pillar_forces(step_row *rows, size_t nrows, int contact, double h_p,
 typedef struct {
   const pillar_params *pp;
   const char *msh, *dir;
-  double d_p, r_p, h_p, t_mesh, t_solve, delta1, load_start, growth, scale, F1, F2, load_reached;
-  int hit, contact, converged;
+  double t_mesh, t_solve, delta1, load_start, growth, scale, F1, F2, load_reached;
+  int hit, converged;
   size_t nskin;
 } pillar_out;
 
@@ -463,9 +463,9 @@ typedef struct {
 static int write_outputs(const case_t *c, const run_paths *p, const pillar_out *o, const step_row *rows,
                          size_t nrows, char *err, size_t len) {
   char path[4400];
-  int rc = -1, contact = o->contact;
+  int rc = -1, contact = o->pp->contact;
   const char *msh = o->msh, *dir = o->dir;
-  double d_p = o->d_p, r_p = o->r_p, h_p = o->h_p, F1 = o->F1, F2 = o->F2, scale = o->scale;
+  double d_p = o->pp->d_p, r_p = o->pp->r_p, h_p = o->pp->h_p, F1 = o->F1, F2 = o->F2, scale = o->scale;
   double t_solve = o->t_solve, t_mesh = o->t_mesh, delta1 = o->delta1, load_start = o->load_start;
   double growth = o->growth, load_reached = o->load_reached;
   int converged = o->converged, hit = o->hit;
@@ -584,21 +584,19 @@ static int pillar_run(const case_t *c, const run_paths *p, const pillar_params *
   size_t nrows = 0;
   if (model_mesh_cached(c, "pillar_cell", 3, p->cache, "the pillar cell", msh, sizeof msh, &o.hit, err, len)) return -1;
   o.t_mesh = util_now() - t0;
-  o.d_p = pp->d_p, o.r_p = pp->r_p, o.h_p = pp->h_p;
-  o.contact = pp->contact;
   const int steps = pp->steps;
   t0 = util_now();
   util_path(dir, sizeof dir, "%s/solve", p->dir);
   double Delta;
   int rc = -1;
   if (load_plan(pp, msh, p, &Delta, &o.delta1, &o.load_start, &o.growth, err, len) ||
-      pillar_getdp(pp, msh, dir, Delta, o.contact, steps, o.load_start, o.growth, err, len))
+      pillar_getdp(pp, msh, dir, Delta, pp->contact, steps, o.load_start, o.growth, err, len))
     goto done;
   o.t_solve = util_now() - t0;
   if (read_steps(dir, steps, Delta, &rows, &nrows, &o.converged, &o.load_reached, err, len) ||
-      post_steps(msh, dir, o.d_p, o.r_p, o.h_p, o.contact, rows, nrows, &o.nskin, err, len))
+      post_steps(msh, dir, pp->d_p, pp->r_p, pp->h_p, pp->contact, rows, nrows, &o.nskin, err, len))
     goto done;
-  pillar_forces(rows, nrows, o.contact, o.h_p, pp->p_av, &o.scale, &o.F1, &o.F2);
+  pillar_forces(rows, nrows, pp->contact, pp->h_p, pp->p_av, &o.scale, &o.F1, &o.F2);
   rc = write_outputs(c, p, &o, rows, nrows, err, len);
 done:
   free(rows);
