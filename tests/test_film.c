@@ -358,6 +358,8 @@ typedef struct {
   film_mesh fm;                 /* the film at t_geo */
   filmts_factors sc;
   double *rf, *Uf, t_acc;       /* the last accepted state's face radii and tangential displacement */
+  int flat;                     /* a flat rigid gap (the GCL test) instead of the elastic sphere */
+  double P_max;                 /* the largest |P| of the accepted states [Pa] */
   const film_phys *ph;
   double *prev, t_prev, V0, outflow;
   int steps;
@@ -374,10 +376,12 @@ static int mv_geometry_build(mv_ctx *m, double t) {
     r[i] = m->xi[i] + MV_A * sin(om * t) * m->phi[i];
     w[i] = MV_A * om * cos(om * t) * m->phi[i];
   }
-  sphere_gap(r, n, 1.7e-3, s);
-  synthetic_ops(r, n, Gz, Gr);
+  if (m->flat)
+    memset(s, 0, n * sizeof *s);
+  else
+    sphere_gap(r, n, 1.7e-3, s), synthetic_ops(r, n, Gz, Gr);
   film_mesh_free(&m->fm);
-  int rc = film_mesh_axi(&m->fm, n, r, Gz, Gr, s, zd) || film_ale_init(&m->fm);
+  int rc = film_mesh_axi(&m->fm, n, r, m->flat ? NULL : Gz, m->flat ? NULL : Gr, s, zd) || film_ale_init(&m->fm);
   if (!rc) {
     memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
     for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] = m->fm.g.lf[e] * 0.5 * (w[e] + w[e + 1]);
@@ -410,10 +414,11 @@ static int mv_cb(void *ctx, int step, double t, double dt, int its, const double
     m->outflow += h * film_outflow(&m->fm, m->ph, t, x, xd);
     free(xd);
   }
+  for (size_t i = 0; i < n; i++) m->P_max = fmax(m->P_max, fabs(m->ph->P_ref * x[n + i]));
   double *q = malloc(n * sizeof *q);
   film_load(&m->fm, m->ph, x, q);
   film_face_radii(&m->fm, m->rf);
-  m->fm.op->apply_t(m->fm.op, q, m->Uf);
+  if (m->fm.op) m->fm.op->apply_t(m->fm.op, q, m->Uf);
   m->t_acc = t;
   free(q);
   memcpy(m->prev, x, N * sizeof *x);
@@ -490,6 +495,53 @@ START_TEST(volume_moving) {
 }
 END_TEST
 
+/* The discrete geometric conservation law: a uniform film between flat
+ * rigid walls at rest stays at rest however its nodes move.  The nodes of
+ * the moving-volume run swing out and back (their speed changes at every
+ * step) under BDF2 with the solver's sweep rates; any fake source of
+ * liquid from the moving cells needs a pressure to drive it off, so |P|
+ * must stay at the Newton tolerance: <= 1e-7 of the squeeze pressure
+ * 12 eta A w R^2 / h0^2 that the same node speed would cause if it were the
+ * walls' (measured 6e-10).  With the exact rates r_f dr_f/dt instead, BDF2
+ * differentiates a cell's area as if it moved at (3 w_n+1 - w_n) / 2 and
+ * its start-up half step differently again: P was 9 times that scale, and
+ * the dry film behind a co-moving contact line gained liquid. */
+START_TEST(gcl) {
+  mv_ctx m = {.schur = 0, .flat = 1};
+  size_t n = graded(2e-6, 1.05, 400e-6, &m.xi);
+  m.n = n;
+  m.phi = malloc(n * sizeof *m.phi);
+  m.abar = malloc(n * sizeof *m.abar);
+  m.Uf = calloc(n, sizeof *m.Uf);
+  m.prev = malloc(2 * n * sizeof *m.prev);
+  for (size_t i = 0; i < n; i++) m.phi[i] = m.xi[i] < 300e-6 ? pow(sin(M_PI * m.xi[i] / 300e-6), 2) : 0;
+  const double h0 = 1e-6;
+  film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR, .h0 = h0,
+                  .V = 0, .P_ref = 1e5};
+  film_phys_init(&ph);
+  m.ph = &ph;
+  ck_assert(mv_geometry_build(&m, 0) == 0);
+  memcpy(m.abar, m.fm.g.a, n * sizeof *m.abar);
+  memcpy(m.fm.ale.abar, m.abar, n * sizeof *m.abar);
+  m.rf = malloc(n * sizeof *m.rf);
+  double *x = malloc(2 * n * sizeof *x);
+  ck_assert(film_initial(&m.fm, &ph, 0, x) == 0);
+  filmts_motion mv = {.ctx = &m, .prestep = NULL, .geometry = mv_geometry};
+  filmts_opts o = {.t0 = 0, .t_end = MV_T, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02, .rtol = 1e-4,
+                   .atol_h = 1e-12, .snes_rtol = 1e-12, .snes_atol = 1e-14, .scheme = FILMTS_BDF2};
+  double t;
+  char err[1024];
+  ck_assert_msg(filmts_run_moving(&m.fm, NULL, &mv, &ph, &o, x, &t, mv_cb, &m, err, sizeof err) == 0, "%s", err);
+  double scale = 12 * ph.eta * MV_A * (2 * M_PI / MV_T) * 300e-6 * 300e-6 / (h0 * h0);
+  printf("gcl: %d BDF2 steps on swinging nodes, uniform film at rest: max |P| = %.2e Pa = %.2e of the squeeze "
+         "scale %.3g Pa (tolerance 1e-7)\n", m.steps, m.P_max, m.P_max / scale, scale);
+  ck_assert(m.steps > 20);
+  ck_assert_msg(m.P_max <= 1e-7 * scale, "P %.3e Pa", m.P_max);
+  free(x), free(m.xi), free(m.phi), free(m.abar), free(m.rf), free(m.Uf), free(m.prev);
+  film_mesh_free(&m.fm);
+}
+END_TEST
+
 int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
@@ -498,6 +550,7 @@ int main(void) {
       {"schur_moving", schur_moving},
       {"reynolds", reynolds},
       {"volume", volume},
-      {"volume_moving", volume_moving}};
+      {"volume_moving", volume_moving},
+      {"gcl", gcl}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
 }

@@ -71,6 +71,15 @@ int film_ale_init(film_mesh *fm) {
   return 0;
 }
 
+int film_face_enclosed(const film_mesh *fm, double *A) {
+  for (size_t e = 0; e < fm->g.ne; e++) {
+    if (fm->g.e[2 * e] != e || fm->g.e[2 * e + 1] != e + 1) return -1;
+    double r = face_r(fm, e);
+    A[e] = 0.5 * r * r;
+  }
+  return 0;
+}
+
 void film_face_radii(const film_mesh *fm, double *rf) {
   for (size_t e = 0; e < fm->g.ne; e++) rf[e] = face_r(fm, e);
 }
@@ -78,7 +87,18 @@ void film_face_radii(const film_mesh *fm, double *rf) {
 void film_ale_prev_axi(film_mesh *fm, const double *rf, const double *Uf, size_t nf, double t_prev) {
   fm->ale.t_prev = t_prev;
   if (!fm->ale.u_prev) return;
-  for (size_t e = 0; e < fm->g.ne; e++) fm->ale.u_prev[e] = num_interp(Uf, rf, nf, face_r(fm, e));
+  size_t ne = fm->g.ne;
+  if (nf != ne) { /* other faces: the lab-frame value at the current positions */
+    for (size_t e = 0; e < ne; e++) fm->ale.u_prev[e] = num_interp(Uf, rf, nf, face_r(fm, e));
+    return;
+  }
+  /* the same faces: U_prev + (r_e - rf_e) dU_prev/dr, so that the backward
+   * difference is the face-following one minus w dU/dr (see film.h) */
+  for (size_t e = 0; e < ne; e++) {
+    size_t a = e ? e - 1 : e, b = e + 1 < ne ? e + 1 : e;
+    double slope = rf[b] > rf[a] ? (Uf[b] - Uf[a]) / (rf[b] - rf[a]) : 0;
+    fm->ale.u_prev[e] = Uf[e] + (face_r(fm, e) - rf[e]) * slope;
+  }
 }
 
 void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q) {

@@ -57,8 +57,9 @@ typedef struct {
  *   x_i = a_i(t) h_i / (abar_i h*),
  * linear in the state, so that any linear multistep integrator conserves
  * the volume sum abar_i x_i h* exactly; face e (edge L -> R) moves along its
- * edge and sweeps area at the rate sweep_e = l_e w_e [m^2/s] (axisymmetric:
- * per radian), taking the volume h_e sweep_e from R's control volume into
+ * edge and sweeps area at the rate sweep_e [m^2/s] (axisymmetric: per
+ * radian; l_e w_e in the limit, the solver's discrete rate in a run:
+ * filmts.h), taking the volume h_e sweep_e from R's control volume into
  * L's.  The solid's tangential surface velocity of the Couette term is the
  * backward difference (Gv q - u_prev) / (t - t_prev) of the displacement
  * along the edges at the faces' current positions, u_prev being that of the
@@ -85,9 +86,16 @@ typedef struct {
 
 /* Axisymmetric moving nodes: u_prev at the faces' current positions from
  * the tangential displacement Uf[0..nf-1] of the last accepted state
- * (time t_prev) at its own face radii rf[0..nf-1] (increasing), linear in
- * between; with moving nodes and a tangential part only. */
+ * (time t_prev) at its own face radii rf[0..nf-1] (increasing): for the same
+ * faces (nf = ne) U_prev + (r_e - rf_e) dU_prev/dr, so that the backward
+ * difference is the face-following one less w dU/dr (exact for a load
+ * pattern travelling with the nodes, whatever the step), else the lab-frame
+ * value interpolated linearly; with moving nodes and a tangential part only. */
 void film_ale_prev_axi(film_mesh *fm, const double *rf, const double *Uf, size_t nf, double t_prev);
+/* The area (per radian) that each face of an axisymmetric film encloses,
+ * r_e^2 / 2 (ne): its time derivative is the face's sweep rate.  0, or -1
+ * when the faces are not the chain of an axisymmetric film. */
+int film_face_enclosed(const film_mesh *fm, double *A);
 /* The faces' radii (ne) of an axisymmetric film: mid-edge. */
 void film_face_radii(const film_mesh *fm, double *rf);
 

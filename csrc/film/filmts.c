@@ -34,6 +34,14 @@ typedef struct {
   double t_last;
   double *prev, t_prev; /* the accepted state before last (log predictor) */
   int nacc;             /* accepted states so far */
+  /* moving nodes: the faces' sweep rates are the time integrator's own
+   * derivative of their enclosed areas A_e (the discrete geometric
+   * conservation law): under BDF the transient variable C = (x, A - A0)
+   * (TSBDF differentiates A with the volumes' coefficients), under backward
+   * Euler the difference from the last accepted state's A */
+  double t_tv;          /* the time the transient variable is taken at */
+  double *A0, *A_last, *sweep; /* ne each */
+  int bdf_tv;
   TS ts;
   char msg[512];
 } ts_ctx;
@@ -64,6 +72,47 @@ static PetscErrorCode geometry_at(ts_ctx *c, double t) {
   PetscFunctionReturn(0);
 }
 
+/* the faces' enclosed areas at the film's current positions, less A0 */
+static void enclosed(const ts_ctx *c, double *A) {
+  film_face_enclosed(c->fm, A);
+  for (size_t e = 0; e < c->fm->g.ne; e++) A[e] -= c->A0[e];
+}
+
+static PetscErrorCode tvar(TS ts, Vec X, Vec C, void *vctx) {
+  ts_ctx *c = vctx;
+  const PetscScalar *x;
+  PetscScalar *y;
+  size_t n = c->fm->g.n;
+  PetscFunctionBeginUser;
+  (void)ts;
+  PetscCall(geometry_at(c, c->t_tv));
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArray(C, &y));
+  memcpy(y, x, n * sizeof *y);
+  memset(y + n, 0, n * sizeof *y);
+  enclosed(c, y + n);
+  PetscCall(VecRestoreArray(C, &y));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscFunctionReturn(0);
+}
+
+/* The film at t with the sweep rates of this step (moving nodes; xd the
+ * solver's time derivative, whose second half is dA/dt under BDF) */
+static const film_mesh *film_at(ts_ctx *c, double t, const double *xd, film_mesh *buf) {
+  if (!c->mv) return c->fm;
+  size_t n = c->fm->g.n, ne = c->fm->g.ne;
+  if (c->bdf_tv) {
+    memcpy(c->sweep, xd + n, ne * sizeof *c->sweep);
+  } else {
+    enclosed(c, c->sweep);
+    double r = t > c->t_last ? 1 / (t - c->t_last) : 0;
+    for (size_t e = 0; e < ne; e++) c->sweep[e] = (c->sweep[e] - c->A_last[e]) * r;
+  }
+  *buf = *c->fm;
+  buf->ale.sweep = c->sweep;
+  return buf;
+}
+
 static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void *vctx) {
   ts_ctx *c = vctx;
   const PetscScalar *x, *xd;
@@ -82,7 +131,8 @@ static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayRead(Xdot, &xd));
   PetscCall(VecGetArray(F, &f));
-  int dom = film_residual(c->fm, c->ph, t, x, xd, f);
+  film_mesh fmv;
+  int dom = film_residual(film_at(c, t, xd, &fmv), c->ph, t, x, xd, f);
   PetscCall(VecRestoreArray(F, &f));
   PetscCall(VecRestoreArrayRead(Xdot, &xd));
   PetscCall(VecRestoreArrayRead(X, &x));
@@ -122,8 +172,10 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
       PetscCall(VecRestoreArrayRead(X, &x));
       PetscFunctionReturn(0);
     }
+  film_mesh fmv;
+  const film_mesh *fm = film_at(c, t, xd, &fmv);
   if (c->sc) {
-    film_jacobian_blocks(c->fm, c->ph, t, x, xd, shift, NULL, c->B, c->S, c->sc->K, c->sc->GvK, c->dpi);
+    film_jacobian_blocks(fm, c->ph, t, x, xd, shift, NULL, c->B, c->S, c->sc->K, c->sc->GvK, c->dpi);
     PetscCall(VecRestoreArrayRead(Xdot, &xd));
     PetscCall(VecRestoreArrayRead(X, &x));
     PetscScalar *m; /* new values in place: get/restore marks the matrices changed */
@@ -140,7 +192,7 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
     /* a singular S fails this Newton step (PC apply), as PCLU would */
     c->lu_failed = MatLUFactorNumeric(c->Sf, c->Sm, &info) != 0;
   } else {
-    film_jacobian(c->fm, c->ph, t, x, xd, shift, c->J);
+    film_jacobian(fm, c->ph, t, x, xd, shift, c->J);
     PetscCall(VecRestoreArrayRead(Xdot, &xd));
     PetscCall(VecRestoreArrayRead(X, &x));
     PetscCall(dense_fill(B, c->J, N));
@@ -329,6 +381,10 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
     PetscCall(TSGetPrevTime(ts, &dt));
     dt = t - dt; /* the step just taken */
   }
+  if (c->mv) { /* the accepted state's own positions */
+    PetscCall(geometry_at(c, t));
+    enclosed(c, c->A_last);
+  }
   PetscCall(VecGetArrayRead(X, &x));
   memcpy(c->prev, c->last, 2 * c->fm->g.n * sizeof *x);
   c->t_prev = c->t_last;
@@ -352,11 +408,19 @@ static PetscErrorCode prestep(TS ts) {
   PetscFunctionBeginUser;
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
+  c->t_tv = c->t_last; /* TSBDF takes the accepted state's C next */
   if (c->mv && c->mv->prestep && c->mv->prestep(c->mv->ctx, c->t_last, dt, c->last)) {
     c->geo_err = 1;
     snprintf(c->msg, sizeof c->msg, "the moving film's node paths from t = %.9g s could not be set", c->t_last);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "prestep");
   }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode prestage(TS ts, PetscReal t) {
+  PetscFunctionBeginUser;
+  (void)ts;
+  poststep_ctx->t_tv = t;
   PetscFunctionReturn(0);
 }
 
@@ -463,6 +527,11 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   poststep_ctx = c;
   PetscCall(TSSetPostStep(ts, poststep));
   if (c->mv) PetscCall(TSSetPreStep(ts, prestep));
+  if (c->mv && o->scheme == FILMTS_BDF2) {
+    PetscCall(TSSetTransientVariable(ts, tvar, c));
+    PetscCall(TSSetPreStage(ts, prestage));
+    c->bdf_tv = 1;
+  }
   PetscCall(TSSetFromOptions(ts));
   PetscCall(TSSetSolution(ts, X));
   PetscCall(TSSetUp(ts));
@@ -603,10 +672,16 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
   if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
   c.t_last = o->t0;
   c.prev = malloc(2 * n * sizeof *c.prev);
+  size_t ne = fm->g.ne;
+  if (mv) {
+    c.A0 = calloc(3 * (ne ? ne : 1), sizeof *c.A0);
+    c.A_last = c.A0 ? c.A0 + ne : NULL;
+    c.sweep = c.A0 ? c.A0 + 2 * ne : NULL;
+  }
   TS ts = NULL;
   Vec X = NULL, atol = NULL;
   Mat J = NULL;
-  if (!c.J || !c.last || !c.prev || !c.dpi) {
+  if (!c.J || !c.last || !c.prev || !c.dpi || (mv && !c.A0)) {
     snprintf(err, len, "out of memory (%zu x %zu Jacobian)", N, N);
     goto done;
   }
@@ -624,6 +699,11 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     snprintf(err, len, "%s", c.msg);
     goto done;
   }
+  if (mv && film_face_enclosed(c.fm, c.A0)) {
+    snprintf(err, len, "moving nodes need a chain of faces (an axisymmetric film)");
+    goto done;
+  }
+  c.t_tv = o->t0;
   CHK(solver_setup(&c, J, X, &ts, &atol));
   CHK(call_back(ts, &c, 0));
   PetscErrorCode perr = c.stop ? 0 : TSSolve(ts, X);
@@ -667,5 +747,6 @@ done:
   free(c.dpi);
   free(c.last);
   free(c.prev);
+  free(c.A0);
   return rc;
 }

@@ -55,10 +55,16 @@ int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *p
  * paths it chooses step by step.  prestep runs before every step of size dt
  * from the last accepted state (t, x) and fixes the nodes' paths over the
  * step (a retry with a smaller dt keeps them);
- * geometry(t) makes *fm (graph, topography, operator, sweep rates, u_prev)
- * and *sc (Schur factors, or NULL) those of the nodes at time t within the
- * step (the solver calls it whenever the residual's time changes, and keeps
- * no copy of the previous geometry).  The node count stays fixed. */
+ * geometry(t) makes *fm (graph, topography, operator, reference areas,
+ * u_prev) and *sc (Schur factors, or NULL) those of the nodes at time t
+ * within the step (the solver calls it whenever the residual's time
+ * changes, and keeps no copy of the previous geometry).  The node count
+ * stays fixed.  The faces' sweep rates are the solver's, not fm's: the time
+ * integrator's own derivative of the area each face encloses
+ * (film_face_enclosed), so that a film of uniform thickness stays uniform
+ * on moving nodes to round-off (the discrete geometric conservation law;
+ * an exact rate r_f dr_f/dt would break it as soon as the node speed
+ * changes between BDF2 steps, and pumped liquid into the dry film). */
 typedef struct {
   void *ctx;
   int (*prestep)(void *ctx, double t, double dt, const double *x);

@@ -194,6 +194,7 @@ static int hook_regrid(void *ctx, double t, const double *xa, char *err, size_t 
   memcpy(d->prev_x, x, 2 * ng * sizeof *d->prev_x);
   d->prev_ng = ng;
   dewet_set_windows(&d->gp, x, d->g, ng, d->pr->grid.R_out);
+  dewet_moving_lattice(d);
   return 0;
 }
 

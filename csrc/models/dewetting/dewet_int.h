@@ -120,6 +120,9 @@ int dewet_build_film(dewet *d, char *err, size_t len);
 int dewet_moving_start(dewet *d, double t, double rcl, const filmts_motion **mv, char *err, size_t len);
 /* after an accepted step on moving nodes: the faces' displacement */
 void dewet_moving_accept(dewet *d, double t, const double *x);
+/* at a regrid on co-moving nodes: the line's fine window keeps the moving
+ * nodes' lattice offset, so that the new grid interpolates nothing there */
+void dewet_moving_lattice(dewet *d);
 /* x as h / h*, p on the current positions (x itself on fixed nodes) */
 const double *dewet_state_phys(dewet *d, const double *x);
 void dewet_moving_free(dewet *d);

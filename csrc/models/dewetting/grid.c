@@ -5,7 +5,8 @@
  * um: the film grid is coarse (dr) except in windows of spacing dr_cl round
  * every contact line, a nucleation watch where the wet film is thin (its own
  * spacing dr_watch) and a rough pattern (its own spacing dr_pat); the fine
- * nodes sit on one global lattice k s so that a rebuilt grid keeps them. */
+ * nodes sit on one lattice off + k s so that a rebuilt grid keeps them
+ * (off = 0, or the co-moving nodes' own offset: moving.c). */
 #include "models/dewetting/grid.h"
 
 #include <math.h>
@@ -86,7 +87,7 @@ static void carve_windows(const double *lo, const double *hi, size_t nw, double 
       double cut_lo = i < n0 ? out[i].lo - m : INFINITY, cut_hi = i < n0 ? out[i].hi + m : INFINITY;
       if (cut_hi <= l) continue;
       double u = fmin(hi[j], cut_lo);
-      if (u - l >= 2 * s && *nt < cap) out[(*nt)++] = (gwin){l, u, s};
+      if (u - l >= 2 * s && *nt < cap) out[(*nt)++] = (gwin){l, u, s, 0};
       l = fmax(l, cut_hi);
     }
   }
@@ -120,7 +121,7 @@ void dewet_set_windows(dewet_gridpol *d, const double *x, const double *g, size_
   for (size_t i = 0; i < nw; i++) d->fine[2 * i] = lo[i], d->fine[2 * i + 1] = hi[i];
   d->ngw = 0;
   if (!(d->o.dr_watch > d->o.dr_cl) && !pat) {
-    for (size_t i = 0; i < nw; i++) d->gw[d->ngw++] = (gwin){lo[i], hi[i], d->o.dr_cl};
+    for (size_t i = 0; i < nw; i++) d->gw[d->ngw++] = (gwin){lo[i], hi[i], d->o.dr_cl, 0};
     return;
   }
   gwin tmp[3 * MAXWIN + 3];
@@ -183,8 +184,10 @@ size_t dewet_make_grid(double R_out, double dr, double dr_cl, double growth, con
   for (size_t w = 0; w <= ngw; w++) {
     /* graded stretch from x up to the next window (or R_out) */
     double s = w < ngw ? gw[w].s : ngw ? gw[ngw - 1].s : dr_cl;
-    double lo = w < ngw ? floor(gw[w].lo / s) * s : R_out;
-    double hi = w < ngw ? fmin(ceil(gw[w].hi / s) * s, R_out) : R_out;
+    double off = w < ngw ? gw[w].off : 0;
+    double lo = w < ngw ? off + floor((gw[w].lo - off) / s) * s : R_out;
+    double hi = w < ngw ? fmin(off + ceil((gw[w].hi - off) / s) * s, R_out) : R_out;
+    if (lo < 0) lo += s;
     double prev_hi = x, s_prev = w ? gw[w - 1].s : dr;
     while (x < lo) {
       double h = dr;
@@ -198,9 +201,9 @@ size_t dewet_make_grid(double R_out, double dr, double dr_cl, double growth, con
       PUSH(x);
     }
     if (w == ngw) break;
-    long k0 = (long)llround(fmax(lo, x) / s) + 1; /* snapped windows may touch */
-    for (long k = k0; k * s <= hi * (1 + 1e-14); k++) {
-      x = k * s;
+    long k0 = (long)llround((fmax(lo, x) - off) / s) + 1; /* snapped windows may touch */
+    for (long k = k0; off + k * s <= hi * (1 + 1e-14); k++) {
+      x = off + k * s;
       PUSH(x);
     }
     x = r[n - 1];

@@ -12,6 +12,7 @@
 
 typedef struct {
   double lo, hi, s; /* a film grid window [lo, hi] [m] with node spacing s [m] */
+  double off;       /* its nodes sit at off + k s [m] (0: the global lattice) */
 } gwin;
 
 /* the policy's state: its options and the windows of the current grid */

@@ -47,25 +47,21 @@ static void faces(dewet *d, double t, const double *x) {
 }
 
 /* the film at t: positions, operators, gap shape and topography there, the
- * reference areas, the faces' sweep rates and the last accepted state's
- * tangential displacement at the faces' positions */
+ * reference areas and the last accepted state's tangential displacement
+ * at the faces' positions (the sweep rates are the solver's: filmts.h) */
 static int geometry(void *ctx, double t, const film_mesh **fm, const filmts_factors **sc) {
   dewet *d = ctx;
   size_t ng = d->ng;
-  double *w = malloc(ng * sizeof *w);
   char err[1024];
-  if (!w) return -1;
-  comove_positions(&d->cm, t, d->g, w);
+  comove_positions(&d->cm, t, d->g, NULL);
   int rc = dewet_build_film(d, err, sizeof err) || film_ale_init(&d->fm);
   if (rc) fprintf(stderr, "wetad: co-moving film at t = %.9g s: %s\n", t, err);
   if (!rc) {
     memcpy(d->fm.ale.abar, d->abar, ng * sizeof *d->abar);
-    for (size_t e = 0; e < d->fm.g.ne; e++) d->fm.ale.sweep[e] = d->fm.g.lf[e] * 0.5 * (w[e] + w[e + 1]);
     film_ale_prev_axi(&d->fm, d->rf, d->Uf, ng - 1, d->t_acc);
     *fm = &d->fm;
     *sc = d->sc.K ? &d->sc : NULL;
   }
-  free(w);
   return rc;
 }
 
@@ -106,7 +102,8 @@ int dewet_moving_start(dewet *d, double t, double rcl, const filmts_motion **mv,
   /* the pattern: the line's window and, outside, the margin over which the
    * spacing grows to dr; the ramps end at the axis and R_out or at the
    * graded margin of the nearest fixed window (a watch stays put) */
-  double margin = (go->dr - go->dr_cl) / (go->growth - 1), lo = 0, hi = go->R_out;
+  /* (the outer ramp ends a node before R_out: the outflow face stays put) */
+  double margin = (go->dr - go->dr_cl) / (go->growth - 1), lo = 0, hi = d->g[ng - 2];
   int own = 0;
   for (size_t k = 0; k < d->gp.nfine; k++) {
     double wl = d->gp.fine[2 * k], wh = d->gp.fine[2 * k + 1];
@@ -136,6 +133,20 @@ int dewet_moving_start(dewet *d, double t, double rcl, const filmts_motion **mv,
 oom:
   snprintf(err, len, "out of memory (co-moving film of %zu nodes)", ng);
   return -1;
+}
+
+void dewet_moving_lattice(dewet *d) {
+  if (!d->cm.on) return;
+  size_t k = rec_steps(&d->rec);
+  double rcl = k ? rec_row(&d->rec, k - 1)[S_RCL] : NAN, s = d->pr->grid.dr_cl;
+  if (!isfinite(rcl)) return;
+  /* the co-moving nodes round the line: a translated piece of the lattice */
+  size_t i = 0;
+  for (size_t j = 1; j < d->ng; j++)
+    if (fabs(d->g[j] - rcl) < fabs(d->g[i] - rcl)) i = j;
+  double off = d->g[i] - s * floor(d->g[i] / s);
+  for (size_t w = 0; w < d->gp.ngw; w++)
+    if (d->gp.gw[w].s == s && d->gp.gw[w].lo <= rcl && rcl <= d->gp.gw[w].hi) d->gp.gw[w].off = off;
 }
 
 void dewet_moving_accept(dewet *d, double t, const double *x) {
