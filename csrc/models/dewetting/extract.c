@@ -113,36 +113,53 @@ static void extract_onset(const dewet_params *pr, const recorder *rec, const dew
   s->h_crit = 2 * I / (ev->r_cs * ev->r_cs);
 }
 
-/* r_cl exponent for 5 um < r_cl < 50 um, Eq. 2.1's prefactor (exponent
- * 3/4, r_cl < r_cs/3), v_cl at r_cl = r0 (slope over r0 +- 10%) */
-static void extract_line(const dewet_params *pr, const recorder *rec, const dewet_events *ev,
-                         dewet_summary *s, double *x, double *y) {
+/* The line's first arrival at M radii R_k uniform on [lo, hi]: T_k by
+ * linear interpolation between the recorded steps around it (after t_d).
+ * The fits below use these points, not the steps: a solver's steps are
+ * not a sampling (a fixed lattice takes about one per node passage, co-moving
+ * nodes as few as the front's changes allow), and a least-squares fit over
+ * steps weighted the curve by them (the 5-50 um exponent of fig2_9 read
+ * 0.860 on the fixed lattice and 0.797 on co-moving nodes for the same
+ * r_cl(t), 0.859 and 0.858 resampled).  The count of R_k reached. */
+#define LINE_M 400
+static size_t line_resample(const recorder *rec, const dewet_events *ev, double lo, double hi, double *R,
+                            double *T) {
   size_t ns = rec_steps(rec), k = 0;
   const double *S = rec->series.v;
-  double a, b;
-  for (size_t i = 0; i < ns; i++) {
+  double tp = NAN, rp = NAN;
+  if (!(hi > lo)) return 0;
+  for (size_t i = 0; i < ns && k < LINE_M; i++) {
     double t = SER(i, S_T), rc = SER(i, S_RCL);
-    if (isnan(rc) || t <= ev->t_d || rc < 5e-6 || rc > 50e-6) continue;
-    x[k] = log(t - ev->t_d);
-    y[k++] = log(rc);
+    if (isnan(rc) || !(t > ev->t_d)) continue;
+    for (; k < LINE_M; k++) {
+      double Rk = lo + (hi - lo) * (double)k / (LINE_M - 1);
+      if (rc < Rk) break;
+      R[k] = Rk;
+      T[k] = isnan(rp) || rc == rp || rp >= Rk ? t : tp + (t - tp) * (Rk - rp) / (rc - rp);
+    }
+    if (isnan(rp) || rc > rp) tp = t, rp = rc;
   }
-  if (num_linfit(x, y, k, &a, &b, &s->rcl_exp_r2) == 0) s->rcl_exp = b;
+  return k;
+}
+
+/* r_cl exponent for 5 um < r_cl < 50 um, Eq. 2.1's prefactor (exponent
+ * 3/4, 2 um < r_cl < r_cs/3), v_cl at r_cl = r0 (slope over r0 +- 10%),
+ * each on the resampled line */
+static void extract_line(const dewet_params *pr, const recorder *rec, const dewet_events *ev,
+                         dewet_summary *s) {
+  double R[LINE_M], T[LINE_M], x[LINE_M], y[LINE_M], a, b;
+  size_t k = line_resample(rec, ev, 5e-6, 50e-6, R, T), m = 0;
+  for (size_t i = 0; i < k; i++)
+    if (T[i] > ev->t_d) x[m] = log(T[i] - ev->t_d), y[m++] = log(R[i]);
+  if (m >= 3 && num_linfit(x, y, m, &a, &b, &s->rcl_exp_r2) == 0) s->rcl_exp = b;
   double sa = 0;
   size_t ka = 0;
-  for (size_t i = 0; i < ns; i++) {
-    double t = SER(i, S_T), rc = SER(i, S_RCL);
-    if (isnan(rc) || t <= ev->t_d || rc > ev->r_cs / 3 || rc < 2e-6) continue;
-    sa += log(rc) - 0.75 * log(t - ev->t_d), ka++;
-  }
+  k = line_resample(rec, ev, 2e-6, ev->r_cs / 3, R, T);
+  for (size_t i = 0; i < k; i++)
+    if (T[i] > ev->t_d) sa += log(R[i]) - 0.75 * log(T[i] - ev->t_d), ka++;
   if (ka) s->eq21_A = exp(sa / ka);
-  k = 0;
-  for (size_t i = 0; i < ns; i++) {
-    double rc = SER(i, S_RCL);
-    if (isnan(rc) || fabs(rc - pr->r0) > 0.1 * pr->r0) continue;
-    x[k] = SER(i, S_T);
-    y[k++] = rc;
-  }
-  if (num_linfit(x, y, k, &a, &b, NULL) == 0) s->v_cl = b;
+  k = line_resample(rec, ev, 0.9 * pr->r0, 1.1 * pr->r0, R, T);
+  if (k >= 3 && num_linfit(T, R, k, &a, &b, NULL) == 0) s->v_cl = b;
 }
 
 /* Fig 2.10: r_cl/r_cs against Eq. 2.2 in the time of the run itself,
@@ -154,40 +171,38 @@ static void extract_eq22(const dewet_params *pr, const recorder *rec, const dewe
                          dewet_summary *s) {
   size_t ns = rec_steps(rec);
   const double *S = rec->series.v;
+  double R[LINE_M], T[LINE_M];
   if (!isnan(ev->t_cs) && pr->ph.S > 0) {
     s->kappa23 = eq2_3_kappa(s->h_crit, ev->r_cs, pr->R, pr->Y, pr->ph.S);
     double I1 = eq2_2_integral(1, s->kappa23), se = 0;
-    size_t m = 0;
-    for (size_t i = 0; i < ns; i++) {
-      double t = SER(i, S_T), xr = SER(i, S_RCL) / ev->r_cs;
-      if (isnan(xr) || t <= ev->t_d || xr <= 0.1 || xr >= 0.9) continue;
-      double e = xr - eq2_2_x(I1 * (t - ev->t_d) / (ev->t_cs - ev->t_d), s->kappa23);
-      se += e * e, m++;
+    size_t m = line_resample(rec, ev, 0.1 * ev->r_cs, 0.9 * ev->r_cs, R, T);
+    for (size_t i = 0; i < m; i++) {
+      double e = R[i] / ev->r_cs - eq2_2_x(I1 * (T[i] - ev->t_d) / (ev->t_cs - ev->t_d), s->kappa23);
+      se += e * e;
     }
     if (m) s->rms_dev22 = sqrt(se / m);
   }
+  size_t nf = 0;
+  for (size_t i = 0; i < ns && !nf; i++) /* the fit from the first recorded line on */
+    if (!isnan(SER(i, S_RCL)) && SER(i, S_T) > ev->t_d)
+      nf = line_resample(rec, ev, SER(i, S_RCL), 0.9 * ev->r_cs, R, T);
   double best = INFINITY;
   for (int kk = 0; kk <= 120; kk++) {
     double kap = pow(10, -3 + 6.0 * kk / 120);
     double num = 0, den = 0;
-    for (size_t i = 0; i < ns; i++) {
-      double t = SER(i, S_T), rc = SER(i, S_RCL);
-      if (isnan(rc) || t <= ev->t_d || rc > 0.9 * ev->r_cs) continue;
-      double I2 = eq2_2_integral(rc / ev->r_cs, kap);
-      num += I2 * (t - ev->t_d), den += I2 * I2;
+    for (size_t i = 0; i < nf; i++) {
+      double I2 = eq2_2_integral(R[i] / ev->r_cs, kap);
+      num += I2 * (T[i] - ev->t_d), den += I2 * I2;
     }
     if (den == 0) break;
     double tau = num / den, se = 0;
-    size_t m = 0;
-    for (size_t i = 0; i < ns; i++) {
-      double t = SER(i, S_T), rc = SER(i, S_RCL);
-      if (isnan(rc) || t <= ev->t_d || rc > 0.9 * ev->r_cs) continue;
-      double e = (t - ev->t_d) - tau * eq2_2_integral(rc / ev->r_cs, kap);
-      se += e * e, m++;
+    for (size_t i = 0; i < nf; i++) {
+      double e = (T[i] - ev->t_d) - tau * eq2_2_integral(R[i] / ev->r_cs, kap);
+      se += e * e;
     }
-    if (m && se < best) {
+    if (nf && se < best) {
       best = se;
-      s->eq22_kappa = kap, s->eq22_tau = tau, s->eq22_rms = sqrt(se / m);
+      s->eq22_kappa = kap, s->eq22_tau = tau, s->eq22_rms = sqrt(se / nf);
     }
   }
 }
@@ -255,7 +270,7 @@ void dewet_extract(const dewet_params *pr, const recorder *rec, const dewet_even
   if (num_linfit(x, y, k, &a, &b, &s->h_exp_r2) == 0) s->h_exp = b;
   if (!isnan(ev->t_d)) {
     extract_onset(pr, rec, ev, s);
-    extract_line(pr, rec, ev, s, x, y);
+    extract_line(pr, rec, ev, s);
     extract_eq22(pr, rec, ev, s);
   }
   free(x);
