@@ -429,26 +429,35 @@ static int mv_cb(void *ctx, int step, double t, double dt, int its, const double
 
 /* the volume run's film on moving nodes; the final h / h* (nodes back at
  * xi) to *hout */
+/* The swinging nodes of the moving-node runs (m->schur, m->flat set): the
+ * reference grid, its motion shape, the film at t = 0 with its reference
+ * areas, and the consistent initial state (returned, 2n) of ph */
+static double *mv_setup(mv_ctx *m, film_phys *ph) {
+  size_t n = graded(2e-6, 1.05, 400e-6, &m->xi);
+  m->n = n;
+  m->phi = malloc(n * sizeof *m->phi);
+  m->abar = malloc(n * sizeof *m->abar);
+  m->rf = NULL;
+  m->Uf = calloc(n, sizeof *m->Uf);
+  m->prev = malloc(2 * n * sizeof *m->prev);
+  for (size_t i = 0; i < n; i++) m->phi[i] = m->xi[i] < 300e-6 ? pow(sin(M_PI * m->xi[i] / 300e-6), 2) : 0;
+  film_phys_init(ph);
+  m->ph = ph;
+  ck_assert(mv_geometry_build(m, 0) == 0);
+  memcpy(m->abar, m->fm.g.a, n * sizeof *m->abar);
+  memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
+  m->rf = malloc(n * sizeof *m->rf);
+  double *x = malloc(2 * n * sizeof *x);
+  ck_assert(film_initial(&m->fm, ph, 0, x) == 0);
+  return x;
+}
+
 static void volume_moving_run(int schur, double **hout, size_t *nout, double *bal) {
   mv_ctx m = {.schur = schur};
-  size_t n = graded(2e-6, 1.05, 400e-6, &m.xi);
-  m.n = n;
-  m.phi = malloc(n * sizeof *m.phi);
-  m.abar = malloc(n * sizeof *m.abar);
-  m.rf = NULL;
-  m.Uf = malloc(n * sizeof *m.Uf);
-  m.prev = malloc(2 * n * sizeof *m.prev);
-  for (size_t i = 0; i < n; i++) m.phi[i] = m.xi[i] < 300e-6 ? pow(sin(M_PI * m.xi[i] / 300e-6), 2) : 0;
   film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS,
                   .b0 = 2e-6, .b1 = 0.3e-6, .t_c = 0.3, .P_ref = 1e5};
-  film_phys_init(&ph);
-  m.ph = &ph;
-  ck_assert(mv_geometry_build(&m, 0) == 0);
-  memcpy(m.abar, m.fm.g.a, n * sizeof *m.abar);
-  memcpy(m.fm.ale.abar, m.abar, n * sizeof *m.abar);
-  m.rf = malloc(n * sizeof *m.rf);
-  double *x = malloc(2 * n * sizeof *x);
-  ck_assert(film_initial(&m.fm, &ph, 0, x) == 0);
+  double *x = mv_setup(&m, &ph);
+  size_t n = m.n;
   filmts_motion mv = {.ctx = &m, .prestep = NULL, .geometry = mv_geometry};
   filmts_opts o = {.t0 = 0, .t_end = MV_T, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02,
                    .rtol = 1e-4, .atol_h = 1e-10, .snes_rtol = 1e-12, .snes_atol = 1e-14,
@@ -508,24 +517,10 @@ END_TEST
  * the dry film behind a co-moving contact line gained liquid. */
 START_TEST(gcl) {
   mv_ctx m = {.schur = 0, .flat = 1};
-  size_t n = graded(2e-6, 1.05, 400e-6, &m.xi);
-  m.n = n;
-  m.phi = malloc(n * sizeof *m.phi);
-  m.abar = malloc(n * sizeof *m.abar);
-  m.Uf = calloc(n, sizeof *m.Uf);
-  m.prev = malloc(2 * n * sizeof *m.prev);
-  for (size_t i = 0; i < n; i++) m.phi[i] = m.xi[i] < 300e-6 ? pow(sin(M_PI * m.xi[i] / 300e-6), 2) : 0;
   const double h0 = 1e-6;
   film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR, .h0 = h0,
                   .V = 0, .P_ref = 1e5};
-  film_phys_init(&ph);
-  m.ph = &ph;
-  ck_assert(mv_geometry_build(&m, 0) == 0);
-  memcpy(m.abar, m.fm.g.a, n * sizeof *m.abar);
-  memcpy(m.fm.ale.abar, m.abar, n * sizeof *m.abar);
-  m.rf = malloc(n * sizeof *m.rf);
-  double *x = malloc(2 * n * sizeof *x);
-  ck_assert(film_initial(&m.fm, &ph, 0, x) == 0);
+  double *x = mv_setup(&m, &ph);
   filmts_motion mv = {.ctx = &m, .prestep = NULL, .geometry = mv_geometry};
   filmts_opts o = {.t0 = 0, .t_end = MV_T, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02, .rtol = 1e-4,
                    .atol_h = 1e-12, .snes_rtol = 1e-12, .snes_atol = 1e-14, .scheme = FILMTS_BDF2};

@@ -41,7 +41,6 @@ typedef struct {
    * Euler the difference from the last accepted state's A */
   double t_tv;          /* the time the transient variable is taken at */
   double *A0, *A_last, *sweep; /* ne each */
-  int bdf_tv;
   TS ts;
   char msg[512];
 } ts_ctx;
@@ -101,7 +100,7 @@ static PetscErrorCode tvar(TS ts, Vec X, Vec C, void *vctx) {
 static const film_mesh *film_at(ts_ctx *c, double t, const double *xd, film_mesh *buf) {
   if (!c->mv) return c->fm;
   size_t n = c->fm->g.n, ne = c->fm->g.ne;
-  if (c->bdf_tv) {
+  if (c->o->scheme == FILMTS_BDF2) { /* the transient variable's derivative */
     memcpy(c->sweep, xd + n, ne * sizeof *c->sweep);
   } else {
     enclosed(c, c->sweep);
@@ -528,7 +527,6 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   if (c->mv && o->scheme == FILMTS_BDF2) {
     PetscCall(TSSetTransientVariable(ts, tvar, c));
     PetscCall(TSSetPreStage(ts, prestage));
-    c->bdf_tv = 1;
   }
   PetscCall(TSSetFromOptions(ts));
   PetscCall(TSSetSolution(ts, X));

@@ -118,9 +118,10 @@ static void extract_onset(const dewet_params *pr, const recorder *rec, const dew
  * The fits below use these points, not the steps: a solver's steps are
  * not a sampling (a fixed lattice takes about one per node passage, co-moving
  * nodes as few as the front's changes allow), and a least-squares fit over
- * steps weighted the curve by them (the 5-50 um exponent of fig2_9 read
- * 0.860 on the fixed lattice and 0.797 on co-moving nodes for the same
- * r_cl(t), 0.859 and 0.858 resampled).  The count of R_k reached. */
+ * steps weighted the curve by them (the 5-50 um exponent of fig2_9 at the
+ * derived spacing read 0.862 on the fixed lattice and 0.797 on co-moving
+ * nodes for r_cl(t) that agree to 0.5%, 0.862 and 0.860 resampled).  The
+ * count of R_k reached; every T_k > t_d. */
 #define LINE_M 400
 static size_t line_resample(const recorder *rec, const dewet_events *ev, double lo, double hi, double *R,
                             double *T) {
@@ -148,16 +149,13 @@ static size_t line_resample(const recorder *rec, const dewet_events *ev, double 
 static void extract_line(const dewet_params *pr, const recorder *rec, const dewet_events *ev,
                          dewet_summary *s) {
   double R[LINE_M], T[LINE_M], x[LINE_M], y[LINE_M], a, b;
-  size_t k = line_resample(rec, ev, 5e-6, 50e-6, R, T), m = 0;
-  for (size_t i = 0; i < k; i++)
-    if (T[i] > ev->t_d) x[m] = log(T[i] - ev->t_d), y[m++] = log(R[i]);
-  if (m >= 3 && num_linfit(x, y, m, &a, &b, &s->rcl_exp_r2) == 0) s->rcl_exp = b;
+  size_t k = line_resample(rec, ev, 5e-6, 50e-6, R, T);
+  for (size_t i = 0; i < k; i++) x[i] = log(T[i] - ev->t_d), y[i] = log(R[i]);
+  if (k >= 3 && num_linfit(x, y, k, &a, &b, &s->rcl_exp_r2) == 0) s->rcl_exp = b;
   double sa = 0;
-  size_t ka = 0;
   k = line_resample(rec, ev, 2e-6, ev->r_cs / 3, R, T);
-  for (size_t i = 0; i < k; i++)
-    if (T[i] > ev->t_d) sa += log(R[i]) - 0.75 * log(T[i] - ev->t_d), ka++;
-  if (ka) s->eq21_A = exp(sa / ka);
+  for (size_t i = 0; i < k; i++) sa += log(R[i]) - 0.75 * log(T[i] - ev->t_d);
+  if (k) s->eq21_A = exp(sa / k);
   k = line_resample(rec, ev, 0.9 * pr->r0, 1.1 * pr->r0, R, T);
   if (k >= 3 && num_linfit(T, R, k, &a, &b, NULL) == 0) s->v_cl = b;
 }
