@@ -293,9 +293,12 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
   return 0;
 }
 
-/* one run with the dense 2n x 2n Newton solve or the Schur complement; the
- * final state goes to *xout (2n, caller frees) */
-static size_t volume_run(int schur, double **xout) {
+/* one run with the dense 2n x 2n Newton solve (mode 0), the Schur
+ * complement (1) or the Schur complement kept as GMRES's preconditioner
+ * (2: pc_keep_its 10); the final state goes to *xout (2n, caller frees) */
+static const char *const SOLVE_NAME[] = {"dense", "Schur", "kept Schur + GMRES"};
+static size_t volume_run(int mode, double **xout) {
+  int schur = mode > 0;
   double *r;
   size_t n = graded(2e-6, 1.05, 400e-6, &r);
   double *s = malloc(n * sizeof *s), *zd = calloc(n, sizeof *zd);
@@ -315,13 +318,13 @@ static size_t volume_run(int schur, double **xout) {
   vol_ctx c = {.fm = &fm, .ph = &ph, .prev = malloc(2 * n * sizeof(double))};
   filmts_opts o = {.t0 = 0, .t_end = 1.0, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02,
                    .rtol = 1e-4, .atol_h = 1e-10, .snes_rtol = 1e-12, .snes_atol = 1e-14,
-                   .scheme = FILMTS_BEULER};
+                   .scheme = FILMTS_BEULER, .pc_keep_its = mode == 2 ? 10 : 0};
   double t;
   ck_assert_msg(filmts_run(&fm, schur ? &sc : NULL, &ph, &o, x, &t, vol_cb, &c, err, sizeof err) == 0, "%s", err);
   double V1 = film_volume(&fm, &ph, x);
   double bal = (c.V0 - V1 - c.outflow) / c.V0;
   printf("volume (%s solve): %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance %.2e of V0 "
-         "(tolerance 1e-8)\n", schur ? "Schur" : "dense", c.steps, c.V0, V1, c.outflow, bal);
+         "(tolerance 1e-8)\n", SOLVE_NAME[mode], c.steps, c.V0, V1, c.outflow, bal);
   ck_assert(V1 < 0.99 * c.V0); /* liquid was squeezed out */
   ck_assert_msg(fabs(bal) <= 1e-8, "volume imbalance %.3e", bal);
   free(c.prev), free(s), free(zd), free(Gz), free(Gr), free(r);
@@ -331,17 +334,22 @@ static size_t volume_run(int schur, double **xout) {
   return n;
 }
 
-/* Both Newton solves conserve volume, and they are the same Newton method:
- * the final film thickness agrees to 1e-7 relative. */
+/* All Newton solves conserve volume, and they converge to the same
+ * states: the final film thickness agrees to 1e-7 relative (Newton's
+ * tolerance is 1e-12; GMRES with a kept preconditioner stops at 1e-4 per
+ * iteration, which costs Newton iterations, not accuracy). */
 START_TEST(volume) {
-  double *xd, *xs;
+  double *xd, *xs, *xk;
   size_t n = volume_run(0, &xd);
   ck_assert(volume_run(1, &xs) == n);
-  double dev = 0;
-  for (size_t i = 0; i < n; i++) dev = fmax(dev, fabs(xs[i] / xd[i] - 1));
-  printf("volume: final h of the Schur and the dense solve differ by %.2e relative (tolerance 1e-7)\n", dev);
+  ck_assert(volume_run(2, &xk) == n);
+  double dev = 0, dk = 0;
+  for (size_t i = 0; i < n; i++) dev = fmax(dev, fabs(xs[i] / xd[i] - 1)), dk = fmax(dk, fabs(xk[i] / xd[i] - 1));
+  printf("volume: final h of the Schur and the dense solve differ by %.2e relative, kept Schur + GMRES and "
+         "dense by %.2e (tolerance 1e-7)\n", dev, dk);
   ck_assert_msg(dev <= 1e-7, "Schur and dense runs differ by %.3e", dev);
-  free(xd), free(xs);
+  ck_assert_msg(dk <= 1e-7, "kept Schur + GMRES and dense runs differ by %.3e", dk);
+  free(xd), free(xs), free(xk);
 }
 END_TEST
 
@@ -393,11 +401,10 @@ static int mv_geometry_build(mv_ctx *m, double t) {
   return rc;
 }
 
-static int mv_geometry(void *ctx, double t, const film_mesh **fm, const filmts_factors **sc) {
+static int mv_geometry(void *ctx, double t, const film_mesh **fm) {
   mv_ctx *m = ctx;
   if (mv_geometry_build(m, t)) return -1;
   *fm = &m->fm;
-  *sc = m->schur ? &m->sc : NULL;
   return 0;
 }
 
@@ -452,7 +459,8 @@ static double *mv_setup(mv_ctx *m, film_phys *ph) {
   return x;
 }
 
-static void volume_moving_run(int schur, double **hout, size_t *nout, double *bal) {
+static void volume_moving_run(int mode, double **hout, size_t *nout, double *bal) {
+  int schur = mode > 0;
   mv_ctx m = {.schur = schur};
   film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS,
                   .b0 = 2e-6, .b1 = 0.3e-6, .t_c = 0.3, .P_ref = 1e5};
@@ -461,7 +469,7 @@ static void volume_moving_run(int schur, double **hout, size_t *nout, double *ba
   filmts_motion mv = {.ctx = &m, .prestep = NULL, .geometry = mv_geometry};
   filmts_opts o = {.t0 = 0, .t_end = MV_T, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02,
                    .rtol = 1e-4, .atol_h = 1e-10, .snes_rtol = 1e-12, .snes_atol = 1e-14,
-                   .scheme = FILMTS_BEULER};
+                   .scheme = FILMTS_BEULER, .pc_keep_its = mode == 2 ? 10 : 0};
   double t;
   char err[1024];
   ck_assert_msg(filmts_run_moving(&m.fm, schur ? &m.sc : NULL, &mv, &ph, &o, x, &t, mv_cb, &m, err, sizeof err) == 0,
@@ -469,7 +477,7 @@ static void volume_moving_run(int schur, double **hout, size_t *nout, double *ba
   double V1 = film_volume(&m.fm, &ph, x);
   *bal = (m.V0 - V1 - m.outflow) / m.V0;
   printf("volume on moving nodes (%s solve): %d steps, V0 = %.6e, V1 = %.6e m^3/rad, outflow %.6e, imbalance "
-         "%.2e of V0 (tolerance 1e-10)\n", schur ? "Schur" : "dense", m.steps, m.V0, V1, m.outflow, *bal);
+         "%.2e of V0 (tolerance 1e-10)\n", SOLVE_NAME[mode], m.steps, m.V0, V1, m.outflow, *bal);
   *hout = malloc(n * sizeof **hout);
   film_thickness(&m.fm, x, 1.0, *hout);
   *nout = n;
@@ -486,21 +494,25 @@ static void volume_moving_run(int schur, double **hout, size_t *nout, double *ba
  * paths hardly matter; a wrong sweep or area term shows at 1e-3 and more);
  * the Schur and the dense solve agree. */
 START_TEST(volume_moving) {
-  double *hm, *hd, *hf, bal_s, bal_d;
-  size_t n, nd;
+  double *hm, *hd, *hf, *hk, bal_s, bal_d, bal_k;
+  size_t n, nd, nk;
   volume_moving_run(1, &hm, &n, &bal_s);
   volume_moving_run(0, &hd, &nd, &bal_d);
-  ck_assert(nd == n);
+  volume_moving_run(2, &hk, &nk, &bal_k);
+  ck_assert(nd == n && nk == n);
   size_t nf = volume_run(1, &hf);
   ck_assert(nf == n);
-  double dev = 0, dsd = 0;
-  for (size_t i = 0; i < n; i++) dev = fmax(dev, fabs(hm[i] / hf[i] - 1)), dsd = fmax(dsd, fabs(hm[i] / hd[i] - 1));
+  double dev = 0, dsd = 0, dkd = 0;
+  for (size_t i = 0; i < n; i++)
+    dev = fmax(dev, fabs(hm[i] / hf[i] - 1)), dsd = fmax(dsd, fabs(hm[i] / hd[i] - 1)), dkd = fmax(dkd, fabs(hk[i] / hd[i] - 1));
   printf("volume on moving nodes: final h against the fixed-node run %.2e relative (tolerance 1e-6), Schur "
-         "against dense %.2e (tolerance 1e-7)\n", dev, dsd);
-  ck_assert_msg(fabs(bal_s) <= 1e-10 && fabs(bal_d) <= 1e-10, "volume imbalance %.3e / %.3e", bal_s, bal_d);
+         "against dense %.2e, kept Schur + GMRES against dense %.2e (tolerance 1e-7)\n", dev, dsd, dkd);
+  ck_assert_msg(fabs(bal_s) <= 1e-10 && fabs(bal_d) <= 1e-10 && fabs(bal_k) <= 1e-10, "volume imbalance %.3e / %.3e / %.3e",
+                bal_s, bal_d, bal_k);
   ck_assert_msg(dev <= 1e-6, "moving and fixed nodes differ by %.3e", dev);
   ck_assert_msg(dsd <= 1e-7, "Schur and dense differ by %.3e", dsd);
-  free(hm), free(hd), free(hf);
+  ck_assert_msg(dkd <= 1e-7, "kept Schur + GMRES and dense differ by %.3e", dkd);
+  free(hm), free(hd), free(hf), free(hk);
 }
 END_TEST
 

@@ -1,5 +1,6 @@
 /* filmts.c -- PETSc TS driver for the film DAE (see filmts.h). */
 #include "film/filmts.h"
+#include "film/newton.h"
 
 #include <petscts.h>
 #include <petscblaslapack.h>
@@ -10,26 +11,18 @@
 
 typedef struct {
   const film_mesh *fm;
-  const filmts_factors *sc; /* Schur factors, or NULL (the 2n x 2n solve) */
+  int schur;                /* the Schur-complement solve (newton.h), else the 2n x 2n one */
+  film_newton nt;
   const filmts_motion *mv;  /* moving nodes, or NULL */
-  double t_geo;             /* the time fm, sc are at (moving nodes) */
+  double t_geo;             /* the time fm is at (moving nodes) */
   int geo_err;
-  Vec cv;                   /* moving nodes: c_i = abar_i / a_i (Schur solve) */
   const film_phys *ph;
   const filmts_opts *o;
   filmts_cb cb;
   void *ctx;
   size_t N;           /* unknowns: 2n */
-  double *J;          /* dense Jacobian scratch, row-major (no Schur) */
+  double *J;          /* dense Jacobian, row-major (no Schur) */
   int stop, cb_err, too_small;
-  /* Schur complement solve (sc set): the row-major blocks B and S of
-   * film_jacobian_blocks, seen by PETSc as the column-major matrices B^T and
-   * S^T (Bm, Sm: no copies), the LU factor of S^T, K and Gz */
-  double *B, *S, *dpi;
-  Mat Bm, Sm, Sf, Km, Gzm;
-  Vec w1, w2, dpiv;   /* n-vector scratch, Pi' */
-  Vec in1, in2, out1, out2; /* array-less n-vectors: views of the halves of a 2n-vector */
-  int lu_failed;
   double *last;       /* last accepted state */
   double t_last;
   double *prev, t_prev; /* the accepted state before last (log predictor) */
@@ -45,29 +38,18 @@ typedef struct {
   char msg[512];
 } ts_ctx;
 
-static PetscErrorCode dense_fill(Mat M, const double *a, size_t n);
-
 /* moving nodes: the film at time t (its matrices refreshed for the Schur solve) */
 static PetscErrorCode geometry_at(ts_ctx *c, double t) {
   PetscFunctionBeginUser;
   if (!c->mv || t == c->t_geo) PetscFunctionReturn(0);
   const film_mesh *fm = c->fm;
-  const filmts_factors *sc = c->sc;
-  if (c->mv->geometry(c->mv->ctx, t, &fm, &sc) || fm->g.n != c->fm->g.n || (!sc) != (!c->sc)) {
+  if (c->mv->geometry(c->mv->ctx, t, &fm) || fm->g.n != c->fm->g.n || (c->schur && !fm->op)) {
     c->geo_err = 1;
     snprintf(c->msg, sizeof c->msg, "the moving film's geometry at t = %.9g s could not be built", t);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "geometry");
   }
-  c->fm = fm, c->sc = sc, c->t_geo = t;
-  if (c->sc) {
-    size_t n = fm->g.n;
-    PetscCall(dense_fill(c->Km, c->sc->K, n));
-    PetscCall(dense_fill(c->Gzm, fm->op->Gz, n));
-    PetscScalar *cv;
-    PetscCall(VecGetArray(c->cv, &cv));
-    for (size_t i = 0; i < n; i++) cv[i] = fm->ale.abar[i] / fm->g.a[i];
-    PetscCall(VecRestoreArray(c->cv, &cv));
-  }
+  c->fm = fm, c->t_geo = t;
+  if (c->schur) PetscCall(film_newton_geometry(&c->nt, fm));
   PetscFunctionReturn(0);
 }
 
@@ -143,19 +125,6 @@ static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void
   PetscFunctionReturn(0);
 }
 
-/* row-major n x n array into a SeqDense (column-major) matrix */
-static PetscErrorCode dense_fill(Mat M, const double *a, size_t n) {
-  PetscScalar *m;
-  PetscFunctionBeginUser;
-  PetscCall(MatDenseGetArray(M, &m));
-  for (size_t i = 0; i < n; i++)
-    for (size_t j = 0; j < n; j++) m[j * n + i] = a[i * n + j];
-  PetscCall(MatDenseRestoreArray(M, &m));
-  PetscCall(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal shift, Mat A,
                                 Mat B, void *vctx) {
   ts_ctx *c = vctx;
@@ -173,132 +142,25 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
     }
   film_mesh fmv;
   const film_mesh *fm = film_at(c, t, xd, &fmv);
-  if (c->sc) {
-    film_jacobian_blocks(fm, c->ph, t, x, xd, shift, NULL, c->B, c->S, c->sc->K, c->sc->GvK, c->dpi);
+  if (c->schur) {
+    SNES snes;
+    KSP ksp;
+    PetscCall(TSGetSNES(ts, &snes));
+    PetscCall(SNESGetKSP(snes, &ksp));
+    PetscErrorCode e = film_newton_jacobian(&c->nt, fm, ksp, t, x, xd, shift);
     PetscCall(VecRestoreArrayRead(Xdot, &xd));
     PetscCall(VecRestoreArrayRead(X, &x));
-    PetscScalar *m; /* new values in place: get/restore marks the matrices changed */
-    PetscCall(MatDenseGetArray(c->Bm, &m));
-    PetscCall(MatDenseRestoreArray(c->Bm, &m));
-    PetscCall(MatDenseGetArray(c->Sm, &m));
-    PetscCall(MatDenseRestoreArray(c->Sm, &m));
-    PetscScalar *d;
-    PetscCall(VecGetArray(c->dpiv, &d));
-    for (size_t i = 0; i < n; i++) d[i] = c->dpi[i];
-    PetscCall(VecRestoreArray(c->dpiv, &d));
-    MatFactorInfo info;
-    PetscCall(MatFactorInfoInitialize(&info));
-    /* a singular S fails this Newton step (PC apply), as PCLU would */
-    c->lu_failed = MatLUFactorNumeric(c->Sf, c->Sm, &info) != 0;
+    PetscCall(e);
   } else {
     film_jacobian(fm, c->ph, t, x, xd, shift, c->J);
     PetscCall(VecRestoreArrayRead(Xdot, &xd));
     PetscCall(VecRestoreArrayRead(X, &x));
-    PetscCall(dense_fill(B, c->J, N));
+    PetscCall(film_dense_fill(B, c->J, N));
   }
   if (A != B) {
     PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
   }
-  PetscFunctionReturn(0);
-}
-
-/* Point in1, in2 at the halves of X and out1, out2 at those of Y (halves_end
- * undoes it). */
-static PetscErrorCode halves_begin(ts_ctx *c, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
-  size_t n = c->fm->g.n;
-  PetscFunctionBeginUser;
-  PetscCall(VecGetArrayRead(X, x));
-  PetscCall(VecGetArray(Y, y));
-  PetscCall(VecPlaceArray(c->in1, *x));
-  PetscCall(VecPlaceArray(c->in2, *x + n));
-  PetscCall(VecPlaceArray(c->out1, *y));
-  PetscCall(VecPlaceArray(c->out2, *y + n));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode halves_end(ts_ctx *c, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
-  PetscFunctionBeginUser;
-  PetscCall(VecResetArray(c->in1));
-  PetscCall(VecResetArray(c->in2));
-  PetscCall(VecResetArray(c->out1));
-  PetscCall(VecResetArray(c->out2));
-  PetscCall(VecRestoreArray(Y, y));
-  PetscCall(VecRestoreArrayRead(X, x));
-  PetscFunctionReturn(0);
-}
-
-/* diag(c) v into tmp on moving nodes (c_i = abar_i / a_i), v itself on fixed ones */
-static PetscErrorCode with_c(ts_ctx *c, Vec v, Vec tmp, Vec *out) {
-  PetscFunctionBeginUser;
-  *out = v;
-  if (c->mv) {
-    PetscCall(VecPointwiseMult(tmp, c->cv, v));
-    *out = tmp;
-  }
-  PetscFunctionReturn(0);
-}
-
-/* y = J x with J = [A B; C D], C = I - Gz diag(Pi'), D = -Gz P_ref/h*
- * (the line search's slope; the Newton step itself comes from pc_schur).
- * A is not stored: A x1 = S x1 - (h* / P_ref) B (K x1 - Pi' x1). */
-static PetscErrorCode mat_schur_mult(Mat J, Vec X, Vec Y) {
-  ts_ctx *c;
-  const PetscScalar *x;
-  PetscScalar *y;
-  PetscFunctionBeginUser;
-  PetscCall(MatShellGetContext(J, &c));
-  PetscCall(halves_begin(c, X, Y, &x, &y));
-  Vec x1 = c->in1, x2 = c->in2, y1 = c->out1, y2 = c->out2;
-  double c0 = c->ph->hstar / c->ph->P_ref;
-  /* moving nodes: C = diag(c) - Gz diag(Pi' c), S = A + c0 B (K - Pi') diag(c); dpiv holds Pi' c */
-  Vec cx;
-  PetscCall(with_c(c, x1, c->w2, &cx));
-  PetscCall(MatMult(c->Km, cx, c->w1));
-  PetscCall(VecPointwiseMult(c->w2, c->dpiv, x1));
-  PetscCall(VecAXPY(c->w1, -1.0, c->w2));                /* (K - diag Pi') x1 */
-  PetscCall(VecAYPX(c->w1, -c0, x2));                    /* x2 - c0 (K - Pi') x1 */
-  PetscCall(MatMultTranspose(c->Bm, c->w1, y1));         /* B (...) */
-  PetscCall(MatMultTransposeAdd(c->Sm, x1, y1, y1));     /* + S x1 */
-  PetscCall(VecPointwiseMult(c->w1, c->dpiv, x1));
-  PetscCall(VecAXPY(c->w1, c->ph->P_ref / c->ph->hstar, x2));
-  PetscCall(MatMult(c->Gzm, c->w1, y2));
-  PetscCall(with_c(c, x1, c->w2, &cx));
-  PetscCall(VecAYPX(y2, -1.0, cx));
-  PetscCall(halves_end(c, X, Y, &x, &y));
-  PetscFunctionReturn(0);
-}
-
-/* The exact Newton step by the Schur complement: J (y1, y2) = (r1, r2) with
- * D^-1 = -(h* / P_ref) K:
- *   S y1 = r1 + (h* / P_ref) B K r2,   y2 = -(h* / P_ref) K (r2 - C y1). */
-static PetscErrorCode pc_schur(PC pc, Vec R, Vec Y) {
-  ts_ctx *c;
-  const PetscScalar *r;
-  PetscScalar *y;
-  PetscFunctionBeginUser;
-  PetscCall(PCShellGetContext(pc, &c));
-  if (c->lu_failed) {
-    PetscCall(PCSetFailedReason(pc, PC_FACTOR_NUMERIC_ZEROPIVOT));
-    PetscCall(VecSet(Y, 0.0));
-    PetscFunctionReturn(0);
-  }
-  double c0 = c->ph->hstar / c->ph->P_ref;
-  PetscCall(halves_begin(c, R, Y, &r, &y));
-  Vec r1 = c->in1, r2 = c->in2, y1 = c->out1, y2 = c->out2;
-  PetscCall(MatMult(c->Km, r2, c->w1));              /* K r2 */
-  PetscCall(MatMultTranspose(c->Bm, c->w1, c->w2));  /* B K r2 */
-  PetscCall(VecAYPX(c->w2, c0, r1));                 /* r1 + c0 B K r2 */
-  PetscCall(MatSolveTranspose(c->Sf, c->w2, y1));    /* the factor is of S^T */
-  PetscCall(VecPointwiseMult(c->w1, c->dpiv, y1));   /* C y1 = y1 - Gz (Pi' y1) (moving: c y1 - Gz (Pi' c y1)) */
-  PetscCall(MatMult(c->Gzm, c->w1, c->w2));
-  Vec cy;
-  PetscCall(with_c(c, y1, c->w1, &cy));
-  PetscCall(VecAXPY(c->w2, -1.0, cy));               /* -C y1 */
-  PetscCall(VecAXPY(c->w2, 1.0, r2));                /* r2 - C y1 */
-  PetscCall(MatMult(c->Km, c->w2, y2));
-  PetscCall(VecScale(y2, -c0));
-  PetscCall(halves_end(c, R, Y, &r, &y));
   PetscFunctionReturn(0);
 }
 
@@ -431,37 +293,15 @@ static PetscErrorCode poststep(TS ts) {
   PetscFunctionReturn(0);
 }
 
-/* the Newton matrices: with the Schur complement (c->sc) n x n blocks and
- * J itself only as a shell for J x, else the dense 2n x 2n J */
-static PetscErrorCode matrices_setup(ts_ctx *cp, Mat *Jp) {
-  ts_ctx *c = cp;
-  const film_mesh *fm = c->fm;
-  size_t n = fm->g.n, N = 2 * n;
-  if (c->sc) { /* Schur complement: n x n blocks, J itself only as a shell for J x */
-    c->B = c->J, c->S = c->J + n * n;
-    for (size_t i = 0; i < 2 * n * n; i++) c->J[i] = 0;
-    PetscInt ni = (PetscInt)n;
-    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c->B, &c->Bm));
-    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, c->S, &c->Sm));
-    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c->Km));
-    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, ni, ni, NULL, &c->Gzm));
-    PetscCall(dense_fill(c->Km, c->sc->K, n));
-    PetscCall(dense_fill(c->Gzm, fm->op->Gz, n));
-    MatFactorInfo info;
-    PetscCall(MatFactorInfoInitialize(&info));
-    PetscCall(MatGetFactor(c->Sm, MATSOLVERPETSC, MAT_FACTOR_LU, &c->Sf));
-    PetscCall(MatLUFactorSymbolic(c->Sf, c->Sm, NULL, NULL, &info));
-    PetscCall(VecCreateSeq(PETSC_COMM_SELF, ni, &c->w1));
-    PetscCall(VecDuplicate(c->w1, &c->w2));
-    PetscCall(VecDuplicate(c->w1, &c->dpiv));
-    if (c->mv) PetscCall(VecDuplicate(c->w1, &c->cv)); /* filled by geometry_at at t0 */
-    Vec *views[] = {&c->in1, &c->in2, &c->out1, &c->out2};
-    for (size_t i = 0; i < 4; i++) PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, ni, NULL, views[i]));
-    PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, c, Jp));
-    PetscCall(MatShellSetOperation(*Jp, MATOP_MULT, (void (*)(void))mat_schur_mult));
-  } else
-    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, NULL, Jp));
-  return 0;
+/* the Newton matrices: with the Schur complement the n x n blocks and J
+ * itself as a shell for J x (newton.h), else the dense 2n x 2n J */
+static PetscErrorCode matrices_setup(ts_ctx *c, const filmts_factors *sc, Mat *Jp) {
+  PetscFunctionBeginUser;
+  if (c->schur)
+    PetscCall(film_newton_setup(&c->nt, c->fm, sc, c->ph, c->mv != NULL, c->o->pc_keep_its, c->o->krylov_rtol, Jp));
+  else
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)c->N, (PetscInt)c->N, NULL, Jp));
+  PetscFunctionReturn(0);
 }
 
 /* TS (BDF2 or backward Euler, local error on h only), SNES (Newton with a
@@ -503,7 +343,10 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESSetType(snes, SNESNEWTONLS));
   PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
-  if (o->lag_jacobian > 1) PetscCall(SNESSetLagJacobian(snes, o->lag_jacobian));
+  /* a kept preconditioner: every Newton iteration has its exact J (O(n^2)) */
+  int keep = c->schur && o->pc_keep_its > 0;
+  if (o->lag_jacobian > 1 && !keep) PetscCall(SNESSetLagJacobian(snes, o->lag_jacobian));
+  if (keep) PetscCall(SNESSetMaxLinearSolveFailures(snes, 3)); /* the next Jacobian refreshes the factors */
   SNESLineSearch ls;
   PetscCall(SNESGetLineSearch(snes, &ls));
   PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
@@ -511,16 +354,14 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(SNESSetComputeInitialGuess(snes, initial_guess, c));
   KSP ksp;
   PetscCall(SNESGetKSP(snes, &ksp));
-  PetscCall(KSPSetType(ksp, KSPPREONLY));
-  PC pc;
-  PetscCall(KSPGetPC(ksp, &pc));
-  if (c->sc) {
-    PetscCall(PCSetType(pc, PCSHELL));
-    PetscCall(PCShellSetContext(pc, c));
-    PetscCall(PCShellSetApply(pc, pc_schur));
-    PetscCall(PCShellSetName(pc, "film Schur complement (n x n dense LU)"));
-  } else
+  if (c->schur)
+    PetscCall(film_newton_ksp(&c->nt, ksp));
+  else {
+    PC pc;
+    PetscCall(KSPSetType(ksp, KSPPREONLY));
+    PetscCall(KSPGetPC(ksp, &pc));
     PetscCall(PCSetType(pc, PCLU));
+  }
   poststep_ctx = c;
   PetscCall(TSSetPostStep(ts, poststep));
   if (c->mv) PetscCall(TSSetPreStep(ts, prestep));
@@ -565,9 +406,8 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     return -1;
   }
   int rc = -1;
-  ts_ctx c = {.fm = fm, .sc = sc, .mv = mv, .t_geo = NAN, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
-  c.J = sc ? malloc(2 * n * n * sizeof *c.J) : malloc(N * N * sizeof *c.J);
-  c.dpi = malloc(n * sizeof *c.dpi);
+  ts_ctx c = {.fm = fm, .schur = sc != NULL, .mv = mv, .t_geo = NAN, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
+  c.J = sc ? NULL : malloc(N * N * sizeof *c.J);
   c.last = malloc(2 * n * sizeof *c.last);
   if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
   c.t_last = o->t0;
@@ -581,7 +421,7 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
   TS ts = NULL;
   Vec X = NULL, atol = NULL;
   Mat J = NULL;
-  if (!c.J || !c.last || !c.prev || !c.dpi || (mv && !c.A0)) {
+  if ((!sc && !c.J) || !c.last || !c.prev || (mv && !c.A0)) {
     snprintf(err, len, "out of memory (%zu x %zu Jacobian)", N, N);
     goto done;
   }
@@ -594,7 +434,7 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
   CHK(VecGetArray(X, &xa));
   memcpy(xa, x, N * sizeof *x);
   CHK(VecRestoreArray(X, &xa));
-  CHK(matrices_setup(&c, &J));
+  CHK(matrices_setup(&c, sc, &J));
   if (mv && geometry_at(&c, o->t0)) { /* the film may be at a failed trial time of the last run */
     snprintf(err, len, "%s", c.msg);
     goto done;
@@ -637,14 +477,8 @@ done:
   if (X) VecDestroy(&X);
   if (atol) VecDestroy(&atol);
   if (J) MatDestroy(&J);
-  Mat *mats[] = {&c.Bm, &c.Sm, &c.Sf, &c.Km, &c.Gzm};
-  for (size_t i = 0; i < sizeof mats / sizeof *mats; i++)
-    if (*mats[i]) MatDestroy(mats[i]);
-  Vec *vecs[] = {&c.w1, &c.w2, &c.dpiv, &c.cv, &c.in1, &c.in2, &c.out1, &c.out2};
-  for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
-    if (*vecs[i]) VecDestroy(vecs[i]);
+  if (c.schur) film_newton_destroy(&c.nt);
   free(c.J);
-  free(c.dpi);
   free(c.last);
   free(c.prev);
   free(c.A0);

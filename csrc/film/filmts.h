@@ -26,6 +26,11 @@ typedef struct {
   int fixed_steps;        /* > 0: this many steps of the fixed size dt0 (no error control), then return */
   double newton_keep;     /* a Newton step keeps at least this fraction of every h (0 = off) */
   int lag_jacobian;       /* rebuild the Jacobian every k-th Newton iteration (1 = Newton) */
+  int pc_keep_its;        /* Schur solve: 0 = the exact Newton step (the factors refreshed at every
+                           * Jacobian); k > 0 = GMRES with the exact J, the factors kept across
+                           * iterations and steps until a solve takes more than k iterations
+                           * (film/newton.h) */
+  double krylov_rtol;     /* that GMRES's relative residual decrease (0: 1e-4) */
   filmts_scheme scheme;
 } filmts_opts;
 
@@ -56,8 +61,8 @@ int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *p
  * from the last accepted state (t, x) and fixes the nodes' paths over the
  * step (a retry with a smaller dt keeps them);
  * geometry(t) makes *fm (graph, topography, operator, reference areas,
- * u_prev) and *sc (Schur factors, or NULL) those of the nodes at time t
- * within the step (the solver calls it whenever the residual's time
+ * u_prev) those of the nodes at time t within the step (the Schur factors
+ * of moving nodes are the solver's own, built from fm when it needs them) (the solver calls it whenever the residual's time
  * changes, and keeps no copy of the previous geometry).  The node count
  * stays fixed.  The faces' sweep rates are the solver's, not fm's: the time
  * integrator's own derivative of the area each face encloses
@@ -68,11 +73,11 @@ int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *p
 typedef struct {
   void *ctx;
   int (*prestep)(void *ctx, double t, double dt, const double *x);
-  int (*geometry)(void *ctx, double t, const film_mesh **fm, const filmts_factors **sc);
+  int (*geometry)(void *ctx, double t, const film_mesh **fm);
 } filmts_motion;
 
-/* filmts_run on moving nodes (mv NULL: filmts_run).  fm and sc are those at
- * opts->t0. */
+/* filmts_run on moving nodes (mv NULL: filmts_run).  fm is the film at
+ * opts->t0; sc only selects the Schur solve (non-NULL) on moving nodes. */
 int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmts_motion *mv,
                       const film_phys *ph, const filmts_opts *opts, double *x, double *t, filmts_cb cb,
                       void *ctx, char *err, size_t len);

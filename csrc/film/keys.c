@@ -43,6 +43,8 @@ static const case_key film_solver_keys_k[] = {
     INT("solver", "max_steps", "0", 0, 1e9, 0, "step limit (0 = none)"),
     NUM("solver", "newton_keep", DIM_NONE, "0.5", 0, 0.99, 0, "Newton: a step keeps at least this fraction of every film thickness (0 = undamped)"),
     STR("solver", "linear", "schur", "schur|dense", "Newton systems: Schur complement on the film rows (one n x n LU, K = Gz^-1 once per grid) or the 2n x 2n dense LU; same unknowns, residual and iterates"),
-    INT("solver", "lag_jacobian", "2", 1, 10, 0, "Newton: rebuild the Jacobian every k-th iteration (1 = every one)"),
+    INT("solver", "lag_jacobian", "2", 1, 10, 0, "Newton: rebuild the Jacobian every k-th iteration (1 = every one; with pc_keep_its > 0 every one)"),
+    INT("solver", "pc_keep_its", "0", 0, 50, 0, "Schur solve: 0 = the exact Newton step (S and, on moving nodes, K = Gz^-1 refactored at every Jacobian); k > 0 = GMRES with the exact J of every iterate, the factors kept across iterations and steps until a solve takes more than k iterations (O(n^2) instead of O(n^3) per Newton iteration where the Jacobian changes slowly)"),
+    NUM("solver", "krylov_rtol", DIM_NONE, "1e-4", 0, 1, LO, "with pc_keep_its > 0: GMRES's relative residual decrease per Newton iteration (inexact Newton; Newton's own tolerances decide convergence)"),
 };
 const case_keys film_solver_keys = CASE_KEYS(film_solver_keys_k);

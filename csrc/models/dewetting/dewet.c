@@ -68,7 +68,7 @@ static double topography(const dewet_params *pr, double r) {
 
 /* the operators on the grid d->g: the lens's (+ the substrate's) G_z, G_r,
  * then the film mesh with its gap shape and topography */
-int dewet_build_film(dewet *d, char *err, size_t len) {
+int dewet_build_film(dewet *d, int factors, char *err, size_t len) {
   size_t ng = d->ng;
   int elastic = d->pr->elastic;
   double *s = malloc(ng * sizeof *s), *zd = malloc(ng * sizeof *zd);
@@ -96,7 +96,7 @@ int dewet_build_film(dewet *d, char *err, size_t len) {
     goto done;
   }
   char ferr[1024];
-  if (d->fm.op && d->pr->schur && filmts_schur(&d->fm, &d->sc, ferr, sizeof ferr)) {
+  if (factors && d->fm.op && d->pr->schur && filmts_schur(&d->fm, &d->sc, ferr, sizeof ferr)) {
     snprintf(err, len, "%s: %s", d->c->path, ferr);
     goto done;
   }
@@ -154,7 +154,7 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors *
     snprintf(err, len, "out of memory (film grid of %zu nodes)", d->ng);
     return -1;
   }
-  if (dewet_build_film(d, err, len) || move_state(d, err, len)) return -1;
+  if (dewet_build_film(d, 1, err, len) || move_state(d, err, len)) return -1;
   double rcl = rec_steps(&d->rec) ? rec_row(&d->rec, rec_steps(&d->rec) - 1)[S_RCL] : NAN;
   if (dewet_moving_start(d, t, rcl, mv, err, len)) return -1;
   *fm = &d->fm;

@@ -112,7 +112,7 @@ typedef struct {
 } dewet;
 
 /* the operators, gap shape and topography on the grid d->g: d->fm (dewet.c) */
-int dewet_build_film(dewet *d, char *err, size_t len);
+int dewet_build_film(dewet *d, int factors, char *err, size_t len);
 /* The co-moving contact line (moving.c).  At a new stretch (d->fm and d->x
  * on the grid d->g at t, r_cl the line): the nodes move with the line when
  * [film] motion = comoving and there is one contact line with room to move;

@@ -48,19 +48,19 @@ static void faces(dewet *d, double t, const double *x) {
 
 /* the film at t: positions, operators, gap shape and topography there, the
  * reference areas and the last accepted state's tangential displacement
- * at the faces' positions (the sweep rates are the solver's: filmts.h) */
-static int geometry(void *ctx, double t, const film_mesh **fm, const filmts_factors **sc) {
+ * at the faces' positions (the sweep rates and the Schur factors are the
+ * solver's: filmts.h) */
+static int geometry(void *ctx, double t, const film_mesh **fm) {
   dewet *d = ctx;
   size_t ng = d->ng;
   char err[1024];
   comove_positions(&d->cm, t, d->g, NULL);
-  int rc = dewet_build_film(d, err, sizeof err) || film_ale_init(&d->fm);
+  int rc = dewet_build_film(d, 0, err, sizeof err) || film_ale_init(&d->fm);
   if (rc) fprintf(stderr, "wetad: co-moving film at t = %.9g s: %s\n", t, err);
   if (!rc) {
     memcpy(d->fm.ale.abar, d->abar, ng * sizeof *d->abar);
     film_ale_prev_axi(&d->fm, d->rf, d->Uf, ng - 1, d->t_acc);
     *fm = &d->fm;
-    *sc = d->sc.K ? &d->sc : NULL;
   }
   return rc;
 }

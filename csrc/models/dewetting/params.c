@@ -79,6 +79,8 @@ static void read_solver(const case_t *c, dewet_params *pr) {
                         .snes_stol = case_num(c, "solver", "snes_stol"),
                         .max_steps = case_int(c, "solver", "max_steps"),
                         .lag_jacobian = case_int(c, "solver", "lag_jacobian"),
+                        .pc_keep_its = case_int(c, "solver", "pc_keep_its"),
+                        .krylov_rtol = case_num(c, "solver", "krylov_rtol"),
                         .newton_keep = case_num(c, "solver", "newton_keep"),
                         .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
   pr->schur = !strcmp(case_str(c, "solver", "linear"), "schur");

@@ -1,0 +1,240 @@
+/* newton.c -- the film's Newton linear solve: the exact J x shell and the
+ * Schur-complement preconditioner, refreshed at every Jacobian or kept
+ * while GMRES converges fast (see newton.h). */
+#include "film/newton.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+PetscErrorCode film_dense_fill(Mat M, const double *a, size_t n) {
+  PetscScalar *m;
+  PetscFunctionBeginUser;
+  PetscCall(MatDenseGetArray(M, &m));
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) m[j * n + i] = a[i * n + j];
+  PetscCall(MatDenseRestoreArray(M, &m));
+  PetscCall(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+/* Point the array-less views at the halves of X (in) and Y (out). */
+static PetscErrorCode halves_begin(film_newton *nt, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(X, x));
+  PetscCall(VecGetArray(Y, y));
+  PetscCall(VecPlaceArray(nt->in1, *x));
+  PetscCall(VecPlaceArray(nt->in2, *x + nt->n));
+  PetscCall(VecPlaceArray(nt->out1, *y));
+  PetscCall(VecPlaceArray(nt->out2, *y + nt->n));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode halves_end(film_newton *nt, Vec X, Vec Y, const PetscScalar **x, PetscScalar **y) {
+  PetscFunctionBeginUser;
+  PetscCall(VecResetArray(nt->in1));
+  PetscCall(VecResetArray(nt->in2));
+  PetscCall(VecResetArray(nt->out1));
+  PetscCall(VecResetArray(nt->out2));
+  PetscCall(VecRestoreArray(Y, y));
+  PetscCall(VecRestoreArrayRead(X, x));
+  PetscFunctionReturn(0);
+}
+
+/* y = J x, J = [A B; C D] of the current state: C = diag(c) - Gz diag(Pi' c),
+ * D = -Gz P_ref / h* (c = abar / a on moving nodes, 1 on fixed ones) */
+static PetscErrorCode mult(Mat J, Vec X, Vec Y) {
+  film_newton *nt;
+  const PetscScalar *x;
+  PetscScalar *y;
+  PetscFunctionBeginUser;
+  PetscCall(MatShellGetContext(J, &nt));
+  PetscCall(halves_begin(nt, X, Y, &x, &y));
+  Vec x1 = nt->in1, x2 = nt->in2, y1 = nt->out1, y2 = nt->out2;
+  PetscCall(MatMultTranspose(nt->Am, x1, y1));         /* A x1 (Am holds A^T) */
+  PetscCall(MatMultTransposeAdd(nt->Bm, x2, y1, y1));  /* + B x2 */
+  PetscCall(VecPointwiseMult(nt->w1, nt->dpiv, x1));
+  PetscCall(VecAXPY(nt->w1, nt->ph->P_ref / nt->ph->hstar, x2));
+  PetscCall(MatMult(nt->Gzm, nt->w1, y2));             /* Gz (Pi' c x1 + P_ref / h* x2) */
+  PetscCall(VecPointwiseMult(nt->w2, nt->cv, x1));
+  PetscCall(VecAYPX(y2, -1.0, nt->w2));                /* c x1 - ... */
+  PetscCall(halves_end(nt, X, Y, &x, &y));
+  PetscFunctionReturn(0);
+}
+
+/* The Schur solve of the Jacobian at the last refresh: with D^-1 = -(h* / P_ref) K,
+ *   S y1 = r1 + (h* / P_ref) B K r2,   y2 = -(h* / P_ref) K (r2 - C y1). */
+static PetscErrorCode pc_apply(PC pc, Vec R, Vec Y) {
+  film_newton *nt;
+  const PetscScalar *r;
+  PetscScalar *y;
+  PetscFunctionBeginUser;
+  PetscCall(PCShellGetContext(pc, &nt));
+  if (nt->lu_failed) { /* a singular S (or Gz) fails this Newton step, as PCLU would */
+    PetscCall(PCSetFailedReason(pc, PC_FACTOR_NUMERIC_ZEROPIVOT));
+    PetscCall(VecSet(Y, 0.0));
+    PetscFunctionReturn(0);
+  }
+  double c0 = nt->ph->hstar / nt->ph->P_ref;
+  PetscCall(halves_begin(nt, R, Y, &r, &y));
+  Vec r1 = nt->in1, r2 = nt->in2, y1 = nt->out1, y2 = nt->out2;
+  PetscCall(MatMult(nt->Kp, r2, nt->w1));             /* K r2 */
+  PetscCall(MatMultTranspose(nt->Bp, nt->w1, nt->w2)); /* B K r2 */
+  PetscCall(VecAYPX(nt->w2, c0, r1));                 /* r1 + c0 B K r2 */
+  PetscCall(MatSolveTranspose(nt->Sf, nt->w2, y1));   /* the factor is of S^T */
+  PetscCall(VecPointwiseMult(nt->w1, nt->dpip, y1));  /* C y1 = c y1 - Gz (Pi' c y1) */
+  PetscCall(MatMult(nt->Gzp, nt->w1, nt->w2));
+  PetscCall(VecPointwiseMult(nt->w1, nt->cvp, y1));
+  PetscCall(VecAXPY(nt->w2, -1.0, nt->w1));           /* -C y1 */
+  PetscCall(VecAXPY(nt->w2, 1.0, r2));                /* r2 - C y1 */
+  PetscCall(MatMult(nt->Kp, nt->w2, y2));
+  PetscCall(VecScale(y2, -c0));
+  PetscCall(halves_end(nt, R, Y, &r, &y));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode dense(size_t n, double *a, Mat *M) {
+  PetscFunctionBeginUser;
+  PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, a, M));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode film_newton_setup(film_newton *nt, const film_mesh *fm, const filmts_factors *sc,
+                                 const film_phys *ph, int moving, int keep_its, double rtol, Mat *J) {
+  size_t n = fm->g.n;
+  PetscFunctionBeginUser;
+  memset(nt, 0, sizeof *nt);
+  nt->n = n, nt->ph = ph, nt->moving = moving, nt->keep_its = keep_its > 0 ? keep_its : 0;
+  nt->rtol = rtol > 0 ? rtol : 1e-4;
+  nt->sc = moving ? NULL : sc;
+  nt->A = malloc(n * n * sizeof *nt->A);
+  nt->B = malloc(n * n * sizeof *nt->B);
+  nt->S = malloc(n * n * sizeof *nt->S);
+  nt->dpi = malloc(n * sizeof *nt->dpi);
+  PetscCheck(nt->A && nt->B && nt->S && nt->dpi, PETSC_COMM_SELF, PETSC_ERR_MEM, "film Jacobian blocks");
+  memset(nt->A, 0, n * n * sizeof *nt->A);
+  memset(nt->B, 0, n * n * sizeof *nt->B);
+  memset(nt->S, 0, n * n * sizeof *nt->S);
+  PetscCall(dense(n, nt->A, &nt->Am));
+  PetscCall(dense(n, nt->B, &nt->Bm));
+  PetscCall(dense(n, nt->S, &nt->Sm));
+  PetscCall(dense(n, NULL, &nt->Gzm));
+  PetscCall(dense(n, NULL, &nt->Gzp));
+  PetscCall(dense(n, NULL, &nt->Kp));
+  PetscCall(dense(n, NULL, &nt->Bp));
+  MatFactorInfo info;
+  PetscCall(MatFactorInfoInitialize(&info));
+  PetscCall(MatGetFactor(nt->Sm, MATSOLVERPETSC, MAT_FACTOR_LU, &nt->Sf));
+  PetscCall(MatLUFactorSymbolic(nt->Sf, nt->Sm, NULL, NULL, &info));
+  PetscCall(VecCreateSeq(PETSC_COMM_SELF, (PetscInt)n, &nt->w1));
+  Vec *dup[] = {&nt->w2, &nt->dpiv, &nt->dpip, &nt->cv, &nt->cvp};
+  for (size_t i = 0; i < sizeof dup / sizeof *dup; i++) PetscCall(VecDuplicate(nt->w1, dup[i]));
+  Vec *views[] = {&nt->in1, &nt->in2, &nt->out1, &nt->out2};
+  for (size_t i = 0; i < 4; i++) PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, NULL, views[i]));
+  if (sc && !moving) PetscCall(film_dense_fill(nt->Kp, sc->K, n));
+  PetscCall(film_newton_geometry(nt, fm));
+  PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)(2 * n), (PetscInt)(2 * n), (PetscInt)(2 * n),
+                           (PetscInt)(2 * n), nt, J));
+  PetscCall(MatShellSetOperation(*J, MATOP_MULT, (void (*)(void))mult));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode film_newton_geometry(film_newton *nt, const film_mesh *fm) {
+  PetscScalar *c;
+  PetscFunctionBeginUser;
+  PetscCall(film_dense_fill(nt->Gzm, fm->op->Gz, nt->n));
+  PetscCall(VecGetArray(nt->cv, &c));
+  for (size_t i = 0; i < nt->n; i++) c[i] = fm->ale.abar ? fm->ale.abar[i] / fm->g.a[i] : 1.0;
+  PetscCall(VecRestoreArray(nt->cv, &c));
+  nt->own_stale = 1;
+  PetscFunctionReturn(0);
+}
+
+/* the preconditioner is due: none yet, none kept, or the last solve was slow or failed */
+static PetscErrorCode pc_due(const film_newton *nt, KSP ksp, int *due) {
+  PetscFunctionBeginUser;
+  *due = !nt->have_pc || nt->keep_its == 0;
+  if (!*due && ksp) {
+    PetscInt its;
+    KSPConvergedReason r;
+    PetscCall(KSPGetIterationNumber(ksp, &its));
+    PetscCall(KSPGetConvergedReason(ksp, &r));
+    *due = r < 0 || its > nt->keep_its;
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ksp, double t, const double *x,
+                                    const double *xd, double shift) {
+  size_t n = nt->n;
+  int due;
+  PetscFunctionBeginUser;
+  PetscCall(pc_due(nt, ksp, &due));
+  if (due && nt->moving && nt->own_stale) { /* K, Gv K of the nodes' current positions */
+    char err[256];
+    nt->lu_failed = filmts_schur(fm, &nt->own, err, sizeof err) != 0;
+    nt->sc = nt->lu_failed ? NULL : &nt->own;
+    nt->own_stale = 0;
+    if (!nt->sc) { /* a singular Gz: this Newton step fails at the PC */
+      nt->have_pc = 0;
+      PetscFunctionReturn(0);
+    }
+  }
+  due = due && nt->sc;
+  nt->jacobians++;
+  film_jacobian_blocks(fm, nt->ph, t, x, xd, shift, nt->A, nt->B, due ? nt->S : NULL, due ? nt->sc->K : NULL,
+                       due ? nt->sc->GvK : NULL, nt->dpi);
+  PetscScalar *m; /* new values in place: get/restore marks the matrices changed */
+  Mat changed[] = {nt->Am, nt->Bm, nt->Sm};
+  for (size_t i = 0; i < (due ? 3u : 2u); i++) {
+    PetscCall(MatDenseGetArray(changed[i], &m));
+    PetscCall(MatDenseRestoreArray(changed[i], &m));
+  }
+  PetscScalar *d;
+  PetscCall(VecGetArray(nt->dpiv, &d));
+  for (size_t i = 0; i < n; i++) d[i] = nt->dpi[i];
+  PetscCall(VecRestoreArray(nt->dpiv, &d));
+  if (!due) PetscFunctionReturn(0);
+  MatFactorInfo info;
+  PetscCall(MatFactorInfoInitialize(&info));
+  nt->lu_failed = MatLUFactorNumeric(nt->Sf, nt->Sm, &info) != 0;
+  PetscCall(MatCopy(nt->Bm, nt->Bp, SAME_NONZERO_PATTERN));
+  PetscCall(MatCopy(nt->Gzm, nt->Gzp, SAME_NONZERO_PATTERN));
+  if (nt->moving) PetscCall(film_dense_fill(nt->Kp, nt->sc->K, n));
+  PetscCall(VecCopy(nt->dpiv, nt->dpip));
+  PetscCall(VecCopy(nt->cv, nt->cvp));
+  nt->have_pc = !nt->lu_failed;
+  nt->refreshes++;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode film_newton_ksp(film_newton *nt, KSP ksp) {
+  PC pc;
+  PetscFunctionBeginUser;
+  if (nt->keep_its > 0) { /* right preconditioning: GMRES's residual is J's */
+    PetscCall(KSPSetType(ksp, KSPGMRES));
+    PetscCall(KSPSetPCSide(ksp, PC_RIGHT));
+    PetscCall(KSPGMRESSetRestart(ksp, 4 * nt->keep_its));
+    PetscCall(KSPSetTolerances(ksp, nt->rtol, 0.0, PETSC_DEFAULT, 4 * nt->keep_its));
+  } else
+    PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCSHELL));
+  PetscCall(PCShellSetContext(pc, nt));
+  PetscCall(PCShellSetApply(pc, pc_apply));
+  PetscCall(PCShellSetName(pc, "film Schur complement (n x n dense LU)"));
+  PetscFunctionReturn(0);
+}
+
+void film_newton_destroy(film_newton *nt) {
+  Mat *mats[] = {&nt->Am, &nt->Bm, &nt->Sm, &nt->Sf, &nt->Gzm, &nt->Gzp, &nt->Kp, &nt->Bp};
+  for (size_t i = 0; i < sizeof mats / sizeof *mats; i++)
+    if (*mats[i]) MatDestroy(mats[i]);
+  Vec *vecs[] = {&nt->w1, &nt->w2, &nt->dpiv, &nt->dpip, &nt->cv, &nt->cvp, &nt->in1, &nt->in2, &nt->out1, &nt->out2};
+  for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
+    if (*vecs[i]) VecDestroy(vecs[i]);
+  filmts_factors_free(&nt->own);
+  free(nt->A), free(nt->B), free(nt->S), free(nt->dpi);
+  memset(nt, 0, sizeof *nt);
+}
