@@ -13,7 +13,7 @@ BUILD := build
 ROOT := $(CURDIR)
 DEFAULT_CASE := fig2_9
 
-PKG = petsc hdf5-openmpi inih jansson
+PKG = petsc hdf5-openmpi inih jansson fftw3
 # lazy: pkg-config runs after `make deps` installed the packages
 CPPFLAGS = -Icsrc -DWETAD_ROOT='"$(ROOT)"' $(shell pkg-config --cflags $(PKG))
 CFLAGS ?= -O2 -g

@@ -20,6 +20,18 @@
  *      u(0) - u(a) (the finite layer adds a nearly rigid offset), the load
  *      integral arrives to 1e-10, and the operator times the load equals a
  *      direct getdp solve to 1e-8.
+ *  fft_direct   the FFT half-space operator on a uniform grid (solid/fftop.h)
+ *      equals the direct sum of Love's cell kernel over the loads and their
+ *      mirror images to 1e-12 of max |u| (13 x 9 cells of 1.3 x 0.7 um, all
+ *      four mirror combinations): the convolution is linear, not periodic.
+ *  fft_hertz   the same operator under the Hertz pressure of a = 250 um on
+ *      the quadrant x, y > 0 with both mirror planes: inside the contact
+ *      u(r) = pi P0 (2 a^2 - r^2) / (4 a E*) (Johnson, Contact Mechanics
+ *      Eq. 3.41a) to 1e-3 of u(0) at dx = a/40 and 4e-4 at a/80 (measured
+ *      6.0e-4, 2.3e-4: cell-centre sampling of a load with a square-root
+ *      edge, the error falls as dx^1.5; the test asks for at least a factor
+ *      2 per halving), and the quadrant with mirrors equals the full grid to
+ *      1e-12.
  */
 #include <check.h>
 #include <math.h>
@@ -31,6 +43,7 @@
 #include "app/registry.h"
 #include "base/case.h"
 #include "solid/elastic.h"
+#include "solid/fftop.h"
 #include "solid/keys.h"
 #include "tools/mesh.h"
 #include "base/util.h"
@@ -326,6 +339,86 @@ START_TEST(cache_state) {
 }
 END_TEST
 
+/* ---- the FFT half-space operator (solid/fftop.h) --------------------- */
+
+START_TEST(fft_direct) {
+  size_t nx = 13, ny = 9;
+  double dx = 1.3e-6, dy = 0.7e-6, Es = 1.8e6;
+  double *p = malloc(nx * ny * sizeof *p), *u = malloc(nx * ny * sizeof *u);
+  unsigned long seed = 12345;
+  for (size_t i = 0; i < nx * ny; i++) {
+    seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+    p[i] = 1e3 * ((double)(seed >> 11) / 9007199254740992.0 - 0.3);
+  }
+  for (int m = 0; m < 4; m++) {
+    int mx = m & 1, my = m >> 1;
+    fftop *op = fftop_new(nx, ny, dx, dy, Es, mx, my);
+    ck_assert(op);
+    fftop_apply(op, p, u);
+    double err = 0, umax = 0;
+    for (size_t k = 0; k < nx; k++)
+      for (size_t l = 0; l < ny; l++) {
+        double xk = (k + 0.5) * dx, yl = (l + 0.5) * dy, sum = 0;
+        for (size_t i = 0; i < nx; i++)
+          for (size_t j = 0; j < ny; j++)
+            for (int sx = 0; sx <= mx; sx++)
+              for (int sy = 0; sy <= my; sy++) {
+                double xi = (sx ? -1 : 1) * (i + 0.5) * dx, yj = (sy ? -1 : 1) * (j + 0.5) * dy;
+                sum += fftop_cell_kernel(xk - xi, yl - yj, dx, dy, Es) * p[i * ny + j];
+              }
+        err = fmax(err, fabs(u[k * ny + l] - sum));
+        umax = fmax(umax, fabs(sum));
+      }
+    printf("fft_direct (mirror x %d, y %d): FFT against the direct sum %.2e of max |u| (tolerance 1e-12)\n", mx, my,
+           err / umax);
+    ck_assert_msg(err <= 1e-12 * umax, "FFT operator differs from the direct sum by %.3e of max |u|", err / umax);
+    fftop_free(op);
+  }
+  free(p), free(u);
+}
+END_TEST
+
+/* the Hertz displacement error inside the contact (of u(0)) on the quadrant
+ * with mirrors at dx = a / per_a; *dfull: quadrant against the full grid */
+static double fft_hertz_err(int per_a, double *dfull) {
+  double Y = 1.365e6, nu = 0.49, R = 1.7e-3, a = 250e-6;
+  double Es = hertz_estar(Y, nu), P0 = hertz_p0(a, R, Es), dx = a / per_a;
+  size_t n = (size_t)(1.25 * per_a), N = 2 * n;
+  double *p = malloc(n * n * sizeof *p), *u = malloc(n * n * sizeof *u);
+  double *pf = malloc(N * N * sizeof *pf), *uf = malloc(N * N * sizeof *uf);
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) p[i * n + j] = hertz_pressure(hypot((i + 0.5) * dx, (j + 0.5) * dx), a, P0);
+  for (size_t i = 0; i < N; i++) /* the full grid, centred on the axis */
+    for (size_t j = 0; j < N; j++)
+      pf[i * N + j] = hertz_pressure(hypot((i + 0.5) * dx - n * dx, (j + 0.5) * dx - n * dx), a, P0);
+  fftop *op = fftop_new(n, n, dx, dx, Es, 1, 1), *of = fftop_new(N, N, dx, dx, Es, 0, 0);
+  ck_assert(op && of);
+  fftop_apply(op, p, u);
+  fftop_apply(of, pf, uf);
+  double u0 = M_PI * P0 * a / (2 * Es), err = 0, df = 0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) {
+      double r = hypot((i + 0.5) * dx, (j + 0.5) * dx);
+      if (r < a) err = fmax(err, fabs(u[i * n + j] - M_PI * P0 * (2 * a * a - r * r) / (4 * a * Es)));
+      df = fmax(df, fabs(u[i * n + j] - uf[(n + i) * N + n + j]));
+    }
+  *dfull = df / u0;
+  fftop_free(op), fftop_free(of);
+  free(p), free(u), free(pf), free(uf);
+  return err / u0;
+}
+
+START_TEST(fft_hertz) {
+  double d40, d80, e40 = fft_hertz_err(40, &d40), e80 = fft_hertz_err(80, &d80);
+  printf("fft_hertz: |u - pi P0 (2a^2 - r^2)/(4 a E*)| inside the contact %.3e of u(0) at dx = a/40 (tolerance "
+         "1e-3), %.3e at a/80 (tolerance 4e-4), ratio %.2f (at least 2); quadrant with mirrors against the full "
+         "grid %.1e, %.1e (tolerance 1e-12)\n", e40, e80, e40 / e80, d40, d80);
+  ck_assert_msg(e40 <= 1e-3 && e80 <= 4e-4, "Hertz displacement off by %.3e / %.3e of u(0)", e40, e80);
+  ck_assert_msg(e40 >= 2 * e80, "no convergence under refinement: %.3e -> %.3e", e40, e80);
+  ck_assert_msg(d40 <= 1e-12 && d80 <= 1e-12, "mirrors differ from the full grid by %.3e / %.3e", d40, d80);
+}
+END_TEST
+
 int main(void) {
   if (wetad_registry_init()) return EXIT_FAILURE; /* the case schema */
   Suite *s = suite_create("elastic");
@@ -333,6 +426,8 @@ int main(void) {
   tcase_set_timeout(tp, 120);
   tcase_add_test(tp, patch_P1);
   tcase_add_test(tp, patch_P2);
+  tcase_add_test(tp, fft_direct);
+  tcase_add_test(tp, fft_hertz);
   suite_add_tcase(s, tp);
   TCase *to = tcase_create("operator");
   tcase_set_timeout(to, 600);
