@@ -371,6 +371,7 @@ typedef struct {
   const film_phys *ph;
   double *prev, t_prev, V0, outflow;
   int steps;
+  double p_dev, dt_first;       /* squeeze between flat walls: the largest departure of P from the parallel-disc profile [Pa]; the first step's dt */
 } mv_ctx;
 
 static const double MV_A = 20e-6, MV_T = 1.0;
@@ -430,6 +431,20 @@ static int mv_cb(void *ctx, int step, double t, double dt, int its, const double
   free(q);
   memcpy(m->prev, x, N * sizeof *x);
   m->t_prev = t;
+  if (step == 1) m->dt_first = dt;
+  if (m->flat && step > 0 && t < 0.9 * m->ph->t_c) {
+    /* uniform h between flat walls closing: P = 3 eta (-h') (R^2 - r^2) / h^3; the largest departure from
+     * that profile (its mean amplitude over r < 0.9 R) [Pa] */
+    double R = m->fm.g.x[2 * (n - 1)], mean = 0, dev = 0;
+    size_t k = 0;
+    for (; k < n && m->fm.g.x[2 * k] <= 0.9 * R; k++) mean += x[n + k] / (R * R - m->fm.g.x[2 * k] * m->fm.g.x[2 * k]);
+    mean /= (double)k;
+    for (size_t i = 0; i < k; i++) {
+      double r = m->fm.g.x[2 * i];
+      dev = fmax(dev, fabs(x[n + i] - mean * (R * R - r * r)));
+    }
+    m->p_dev = fmax(m->p_dev, m->ph->P_ref * dev);
+  }
   m->steps++;
   return 0;
 }
@@ -549,6 +564,39 @@ START_TEST(gcl) {
 }
 END_TEST
 
+/* The same law across the start of a run whose first step is retried: a
+ * uniform film squeezed between flat rigid walls (the gap closing from 2
+ * to 1 um over t_c = 0.3 s) on the swinging nodes, BDF2 with a first step
+ * of 0.05 s that the error control rejects twice.  h is the gap everywhere
+ * and the pressure that of the squeeze between parallel discs,
+ * P = 3 eta (-dh/dt) (R^2 - r^2) / h^3: P must keep that profile to 1e-4 of
+ * the run's max |P| at every accepted state up to 0.9 t_c (measured
+ * 1.6e-5).  TSBDF starts every run with a half step and takes the accepted
+ * state's transient variable again at each retry; taken at the failed
+ * attempt's stage time instead (before the poststage hook), the retried
+ * first step's sweep rates differed from the cells' area change: 0.16. */
+START_TEST(gcl_restart) {
+  mv_ctx m = {.schur = 0, .flat = 1};
+  film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS, .b0 = 2e-6,
+                  .b1 = 1e-6, .t_c = 0.3, .P_ref = 1e5};
+  double *x = mv_setup(&m, &ph);
+  filmts_motion mv = {.ctx = &m, .prestep = NULL, .geometry = mv_geometry};
+  filmts_opts o = {.t0 = 0, .t_end = 0.5, .dt0 = 0.05, .dt_min = 1e-9, .dt_max = 0.05, .rtol = 1e-6,
+                   .atol_h = 1e-15, .snes_rtol = 1e-12, .snes_atol = 1e-14, .scheme = FILMTS_BDF2};
+  double t;
+  char err[1024];
+  ck_assert_msg(filmts_run_moving(&m.fm, NULL, &mv, &ph, &o, x, &t, mv_cb, &m, err, sizeof err) == 0, "%s", err);
+  printf("gcl_restart: %d BDF2 steps on swinging nodes, first step %.3g s after rejections of 0.05 s: P departs "
+         "from the parallel-disc profile by %.2e of max |P| = %.3g Pa (tolerance 1e-4)\n", m.steps, m.dt_first,
+         m.p_dev / m.P_max, m.P_max);
+  ck_assert_msg(m.dt_first < 0.5 * o.dt0, "the first step was not retried (dt %.3g)", m.dt_first);
+  ck_assert_msg(m.p_dev <= 1e-4 * m.P_max, "squeeze pressure off the parallel-disc profile by %.3e of max |P|",
+                m.p_dev / m.P_max);
+  free(x), free(m.xi), free(m.phi), free(m.abar), free(m.rf), free(m.Uf), free(m.prev);
+  film_mesh_free(&m.fm);
+}
+END_TEST
+
 int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
@@ -558,6 +606,7 @@ int main(void) {
       {"reynolds", reynolds},
       {"volume", volume},
       {"volume_moving", volume_moving},
-      {"gcl", gcl}};
+      {"gcl", gcl},
+      {"gcl_restart", gcl_restart}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
 }

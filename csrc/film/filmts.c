@@ -285,6 +285,28 @@ static PetscErrorCode prestage(TS ts, PetscReal t) {
   PetscFunctionReturn(0);
 }
 
+/* After a stage: unless it was a restart's half step that converged (whose
+ * state TSBDF takes the transient variable of next, at the stage's time),
+ * the next transient variable TSBDF asks for is the accepted state's: a
+ * restart's retry begins by taking it again (TSBDF_Restart), and with a
+ * stale time there every retried first step of a stretch broke the
+ * geometric conservation law (measured: the local error estimate of the
+ * retried first step after a co-moving regrid rose to 157 tolerances). */
+static PetscErrorCode poststage(TS ts, PetscReal st, PetscInt i, Vec *Y) {
+  ts_ctx *c = poststep_ctx;
+  PetscReal t, dt;
+  SNES snes;
+  SNESConvergedReason r;
+  PetscFunctionBeginUser;
+  (void)i, (void)Y;
+  PetscCall(TSGetTime(ts, &t));
+  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(TSGetSNES(ts, &snes));
+  PetscCall(SNESGetConvergedReason(snes, &r));
+  if (st > t + 0.75 * dt || r < 0) c->t_tv = c->t_last;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode poststep(TS ts) {
   PetscInt step;
   PetscFunctionBeginUser;
@@ -368,6 +390,7 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   if (c->mv && o->scheme == FILMTS_BDF2) {
     PetscCall(TSSetTransientVariable(ts, tvar, c));
     PetscCall(TSSetPreStage(ts, prestage));
+    /*XX*/ if (!getenv("NOFIX")) PetscCall(TSSetPostStage(ts, poststage));
   }
   PetscCall(TSSetFromOptions(ts));
   PetscCall(TSSetSolution(ts, X));
