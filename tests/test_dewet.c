@@ -45,6 +45,11 @@
  *      and a window's edge snapped to its lattice within half a spacing);
  *      dr = dr_cl gives the grid of dr = 0 node for node; the pattern holds
  *      fewer nodes by at least 2x (the dense LU's cost goes as their cube).
+ *  motion  the co-moving lines' motion alone (comove.h): line tracking by
+ *      id and speed, patterns translating rigidly by their lines' shifts
+ *      (2 and -4 um/s), linear ramps between intervals to 1e-12 m, a wet
+ *      ramp due for a rebuild at comove_strain and not before, a pattern
+ *      without room fixed (see the test's comment).
  *  viscosity, onset and grid run tests/dewet_tcs*.case: a reduced fig2_9
  *  (R_L = 1 mm, a = 120 um, 100 nm defect) whose contact line reaches r_cs
  *  within a test's budget.  The four runs are started together, two at a
@@ -66,6 +71,7 @@
 #include "analytic/analytic.h"
 #include "base/case.h"
 #include "check_main.h"
+#include "models/dewetting/comove.h"
 #include "models/dewetting/dewet.h"
 #include "solid/elastic.h"
 #include "base/h5out.h"
@@ -494,7 +500,7 @@ extern char **environ;
 static void prefetch(void) {
   const char *san = getenv("WETAD_BIN_SAN"), *plain = getenv("WETAD_BIN"), *only = getenv("WETAD_TEST_ONLY");
   if (!san || !*san || access(san, X_OK) != 0) return;
-  if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid"))) return; /* no runs */
+  if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid") || !strcmp(only, "motion"))) return; /* no runs */
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the sanitized runs, then the plain ones: (4, 3) at fine spacings and the scaling cases */
   /* sanitized: the four fixed-lattice runs and dewet_cm_bal (the co-moving
@@ -550,6 +556,90 @@ static void prefetch(void) {
   }
 }
 
+/* The co-moving lines' motion (comove.h), alone: two lines with patterns
+ * [20, 30] and [60, 70] um on a uniform grid, a fixed watch [80, 90], the
+ * outflow node at 99 um.  The tracker (reach 3 um) keeps the lines' ids as
+ * they move (2 and -4 um/s) and gives a new id to a line born far away; after 1 s the
+ * patterns have translated rigidly by their lines' speeds (to 1e-12), the
+ * ramps between them, to the axis and to the watch interpolate linearly,
+ * the watch and the outflow node stay, the nodes keep their order; the
+ * squeezed wet ramp between the lines is due for a rebuild once it has
+ * lost comove_strain = 0.3 of its spacing, and not before; a pattern whose
+ * ramp would be shorter than its half-width does not move. */
+START_TEST(motion) {
+  size_t n = 1001;
+  double g[1001], h[1001], r[1001], w[1001];
+  for (size_t i = 0; i < n; i++) g[i] = 1e-7 * (double)i;
+  comove_lines L = {0};
+  /* dry (h*) up to c1 and beyond c2, wet (10 h*) between, each line a
+   * linear ramp 1 um wide (the crossings exact under the interpolation) */
+  double hs = 1e-9, hc = 1.5 * hs;
+  for (int k = 0; k < 3; k++) {
+    double t = 0.5 * k, c1 = 25e-6 + 2e-6 * t, c2 = 65e-6 - 4e-6 * t;
+    for (size_t i = 0; i < n; i++) {
+      double u = fmin((g[i] - c1) / 1e-6 + 0.5, (c2 - g[i]) / 1e-6 + 0.5);
+      h[i] = hs * (1 + 9 * fmin(1, fmax(0, u)));
+    }
+    comove_lines_update(&L, t, h, g, n, hc, 3e-6);
+  }
+  ck_assert_int_eq((int)L.n, 2);
+  int id0 = L.l[0].id, id1 = L.l[1].id;
+  ck_assert_msg(id0 == 0 && id1 == 1, "line ids %d %d (want 0 1)", id0, id1);
+  double v0 = comove_line_speed(&L.l[0]), v1 = comove_line_speed(&L.l[1]);
+  printf("motion: tracked speeds %.6g, %.6g um/s (want 2, -4 to 1e-9)\n", v0 * 1e6, v1 * 1e6);
+  ck_assert(fabs(v0 - 2e-6) < 2e-15 && fabs(v1 + 4e-6) < 4e-15);
+  /* the stretch at t = 1 s, lines at 27 and 61 um */
+  int ids[2] = {id0, id1};
+  double c[2] = {L.l[0].r[0], L.l[1].r[0]}, a[2] = {c[0] - 5e-6, c[1] - 5e-6}, b[2] = {c[0] + 5e-6, c[1] + 5e-6};
+  double flo[1] = {80e-6}, fhi[1] = {90e-6};
+  dewet_comove m = {0};
+  ck_assert(comove_start(&m, g, n, ids, c, a, b, 2, flo, fhi, 1, 99e-6, 1.0) == 0);
+  ck_assert_int_eq(m.on, 1);
+  ck_assert_int_eq((int)m.np, 2);
+  comove_prestep(&m, &L, 1.0, 1.0);
+  comove_positions(&m, 2.0, r, w);
+  double d0 = comove_delta(&m, 0, 2.0), d1 = comove_delta(&m, 1, 2.0), err = 0;
+  int ordered = 1;
+  for (size_t i = 0; i < n; i++) {
+    double x = g[i], want;
+    if (x <= a[0]) want = d0 * x / a[0];
+    else if (x <= b[0]) want = d0;
+    else if (x <= a[1]) want = d0 + (d1 - d0) * (x - b[0]) / (a[1] - b[0]);
+    else if (x <= b[1]) want = d1;
+    else if (x <= flo[0]) want = d1 * (flo[0] - x) / (flo[0] - b[1]);
+    else want = 0;
+    err = fmax(err, fabs(r[i] - x - want));
+    if (i && !(r[i] > r[i - 1])) ordered = 0;
+  }
+  printf("motion: shifts %.4g, %.4g um after 1 s (want 2, -4 plus a third of the lag per step); node "
+         "displacements off the piecewise-linear field by %.2e m (tolerance 1e-12), order kept %d\n",
+         d0 * 1e6, d1 * 1e6, err, ordered);
+  ck_assert(fabs(d0 - 2e-6) < 1e-8 && fabs(d1 + 4e-6) < 2e-8);
+  ck_assert(err < 1e-12 && ordered);
+  ck_assert(r[n - 1] == g[n - 1] && fabs(r[850] - g[850]) == 0);
+  /* the wet ramp [b0, a1] = [32, 56] um loses 6 um per s of its 24 um: 0.25 at 2 s, 0.3 at 2.2 s */
+  for (size_t i = 0; i < n; i++) h[i] = (r[i] < c[0] + d0 || r[i] > c[1] + d1) ? hs : 10 * hs;
+  comove_lines_update(&L, 2.0, h, r, n, hc, 3e-6);
+  int due2 = comove_regrid_due(&m, &L, 2.0, h, r, hc, 0.3), due3 = comove_regrid_due(&m, &L, 2.3, h, r, hc, 0.3);
+  printf("motion: rebuild due at 2 s %d (want 0), at 2.3 s %d (want 1: the wet ramp lost 0.325 of its spacing)\n",
+         due2, due3);
+  ck_assert(!due2 && due3);
+  comove_free(&m);
+  /* no room: a pattern [1, 9] round a line at 5 um has a 1 um ramp to the axis */
+  double c3[1] = {5e-6}, a3[1] = {1e-6}, b3[1] = {9e-6};
+  ck_assert(comove_start(&m, g, n, ids, c3, a3, b3, 1, NULL, NULL, 0, 99e-6, 0.0) == 0);
+  ck_assert_int_eq(m.on, 0);
+  comove_free(&m);
+  /* a line born far away gets a new id */
+  /* at 2.5 s the lines where their speeds put them (30, 55 um), a new one at 95 um */
+  for (size_t i = 0; i < n; i++) h[i] = (g[i] < 30e-6 || (g[i] > 55e-6 && g[i] < 95e-6)) ? hs : 10 * hs;
+  comove_lines_update(&L, 2.5, h, g, n, hc, 3e-6);
+  ck_assert_int_eq((int)L.n, 3);
+  printf("motion: ids after the move %d %d, the new line at 95 um %d (want 0 1 2)\n", L.l[0].id, L.l[1].id, L.l[2].id);
+  ck_assert(L.l[0].id == id0 && L.l[1].id == id1 && L.l[2].id == 2);
+}
+END_TEST
+
 int main(void) {
   const named_test tests[] = {
       {"squeeze", squeeze},
@@ -560,7 +650,7 @@ int main(void) {
       {"resolution", resolution},
       {"comoving", comoving},
       {"scaling", scaling},
-      {"chain", chain}, {"patgrid", patgrid}};
+      {"chain", chain}, {"patgrid", patgrid}, {"motion", motion}};
   prefetch();
   return check_main("dewet", 900, tests, sizeof tests / sizeof tests[0]);
 }

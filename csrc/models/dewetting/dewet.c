@@ -155,8 +155,7 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors *
     return -1;
   }
   if (dewet_build_film(d, 1, err, len) || move_state(d, err, len)) return -1;
-  double rcl = rec_steps(&d->rec) ? rec_row(&d->rec, rec_steps(&d->rec) - 1)[S_RCL] : NAN;
-  if (dewet_moving_start(d, t, rcl, mv, err, len)) return -1;
+  if (dewet_moving_start(d, t, mv, err, len)) return -1;
   *fm = &d->fm;
   *sc = d->sc.K ? &d->sc : NULL;
   *x = d->x;
@@ -272,14 +271,14 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   double rcl, hmin;
   if (record_step(d, t, dt, its, xa, x, &rcl, &hmin)) return -1;
   dewet_moving_accept(d, t, xa);
+  dewet_lines_update(d, t);
   if (step > 0) d->steps++, d->moving_steps += d->cm.on;
   int stop = dewet_events_step(&d->ev, &d->rec, rec_steps(&d->rec) - 1, pr->w_d) && pr->stop_rcs;
   if ((pr->stop_td && !isnan(d->ev.t_d)) || (pr->r_stop > 0 && rcl >= pr->r_stop)) stop = 1;
   d->gp.dry = !isnan(d->ev.t_d);
   *act = stop ? FILM_STOP : FILM_GO;
   /* the fine windows follow the contact lines */
-  if (!stop && (d->cm.on ? comove_regrid_due(&d->cm, t, rcl, pr->comove_strain)
-                         : dewet_regrid_due(&d->gp, d->g, d->ng, d->h)))
+  if (!stop && (d->cm.on ? dewet_moving_regrid_due(d, t) : dewet_regrid_due(&d->gp, d->g, d->ng, d->h)))
     *act = FILM_REGRID;
   progress(d, t, dt, its, hmin, rcl, 0);
   return 0;

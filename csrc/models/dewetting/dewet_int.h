@@ -101,6 +101,8 @@ typedef struct {
   double last_print;
   /* [film] motion = comoving (moving.c) */
   dewet_comove cm;      /* this stretch's node motion (cm.on = 0: fixed nodes) */
+  comove_lines lines;   /* the contact lines from step to step (motion = comoving) */
+  int cm_win[COMOVE_MAXLINES]; /* the fine window (gp.fine) of each pattern of cm */
   filmts_motion motion; /* its hooks for the solver */
   double *abar;         /* the reference areas of the stretch */
   double *rf, *Uf, t_acc; /* the last accepted state's face radii and tangential displacement */
@@ -113,11 +115,16 @@ typedef struct {
 
 /* the operators, gap shape and topography on the grid d->g: d->fm (dewet.c) */
 int dewet_build_film(dewet *d, int factors, char *err, size_t len);
-/* The co-moving contact line (moving.c).  At a new stretch (d->fm and d->x
- * on the grid d->g at t, r_cl the line): the nodes move with the line when
- * [film] motion = comoving and there is one contact line with room to move;
+/* The co-moving contact lines (moving.c).  At a new stretch (d->fm and d->x
+ * on the grid d->g at t): with [film] motion = comoving, the nodes round
+ * every line that has a window of its own and room to move move with it;
  * *mv the motion (NULL: fixed nodes). */
-int dewet_moving_start(dewet *d, double t, double rcl, const filmts_motion **mv, char *err, size_t len);
+int dewet_moving_start(dewet *d, double t, const filmts_motion **mv, char *err, size_t len);
+/* after a recorded step (d->h on d->g at t): the lines' tracker */
+void dewet_lines_update(dewet *d, double t);
+/* on moving nodes after dewet_lines_update: a rebuild is due (comove.h, and
+ * the fixed-node rule with the moving windows where they are now) */
+int dewet_moving_regrid_due(dewet *d, double t);
 /* after an accepted step on moving nodes: the faces' displacement */
 void dewet_moving_accept(dewet *d, double t, const double *x);
 /* at a regrid on co-moving nodes: the line's fine window keeps the moving

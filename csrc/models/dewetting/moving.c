@@ -65,57 +65,79 @@ static int geometry(void *ctx, double t, const film_mesh **fm) {
   return rc;
 }
 
-/* the line at the last recorded step and its speed over the last K
- * recorded steps (a resolved line moves smoothly; under-resolved, it
- * jitters on the node spacing and the nodes follow its mean motion) */
-#define SPEED_STEPS 3
-static void line_speed(const dewet *d, double *rcl, double *v) {
-  size_t k = rec_steps(&d->rec), k0 = k > SPEED_STEPS ? k - 1 - SPEED_STEPS : 0;
-  *rcl = k ? rec_row(&d->rec, k - 1)[S_RCL] : NAN;
-  *v = NAN;
-  if (k >= 2) {
-    const double *a = rec_row(&d->rec, k0), *b = rec_row(&d->rec, k - 1);
-    if (b[S_T] > a[S_T] && isfinite(a[S_RCL])) *v = (b[S_RCL] - a[S_RCL]) / (b[S_T] - a[S_T]);
-  }
-}
-
 static int prestep(void *ctx, double t, double dt, const double *x) {
   dewet *d = ctx;
   (void)x;
-  double rcl, v;
-  line_speed(d, &rcl, &v);
-  comove_prestep(&d->cm, t, dt, rcl, v);
+  comove_prestep(&d->cm, &d->lines, t, dt);
   return 0;
 }
 
-int dewet_moving_start(dewet *d, double t, double rcl, const filmts_motion **mv, char *err, size_t len) {
+void dewet_lines_update(dewet *d, double t) {
+  if (d->pr->comoving)
+    comove_lines_update(&d->lines, t, d->h, d->g, d->ng, HCL * d->pr->ph.hstar, d->pr->grid.W);
+}
+
+/* the film on the current grid is dry (below hc) at r */
+static int dry_at_node(const dewet *d, double r, double hc) {
+  size_t i = 0;
+  while (i + 1 < d->ng && d->g[i + 1] < r) i++;
+  return d->h[i] < hc;
+}
+
+/* the fine window k holds one contact line (and maybe the thin film next to
+ * it); the line's tracker id, or -1 */
+static int lone_line(const dewet *d, size_t k, double *c) {
+  double wl = d->gp.fine[2 * k], wh = d->gp.fine[2 * k + 1];
+  int id = -1, count = 0;
+  for (size_t j = 0; j < d->lines.n; j++)
+    if (d->lines.l[j].r[0] >= wl && d->lines.l[j].r[0] <= wh) id = d->lines.l[j].id, *c = d->lines.l[j].r[0], count++;
+  return count == 1 ? id : -1;
+}
+
+int dewet_moving_start(dewet *d, double t, const filmts_motion **mv, char *err, size_t len) {
   const dewet_grid_opts *go = &d->pr->grid;
   size_t ng = d->ng;
+  double hs = d->pr->ph.hstar, hc = HCL * hs;
   *mv = NULL;
-  d->cm.on = 0;
-  /* one contact line, no other fine window (a watch, the defect, a rough
-   * pattern stay in the lab frame: those stretches run on fixed nodes) */
-  /* and a line with room inside: near the axis (r_cl < 5 cl_window) the
-   * dry ramp would be rebuilt every fraction of a micron, each rebuild
-   * interpolating the film: the line starts on fixed nodes */
-  if (!d->pr->comoving || !isfinite(rcl) || !d->gp.dry || d->islands > 0 || rcl < 5 * go->W) return 0;
-  /* the pattern: the line's window and, outside, the margin over which the
-   * spacing grows to dr; the ramps end at the axis and R_out or at the
-   * graded margin of the nearest fixed window (a watch stays put) */
-  /* (the outer ramp ends a node before R_out: the outflow face stays put) */
-  double margin = (go->dr - go->dr_cl) / (go->growth - 1), lo = 0, hi = d->g[ng - 2];
-  int own = 0;
+  comove_free(&d->cm);
+  /* once the dry spot exists, and not over a rough pattern's islands */
+  if (!d->pr->comoving || !d->gp.dry || d->islands > 0) return 0;
+  for (size_t i = 0; i < ng; i++) d->h[i] = hs * d->x[i]; /* x is h / h* on the new grid */
+  dewet_lines_update(d, t);
+  /* every window holding one line moves with it: the window and, on its
+   * wet side, the margin over which the spacing grows to dr; the other
+   * windows (a watch, several lines) stay put with their margins.  A line
+   * within 5 cl_window of the axis does not move: the dry ramp would be
+   * rebuilt every fraction of a micron, each rebuild interpolating the film
+   * (it moved t(15 um) - t_d by +-1%).  The outer ramp ends a node before
+   * R_out (the outflow face stays put). */
+  double margin = (go->dr - go->dr_cl) / (go->growth - 1), r_end = d->g[ng - 2];
+  int id[COMOVE_MAXLINES];
+  double c[COMOVE_MAXLINES], a[COMOVE_MAXLINES], b[COMOVE_MAXLINES], flo[MAXWIN], fhi[MAXWIN];
+  size_t np = 0, nf = 0;
   for (size_t k = 0; k < d->gp.nfine; k++) {
-    double wl = d->gp.fine[2 * k], wh = d->gp.fine[2 * k + 1];
-    if (rcl >= wl && rcl <= wh) own = 1;
-    else if (wh < rcl) lo = fmax(lo, wh + margin);
-    else hi = fmin(hi, wl - margin);
+    double wl = d->gp.fine[2 * k], wh = d->gp.fine[2 * k + 1], ck = NAN;
+    int lid = lone_line(d, k, &ck);
+    if (lid >= 0 && ck >= 5 * go->W && np < COMOVE_MAXLINES) {
+      int dry_in = dry_at_node(d, ck - 0.5 * go->W, hc);
+      id[np] = lid, c[np] = ck;
+      a[np] = dry_in ? wl : fmax(0, wl - margin);
+      b[np] = dry_in ? fmin(r_end, wh + margin) : wh;
+      d->cm_win[np++] = (int)k;
+    } else if (nf < MAXWIN) {
+      flo[nf] = fmax(0, wl - margin), fhi[nf++] = fmin(r_end, wh + margin);
+    }
   }
-  if (!own || comove_start(&d->cm, d->g, ng, rcl, go->W, go->W + margin, lo, hi, t)) {
-    if (own) goto oom;
+  if (!np || comove_start(&d->cm, d->g, ng, id, c, a, b, np, flo, fhi, nf, r_end, t)) {
+    if (np) goto oom;
     return 0;
   }
   if (!d->cm.on) return 0;
+  /* the patterns kept (comove_start fixes those without room): their windows */
+  for (size_t k = 0, j = 0; k < d->cm.np; k++) {
+    while (j < np && id[j] != d->cm.p[k].line) j++;
+    d->cm_win[k] = j < np ? d->cm_win[j] : -1;
+  }
   free(d->abar), free(d->rf), free(d->Uf), free(d->xg);
   d->abar = malloc(ng * sizeof *d->abar);
   d->rf = malloc(ng * sizeof *d->rf);
@@ -137,16 +159,36 @@ oom:
 
 void dewet_moving_lattice(dewet *d) {
   if (!d->cm.on) return;
-  size_t k = rec_steps(&d->rec);
-  double rcl = k ? rec_row(&d->rec, k - 1)[S_RCL] : NAN, s = d->pr->grid.dr_cl;
-  if (!isfinite(rcl)) return;
-  /* the co-moving nodes round the line: a translated piece of the lattice */
-  size_t i = 0;
-  for (size_t j = 1; j < d->ng; j++)
-    if (fabs(d->g[j] - rcl) < fabs(d->g[i] - rcl)) i = j;
-  double off = d->g[i] - s * floor(d->g[i] / s);
-  for (size_t w = 0; w < d->gp.ngw; w++)
-    if (d->gp.gw[w].s == s && d->gp.gw[w].lo <= rcl && rcl <= d->gp.gw[w].hi) d->gp.gw[w].off = off;
+  double s = d->pr->grid.dr_cl;
+  for (size_t k = 0; k < d->cm.np; k++) {
+    const comove_line *l = comove_line_find(&d->lines, d->cm.p[k].line);
+    if (!l) continue;
+    double rcl = l->r[0];
+    /* the co-moving nodes round the line: a translated piece of the lattice */
+    size_t i = 0;
+    for (size_t j = 1; j < d->ng; j++)
+      if (fabs(d->g[j] - rcl) < fabs(d->g[i] - rcl)) i = j;
+    double off = d->g[i] - s * floor(d->g[i] / s);
+    for (size_t w = 0; w < d->gp.ngw; w++)
+      if (d->gp.gw[w].s == s && d->gp.gw[w].lo <= rcl && rcl <= d->gp.gw[w].hi) d->gp.gw[w].off = off;
+  }
+}
+
+int dewet_moving_regrid_due(dewet *d, double t) {
+  if (!d->cm.on) return 0;
+  double hc = HCL * d->pr->ph.hstar;
+  if (comove_regrid_due(&d->cm, &d->lines, t, d->h, d->g, hc, d->pr->comove_strain)) return 1;
+  /* and, as on fixed nodes, an anchor (a line, a thin film) near the edge
+   * of its window or outside every window: the moving windows where their
+   * patterns are now */
+  dewet_gridpol gp = d->gp;
+  for (size_t k = 0; k < d->cm.np; k++) {
+    int w = d->cm_win[k];
+    if (w < 0) continue;
+    double dl = comove_delta(&d->cm, k, t);
+    gp.fine[2 * w] += dl, gp.fine[2 * w + 1] += dl;
+  }
+  return dewet_regrid_due(&gp, d->g, d->ng, d->h);
 }
 
 void dewet_moving_accept(dewet *d, double t, const double *x) {
