@@ -48,8 +48,9 @@
  *  motion  the co-moving lines' motion alone (comove.h): line tracking by
  *      id and speed, patterns translating rigidly by their lines' shifts
  *      (2 and -4 um/s), linear ramps between intervals to 1e-12 m, a wet
- *      ramp due for a rebuild at comove_strain and not before, a pattern
- *      without room fixed (see the test's comment).
+ *      ramp due for a rebuild at comove_strain and not before, a step too
+ *      long for the lines' speeds capped (no ramp loses more than a fifth),
+ *      a pattern without room fixed (see the test's comment).
  *  viscosity, onset and grid run tests/dewet_tcs*.case: a reduced fig2_9
  *  (R_L = 1 mm, a = 120 um, 100 nm defect) whose contact line reaches r_cs
  *  within a test's budget.  The four runs are started together, two at a
@@ -596,9 +597,9 @@ START_TEST(motion) {
   ck_assert(comove_start(&m, g, n, ids, c, a, b, 2, flo, fhi, 1, 99e-6, 1.0) == 0);
   ck_assert_int_eq(m.on, 1);
   ck_assert_int_eq((int)m.np, 2);
-  comove_prestep(&m, &L, 1.0, 1.0);
-  comove_positions(&m, 2.0, r, w);
-  double d0 = comove_delta(&m, 0, 2.0), d1 = comove_delta(&m, 1, 2.0), err = 0;
+  comove_prestep(&m, &L, 1.0, 0.25);
+  comove_positions(&m, 1.25, r, w);
+  double d0 = comove_delta(&m, 0, 1.25), d1 = comove_delta(&m, 1, 1.25), err = 0;
   int ordered = 1;
   for (size_t i = 0; i < n; i++) {
     double x = g[i], want;
@@ -611,19 +612,33 @@ START_TEST(motion) {
     err = fmax(err, fabs(r[i] - x - want));
     if (i && !(r[i] > r[i - 1])) ordered = 0;
   }
-  printf("motion: shifts %.4g, %.4g um after 1 s (want 2, -4 plus a third of the lag per step); node "
+  printf("motion: shifts %.4g, %.4g um after 0.25 s (want 0.5, -1: the lines are at their patterns' centres); node "
          "displacements off the piecewise-linear field by %.2e m (tolerance 1e-12), order kept %d\n",
          d0 * 1e6, d1 * 1e6, err, ordered);
-  ck_assert(fabs(d0 - 2e-6) < 1e-8 && fabs(d1 + 4e-6) < 2e-8);
+  ck_assert(fabs(d0 - 0.5e-6) < 1e-15 && fabs(d1 + 1e-6) < 1e-15);
   ck_assert(err < 1e-12 && ordered);
   ck_assert(r[n - 1] == g[n - 1] && fabs(r[850] - g[850]) == 0);
   /* the wet ramp [b0, a1] = [32, 56] um loses 6 um per s of its 24 um: 0.25 at 2 s, 0.3 at 2.2 s */
+  comove_positions(&m, 2.0, r, NULL);
+  d0 = comove_delta(&m, 0, 2.0), d1 = comove_delta(&m, 1, 2.0);
   for (size_t i = 0; i < n; i++) h[i] = (r[i] < c[0] + d0 || r[i] > c[1] + d1) ? hs : 10 * hs;
   comove_lines_update(&L, 2.0, h, r, n, hc, 3e-6);
   int due2 = comove_regrid_due(&m, &L, 2.0, h, r, hc, 0.3), due3 = comove_regrid_due(&m, &L, 2.3, h, r, hc, 0.3);
   printf("motion: rebuild due at 2 s %d (want 0), at 2.3 s %d (want 1: the wet ramp lost 0.325 of its spacing)\n",
          due2, due3);
   ck_assert(!due2 && due3);
+  /* a step far too long for the lines' speeds (10 s: 20 and 40 um against
+   * the 24 um wet ramp between them): each pattern moves at most a tenth of
+   * its shorter ramp, so the ramp keeps 0.8 of its length and the nodes
+   * their order */
+  comove_prestep(&m, &L, 2.0, 10.0);
+  comove_positions(&m, 12.0, r, NULL);
+  double ramp0 = a[1] - b[0], ramp1 = (a[1] + comove_delta(&m, 1, 12.0)) - (b[0] + comove_delta(&m, 0, 12.0));
+  int ord = 1;
+  for (size_t i = 1; i < n; i++) ord = ord && r[i] > r[i - 1];
+  printf("motion: a 10 s step keeps %.3f of the wet ramp (want >= 0.8 of what it had at 2 s: %.3f), order %d\n",
+         ramp1 / ramp0, (ramp0 - 6e-6) / ramp0, ord);
+  ck_assert(ord && ramp1 >= 0.8 * (ramp0 - 6e-6) - 1e-12);
   comove_free(&m);
   /* no room: a pattern [1, 9] round a line at 5 um has a 1 um ramp to the axis */
   double c3[1] = {5e-6}, a3[1] = {1e-6}, b3[1] = {9e-6};

@@ -166,6 +166,19 @@ void comove_prestep(dewet_comove *m, const comove_lines *L, double t, double dt)
     p->w = v + corr;
   }
   m->t_n = t;
+  /* no ramp may lose more than a fifth of its length in one step (each
+   * neighbour moving at most a tenth of it): a line whose tracked position
+   * jumped (a dry spot opening or healing next to it) must not drive the
+   * nodes across each other before the strain rule rebuilds the grid */
+  for (size_t j = 0; j + 1 < m->nk && dt > 0; j++) {
+    if (m->ks[j] < 0 || m->ks[j] != m->ks[j + 1]) continue; /* the knots (a_k, b_k) of pattern k */
+    comove_pattern *p = &m->p[m->ks[j]];
+    double len = INFINITY;
+    if (j > 0) len = fmin(len, m->kx[j] + knot_shift(m, j, t) - m->kx[j - 1] - knot_shift(m, j - 1, t));
+    if (j + 2 < m->nk) len = fmin(len, m->kx[j + 2] + knot_shift(m, j + 2, t) - m->kx[j + 1] - knot_shift(m, j + 1, t));
+    double cap = 0.1 * fmax(len, 0) / dt;
+    if (fabs(p->w) > cap) p->w = copysign(cap, p->w);
+  }
 }
 
 /* the film at x (on the current positions r): dry (below hc) */
