@@ -396,7 +396,8 @@ static int mv_geometry_build(mv_ctx *m, double t) {
     for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] = m->fm.g.lf[e] * 0.5 * (w[e] + w[e + 1]);
     if (m->rf) film_ale_prev_axi(&m->fm, m->rf, m->Uf, n - 1, m->t_acc);
     char err[256];
-    if (m->schur) rc = filmts_schur(&m->fm, &m->sc, err, sizeof err);
+    /* on moving nodes the solver builds its own factors; these only select the Schur solve */
+    if (m->schur && !m->sc.K) rc = filmts_schur(&m->fm, &m->sc, err, sizeof err);
   }
   free(r), free(s), free(zd), free(Gz), free(Gr), free(w);
   return rc;

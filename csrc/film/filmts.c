@@ -3,7 +3,6 @@
 #include "film/newton.h"
 
 #include <petscts.h>
-#include <petscblaslapack.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -180,9 +180,9 @@ PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ks
       nt->have_pc = 0;
       PetscFunctionReturn(0);
     }
+    PetscCall(film_dense_fill(nt->Kp, nt->sc->K, n));
   }
   due = due && nt->sc;
-  nt->jacobians++;
   film_jacobian_blocks(fm, nt->ph, t, x, xd, shift, nt->A, nt->B, due ? nt->S : NULL, due ? nt->sc->K : NULL,
                        due ? nt->sc->GvK : NULL, nt->dpi);
   PetscScalar *m; /* new values in place: get/restore marks the matrices changed */
@@ -201,11 +201,9 @@ PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ks
   nt->lu_failed = MatLUFactorNumeric(nt->Sf, nt->Sm, &info) != 0;
   PetscCall(MatCopy(nt->Bm, nt->Bp, SAME_NONZERO_PATTERN));
   PetscCall(MatCopy(nt->Gzm, nt->Gzp, SAME_NONZERO_PATTERN));
-  if (nt->moving) PetscCall(film_dense_fill(nt->Kp, nt->sc->K, n));
   PetscCall(VecCopy(nt->dpiv, nt->dpip));
   PetscCall(VecCopy(nt->cv, nt->cvp));
   nt->have_pc = !nt->lu_failed;
-  nt->refreshes++;
   PetscFunctionReturn(0);
 }
 

@@ -41,7 +41,6 @@ typedef struct {
   Mat Sm, Sf, Kp, Bp, Gzp;
   Vec dpip, cvp;
   int have_pc, lu_failed;
-  long refreshes, jacobians;
   Vec w1, w2, in1, in2, out1, out2; /* scratch; array-less views of the halves of a 2n-vector */
 } film_newton;
 

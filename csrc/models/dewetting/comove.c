@@ -181,8 +181,7 @@ void comove_prestep(dewet_comove *m, const comove_lines *L, double t, double dt)
   }
 }
 
-/* the film at x (on the current positions r): dry (below hc) */
-static int dry_at(const double *h, const double *r, size_t n, double x, double hc) {
+int comove_dry_at(const double *h, const double *r, size_t n, double x, double hc) {
   size_t i = 0;
   while (i + 1 < n && r[i + 1] < x) i++;
   return h[i] < hc;
@@ -199,7 +198,7 @@ int comove_regrid_due(const dewet_comove *m, const comove_lines *L, double t, co
     if (!(L0 > 0) || m->ks[j] == m->ks[j + 1]) continue;
     double s = (knot_shift(m, j + 1, t) - knot_shift(m, j, t)) / L0;
     double mid = 0.5 * (m->kx[j] + m->kx[j + 1]) + 0.5 * (knot_shift(m, j, t) + knot_shift(m, j + 1, t));
-    if (dry_at(h, r, m->n, mid, hc) ? (s > 1 || s < -strain) : fabs(s) > strain) return 1;
+    if (comove_dry_at(h, r, m->n, mid, hc) ? (s > 1 || s < -strain) : fabs(s) > strain) return 1;
   }
   /* and every line must stay in the middle half of its pattern */
   for (size_t k = 0; k < m->np; k++) {

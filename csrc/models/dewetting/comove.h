@@ -51,6 +51,9 @@ typedef struct {
  * line) */
 void comove_lines_update(comove_lines *L, double t, const double *h, const double *r, size_t n, double hc,
                          double reach);
+/* the film h (n nodes at r, sorted) is dry at x: below hc at the last node
+ * not beyond x */
+int comove_dry_at(const double *h, const double *r, size_t n, double x, double hc);
 /* a line's speed over its history (NAN with fewer than two entries) */
 double comove_line_speed(const comove_line *l);
 /* the line of that id, or NULL (gone) */

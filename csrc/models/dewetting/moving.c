@@ -77,13 +77,6 @@ void dewet_lines_update(dewet *d, double t) {
     comove_lines_update(&d->lines, t, d->h, d->g, d->ng, HCL * d->pr->ph.hstar, d->pr->grid.W);
 }
 
-/* the film on the current grid is dry (below hc) at r */
-static int dry_at_node(const dewet *d, double r, double hc) {
-  size_t i = 0;
-  while (i + 1 < d->ng && d->g[i + 1] < r) i++;
-  return d->h[i] < hc;
-}
-
 /* the fine window k holds one contact line (and maybe the thin film next to
  * it); the line's tracker id, or -1 */
 static int lone_line(const dewet *d, size_t k, double *c) {
@@ -119,7 +112,7 @@ int dewet_moving_start(dewet *d, double t, const filmts_motion **mv, char *err, 
     double wl = d->gp.fine[2 * k], wh = d->gp.fine[2 * k + 1], ck = NAN;
     int lid = lone_line(d, k, &ck);
     if (lid >= 0 && ck >= 5 * go->W && np < COMOVE_MAXLINES) {
-      int dry_in = dry_at_node(d, ck - 0.5 * go->W, hc);
+      int dry_in = comove_dry_at(d->h, d->g, ng, ck - 0.5 * go->W, hc);
       id[np] = lid, c[np] = ck;
       a[np] = dry_in ? wl : fmax(0, wl - margin);
       b[np] = dry_in ? fmin(r_end, wh + margin) : wh;
