@@ -31,6 +31,9 @@ LIB_SAN_OBJ := $(LIB_SRC:csrc/%.c=$(BUILD)/san/%.o)
 WETAD := $(BUILD)/wetad
 PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 
+# the model formulations that open alone (make gui-<model>, tests/test_formulations.c)
+GUI_MODELS := hemisphere_axi substrate_axi pillar_cell electroadhesion
+
 # case -> thesis figure (make help)
 CASES := hertz fig2_9 fig2_9_comoving soft_dewetting table5_1
 SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8
@@ -71,7 +74,7 @@ fig2_9_comoving_WHAT := fig2_9 on co-moving nodes at the contact-line resolution
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 PY := /usr/bin/python3
 
-.PHONY: all deps build test bench bench-electro bench-pillar bench-sweeps report help clean $(CASES) $(SWEEPS)
+.PHONY: all deps build test bench bench-electro bench-pillar bench-sweeps report help clean $(CASES) $(SWEEPS) $(GUI_MODELS:%=gui-%)
 .DELETE_ON_ERROR:
 
 all: deps build $(DEFAULT_CASE)
@@ -170,7 +173,7 @@ $(foreach l,$(sort $(foreach p,$(SWEEP_ORDER),$(word 2,$(subst :, ,$(p))))),$(if
   $(eval $(SWEEP_OUT)/$(l)/summary.json: | $(call sweep_wait,$(l)))))
 
 # ---- tests
-TESTS := test_case test_analytic test_film test_elastic test_electro test_pillar test_dewet
+TESTS := test_case test_analytic test_film test_elastic test_electro test_pillar test_formulations test_dewet
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
 $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
@@ -181,9 +184,9 @@ $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libweta
 # MPI_Init and are unloaded before LeakSanitizer can name them.  Memory
 # errors and undefined behaviour are still checked there.
 PETSC_TESTS := test_film test_dewet
-# test_electro (gmsh and getdp, one core) runs beside the others; its
-# output is printed at the end
-BG_TESTS := test_electro test_pillar
+# test_electro, test_pillar and test_formulations (gmsh and getdp, one core
+# each) run beside the others; their output is printed at the end
+BG_TESTS := test_electro test_pillar test_formulations
 test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@echo "== layers (scripts/check_layers.py: includes only downwards, folder notes, sizes)"
@@ -282,10 +285,18 @@ bench-electro: deps $(WETAD)
 report: $(filter $(CASES) $(SWEEPS),$(MAKECMDGOALS))
 	$(PY) scripts/report.py $(SWEEP_OUT)
 
+# ---- a formulation in the gmsh GUI (ONELAB): results/gui/<model>/ holds the
+# pair <model>.geo / <model>.pro (one Include each of geo/ and pro/, so that
+# gmsh finds the .geo next to the .pro, as ONELAB expects) and every output
+$(GUI_MODELS:%=gui-%): gui-%: deps
+	scripts/gui_pair.sh $* results/gui/$*
+	gmsh results/gui/$*/$*.pro -setstring Solver.Executable0 getdp
+
 help:
 	@echo "make            deps + build + default case ($(DEFAULT_CASE))"
 	@echo "make report     results/REPORT.md: every reproduced number against the thesis's"
 	@echo "make test       test suite;  make bench  timings;  make deps  Debian packages"
+	@echo "make gui-MODEL  open pro/MODEL.pro with its .geo in the gmsh GUI (ONELAB; MODEL: $(GUI_MODELS))"
 	@echo "case targets (results/<case>/):"
 	@$(foreach c,$(CASES) $(SWEEPS),printf "  make %-12s %s\n" "$(c)" "$($(c)_WHAT)";)
 

@@ -13,6 +13,8 @@
 //
 // Lengths in um (OpenCASCADE), the mesh is written in m.  Every dimension
 // is a DefineConstant, set from the case file with -setnumber.
+// Run:
+//   gmsh geo/electrode.geo -3 -format msh22 -o electrode.msh
 //
 // Physical groups: tags from pro/electroadhesion_data.pro (shared with
 // pro/electroadhesion.pro), named here (the C layer finds them by name):
@@ -24,17 +26,29 @@
 SetFactory("OpenCASCADE");
 Include "../pro/electroadhesion_data.pro";
 
-// inputs in SI units (the case file's values), converted to um below
+// inputs in SI units (the case file's values), converted to um below.
+// Alone, the mesh is coarse at the electrode edges and the lens apex (15 and
+// 12 um: tests/electro_routes.case's, ~1 min of gmsh; the lens force is then
+// a few % off); the case files set finer sizes (cases/table5_1.case).
 DefineConstant[
-  x_m = 0.02, y_m = 0.02, z_m = 0.04,
-  h_c = 3e-3, h_e = 55e-6, h_p = 7e-6, delta = 1e-6,
-  n_el = 16, a_el = 110e-6, b_el = 190e-6,
-  R_L = 0.0155, a_L = 8e-3, h_L = 4e-3,
-  lc_edge = 3e-6,   // at the electrode edges
-  lc_gap = 4e-6,    // lens surface at the apex
-  lc_far = 2.5e-3,  // far field
-  grow = 0.3,       // size growth per unit distance
-  n_sample = 400    // sampling points per electrode edge of the distance field
+  x_m = {0.02, Name "Input/Geometry/01Domain x extent [m]"},
+  y_m = {0.02, Name "Input/Geometry/02Domain y extent [m]"},
+  z_m = {0.04, Name "Input/Geometry/03Domain height [m]"},
+  h_c = {3e-3, Name "Input/Geometry/04Ceramic thickness [m]"},
+  h_e = {55e-6, Name "Input/Geometry/05Elastomer thickness [m]"},
+  h_p = {7e-6, Name "Input/Geometry/06Pillar layer height [m]"},
+  delta = {1e-6, Name "Input/Geometry/07Gap lens - pillar tops [m]"},
+  n_el = {16, Name "Input/Geometry/08Electrodes (stripes, even)"},
+  a_el = {110e-6, Name "Input/Geometry/09Electrode half-width [m]"},
+  b_el = {190e-6, Name "Input/Geometry/10Electrode half-pitch [m]"},
+  R_L = {0.0155, Name "Input/Geometry/11Lens radius [m]"},
+  a_L = {8e-3, Name "Input/Geometry/12Lens aperture radius [m]"},
+  h_L = {4e-3, Name "Input/Geometry/13Lens height [m]"},
+  lc_edge = {15e-6, Name "Input/Mesh/1Size at the electrode edges [m]"},
+  lc_gap = {12e-6, Name "Input/Mesh/2Size on the lens at its apex [m]"},
+  lc_far = {2.5e-3, Name "Input/Mesh/3Far-field size [m]"},
+  grow = {0.3, Name "Input/Mesh/4Growth per unit distance [-]"},
+  n_sample = {400, Name "Input/Mesh/5Edge samples of the distance field", Visible 0}
 ];
 um = 1e6;
 Lx = x_m * um; Ly = y_m * um; Lz = z_m * um;
@@ -120,3 +134,4 @@ Mesh.MeshSizeFromPoints = 0;
 Mesh.MeshSizeFromCurvature = 0;
 Mesh.Algorithm3D = 10; // HXT
 Mesh.ScalingFactor = 1e-6;
+Mesh.MshFileVersion = 2.2; // getdp 3.2 here reads MSH 2.2 only (what ONELAB saves for it)

@@ -7,8 +7,10 @@
 //   growth    size increase per unit distance away from there   [-]
 //   lc_far    largest element size                              [m]
 //
-// Run: gmsh geo/hemisphere_axi.geo -2 -format msh22 -o mesh.msh \
-//        -setnumber R_L 1.7e-3 -setnumber lc_fine 1e-6 ...
+// Alone its defaults are make hertz's mesh (R_L from the _data file); the C
+// layer sets every value from the case file with -setnumber.
+// Run:
+//   gmsh geo/hemisphere_axi.geo -2 -format msh22 -o hemisphere_axi.msh
 // Physical groups: tags and R_L from pro/hemisphere_axi_data.pro (shared
 // with pro/hemisphere_axi.pro); the names below are what the C layer reads.
 
@@ -62,3 +64,4 @@ Physical Curve("Sur_Film", SUR_FILM) = {2};
 Physical Curve("Sur_Base", SUR_BASE) = {1};
 Physical Curve("Sur_Axis", SUR_AXIS) = {3};
 Physical Point("Pnt_Apex", PNT_APEX) = {3};
+Mesh.MshFileVersion = 2.2; // getdp 3.2 here reads MSH 2.2 only (what ONELAB saves for it)

@@ -15,13 +15,20 @@
 // y = 0, x = d_p/2 and y = x (diagonal).
 // Mesh: lc_edge at the footprint's edge r = r_p, growing by `grow` per unit
 // distance from it, at most lc_surf on the surface z = 0 and lc_far below.
+// Run:
+//   gmsh geo/pillar_cell.geo -3 -format msh22 -o pillar_cell.msh
 SetFactory("OpenCASCADE");
 Include "../pro/pillar_cell_data.pro";
 
 DefineConstant[
-  d_p = 14e-6, r_p = 3.5e-6, H = 140e-6,
-  lc_edge = 0.1e-6, lc_surf = 0.5e-6, lc_far = 20e-6, grow = 0.3,
-  n_sample = 200
+  d_p = {14e-6, Name "Input/Geometry/1Pillar period d_p [m]"},
+  r_p = {3.5e-6, Name "Input/Geometry/2Pillar radius r_p [m]"},
+  H = {140e-6, Name "Input/Geometry/3Layer thickness H [m]"},
+  lc_edge = {0.1e-6, Name "Input/Mesh/1Size at the pillar edge [m]"},
+  lc_surf = {0.5e-6, Name "Input/Mesh/2Largest size on the surface [m]"},
+  lc_far = {20e-6, Name "Input/Mesh/3Largest size [m]"},
+  grow = {0.3, Name "Input/Mesh/4Growth per unit distance [-]"},
+  n_sample = {200, Name "Input/Mesh/5Edge samples of the distance field", Visible 0}
 ];
 um = 1e6;
 D = d_p * um; Rp = r_p * um; Hh = H * um;
@@ -96,3 +103,4 @@ Mesh.MeshSizeFromPoints = 0;
 Mesh.MeshSizeFromCurvature = 0;
 Mesh.Algorithm3D = 10;
 Mesh.ScalingFactor = 1e-6;
+Mesh.MshFileVersion = 2.2; // getdp 3.2 here reads MSH 2.2 only (what ONELAB saves for it)

@@ -10,8 +10,9 @@
 //   growth    size increase per unit distance away from there   [-]
 //   lc_far    largest element size                              [m]
 //
-// Run: gmsh geo/substrate_axi.geo -2 -format msh22 -o substrate.msh \
-//        -setnumber H_sub 250e-6 -setnumber R_sub 4e-3 -setnumber lc_fine 1e-6 ...
+// The C layer sets every value from the case file with -setnumber.
+// Run:
+//   gmsh geo/substrate_axi.geo -2 -format msh22 -o substrate_axi.msh
 // Physical groups: tags from pro/substrate_axi_data.pro (shared with
 // pro/substrate_axi.pro); the names below are what the C layer reads.
 
@@ -69,3 +70,4 @@ Physical Curve("Sur_Film", SUR_FILM) = {1};
 Physical Curve("Sur_Base", SUR_BASE) = {3};
 Physical Curve("Sur_Axis", SUR_AXIS) = {4};
 Physical Curve("Sur_Side", SUR_SIDE) = {2};
+Mesh.MshFileVersion = 2.2; // getdp 3.2 here reads MSH 2.2 only (what ONELAB saves for it)

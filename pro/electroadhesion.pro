@@ -13,8 +13,16 @@
 //   sigma_air / sigma_0 = 1 + s_L E_0 log(1 + exp((|E| - E_c) / E_0)),
 // written overflow-safe (softplus); every other conductivity is constant.
 //
-//   getdp pro/electroadhesion.pro -msh electrode.msh -solve Electrostatics_V \
-//     -setnumber V0 2000 -setnumber Model_Ele 0 -setstring ResDir out/
+// Alone, its defaults solve the electrostatic model at V0 = 2 kV with P1 on
+// the .geo's coarse default mesh and show V and E (PostOperation Ele_Views);
+// energy.txt holds the field energy of the quarter domain and E_skin.txt
+// the field round the lens, from which the C layer's eggshell integral takes
+// the force (tests/test_formulations.c compares the energy with the C
+// layer's run of the same problem).  The C layer passes the case's values
+// (csrc/models/electro/electro_model.c).
+// Run:
+//   gmsh geo/electrode.geo -3 -format msh22 -o electrode.msh
+//   getdp pro/electroadhesion.pro -msh electrode.msh -solve Electrostatics_V -pos Ele_Views
 
 DefineConstant[
   V0 = {2000., Name "Input/Electrodes/0Applied voltage V0 [V]"},

@@ -11,8 +11,15 @@
 // pillar tops, is rigid and frictionless, with the penalty pressure of
 // Eq. 4.5, p = C_f w^(3/2).
 //
-//   getdp pro/pillar_cell.pro -msh cell.msh -solve Elasticity_3d \
-//     -setnumber Delta 1e-6 -setstring ResDir out/
+// Alone, its defaults push the pillar 1 um into a 140 um layer (d_p = 14
+// um, model 1) in one step and show u (PostOperation Fields_3d);
+// energy.txt holds the cell's strain energy W, so the punch force of the
+// whole pillar is 8 (2 W / Delta) (tests/test_formulations.c compares it
+// with the C layer's F_p_N).  The C layer passes the case's values
+// (csrc/models/pillar/pillar.c).
+// Run:
+//   gmsh geo/pillar_cell.geo -3 -format msh22 -o pillar_cell.msh
+//   getdp pro/pillar_cell.pro -msh pillar_cell.msh -solve Elasticity_3d -pos Fields_3d -petsc_prealloc 400
 DefineConstant[
   Y = {1.365e6, Name "Input/Material/1Young's modulus [Pa]"},
   nu = {0.499, Name "Input/Material/2Poisson's ratio"}

@@ -20,10 +20,11 @@ static const char *out_dir(void) {
   return (o && *o) ? o : "build/test-out";
 }
 
-/* run tests/NAME.case through the model; its summary.json */
-static json_t *run_case_with(const char *name, model_run_fn run) {
+/* run the case file REL (relative to the root) through the model into
+ * OUT/NAME; its summary.json */
+static json_t *run_case_path(const char *rel, const char *name, model_run_fn run) {
   char path[1200], out[1024], err[4096], cache[1100];
-  snprintf(path, sizeof path, "%s/tests/%s.case", util_root(), name);
+  snprintf(path, sizeof path, "%s/%s", util_root(), rel);
   snprintf(out, sizeof out, "%s/%s", out_dir(), name);
   snprintf(cache, sizeof cache, "%s/cache", out_dir());
   setenv("WETAD_CACHE", cache, 1);
@@ -38,6 +39,13 @@ static json_t *run_case_with(const char *name, model_run_fn run) {
   json_t *js = json_load_file(path, 0, &je);
   ck_assert_msg(js, "%s: %s", path, je.text);
   return js;
+}
+
+/* run tests/NAME.case through the model; its summary.json */
+__attribute__((unused)) static json_t *run_case_with(const char *name, model_run_fn run) {
+  char rel[1100];
+  snprintf(rel, sizeof rel, "tests/%s.case", name);
+  return run_case_path(rel, name, run);
 }
 
 /* a number of the summary; a missing key fails the test */

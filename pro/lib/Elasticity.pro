@@ -41,7 +41,7 @@
 // axisymmetric body: operator columns and load tables) and
 // Punch_contact_3d.pro (the pillar cell: a punch under load stepping with
 // penalty contact).  Formulation Elasticity_Mec, PostProcessing
-// Elasticity_Mec (quantities u, u_surf, Fz_load, s_z, p_c).
+// Elasticity_Mec (quantities u, u_surf, q, Fz_load; 3-D also s_z, p_c, energy).
 
 DefineConstant[
   Flag_Axi = {0, Choices{0 = "3-D", 1 = "axisymmetric"}, Name "Input/FE/0Geometry", Visible 0},
@@ -224,6 +224,7 @@ PostProcessing {
       If(Flag_Axi)
         { Name u; Value { Term { [ Vector[{ux}, {uy}, 0] ]; In Dom_Mec; Jacobian Vol_Mec_J; } } }
         { Name u_surf; Value { Term { [ Vector[{ux}, {uy}, 0] ]; In Sur_Out_Mec; Jacobian Sur_Mec_J; } } }
+        { Name q; Value { Term { [ qn[] ]; In Sur_Load_Mec; Jacobian Sur_Mec_J; } } }
         // axial force of the load per radian: int qn n_z r ds  [N/rad]
         { Name Fz_load; Value { Integral { [ qn[] * CompY[n_out[]] ];
             In Sur_Load_Mec; Jacobian Sur_Mec_J; Integration Int_Mec; } } }
@@ -235,6 +236,18 @@ PostProcessing {
             In Sur_Load_Mec; Jacobian Sur_Mec_J; Integration Int_Mec; } } }
         { Name s_z; Value { Term { [ s_z[ {d ux}, {d uy}, {d uz} ] ]; In Vol_Mec; Jacobian Vol_Mec_J; } } }
         { Name p_c; Value { Term { [ p_c[ {uz} ] ]; In Sur_Contact_Mec; Jacobian Sur_Mec_J; } } }
+        // strain energy 1/2 int eps : C : eps = 1/2 sum_ij grad u_i . B_ij grad u_j  [J]
+        { Name energy; Value {
+            Integral { [ 0.5 * {d ux} * (B~{0}~{0}[] * {d ux}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+            Integral { [ 0.5 * {d ux} * (B~{0}~{1}[] * {d uy}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+            Integral { [ 0.5 * {d ux} * (B~{0}~{2}[] * {d uz}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+            Integral { [ 0.5 * {d uy} * (B~{1}~{0}[] * {d ux}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+            Integral { [ 0.5 * {d uy} * (B~{1}~{1}[] * {d uy}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+            Integral { [ 0.5 * {d uy} * (B~{1}~{2}[] * {d uz}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+            Integral { [ 0.5 * {d uz} * (B~{2}~{0}[] * {d ux}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+            Integral { [ 0.5 * {d uz} * (B~{2}~{1}[] * {d uy}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+            Integral { [ 0.5 * {d uz} * (B~{2}~{2}[] * {d uz}) ]; In Vol_Mec; Jacobian Vol_Mec_J; Integration Int_Mec; }
+          } }
       EndIf
     }
   }

@@ -30,7 +30,8 @@
 // Resolution Electrostatics_V: solves, then writes to ResDir
 //   E_skin.txt   Format ElementTable of E on Vol_Skin_Ele
 //   energy.txt   W = 1/2 int D . E over Vol_Ele [J] (per radian if axisymmetric)
-// and with -pos Ele_Fields the whole fields (V_nodes.txt, E_cells.txt,
+// with -pos Ele_Views the potential and the field as gmsh views (v.pos,
+// e.pos), and with -pos Ele_Fields the whole fields (V_nodes.txt, E_cells.txt,
 // epsr_cells.txt, sigma_cells.txt) for scripts/electro_xdmf.py.
 // (model 2: getdp's log reports "IterativeLoop converged (N iterations,
 // residual R)", read by csrc/electro.c)
@@ -178,6 +179,13 @@ PostProcessing {
 }
 
 PostOperation {
+  // the potential and the field as gmsh views (the first: ONELAB's default)
+  { Name Ele_Views; NameOfPostProcessing Ele_Post;
+    Operation {
+      Print[ v, OnElementsOf Vol_Ele, File StrCat[ ResDir, "v.pos" ] ];
+      Print[ e, OnElementsOf Vol_Ele, File StrCat[ ResDir, "e.pos" ] ];
+    }
+  }
   { Name Ele_Out; NameOfPostProcessing Ele_Post;
     Operation {
       Print[ e, OnElementsOf Vol_Skin_Ele, Format ElementTable, File StrCat[ ResDir, "E_skin.txt" ] ];

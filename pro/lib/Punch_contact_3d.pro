@@ -28,7 +28,10 @@
 //                    Vol_Skin_Mec (the punch force, in C), one block a step
 //   u_out.txt        NodeTable of u on Sur_Out_Mec, one block a step
 // and at the end status.txt: "converged 1" or "converged 0" and the load
-// reached.
+// reached.  PostOperation Fields_3d (the first: ONELAB's default) shows u
+// as a view and writes energy.txt, the strain energy W of the body at the
+// last load [J]: without contact W = F Delta / 2, a route to the punch
+// force independent of the C layer's skin-stress integral.
 
 DefineConstant[
   Delta = {1e-6, Name "Input/Load/1Punch displacement [m]"},
@@ -36,7 +39,7 @@ DefineConstant[
                   Name "Input/Load/2Contact"},
   Gap = {7e-6, Name "Input/Load/3Contact plane height above the punch [m]"},
   C_f = {1e17, Name "Input/Load/4Contact stiffness C_f [Pa m^-3/2]"},
-  N_Steps = {10, Name "Input/FE/3Load steps"},
+  N_Steps = {Flag_Contact ? 10 : 1, Name "Input/FE/3Load steps"},   // linear without contact: one step
   Load_Start = {0, Name "Input/FE/3aFirst step straight to this load (0: none)"},
   Load_Growth = {1, Name "Input/FE/3bGrowth of the load increment per step"},
   Tol_NL = {1e-8, Name "Input/FE/4Newton tolerance |dx|/|x|"},
@@ -107,6 +110,12 @@ Resolution {
 }
 
 PostOperation {
+  { Name Fields_3d; NameOfPostProcessing Elasticity_Mec;
+    Operation {
+      Print[ u, OnElementsOf Vol_Mec, File StrCat[ ResDir, "u.pos" ] ];
+      Print[ energy[ Vol_Mec ], OnGlobal, Format Table, File StrCat[ ResDir, "energy.txt" ] ];
+    }
+  }
   { Name Elasticity_3d_Step; NameOfPostProcessing Elasticity_Mec;
     Operation {
       Print[ s_z, OnElementsOf Vol_Skin_Mec, Format ElementTable, File > StrCat[ ResDir, "S_skin.txt" ] ];

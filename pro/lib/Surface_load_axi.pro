@@ -20,7 +20,10 @@
 //                  displacement), fz_load.txt (applied axial force per
 //                  radian), u_vol.txt (the displacement of the whole solid)
 //   Load_Mode = 2  qn[] defined by the including file (resolution
-//                  Elasticity_axi, the same outputs)
+//                  Elasticity_axi, the same outputs, and the views of
+//                  PostOperation Fields_axi, u_centre.txt: the displacement at
+//                  the model's (X_Centre, Y_Centre)); the model files' default,
+//                  their problem alone (the C layer always sets the mode)
 
 DefineConstant[
   Load_Mode = {0, Choices{0 = "operator hat loads", 1 = "load table", 2 = "qn[] of the model file"}, Name "Input/Load/1Mode"},
@@ -28,6 +31,7 @@ DefineConstant[
   N_OpNodes = {0, Name "Input/FE/3Operator nodes", Visible 0}
 ];
 Flag_Axi = 1;
+DefineConstant[ X_Centre = 0, Y_Centre = 0 ];   // Fields_axi's point (the model file may set it)
 
 If(Load_Mode == 0)
   Include "Operator_nodes.pro";
@@ -68,6 +72,15 @@ Resolution {
 }
 
 PostOperation {
+  // the fields as gmsh views (the GUI shows them after Run) and the
+  // displacement at the load's centre (X_Centre, Y_Centre from the model file)
+  { Name Fields_axi; NameOfPostProcessing Elasticity_Mec;
+    Operation {
+      Print[ u, OnElementsOf Vol_Mec, File StrCat[ResDir, "u.pos"] ];
+      Print[ q, OnElementsOf Sur_Load_Mec, File StrCat[ResDir, "q.pos"] ];
+      Print[ u, OnPoint {X_Centre, Y_Centre, 0}, Format Table, File StrCat[ResDir, "u_centre.txt"] ];
+    }
+  }
   { Name Elasticity_axi; NameOfPostProcessing Elasticity_Mec;
     Operation {
       Print[ u_surf, OnElementsOf Sur_Out_Mec, Format NodeTable, File StrCat[ResDir, "u_surf.txt"] ];

@@ -5,7 +5,9 @@
 // (u_z = 0) at the bottom, traction-free sides.  Exact solution, linear in
 // (r, z), reproduced by P1 and P2 elements to round-off:
 //   u_z = sigma z / Y,   u_r = -nu sigma r / Y.
-// getdp tests/getdp/cylinder_axi.pro -msh cyl.msh -solve Elasticity_axi -setstring ResDir out/
+// Run:
+//   gmsh tests/getdp/cylinder_axi.geo -2 -format msh22 -o cylinder_axi.msh
+//   getdp tests/getdp/cylinder_axi.pro -msh cylinder_axi.msh -solve Elasticity_axi
 DefineConstant[
   Y = {1.365e6, Name "Input/Material/1Young's modulus [Pa]"},
   nu = {0.49, Name "Input/Material/2Poisson's ratio [-]"},
