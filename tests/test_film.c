@@ -14,6 +14,17 @@
  *      the same finite domain, F = 6 pi eta V int_0^Rout r^3 / h^3 dr, within
  *      0.5% (the sphere's tail lowers F by ~2% at h0/R_L = 1e-3: the
  *      paraboloid formula is the h0/R_L -> 0 limit).
+ *  tri_squeeze  the film on a triangle mesh of the contact plane (the 3-D
+ *      engine's graph, csrc/film/mesh2d.c, on geo/film_sector.geo): a rigid
+ *      paraboloid s = r^2/2R (R = 1.7 mm) approaching a rigid flat at V,
+ *      P = 0 at R_out = 400 um, on sectors of 45 and 90 degrees with mirror
+ *      planes (no flux imposed: nothing to impose): at h0 = 1e-3 R the force equals (phi0 / 2 pi) 6 pi eta V
+ *      int_0^Rout r^3/h^3 dr, the lubrication integral of the same finite
+ *      domain, within 0.5% (P1-equivalent finite volumes at 4 um within
+ *      150 um of the apex, the pressure's width being sqrt(2 R h0) = 76 um);
+ *      every cotangent weight is positive (a Delaunay mesh); and the liquid
+ *      volume changes by the outflow through the arc to 1e-10 relative
+ *      (backward Euler).
  *  schur        the Schur complement S = A - B D^-1 C of the Newton system
  *      (film_jacobian_blocks) equals its dense product to 1e-9 per row.
  *  volume       with elasticity (a smooth synthetic compliance) and
@@ -32,6 +43,8 @@
 #include "base/num.h"
 #include "film/film.h"
 #include "film/filmts.h"
+#include "base/util.h"
+#include "tools/mesh.h"
 
 /* graded radii: r_0 = 0, dr0, growth g, up to rmax */
 static size_t graded(double dr0, double g, double rmax, double **r) {
@@ -292,6 +305,73 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
   if (getenv("WETAD_TEST_VERBOSE")) fprintf(stderr, "volume: step %d t %.4g dt %.3g newton %d\n", step, t, dt, its);
   return 0;
 }
+
+
+/* the rigid squeeze film on a sector of phi0 degrees (360: the disc) of
+ * geo/film_sector.geo: force, the analytic force of the sector, volume
+ * imbalance, nodes, negative weights */
+static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, size_t *nn, size_t *nneg) {
+  const double R = 1.7e-3, eta = 0.2646, V = 1e-6, h0 = 1e-3 * R, Rout = 400e-6;
+  char msh[1200], geo[1200], err[4096];
+  const char *o = getenv("WETAD_TEST_OUT");
+  snprintf(msh, sizeof msh, "%s/film_sector_%g.msh", o && *o ? o : "build/test-out", phi0);
+  snprintf(geo, sizeof geo, "%s/geo/film_sector.geo", util_root());
+  tool_param gp[] = {{"R_out", Rout}, {"phi0", phi0}, {"r_fine", 150e-6}, {"lc_fine", 4e-6}, {"lc_far", 20e-6}};
+  ck_assert_msg(mesh_generate(geo, msh, 2, gp, 5, NULL, 0, err, sizeof err) == 0, "%s", err);
+  mesh_nodes nd, outer;
+  size_t *tri, nt;
+  ck_assert_msg(mesh_group_triangles(msh, "Film", &nd, &tri, &nt, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(mesh_group_nodes(msh, 1, "Outer", &outer, err, sizeof err) == 0, "%s", err);
+  size_t n = nd.n;
+  double *xy = malloc(2 * n * sizeof *xy), *sg = malloc(n * sizeof *sg), *zd = calloc(n, sizeof *zd);
+  unsigned char *dir = calloc(n, 1);
+  ck_assert(xy && sg && zd && dir);
+  for (size_t i = 0; i < n; i++) {
+    xy[2 * i] = nd.x[3 * i], xy[2 * i + 1] = nd.x[3 * i + 1];
+    double r2 = xy[2 * i] * xy[2 * i] + xy[2 * i + 1] * xy[2 * i + 1];
+    sg[i] = r2 / (2 * R);
+    for (size_t j = 0; j < outer.n; j++) dir[i] |= outer.tag[j] == nd.tag[i];
+  }
+  film_mesh fm;
+  ck_assert(film_mesh_tri(&fm, n, xy, nt, tri, dir, sg, zd, nneg) == 0);
+  film_phys ph = {.eta = eta, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
+                  .h0 = 2 * h0, .V = V, .P_ref = 1e3};
+  film_phys_init(&ph);
+  double *x = malloc(2 * n * sizeof *x);
+  ck_assert(film_initial(&fm, &ph, 0, x) == 0);
+  double tend = h0 / V; /* gap(tend) = h0; the rigid gap is linear in t, so backward Euler's rate is exact */
+  vol_ctx c = {.fm = &fm, .ph = &ph, .prev = malloc(2 * n * sizeof(double))};
+  filmts_opts op = {.t0 = 0, .t_end = tend, .dt0 = tend / 4, .dt_min = 1e-12, .dt_max = tend, .rtol = 1e-6,
+                    .atol_h = 1e-12, .snes_rtol = 1e-12, .snes_atol = 1e-14, .fixed_steps = 4,
+                    .scheme = FILMTS_BEULER};
+  double t;
+  ck_assert_msg(filmts_run(&fm, NULL, &ph, &op, x, &t, vol_cb, &c, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(fabs(t - tend) <= 1e-9 * tend, "ended at %g, not %g", t, tend);
+  *F = 0;
+  for (size_t j = 0; j < n; j++) *F += ph.P_ref * x[n + j] * fm.g.a[j];
+  *Fx = phi0 / 360 * 6 * M_PI * eta * V * lubrication_integral(R, h0, Rout, 0);
+  *bal = (c.V0 - film_volume(&fm, &ph, x) - c.outflow) / c.V0;
+  *nn = n;
+  free(x), free(c.prev), free(xy), free(sg), free(zd), free(dir), free(tri);
+  mesh_nodes_free(&nd), mesh_nodes_free(&outer);
+  film_mesh_free(&fm);
+}
+
+START_TEST(tri_squeeze) {
+  const double phis[] = {45, 90}; /* the whole disc is the dense solve's limit (4 n^2 doubles a matrix) */
+  for (size_t k = 0; k < 2; k++) {
+    double F, Fx, bal;
+    size_t n, neg;
+    tri_squeeze_run(phis[k], &F, &Fx, &bal, &n, &neg);
+    printf("tri_squeeze phi0 = %g deg (%zu nodes, %zu negative weights): F = %.6e N, (phi0/2pi) 6 pi eta V "
+           "int r^3/h^3 = %.6e N (%+.3f%%, tolerance 0.5%%); volume imbalance %.2e (tolerance 1e-10)\n",
+           phis[k], n, neg, F, Fx, 100 * (F / Fx - 1), bal);
+    ck_assert_uint_eq(neg, 0);
+    ck_assert(fabs(F / Fx - 1) <= 0.005);
+    ck_assert(fabs(bal) <= 1e-10);
+  }
+}
+END_TEST
 
 /* one run with the dense 2n x 2n Newton solve (mode 0), the Schur
  * complement (1) or the Schur complement kept as GMRES's preconditioner
@@ -605,6 +685,7 @@ int main(void) {
       {"schur", schur_complement},
       {"schur_moving", schur_moving},
       {"reynolds", reynolds},
+      {"tri_squeeze", tri_squeeze},
       {"volume", volume},
       {"volume_moving", volume_moving},
       {"gcl", gcl},

@@ -167,6 +167,15 @@ int film_initial(const film_mesh *fm, const film_phys *ph, double t, double *x);
  * everything. */
 int film_mesh_axi(film_mesh *fm, size_t n, const double *r, const double *Gz, const double *Gr,
                   const double *s, const double *zd);
+/* A film on the triangles tri[3 k .. 3 k + 2] (k < nt) of n nodes at xy (2
+ * per node) in the contact plane (mesh2d.c): median-dual control volumes,
+ * cotangent transmissibilities, P = 0 at the nodes flagged in dirichlet (may
+ * be NULL), the gap shape s and topography zd at the nodes; rigid (no
+ * operator).  *n_negative (may be NULL) counts edges with a negative weight
+ * (a non-Delaunay mesh: the scheme then loses its maximum principle).  0, or
+ * -1 on a degenerate triangle, a node index out of range or out of memory. */
+int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const size_t *tri,
+                  const unsigned char *dirichlet, const double *s, const double *zd, size_t *n_negative);
 void film_mesh_free(film_mesh *fm);
 
 #endif

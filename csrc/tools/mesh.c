@@ -155,6 +155,69 @@ int mesh_group_nodes(const char *msh, int dim, const char *name, mesh_nodes *out
   return 0;
 }
 
+int mesh_group_triangles(const char *msh, const char *name, mesh_nodes *nodes, size_t **tri, size_t *nt,
+                         char *err, size_t len) {
+  int ierr = 0, tag, *ent = NULL;
+  size_t nent = 0, *tags = NULL, ntags = 0, nc = 0, maxtag = 0, *idx = NULL;
+  double *coord = NULL;
+  memset(nodes, 0, sizeof *nodes);
+  *tri = NULL, *nt = 0;
+  if (mesh_open(msh, err, len) || mesh_physical(msh, 2, name, &tag, err, len)) return -1;
+  gmshModelMeshGetNodesForPhysicalGroup(2, tag, &tags, &ntags, &coord, &nc, &ierr);
+  gmshModelGetEntitiesForPhysicalGroup(2, tag, &ent, &nent, &ierr);
+  int rc = -1;
+  if (ierr || !ntags || nc != 3 * ntags || !nent) {
+    snprintf(err, len, "%s: no nodes or surfaces in physical group \"%s\"", msh, name);
+    goto done;
+  }
+  for (size_t i = 0; i < ntags; i++) maxtag = tags[i] > maxtag ? tags[i] : maxtag;
+  idx = malloc((maxtag + 1) * sizeof *idx);
+  nodes->tag = malloc(ntags * sizeof *nodes->tag);
+  nodes->x = malloc(3 * ntags * sizeof *nodes->x);
+  if (!idx || !nodes->tag || !nodes->x) {
+    snprintf(err, len, "out of memory (%zu film nodes)", ntags);
+    goto done;
+  }
+  for (size_t i = 0; i <= maxtag; i++) idx[i] = (size_t)-1;
+  for (size_t i = 0; i < ntags; i++) idx[tags[i]] = i, nodes->tag[i] = tags[i];
+  memcpy(nodes->x, coord, 3 * ntags * sizeof *coord);
+  nodes->n = ntags;
+  for (size_t k = 0; k < nent; k++) {
+    size_t *et = NULL, net = 0, *en = NULL, nen = 0;
+    gmshModelMeshGetElementsByType(2, &et, &net, &en, &nen, ent[k], 0, 1, &ierr); /* type 2: 3-node triangle */
+    size_t *grown = ierr ? NULL : realloc(*tri, (3 * *nt + nen) * sizeof **tri);
+    int bad = !grown;
+    for (size_t j = 0; !bad && j < nen; j++) {
+      bad = en[j] > maxtag || idx[en[j]] == (size_t)-1;
+      if (!bad) grown[3 * *nt + j] = idx[en[j]];
+    }
+    gmshFree(et);
+    gmshFree(en);
+    if (grown) *tri = grown;
+    if (bad) {
+      snprintf(err, len, "%s: the triangles of \"%s\" (surface %d) cannot be read", msh, name, ent[k]);
+      goto done;
+    }
+    *nt += nen / 3;
+  }
+  if (!*nt) {
+    snprintf(err, len, "%s: physical group \"%s\" has no 3-node triangles", msh, name);
+    goto done;
+  }
+  rc = 0;
+done:
+  if (rc) {
+    mesh_nodes_free(nodes);
+    free(*tri);
+    *tri = NULL, *nt = 0;
+  }
+  free(idx);
+  gmshFree(tags);
+  gmshFree(coord);
+  gmshFree(ent);
+  return rc;
+}
+
 void mesh_nodes_free(mesh_nodes *m) {
   free(m->tag);
   free(m->x);

@@ -44,6 +44,13 @@ int mesh_physical(const char *msh, int dim, const char *name, int *tag, char *er
 int mesh_group_nodes(const char *msh, int dim, const char *name, mesh_nodes *out, char *err, size_t len);
 void mesh_nodes_free(mesh_nodes *m);
 
+/* The 3-node triangles of the physical surface `name` (a film mesh): its
+ * nodes numbered 0..nodes->n-1 (gmsh tags in nodes->tag, coordinates in
+ * nodes->x, 3 per node) and tri[3 k .. 3 k + 2] the nodes of triangle k
+ * (*nt of them; *tri malloc'd).  0, or -1 with err. */
+int mesh_group_triangles(const char *msh, const char *name, mesh_nodes *nodes, size_t **tri, size_t *nt,
+                         char *err, size_t len);
+
 /* Read one getdp `Format NodeTable` block of a vector field from f: the
  * count, then "tag v1 v2 v3" lines.  Values go to by_tag[3 * tag] for tags
  * <= maxtag (others are skipped) and seen[tag] is set.  0, or -1 if the

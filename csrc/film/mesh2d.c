@@ -1,0 +1,90 @@
+/* mesh2d.c -- the film on a triangle mesh of the contact plane (the 3-D
+ * models, issue 19): the node/edge graph of film.h from triangles.
+ *
+ * Vertex-centred finite volumes on the median dual: node i's control
+ * volume is a third of every triangle it belongs to (the lumped P1 mass,
+ * so that sum_i a_i q_i integrates the P1 interpolant of q exactly); edge
+ * e's transmissibility is the cotangent weight w_e = (cot a + cot b) / 2 of
+ * the angles a, b opposite it in its (one or two) triangles, the P1 finite
+ * element Laplacian, which equals Voronoi face length / edge length on a
+ * Delaunay mesh; the face length is l_e = w_e |e|.  A boundary without
+ * Dirichlet nodes is a mirror plane: no flux crosses it (Eq. 2.11). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "film/film.h"
+
+typedef struct {
+  size_t a, b, k; /* a < b, and the triangle-side slot */
+} edge_key;
+
+static int cmp_edge(const void *x, const void *y) {
+  const edge_key *p = x, *q = y;
+  if (p->a != q->a) return p->a < q->a ? -1 : 1;
+  if (p->b != q->b) return p->b < q->b ? -1 : 1;
+  return 0;
+}
+
+/* cot of the angle at p between p->u and p->v */
+static double cot_at(const double *p, const double *u, const double *v) {
+  double ux = u[0] - p[0], uy = u[1] - p[1], vx = v[0] - p[0], vy = v[1] - p[1];
+  return (ux * vx + uy * vy) / fabs(ux * vy - uy * vx);
+}
+
+int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const size_t *tri,
+                  const unsigned char *dirichlet, const double *s, const double *zd, size_t *n_negative) {
+  memset(fm, 0, sizeof *fm);
+  if (n < 3 || nt < 1) return -1;
+  film_graph *g = &fm->g;
+  edge_key *k = malloc(3 * nt * sizeof *k);
+  double *cw = malloc(3 * nt * sizeof *cw);
+  g->n = n;
+  g->a = calloc(n, sizeof *g->a);
+  g->x = malloc(2 * n * sizeof *g->x);
+  g->dirichlet = calloc(n, 1);
+  fm->topo.s = malloc(n * sizeof *fm->topo.s);
+  fm->topo.zd = malloc(n * sizeof *fm->topo.zd);
+  int rc = -1;
+  if (!k || !cw || !g->a || !g->x || !g->dirichlet || !fm->topo.s || !fm->topo.zd) goto done;
+  memcpy(g->x, xy, 2 * n * sizeof *xy);
+  memcpy(fm->topo.s, s, n * sizeof *s);
+  memcpy(fm->topo.zd, zd, n * sizeof *zd);
+  if (dirichlet) memcpy(g->dirichlet, dirichlet, n);
+  for (size_t t = 0; t < nt; t++) {
+    const size_t *v = tri + 3 * t;
+    const double *p0 = xy + 2 * v[0], *p1 = xy + 2 * v[1], *p2 = xy + 2 * v[2];
+    double A = 0.5 * fabs((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]));
+    if (!(A > 0) || v[0] >= n || v[1] >= n || v[2] >= n) goto done; /* degenerate or out of range */
+    for (int j = 0; j < 3; j++) {
+      size_t i0 = v[j], i1 = v[(j + 1) % 3], i2 = v[(j + 2) % 3]; /* edge (i0, i1), opposite i2 */
+      g->a[i0] += A / 3;
+      k[3 * t + j] = (edge_key){i0 < i1 ? i0 : i1, i0 < i1 ? i1 : i0, 3 * t + j};
+      cw[3 * t + j] = 0.5 * cot_at(xy + 2 * i2, xy + 2 * i0, xy + 2 * i1);
+    }
+  }
+  qsort(k, 3 * nt, sizeof *k, cmp_edge);
+  size_t ne = 0;
+  for (size_t i = 0; i < 3 * nt; i++) ne += !i || cmp_edge(&k[i], &k[i - 1]);
+  g->ne = ne;
+  g->e = malloc(2 * ne * sizeof *g->e);
+  g->w = calloc(ne, sizeof *g->w);
+  g->lf = malloc(ne * sizeof *g->lf);
+  if (!g->e || !g->w || !g->lf) goto done;
+  size_t e = (size_t)-1, neg = 0;
+  for (size_t i = 0; i < 3 * nt; i++) {
+    if (!i || cmp_edge(&k[i], &k[i - 1])) e++, g->e[2 * e] = k[i].a, g->e[2 * e + 1] = k[i].b;
+    g->w[e] += cw[k[i].k];
+  }
+  for (e = 0; e < ne; e++) {
+    const double *pa = xy + 2 * g->e[2 * e], *pb = xy + 2 * g->e[2 * e + 1];
+    g->lf[e] = g->w[e] * hypot(pb[0] - pa[0], pb[1] - pa[1]);
+    neg += g->w[e] < 0;
+  }
+  if (n_negative) *n_negative = neg;
+  rc = 0;
+done:
+  free(k), free(cw);
+  if (rc) film_mesh_free(fm);
+  return rc;
+}
