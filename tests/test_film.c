@@ -25,6 +25,14 @@
  *      every cotangent weight is positive (a Delaunay mesh); and the liquid
  *      volume changes by the outflow through the arc to 1e-10 relative
  *      (backward Euler).
+ *  tri_ehl      the 3-D film against model A's without a contact line: a
+ *      soft paraboloid (Y = 1.365 MPa, nu = 0.49) squeezing the film (S = 0)
+ *      until the rigid gap is 0.5 um, when the pressure has dented the lens
+ *      by ~1 um: on the 45 degree sector's triangles with the lumped
+ *      half-space compliance and its eight images (solid/halfspace.c), the
+ *      apex film thickness and the lens's force equal the axisymmetric
+ *      film's with its exact operator within 0.5% (measured -0.12%, -0.09%;
+ *      the lumped operator is first order in the 4 um spacing).
  *  schur        the Schur complement S = A - B D^-1 C of the Newton system
  *      (film_jacobian_blocks) equals its dense product to 1e-9 per row.
  *  volume       with elasticity (a smooth synthetic compliance) and
@@ -44,6 +52,8 @@
 #include "film/film.h"
 #include "film/filmts.h"
 #include "base/util.h"
+#include "solid/halfspace.h"
+#include "solid/surfop.h"
 #include "tools/mesh.h"
 
 /* graded radii: r_0 = 0, dr0, growth g, up to rmax */
@@ -307,11 +317,11 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
 }
 
 
-/* the rigid squeeze film on a sector of phi0 degrees (360: the disc) of
- * geo/film_sector.geo: force, the analytic force of the sector, volume
- * imbalance, nodes, negative weights */
-static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, size_t *nn, size_t *nneg) {
-  const double R = 1.7e-3, eta = 0.2646, V = 1e-6, h0 = 1e-3 * R, Rout = 400e-6;
+/* the film on the triangles of a sector of phi0 degrees of
+ * geo/film_sector.geo (R_out = 400 um, 4 um within 150 um of the apex), the
+ * paraboloid gap s = r^2 / 2R, P = 0 on the arc; rigid; *nneg: negative weights */
+static void tri_film(double phi0, double R, film_mesh *fm, size_t *nneg) {
+  const double Rout = 400e-6;
   char msh[1200], geo[1200], err[4096];
   const char *o = getenv("WETAD_TEST_OUT");
   snprintf(msh, sizeof msh, "%s/film_sector_%g.msh", o && *o ? o : "build/test-out", phi0);
@@ -332,8 +342,19 @@ static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, siz
     sg[i] = r2 / (2 * R);
     for (size_t j = 0; j < outer.n; j++) dir[i] |= outer.tag[j] == nd.tag[i];
   }
+  ck_assert(film_mesh_tri(fm, n, xy, nt, tri, dir, sg, zd, nneg) == 0);
+  free(xy), free(sg), free(zd), free(dir), free(tri);
+  mesh_nodes_free(&nd), mesh_nodes_free(&outer);
+}
+
+/* the rigid squeeze film on a sector of phi0 degrees: force, the analytic
+ * force of the sector, volume imbalance, nodes, negative weights */
+static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, size_t *nn, size_t *nneg) {
+  const double R = 1.7e-3, eta = 0.2646, V = 1e-6, h0 = 1e-3 * R, Rout = 400e-6;
+  char err[4096];
   film_mesh fm;
-  ck_assert(film_mesh_tri(&fm, n, xy, nt, tri, dir, sg, zd, nneg) == 0);
+  tri_film(phi0, R, &fm, nneg);
+  size_t n = fm.g.n;
   film_phys ph = {.eta = eta, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
                   .h0 = 2 * h0, .V = V, .P_ref = 1e3};
   film_phys_init(&ph);
@@ -352,10 +373,73 @@ static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, siz
   *Fx = phi0 / 360 * 6 * M_PI * eta * V * lubrication_integral(R, h0, Rout, 0);
   *bal = (c.V0 - film_volume(&fm, &ph, x) - c.outflow) / c.V0;
   *nn = n;
-  free(x), free(c.prev), free(xy), free(sg), free(zd), free(dir), free(tri);
-  mesh_nodes_free(&nd), mesh_nodes_free(&outer);
+  free(x), free(c.prev);
   film_mesh_free(&fm);
 }
+
+/* h at the apex and the whole lens's force at the end of a soft squeeze
+ * (S = 0): on the 45 degree sector's triangles with the lumped half-space
+ * compliance (tri = 1) or on the axisymmetric line of nodes with its exact
+ * operator (tri = 0) */
+static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
+  const double R = 1.7e-3, Y = 1.365e6, nu = 0.49, Rout = 400e-6;
+  film_mesh fm;
+  size_t n, neg = 0;
+  double *r = NULL;
+  if (tri) {
+    tri_film(45, R, &fm, &neg);
+    n = fm.g.n;
+    double *Gz = malloc(n * n * sizeof *Gz);
+    ck_assert(Gz);
+    halfspace_tri_compliance(fm.g.x, fm.g.a, n, 4, Y, nu, Gz);
+    fm.op = surfop_dense(n, fm.g.ne, Gz, NULL);
+    ck_assert(fm.op);
+    free(Gz);
+  } else {
+    n = graded(1e-6, 1.01, Rout, &r);
+    double *sg = malloc(n * sizeof *sg), *zd = calloc(n, sizeof *zd), *Gz = malloc(n * n * sizeof *Gz);
+    for (size_t i = 0; i < n; i++) sg[i] = r[i] * r[i] / (2 * R);
+    halfspace_axi_compliance(r, n, Y, nu, Gz, NULL);
+    ck_assert(film_mesh_axi(&fm, n, r, Gz, NULL, sg, zd) == 0);
+    free(sg), free(zd), free(Gz);
+  }
+  char err[1024];
+  filmts_factors sc = {0};
+  ck_assert_msg(filmts_schur(&fm, &sc, err, sizeof err) == 0, "%s", err);
+  /* the rigid gap closes from 3 um at 30 um/s to 0.5 um: the pressure (~40 kPa)
+   * dents the lens by about the film's own thickness */
+  film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
+                  .h0 = 3e-6, .V = 30e-6, .P_ref = 1e4};
+  film_phys_init(&ph);
+  double *x = malloc(2 * n * sizeof *x), t, tend = 2.5e-6 / 30e-6;
+  ck_assert(film_initial(&fm, &ph, 0, x) == 0);
+  filmts_opts o = {.t0 = 0, .t_end = tend, .dt0 = tend * 1e-3, .dt_min = 1e-12, .dt_max = tend / 20,
+                   .rtol = 1e-4, .atol_h = 1e-12, .snes_rtol = 1e-10, .snes_atol = 1e-12, .scheme = FILMTS_BDF2};
+  ck_assert_msg(filmts_run(&fm, &sc, &ph, &o, x, &t, NULL, NULL, err, sizeof err) == 0, "%s", err);
+  size_t i0 = 0;
+  for (size_t i = 0; i < n; i++)
+    if (hypot(fm.g.x[2 * i], fm.g.x[2 * i + 1]) < hypot(fm.g.x[2 * i0], fm.g.x[2 * i0 + 1])) i0 = i;
+  *h_apex = ph.hstar * x[i0];
+  *F = 0;
+  for (size_t j = 0; j < n; j++) *F += ph.P_ref * x[n + j] * (tri ? 8 * fm.g.a[j] : num_axi_hat_force(r, n, j));
+  *nn = n;
+  free(x), free(r);
+  filmts_factors_free(&sc);
+  film_mesh_free(&fm);
+}
+
+START_TEST(tri_ehl) {
+  double h3, F3, ha, Fa;
+  size_t n3, na;
+  ehl_run(0, &ha, &Fa, &na);
+  ehl_run(1, &h3, &F3, &n3);
+  printf("tri_ehl: soft squeeze to a rigid gap of 0.5 um: the 45 degree sector (%zu nodes, lumped half-space) "
+         "h(0) = %.6e m, F = %.6e N; the axisymmetric film (%zu nodes) h(0) = %.6e m (%+.3f%%, tolerance 0.5%%), "
+         "F = %.6e N (%+.3f%%, tolerance 0.5%%)\n", n3, h3, F3, na, ha, 100 * (h3 / ha - 1), Fa, 100 * (F3 / Fa - 1));
+  ck_assert(fabs(h3 / ha - 1) <= 0.005);
+  ck_assert(fabs(F3 / Fa - 1) <= 0.005);
+}
+END_TEST
 
 START_TEST(tri_squeeze) {
   const double phis[] = {45, 90}; /* the whole disc is the dense solve's limit (4 n^2 doubles a matrix) */
@@ -686,6 +770,7 @@ int main(void) {
       {"schur_moving", schur_moving},
       {"reynolds", reynolds},
       {"tri_squeeze", tri_squeeze},
+      {"tri_ehl", tri_ehl},
       {"volume", volume},
       {"volume_moving", volume_moving},
       {"gcl", gcl},

@@ -138,3 +138,29 @@ void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, do
     }
   }
 }
+
+void halfspace_tri_compliance(const double *xy, const double *a, size_t n, int m, double Y, double nu,
+                              double *Gz) {
+  const double Es = Y / (1 - nu * nu), c = 1 / (M_PI * Es);
+  int ng = m > 0 ? 2 * m : 1; /* rotations by 2 pi k / m and reflections across the lines at pi k / m */
+  for (size_t j = 0; j < n; j++) {
+    double xj = xy[2 * j], yj = xy[2 * j + 1], rj = hypot(xj, yj), tj = atan2(yj, xj);
+    double ix[64], iy[64];
+    for (int g = 0; g < ng && g < 64; g++) {
+      double t = m > 0 ? (g < m ? tj + 2 * M_PI * g / m : -tj + 2 * M_PI * (g - m) / m) : tj;
+      ix[g] = rj * cos(t), iy[g] = rj * sin(t);
+    }
+    for (size_t i = 0; i < n; i++) {
+      double u = 0, A = 0, tol = 1e-9 * sqrt(a[i]);
+      for (int g = 0; g < ng && g < 64; g++) {
+        double d = hypot(xy[2 * i] - ix[g], xy[2 * i + 1] - iy[g]);
+        if (i == j && d <= tol)
+          A += a[j]; /* this image lies on node i: part of its own disc */
+        else
+          u += a[j] * c / d;
+      }
+      if (A > 0) u += 2 * sqrt(A / M_PI) / Es;
+      Gz[i * n + j] = u;
+    }
+  }
+}

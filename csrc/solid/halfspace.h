@@ -24,6 +24,21 @@
 void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, double *Gz,
                               double *Gr);
 
+/* The half-space's normal compliance between the nodes of a film mesh in
+ * the contact plane (xy: 2 per node) with control areas a: Gz (n x n,
+ * row-major, [m/Pa]) is u_z at node i per unit pressure on node j's
+ * area, lumped: a_j / (pi E* d) for every image of node j at distance d,
+ * and, for the images that coincide with node i (i itself, and its mirror
+ * images when it lies on a mirror plane), the centre displacement of a
+ * uniformly loaded disc of their summed area A, 2 (A / pi)^1/2 / E*.  The
+ * images are those of the sector 0 <= phi <= pi / m with mirror planes at
+ * its edges (the dihedral group of order 2 m; m = 0: the whole plane, no
+ * image).  First order in the mesh spacing against a smooth load; a
+ * reference to validate the 3-D film engine against the axisymmetric
+ * operator, not the engine's operator (dense n x n). */
+void halfspace_tri_compliance(const double *xy, const double *a, size_t n, int m, double Y, double nu,
+                              double *Gz);
+
 /* Complete elliptic integral of the first kind K(k), modulus k in [0, 1). */
 double halfspace_ellk(double k);
 
