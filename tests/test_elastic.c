@@ -32,6 +32,15 @@
  *      edge, the error falls as dx^1.5; the test asks for at least a factor
  *      2 per halving), and the quadrant with mirrors equals the full grid to
  *      1e-12.
+ *  fft_disc    the same operator on the quadrant under a uniform pressure on
+ *      the disc r < a (each cell loaded by its area fraction inside): the
+ *      centre and the edge deflections equal Boussinesq's 2 p a / E* and
+ *      4 p a / (pi E*) (Johnson Eq. 3.42; the centre at the first cell's
+ *      radius, the edge interpolated along the first row) within 0.5% at
+ *      a/40 and a/80 (measured 4.2e-5 / 1.4e-4 and 1.0e-5 / 4.8e-5), and
+ *      the largest deviation from the closed-form profile (elliptic
+ *      integrals by the AGM) over the grid falls under refinement (1.4e-3
+ *      -> 7.4e-4 of 2 p a / E*: the staircase edge).
  */
 #include <check.h>
 #include <math.h>
@@ -408,6 +417,83 @@ static double fft_hertz_err(int per_a, double *dfull) {
   return err / u0;
 }
 
+/* complete elliptic integrals K(k), E(k) by the arithmetic-geometric mean
+ * (to round-off; the test's reference, independent of halfspace_ellk) */
+static void ellke(double k, double *K, double *E) {
+  double a = 1, b = sqrt(1 - k * k), c = k, sum = 0.5 * c * c, pw = 0.5;
+  for (int i = 0; i < 40 && fabs(c) > 1e-17; i++) {
+    double an = 0.5 * (a + b);
+    c = 0.5 * (a - b), b = sqrt(a * b), a = an, pw *= 2;
+    sum += pw * c * c;
+  }
+  *K = M_PI / (2 * a);
+  *E = *K * (1 - sum);
+}
+
+/* Boussinesq's uniform pressure p on the disc r < a (K. L. Johnson, Contact
+ * Mechanics, Eqs 3.41-3.42): u = 4 p a E(r/a) / (pi E*) inside, 4 p r
+ * [E(a/r) - (1 - a^2/r^2) K(a/r)] / (pi E*) outside (2 p a / E* at the
+ * centre, 4 p a / (pi E*) at the edge) */
+static double disc_u(double r, double a, double p, double Es) {
+  double K, E;
+  if (r == a) return 4 * p * a / (M_PI * Es); /* E(1) = 1 (the mean is degenerate there) */
+  if (r < a) {
+    ellke(r / a, &K, &E);
+    return 4 * p * a * E / (M_PI * Es);
+  }
+  ellke(a / r, &K, &E);
+  return 4 * p * r * (E - (1 - a * a / (r * r)) * K) / (M_PI * Es);
+}
+
+/* the fft operator on the quadrant under a uniform pressure on r < a, each
+ * cell loaded by the fraction of its area inside the disc (32 x 32
+ * sub-points): the largest deviation from disc_u at the cell centres, and
+ * at the centre and the edge (linear interpolation along the x axis, the
+ * row of cells next to it), over 2 p a / E* */
+static double fft_disc_err(int per_a, double *e0, double *ea) {
+  const double Es = hertz_estar(1.365e6, 0.49), a = 250e-6, p = 1e4, dx = a / per_a;
+  size_t n = (size_t)(2 * per_a);
+  double *q = malloc(n * n * sizeof *q), *u = malloc(n * n * sizeof *u);
+  ck_assert(q && u);
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) {
+      int in = 0;
+      for (int s = 0; s < 32; s++)
+        for (int t = 0; t < 32; t++) in += hypot((i + (s + 0.5) / 32) * dx, (j + (t + 0.5) / 32) * dx) < a;
+      q[i * n + j] = p * in / 1024.0;
+    }
+  fftop *op = fftop_new(n, n, dx, dx, Es, 1, 1);
+  ck_assert(op);
+  fftop_apply(op, q, u);
+  double u0 = 2 * p * a / Es, err = 0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) {
+      double r = hypot((i + 0.5) * dx, (j + 0.5) * dx);
+      err = fmax(err, fabs(u[i * n + j] - disc_u(r, a, p, Es)));
+    }
+  /* along the row j = 0 (y = dx/2): the centre by extrapolation to x = 0 of the
+   * even field (the first cell's value less its curvature term), the edge at x
+   * with hypot(x, dx/2) = a, linear between the two cells around it */
+  double yc = 0.5 * dx, xa = sqrt(a * a - yc * yc), fi = xa / dx - 0.5;
+  size_t i0 = (size_t)floor(fi);
+  double w = fi - (double)i0, u_edge = (1 - w) * u[i0 * n] + w * u[(i0 + 1) * n];
+  *e0 = fabs(u[0] / disc_u(hypot(0.5 * dx, yc), a, p, Es) - 1);
+  *ea = fabs(u_edge / disc_u(a, a, p, Es) - 1);
+  fftop_free(op);
+  free(q), free(u);
+  return err / u0;
+}
+
+START_TEST(fft_disc) {
+  double c40, e40, c80, e80, m40 = fft_disc_err(40, &c40, &e40), m80 = fft_disc_err(80, &c80, &e80);
+  printf("fft_disc: uniform pressure on a disc (quadrant, area-weighted cells): centre %.2e, edge %.2e of "
+         "Boussinesq's 2 p a / E* and 4 p a / (pi E*) at dx = a/40, %.2e, %.2e at a/80 (tolerance 0.5%%); "
+         "largest deviation over the grid %.2e, %.2e of 2 p a / E*\n", c40, e40, c80, e80, m40, m80);
+  ck_assert(c40 <= 5e-3 && e40 <= 5e-3 && c80 <= 5e-3 && e80 <= 5e-3);
+  ck_assert(m80 < m40);
+}
+END_TEST
+
 START_TEST(fft_hertz) {
   double d40, d80, e40 = fft_hertz_err(40, &d40), e80 = fft_hertz_err(80, &d80);
   printf("fft_hertz: |u - pi P0 (2a^2 - r^2)/(4 a E*)| inside the contact %.3e of u(0) at dx = a/40 (tolerance "
@@ -428,6 +514,7 @@ int main(void) {
   tcase_add_test(tp, patch_P2);
   tcase_add_test(tp, fft_direct);
   tcase_add_test(tp, fft_hertz);
+  tcase_add_test(tp, fft_disc);
   suite_add_tcase(s, tp);
   TCase *to = tcase_create("operator");
   tcase_set_timeout(to, 600);
