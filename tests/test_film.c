@@ -33,6 +33,11 @@
  *      apex film thickness and the lens's force equal the axisymmetric
  *      film's with its exact operator within 0.5% (measured -0.12%, -0.09%;
  *      the lumped operator is first order in the 4 um spacing).
+ *  tri_images   the lumped compliance's mirror images: on the 90 degree
+ *      sector against the whole disc of its nodes reflected (a node on a
+ *      mirror line once, with both halves of its area), an axisymmetric
+ *      load gives the same displacement to 1e-12 of its largest (the
+ *      summation order differs).
  *  schur        the Schur complement S = A - B D^-1 C of the Newton system
  *      (film_jacobian_blocks) equals its dense product to 1e-9 per row.
  *  volume       with elasticity (a smooth synthetic compliance) and
@@ -428,6 +433,60 @@ static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
   film_mesh_free(&fm);
 }
 
+/* the lumped compliance's mirror images: on the 90 degree sector (m = 2)
+ * against the whole disc of the sector's nodes reflected (m = 0, a node on
+ * a mirror line once, with both halves of its area), an axisymmetric load:
+ * the displacement at the sector's nodes, relative to its largest */
+static double tri_images_err(size_t *nn, size_t *nfull) {
+  film_mesh fm;
+  size_t neg;
+  tri_film(90, 1.7e-3, &fm, &neg);
+  size_t n = fm.g.n, nf = 0;
+  double *xf = malloc(8 * n * sizeof *xf), *af = malloc(4 * n * sizeof *af);
+  ck_assert(xf && af);
+  for (size_t i = 0; i < n; i++) {
+    double x = fm.g.x[2 * i], y = fm.g.x[2 * i + 1];
+    double tol = 1e-9 * sqrt(fm.g.a[i]);
+    int onx = fabs(y) <= tol, ony = fabs(x) <= tol; /* on the mirror y = 0, on x = 0 */
+    double area = fm.g.a[i] * (onx ? 2 : 1) * (ony ? 2 : 1);
+    for (int sx = 1; sx >= -1; sx -= 2)
+      for (int sy = 1; sy >= -1; sy -= 2) {
+        if ((sx < 0 && ony) || (sy < 0 && onx)) continue; /* the image is the node itself */
+        xf[2 * nf] = sx * x, xf[2 * nf + 1] = sy * y, af[nf++] = area;
+      }
+  }
+  double *Gs = malloc(n * n * sizeof *Gs), *Gf = malloc(nf * nf * sizeof *Gf);
+  double *qs = malloc(n * sizeof *qs), *qf = malloc(nf * sizeof *qf), *us = calloc(n, sizeof *us);
+  ck_assert(Gs && Gf && qs && qf && us);
+  halfspace_tri_compliance(fm.g.x, fm.g.a, n, 2, 1.365e6, 0.49, Gs);
+  halfspace_tri_compliance(xf, af, nf, 0, 1.365e6, 0.49, Gf);
+  for (size_t i = 0; i < n; i++) qs[i] = exp(-pow(hypot(fm.g.x[2 * i], fm.g.x[2 * i + 1]) / 60e-6, 2));
+  for (size_t i = 0; i < nf; i++) qf[i] = exp(-pow(hypot(xf[2 * i], xf[2 * i + 1]) / 60e-6, 2));
+  double emax = 0, umax = 0;
+  for (size_t i = 0; i < n; i++) {
+    for (size_t j = 0; j < n; j++) us[i] += Gs[i * n + j] * qs[j];
+    size_t k = 0; /* the full disc's copy of node i */
+    while (k < nf && (xf[2 * k] != fm.g.x[2 * i] || xf[2 * k + 1] != fm.g.x[2 * i + 1])) k++;
+    ck_assert(k < nf);
+    double uf = 0;
+    for (size_t j = 0; j < nf; j++) uf += Gf[k * nf + j] * qf[j];
+    emax = fmax(emax, fabs(us[i] - uf)), umax = fmax(umax, fabs(uf));
+  }
+  *nn = n, *nfull = nf;
+  free(xf), free(af), free(Gs), free(Gf), free(qs), free(qf), free(us);
+  film_mesh_free(&fm);
+  return emax / umax;
+}
+
+START_TEST(tri_images) {
+  size_t n, nf;
+  double e = tri_images_err(&n, &nf);
+  printf("tri_images: the lumped compliance on the 90 degree sector (%zu nodes, its mirror images) against the "
+         "whole disc of the reflected nodes (%zu): %.2e of max |u| (tolerance 1e-12)\n", n, nf, e);
+  ck_assert(e <= 1e-12);
+}
+END_TEST
+
 START_TEST(tri_ehl) {
   double h3, F3, ha, Fa;
   size_t n3, na;
@@ -771,6 +830,7 @@ int main(void) {
       {"reynolds", reynolds},
       {"tri_squeeze", tri_squeeze},
       {"tri_ehl", tri_ehl},
+      {"tri_images", tri_images},
       {"volume", volume},
       {"volume_moving", volume_moving},
       {"gcl", gcl},
