@@ -225,13 +225,25 @@ static double last_number(const char *path, int k) {
 
 /* ---- the models ---- */
 
+/* a model's default problem alone: the run blocks of geo/GEO.geo and
+ * pro/PRO.pro in the fresh scratch copy OUT/formulations/NAME (into dir);
+ * the k-th number from the end of the first line of its output pro/OUT */
+static double run_model(const char *name, const char *geo, const char *pro, const char *out, int k, char *dir,
+                        size_t len) {
+  char g[256], q[256], p[1600];
+  snprintf(g, sizeof g, "geo/%s.geo", geo);
+  snprintf(q, sizeof q, "pro/%s.pro", pro);
+  scratch(name, dir, len);
+  const char *files[] = {g, q};
+  run_files(dir, files, 2, "run");
+  snprintf(p, sizeof p, "%s/pro/%s", dir, out);
+  return last_number(p, k);
+}
+
 START_TEST(hemisphere) {
   char dir[1200], p[1400];
-  scratch("hemisphere", dir, sizeof dir);
-  const char *files[] = {"geo/hemisphere_axi.geo", "pro/hemisphere_axi.pro"};
-  run_files(dir, files, 2, "run");
-  snprintf(p, sizeof p, "%s/pro/u_centre.txt", dir);
-  double uz = last_number(p, 1); /* (u_r, u_z, 0) */
+  double uz = run_model("hemisphere", "hemisphere_axi", "hemisphere_axi", "u_centre.txt", 1, dir,
+                        sizeof dir); /* (u_r, u_z, 0) */
   snprintf(p, sizeof p, "%s/pro/fz_load.txt", dir);
   double F = 2 * M_PI * fabs(last_number(p, 0));
   const double R = 1.7e-3, a = 250e-6, Es = hertz_estar(1.365e6, 0.49), FH = hertz_force(a, hertz_p0(a, R, Es));
@@ -247,11 +259,8 @@ END_TEST
 
 START_TEST(substrate) {
   char dir[1200], p[1400], err[4096];
-  scratch("substrate", dir, sizeof dir);
-  const char *files[] = {"geo/substrate_axi.geo", "pro/substrate_axi.pro"};
-  run_files(dir, files, 2, "run");
-  snprintf(p, sizeof p, "%s/pro/u_centre.txt", dir);
-  double uz = -last_number(p, 1); /* the top sinks: u_z < 0 */
+  /* the top sinks: u_z < 0 */
+  double uz = -run_model("substrate", "substrate_axi", "substrate_axi", "u_centre.txt", 1, dir, sizeof dir);
   snprintf(p, sizeof p, "%s/tests/formulation_substrate.case", util_root());
   case_t *c = case_load(p, err, sizeof err);
   ck_assert_msg(c, "%s", err);
@@ -283,13 +292,10 @@ START_TEST(substrate) {
 END_TEST
 
 START_TEST(pillar) {
-  char dir[1200], p[1400];
-  scratch("pillar", dir, sizeof dir);
-  const char *files[] = {"geo/pillar_cell.geo", "pro/pillar_cell.pro"};
-  run_files(dir, files, 2, "run");
-  snprintf(p, sizeof p, "%s/pro/energy.txt", dir);
+  char dir[1200];
   const double Delta = 1e-6; /* pillar_cell.pro's default */
-  double W = last_number(p, 0), kW = 8 * 2 * W / (Delta * Delta);
+  double W = run_model("pillar", "pillar_cell", "pillar_cell", "energy.txt", 0, dir, sizeof dir);
+  double kW = 8 * 2 * W / (Delta * Delta);
   json_t *js = run_case_path("tests/formulation_pillar.case", "formulation_pillar", model_pillar_run);
   double kC = jnum(js, "F_p_N") / jnum(js, "delta_m");
   printf("pillar: alone 8 (2 W / Delta) / Delta = %.6e N/m (W = %.6e J of the cell), the C layer's F_p / delta "
@@ -300,12 +306,8 @@ START_TEST(pillar) {
 END_TEST
 
 START_TEST(electro) {
-  char dir[1200], p[1400];
-  scratch("electro", dir, sizeof dir);
-  const char *files[] = {"geo/electrode.geo", "pro/electroadhesion.pro"};
-  run_files(dir, files, 2, "run");
-  snprintf(p, sizeof p, "%s/pro/energy.txt", dir);
-  double W = last_number(p, 0);
+  char dir[1200];
+  double W = run_model("electro", "electrode", "electroadhesion", "energy.txt", 0, dir, sizeof dir);
   json_t *js = run_case_path("tests/formulation_electro.case", "formulation_electro", model_electro_run);
   double WC = jnum(js, "energy_quarter_J");
   printf("electro: alone W = %.6e J (quarter domain), the C layer's %.6e J (%+.2e, tolerance 1%%); its force "
