@@ -18,7 +18,7 @@ PKG = petsc hdf5-openmpi inih jansson fftw3
 CPPFLAGS = -Icsrc -DWETAD_ROOT='"$(ROOT)"' $(shell pkg-config --cflags $(PKG))
 CFLAGS ?= -O2 -g
 CFLAGS += -std=gnu11 -Wall -Wextra -Wshadow -Wno-unused-parameter
-LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -lblas -lm
+LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -llapack -lblas -lm
 SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 CHECK_LIBS = $(shell pkg-config --libs check)
 
@@ -173,7 +173,7 @@ $(foreach l,$(sort $(foreach p,$(SWEEP_ORDER),$(word 2,$(subst :, ,$(p))))),$(if
   $(eval $(SWEEP_OUT)/$(l)/summary.json: | $(call sweep_wait,$(l)))))
 
 # ---- tests
-TESTS := test_case test_analytic test_film test_elastic test_electro test_pillar test_formulations test_dewet
+TESTS := test_case test_analytic test_film test_trisurf test_elastic test_electro test_pillar test_formulations test_dewet
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
 $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san

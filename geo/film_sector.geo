@@ -57,7 +57,7 @@ Field[2].InField = 1;
 Field[2].SizeMin = lc_fine;
 Field[2].SizeMax = lc_far;
 Field[2].DistMin = r_fine;
-Field[2].DistMax = R_out;
+Field[2].DistMax = (R_out > 1.001 * r_fine) ? R_out : 1.001 * r_fine; // DistMax = DistMin makes the field degenerate (gmsh then meshes far coarser than lc_fine)
 Background Field = 2;
 Mesh.MeshSizeExtendFromBoundary = 0;
 Mesh.MeshSizeFromPoints = 0;

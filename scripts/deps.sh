@@ -6,7 +6,7 @@ PKGS=(
   gcc make git pkg-config
   gmsh libgmsh-dev getdp
   libhdf5-dev hdf5-tools libinih-dev libjansson-dev check
-  libpetsc-real-dev libopenblas-dev libfftw3-dev
+  libpetsc-real-dev libopenblas-dev liblapack-dev libfftw3-dev
   python3-meshio python3-h5py python3-matplotlib python3-numpy python3-scipy
 )
 missing=()

@@ -32,7 +32,10 @@
  *      half-space compliance and its eight images (solid/halfspace.c), the
  *      apex film thickness and the lens's force equal the axisymmetric
  *      film's with its exact operator within 0.5% (measured -0.12%, -0.09%;
- *      the lumped operator is first order in the 4 um spacing).
+ *      the lumped operator is first order in the 4 um spacing); with the
+ *      exact P1 operator of solid/trisurf.h (its rows, dense at 1365 nodes)
+ *      within 0.3% (measured -0.07%, -0.15%: what is left is the film's own
+ *      4 um finite volumes).
  *  tri_images   the lumped compliance's mirror images: on the 90 degree
  *      sector against the whole disc of its nodes reflected (a node on a
  *      mirror line once, with both halves of its area), an axisymmetric
@@ -59,6 +62,7 @@
 #include "base/util.h"
 #include "solid/halfspace.h"
 #include "solid/surfop.h"
+#include "solid/trisurf.h"
 #include "tools/mesh.h"
 
 /* graded radii: r_0 = 0, dr0, growth g, up to rmax */
@@ -325,31 +329,24 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
 /* the film on the triangles of a sector of phi0 degrees of
  * geo/film_sector.geo (R_out = 400 um, 4 um within 150 um of the apex), the
  * paraboloid gap s = r^2 / 2R, P = 0 on the arc; rigid; *nneg: negative weights */
-static void tri_film(double phi0, double R, film_mesh *fm, size_t *nneg) {
-  const double Rout = 400e-6;
-  char msh[1200], geo[1200], err[4096];
+static void tri_film(double phi0, double R, film_mesh *fm, size_t *nneg, size_t **tri_out, size_t *nt_out) {
+  char msh[1200], err[4096];
   const char *o = getenv("WETAD_TEST_OUT");
   snprintf(msh, sizeof msh, "%s/film_sector_%g.msh", o && *o ? o : "build/test-out", phi0);
-  snprintf(geo, sizeof geo, "%s/geo/film_sector.geo", util_root());
-  tool_param gp[] = {{"R_out", Rout}, {"phi0", phi0}, {"r_fine", 150e-6}, {"lc_fine", 4e-6}, {"lc_far", 20e-6}};
-  ck_assert_msg(mesh_generate(geo, msh, 2, gp, 5, NULL, 0, err, sizeof err) == 0, "%s", err);
-  mesh_nodes nd, outer;
-  size_t *tri, nt;
-  ck_assert_msg(mesh_group_triangles(msh, "Film", &nd, &tri, &nt, err, sizeof err) == 0, "%s", err);
-  ck_assert_msg(mesh_group_nodes(msh, 1, "Outer", &outer, err, sizeof err) == 0, "%s", err);
-  size_t n = nd.n;
-  double *xy = malloc(2 * n * sizeof *xy), *sg = malloc(n * sizeof *sg), *zd = calloc(n, sizeof *zd);
-  unsigned char *dir = calloc(n, 1);
-  ck_assert(xy && sg && zd && dir);
-  for (size_t i = 0; i < n; i++) {
-    xy[2 * i] = nd.x[3 * i], xy[2 * i + 1] = nd.x[3 * i + 1];
-    double r2 = xy[2 * i] * xy[2 * i] + xy[2 * i + 1] * xy[2 * i + 1];
-    sg[i] = r2 / (2 * R);
-    for (size_t j = 0; j < outer.n; j++) dir[i] |= outer.tag[j] == nd.tag[i];
-  }
+  mesh_sector ms = {.phi0 = phi0, .R_out = 400e-6, .r_fine = 150e-6, .lc_fine = 4e-6, .lc_far = 20e-6};
+  size_t n, nt, *tri;
+  double *xy;
+  unsigned char *dir;
+  ck_assert_msg(mesh_film_sector(&ms, msh, &n, &xy, &nt, &tri, &dir, err, sizeof err) == 0, "%s", err);
+  double *sg = malloc(n * sizeof *sg), *zd = calloc(n, sizeof *zd);
+  ck_assert(sg && zd);
+  for (size_t i = 0; i < n; i++) sg[i] = (xy[2 * i] * xy[2 * i] + xy[2 * i + 1] * xy[2 * i + 1]) / (2 * R);
   ck_assert(film_mesh_tri(fm, n, xy, nt, tri, dir, sg, zd, nneg) == 0);
-  free(xy), free(sg), free(zd), free(dir), free(tri);
-  mesh_nodes_free(&nd), mesh_nodes_free(&outer);
+  free(xy), free(sg), free(zd), free(dir);
+  if (tri_out)
+    *tri_out = tri, *nt_out = nt;
+  else
+    free(tri);
 }
 
 /* the rigid squeeze film on a sector of phi0 degrees: force, the analytic
@@ -358,7 +355,7 @@ static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, siz
   const double R = 1.7e-3, eta = 0.2646, V = 1e-6, h0 = 1e-3 * R, Rout = 400e-6;
   char err[4096];
   film_mesh fm;
-  tri_film(phi0, R, &fm, nneg);
+  tri_film(phi0, R, &fm, nneg, NULL, NULL);
   size_t n = fm.g.n;
   film_phys ph = {.eta = eta, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
                   .h0 = 2 * h0, .V = V, .P_ref = 1e3};
@@ -384,19 +381,29 @@ static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, siz
 
 /* h at the apex and the whole lens's force at the end of a soft squeeze
  * (S = 0): on the 45 degree sector's triangles with the lumped half-space
- * compliance (tri = 1) or on the axisymmetric line of nodes with its exact
- * operator (tri = 0) */
+ * compliance (tri = 1) or the exact P1 operator (tri = 2), or on the
+ * axisymmetric line of nodes with its exact operator (tri = 0) */
 static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
   const double R = 1.7e-3, Y = 1.365e6, nu = 0.49, Rout = 400e-6;
   film_mesh fm;
   size_t n, neg = 0;
   double *r = NULL;
   if (tri) {
-    tri_film(45, R, &fm, &neg);
+    size_t *tri3, nt3;
+    tri_film(45, R, &fm, &neg, &tri3, &nt3);
     n = fm.g.n;
     double *Gz = malloc(n * n * sizeof *Gz);
     ck_assert(Gz);
-    halfspace_tri_compliance(fm.g.x, fm.g.a, n, 4, Y, nu, Gz);
+    if (tri == 1) {
+      halfspace_tri_compliance(fm.g.x, fm.g.a, n, 4, Y, nu, Gz);
+    } else { /* the exact P1 operator's rows (dense here: 1365 nodes) */
+      char e2[512];
+      trisurf *K = trisurf_new(n, fm.g.x, nt3, tri3, 4, Y, nu, e2, sizeof e2);
+      ck_assert_msg(K, "%s", e2);
+      for (size_t i = 0; i < n; i++) trisurf_row(K, i, Gz + i * n);
+      trisurf_free(K);
+    }
+    free(tri3);
     fm.op = surfop_dense(n, fm.g.ne, Gz, NULL);
     ck_assert(fm.op);
     free(Gz);
@@ -440,7 +447,7 @@ static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
 static double tri_images_err(size_t *nn, size_t *nfull) {
   film_mesh fm;
   size_t neg;
-  tri_film(90, 1.7e-3, &fm, &neg);
+  tri_film(90, 1.7e-3, &fm, &neg, NULL, NULL);
   size_t n = fm.g.n, nf = 0;
   double *xf = malloc(8 * n * sizeof *xf), *af = malloc(4 * n * sizeof *af);
   ck_assert(xf && af);
@@ -492,11 +499,17 @@ START_TEST(tri_ehl) {
   size_t n3, na;
   ehl_run(0, &ha, &Fa, &na);
   ehl_run(1, &h3, &F3, &n3);
-  printf("tri_ehl: soft squeeze to a rigid gap of 0.5 um: the 45 degree sector (%zu nodes, lumped half-space) "
-         "h(0) = %.6e m, F = %.6e N; the axisymmetric film (%zu nodes) h(0) = %.6e m (%+.3f%%, tolerance 0.5%%), "
-         "F = %.6e N (%+.3f%%, tolerance 0.5%%)\n", n3, h3, F3, na, ha, 100 * (h3 / ha - 1), Fa, 100 * (F3 / Fa - 1));
+  double hp, Fp;
+  size_t np;
+  ehl_run(2, &hp, &Fp, &np);
+  printf("tri_ehl: soft squeeze to a rigid gap of 0.5 um: the axisymmetric film (%zu nodes) h(0) = %.6e m, "
+         "F = %.6e N; the 45 degree sector (%zu nodes) with the lumped half-space h(0) %+.3f%%, F %+.3f%% "
+         "(tolerance 0.5%%), with the exact P1 operator (solid/trisurf.h) h(0) %+.3f%%, F %+.3f%% (tolerance "
+         "0.3%%)\n", na, ha, Fa, n3, 100 * (h3 / ha - 1), 100 * (F3 / Fa - 1), 100 * (hp / ha - 1), 100 * (Fp / Fa - 1));
   ck_assert(fabs(h3 / ha - 1) <= 0.005);
   ck_assert(fabs(F3 / Fa - 1) <= 0.005);
+  ck_assert(fabs(hp / ha - 1) <= 0.003);
+  ck_assert(fabs(Fp / Fa - 1) <= 0.003);
 }
 END_TEST
 

@@ -239,3 +239,47 @@ int mesh_read_node_table(FILE *f, size_t maxtag, double *by_tag, unsigned char *
   }
   return 0;
 }
+
+int mesh_film_sector(const mesh_sector *s, const char *msh, size_t *n, double **xy, size_t *nt, size_t **tri,
+                     unsigned char **outer, char *err, size_t len) {
+  char geo[1200];
+  *xy = NULL, *tri = NULL, *outer = NULL, *n = *nt = 0;
+  util_path(geo, sizeof geo, "%s/geo/film_sector.geo", util_root());
+  tool_param gp[] = {{"R_out", s->R_out}, {"phi0", s->phi0}, {"r_fine", s->r_fine}, {"lc_fine", s->lc_fine},
+                     {"lc_far", s->lc_far}};
+  if (mesh_generate(geo, msh, 2, gp, 5, NULL, 0, err, len)) return -1;
+  mesh_nodes nd, arc;
+  if (mesh_group_triangles(msh, "Film", &nd, tri, nt, err, len)) return -1;
+  if (mesh_group_nodes(msh, 1, "Outer", &arc, err, len)) {
+    mesh_nodes_free(&nd);
+    free(*tri);
+    *tri = NULL, *nt = 0;
+    return -1;
+  }
+  size_t maxtag = 0;
+  for (size_t i = 0; i < nd.n; i++) maxtag = nd.tag[i] > maxtag ? nd.tag[i] : maxtag;
+  unsigned char *on = calloc(maxtag + 1, 1);
+  *xy = malloc(2 * nd.n * sizeof **xy);
+  *outer = calloc(nd.n, 1);
+  int rc = -1;
+  if (!on || !*xy || !*outer) {
+    snprintf(err, len, "out of memory (%zu film nodes)", nd.n);
+    goto done;
+  }
+  for (size_t j = 0; j < arc.n; j++)
+    if (arc.tag[j] <= maxtag) on[arc.tag[j]] = 1;
+  for (size_t i = 0; i < nd.n; i++) {
+    (*xy)[2 * i] = nd.x[3 * i], (*xy)[2 * i + 1] = nd.x[3 * i + 1];
+    (*outer)[i] = on[nd.tag[i]];
+  }
+  *n = nd.n;
+  rc = 0;
+done:
+  free(on);
+  mesh_nodes_free(&nd), mesh_nodes_free(&arc);
+  if (rc) {
+    free(*xy), free(*tri), free(*outer);
+    *xy = NULL, *tri = NULL, *outer = NULL, *nt = 0;
+  }
+  return rc;
+}

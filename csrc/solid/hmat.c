@@ -1,0 +1,427 @@
+/* hmat.c -- hierarchical matrix by cluster tree and ACA (see hmat.h). */
+#include "solid/hmat.h"
+
+#include <math.h>
+#include <petscsys.h>
+#include <petscblaslapack.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+  size_t off, cnt;    /* the range of the tree ordering */
+  double cx, cy, rad; /* enclosing disc, grown by the nodes' support */
+  long kid[2];        /* children, -1 at a leaf */
+} hcluster;
+
+typedef struct {
+  size_t r0, nr, c0, nc; /* ranges of the tree ordering */
+  size_t k;              /* rank; (size_t)-1 = dense */
+  double *a;             /* dense nr x nc row-major, or U (nr x k) then V (nc x k), column-major */
+} hblock;
+
+struct hmat {
+  size_t n;
+  size_t *perm; /* tree position -> caller's node */
+  hcluster *cl;
+  size_t ncl, capcl;
+  hblock *bl;
+  size_t nbl, capbl;
+  double *qt, *ut; /* work: q and u in tree order */
+  /* build */
+  const double *xy, *ext;
+  hmat_fill_fn fill;
+  void *ctx;
+  hmat_opts o;
+  int fail;
+  char *err;
+  size_t len;
+};
+
+#define DENSE ((size_t)-1)
+
+static const double *g_xy; /* qsort's key (the build is not reentrant across threads) */
+static int g_axis;
+static int cmp_axis(const void *a, const void *b) {
+  double x = g_xy[2 * *(const size_t *)a + g_axis], y = g_xy[2 * *(const size_t *)b + g_axis];
+  return (x > y) - (x < y);
+}
+
+static long build_tree(hmat *H, size_t off, size_t cnt) {
+  if (H->ncl == H->capcl) {
+    size_t cap = H->capcl ? 2 * H->capcl : 64;
+    hcluster *c = realloc(H->cl, cap * sizeof *c);
+    if (!c) return H->fail = 1, -1;
+    H->cl = c, H->capcl = cap;
+  }
+  long id = (long)H->ncl++;
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, e = 0;
+  for (size_t p = off; p < off + cnt; p++) {
+    const double *x = H->xy + 2 * H->perm[p];
+    x0 = fmin(x0, x[0]), x1 = fmax(x1, x[0]), y0 = fmin(y0, x[1]), y1 = fmax(y1, x[1]);
+    if (H->ext) e = fmax(e, H->ext[H->perm[p]]);
+  }
+  hcluster c = {.off = off, .cnt = cnt, .cx = 0.5 * (x0 + x1), .cy = 0.5 * (y0 + y1),
+                .rad = 0.5 * hypot(x1 - x0, y1 - y0) + e, .kid = {-1, -1}};
+  if (cnt > H->o.leaf) {
+    g_xy = H->xy, g_axis = (y1 - y0 > x1 - x0);
+    qsort(H->perm + off, cnt, sizeof *H->perm, cmp_axis);
+    size_t half = cnt / 2;
+    c.kid[0] = build_tree(H, off, half);
+    c.kid[1] = build_tree(H, off + half, cnt - half);
+  }
+  H->cl[id] = c;
+  return id;
+}
+
+/* the smallest distance between the discs of a and of the images of b */
+static double image_dist(const hmat *H, const hcluster *a, const hcluster *b) {
+  int m = H->o.m, ng = m > 0 ? 2 * m : 1;
+  double rb = hypot(b->cx, b->cy), tb = atan2(b->cy, b->cx), d = INFINITY;
+  for (int g = 0; g < ng; g++) {
+    double t = m > 0 ? (g < m ? tb + 2 * M_PI * g / m : -tb + 2 * M_PI * (g - m) / m) : tb;
+    double bx = m > 0 ? rb * cos(t) : b->cx, by = m > 0 ? rb * sin(t) : b->cy;
+    d = fmin(d, hypot(a->cx - bx, a->cy - by));
+  }
+  return d - a->rad - b->rad;
+}
+
+static hblock *new_block(hmat *H, const hcluster *a, const hcluster *b) {
+  if (H->nbl == H->capbl) {
+    size_t cap = H->capbl ? 2 * H->capbl : 256;
+    hblock *x = realloc(H->bl, cap * sizeof *x);
+    if (!x) return H->fail = 1, NULL;
+    H->bl = x, H->capbl = cap;
+  }
+  hblock *B = &H->bl[H->nbl++];
+  *B = (hblock){.r0 = a->off, .nr = a->cnt, .c0 = b->off, .nc = b->cnt, .k = DENSE};
+  return B;
+}
+
+static int fill_dense(hmat *H, hblock *B) {
+  B->k = DENSE;
+  free(B->a);
+  B->a = malloc(B->nr * B->nc * sizeof *B->a);
+  if (!B->a) return H->fail = 1, -1;
+  H->fill(H->ctx, H->perm + B->r0, B->nr, H->perm + B->c0, B->nc, B->a);
+  return 0;
+}
+
+/* QR of the m x k column-major A in place; R (k x k, upper, column-major)
+ * to R; A becomes Q.  0 or -1 */
+static int qr(double *A, size_t m, size_t k, double *R, double *work, size_t lwork) {
+  PetscBLASInt bm = (PetscBLASInt)m, bk = (PetscBLASInt)k, lw = (PetscBLASInt)lwork, info = 0;
+  double *tau = work;
+  LAPACKgeqrf_(&bm, &bk, A, &bm, tau, work + k, &lw, &info);
+  if (info) return -1;
+  for (size_t j = 0; j < k; j++)
+    for (size_t i = 0; i < k; i++) R[j * k + i] = i <= j ? A[j * m + i] : 0;
+  LAPACKorgqr_(&bm, &bk, &bk, A, &bm, tau, work + k, &lw, &info);
+  return info ? -1 : 0;
+}
+
+/* U V^T (nr x k, nc x k) to the smallest rank whose discarded singular
+ * values are below eps of the Frobenius norm */
+static int recompress(hmat *H, hblock *B) {
+  size_t nr = B->nr, nc = B->nc, k = B->k;
+  if (k < 2) return 0;
+  double *U = B->a, *V = B->a + nr * k;
+  size_t lwork = 64 * (nr + nc + k) + 5 * k;
+  double *Ru = malloc(k * k * sizeof *Ru), *Rv = malloc(k * k * sizeof *Rv), *M = malloc(k * k * sizeof *M);
+  double *S = malloc(k * sizeof *S), *W = malloc(k * k * sizeof *W), *Zt = malloc(k * k * sizeof *Zt);
+  double *work = malloc((lwork + k) * sizeof *work);
+  int rc = -1;
+  if (!Ru || !Rv || !M || !S || !W || !Zt || !work) goto done;
+  if (qr(U, nr, k, Ru, work, lwork) || qr(V, nc, k, Rv, work, lwork)) goto done;
+  /* M = Ru Rv^T (column-major) */
+  for (size_t j = 0; j < k; j++)
+    for (size_t i = 0; i < k; i++) {
+      double s = 0;
+      for (size_t l = 0; l < k; l++) s += Ru[l * k + i] * Rv[l * k + j];
+      M[j * k + i] = s;
+    }
+  PetscBLASInt bk = (PetscBLASInt)k, lw = (PetscBLASInt)lwork, info = 0;
+  LAPACKgesvd_("A", "A", &bk, &bk, M, &bk, S, W, &bk, Zt, &bk, work, &lw, &info);
+  if (info) goto done;
+  double tot = 0, tail = 0;
+  for (size_t i = 0; i < k; i++) tot += S[i] * S[i];
+  size_t r = k;
+  while (r > 1 && tail + S[r - 1] * S[r - 1] <= H->o.eps * H->o.eps * tot) tail += S[r - 1] * S[r - 1], r--;
+  /* U' = Q_U W_r S_r, V' = Q_V Z_r */
+  double *a = malloc((nr + nc) * r * sizeof *a);
+  if (!a) goto done;
+  for (size_t l = 0; l < r; l++) {
+    for (size_t i = 0; i < nr; i++) {
+      double s = 0;
+      for (size_t p = 0; p < k; p++) s += U[p * nr + i] * W[l * k + p];
+      a[l * nr + i] = s * S[l];
+    }
+    for (size_t i = 0; i < nc; i++) {
+      double s = 0;
+      for (size_t p = 0; p < k; p++) s += V[p * nc + i] * Zt[p * k + l]; /* Z(p, l) = VT(l, p) */
+      a[nr * r + l * nc + i] = s;
+    }
+  }
+  free(B->a);
+  B->a = a, B->k = r;
+  rc = 0;
+done:
+  free(Ru), free(Rv), free(M), free(S), free(W), free(Zt), free(work);
+  return rc;
+}
+
+/* ACA with partial pivoting; falls back to dense when the rank would pass
+ * half the block's smaller side */
+static int aca(hmat *H, hblock *B) {
+  size_t nr = B->nr, nc = B->nc, kmax = (nr < nc ? nr : nc) / 2;
+  /* a block that a rank-12 factorization would not beat is stored dense
+   * directly (ACA would compute most of it and then fall back) */
+  if (kmax < 1 || nr * nc <= 12 * (nr + nc)) return fill_dense(H, B);
+  const size_t *R = H->perm + B->r0, *C = H->perm + B->c0;
+  double *U = malloc(nr * kmax * sizeof *U), *V = malloc(nc * kmax * sizeof *V);
+  double *row = malloc(nc * sizeof *row), *col = malloc(nr * sizeof *col);
+  unsigned char *used = calloc(nr, 1);
+  if (!U || !V || !row || !col || !used) {
+    free(U), free(V), free(row), free(col), free(used);
+    return H->fail = 1, -1;
+  }
+  size_t k = 0, ri = 0, tries = 0;
+  double norm2 = 0;
+  int conv = 0;
+  while (k < kmax) {
+    used[ri] = 1;
+    H->fill(H->ctx, &R[ri], 1, C, nc, row);
+    for (size_t l = 0; l < k; l++) {
+      double u = U[l * nr + ri];
+      if (u != 0)
+        for (size_t j = 0; j < nc; j++) row[j] -= u * V[l * nc + j];
+    }
+    size_t J = 0;
+    for (size_t j = 1; j < nc; j++)
+      if (fabs(row[j]) > fabs(row[J])) J = j;
+    if (!(fabs(row[J]) > 0)) { /* an exhausted row: try another */
+      size_t nxt = nr;
+      for (size_t i = 0; i < nr; i++)
+        if (!used[i]) {
+          nxt = i;
+          break;
+        }
+      if (nxt == nr || ++tries > 3) {
+        conv = 1;
+        break;
+      }
+      ri = nxt;
+      continue;
+    }
+    double piv = row[J];
+    double *v = V + k * nc, *u = U + k * nr;
+    for (size_t j = 0; j < nc; j++) v[j] = row[j] / piv;
+    H->fill(H->ctx, R, nr, &C[J], 1, col);
+    for (size_t l = 0; l < k; l++) {
+      double vl = V[l * nc + J];
+      if (vl != 0)
+        for (size_t i = 0; i < nr; i++) col[i] -= vl * U[l * nr + i];
+    }
+    memcpy(u, col, nr * sizeof *u);
+    double uu = 0, vv = 0;
+    for (size_t i = 0; i < nr; i++) uu += u[i] * u[i];
+    for (size_t j = 0; j < nc; j++) vv += v[j] * v[j];
+    double cross = 0;
+    for (size_t l = 0; l < k; l++) {
+      double a = 0, b = 0;
+      for (size_t i = 0; i < nr; i++) a += u[i] * U[l * nr + i];
+      for (size_t j = 0; j < nc; j++) b += v[j] * V[l * nc + j];
+      cross += a * b;
+    }
+    norm2 += uu * vv + 2 * cross;
+    k++;
+    if (uu * vv <= H->o.eps * H->o.eps * norm2) {
+      conv = 1;
+      break;
+    }
+    size_t nxt = nr;
+    double best = -1;
+    for (size_t i = 0; i < nr; i++)
+      if (!used[i] && fabs(u[i]) > best) best = fabs(u[i]), nxt = i;
+    if (nxt == nr) {
+      conv = 1;
+      break;
+    }
+    ri = nxt;
+  }
+  free(row), free(col), free(used);
+  if (!conv || k == 0) {
+    free(U), free(V);
+    return fill_dense(H, B);
+  }
+  free(B->a);
+  B->a = malloc((nr + nc) * k * sizeof *B->a);
+  if (!B->a) {
+    free(U), free(V);
+    return H->fail = 1, -1;
+  }
+  memcpy(B->a, U, nr * k * sizeof *U);
+  memcpy(B->a + nr * k, V, nc * k * sizeof *V);
+  B->k = k;
+  free(U), free(V);
+  return recompress(H, B);
+}
+
+static void build_blocks(hmat *H, long a, long b) {
+  if (H->fail) return;
+  const hcluster *A = &H->cl[a], *Bc = &H->cl[b];
+  double d = image_dist(H, A, Bc), diam = 2 * fmax(A->rad, Bc->rad);
+  if (d > 0 && diam <= H->o.eta * d) {
+    hblock *B = new_block(H, A, Bc);
+    if (B) aca(H, B);
+    return;
+  }
+  int la = A->kid[0] < 0, lb = Bc->kid[0] < 0;
+  if (la && lb) {
+    hblock *B = new_block(H, A, Bc);
+    if (B) fill_dense(H, B);
+    return;
+  }
+  long ka[2] = {a, -1}, kb[2] = {b, -1};
+  if (!la) ka[0] = A->kid[0], ka[1] = A->kid[1];
+  if (!lb) kb[0] = Bc->kid[0], kb[1] = Bc->kid[1];
+  for (int i = 0; i < 2; i++)
+    for (int j = 0; j < 2; j++)
+      if (ka[i] >= 0 && kb[j] >= 0) build_blocks(H, ka[i], kb[j]);
+}
+
+hmat *hmat_build(size_t n, const double *xy, const double *ext, hmat_fill_fn fill, void *ctx,
+                 const hmat_opts *o, char *err, size_t len) {
+  if (!n || !xy || !fill) {
+    snprintf(err, len, "hmat: no nodes or no kernel");
+    return NULL;
+  }
+  hmat *H = calloc(1, sizeof *H);
+  if (!H) goto oom;
+  H->n = n, H->xy = xy, H->ext = ext, H->fill = fill, H->ctx = ctx;
+  H->o = (hmat_opts){.eta = 1.5, .eps = 1e-9, .leaf = 32, .m = 0};
+  if (o) {
+    if (o->eta > 0) H->o.eta = o->eta;
+    if (o->eps > 0) H->o.eps = o->eps;
+    if (o->leaf > 0) H->o.leaf = o->leaf;
+    H->o.m = o->m;
+  }
+  if (H->o.m < 0 || H->o.m > 32) {
+    snprintf(err, len, "hmat: sector images m = %d out of range 0..32", H->o.m);
+    free(H);
+    return NULL;
+  }
+  H->perm = malloc(n * sizeof *H->perm);
+  H->qt = malloc(n * sizeof *H->qt), H->ut = malloc(n * sizeof *H->ut);
+  if (!H->perm || !H->qt || !H->ut) goto oom;
+  for (size_t i = 0; i < n; i++) H->perm[i] = i;
+  build_tree(H, 0, n);
+  if (!H->fail) build_blocks(H, 0, 0);
+  if (H->fail) goto oom;
+  H->xy = H->ext = NULL, H->fill = NULL, H->ctx = NULL;
+  return H;
+oom:
+  snprintf(err, len, "hmat: out of memory (%zu nodes)", n);
+  hmat_free(H);
+  return NULL;
+}
+
+void hmat_free(hmat *H) {
+  if (!H) return;
+  for (size_t b = 0; b < H->nbl; b++) free(H->bl[b].a);
+  free(H->bl), free(H->cl), free(H->perm), free(H->qt), free(H->ut);
+  free(H);
+}
+
+void hmat_apply(const hmat *H, const double *q, double *u) {
+  size_t n = H->n;
+  double *qt = H->qt, *ut = H->ut;
+  for (size_t p = 0; p < n; p++) qt[p] = q[H->perm[p]];
+  memset(ut, 0, n * sizeof *ut);
+  double tmp[512];
+  for (size_t b = 0; b < H->nbl; b++) {
+    const hblock *B = &H->bl[b];
+    const double *x = qt + B->c0;
+    double *y = ut + B->r0;
+    if (B->k == DENSE) {
+      for (size_t i = 0; i < B->nr; i++) {
+        const double *a = B->a + i * B->nc;
+        double s = 0;
+        for (size_t j = 0; j < B->nc; j++) s += a[j] * x[j];
+        y[i] += s;
+      }
+    } else {
+      const double *U = B->a, *V = B->a + B->nr * B->k;
+      for (size_t l0 = 0; l0 < B->k; l0 += 512) {
+        size_t l1 = B->k - l0 < 512 ? B->k : l0 + 512;
+        for (size_t l = l0; l < l1; l++) {
+          const double *v = V + l * B->nc;
+          double s = 0;
+          for (size_t j = 0; j < B->nc; j++) s += v[j] * x[j];
+          tmp[l - l0] = s;
+        }
+        for (size_t l = l0; l < l1; l++) {
+          const double *uu = U + l * B->nr;
+          double s = tmp[l - l0];
+          for (size_t i = 0; i < B->nr; i++) y[i] += uu[i] * s;
+        }
+      }
+    }
+  }
+  for (size_t p = 0; p < n; p++) u[H->perm[p]] = ut[p];
+}
+
+void hmat_get_stats(const hmat *H, hmat_stats *s) {
+  memset(s, 0, sizeof *s);
+  s->n = H->n;
+  double rk = 0;
+  for (size_t b = 0; b < H->nbl; b++) {
+    const hblock *B = &H->bl[b];
+    if (B->k == DENSE) {
+      s->dense_blocks++;
+      s->dense_entries += B->nr * B->nc;
+    } else {
+      s->lowrank_blocks++;
+      s->lowrank_entries += B->nr * B->nc;
+      s->max_rank = B->k > s->max_rank ? B->k : s->max_rank;
+      rk += (double)B->k;
+      s->bytes += (B->nr + B->nc) * B->k * sizeof(double);
+    }
+  }
+  s->bytes += s->dense_entries * sizeof(double) + H->n * 3 * sizeof(double) + H->nbl * sizeof(hblock) +
+              H->ncl * sizeof(hcluster);
+  s->mean_rank = s->lowrank_blocks ? rk / (double)s->lowrank_blocks : 0;
+  s->compression = (double)s->bytes / (8.0 * (double)H->n * (double)H->n);
+}
+
+int hmat_near_csr(const hmat *H, size_t **ia, size_t **ja, double **va) {
+  size_t n = H->n, *cnt = calloc(n + 1, sizeof *cnt);
+  if (!cnt) return -1;
+  for (size_t b = 0; b < H->nbl; b++) {
+    const hblock *B = &H->bl[b];
+    if (B->k != DENSE) continue;
+    for (size_t i = 0; i < B->nr; i++) cnt[H->perm[B->r0 + i] + 1] += B->nc;
+  }
+  for (size_t i = 0; i < n; i++) cnt[i + 1] += cnt[i];
+  size_t nnz = cnt[n], *J = malloc((nnz ? nnz : 1) * sizeof *J), *pos = malloc(n * sizeof *pos);
+  double *A = malloc((nnz ? nnz : 1) * sizeof *A);
+  if (!J || !A || !pos) {
+    free(cnt), free(J), free(A), free(pos);
+    return -1;
+  }
+  memcpy(pos, cnt, n * sizeof *pos);
+  for (size_t b = 0; b < H->nbl; b++) {
+    const hblock *B = &H->bl[b];
+    if (B->k != DENSE) continue;
+    for (size_t i = 0; i < B->nr; i++) {
+      size_t r = H->perm[B->r0 + i];
+      for (size_t j = 0; j < B->nc; j++) {
+        J[pos[r]] = H->perm[B->c0 + j];
+        A[pos[r]++] = B->a[i * B->nc + j];
+      }
+    }
+  }
+  free(pos);
+  *ia = cnt, *ja = J, *va = A;
+  return 0;
+}

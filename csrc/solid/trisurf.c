@@ -1,0 +1,244 @@
+/* trisurf.c -- the P1 half-space operator on a triangle mesh (see trisurf.h). */
+#include "solid/trisurf.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct trisurf {
+  size_t n, nt;
+  double *xy;     /* 2 n */
+  size_t *tri;    /* 3 nt, counter-clockwise */
+  size_t *adj0;   /* n + 1: node j's triangles are adj[adj0[j] .. adj0[j + 1]) */
+  size_t *adj;    /* triangle * 3 + local vertex */
+  double *ext;    /* n */
+  double *tdiam;  /* nt: each triangle's longest edge */
+  double *qp;     /* 35 nt: each triangle's far-field rule (hat_potential) */
+  int m, ng;      /* sector pi / m, 2 m images (1 without) */
+  double c;       /* 1 / (pi E*) */
+  long *colpos;   /* n: a block's column of each node, -1 (fill's scratch) */
+  size_t *tlist;  /* nt: the triangles a block's columns touch */
+  unsigned *tstamp, stamp;
+};
+
+/* ln(s + rho) without cancellation for s < 0: (s + rho)(rho - s) = d^2 */
+/* the 7-point degree-5 rule of D. A. Dunavant (IJNME 21 (1985) 1129):
+ * barycentric points and weights (summing to 1) */
+static const double DUN_W[3] = {0.225, 0.132394152788506, 0.125939180544827};
+static const double DUN_A[3] = {1.0 / 3, 0.059715871789770, 0.797426985353087};
+static const double DUN_B[3] = {1.0 / 3, 0.470142064105115, 0.101286507323456};
+
+/* int_T lambda_k(y) / |x - y| dA for the three hats (barycentric
+ * coordinates) of the triangle P[0..2] (counter-clockwise, diameter diam):
+ * exact; at a distance from the centroid over FAR diameters the degree-5
+ * rule (qp: its points and the hats' weights, 5 per point), whose relative
+ * error there is below ~(1 / FAR)^6 (test_trisurf tri_kernel measures it
+ * against the exact form: 1.4e-9 at 11 diameters) */
+#define FAR 10.0
+static void hat_potential(const double *x, const double *const P[3], double diam, const double *qp, double out[3]) {
+  double gx = (P[0][0] + P[1][0] + P[2][0]) / 3 - x[0], gy = (P[0][1] + P[1][1] + P[2][1]) / 3 - x[1];
+  double area2 = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
+  out[0] = out[1] = out[2] = 0;
+  if (gx * gx + gy * gy > FAR * FAR * diam * diam) {
+    for (int q = 0; q < 7; q++, qp += 5) { /* x, y, and the three hats' weights */
+      double yx = qp[0] - x[0], yy = qp[1] - x[1], w = 1 / sqrt(yx * yx + yy * yy);
+      out[0] += w * qp[2], out[1] += w * qp[3], out[2] += w * qp[4];
+    }
+    return;
+  }
+  double lam[3], rv[3]; /* the hats' linear extensions at x; |P_k - x| */
+  for (int k = 0; k < 3; k++) {
+    const double *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
+    lam[k] = ((B[0] - x[0]) * (C[1] - x[1]) - (B[1] - x[1]) * (C[0] - x[0])) / area2;
+    double dx = P[k][0] - x[0], dy = P[k][1] - x[1];
+    rv[k] = sqrt(dx * dx + dy * dy);
+  }
+  for (int a = 0; a < 3; a++) {
+    int b = (a + 1) % 3;
+    const double *A = P[a], *B = P[b];
+    double Lx = B[0] - A[0], Ly = B[1] - A[1], l2 = Lx * Lx + Ly * Ly, l = sqrt(l2);
+    double ax = A[0] - x[0], ay = A[1] - x[1];
+    double c = ax * Ly - ay * Lx; /* twice the signed area of (x, A, B) */
+    double d = fabs(c) / l;       /* x's distance from the edge's line */
+    if (d <= 1e-13 * l) continue; /* (x, A, B) has no area */
+    double s0 = (ax * Lx + ay * Ly) / l, s1 = s0 + l, r0 = rv[a], r1 = rv[b], d2 = d * d;
+    /* ln((s1 + rho1) / (s0 + rho0)), each factor without cancellation ((s + rho)(rho - s) = d^2) */
+    double f1 = s1 >= 0 ? s1 + r1 : d2 / (r1 - s1), f0 = s0 >= 0 ? s0 + r0 : d2 / (r0 - s0);
+    double J0 = log(f1 / f0) / l;               /* int_0^1 dt / rho */
+    double J1 = ((r1 - r0) - s0 * l * J0) / l2; /* int_0^1 t dt / rho */
+    for (int k = 0; k < 3; k++) {
+      double fa = k == a, fb = k == b;
+      out[k] += 0.5 * c * ((lam[k] + fa) * J0 + (fb - fa) * J1);
+    }
+  }
+}
+
+/* the images of x (ng points) */
+static void images(const trisurf *K, const double *x, double *ix) {
+  if (K->m == 0) {
+    ix[0] = x[0], ix[1] = x[1];
+    return;
+  }
+  double r = hypot(x[0], x[1]), t = atan2(x[1], x[0]);
+  for (int g = 0; g < K->ng; g++) {
+    double tg = g < K->m ? t + 2 * M_PI * g / K->m : -t + 2 * M_PI * (g - K->m) / K->m;
+    ix[2 * g] = r * cos(tg), ix[2 * g + 1] = r * sin(tg);
+  }
+}
+
+/* every triangle that touches one of the block's columns is integrated
+ * once per row and image, and gives its three hats to the columns that
+ * are theirs (fill is sequential: K's scratch) */
+void trisurf_fill(void *ctx, const size_t *rows, size_t nr, const size_t *cols, size_t nc, double *out) {
+  trisurf *K = ctx;
+  double ix[128];
+  size_t nl = 0;
+  if (++K->stamp == 0) memset(K->tstamp, 0, K->nt * sizeof *K->tstamp), K->stamp = 1;
+  for (size_t b = 0; b < nc; b++) {
+    size_t j = cols[b];
+    K->colpos[j] = (long)b;
+    for (size_t p = K->adj0[j]; p < K->adj0[j + 1]; p++) {
+      size_t t = K->adj[p] / 3;
+      if (K->tstamp[t] != K->stamp) K->tstamp[t] = K->stamp, K->tlist[nl++] = t;
+    }
+  }
+  memset(out, 0, nr * nc * sizeof *out);
+  for (size_t a = 0; a < nr; a++) {
+    images(K, K->xy + 2 * rows[a], ix);
+    double *o_row = out + a * nc;
+    for (size_t l = 0; l < nl; l++) {
+      const size_t *v = K->tri + 3 * K->tlist[l];
+      const double *P[3] = {K->xy + 2 * v[0], K->xy + 2 * v[1], K->xy + 2 * v[2]};
+      double o[3] = {0, 0, 0};
+      for (int g = 0; g < K->ng; g++) {
+        double og[3];
+        hat_potential(ix + 2 * g, P, K->tdiam[K->tlist[l]], K->qp + 35 * K->tlist[l], og);
+        o[0] += og[0], o[1] += og[1], o[2] += og[2];
+      }
+      for (int k = 0; k < 3; k++) {
+        long pb = K->colpos[v[k]];
+        if (pb >= 0) o_row[pb] += K->c * o[k];
+      }
+    }
+  }
+  for (size_t b = 0; b < nc; b++) K->colpos[cols[b]] = -1;
+}
+
+void trisurf_row(const trisurf *K, size_t i, double *row) {
+  double ix[128];
+  images(K, K->xy + 2 * i, ix);
+  memset(row, 0, K->n * sizeof *row);
+  for (size_t t = 0; t < K->nt; t++) {
+    const size_t *v = K->tri + 3 * t;
+    const double *P[3] = {K->xy + 2 * v[0], K->xy + 2 * v[1], K->xy + 2 * v[2]};
+    for (int g = 0; g < K->ng; g++) {
+      double o[3];
+      hat_potential(ix + 2 * g, P, K->tdiam[t], K->qp + 35 * t, o);
+      for (int k = 0; k < 3; k++) row[v[k]] += K->c * o[k];
+    }
+  }
+}
+
+const double *trisurf_ext(const trisurf *K) { return K->ext; }
+
+trisurf *trisurf_new(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
+                     char *err, size_t len) {
+  if (n < 3 || nt < 1 || !(Y > 0) || !(nu > -1 && nu < 0.5) || m < 0 || m > 32) {
+    snprintf(err, len, "trisurf: bad input (%zu nodes, %zu triangles, Y = %g, nu = %g, m = %d)", n, nt, Y, nu, m);
+    return NULL;
+  }
+  trisurf *K = calloc(1, sizeof *K);
+  if (!K) goto oom;
+  K->n = n, K->nt = nt, K->m = m, K->ng = m > 0 ? 2 * m : 1;
+  K->c = (1 - nu * nu) / (M_PI * Y);
+  K->xy = malloc(2 * n * sizeof *K->xy);
+  K->tri = malloc(3 * nt * sizeof *K->tri);
+  K->adj0 = calloc(n + 1, sizeof *K->adj0);
+  K->adj = malloc(3 * nt * sizeof *K->adj);
+  K->ext = calloc(n, sizeof *K->ext);
+  K->colpos = malloc(n * sizeof *K->colpos);
+  K->tdiam = calloc(nt, sizeof *K->tdiam);
+  K->qp = malloc(35 * nt * sizeof *K->qp);
+  K->tlist = malloc(nt * sizeof *K->tlist);
+  K->tstamp = calloc(nt, sizeof *K->tstamp);
+  if (!K->xy || !K->tri || !K->adj0 || !K->adj || !K->ext || !K->colpos || !K->tdiam || !K->qp || !K->tlist || !K->tstamp) goto oom;
+  for (size_t j = 0; j < n; j++) K->colpos[j] = -1;
+  memcpy(K->xy, xy, 2 * n * sizeof *xy);
+  for (size_t t = 0; t < nt; t++) {
+    const size_t *v = tri + 3 * t;
+    if (v[0] >= n || v[1] >= n || v[2] >= n) {
+      snprintf(err, len, "trisurf: triangle %zu has a node index out of range", t);
+      trisurf_free(K);
+      return NULL;
+    }
+    const double *p0 = xy + 2 * v[0], *p1 = xy + 2 * v[1], *p2 = xy + 2 * v[2];
+    double a2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]);
+    if (!(fabs(a2) > 0)) {
+      snprintf(err, len, "trisurf: triangle %zu is degenerate", t);
+      trisurf_free(K);
+      return NULL;
+    }
+    size_t *w = K->tri + 3 * t;
+    w[0] = v[0], w[1] = a2 > 0 ? v[1] : v[2], w[2] = a2 > 0 ? v[2] : v[1];
+    for (int q = 0; q < 7; q++) {
+      int cls = q == 0 ? 0 : (q + 2) / 3, rot = q == 0 ? 0 : (q - 1) % 3;
+      double l[3] = {DUN_B[cls], DUN_B[cls], DUN_B[cls]}, *o = K->qp + 35 * t + 5 * q;
+      l[rot] = DUN_A[cls];
+      o[0] = o[1] = 0;
+      for (int k = 0; k < 3; k++) {
+        o[0] += l[k] * xy[2 * w[k]], o[1] += l[k] * xy[2 * w[k] + 1];
+        o[2 + k] = DUN_W[cls] * 0.5 * fabs(a2) * l[k];
+      }
+    }
+    for (int k = 0; k < 3; k++) {
+      K->adj0[w[k] + 1]++;
+      for (int q = 0; q < 3; q++) {
+        const double *a = xy + 2 * w[k], *b = xy + 2 * w[q];
+        K->ext[w[k]] = fmax(K->ext[w[k]], hypot(a[0] - b[0], a[1] - b[1]));
+        K->tdiam[t] = fmax(K->tdiam[t], hypot(a[0] - b[0], a[1] - b[1]));
+      }
+    }
+  }
+  for (size_t j = 0; j < n; j++) K->adj0[j + 1] += K->adj0[j];
+  size_t *pos = malloc(n * sizeof *pos);
+  if (!pos) goto oom;
+  memcpy(pos, K->adj0, n * sizeof *pos);
+  for (size_t t = 0; t < nt; t++)
+    for (int k = 0; k < 3; k++) K->adj[pos[K->tri[3 * t + k]]++] = 3 * t + (size_t)k;
+  free(pos);
+  return K;
+oom:
+  snprintf(err, len, "trisurf: out of memory (%zu nodes)", n);
+  trisurf_free(K);
+  return NULL;
+}
+
+void trisurf_free(trisurf *K) {
+  if (!K) return;
+  free(K->xy), free(K->tri), free(K->adj0), free(K->adj), free(K->ext), free(K->colpos), free(K->tdiam), free(K->qp), free(K->tlist), free(K->tstamp);
+  free(K);
+}
+
+static void hm_apply(const surfop *op, const double *q, double *u) { hmat_apply(op->ctx, q, u); }
+static void hm_destroy(surfop *op) { hmat_free(op->ctx); }
+
+surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
+                       const hmat_opts *o, hmat_stats *st, char *err, size_t len) {
+  trisurf *K = trisurf_new(n, xy, nt, tri, m, Y, nu, err, len);
+  if (!K) return NULL;
+  hmat_opts ho = o ? *o : (hmat_opts){0};
+  ho.m = m;
+  hmat *H = hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len);
+  trisurf_free(K);
+  if (!H) return NULL;
+  if (st) hmat_get_stats(H, st);
+  surfop *op = calloc(1, sizeof *op);
+  if (!op) {
+    hmat_free(H);
+    snprintf(err, len, "trisurf: out of memory");
+    return NULL;
+  }
+  op->n = n, op->apply = hm_apply, op->destroy = hm_destroy, op->ctx = H;
+  return op;
+}

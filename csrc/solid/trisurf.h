@@ -1,0 +1,52 @@
+/* trisurf.h -- the half-space (Boussinesq) normal surface operator of the
+ * 3-D film: the displacement at the nodes of a triangle mesh of the contact
+ * plane under a pressure piecewise linear on its triangles (P1 hats),
+ *
+ *   u_i = sum_j G_ij p_j,  G_ij = 1 / (pi E*) sum_g int_{g T_j} phi_j(g^-1 y) / |x_i - y| dA,
+ *
+ * collocated at the nodes, E* = Y / (1 - nu^2) (a rigid counter-surface),
+ * g over the dihedral images of the sector 0 <= phi <= pi / m (its mirror
+ * planes, Eq. 2.11; m = 0: the whole plane).  Each triangle's integral is
+ * exact and in closed form for any observation point, the singular one at
+ * its own vertices included: around x the triangle is a signed sum of the
+ * three triangles (x, A, B) over its edges, in polar coordinates about x
+ * the 1/rho cancels the area element, and for a linear load
+ * int f / rho dA = c int_0^1 (f(x) + f(y(t))) / (2 rho(t)) dt along the edge
+ * y(t) = A + t (B - A), c = (A - x) x (B - A), whose two integrals
+ * int dt / rho and int t dt / rho are logarithms.  So the operator is
+ * accurate at any spacing, however graded (the contact line's 10 nm beside
+ * microns elsewhere), as the axisymmetric one is.
+ *
+ * Stored as a hierarchical matrix (solid/hmat.h): O(N log N) memory and
+ * product; the dense form is never built.  The tangential part (the
+ * Couette term of Eq. 2.12) is not here yet. */
+#ifndef WETAD_TRISURF_H
+#define WETAD_TRISURF_H
+
+#include <stddef.h>
+
+#include "solid/hmat.h"
+#include "solid/surfop.h"
+
+typedef struct trisurf trisurf;
+
+/* The kernel of n nodes at xy (2 per node) and the nt triangles tri (3 node
+ * indices each); NULL with a reason on bad input or out of memory. */
+trisurf *trisurf_new(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
+                     char *err, size_t len);
+void trisurf_free(trisurf *k);
+/* the entries G_ij (an hmat_fill_fn; ctx is the trisurf) */
+void trisurf_fill(void *ctx, const size_t *rows, size_t nr, const size_t *cols, size_t nc, double *out);
+/* row i of G (n values) by the direct sum over every triangle: the
+ * reference that the compressed operator is checked against */
+void trisurf_row(const trisurf *k, size_t i, double *row);
+/* each node's support radius (the farthest vertex of its triangles) */
+const double *trisurf_ext(const trisurf *k);
+
+/* The operator u = G q as a matrix-free surfop (no tangential rows), G
+ * compressed by hmat_build with the sector's images; o NULL: defaults.
+ * Stats of the compression to *st (may be NULL). */
+surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
+                       const hmat_opts *o, hmat_stats *st, char *err, size_t len);
+
+#endif

@@ -1,0 +1,340 @@
+/* test_trisurf.c -- the 3-D film's half-space surface operator on a
+ * triangle mesh (solid/trisurf.h) and its hierarchical-matrix storage
+ * (solid/hmat.h), issue 19's operator checks.
+ *
+ *  tri_kernel   one triangle's exact hat potentials int_T lambda_k / |x - y|
+ *      against an independent polar quadrature about x (the 1/rho cancels
+ *      the area element, the radial integral of a linear load is exact, the
+ *      angle by composite 8-point Gauss on 200 panels per edge): at the
+ *      vertices, on an edge, inside, just outside and at 4 diameters,
+ *      relative error <= 1e-10 (measured 8e-14); at 11, 20 and 60 diameters,
+ *      where the far-field 7-point rule takes over (beyond 10 diameters),
+ *      <= 1e-7 (measured 1.4e-9; its error falls as (diam / d)^6).
+ *  tri_hmat     the compressed operator on a 90 degree sector of ~5k nodes
+ *      with its mirror images equals the direct sum over every triangle
+ *      (every 20th row) to 1e-6 of max |u| (the ACA tolerance is 1e-9;
+ *      measured 8e-11), and stores less than half the dense matrix
+ *      (measured 0.36 at 5280 nodes; the fraction falls as N grows).
+ *  tri_hertz    the Hertz pressure p = P0 (1 - r^2 / a^2)^1/2,
+ *      P0 = 2 a E* / (pi R) (a = 250 um, R = 1.7 mm, Y = 1.365 MPa,
+ *      nu = 0.49) on the 90 degree sector's P1 hats, with the images:
+ *      u(0) - u(r) = r^2 / 2R inside the contact (a flat contact against the
+ *      paraboloid) within 1% of a^2 / 2R at lc = a/20 and a/40, the error
+ *      falling under refinement.
+ *  tri_disc     a uniform pressure p on the disc r < a (the 90 degree sector
+ *      of radius a, with its images; P1 represents it exactly, the arc is a
+ *      polygon): the centre and the edge (every node on the arc) deflect by
+ *      Boussinesq's 2 p a / E* and 4 p a / (pi E*) (Johnson Eq. 3.42) within
+ *      0.5% at lc = a/20 and a/40.
+ *  tri_wedge    the 90 degree sector with its mirror images against the whole
+ *      disc of its triangles reflected (no images), under a load symmetric
+ *      about both mirror planes: equal to 1e-12 of max |u| by the direct
+ *      sums, and to 1e-8 through both H-matrices (eps 1e-10).
+ */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check_main.h"
+#include "solid/hmat.h"
+#include "solid/trisurf.h"
+#include "tools/mesh.h"
+
+static const double Y = 1.365e6, NU = 0.49;
+
+static const char *out_dir(void) {
+  const char *o = getenv("WETAD_TEST_OUT");
+  return (o && *o) ? o : "build/test-out";
+}
+
+typedef struct {
+  size_t n, nt, *tri;
+  double *xy;
+  unsigned char *outer;
+} tmesh;
+
+static void sector(double phi0, double R_out, double lc, tmesh *m) {
+  char msh[1200], err[4096];
+  snprintf(msh, sizeof msh, "%s/trisurf_%g_%g_%g.msh", out_dir(), phi0, R_out, lc);
+  mesh_sector s = {.phi0 = phi0, .R_out = R_out, .r_fine = R_out, .lc_fine = lc, .lc_far = lc};
+  ck_assert_msg(mesh_film_sector(&s, msh, &m->n, &m->xy, &m->nt, &m->tri, &m->outer, err, sizeof err) == 0, "%s",
+                err);
+}
+
+static void tmesh_free(tmesh *m) { free(m->xy), free(m->tri), free(m->outer); }
+
+/* 8-point Gauss-Legendre on [-1, 1] */
+static const double GLX[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+static const double GLW[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+
+/* int_T lambda_k(y) / |x - y| dA by polar quadrature about x: the signed
+ * sum over the edges (A, B) of int dtheta int_0^rho_e f(x + rho e) drho,
+ * f linear, the radial integral exact, the angle by composite Gauss */
+static double polar_ref(const double *x, const double P[3][2], int k) {
+  const double *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
+  double a2 = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
+  double fx = ((B[0] - x[0]) * (C[1] - x[1]) - (B[1] - x[1]) * (C[0] - x[0])) / a2;
+  double gx = (B[1] - C[1]) / a2, gy = (C[0] - B[0]) / a2; /* grad lambda_k */
+  double sum = 0;
+  for (int e = 0; e < 3; e++) {
+    const double *A = P[e], *Bv = P[(e + 1) % 3];
+    double ax = A[0] - x[0], ay = A[1] - x[1], bx = Bv[0] - x[0], by = Bv[1] - x[1];
+    if (hypot(ax, ay) < 1e-14 || hypot(bx, by) < 1e-14) continue; /* x at a vertex of the edge: no area */
+    double Lx = Bv[0] - A[0], Ly = Bv[1] - A[1], c = ax * Ly - ay * Lx;
+    if (fabs(c) < 1e-14 * (Lx * Lx + Ly * Ly)) continue;
+    double t0 = atan2(ay, ax), dt = atan2(ax * by - ay * bx, ax * bx + ay * by); /* signed sweep */
+    const int panels = 200;
+    for (int p = 0; p < panels; p++) {
+      double lo = t0 + dt * p / panels, hw = 0.5 * dt / panels, mid = lo + hw;
+      for (int q = 0; q < 8; q++) {
+        double th = mid + (q < 4 ? -GLX[3 - q] : GLX[q - 4]) * hw, w = GLW[q < 4 ? 3 - q : q - 4] * hw;
+        double ex = cos(th), ey = sin(th), rho = c / (ex * Ly - ey * Lx);
+        sum += w * (fx * rho + (gx * ex + gy * ey) * rho * rho / 2);
+      }
+    }
+  }
+  return sum;
+}
+
+START_TEST(tri_kernel) {
+  const double P[3][2] = {{0, 0}, {1.0, 0.2}, {0.3, 1.1}};
+  const double diam = hypot(0.7, 0.9);
+  double cx = (P[0][0] + P[1][0] + P[2][0]) / 3, cy = (P[0][1] + P[1][1] + P[2][1]) / 3;
+  double obs[][2] = {{0, 0},     {1.0, 0.2},   {0.3, 1.1},  {0.5, 0.1},   {0.4, 0.4}, {0.05, 0.5},
+                     {-0.2, 0.3}, {1.1, 0.2},  {cx + 4 * diam, cy}, {cx + 11 * diam, cy + 2 * diam}, {cx + 20 * diam, cy - 3 * diam},
+                     {cx - 60 * diam, cy + 10 * diam}};
+  const size_t nobs = sizeof obs / sizeof obs[0];
+  double worst_near = 0, worst_far = 0;
+  for (size_t o = 0; o < nobs; o++) {
+    double xy[8] = {P[0][0], P[0][1], P[1][0], P[1][1], P[2][0], P[2][1], obs[o][0], obs[o][1]};
+    size_t tri[3] = {0, 1, 2};
+    char err[256];
+    int at_vertex = o < 3;
+    trisurf *K = trisurf_new(at_vertex ? 3 : 4, xy, 1, tri, 0, 1.0, 0.0, err, sizeof err);
+    ck_assert_msg(K, "%s", err);
+    double row[4];
+    trisurf_row(K, at_vertex ? o : 3, row);
+    double dist = hypot(obs[o][0] - cx, obs[o][1] - cy) / diam;
+    for (int k = 0; k < 3; k++) {
+      double ref = polar_ref(obs[o], P, k), got = row[k] * M_PI; /* E* = 1: G = I / pi */
+      double e = fabs(got / ref - 1);
+      if (dist > 10)
+        worst_far = fmax(worst_far, e);
+      else
+        worst_near = fmax(worst_near, e);
+    }
+    trisurf_free(K);
+  }
+  printf("tri_kernel: exact hat potentials against polar quadrature: worst %.2e (tolerance 1e-10; vertices, edge, "
+         "inside, outside, 4 diameters), far-field rule worst %.2e (tolerance 1e-7; 11, 20 and 60 diameters)\n",
+         worst_near, worst_far);
+  ck_assert(worst_near <= 1e-10);
+  ck_assert(worst_far <= 1e-7);
+}
+END_TEST
+
+static double smooth_load(const double *x) {
+  double r = hypot(x[0], x[1]);
+  return 1e4 * exp(-r * r / (80e-6 * 80e-6)) * (1 + 0.3 * cos(2 * atan2(x[1], x[0]))) + 2e3;
+}
+
+START_TEST(tri_hmat) {
+  tmesh m;
+  sector(90, 300e-6, 4e-6, &m);
+  char err[1024];
+  hmat_stats st;
+  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, NULL, &st, err, sizeof err);
+  ck_assert_msg(op, "%s", err);
+  trisurf *K = trisurf_new(m.n, m.xy, m.nt, m.tri, 2, Y, NU, err, sizeof err);
+  ck_assert_msg(K, "%s", err);
+  double *q = malloc(m.n * sizeof *q), *u = malloc(m.n * sizeof *u), *row = malloc(m.n * sizeof *row);
+  ck_assert(q && u && row);
+  for (size_t i = 0; i < m.n; i++) q[i] = smooth_load(m.xy + 2 * i);
+  op->apply(op, q, u);
+  double umax = 0, emax = 0;
+  for (size_t i = 0; i < m.n; i++) umax = fmax(umax, fabs(u[i]));
+  size_t rows = 0;
+  for (size_t i = 0; i < m.n; i += 20, rows++) {
+    trisurf_row(K, i, row);
+    double s = 0;
+    for (size_t j = 0; j < m.n; j++) s += row[j] * q[j];
+    emax = fmax(emax, fabs(s - u[i]));
+  }
+  printf("tri_hmat: %zu nodes, 90 degree sector with images: H-matrix against the direct sum on %zu rows %.2e of "
+         "max |u| (tolerance 1e-6); %zu dense and %zu low-rank blocks, rank mean %.1f max %zu, %.1f MB = %.3f of "
+         "dense (tolerance < 0.5)\n", m.n, rows, emax / umax, st.dense_blocks, st.lowrank_blocks, st.mean_rank,
+         st.max_rank, st.bytes / 1e6, st.compression);
+  ck_assert(m.n >= 4000);
+  ck_assert(emax <= 1e-6 * umax);
+  ck_assert(st.compression < 0.5);
+  free(q), free(u), free(row);
+  trisurf_free(K);
+  surfop_free(op);
+  tmesh_free(&m);
+}
+END_TEST
+
+/* Hertz on the sector's hats at spacing a / div: the largest
+ * |u(0) - u(r) - r^2 / 2R| inside the contact over a^2 / 2R */
+static double hertz_err(double div, size_t *nn) {
+  const double a = 250e-6, R = 1.7e-3, Es = Y / (1 - NU * NU), P0 = 2 * a * Es / (M_PI * R);
+  tmesh m;
+  sector(90, 1.1 * a, a / div, &m);
+  char err[1024];
+  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, NULL, NULL, err, sizeof err);
+  ck_assert_msg(op, "%s", err);
+  double *q = malloc(m.n * sizeof *q), *u = malloc(m.n * sizeof *u);
+  ck_assert(q && u);
+  size_t i0 = 0;
+  for (size_t i = 0; i < m.n; i++) {
+    double r = hypot(m.xy[2 * i], m.xy[2 * i + 1]);
+    q[i] = r < a ? P0 * sqrt(1 - r * r / (a * a)) : 0;
+    if (r < hypot(m.xy[2 * i0], m.xy[2 * i0 + 1])) i0 = i;
+  }
+  ck_assert(hypot(m.xy[2 * i0], m.xy[2 * i0 + 1]) < 1e-12);
+  op->apply(op, q, u);
+  double e = 0;
+  for (size_t i = 0; i < m.n; i++) {
+    double r = hypot(m.xy[2 * i], m.xy[2 * i + 1]);
+    if (r < a) e = fmax(e, fabs(u[i0] - u[i] - r * r / (2 * R)));
+  }
+  *nn = m.n;
+  free(q), free(u);
+  surfop_free(op);
+  tmesh_free(&m);
+  return e / (a * a / (2 * R));
+}
+
+START_TEST(tri_hertz) {
+  size_t n20, n40;
+  double e20 = hertz_err(20, &n20), e40 = hertz_err(40, &n40);
+  printf("tri_hertz: Hertz pressure on the 90 degree sector's hats: |u(0) - u(r) - r^2/2R| inside the contact "
+         "%.2e of a^2/2R at a/20 (%zu nodes), %.2e at a/40 (%zu nodes) (tolerance 1e-2, falling)\n", e20, n20, e40,
+         n40);
+  ck_assert(e20 <= 1e-2 && e40 <= 1e-2);
+  ck_assert(e40 < e20);
+}
+END_TEST
+
+/* the uniform disc: centre and worst edge deflection, relative */
+static void disc_err(double div, double *ec, double *ee, size_t *nn) {
+  const double a = 250e-6, p = 1e4, Es = Y / (1 - NU * NU);
+  tmesh m;
+  sector(90, a, a / div, &m);
+  char err[1024];
+  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, NULL, NULL, err, sizeof err);
+  ck_assert_msg(op, "%s", err);
+  double *q = malloc(m.n * sizeof *q), *u = malloc(m.n * sizeof *u);
+  ck_assert(q && u);
+  for (size_t i = 0; i < m.n; i++) q[i] = p;
+  op->apply(op, q, u);
+  *ec = *ee = 0;
+  size_t edge = 0;
+  for (size_t i = 0; i < m.n; i++) {
+    double r = hypot(m.xy[2 * i], m.xy[2 * i + 1]);
+    if (r < 1e-12) *ec = fabs(u[i] / (2 * p * a / Es) - 1);
+    if (m.outer[i]) *ee = fmax(*ee, fabs(u[i] / (4 * p * a / (M_PI * Es)) - 1)), edge++;
+  }
+  ck_assert(edge > 10);
+  *nn = m.n;
+  free(q), free(u);
+  surfop_free(op);
+  tmesh_free(&m);
+}
+
+START_TEST(tri_disc) {
+  double c20, e20, c40, e40;
+  size_t n20, n40;
+  disc_err(20, &c20, &e20, &n20);
+  disc_err(40, &c40, &e40, &n40);
+  printf("tri_disc: uniform pressure on a disc (90 degree sector with images): centre %.2e, edge %.2e of "
+         "Boussinesq's 2 p a / E* and 4 p a / (pi E*) at a/20 (%zu nodes), %.2e, %.2e at a/40 (%zu nodes) "
+         "(tolerance 0.5%%)\n", c20, e20, n20, c40, e40, n40);
+  ck_assert(c20 <= 5e-3 && e20 <= 5e-3 && c40 <= 5e-3 && e40 <= 5e-3);
+}
+END_TEST
+
+/* the sector's triangles reflected about x = 0 and y = 0 into the whole
+ * disc; map[4 i + g] is node i's image under reflection g */
+static void reflect_quadrant(const tmesh *s, tmesh *f, size_t *map) {
+  f->xy = malloc(8 * s->n * sizeof *f->xy);
+  f->tri = malloc(12 * s->nt * sizeof *f->tri);
+  f->outer = NULL;
+  ck_assert(f->xy && f->tri);
+  size_t nf = 0;
+  for (size_t i = 0; i < s->n; i++) {
+    double x = s->xy[2 * i], y = s->xy[2 * i + 1], tol = 1e-12; /* [m]: gmsh's R cos(pi/2) is ~1e-20 */
+    int onx = fabs(x) <= tol, ony = fabs(y) <= tol; /* on the mirror x = 0, y = 0 */
+    for (int g = 0; g < 4; g++) {
+      int sx = g & 1 ? -1 : 1, sy = g & 2 ? -1 : 1;
+      int same = (sx < 0 && onx) || (sy < 0 && ony);
+      if (same) { /* the image is an image already made */
+        int g0 = g & ~((onx ? 1 : 0) | (ony ? 2 : 0));
+        map[4 * i + g] = map[4 * i + g0];
+        continue;
+      }
+      f->xy[2 * nf] = sx * x, f->xy[2 * nf + 1] = sy * y;
+      map[4 * i + g] = nf++;
+    }
+  }
+  f->n = nf;
+  f->nt = 4 * s->nt;
+  for (int g = 0; g < 4; g++)
+    for (size_t t = 0; t < s->nt; t++)
+      for (int k = 0; k < 3; k++) f->tri[3 * (g * s->nt + t) + k] = map[4 * s->tri[3 * t + k] + g];
+}
+
+START_TEST(tri_wedge) {
+  tmesh s, f;
+  sector(90, 300e-6, 12e-6, &s);
+  size_t *map = malloc(4 * s.n * sizeof *map);
+  ck_assert(map);
+  reflect_quadrant(&s, &f, map);
+  char err[1024];
+  trisurf *Ks = trisurf_new(s.n, s.xy, s.nt, s.tri, 2, Y, NU, err, sizeof err);
+  trisurf *Kf = trisurf_new(f.n, f.xy, f.nt, f.tri, 0, Y, NU, err, sizeof err);
+  ck_assert_msg(Ks && Kf, "%s", err);
+  hmat_opts ho = {.eps = 1e-10};
+  surfop *Os = surfop_trisurf(s.n, s.xy, s.nt, s.tri, 2, Y, NU, &ho, NULL, err, sizeof err);
+  surfop *Of = surfop_trisurf(f.n, f.xy, f.nt, f.tri, 0, Y, NU, &ho, NULL, err, sizeof err);
+  ck_assert_msg(Os && Of, "%s", err);
+  double *qs = malloc(s.n * sizeof *qs), *qf = malloc(f.n * sizeof *qf), *us = malloc(s.n * sizeof *us);
+  double *uf = malloc(f.n * sizeof *uf), *rs = malloc(s.n * sizeof *rs), *rf = malloc(f.n * sizeof *rf);
+  ck_assert(qs && qf && us && uf && rs && rf);
+  for (size_t i = 0; i < s.n; i++) qs[i] = smooth_load(s.xy + 2 * i);
+  for (size_t i = 0; i < f.n; i++) qf[i] = smooth_load(f.xy + 2 * i);
+  Os->apply(Os, qs, us);
+  Of->apply(Of, qf, uf);
+  double umax = 0, e_direct = 0, e_hmat = 0;
+  for (size_t i = 0; i < f.n; i++) umax = fmax(umax, fabs(uf[i]));
+  for (size_t i = 0; i < s.n; i++) {
+    size_t k = map[4 * i];
+    e_hmat = fmax(e_hmat, fabs(us[i] - uf[k]));
+    if (i % 10) continue;
+    trisurf_row(Ks, i, rs);
+    trisurf_row(Kf, k, rf);
+    double a = 0, b = 0;
+    for (size_t j = 0; j < s.n; j++) a += rs[j] * qs[j];
+    for (size_t j = 0; j < f.n; j++) b += rf[j] * qf[j];
+    e_direct = fmax(e_direct, fabs(a - b));
+  }
+  printf("tri_wedge: 90 degree sector (%zu nodes, images) against the reflected whole disc (%zu nodes): direct "
+         "sums %.2e of max |u| (tolerance 1e-12), H-matrices %.2e (tolerance 1e-8)\n", s.n, f.n, e_direct / umax,
+         e_hmat / umax);
+  ck_assert(e_direct <= 1e-12 * umax);
+  ck_assert(e_hmat <= 1e-8 * umax);
+  free(qs), free(qf), free(us), free(uf), free(rs), free(rf), free(map);
+  trisurf_free(Ks), trisurf_free(Kf);
+  surfop_free(Os), surfop_free(Of);
+  tmesh_free(&s), tmesh_free(&f);
+}
+END_TEST
+
+int main(void) {
+  named_test t[] = {{"tri_kernel", tri_kernel}, {"tri_hmat", tri_hmat}, {"tri_hertz", tri_hertz},
+                    {"tri_disc", tri_disc},
+                    {"tri_wedge", tri_wedge}};
+  return check_main("trisurf", 600, t, sizeof t / sizeof t[0]);
+}
