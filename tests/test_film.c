@@ -5,6 +5,11 @@
  *      pressure (3,2), dense normal and tangential operators) equals a
  *      central finite-difference Jacobian: for every column,
  *      ||J_col - Jfd_col||_inf <= 1e-6 ||J_col||_inf.
+ *  jacobian_mf  the matrix-free Jacobian action J v (film_jacobian_apply:
+ *      the sparse mass rows, one product of the 3-D film's H-matrix
+ *      operator) on the 45 degree sector's 1365 triangle nodes, h random in
+ *      3..203 nm, equals central differences of the residual along four
+ *      random directions to 1e-6 of ||J v||_inf (measured 1.2e-10).
  *  reynolds     rigid sphere (R_L = 1.7 mm) approaching a rigid flat at
  *      constant speed V, elasticity off, for h0/R_L = 1e-3 and 1e-4:
  *      (a) with the paraboloid gap s = r^2/2R_L of lubrication theory the
@@ -35,7 +40,10 @@
  *      the lumped operator is first order in the 4 um spacing); with the
  *      exact P1 operator of solid/trisurf.h (its rows, dense at 1365 nodes)
  *      within 0.3% (measured -0.07%, -0.15%: what is left is the film's own
- *      4 um finite volumes).
+ *      4 um finite volumes); and the same P1 operator as an H-matrix with
+ *      the matrix-free Newton-Krylov solve (GMRES, the LU of the sparse part
+ *      and the near field as preconditioner) gives the dense P1 run's h(0)
+ *      and F to 1e-6 (measured 3e-11, 4e-13; 4.6 GMRES iterations a solve).
  *  tri_images   the lumped compliance's mirror images: on the 90 degree
  *      sector against the whole disc of its nodes reflected (a node on a
  *      mirror line once, with both halves of its area), an axisymmetric
@@ -64,6 +72,8 @@
 #include "solid/surfop.h"
 #include "solid/trisurf.h"
 #include "tools/mesh.h"
+
+static void tri_film(double phi0, double R, film_mesh *fm, size_t *nneg, size_t **tri_out, size_t *nt_out);
 
 /* graded radii: r_0 = 0, dr0, growth g, up to rmax */
 static size_t graded(double dr0, double g, double rmax, double **r) {
@@ -181,6 +191,64 @@ static void jacobian_check(int moving) {
   free(x), free(xd);
   film_mesh_free(&fm);
 }
+
+/* The matrix-free Jacobian action (film_jacobian_apply: the sparse mass rows
+ * and one H-matrix product) on the 45 degree sector's triangles with the P1
+ * operator against central differences of the residual along random
+ * directions, h random in 3..203 nm where Pi matters */
+START_TEST(jacobian_mf) {
+  const double Y = 1.365e6, nu = 0.49, shift = 37.0, t = 0.2;
+  film_mesh fm;
+  size_t neg, *tri, nt;
+  tri_film(45, 1.7e-3, &fm, &neg, &tri, &nt);
+  size_t n = fm.g.n, N = 2 * n;
+  char err[512];
+  fm.op = surfop_trisurf(n, fm.g.x, nt, tri, 4, Y, nu, NULL, NULL, err, sizeof err);
+  ck_assert_msg(fm.op, "%s", err);
+  free(tri);
+  film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2,
+                  .gap_mode = GAP_FHS, .b0 = 36.76e-6, .b1 = -36.76e-6, .t_c = 0.3, .P_ref = 1e5};
+  film_phys_init(&ph);
+  double *x = malloc(N * sizeof *x), *xd = malloc(N * sizeof *xd), *v = malloc(N * sizeof *v);
+  double *xp = malloc(N * sizeof *xp), *xdp = malloc(N * sizeof *xdp), *Fp = malloc(N * sizeof *Fp);
+  double *Fm = malloc(N * sizeof *Fm), *Jv = malloc(N * sizeof *Jv);
+  ck_assert(x && xd && v && xp && xdp && Fp && Fm && Jv);
+  srand(11);
+  for (size_t i = 0; i < n; i++) {
+    x[i] = (3e-9 + 200e-9 * (double)rand() / RAND_MAX) / ph.hstar;
+    x[n + i] = 0.5 * (double)rand() / RAND_MAX;
+    xd[i] = 10 * ((double)rand() / RAND_MAX - 0.5);
+    xd[n + i] = 0.1 * ((double)rand() / RAND_MAX - 0.5);
+  }
+  film_sparse sp;
+  ck_assert(film_sparse_init(&fm, &sp) == 0);
+  ck_assert(film_jacobian_sparse(&fm, &ph, t, x, xd, shift, &sp) == 0);
+  double worst = 0;
+  for (int dir = 0; dir < 4; dir++) {
+    for (size_t i = 0; i < N; i++) /* dir 0: h only, 1: p only, 2, 3: both */
+      v[i] = (dir == 1 && i < n) || (dir == 0 && i >= n) ? 0 : (double)rand() / RAND_MAX - 0.5;
+    for (size_t i = 0; i < n; i++) v[i] *= 0.05 * x[i]; /* a few % of each h */
+    ck_assert(film_jacobian_apply(&fm, &ph, &sp, v, Jv) == 0);
+    const double eps = 1e-4;
+    for (int sgn = -1; sgn <= 1; sgn += 2) {
+      for (size_t i = 0; i < N; i++) xp[i] = x[i] + sgn * eps * v[i], xdp[i] = xd[i] + sgn * shift * eps * v[i];
+      ck_assert(film_residual(&fm, &ph, t, xp, xdp, sgn > 0 ? Fp : Fm) == 0);
+    }
+    double dmax = 0, jmax = 0;
+    for (size_t i = 0; i < N; i++) {
+      double fd = (Fp[i] - Fm[i]) / (2 * eps);
+      dmax = fmax(dmax, fabs(fd - Jv[i])), jmax = fmax(jmax, fabs(Jv[i]));
+    }
+    worst = fmax(worst, dmax / jmax);
+  }
+  printf("jacobian_mf: %zu nodes on triangles, H-matrix operator: ||J v - FD|| / ||J v|| = %.2e over 4 random "
+         "directions (tolerance 1e-6)\n", n, worst);
+  ck_assert(worst <= 1e-6);
+  film_sparse_free(&sp);
+  free(x), free(xd), free(v), free(xp), free(xdp), free(Fp), free(Fm), free(Jv);
+  film_mesh_free(&fm);
+}
+END_TEST
 
 START_TEST(jacobian) { jacobian_check(0); }
 END_TEST
@@ -383,6 +451,7 @@ static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, siz
  * (S = 0): on the 45 degree sector's triangles with the lumped half-space
  * compliance (tri = 1) or the exact P1 operator (tri = 2), or on the
  * axisymmetric line of nodes with its exact operator (tri = 0) */
+static filmts_stats ehl_stats; /* the last ehl_run's linear solves (matrix-free) */
 static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
   const double R = 1.7e-3, Y = 1.365e6, nu = 0.49, Rout = 400e-6;
   film_mesh fm;
@@ -392,6 +461,13 @@ static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
     size_t *tri3, nt3;
     tri_film(45, R, &fm, &neg, &tri3, &nt3);
     n = fm.g.n;
+    if (tri == 3) { /* the H-matrix: the matrix-free Newton-Krylov solve */
+      char e3[512];
+      fm.op = surfop_trisurf(n, fm.g.x, nt3, tri3, 4, Y, nu, NULL, NULL, e3, sizeof e3);
+      ck_assert_msg(fm.op, "%s", e3);
+      free(tri3);
+      goto ready;
+    }
     double *Gz = malloc(n * n * sizeof *Gz);
     ck_assert(Gz);
     if (tri == 1) {
@@ -415,9 +491,10 @@ static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
     ck_assert(film_mesh_axi(&fm, n, r, Gz, NULL, sg, zd) == 0);
     free(sg), free(zd), free(Gz);
   }
+ready:;
   char err[1024];
   filmts_factors sc = {0};
-  ck_assert_msg(filmts_schur(&fm, &sc, err, sizeof err) == 0, "%s", err);
+  if (tri != 3) ck_assert_msg(filmts_schur(&fm, &sc, err, sizeof err) == 0, "%s", err);
   /* the rigid gap closes from 3 um at 30 um/s to 0.5 um: the pressure (~40 kPa)
    * dents the lens by about the film's own thickness */
   film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
@@ -426,8 +503,9 @@ static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
   double *x = malloc(2 * n * sizeof *x), t, tend = 2.5e-6 / 30e-6;
   ck_assert(film_initial(&fm, &ph, 0, x) == 0);
   filmts_opts o = {.t0 = 0, .t_end = tend, .dt0 = tend * 1e-3, .dt_min = 1e-12, .dt_max = tend / 20,
-                   .rtol = 1e-4, .atol_h = 1e-12, .snes_rtol = 1e-10, .snes_atol = 1e-12, .scheme = FILMTS_BDF2};
-  ck_assert_msg(filmts_run(&fm, &sc, &ph, &o, x, &t, NULL, NULL, err, sizeof err) == 0, "%s", err);
+                   .rtol = 1e-4, .atol_h = 1e-12, .snes_rtol = 1e-10, .snes_atol = 1e-12, .scheme = FILMTS_BDF2,
+                   .stats = &ehl_stats};
+  ck_assert_msg(filmts_run(&fm, tri == 3 ? NULL : &sc, &ph, &o, x, &t, NULL, NULL, err, sizeof err) == 0, "%s", err);
   size_t i0 = 0;
   for (size_t i = 0; i < n; i++)
     if (hypot(fm.g.x[2 * i], fm.g.x[2 * i + 1]) < hypot(fm.g.x[2 * i0], fm.g.x[2 * i0 + 1])) i0 = i;
@@ -510,6 +588,15 @@ START_TEST(tri_ehl) {
   ck_assert(fabs(F3 / Fa - 1) <= 0.005);
   ck_assert(fabs(hp / ha - 1) <= 0.003);
   ck_assert(fabs(Fp / Fa - 1) <= 0.003);
+  double hm, Fm;
+  size_t nm;
+  ehl_run(3, &hm, &Fm, &nm);
+  printf("tri_ehl: the same P1 operator as an H-matrix, matrix-free Newton-Krylov: h(0) %.2e, F %.2e from the "
+         "dense P1 run (tolerance 1e-6); %ld GMRES iterations in %ld linear solves (%.1f per solve)\n",
+         fabs(hm / hp - 1), fabs(Fm / Fp - 1), ehl_stats.krylov_its, ehl_stats.linear_solves,
+         (double)ehl_stats.krylov_its / (double)(ehl_stats.linear_solves ? ehl_stats.linear_solves : 1));
+  ck_assert(fabs(hm / hp - 1) <= 1e-6);
+  ck_assert(fabs(Fm / Fp - 1) <= 1e-6);
 }
 END_TEST
 
@@ -838,6 +925,7 @@ int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
       {"jacobian_moving", jacobian_moving},
+      {"jacobian_mf", jacobian_mf},
       {"schur", schur_complement},
       {"schur_moving", schur_moving},
       {"reynolds", reynolds},

@@ -202,6 +202,22 @@ int film_residual(const film_mesh *fm, const film_phys *ph, double t, const doub
   return 0;
 }
 
+/* edge e's flux derivatives d = (dQ/dg_L, dQ/dg_R (the local part), dQ/dp_L,
+ * dQ/dp_R) and dQ/dv_e (*coup, the Couette coupling); hsk_k = h* c_k */
+static void edge_jac(const film_mesh *fm, const film_phys *ph, const work *w, const double *x,
+                     const double *hsk, size_t e, double d[4], double *coup) {
+  size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1], n = fm->g.n;
+  double hf, h3, Pr = ph->P_ref;
+  edge_h(w->h, L, R, &hf, &h3);
+  double dP = Pr * (x[n + R] - x[n + L]);
+  double c = fm->g.w[e] / (12 * ph->eta);
+  d[0] = fm->g.lf[e] * 0.5 * w->v[e] * 0.5 * hsk[L] - c * 1.5 * w->h[L] * w->h[L] * hsk[L] * dP;
+  d[1] = fm->g.lf[e] * 0.5 * w->v[e] * 0.5 * hsk[R] - c * 1.5 * w->h[R] * w->h[R] * hsk[R] * dP;
+  if (fm->ale.abar) d[0] -= 0.5 * hsk[L] * fm->ale.sweep[e], d[1] -= 0.5 * hsk[R] * fm->ale.sweep[e];
+  d[2] = c * h3 * Pr, d[3] = -c * h3 * Pr;
+  *coup = fm->g.lf[e] * hf * 0.5;
+}
+
 void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                           const double *xdot, double shift, double *A, double *B, double *S,
                           const double *K, const double *GvK, double *dpi) {
@@ -250,16 +266,9 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
   }
   for (size_t e = 0; e < fm->g.ne; e++) {
     size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1];
-    double hf, h3;
-    edge_h(w.h, L, R, &hf, &h3);
-    double dP = Pr * (x[n + R] - x[n + L]);
-    double c = fm->g.w[e] / (12 * ph->eta);
-    /* dQ/dg_L, dQ/dg_R (local part), dQ/dp_L, dQ/dp_R */
-    double dQ_dgL = fm->g.lf[e] * 0.5 * w.v[e] * 0.5 * hsk[L] - c * 1.5 * w.h[L] * w.h[L] * hsk[L] * dP;
-    double dQ_dgR = fm->g.lf[e] * 0.5 * w.v[e] * 0.5 * hsk[R] - c * 1.5 * w.h[R] * w.h[R] * hsk[R] * dP;
-    if (ale) dQ_dgL -= 0.5 * hsk[L] * fm->ale.sweep[e], dQ_dgR -= 0.5 * hsk[R] * fm->ale.sweep[e];
-    double dQ_dpL = c * h3 * Pr, dQ_dpR = -c * h3 * Pr;
-    double coup = fm->g.lf[e] * hf * 0.5; /* dQ/dv_e */
+    double d[4], coup;
+    edge_jac(fm, ph, &w, x, hsk, e, d, &coup);
+    double dQ_dgL = d[0], dQ_dgR = d[1], dQ_dpL = d[2], dQ_dpR = d[3];
     for (int side = 0; side < 2; side++) {
       size_t row = side ? R : L;
       if (fm->g.dirichlet[row]) continue;
@@ -323,6 +332,107 @@ void film_jacobian(const film_mesh *fm, const film_phys *ph, double t, const dou
     }
   }
   free(A), free(dpi);
+}
+
+int film_sparse_init(const film_mesh *fm, film_sparse *J) {
+  size_t n = fm->g.n, ne = fm->g.ne;
+  memset(J, 0, sizeof *J);
+  J->n = n, J->nnz = n + 2 * ne;
+  J->ia = calloc(n + 1, sizeof *J->ia);
+  J->ja = malloc(J->nnz * sizeof *J->ja);
+  J->diag = malloc(n * sizeof *J->diag);
+  J->epos = malloc(4 * (ne ? ne : 1) * sizeof *J->epos);
+  J->A = calloc(J->nnz, sizeof *J->A);
+  J->B = calloc(J->nnz, sizeof *J->B);
+  J->dpi = calloc(2 * n, sizeof *J->dpi);
+  size_t *pos = malloc(n * sizeof *pos);
+  if (!J->ia || !J->ja || !J->diag || !J->epos || !J->A || !J->B || !J->dpi || !pos) {
+    free(pos);
+    film_sparse_free(J);
+    return -1;
+  }
+  J->c = J->dpi + n;
+  for (size_t i = 0; i < n; i++) J->ia[i + 1] = 1;
+  for (size_t e = 0; e < ne; e++) J->ia[fm->g.e[2 * e] + 1]++, J->ia[fm->g.e[2 * e + 1] + 1]++;
+  for (size_t i = 0; i < n; i++) J->ia[i + 1] += J->ia[i];
+  for (size_t i = 0; i < n; i++) {
+    J->diag[i] = J->ia[i], J->ja[J->ia[i]] = i;
+    pos[i] = J->ia[i] + 1;
+  }
+  for (size_t e = 0; e < ne; e++) {
+    size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1];
+    J->epos[4 * e] = J->diag[L], J->epos[4 * e + 3] = J->diag[R];
+    J->ja[pos[L]] = R, J->epos[4 * e + 1] = pos[L]++;
+    J->ja[pos[R]] = L, J->epos[4 * e + 2] = pos[R]++;
+  }
+  free(pos);
+  return 0;
+}
+
+void film_sparse_free(film_sparse *J) {
+  free(J->ia), free(J->ja), free(J->diag), free(J->epos), free(J->A), free(J->B), free(J->dpi);
+  memset(J, 0, sizeof *J);
+}
+
+int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                         const double *xdot, double shift, film_sparse *J) {
+  size_t n = fm->g.n;
+  if (fm->op && (fm->op->Gv || fm->op->apply_t)) return -1; /* the Couette term is dense */
+  work w;
+  int rc = work_fill(fm, ph, t, x, xdot, &w);
+  if (rc) return rc;
+  double *hsk = malloc(n * sizeof *hsk);
+  if (!hsk) {
+    free(w.h);
+    return -1;
+  }
+  memset(J->A, 0, J->nnz * sizeof *J->A);
+  memset(J->B, 0, J->nnz * sizeof *J->B);
+  for (size_t k = 0; k < n; k++) {
+    hsk[k] = ph->hstar * w.c[k];
+    J->dpi[k] = w.dpi[k] * w.c[k];
+    J->c[k] = w.c[k];
+    if (fm->g.dirichlet[k])
+      J->B[J->diag[k]] = 1;
+    else
+      J->A[J->diag[k]] = shift;
+  }
+  for (size_t e = 0; e < fm->g.ne; e++) {
+    size_t L = fm->g.e[2 * e], R = fm->g.e[2 * e + 1];
+    double d[4], coup;
+    edge_jac(fm, ph, &w, x, hsk, e, d, &coup);
+    for (int side = 0; side < 2; side++) {
+      size_t row = side ? R : L;
+      if (fm->g.dirichlet[row]) continue;
+      double sgn = (side ? -1.0 : 1.0) / (w.A[row] * ph->hstar);
+      size_t pL = J->epos[4 * e + 2 * side], pR = J->epos[4 * e + 2 * side + 1];
+      J->A[pL] += sgn * d[0], J->A[pR] += sgn * d[1];
+      J->B[pL] += sgn * d[2], J->B[pR] += sgn * d[3];
+    }
+  }
+  free(hsk);
+  free(w.h);
+  return 0;
+}
+
+int film_jacobian_apply(const film_mesh *fm, const film_phys *ph, const film_sparse *J, const double *v,
+                        double *Jv) {
+  size_t n = J->n;
+  double *q = calloc(2 * n, sizeof *q), *u = q ? q + n : NULL;
+  if (!q) return -1;
+  for (size_t i = 0; i < n; i++) {
+    double s = 0;
+    for (size_t p = J->ia[i]; p < J->ia[i + 1]; p++) s += J->A[p] * v[J->ja[p]] + J->B[p] * v[n + J->ja[p]];
+    Jv[i] = s;
+    q[i] = J->dpi[i] * v[i] + ph->P_ref / ph->hstar * v[n + i];
+  }
+  if (fm->op)
+    fm->op->apply(fm->op, q, u);
+  else
+    memset(u, 0, n * sizeof *u);
+  for (size_t i = 0; i < n; i++) Jv[n + i] = J->c[i] * v[i] - u[i];
+  free(q);
+  return 0;
 }
 
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x) {

@@ -146,6 +146,31 @@ void film_jacobian_blocks(const film_mesh *fm, const film_phys *ph, double t, co
                           const double *xdot, double shift, double *A, double *B, double *S,
                           const double *K, const double *GvK, double *dpi);
 
+/* The Jacobian without dense blocks, for a matrix-free operator (the 3-D
+ * film): the mass rows' A and B on the graph's stencil (CSR: each node,
+ * then its edge neighbours), and what the elastic rows need, c (dh/d(h* x)
+ * per node) and dpi = Pi'(h) c; the elastic rows are then
+ * C = diag(c) - Gz diag(dpi), D = -Gz P_ref / h*, applied through the
+ * operator.  No tangential (Couette) part: film_jacobian_sparse returns -1
+ * when the operator has one. */
+typedef struct {
+  size_t n, nnz;
+  size_t *ia, *ja;  /* CSR pattern */
+  size_t *diag;     /* n: position of (i, i) */
+  size_t *epos;     /* 4 ne: positions of (L, L), (L, R), (R, L), (R, R) of edge (L, R) */
+  double *A, *B;    /* nnz values */
+  double *dpi, *c;  /* n each */
+} film_sparse;
+int film_sparse_init(const film_mesh *fm, film_sparse *J);
+void film_sparse_free(film_sparse *J);
+/* J at (t, x, xdot, shift) into J's values: 0, 1 if some h <= 0, -1 with a
+ * tangential part */
+int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                         const double *xdot, double shift, film_sparse *J);
+/* Jv = J v (2n), one operator product: 0, or -1 on out of memory */
+int film_jacobian_apply(const film_mesh *fm, const film_phys *ph, const film_sparse *J, const double *v,
+                        double *Jv);
+
 /* Liquid volume sum a_i h_i over non-dirichlet nodes [m^3] (axisymmetric:
  * per radian); with moving nodes, sum abar_i h* x_i (the same). */
 double film_volume(const film_mesh *fm, const film_phys *ph, const double *x);

@@ -1,5 +1,6 @@
 /* filmts.c -- PETSc TS driver for the film DAE (see filmts.h). */
 #include "film/filmts.h"
+#include "film/mfnk.h"
 #include "film/newton.h"
 
 #include <petscts.h>
@@ -12,6 +13,9 @@ typedef struct {
   const film_mesh *fm;
   int schur;                /* the Schur-complement solve (newton.h), else the 2n x 2n one */
   film_newton nt;
+  int mf;                   /* the matrix-free Newton-Krylov solve (mfnk.h): an operator without a dense form */
+  film_mf mfs;
+  Mat P;                    /* its preconditioner matrix */
   const filmts_motion *mv;  /* moving nodes, or NULL */
   double t_geo;             /* the time fm is at (moving nodes) */
   int geo_err;
@@ -141,7 +145,12 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
     }
   film_mesh fmv;
   const film_mesh *fm = film_at(c, t, xd, &fmv);
-  if (c->schur) {
+  if (c->mf) {
+    PetscErrorCode e = film_mf_jacobian(&c->mfs, t, x, xd, shift);
+    PetscCall(VecRestoreArrayRead(Xdot, &xd));
+    PetscCall(VecRestoreArrayRead(X, &x));
+    PetscCall(e);
+  } else if (c->schur) {
     SNES snes;
     KSP ksp;
     PetscCall(TSGetSNES(ts, &snes));
@@ -318,7 +327,9 @@ static PetscErrorCode poststep(TS ts) {
  * itself as a shell for J x (newton.h), else the dense 2n x 2n J */
 static PetscErrorCode matrices_setup(ts_ctx *c, const filmts_factors *sc, Mat *Jp) {
   PetscFunctionBeginUser;
-  if (c->schur)
+  if (c->mf)
+    PetscCall(film_mf_setup(&c->mfs, c->fm, c->ph, c->o->krylov_rtol, Jp, &c->P));
+  else if (c->schur)
     PetscCall(film_newton_setup(&c->nt, c->fm, sc, c->ph, c->mv != NULL, c->o->pc_keep_its, c->o->krylov_rtol, Jp));
   else
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)c->N, (PetscInt)c->N, NULL, Jp));
@@ -339,7 +350,7 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(TSSetType(ts, o->scheme == FILMTS_BEULER ? TSBEULER : TSBDF));
   if (o->scheme == FILMTS_BDF2) PetscCall(TSBDFSetOrder(ts, 2));
   PetscCall(TSSetIFunction(ts, NULL, ifunction, c));
-  PetscCall(TSSetIJacobian(ts, J, J, ijacobian, c));
+  PetscCall(TSSetIJacobian(ts, J, c->mf ? c->P : J, ijacobian, c));
   PetscCall(TSSetTime(ts, o->t0));
   PetscCall(TSSetTimeStep(ts, o->dt0));
   PetscCall(TSSetMaxTime(ts, o->t_end));
@@ -375,7 +386,9 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(SNESSetComputeInitialGuess(snes, initial_guess, c));
   KSP ksp;
   PetscCall(SNESGetKSP(snes, &ksp));
-  if (c->schur)
+  if (c->mf)
+    PetscCall(film_mf_ksp(&c->mfs, ksp));
+  else if (c->schur)
     PetscCall(film_newton_ksp(&c->nt, ksp));
   else {
     PC pc;
@@ -389,7 +402,7 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   if (c->mv && o->scheme == FILMTS_BDF2) {
     PetscCall(TSSetTransientVariable(ts, tvar, c));
     PetscCall(TSSetPreStage(ts, prestage));
-    /*XX*/ if (!getenv("NOFIX")) PetscCall(TSSetPostStage(ts, poststage));
+    PetscCall(TSSetPostStage(ts, poststage));
   }
   PetscCall(TSSetFromOptions(ts));
   PetscCall(TSSetSolution(ts, X));
@@ -418,9 +431,10 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     snprintf(err, len, "moving nodes without reference areas (film_ale_init)");
     return -1;
   }
-  if (fm->op && !fm->op->Gz) {
-    snprintf(err, len, "the Newton solve needs the surface operator's dense form (a matrix-free operator "
-                       "needs a matrix-free solve)");
+  int mf = fm->op && !fm->op->Gz;
+  if (mf && (mv || sc || fm->op->apply_t)) {
+    snprintf(err, len, "the matrix-free Newton-Krylov solve (an operator without a dense form) is for fixed "
+                       "nodes, without Schur factors and without a tangential part");
     return -1;
   }
   if (sc && (sc->n != n || !sc->K)) {
@@ -428,8 +442,8 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     return -1;
   }
   int rc = -1;
-  ts_ctx c = {.fm = fm, .schur = sc != NULL, .mv = mv, .t_geo = NAN, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
-  c.J = sc ? NULL : malloc(N * N * sizeof *c.J);
+  ts_ctx c = {.fm = fm, .schur = sc != NULL, .mf = mf, .mv = mv, .t_geo = NAN, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
+  c.J = sc || mf ? NULL : malloc(N * N * sizeof *c.J);
   c.last = malloc(2 * n * sizeof *c.last);
   if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
   c.t_last = o->t0;
@@ -443,7 +457,7 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
   TS ts = NULL;
   Vec X = NULL, atol = NULL;
   Mat J = NULL;
-  if ((!sc && !c.J) || !c.last || !c.prev || (mv && !c.A0)) {
+  if ((!sc && !mf && !c.J) || !c.last || !c.prev || (mv && !c.A0)) {
     snprintf(err, len, "out of memory (%zu x %zu Jacobian)", N, N);
     goto done;
   }
@@ -498,6 +512,11 @@ done:
   if (ts) TSDestroy(&ts);
   if (X) VecDestroy(&X);
   if (atol) VecDestroy(&atol);
+  if (c.mf) {
+    if (o->stats) o->stats->krylov_its = c.mfs.ksp_its, o->stats->linear_solves = c.mfs.ksp_solves;
+    film_mf_destroy(&c.mfs); /* J and P are its */
+    J = NULL;
+  }
   if (J) MatDestroy(&J);
   if (c.schur) film_newton_destroy(&c.nt);
   free(c.J);

@@ -13,6 +13,11 @@
 
 typedef enum { FILMTS_BDF2 = 0, FILMTS_BEULER = 1 } filmts_scheme;
 
+/* the matrix-free solve's Krylov iterations and linear solves */
+typedef struct {
+  long krylov_its, linear_solves;
+} filmts_stats;
+
 typedef struct {
   double t0, t_end;       /* time span [s] */
   double dt0;             /* first step [s] */
@@ -30,8 +35,9 @@ typedef struct {
                            * Jacobian); k > 0 = GMRES with the exact J, the factors kept across
                            * iterations and steps until a solve takes more than k iterations
                            * (film/newton.h) */
-  double krylov_rtol;     /* that GMRES's relative residual decrease (0: 1e-4) */
+  double krylov_rtol;     /* that GMRES's relative residual decrease (0: 1e-4; matrix-free: 1e-6) */
   filmts_scheme scheme;
+  filmts_stats *stats;    /* what the run's linear solves took (may be NULL) */
 } filmts_opts;
 
 /* Called after every accepted step (and once at t0 with step 0).  Set *stop
@@ -50,7 +56,11 @@ typedef struct {
 /* Integrate from x (2 n, consistent at opts->t0) to t_end or a stop.  With
  * sc (filmts_schur of this fm) each Newton system is solved with one n x n
  * LU instead of a 2n x 2n one; the unknowns and the residual stay the full
- * (g, p) form.  Both solves need the operator's dense forms.  x and *t hold
+ * (g, p) form.  Both solves need the operator's dense forms; an operator
+ * without them (the 3-D film's H-matrix) gets the matrix-free
+ * Newton-Krylov solve (film/mfnk.h: J v through the operator, GMRES, the
+ * LU of the sparse part and the operator's near field as preconditioner;
+ * fixed nodes, sc NULL, no tangential part).  x and *t hold
  * the last accepted state on return, also after a failure (0 ok, -1 failure
  * with the reason in err). */
 int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *ph, const filmts_opts *opts,

@@ -46,5 +46,6 @@ surfop *surfop_dense(size_t n, size_t ne, const double *Gz, const double *Gv) {
 void surfop_free(surfop *op) {
   if (!op) return;
   if (op->destroy) op->destroy(op);
+  free(op->near_ia), free(op->near_ja), free(op->near_va);
   free(op);
 }

@@ -25,6 +25,11 @@ struct surfop {
   void (*apply_t)(const surfop *op, const double *q, double *v);
   /* the dense forms, or NULL */
   double *Gz, *Gv;
+  /* a matrix-free operator's near field as CSR (n x n: near_ia n + 1,
+   * near_ja, near_va), the entries of Gz between neighbouring nodes: the
+   * sparse part of a preconditioner; NULL without.  Owned (surfop_free). */
+  size_t *near_ia, *near_ja;
+  double *near_va;
   /* frees ctx and the dense forms (NULL: nothing to free but op) */
   void (*destroy)(surfop *op);
   void *ctx;

@@ -223,6 +223,29 @@ void trisurf_free(trisurf *K) {
 static void hm_apply(const surfop *op, const double *q, double *u) { hmat_apply(op->ctx, q, u); }
 static void hm_destroy(surfop *op) { hmat_free(op->ctx); }
 
+/* the H-matrix's dense-block entries between nodes closer than
+ * NEAR (ext_i + ext_k): each node's first ring of neighbours and a little
+ * more, the near field a preconditioner keeps */
+#define NEAR 1.0
+static int near_field(const hmat *H, const trisurf *K, surfop *op) {
+  size_t *ia, *ja;
+  double *va;
+  if (hmat_near_csr(H, &ia, &ja, &va)) return -1;
+  size_t n = K->n, out = 0;
+  for (size_t i = 0; i < n; i++) {
+    size_t p0 = ia[i], p1 = ia[i + 1];
+    ia[i] = out;
+    for (size_t p = p0; p < p1; p++) {
+      size_t k = ja[p];
+      double d = hypot(K->xy[2 * i] - K->xy[2 * k], K->xy[2 * i + 1] - K->xy[2 * k + 1]);
+      if (d <= NEAR * (K->ext[i] + K->ext[k])) ja[out] = k, va[out++] = va[p];
+    }
+  }
+  ia[n] = out;
+  op->near_ia = ia, op->near_ja = ja, op->near_va = va;
+  return 0;
+}
+
 surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
                        const hmat_opts *o, hmat_stats *st, char *err, size_t len) {
   trisurf *K = trisurf_new(n, xy, nt, tri, m, Y, nu, err, len);
@@ -230,15 +253,18 @@ surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri,
   hmat_opts ho = o ? *o : (hmat_opts){0};
   ho.m = m;
   hmat *H = hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len);
+  surfop *op = H ? calloc(1, sizeof *op) : NULL;
+  if (H && (!op || near_field(H, K, op))) {
+    free(op);
+    op = NULL;
+    snprintf(err, len, "trisurf: out of memory");
+  }
   trisurf_free(K);
-  if (!H) return NULL;
-  if (st) hmat_get_stats(H, st);
-  surfop *op = calloc(1, sizeof *op);
   if (!op) {
     hmat_free(H);
-    snprintf(err, len, "trisurf: out of memory");
     return NULL;
   }
+  if (st) hmat_get_stats(H, st);
   op->n = n, op->apply = hm_apply, op->destroy = hm_destroy, op->ctx = H;
   return op;
 }
