@@ -221,6 +221,7 @@ bench: deps $(WETAD)
 	  print('  fig2_9_comoving wall %.1f s: film %.1f (%d steps, %d on moving nodes, %d regrids, %.4f s/step), post %.2f; against the fixed lattice: steps %.2f x, film wall %.2f x' % \
 	  (s['wall_s'], s['wall_film_s'], s['steps'], s['comoving_steps'], s['regrids'], s['wall_per_step_s'], s['wall_post_s'], \
 	   s['steps'] / f['steps'], s['wall_film_s'] / f['wall_film_s']))"
+	@$(WETAD) bench-surface 8 4 2 1 -o $(BUILD)/bench-surface
 	@$(MAKE) --no-print-directory bench-pillar
 	@$(MAKE) --no-print-directory bench-electro
 	@$(MAKE) --no-print-directory bench-sweeps

@@ -6,6 +6,10 @@
  *   wetad run CASE            run the case's model
  *   wetad bench CASE          wall times: mesh, operator build, cache hit
  *   wetad models              list the models
+ *   wetad bench-surface [LC_UM...]  the 3-D film's H-matrix operator and
+ *                             matrix-free solve at mesh spacings LC_UM [um]
+ *                             (default 8 4 2); meshes under -o DIR
+ *                             (default build/bench-surface)
  * Options: -o DIR  output directory (default results/<case name>)
  *          --resume  (run) continue from the last step stored in DIR/run.h5
  *
@@ -15,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "app/bench3d.h"
 #include "app/registry.h"
 #include "base/case.h"
 #include "base/util.h"
@@ -25,6 +30,7 @@ static void usage(FILE *f) {
   fprintf(f,
           "usage: wetad check|mesh|operator|run|bench CASE [-o DIR] [--resume]\n"
           "       wetad models\n"
+          "       wetad bench-surface [LC_UM ...] [-o DIR]\n"
           "exit status: 0 ok, 1 tool or solver failure, 2 bad input\n");
 }
 
@@ -90,6 +96,30 @@ int main(int argc, char **argv) {
     for (size_t i = 0; i < wetad_models_len; i++)
       printf("%-16s %s (sections: %s)\n", wetad_models[i]->schema.name, wetad_models[i]->schema.what,
              wetad_models[i]->schema.sections);
+    return 0;
+  }
+  if (!strcmp(cmd, "bench-surface")) {
+    double lc[16] = {8e-6, 4e-6, 2e-6};
+    size_t nlc = 0;
+    const char *dir = "build/bench-surface";
+    char err[2048];
+    for (int i = 2; i < argc; i++) {
+      char *end;
+      if (!strcmp(argv[i], "-o") && i + 1 < argc) {
+        dir = argv[++i];
+        continue;
+      }
+      double v = strtod(argv[i], &end);
+      if (*end || !(v > 0) || nlc == 16) {
+        fprintf(stderr, "wetad: bench-surface: '%s' is not a mesh spacing in um (at most 16)\n", argv[i]);
+        return 2;
+      }
+      lc[nlc++] = v * 1e-6;
+    }
+    if (bench_surface(lc, nlc ? nlc : 3, dir, err, sizeof err)) {
+      fprintf(stderr, "wetad: %s\n", err);
+      return 1;
+    }
     return 0;
   }
   const char *path = NULL, *outdir = NULL;
