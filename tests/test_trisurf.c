@@ -26,6 +26,15 @@
  *      polygon): the centre and the edge (every node on the arc) deflect by
  *      Boussinesq's 2 p a / E* and 4 p a / (pi E*) (Johnson Eq. 3.42) within
  *      0.5% at lc = a/20 and a/40.
+ *  tri_contour  contact lines on triangles (film/contour.h): the level set
+ *      of the P1 interpolant of f = |x| - R0 (R0 = 100 um) on the 90 degree
+ *      sector at 12 um is one curve from mirror to mirror (every segment end
+ *      shared by two segments but the two on the mirror planes, every ray
+ *      crossing it once), its mean radius R0 within 0.2% (the P1
+ *      interpolation of |x|: ~lc^2 / (8 R0)) and its anisotropy
+ *      (max - min) / mean below 0.5%; an ellipse of half-axes 120 and
+ *      80 um gives r(phi) within 0.5% on 91 rays and the anisotropy
+ *      (a - b) / mean within 2% of its exact value.
  *  tri_wedge    the 90 degree sector with its mirror images against the whole
  *      disc of its triangles reflected (no images), under a load symmetric
  *      about both mirror planes: equal to 1e-12 of max |u| by the direct
@@ -38,6 +47,7 @@
 #include <string.h>
 
 #include "check_main.h"
+#include "film/contour.h"
 #include "solid/hmat.h"
 #include "solid/trisurf.h"
 #include "tools/mesh.h"
@@ -256,6 +266,65 @@ START_TEST(tri_disc) {
 }
 END_TEST
 
+/* segment end points that no other segment shares */
+static size_t open_ends(const film_contour *c) {
+  size_t ends = 0;
+  for (size_t k = 0; k < 2 * c->n; k++) {
+    const double *p = c->xy + 2 * k;
+    size_t same = 0;
+    for (size_t j = 0; j < 2 * c->n; j++)
+      same += j != k && fabs(c->xy[2 * j] - p[0]) <= 1e-15 && fabs(c->xy[2 * j + 1] - p[1]) <= 1e-15;
+    ends += same == 0;
+  }
+  return ends;
+}
+
+START_TEST(tri_contour) {
+  tmesh m;
+  sector(90, 300e-6, 12e-6, &m);
+  double *f = malloc(m.n * sizeof *f);
+  ck_assert(f);
+  const double R0 = 100e-6, a = 120e-6, b = 80e-6;
+  for (size_t i = 0; i < m.n; i++) f[i] = hypot(m.xy[2 * i], m.xy[2 * i + 1]) - R0;
+  film_contour c;
+  ck_assert(film_contour_build(m.n, m.xy, m.nt, m.tri, f, 0, &c) == 0);
+  double mean, aniso;
+  size_t missed, ends = open_ends(&c), multi = 0;
+  ck_assert(film_contour_ring(&c, M_PI / 2, 91, &mean, &aniso, &missed) == 0);
+  for (size_t k = 0; k < 91; k++) {
+    double r;
+    multi += film_contour_ray(&c, M_PI / 2 * (double)k / 90, &r) != 1;
+  }
+  printf("tri_contour: circle R0 = 100 um on 12 um triangles: %zu segments, %zu open ends (2 expected), %zu rays "
+         "missed, %zu rays not crossing once; mean radius %+.2e of R0 (tolerance 2e-3), anisotropy %.2e "
+         "(tolerance 5e-3)\n", c.n, ends, missed, multi, mean / R0 - 1, aniso);
+  ck_assert_uint_eq(ends, 2);
+  ck_assert_uint_eq(missed, 0);
+  ck_assert_uint_eq(multi, 0);
+  ck_assert(fabs(mean / R0 - 1) <= 2e-3);
+  ck_assert(aniso <= 5e-3);
+  film_contour_free(&c);
+  for (size_t i = 0; i < m.n; i++) f[i] = hypot(m.xy[2 * i] / a, m.xy[2 * i + 1] / b) - 1;
+  ck_assert(film_contour_build(m.n, m.xy, m.nt, m.tri, f, 0, &c) == 0);
+  double worst = 0, rsum = 0, rmin = INFINITY, rmax = 0;
+  for (size_t k = 0; k < 91; k++) {
+    double phi = M_PI / 2 * (double)k / 90, r, re = 1 / hypot(cos(phi) / a, sin(phi) / b);
+    ck_assert(film_contour_ray(&c, phi, &r) == 1);
+    worst = fmax(worst, fabs(r / re - 1));
+    rsum += re, rmin = fmin(rmin, re), rmax = fmax(rmax, re);
+  }
+  double aniso_exact = (rmax - rmin) / (rsum / 91);
+  ck_assert(film_contour_ring(&c, M_PI / 2, 91, &mean, &aniso, &missed) == 0);
+  printf("tri_contour: ellipse 120 x 80 um: r(phi) within %.2e on 91 rays (tolerance 5e-3), anisotropy %.4f against "
+         "%.4f (tolerance 2%%)\n", worst, aniso, aniso_exact);
+  ck_assert(worst <= 5e-3);
+  ck_assert(fabs(aniso / aniso_exact - 1) <= 0.02);
+  film_contour_free(&c);
+  free(f);
+  tmesh_free(&m);
+}
+END_TEST
+
 /* the sector's triangles reflected about x = 0 and y = 0 into the whole
  * disc; map[4 i + g] is node i's image under reflection g */
 static void reflect_quadrant(const tmesh *s, tmesh *f, size_t *map) {
@@ -335,6 +404,7 @@ END_TEST
 int main(void) {
   named_test t[] = {{"tri_kernel", tri_kernel}, {"tri_hmat", tri_hmat}, {"tri_hertz", tri_hertz},
                     {"tri_disc", tri_disc},
+                    {"tri_contour", tri_contour},
                     {"tri_wedge", tri_wedge}};
   return check_main("trisurf", 600, t, sizeof t / sizeof t[0]);
 }

@@ -1,0 +1,100 @@
+/* contour.c -- level sets of P1 fields on triangles (see contour.h). */
+#include "film/contour.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* the crossing of edge (a, b), computed from the edge alone and in the same
+ * order for both triangles that share it */
+static void crossing(const double *xy, const double *f, size_t a, size_t b, double level, double *p) {
+  if (a > b) {
+    size_t t = a;
+    a = b, b = t;
+  }
+  double s = (level - f[a]) / (f[b] - f[a]);
+  p[0] = xy[2 * a] + s * (xy[2 * b] - xy[2 * a]);
+  p[1] = xy[2 * a + 1] + s * (xy[2 * b + 1] - xy[2 * a + 1]);
+}
+
+int film_contour_build(size_t n, const double *xy, size_t nt, const size_t *tri, const double *f, double level,
+                       film_contour *c) {
+  (void)n;
+  memset(c, 0, sizeof *c);
+  size_t cap = 64;
+  c->xy = malloc(4 * cap * sizeof *c->xy);
+  if (!c->xy) return -1;
+  for (size_t t = 0; t < nt; t++) {
+    const size_t *v = tri + 3 * t;
+    int above[3], na = 0;
+    for (int k = 0; k < 3; k++) na += above[k] = f[v[k]] >= level;
+    if (na == 0 || na == 3) continue;
+    if (c->n == cap) {
+      double *g = realloc(c->xy, 8 * cap * sizeof *g);
+      if (!g) {
+        film_contour_free(c);
+        return -1;
+      }
+      c->xy = g, cap *= 2;
+    }
+    double *s = c->xy + 4 * c->n++;
+    int m = 0;
+    for (int k = 0; k < 3; k++) {
+      int k1 = (k + 1) % 3;
+      if (above[k] != above[k1]) crossing(xy, f, v[k], v[k1], level, s + 2 * m++);
+    }
+  }
+  return 0;
+}
+
+void film_contour_free(film_contour *c) {
+  free(c->xy);
+  memset(c, 0, sizeof *c);
+}
+
+size_t film_contour_ray(const film_contour *c, double phi, double *r_max) {
+  double ex = cos(phi), ey = sin(phi);
+  size_t hits = 0, cap = 0;
+  double *rs = NULL;
+  *r_max = 0;
+  for (size_t k = 0; k < c->n; k++) {
+    const double *s = c->xy + 4 * k;
+    /* s0 + u (s1 - s0) = r e: r = (s0 x d) / (e x d), u = (s0 x e) / (e x d) */
+    double dx = s[2] - s[0], dy = s[3] - s[1];
+    double den = ex * dy - ey * dx;
+    if (den == 0) continue;
+    double u = (s[0] * ey - s[1] * ex) / den;
+    double r = (s[0] * dy - s[1] * dx) / den;
+    if (!(u >= -1e-12 && u <= 1 + 1e-12 && r >= 0)) continue;
+    int seen = 0; /* an end point shared by two segments is one crossing */
+    for (size_t j = 0; j < hits && !seen; j++) seen = fabs(rs[j] - r) <= 1e-9 * fmax(r, rs[j]);
+    if (seen) continue;
+    if (hits == cap) {
+      double *g = realloc(rs, (cap = cap ? 2 * cap : 8) * sizeof *g);
+      if (!g) break;
+      rs = g;
+    }
+    rs[hits++] = r;
+    *r_max = fmax(*r_max, r);
+  }
+  free(rs);
+  return hits;
+}
+
+int film_contour_ring(const film_contour *c, double phi0, size_t nphi, double *mean, double *aniso, size_t *missed) {
+  double lo = INFINITY, hi = 0, sum = 0;
+  size_t got = 0, miss = 0;
+  for (size_t k = 0; k < nphi; k++) {
+    double phi = nphi > 1 ? phi0 * (double)k / (double)(nphi - 1) : 0, r;
+    if (!film_contour_ray(c, phi, &r)) {
+      miss++;
+      continue;
+    }
+    lo = fmin(lo, r), hi = fmax(hi, r), sum += r, got++;
+  }
+  if (missed) *missed = miss;
+  if (!got) return -1;
+  *mean = sum / (double)got;
+  *aniso = (hi - lo) / *mean;
+  return 0;
+}

@@ -1,0 +1,37 @@
+/* contour.h -- contact lines on a triangle mesh (the 3-D film): the level
+ * set f = level of the P1 interpolant of nodal values f (h = 1.5 h*, the
+ * thesis's contact-line criterion) by marching triangles, and the line's
+ * radius along rays from the apex, for r_cl(phi), its mean and its
+ * anisotropy.
+ *
+ * A triangle whose vertices are on both sides of the level (a vertex at the
+ * level counts as above) holds one straight segment between the two edge
+ * crossings, linearly interpolated: the exact level set of the P1 field.
+ * Segments of neighbouring triangles share their end points (the crossing
+ * of the shared edge is computed from that edge alone), so the segments
+ * form closed or boundary-to-boundary curves. */
+#ifndef WETAD_FILM_CONTOUR_H
+#define WETAD_FILM_CONTOUR_H
+
+#include <stddef.h>
+
+typedef struct {
+  size_t n;   /* segments */
+  double *xy; /* 4 per segment: x0, y0, x1, y1 [m] */
+} film_contour;
+
+/* the level set's segments into c (c->xy malloc'd; film_contour_free):
+ * 0, or -1 on out of memory */
+int film_contour_build(size_t n, const double *xy, size_t nt, const size_t *tri, const double *f, double level,
+                       film_contour *c);
+void film_contour_free(film_contour *c);
+/* the crossings of the ray from the origin at angle phi with the contour
+ * (an end point that two segments share once): the largest radius
+ * (*r_max) and how many there are; 0 crossings leave *r_max at 0 */
+size_t film_contour_ray(const film_contour *c, double phi, double *r_max);
+/* the outermost radius along nphi rays uniform over [0, phi0] (ends
+ * included): mean, and (max - min) / mean; rays that miss the contour are
+ * counted in *missed (may be NULL) and left out.  -1 if every ray misses. */
+int film_contour_ring(const film_contour *c, double phi0, size_t nphi, double *mean, double *aniso, size_t *missed);
+
+#endif
