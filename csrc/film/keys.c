@@ -11,7 +11,7 @@
 static const case_key film_keys_k[] = {
     NUM("film", "eta", DIM_VISCOSITY, NULL, 0, INF, LO, "liquid viscosity eta (Eq. 2.8)"),
     NUM("film", "R_out", DIM_LENGTH, "350 um", 0, INF, LO, "outer edge of the film, P_f = 0 there (Eq. 2.19)"),
-    STR("film", "elastic", "on", "on|off", "elastic hemisphere (off: rigid sphere, for tests)"),
+    STR("film", "elastic", "on", "on|off|halfspace", "elastic hemisphere (off: rigid sphere, for tests; halfspace: the Boussinesq half-space alone, without the finite hemisphere's FE correction and without the tangential (Couette) part: the operator the 3-D film engine has so far, to compare it with)"),
     NUM("film", "dr", DIM_LENGTH, "1 um", 0, INF, LO, "film grid spacing away from the contact line"),
     NUM("film", "dr_cl", DIM_LENGTH, "0 um", 0, INF, 0, "film grid spacing in the window at the contact line (0 = l/2, l the cohesive zone (pi/8) E* |S| / Pi_max^2 of the case: README, \"Resolution\"; a spacing coarser than l gets a warning)"),
     NUM("film", "cl_window", DIM_LENGTH, "0 um", 0, INF, 0, "half-width of the fine window around every contact line (0 = 25 l)"),

@@ -46,6 +46,7 @@
 #include "film/driver.h"
 #include "models/dewetting/dewet_int.h"
 #include "solid/elastic.h"
+#include "solid/halfspace.h"
 
 #define FIXED_STEPS 100 /* fixed steps after a failure at dt_min (film/driver.h) */
 #define MAX_RESTARTS 3
@@ -79,9 +80,15 @@ int dewet_build_film(dewet *d, int factors, char *err, size_t len) {
   d->Gsub = d->fsub ? malloc(ng * ng * sizeof *d->Gsub) : NULL;
   int rc = -1;
   if (!ng || !s || !zd || (elastic && (!Gz || !Gr)) || (d->fsub && (!d->Gsub || !Grs)) ||
-      (elastic && filmop_build(d->fop, d->g, ng, Gz, Gr)) || (d->fsub && filmop_build(d->fsub, d->g, ng, d->Gsub, Grs))) {
+      (elastic && !d->pr->halfspace && filmop_build(d->fop, d->g, ng, Gz, Gr)) ||
+      (d->fsub && filmop_build(d->fsub, d->g, ng, d->Gsub, Grs))) {
     snprintf(err, len, "out of memory (film grid of %zu nodes)", ng);
     goto done;
+  }
+  if (elastic && d->pr->halfspace) { /* the 3-D engine's operator so far: README, "Toward the 3-D film engine" */
+    halfspace_axi_compliance(d->g, ng, d->pr->Y, d->pr->nu, Gz, NULL);
+    free(Gr);
+    Gr = NULL;
   }
   if (d->fsub) /* both solids open the gap; both surfaces drag the liquid (Eq. 2.18) */
     for (size_t i = 0; i < ng * ng; i++) Gz[i] += d->Gsub[i], Gr[i] += Grs[i];

@@ -34,6 +34,7 @@ typedef struct {
   double R_out;              /* film edge asked for [m] (the run puts it on an FE node) */
   double l_cz;               /* the contact line's cohesive zone (pi/8) E* |S| / Pi_max^2 [m] */
   int elastic;               /* elastic lens (0: rigid sphere, tests) */
+  int halfspace;             /* the lens as the half-space alone: no FE correction, no tangential part */
   int schur;                 /* Schur-complement Newton solve */
   int comoving;              /* [film] motion = comoving */
   double comove_strain;      /* its rebuild strain */

@@ -62,6 +62,12 @@ int dewet_validate(const case_t *c, char *err, size_t len) {
     return -1;
   }
   const case_value *sm = case_get(c, "substrate", "model"), *ys = case_get(c, "substrate", "Y_sub");
+  const case_value *fe = case_get(c, "film", "elastic");
+  if (!strcmp(sm->str, "elastic") && !strcmp(fe->str, "halfspace")) {
+    snprintf(err, len, "%s:%d: [film] elastic: halfspace is the lens alone on a rigid substrate (the substrate "
+             "is elastic here)", c->path, fe->line);
+    return -1;
+  }
   if (!strcmp(sm->str, "elastic")) {
     if (!(ys->num > 0)) {
       snprintf(err, len, "%s:%d: [substrate] Y_sub: %s (model = elastic needs the layer's Young's modulus)",
