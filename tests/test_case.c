@@ -103,6 +103,7 @@ static const struct { const char *file; int line; const char *msg; } bad[] = {
     {"electro_n_odd", 4, "[electrodes] n_el: nonphysical value: the quarter domain holds n/2"},
     {"rough_dr_fine", 27, "[roughness] dr: the pattern's spacing 2e-08 must not be finer than dr_cl = 5e-08"},
     {"rough_dr_coarse", 27, "[roughness] dr: the film grid over the pattern ([roughness] dr = 5e-07) must resolve the wavelength lambda = 3e-06 with at least 10 nodes"},
+    {"halfspace_soft_substrate", 11, "[film] elastic: halfspace is the lens alone on a rigid substrate"},
     {"electro_a_ge_b", 4, "[electrodes] a_el: a_el = 0.0002 must be smaller than b_el"},
 };
 
