@@ -8,7 +8,8 @@
 // Triangles (Frontal-Delaunay, so that the finite-volume transmissibilities,
 // the cotangent weights (cot a + cot b) / 2 of each edge, are positive: the
 // film tests check it), sized lc_fine within r_fine of the apex, growing
-// linearly to lc_far at R_out.
+// linearly to lc_far at R_out, and (r_rim > 0) lc_rim in a band round
+// the contact spot's rim.
 //
 // Physical groups (the C layer finds them by name): surface "Film"; curves
 // "Mirror_0" (phi = 0), "Mirror_1" (phi = phi0), "Outer" (the arc).
@@ -22,7 +23,10 @@ DefineConstant[
   phi0 = {90, Choices{45, 90, 180, 360}, Name "Input/Geometry/2Sector angle [deg]"},
   r_fine = {100e-6, Name "Input/Mesh/1Fine region radius [m]"},
   lc_fine = {5e-6, Name "Input/Mesh/2Size within r_fine [m]"},
-  lc_far = {30e-6, Name "Input/Mesh/3Size at R_out [m]"}
+  lc_far = {30e-6, Name "Input/Mesh/3Size at R_out [m]"},
+  r_rim = {0, Name "Input/Mesh/4Rim band centre [m] (0: none)"},
+  w_rim = {20e-6, Name "Input/Mesh/5Rim band half-width [m]"},
+  lc_rim = {2e-6, Name "Input/Mesh/6Size in the rim band [m]"}
 ];
 
 narc = Ceil(phi0 / 90 - 1e-9);   // circle arcs span less than 180 degrees
@@ -58,7 +62,17 @@ Field[2].SizeMin = lc_fine;
 Field[2].SizeMax = lc_far;
 Field[2].DistMin = r_fine;
 Field[2].DistMax = (R_out > 1.001 * r_fine) ? R_out : 1.001 * r_fine; // DistMax = DistMin makes the field degenerate (gmsh then meshes far coarser than lc_fine)
-Background Field = 2;
+// the rim of the contact spot (where the EHL film pinches, a few um wide):
+// lc_rim within w_rim of r = r_rim, growing by 10% of the distance beyond
+If(r_rim > 0)
+  Field[3] = MathEval;
+  Field[3].F = Sprintf("%g + 0.1 * Max(0, Abs(Sqrt(x*x + y*y) - %g) - %g)", lc_rim, r_rim, w_rim);
+  Field[4] = Min;
+  Field[4].FieldsList = {2, 3};
+  Background Field = 4;
+Else
+  Background Field = 2;
+EndIf
 Mesh.MeshSizeExtendFromBoundary = 0;
 Mesh.MeshSizeFromPoints = 0;
 Mesh.MeshSizeFromCurvature = 0;

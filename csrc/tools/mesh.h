@@ -53,12 +53,13 @@ int mesh_group_triangles(const char *msh, const char *name, mesh_nodes *nodes, s
 
 /* The film mesh of the 3-D models: geo/film_sector.geo meshed to msh with
  * the sector phi0 [deg] of radius R_out, size lc_fine within r_fine of the
- * apex growing to lc_far at R_out; its "Film" triangles with 2-D node
+ * apex growing to lc_far at R_out (and lc_rim in the rim band); its "Film" triangles with 2-D node
  * coordinates (*xy, 2 per node), the triangles (*tri, 3 node indices
  * each) and *outer (1 on the arc "Outer", where P_f = 0).  The caller
  * frees *xy, *tri, *outer.  0, or -1 with a reason. */
 typedef struct {
   double phi0, R_out, r_fine, lc_fine, lc_far;
+  double r_rim, w_rim, lc_rim; /* a band of lc_rim within w_rim of r = r_rim (r_rim 0: none) */
 } mesh_sector;
 int mesh_film_sector(const mesh_sector *s, const char *msh, size_t *n, double **xy, size_t *nt, size_t **tri,
                      unsigned char **outer, char *err, size_t len);
