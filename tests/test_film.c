@@ -43,7 +43,9 @@
  *      4 um finite volumes); and the same P1 operator as an H-matrix with
  *      the matrix-free Newton-Krylov solve (GMRES, the LU of the sparse part
  *      and the near field as preconditioner) gives the dense P1 run's h(0)
- *      and F to 1e-6 (measured 3e-11, 4e-13; 4.6 GMRES iterations a solve).
+ *      and F to 1e-6 (measured 3e-11, 4e-13; 4.6 GMRES iterations a solve),
+ *      also with the two-level preconditioner (a coarse level of two-ring
+ *      aggregates).
  *  tri_images   the lumped compliance's mirror images: on the 90 degree
  *      sector against the whole disc of its nodes reflected (a node on a
  *      mirror line once, with both halves of its area), an axisymmetric
@@ -452,6 +454,7 @@ static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, siz
  * compliance (tri = 1) or the exact P1 operator (tri = 2), or on the
  * axisymmetric line of nodes with its exact operator (tri = 0) */
 static filmts_stats ehl_stats; /* the last ehl_run's linear solves (matrix-free) */
+static int ehl_coarse;         /* the matrix-free run with the two-level preconditioner */
 static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
   const double R = 1.7e-3, Y = 1.365e6, nu = 0.49, Rout = 400e-6;
   film_mesh fm;
@@ -504,7 +507,7 @@ ready:;
   ck_assert(film_initial(&fm, &ph, 0, x) == 0);
   filmts_opts o = {.t0 = 0, .t_end = tend, .dt0 = tend * 1e-3, .dt_min = 1e-12, .dt_max = tend / 20,
                    .rtol = 1e-4, .atol_h = 1e-12, .snes_rtol = 1e-10, .snes_atol = 1e-12, .scheme = FILMTS_BDF2,
-                   .stats = &ehl_stats};
+                   .stats = &ehl_stats, .mf_coarse = ehl_coarse};
   ck_assert_msg(filmts_run(&fm, tri == 3 ? NULL : &sc, &ph, &o, x, &t, NULL, NULL, err, sizeof err) == 0, "%s", err);
   size_t i0 = 0;
   for (size_t i = 0; i < n; i++)
@@ -594,6 +597,14 @@ START_TEST(tri_ehl) {
   printf("tri_ehl: the same P1 operator as an H-matrix, matrix-free Newton-Krylov: h(0) %.2e, F %.2e from the "
          "dense P1 run (tolerance 1e-6); %ld GMRES iterations in %ld linear solves (%.1f per solve)\n",
          fabs(hm / hp - 1), fabs(Fm / Fp - 1), ehl_stats.krylov_its, ehl_stats.linear_solves,
+         (double)ehl_stats.krylov_its / (double)(ehl_stats.linear_solves ? ehl_stats.linear_solves : 1));
+  ck_assert(fabs(hm / hp - 1) <= 1e-6);
+  ck_assert(fabs(Fm / Fp - 1) <= 1e-6);
+  ehl_coarse = 1;
+  ehl_run(3, &hm, &Fm, &nm);
+  ehl_coarse = 0;
+  printf("tri_ehl: with the two-level preconditioner (near field + coarse level): h(0) %.2e, F %.2e from the dense "
+         "P1 run (tolerance 1e-6); %.1f GMRES iterations a solve\n", fabs(hm / hp - 1), fabs(Fm / Fp - 1),
          (double)ehl_stats.krylov_its / (double)(ehl_stats.linear_solves ? ehl_stats.linear_solves : 1));
   ck_assert(fabs(hm / hp - 1) <= 1e-6);
   ck_assert(fabs(Fm / Fp - 1) <= 1e-6);

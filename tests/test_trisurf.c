@@ -38,7 +38,10 @@
  *  tri_wedge    the 90 degree sector with its mirror images against the whole
  *      disc of its triangles reflected (no images), under a load symmetric
  *      about both mirror planes: equal to 1e-12 of max |u| by the direct
- *      sums, and to 1e-8 through both H-matrices (eps 1e-10).
+ *      sums, and to 1e-8 through both H-matrices (eps 1e-10); and the
+ *      sector's H-matrix aggregated over groups of 20 nodes (hmat_aggregate,
+ *      the coarse level of the matrix-free solve's preconditioner) equals
+ *      the aggregated direct rows to 1e-8 of its largest entry.
  */
 #include <check.h>
 #include <math.h>
@@ -389,9 +392,22 @@ START_TEST(tri_wedge) {
     for (size_t j = 0; j < f.n; j++) b += rf[j] * qf[j];
     e_direct = fmax(e_direct, fabs(a - b));
   }
+  size_t m = (s.n + 19) / 20, *agg = malloc(s.n * sizeof *agg);
+  double *Gc = malloc(m * m * sizeof *Gc), *Gd = calloc(m * m, sizeof *Gd);
+  ck_assert(agg && Gc && Gd && Os->aggregate);
+  for (size_t i = 0; i < s.n; i++) agg[i] = (i * 7919) % s.n / 20; /* scattered groups */
+  Os->aggregate(Os, agg, m, Gc);
+  for (size_t i = 0; i < s.n; i++) {
+    trisurf_row(Ks, i, rs);
+    for (size_t j = 0; j < s.n; j++) Gd[agg[i] * m + agg[j]] += rs[j];
+  }
+  double gmax = 0, eagg = 0;
+  for (size_t k = 0; k < m * m; k++) gmax = fmax(gmax, fabs(Gd[k])), eagg = fmax(eagg, fabs(Gc[k] - Gd[k]));
   printf("tri_wedge: 90 degree sector (%zu nodes, images) against the reflected whole disc (%zu nodes): direct "
-         "sums %.2e of max |u| (tolerance 1e-12), H-matrices %.2e (tolerance 1e-8)\n", s.n, f.n, e_direct / umax,
-         e_hmat / umax);
+         "sums %.2e of max |u| (tolerance 1e-12), H-matrices %.2e (tolerance 1e-8); aggregated over %zu groups "
+         "%.2e of the largest entry (tolerance 1e-8)\n", s.n, f.n, e_direct / umax, e_hmat / umax, m, eagg / gmax);
+  ck_assert(eagg <= 1e-8 * gmax);
+  free(agg), free(Gc), free(Gd);
   ck_assert(e_direct <= 1e-12 * umax);
   ck_assert(e_hmat <= 1e-8 * umax);
   free(qs), free(qf), free(us), free(uf), free(rs), free(rf), free(map);

@@ -38,6 +38,7 @@ typedef struct {
   double krylov_rtol;     /* that GMRES's relative residual decrease (0: 1e-4; matrix-free: 1e-6) */
   filmts_scheme scheme;
   filmts_stats *stats;    /* what the run's linear solves took (may be NULL) */
+  int mf_coarse;          /* matrix-free solve: add the coarse level to the near-field preconditioner (mfnk.h) */
 } filmts_opts;
 
 /* Called after every accepted step (and once at t0 with step 0).  Set *stop

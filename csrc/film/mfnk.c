@@ -1,6 +1,7 @@
 /* mfnk.c -- matrix-free Newton-Krylov for the film (see mfnk.h). */
 #include "film/mfnk.h"
 
+#include <petscblaslapack.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,7 +20,121 @@ static PetscErrorCode mult(Mat J, Vec v, Vec y) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, Mat *J,
+/* aggregates of two graph rings (greedy, in node order), the aggregated
+ * operator and the areas */
+static PetscErrorCode coarse_setup(film_mf *mf) {
+  PetscFunctionBeginUser;
+  const film_mesh *fm = mf->fm;
+  const film_sparse *s = &mf->sp;
+  size_t n = fm->g.n;
+  mf->agg = malloc(n * sizeof *mf->agg);
+  size_t *queue = malloc(n * sizeof *queue), *depth = malloc(n * sizeof *depth);
+  PetscCheck(mf->agg && queue && depth, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory (aggregates)");
+  for (size_t i = 0; i < n; i++) mf->agg[i] = (size_t)-1;
+  size_t m = 0;
+  for (size_t i0 = 0; i0 < n; i0++) {
+    if (mf->agg[i0] != (size_t)-1) continue;
+    size_t head = 0, tail = 0;
+    queue[tail++] = i0, depth[i0] = 0, mf->agg[i0] = m;
+    while (head < tail) {
+      size_t i = queue[head++];
+      if (depth[i] == 2) continue;
+      for (size_t p = s->ia[i]; p < s->ia[i + 1]; p++) {
+        size_t j = s->ja[p];
+        if (mf->agg[j] != (size_t)-1) continue;
+        mf->agg[j] = m, depth[j] = depth[i] + 1, queue[tail++] = j;
+      }
+    }
+    m++;
+  }
+  free(queue), free(depth);
+  mf->m = m;
+  mf->Gc = malloc(m * m * sizeof *mf->Gc);
+  mf->Jc = malloc(4 * m * m * sizeof *mf->Jc);
+  mf->aw = calloc(m, sizeof *mf->aw);
+  mf->work = malloc((2 * m + 4 * n) * sizeof *mf->work);
+  mf->piv = malloc(2 * m * sizeof *mf->piv);
+  PetscCheck(mf->Gc && mf->Jc && mf->aw && mf->work && mf->piv, PETSC_COMM_SELF, PETSC_ERR_MEM,
+             "out of memory (coarse level of %zu aggregates)", m);
+  fm->op->aggregate(fm->op, mf->agg, m, mf->Gc);
+  for (size_t i = 0; i < n; i++) mf->aw[mf->agg[i]] += fm->g.a[i];
+  mf->have_coarse = 1;
+  PetscFunctionReturn(0);
+}
+
+/* J_c = Q^T J Q (column-major 2m x 2m) and its LU */
+static PetscErrorCode coarse_jacobian(film_mf *mf) {
+  PetscFunctionBeginUser;
+  const film_mesh *fm = mf->fm;
+  const film_sparse *s = &mf->sp;
+  size_t n = fm->g.n, m = mf->m, M = 2 * m;
+  double *Jc = mf->Jc, *dbar = mf->work, kp = mf->ph->P_ref / mf->ph->hstar;
+  memset(Jc, 0, M * M * sizeof *Jc);
+  memset(dbar, 0, m * sizeof *dbar);
+#define JC(r, c) Jc[(c) * M + (r)]
+  for (size_t i = 0; i < n; i++) {
+    size_t Ia = mf->agg[i];
+    for (size_t p = s->ia[i]; p < s->ia[i + 1]; p++) {
+      size_t Jg = mf->agg[s->ja[p]];
+      JC(Ia, Jg) += s->A[p];
+      JC(Ia, m + Jg) += s->B[p];
+    }
+    JC(m + Ia, Ia) += s->c[i];
+    dbar[Ia] += fm->g.a[i] * s->dpi[i];
+  }
+  for (size_t J = 0; J < m; J++) dbar[J] /= mf->aw[J];
+  for (size_t Ia = 0; Ia < m; Ia++)
+    for (size_t J = 0; J < m; J++) {
+      double g = mf->Gc[Ia * m + J];
+      JC(m + Ia, J) -= g * dbar[J];
+      JC(m + Ia, m + J) -= kp * g;
+    }
+#undef JC
+  PetscBLASInt bM = (PetscBLASInt)M, info = 0;
+  LAPACKgetrf_(&bM, &bM, Jc, &bM, mf->piv, &info);
+  PetscCheck(!info, PETSC_COMM_SELF, PETSC_ERR_MAT_LU_ZRPVT, "the coarse Jacobian is singular (LAPACK %d)", (int)info);
+  PetscFunctionReturn(0);
+}
+
+/* the two-level preconditioner: y1 = P^-1 r, y = y1 + Q J_c^-1 Q^T (r - J y1) */
+static PetscErrorCode twolevel_apply(PC pc, Vec r, Vec y) {
+  film_mf *mf;
+  PetscFunctionBeginUser;
+  PetscCall(PCShellGetContext(pc, &mf));
+  PetscCall(PCApply(mf->near, r, y));
+  if (!mf->have_coarse) PetscFunctionReturn(0);
+  size_t n = mf->fm->g.n, m = mf->m, N = 2 * n;
+  double *rc = mf->work, *t = mf->work + 2 * m;
+  const PetscScalar *ra;
+  PetscScalar *ya;
+  PetscCall(VecGetArrayRead(r, &ra));
+  PetscCall(VecGetArray(y, &ya));
+  PetscCheck(!film_jacobian_apply(mf->fm, mf->ph, &mf->sp, ya, t), PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
+  memset(rc, 0, 2 * m * sizeof *rc);
+  for (size_t i = 0; i < N; i++) rc[(i < n ? 0 : m) + mf->agg[i % n]] += ra[i] - t[i];
+  PetscBLASInt bM = (PetscBLASInt)(2 * m), one = 1, info = 0;
+  LAPACKgetrs_("N", &bM, &one, mf->Jc, &bM, mf->piv, rc, &bM, &info);
+  for (size_t i = 0; i < N; i++) ya[i] += rc[(i < n ? 0 : m) + mf->agg[i % n]];
+  /* post-smoothing: y += P^-1 (r - J y) */
+  PetscCheck(!film_jacobian_apply(mf->fm, mf->ph, &mf->sp, ya, t), PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
+  Vec tv;
+  PetscCall(VecDuplicate(y, &tv));
+  PetscScalar *tva;
+  PetscCall(VecGetArray(tv, &tva));
+  for (size_t i = 0; i < N; i++) tva[i] = ra[i] - t[i];
+  PetscCall(VecRestoreArray(tv, &tva));
+  PetscCall(VecRestoreArray(y, &ya));
+  PetscCall(VecRestoreArrayRead(r, &ra));
+  Vec dv;
+  PetscCall(VecDuplicate(y, &dv));
+  PetscCall(PCApply(mf->near, tv, dv));
+  PetscCall(VecAXPY(y, 1.0, dv));
+  PetscCall(VecDestroy(&tv));
+  PetscCall(VecDestroy(&dv));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse, Mat *J,
                              Mat *P) {
   PetscFunctionBeginUser;
   memset(mf, 0, sizeof *mf);
@@ -38,6 +153,11 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
   PetscCall(MatCreateSeqAIJ(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, 0, nnz, P));
   free(nnz);
   mf->J = *J, mf->P = *P;
+  PetscCall(PCCreate(PETSC_COMM_SELF, &mf->near));
+  PetscCall(PCSetType(mf->near, PCLU));
+  /* partial pivoting: a P = 0 row has no diagonal in its own block */
+  PetscCall(PCFactorSetMatSolverType(mf->near, MATSOLVERSUPERLU));
+  if (coarse && op && op->aggregate) PetscCall(coarse_setup(mf));
   PetscFunctionReturn(0);
 }
 
@@ -73,6 +193,9 @@ PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const do
   }
   PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
+  PetscCall(PCSetOperators(mf->near, P, P));
+  PetscCall(PCSetUp(mf->near));
+  if (mf->have_coarse) PetscCall(coarse_jacobian(mf));
   PetscFunctionReturn(0);
 }
 
@@ -93,14 +216,17 @@ PetscErrorCode film_mf_ksp(film_mf *mf, KSP ksp) {
   PetscCall(KSPSetTolerances(ksp, mf->rtol, 1e-50, PETSC_DEFAULT, 400));
   PetscCall(KSPMonitorSet(ksp, count_its, mf, NULL));
   PetscCall(KSPGetPC(ksp, &pc));
-  PetscCall(PCSetType(pc, PCLU));
-  /* partial pivoting: a P = 0 row has no diagonal in its own block */
-  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERSUPERLU));
+  PetscCall(PCSetType(pc, PCSHELL));
+  PetscCall(PCShellSetContext(pc, mf));
+  PetscCall(PCShellSetApply(pc, twolevel_apply));
+  PetscCall(PCShellSetName(pc, "near-field LU + coarse level"));
   PetscFunctionReturn(0);
 }
 
 void film_mf_destroy(film_mf *mf) {
   film_sparse_free(&mf->sp);
+  if (mf->near) PCDestroy(&mf->near);
+  free(mf->agg), free(mf->Gc), free(mf->Jc), free(mf->aw), free(mf->work), free(mf->piv);
   if (mf->J) MatDestroy(&mf->J);
   if (mf->P) MatDestroy(&mf->P);
   memset(mf, 0, sizeof *mf);

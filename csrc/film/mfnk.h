@@ -7,9 +7,20 @@
  *   P = [A, B; diag(c) - N diag(dpi), -N P_ref / h*],
  *
  * N the operator's near field (surfop near_ia/ja/va: the entries between
- * neighbouring nodes).  The far field is smooth and GMRES takes it; the
- * iteration counts are reported (film_mf_stats).  Fixed nodes, no
- * tangential part. */
+ * neighbouring nodes).  Once a contact forms the pressure is set by the
+ * elastic rows over the whole contact and the near field alone is a poor
+ * preconditioner (GMRES 4-7 -> 33-37 iterations, README); so, when the
+ * operator can aggregate itself (surfop aggregate) and the caller asks for
+ * it (filmts_opts mf_coarse), a coarse level follows each near-field solve: the nodes grouped into aggregates of two
+ * graph rings, the Galerkin coarse Jacobian with the piecewise-constant
+ * prolongation Q, J_c = Q^T J Q (its elastic rows from Gc = Q^T Gz Q, built
+ * once per mesh from the H-matrix's blocks, times each aggregate's
+ * area-weighted Pi'), dense LU, and
+ *   y1 = P^-1 r,  y2 = y1 + Q J_c^-1 Q^T (r - J y1),  y = y2 + P^-1 (r - J y2).
+ * Measured (README): in the contact regime 11-27 GMRES iterations instead
+ * of 33-37, but each costs two products and two sparse solves: not faster
+ * yet, so not the default.
+ * Fixed nodes, no tangential part. */
 #ifndef WETAD_FILM_MFNK_H
 #define WETAD_FILM_MFNK_H
 
@@ -24,10 +35,18 @@ typedef struct {
   Mat J, P;
   double rtol;
   long ksp_its, ksp_solves;
+  /* the coarse level (when the operator can aggregate itself): m
+   * aggregates of the graph, agg[i] node i's, Gc = P^T Gz P (m x m), the
+   * coarse Jacobian's LU (2m x 2m, column-major, pivots) */
+  size_t m, *agg;
+  double *Gc, *Jc, *aw, *work;
+  int *piv, have_coarse;
+  PC near;             /* the LU of P, applied inside the two-level PCSHELL */
 } film_mf;
 
-/* the shell J and the preconditioner matrix P (preallocated) for fm */
-PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, Mat *J,
+/* the shell J and the preconditioner matrix P (preallocated) for fm; with
+ * coarse (and an operator that aggregates) the two-level preconditioner */
+PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse, Mat *J,
                              Mat *P);
 /* the Jacobian at (t, x, xdot, shift): the sparse blocks, P's values */
 PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const double *xd, double shift);

@@ -425,3 +425,63 @@ int hmat_near_csr(const hmat *H, size_t **ia, size_t **ja, double **va) {
   *ia = cnt, *ja = J, *va = A;
   return 0;
 }
+
+void hmat_aggregate(const hmat *H, const size_t *agg, size_t m, double *Gc) {
+  memset(Gc, 0, m * m * sizeof *Gc);
+  size_t cap = 0, capn = 0;
+  double *ru = NULL, *rv = NULL; /* per block: the aggregates' sums of U's and V's rows */
+  size_t *la = NULL, *lb = NULL, *mark = calloc(m, sizeof *mark), stamp = 0;
+  long *slot = malloc(m * sizeof *slot);
+  if (!mark || !slot) goto done;
+  for (size_t b = 0; b < H->nbl; b++) {
+    const hblock *B = &H->bl[b];
+    if (B->k == DENSE) {
+      for (size_t i = 0; i < B->nr; i++) {
+        double *g = Gc + agg[H->perm[B->r0 + i]] * m;
+        const double *a = B->a + i * B->nc;
+        for (size_t j = 0; j < B->nc; j++) g[agg[H->perm[B->c0 + j]]] += a[j];
+      }
+      continue;
+    }
+    size_t k = B->k, need = (B->nr + B->nc) * k, nn = B->nr + B->nc;
+    if (need > cap) {
+      double *x = realloc(ru, need * sizeof *x);
+      if (x) ru = x;
+      double *y = x ? realloc(rv, need * sizeof *y) : NULL;
+      if (y) rv = y;
+      if (!x || !y) goto done;
+      cap = need;
+    }
+    if (nn > capn) {
+      size_t *p = realloc(la, nn * sizeof *p);
+      if (p) la = p;
+      size_t *q = p ? realloc(lb, nn * sizeof *q) : NULL;
+      if (q) lb = q;
+      if (!p || !q) goto done;
+      capn = nn;
+    }
+    /* the aggregates the rows touch (la, na) and U summed over each: ru[a * k + l] */
+    const double *U = B->a, *V = B->a + B->nr * k;
+    size_t na = 0, nb = 0;
+    stamp++;
+    for (size_t i = 0; i < B->nr; i++) {
+      size_t A = agg[H->perm[B->r0 + i]];
+      if (mark[A] != stamp) mark[A] = stamp, slot[A] = (long)na, la[na++] = A, memset(ru + (na - 1) * k, 0, k * sizeof *ru);
+      for (size_t l = 0; l < k; l++) ru[(size_t)slot[A] * k + l] += U[l * B->nr + i];
+    }
+    stamp++;
+    for (size_t j = 0; j < B->nc; j++) {
+      size_t A = agg[H->perm[B->c0 + j]];
+      if (mark[A] != stamp) mark[A] = stamp, slot[A] = (long)nb, lb[nb++] = A, memset(rv + (nb - 1) * k, 0, k * sizeof *rv);
+      for (size_t l = 0; l < k; l++) rv[(size_t)slot[A] * k + l] += V[l * B->nc + j];
+    }
+    for (size_t a = 0; a < na; a++)
+      for (size_t c = 0; c < nb; c++) {
+        double sum = 0;
+        for (size_t l = 0; l < k; l++) sum += ru[a * k + l] * rv[c * k + l];
+        Gc[la[a] * m + lb[c]] += sum;
+      }
+  }
+done:
+  free(ru), free(rv), free(la), free(lb), free(mark), free(slot);
+}

@@ -62,4 +62,10 @@ void hmat_get_stats(const hmat *H, hmat_stats *s);
  * preconditioner.  ia (n + 1), ja, va are malloc'd; 0 or -1. */
 int hmat_near_csr(const hmat *H, size_t **ia, size_t **ja, double **va);
 
+/* The aggregated matrix Gc[I * m + J] = sum over i in aggregate I, j in J
+ * of H_ij (agg[i] in 0..m-1, the caller's numbering; Gc m x m row-major,
+ * zeroed first): the Galerkin coarse operator P^T H P of the piecewise-
+ * constant prolongation, from the stored blocks in O(storage). */
+void hmat_aggregate(const hmat *H, const size_t *agg, size_t m, double *Gc);
+
 #endif

@@ -30,6 +30,10 @@ struct surfop {
    * sparse part of a preconditioner; NULL without.  Owned (surfop_free). */
   size_t *near_ia, *near_ja;
   double *near_va;
+  /* the aggregated operator Gc[I m + J] = sum_{i in I, j in J} Gz_ij over
+   * the aggregates agg[i] in 0..m-1 (a coarse level for a preconditioner),
+   * or NULL */
+  void (*aggregate)(const surfop *op, const size_t *agg, size_t m, double *Gc);
   /* frees ctx and the dense forms (NULL: nothing to free but op) */
   void (*destroy)(surfop *op);
   void *ctx;

@@ -222,6 +222,9 @@ void trisurf_free(trisurf *K) {
 
 static void hm_apply(const surfop *op, const double *q, double *u) { hmat_apply(op->ctx, q, u); }
 static void hm_destroy(surfop *op) { hmat_free(op->ctx); }
+static void hm_aggregate(const surfop *op, const size_t *agg, size_t m, double *Gc) {
+  hmat_aggregate(op->ctx, agg, m, Gc);
+}
 
 /* the H-matrix's dense-block entries between nodes closer than
  * NEAR (ext_i + ext_k): each node's first ring of neighbours and a little
@@ -265,6 +268,6 @@ surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri,
     return NULL;
   }
   if (st) hmat_get_stats(H, st);
-  op->n = n, op->apply = hm_apply, op->destroy = hm_destroy, op->ctx = H;
+  op->n = n, op->apply = hm_apply, op->destroy = hm_destroy, op->aggregate = hm_aggregate, op->ctx = H;
   return op;
 }
