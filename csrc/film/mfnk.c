@@ -117,20 +117,20 @@ static PetscErrorCode twolevel_apply(PC pc, Vec r, Vec y) {
   for (size_t i = 0; i < N; i++) ya[i] += rc[(i < n ? 0 : m) + mf->agg[i % n]];
   /* post-smoothing: y += P^-1 (r - J y) */
   PetscCheck(!film_jacobian_apply(mf->fm, mf->ph, &mf->sp, ya, t), PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
-  Vec tv;
-  PetscCall(VecDuplicate(y, &tv));
+  Vec tv = mf->tv, dv = mf->dv;
+  if (!tv) {
+    PetscCall(VecDuplicate(y, &mf->tv));
+    PetscCall(VecDuplicate(y, &mf->dv));
+    tv = mf->tv, dv = mf->dv;
+  }
   PetscScalar *tva;
   PetscCall(VecGetArray(tv, &tva));
   for (size_t i = 0; i < N; i++) tva[i] = ra[i] - t[i];
   PetscCall(VecRestoreArray(tv, &tva));
   PetscCall(VecRestoreArray(y, &ya));
   PetscCall(VecRestoreArrayRead(r, &ra));
-  Vec dv;
-  PetscCall(VecDuplicate(y, &dv));
   PetscCall(PCApply(mf->near, tv, dv));
   PetscCall(VecAXPY(y, 1.0, dv));
-  PetscCall(VecDestroy(&tv));
-  PetscCall(VecDestroy(&dv));
   PetscFunctionReturn(0);
 }
 
@@ -226,6 +226,8 @@ PetscErrorCode film_mf_ksp(film_mf *mf, KSP ksp) {
 void film_mf_destroy(film_mf *mf) {
   film_sparse_free(&mf->sp);
   if (mf->near) PCDestroy(&mf->near);
+  if (mf->tv) VecDestroy(&mf->tv);
+  if (mf->dv) VecDestroy(&mf->dv);
   free(mf->agg), free(mf->Gc), free(mf->Jc), free(mf->aw), free(mf->work), free(mf->piv);
   if (mf->J) MatDestroy(&mf->J);
   if (mf->P) MatDestroy(&mf->P);

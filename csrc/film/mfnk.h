@@ -42,6 +42,7 @@ typedef struct {
   double *Gc, *Jc, *aw, *work;
   int *piv, have_coarse;
   PC near;             /* the LU of P, applied inside the two-level PCSHELL */
+  Vec tv, dv;          /* its scratch */
 } film_mf;
 
 /* the shell J and the preconditioner matrix P (preallocated) for fm; with

@@ -54,7 +54,8 @@ typedef struct hmat hmat;
 hmat *hmat_build(size_t n, const double *xy, const double *ext, hmat_fill_fn fill, void *ctx,
                  const hmat_opts *o, char *err, size_t len);
 void hmat_free(hmat *H);
-/* u = H q (the caller's numbering; u must not alias q) */
+/* u = H q (the caller's numbering; u must not alias q; not reentrant: H
+ * holds the work arrays) */
 void hmat_apply(const hmat *H, const double *q, double *u);
 void hmat_get_stats(const hmat *H, hmat_stats *s);
 /* The dense (near-field) blocks' entries as a CSR matrix in the caller's
