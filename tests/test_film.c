@@ -29,7 +29,10 @@
  *      150 um of the apex, the pressure's width being sqrt(2 R h0) = 76 um);
  *      every cotangent weight is positive (a Delaunay mesh); and the liquid
  *      volume changes by the outflow through the arc to 1e-10 relative
- *      (backward Euler).
+ *      (backward Euler).  On the 45 degree sector to R_out = 1.6 mm (the
+ *      cut-off tail 4 R h0 / R_out^2 = 0.45%) the force is Reynolds's
+ *      6 pi eta R^2 V / h0 (the sector's share) within 1% (measured -0.73%;
+ *      solved by the sparse matrix-free path, the solid a zero operator).
  *  tri_ehl      the 3-D film against model A's without a contact line: a
  *      soft paraboloid (Y = 1.365 MPa, nu = 0.49) squeezing the film (S = 0)
  *      until the rigid gap is 0.5 um, when the pressure has dented the lens
@@ -399,11 +402,12 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
 /* the film on the triangles of a sector of phi0 degrees of
  * geo/film_sector.geo (R_out = 400 um, 4 um within 150 um of the apex), the
  * paraboloid gap s = r^2 / 2R, P = 0 on the arc; rigid; *nneg: negative weights */
-static void tri_film(double phi0, double R, film_mesh *fm, size_t *nneg, size_t **tri_out, size_t *nt_out) {
+static void tri_film_rout(double phi0, double Rout, double R, film_mesh *fm, size_t *nneg, size_t **tri_out,
+                          size_t *nt_out) {
   char msh[1200], err[4096];
   const char *o = getenv("WETAD_TEST_OUT");
-  snprintf(msh, sizeof msh, "%s/film_sector_%g.msh", o && *o ? o : "build/test-out", phi0);
-  mesh_sector ms = {.phi0 = phi0, .R_out = 400e-6, .r_fine = 150e-6, .lc_fine = 4e-6, .lc_far = 20e-6};
+  snprintf(msh, sizeof msh, "%s/film_sector_%g_%g.msh", o && *o ? o : "build/test-out", phi0, Rout);
+  mesh_sector ms = {.phi0 = phi0, .R_out = Rout, .r_fine = 150e-6, .lc_fine = 4e-6, .lc_far = Rout / 20};
   size_t n, nt, *tri;
   double *xy;
   unsigned char *dir;
@@ -419,14 +423,34 @@ static void tri_film(double phi0, double R, film_mesh *fm, size_t *nneg, size_t 
     free(tri);
 }
 
+static void tri_film(double phi0, double R, film_mesh *fm, size_t *nneg, size_t **tri_out, size_t *nt_out) {
+  tri_film_rout(phi0, 400e-6, R, fm, nneg, tri_out, nt_out);
+}
+
+/* a rigid solid as a matrix-free operator (u = 0, no dense form): the film
+ * solver then takes the sparse matrix-free Newton-Krylov path, whose
+ * preconditioner is then the exact Jacobian (one GMRES iteration) */
+static void zero_apply(const surfop *op, const double *q, double *u) {
+  (void)q;
+  memset(u, 0, op->n * sizeof *u);
+}
+static surfop *rigid_mf(size_t n) {
+  surfop *op = calloc(1, sizeof *op);
+  ck_assert(op);
+  op->n = n, op->apply = zero_apply;
+  return op;
+}
+
 /* the rigid squeeze film on a sector of phi0 degrees: force, the analytic
  * force of the sector, volume imbalance, nodes, negative weights */
-static void tri_squeeze_run(double phi0, double *F, double *Fx, double *bal, size_t *nn, size_t *nneg) {
-  const double R = 1.7e-3, eta = 0.2646, V = 1e-6, h0 = 1e-3 * R, Rout = 400e-6;
+static void tri_squeeze_run(double phi0, double Rout, double *F, double *Fx, double *bal, size_t *nn,
+                            size_t *nneg) {
+  const double R = 1.7e-3, eta = 0.2646, V = 1e-6, h0 = 1e-3 * R;
   char err[4096];
   film_mesh fm;
-  tri_film(phi0, R, &fm, nneg, NULL, NULL);
+  tri_film_rout(phi0, Rout, R, &fm, nneg, NULL, NULL);
   size_t n = fm.g.n;
+  if (Rout > 1e-3) fm.op = rigid_mf(n); /* the sparse (matrix-free) Newton solve: a dense one would be 4n^2 */
   film_phys ph = {.eta = eta, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
                   .h0 = 2 * h0, .V = V, .P_ref = 1e3};
   film_phys_init(&ph);
@@ -616,7 +640,7 @@ START_TEST(tri_squeeze) {
   for (size_t k = 0; k < 2; k++) {
     double F, Fx, bal;
     size_t n, neg;
-    tri_squeeze_run(phis[k], &F, &Fx, &bal, &n, &neg);
+    tri_squeeze_run(phis[k], 400e-6, &F, &Fx, &bal, &n, &neg);
     printf("tri_squeeze phi0 = %g deg (%zu nodes, %zu negative weights): F = %.6e N, (phi0/2pi) 6 pi eta V "
            "int r^3/h^3 = %.6e N (%+.3f%%, tolerance 0.5%%); volume imbalance %.2e (tolerance 1e-10)\n",
            phis[k], n, neg, F, Fx, 100 * (F / Fx - 1), bal);
@@ -624,6 +648,15 @@ START_TEST(tri_squeeze) {
     ck_assert(fabs(F / Fx - 1) <= 0.005);
     ck_assert(fabs(bal) <= 1e-10);
   }
+  /* Reynolds's force of the infinite film, 6 pi eta R^2 V / h0: the film to
+   * R_out = 1.6 mm, where the cut-off tail is 4 R h0 / R_out^2 = 0.45% */
+  double F, Fx, bal;
+  size_t n, neg;
+  tri_squeeze_run(45, 1.6e-3, &F, &Fx, &bal, &n, &neg);
+  const double R = 1.7e-3, h0 = 1e-3 * R, Fr = 45.0 / 360 * 6 * M_PI * 0.2646 * R * R * 1e-6 / h0;
+  printf("tri_squeeze phi0 = 45 deg to R_out = 1.6 mm (%zu nodes): F = %.6e N, (phi0/2pi) 6 pi eta R^2 V / h0 = "
+         "%.6e N (%+.3f%%, tolerance 1%%)\n", n, F, Fr, 100 * (F / Fr - 1));
+  ck_assert(fabs(F / Fr - 1) <= 0.01);
 }
 END_TEST
 
