@@ -32,18 +32,17 @@
  *      (backward Euler).  On the 45 degree sector to R_out = 1.6 mm (the
  *      cut-off tail 4 R h0 / R_out^2 = 0.45%) the force is Reynolds's
  *      6 pi eta R^2 V / h0 (the sector's share) within 1% (measured -0.73%;
- *      solved by the sparse matrix-free path, the solid a zero operator).
+ *      every run on the sparse matrix-free path, the solid a zero operator).
  *  tri_ehl      the 3-D film against model A's without a contact line: a
  *      soft paraboloid (Y = 1.365 MPa, nu = 0.49) squeezing the film (S = 0)
  *      until the rigid gap is 0.5 um, when the pressure has dented the lens
- *      by ~1 um: on the 45 degree sector's triangles with the lumped
- *      half-space compliance and its eight images (solid/halfspace.c), the
- *      apex film thickness and the lens's force equal the axisymmetric
- *      film's with its exact operator within 0.5% (measured -0.12%, -0.09%;
- *      the lumped operator is first order in the 4 um spacing); with the
- *      exact P1 operator of solid/trisurf.h (its rows, dense at 1365 nodes)
- *      within 0.3% (measured -0.07%, -0.15%: what is left is the film's own
- *      4 um finite volumes); and the same P1 operator as an H-matrix with
+ *      by ~1 um: on the 45 degree sector's triangles with the exact P1
+ *      operator of solid/trisurf.h and its eight images (dense at 1365
+ *      nodes, the dense Schur solve), the apex film thickness and the lens's
+ *      force equal the axisymmetric film's with its exact operator within
+ *      0.3% (measured -0.07%, -0.15%: what is left is the film's own 4 um
+ *      finite volumes; the lumped compliance of solid/halfspace.c, first
+ *      order, gave -0.12%, -0.09%); and the same P1 operator as an H-matrix with
  *      the matrix-free Newton-Krylov solve (GMRES, the LU of the sparse part
  *      and the near field as preconditioner) gives the dense P1 run's h(0)
  *      and F to 1e-6 (measured 3e-11, 4e-13; 4.6 GMRES iterations a solve),
@@ -450,7 +449,7 @@ static void tri_squeeze_run(double phi0, double Rout, double *F, double *Fx, dou
   film_mesh fm;
   tri_film_rout(phi0, Rout, R, &fm, nneg, NULL, NULL);
   size_t n = fm.g.n;
-  if (Rout > 1e-3) fm.op = rigid_mf(n); /* the sparse (matrix-free) Newton solve: a dense one would be 4n^2 */
+  fm.op = rigid_mf(n); /* the sparse (matrix-free) Newton solve: a dense one is 4 n^2 (2653 nodes: 39 s) */
   film_phys ph = {.eta = eta, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
                   .h0 = 2 * h0, .V = V, .P_ref = 1e3};
   film_phys_init(&ph);
@@ -474,10 +473,31 @@ static void tri_squeeze_run(double phi0, double Rout, double *F, double *Fx, dou
 }
 
 /* h at the apex and the whole lens's force at the end of a soft squeeze
- * (S = 0): on the 45 degree sector's triangles with the lumped half-space
- * compliance (tri = 1) or the exact P1 operator (tri = 2), or on the
- * axisymmetric line of nodes with its exact operator (tri = 0) */
+ * (S = 0): on the 45 degree sector's triangles with the exact P1 operator,
+ * dense with the Schur solve (tri = 2) or the H-matrix with the matrix-free
+ * solve (tri = 3), or on the axisymmetric line of nodes with its exact
+ * operator (tri = 0) */
 static filmts_stats ehl_stats; /* the last ehl_run's linear solves (matrix-free) */
+static surfop *ehl_H;          /* the 45 degree sector's H-matrix, built once for the runs that use it */
+
+/* a view of op that the film may own and free without freeing op */
+static void fwd_apply(const surfop *v, const double *q, double *u) {
+  const surfop *op = v->ctx;
+  op->apply(op, q, u);
+}
+static void fwd_aggregate(const surfop *v, const size_t *agg, size_t m, double *Gc) {
+  const surfop *op = v->ctx;
+  op->aggregate(op, agg, m, Gc);
+}
+static void fwd_destroy(surfop *v) { v->near_ia = NULL, v->near_ja = NULL, v->near_va = NULL; }
+static surfop *borrowed(surfop *op) {
+  surfop *v = calloc(1, sizeof *v);
+  ck_assert(v);
+  *v = (surfop){.n = op->n, .apply = fwd_apply, .aggregate = op->aggregate ? fwd_aggregate : NULL,
+                .near_ia = op->near_ia, .near_ja = op->near_ja, .near_va = op->near_va, .destroy = fwd_destroy,
+                .ctx = op};
+  return v;
+}
 static int ehl_coarse;         /* the matrix-free run with the two-level preconditioner */
 static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
   const double R = 1.7e-3, Y = 1.365e6, nu = 0.49, Rout = 400e-6;
@@ -488,24 +508,25 @@ static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
     size_t *tri3, nt3;
     tri_film(45, R, &fm, &neg, &tri3, &nt3);
     n = fm.g.n;
+    char e3[512];
+    if (!ehl_H) ehl_H = surfop_trisurf(n, fm.g.x, nt3, tri3, 4, Y, nu, NULL, NULL, e3, sizeof e3);
+    ck_assert_msg(ehl_H, "%s", e3);
     if (tri == 3) { /* the H-matrix: the matrix-free Newton-Krylov solve */
-      char e3[512];
-      fm.op = surfop_trisurf(n, fm.g.x, nt3, tri3, 4, Y, nu, NULL, NULL, e3, sizeof e3);
-      ck_assert_msg(fm.op, "%s", e3);
+      fm.op = borrowed(ehl_H);
       free(tri3);
       goto ready;
     }
-    double *Gz = malloc(n * n * sizeof *Gz);
-    ck_assert(Gz);
-    if (tri == 1) {
-      halfspace_tri_compliance(fm.g.x, fm.g.a, n, 4, Y, nu, Gz);
-    } else { /* the exact P1 operator's rows (dense here: 1365 nodes) */
-      char e2[512];
-      trisurf *K = trisurf_new(n, fm.g.x, nt3, tri3, 4, Y, nu, e2, sizeof e2);
-      ck_assert_msg(K, "%s", e2);
-      for (size_t i = 0; i < n; i++) trisurf_row(K, i, Gz + i * n);
-      trisurf_free(K);
+    /* the exact P1 operator, dense here (1365 nodes): the H-matrix's columns
+     * (equal to the direct rows to ~1e-11, test_trisurf tri_hmat) */
+    double *Gz = malloc(n * n * sizeof *Gz), *ej = calloc(n, sizeof *ej), *col = malloc(n * sizeof *col);
+    ck_assert(Gz && ej && col);
+    for (size_t j = 0; j < n; j++) {
+      ej[j] = 1;
+      ehl_H->apply(ehl_H, ej, col);
+      ej[j] = 0;
+      for (size_t i = 0; i < n; i++) Gz[i * n + j] = col[i];
     }
+    free(ej), free(col);
     free(tri3);
     fm.op = surfop_dense(n, fm.g.ne, Gz, NULL);
     ck_assert(fm.op);
@@ -600,19 +621,15 @@ START_TEST(tri_images) {
 END_TEST
 
 START_TEST(tri_ehl) {
-  double h3, F3, ha, Fa;
-  size_t n3, na;
+  double ha, Fa;
+  size_t na;
   ehl_run(0, &ha, &Fa, &na);
-  ehl_run(1, &h3, &F3, &n3);
   double hp, Fp;
   size_t np;
   ehl_run(2, &hp, &Fp, &np);
   printf("tri_ehl: soft squeeze to a rigid gap of 0.5 um: the axisymmetric film (%zu nodes) h(0) = %.6e m, "
-         "F = %.6e N; the 45 degree sector (%zu nodes) with the lumped half-space h(0) %+.3f%%, F %+.3f%% "
-         "(tolerance 0.5%%), with the exact P1 operator (solid/trisurf.h) h(0) %+.3f%%, F %+.3f%% (tolerance "
-         "0.3%%)\n", na, ha, Fa, n3, 100 * (h3 / ha - 1), 100 * (F3 / Fa - 1), 100 * (hp / ha - 1), 100 * (Fp / Fa - 1));
-  ck_assert(fabs(h3 / ha - 1) <= 0.005);
-  ck_assert(fabs(F3 / Fa - 1) <= 0.005);
+         "F = %.6e N; the 45 degree sector (%zu nodes) with the exact P1 operator (solid/trisurf.h) h(0) %+.3f%%, "
+         "F %+.3f%% (tolerance 0.3%%)\n", na, ha, Fa, np, 100 * (hp / ha - 1), 100 * (Fp / Fa - 1));
   ck_assert(fabs(hp / ha - 1) <= 0.003);
   ck_assert(fabs(Fp / Fa - 1) <= 0.003);
   double hm, Fm;
@@ -632,6 +649,8 @@ START_TEST(tri_ehl) {
          (double)ehl_stats.krylov_its / (double)(ehl_stats.linear_solves ? ehl_stats.linear_solves : 1));
   ck_assert(fabs(hm / hp - 1) <= 1e-6);
   ck_assert(fabs(Fm / Fp - 1) <= 1e-6);
+  surfop_free(ehl_H);
+  ehl_H = NULL;
 }
 END_TEST
 
