@@ -222,6 +222,7 @@ bench: deps $(WETAD)
 	  (s['wall_s'], s['wall_film_s'], s['steps'], s['comoving_steps'], s['regrids'], s['wall_per_step_s'], s['wall_post_s'], \
 	   s['steps'] / f['steps'], s['wall_film_s'] / f['wall_film_s']))"
 	@$(WETAD) bench-surface 8 4 2 1 -o $(BUILD)/bench-surface
+	@$(WETAD) bench-axi3d -o $(BUILD)/bench-axi3d 2>/dev/null
 	@$(MAKE) --no-print-directory bench-pillar
 	@$(MAKE) --no-print-directory bench-electro
 	@$(MAKE) --no-print-directory bench-sweeps

@@ -7,5 +7,7 @@
 #include <stddef.h>
 
 int bench_surface(const double *lc, size_t nlc, const char *dir, char *err, size_t len);
+/* fig2_9's physics on the 3-D engine to the dewetting onset (bench3d.c) */
+int bench_axi3d(const char *dir, char *err, size_t len);
 
 #endif

@@ -10,6 +10,8 @@
  *                             matrix-free solve at mesh spacings LC_UM [um]
  *                             (default 8 4 2); meshes under -o DIR
  *                             (default build/bench-surface)
+ *   wetad bench-axi3d [-o DIR]  fig2_9's physics on the 3-D engine to the
+ *                             dewetting onset (~25 min)
  * Options: -o DIR  output directory (default results/<case name>)
  *          --resume  (run) continue from the last step stored in DIR/run.h5
  *
@@ -31,6 +33,7 @@ static void usage(FILE *f) {
           "usage: wetad check|mesh|operator|run|bench CASE [-o DIR] [--resume]\n"
           "       wetad models\n"
           "       wetad bench-surface [LC_UM ...] [-o DIR]\n"
+          "       wetad bench-axi3d [-o DIR]\n"
           "exit status: 0 ok, 1 tool or solver failure, 2 bad input\n");
 }
 
@@ -96,6 +99,15 @@ int main(int argc, char **argv) {
     for (size_t i = 0; i < wetad_models_len; i++)
       printf("%-16s %s (sections: %s)\n", wetad_models[i]->schema.name, wetad_models[i]->schema.what,
              wetad_models[i]->schema.sections);
+    return 0;
+  }
+  if (!strcmp(cmd, "bench-axi3d")) {
+    char err[2048];
+    const char *dir = argc > 3 && !strcmp(argv[2], "-o") ? argv[3] : "build/bench-axi3d";
+    if (bench_axi3d(dir, err, sizeof err)) {
+      fprintf(stderr, "wetad: %s\n", err);
+      return 1;
+    }
     return 0;
   }
   if (!strcmp(cmd, "bench-surface")) {
