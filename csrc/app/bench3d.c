@@ -213,3 +213,38 @@ done:
   free(xy), free(tri), free(outer), free(s), free(zd), free(x), free(h);
   return rc;
 }
+
+int bench3d_command(int argc, char **argv) {
+  const char *cmd = argv[1];
+  char err[2048];
+  if (!strcmp(cmd, "bench-axi3d")) {
+    const char *dir = argc > 3 && !strcmp(argv[2], "-o") ? argv[3] : "build/bench-axi3d";
+    if (bench_axi3d(dir, err, sizeof err)) {
+      fprintf(stderr, "wetad: %s\n", err);
+      return 1;
+    }
+    return 0;
+  }
+  if (strcmp(cmd, "bench-surface")) return -1;
+  double lc[16] = {8e-6, 4e-6, 2e-6};
+  size_t nlc = 0;
+  const char *dir = "build/bench-surface";
+  for (int i = 2; i < argc; i++) {
+    char *end;
+    if (!strcmp(argv[i], "-o") && i + 1 < argc) {
+      dir = argv[++i];
+      continue;
+    }
+    double v = strtod(argv[i], &end);
+    if (*end || !(v > 0) || nlc == 16) {
+      fprintf(stderr, "wetad: bench-surface: '%s' is not a mesh spacing in um (at most 16)\n", argv[i]);
+      return 2;
+    }
+    lc[nlc++] = v * 1e-6;
+  }
+  if (bench_surface(lc, nlc ? nlc : 3, dir, err, sizeof err)) {
+    fprintf(stderr, "wetad: %s\n", err);
+    return 1;
+  }
+  return 0;
+}

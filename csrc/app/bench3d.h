@@ -9,5 +9,8 @@
 int bench_surface(const double *lc, size_t nlc, const char *dir, char *err, size_t len);
 /* fig2_9's physics on the 3-D engine to the dewetting onset (bench3d.c) */
 int bench_axi3d(const char *dir, char *err, size_t len);
+/* `wetad bench-surface ...` and `wetad bench-axi3d ...` (argv as main's):
+ * the exit status, or -1 when argv[1] is neither */
+int bench3d_command(int argc, char **argv);
 
 #endif

@@ -101,39 +101,8 @@ int main(int argc, char **argv) {
              wetad_models[i]->schema.sections);
     return 0;
   }
-  if (!strcmp(cmd, "bench-axi3d")) {
-    char err[2048];
-    const char *dir = argc > 3 && !strcmp(argv[2], "-o") ? argv[3] : "build/bench-axi3d";
-    if (bench_axi3d(dir, err, sizeof err)) {
-      fprintf(stderr, "wetad: %s\n", err);
-      return 1;
-    }
-    return 0;
-  }
-  if (!strcmp(cmd, "bench-surface")) {
-    double lc[16] = {8e-6, 4e-6, 2e-6};
-    size_t nlc = 0;
-    const char *dir = "build/bench-surface";
-    char err[2048];
-    for (int i = 2; i < argc; i++) {
-      char *end;
-      if (!strcmp(argv[i], "-o") && i + 1 < argc) {
-        dir = argv[++i];
-        continue;
-      }
-      double v = strtod(argv[i], &end);
-      if (*end || !(v > 0) || nlc == 16) {
-        fprintf(stderr, "wetad: bench-surface: '%s' is not a mesh spacing in um (at most 16)\n", argv[i]);
-        return 2;
-      }
-      lc[nlc++] = v * 1e-6;
-    }
-    if (bench_surface(lc, nlc ? nlc : 3, dir, err, sizeof err)) {
-      fprintf(stderr, "wetad: %s\n", err);
-      return 1;
-    }
-    return 0;
-  }
+  int brc = bench3d_command(argc, argv);
+  if (brc >= 0) return brc;
   const char *path = NULL, *outdir = NULL;
   int resume = 0;
   for (int i = 2; i < argc; i++) {
