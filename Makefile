@@ -184,9 +184,10 @@ $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libweta
 # MPI_Init and are unloaded before LeakSanitizer can name them.  Memory
 # errors and undefined behaviour are still checked there.
 PETSC_TESTS := test_film test_dewet
-# test_electro, test_pillar and test_formulations (gmsh and getdp, one core
-# each) run beside the others; their output is printed at the end
-BG_TESTS := test_electro test_pillar test_formulations
+# test_electro, test_pillar, test_formulations (gmsh and getdp, one core
+# each) and test_trisurf (the 3-D operator) run beside the others; their
+# output is printed at the end
+BG_TESTS := test_electro test_pillar test_formulations test_trisurf
 test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@echo "== layers (scripts/check_layers.py: includes only downwards, folder notes, sizes)"
