@@ -345,8 +345,9 @@ int film_sparse_init(const film_mesh *fm, film_sparse *J) {
   J->A = calloc(J->nnz, sizeof *J->A);
   J->B = calloc(J->nnz, sizeof *J->B);
   J->dpi = calloc(2 * n, sizeof *J->dpi);
+  J->work = calloc(2 * n, sizeof *J->work);
   size_t *pos = malloc(n * sizeof *pos);
-  if (!J->ia || !J->ja || !J->diag || !J->epos || !J->A || !J->B || !J->dpi || !pos) {
+  if (!J->ia || !J->ja || !J->diag || !J->epos || !J->A || !J->B || !J->dpi || !J->work || !pos) {
     free(pos);
     film_sparse_free(J);
     return -1;
@@ -370,7 +371,7 @@ int film_sparse_init(const film_mesh *fm, film_sparse *J) {
 }
 
 void film_sparse_free(film_sparse *J) {
-  free(J->ia), free(J->ja), free(J->diag), free(J->epos), free(J->A), free(J->B), free(J->dpi);
+  free(J->ia), free(J->ja), free(J->diag), free(J->epos), free(J->A), free(J->B), free(J->dpi), free(J->work);
   memset(J, 0, sizeof *J);
 }
 
@@ -418,8 +419,7 @@ int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, con
 int film_jacobian_apply(const film_mesh *fm, const film_phys *ph, const film_sparse *J, const double *v,
                         double *Jv) {
   size_t n = J->n;
-  double *q = calloc(2 * n, sizeof *q), *u = q ? q + n : NULL;
-  if (!q) return -1;
+  double *q = J->work, *u = J->work + n;
   for (size_t i = 0; i < n; i++) {
     double s = 0;
     for (size_t p = J->ia[i]; p < J->ia[i + 1]; p++) s += J->A[p] * v[J->ja[p]] + J->B[p] * v[n + J->ja[p]];
@@ -431,7 +431,6 @@ int film_jacobian_apply(const film_mesh *fm, const film_phys *ph, const film_spa
   else
     memset(u, 0, n * sizeof *u);
   for (size_t i = 0; i < n; i++) Jv[n + i] = J->c[i] * v[i] - u[i];
-  free(q);
   return 0;
 }
 

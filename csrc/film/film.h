@@ -160,6 +160,7 @@ typedef struct {
   size_t *epos;     /* 4 ne: positions of (L, L), (L, R), (R, L), (R, R) of edge (L, R) */
   double *A, *B;    /* nnz values */
   double *dpi, *c;  /* n each */
+  double *work;     /* 2 n: film_jacobian_apply's scratch (so a product allocates nothing) */
 } film_sparse;
 int film_sparse_init(const film_mesh *fm, film_sparse *J);
 void film_sparse_free(film_sparse *J);
@@ -167,7 +168,7 @@ void film_sparse_free(film_sparse *J);
  * tangential part */
 int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                          const double *xdot, double shift, film_sparse *J);
-/* Jv = J v (2n), one operator product: 0, or -1 on out of memory */
+/* Jv = J v (2n), one operator product (J's scratch: not reentrant): 0 */
 int film_jacobian_apply(const film_mesh *fm, const film_phys *ph, const film_sparse *J, const double *v,
                         double *Jv);
 

@@ -426,9 +426,18 @@ int hmat_near_csr(const hmat *H, size_t **ia, size_t **ja, double **va) {
   return 0;
 }
 
+/* *p holds at least need elements of size sz (*cap of them now): 0, or -1 */
+static int grow(void **p, size_t *cap, size_t need, size_t sz) {
+  if (need <= *cap) return 0;
+  void *q = realloc(*p, need * sz);
+  if (!q) return -1;
+  *p = q, *cap = need;
+  return 0;
+}
+
 void hmat_aggregate(const hmat *H, const size_t *agg, size_t m, double *Gc) {
   memset(Gc, 0, m * m * sizeof *Gc);
-  size_t cap = 0, capn = 0;
+  size_t cap = 0, capv = 0, capa = 0, capb = 0;
   double *ru = NULL, *rv = NULL; /* per block: the aggregates' sums of U's and V's rows */
   size_t *la = NULL, *lb = NULL, *mark = calloc(m, sizeof *mark), stamp = 0;
   long *slot = malloc(m * sizeof *slot);
@@ -444,22 +453,9 @@ void hmat_aggregate(const hmat *H, const size_t *agg, size_t m, double *Gc) {
       continue;
     }
     size_t k = B->k, need = (B->nr + B->nc) * k, nn = B->nr + B->nc;
-    if (need > cap) {
-      double *x = realloc(ru, need * sizeof *x);
-      if (x) ru = x;
-      double *y = x ? realloc(rv, need * sizeof *y) : NULL;
-      if (y) rv = y;
-      if (!x || !y) goto done;
-      cap = need;
-    }
-    if (nn > capn) {
-      size_t *p = realloc(la, nn * sizeof *p);
-      if (p) la = p;
-      size_t *q = p ? realloc(lb, nn * sizeof *q) : NULL;
-      if (q) lb = q;
-      if (!p || !q) goto done;
-      capn = nn;
-    }
+    if (grow((void **)&ru, &cap, need, sizeof *ru) || grow((void **)&rv, &capv, need, sizeof *rv) ||
+        grow((void **)&la, &capa, nn, sizeof *la) || grow((void **)&lb, &capb, nn, sizeof *lb))
+      goto done;
     /* the aggregates the rows touch (la, na) and U summed over each: ru[a * k + l] */
     const double *U = B->a, *V = B->a + B->nr * k;
     size_t na = 0, nb = 0;
