@@ -35,7 +35,7 @@ PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 GUI_MODELS := hemisphere_axi substrate_axi pillar_cell electroadhesion
 
 # case -> thesis figure (make help)
-CASES := hertz fig2_9 fig2_9_comoving soft_dewetting table5_1
+CASES := hertz fig2_9 fig2_9_comoving soft_dewetting table5_1 axi3d axi3d_model_a
 SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8
 fig2_10_WHAT := r_cl(t) for (n, m) = (3,2), (4,3), (5,4) against Eqs 2.1-2.2, grid check (thesis Fig 2.10)
 fig2_11_WHAT := v_cl(r0) against Y and |S|, <h>_crit against Eq. 2.26 (thesis Fig 2.11)
@@ -72,6 +72,8 @@ hertz_WHAT := elastic surface operator of the hemisphere vs Hertz (thesis 2.2.3,
 fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, Fig 2.10)
 fig2_9_comoving_WHAT := fig2_9 on co-moving nodes at the contact-line resolution derived from its cohesive zone
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
+axi3d_WHAT := fig2_9 on the 3-D film engine (90 degree sector) to a mean r_cl of 30 um, against model A (issue 19)
+axi3d_model_a_WHAT := model A of axi3d: fig2_9 to r_cl = 30 um
 PY := /usr/bin/python3
 
 .PHONY: all deps build test bench bench-electro bench-pillar bench-sweeps report help clean $(CASES) $(SWEEPS) $(GUI_MODELS:%=gui-%)
@@ -121,6 +123,13 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 fig2_9_comoving: results/fig2_9_comoving/fig2_9_comoving.png
 results/fig2_9_comoving/fig2_9_comoving.png: results/fig2_9_comoving/summary.json scripts/plot_dewetting.py
 	$(PY) scripts/plot_dewetting.py results/fig2_9_comoving $@
+
+# fig2_9 on the 3-D film engine (issue 19), against model A run to the same
+# contact-line radius: the maps, film.xdmf, contact_lines.h5
+axi3d: results/axi3d/axi3d.png
+results/axi3d/summary.json: results/axi3d_model_a/summary.json
+results/axi3d/axi3d.png: results/axi3d/summary.json scripts/plot_dewet3d.py
+	$(PY) scripts/plot_dewet3d.py results/axi3d $@
 
 # dewetting on the soft substrate: the same panels
 soft_dewetting: results/soft_dewetting/soft_dewetting.png
@@ -193,15 +202,17 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@echo "== layers (scripts/check_layers.py: includes only downwards, folder notes, sizes)"
 	@fail=0; $(PY) scripts/check_layers.py || fail=1; \
 	for t in $(BG_TESTS); do \
-	  (WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=1 \
-	    $(BUILD)/tests/$$t > $(BUILD)/test-out/$$t.out 2>&1; echo $$? > $(BUILD)/test-out/$$t.rc) & \
+	  (t0=$$(date +%s); WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=1 \
+	    $(BUILD)/tests/$$t > $(BUILD)/test-out/$$t.out 2>&1; echo $$? > $(BUILD)/test-out/$$t.rc; \
+	    echo "   ($$t: $$(( $$(date +%s) - t0 )) s of wall)" >> $(BUILD)/test-out/$$t.out) & \
 	done; \
 	for t in $(filter-out $(BG_TESTS),$(TESTS)); do \
 	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
-	  echo "== $$t (leak check $$lk)"; \
+	  echo "== $$t (leak check $$lk)"; t0=$$(date +%s); \
 	  WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san WETAD_BIN=$(abspath $(WETAD)) \
 	    ASAN_OPTIONS=detect_leaks=$$lk \
 	    $(BUILD)/tests/$$t || fail=1; \
+	  echo "   ($$t: $$(( $$(date +%s) - t0 )) s of wall)"; \
 	done; \
 	wait; \
 	for t in $(BG_TESTS); do \

@@ -105,6 +105,8 @@ static const struct { const char *file; int line; const char *msg; } bad[] = {
     {"rough_dr_coarse", 27, "[roughness] dr: the film grid over the pattern ([roughness] dr = 5e-07) must resolve the wavelength lambda = 3e-06 with at least 10 nodes"},
     {"halfspace_soft_substrate", 11, "[film] elastic: halfspace is the lens alone on a rigid substrate"},
     {"electro_a_ge_b", 4, "[electrodes] a_el: a_el = 0.0002 must be smaller than b_el"},
+    {"d3_axi_grid_key", 11, "[film] dr_cl: not used by model dewetting_3d (the axisymmetric film grid"},
+    {"d3_phi0", 12, "[film_mesh] phi0: 60 is not one of 45, 90, 180, 360"},
 };
 
 START_TEST(bad_in_process) {

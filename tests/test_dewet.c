@@ -491,42 +491,37 @@ START_TEST(comoving) {
 }
 END_TEST
 
-/* Start the runs the tests read, two at a time (run_case and scale_run then
- * find their summaries): the four dewet_tcs/noS runs and the co-moving
- * balance run with the sanitized binary, the two (4, 3) runs, the other
- * co-moving and resolution runs and the five scaling runs with the plain
- * one (WETAD_BIN; the sanitized one without it).  Without WETAD_BIN_SAN the tests run them in process, one
- * after another. */
+/* Start the runs the tests read, two at a time, the next one as soon as
+ * either finishes (run_case and scale_run then find their summaries): the
+ * fixed-lattice dewet_tcs and dewet_noS runs and the co-moving balance run
+ * with the sanitized binary (the film solve, regrids, restarts and moving
+ * nodes under ASan/UBSan), the same code at other parameters (dewet_tcs's
+ * fine-grid and doubled-eta twins, the two (4, 3) runs, the other co-moving
+ * and resolution runs, the five scaling runs) with the plain one
+ * (WETAD_BIN; the sanitized one without it): under ASan the twins took 520
+ * of the suite's ~1000 s.  Without WETAD_BIN_SAN the tests run them in
+ * process, one after another. */
 extern char **environ;
 static void prefetch(void) {
   const char *san = getenv("WETAD_BIN_SAN"), *plain = getenv("WETAD_BIN"), *only = getenv("WETAD_TEST_ONLY");
   if (!san || !*san || access(san, X_OK) != 0) return;
   if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid") || !strcmp(only, "motion"))) return; /* no runs */
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
-  /* the sanitized runs, then the plain ones: (4, 3) at fine spacings and the scaling cases */
-  /* sanitized: the four fixed-lattice runs and dewet_cm_bal (the co-moving
-   * nodes under ASan/UBSan); plain: the rest */
-  const char *names[] = {"dewet_tcs", "dewet_tcs_fine", "dewet_tcs_2eta", "dewet_noS", "dewet_cm_bal",
-                         "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm", "dewet_cm_half", "dewet_l1",
+  /* the longest first, so that the two slots end together */
+  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "dewet_tcs_fine", "dewet_tcs_2eta",
+                         "dewet_cm_half", "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm", "dewet_l1",
                          "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
-  const size_t nd = sizeof names / sizeof names[0], nsan = 5, n43 = 7, nj = nd + NSCALE;
+  const size_t nd = sizeof names / sizeof names[0], nsan = 3, nj = nd + NSCALE;
   char cache[1024];
   snprintf(cache, sizeof cache, "%s/cache", out_dir());
   setenv("WETAD_CACHE", cache, 1);
-  pid_t run[2] = {0, 0};
-  for (size_t k = 0; k < nj + 2; k++) {
-    int slot = (int)(k % 2);
-    if (run[slot] > 0) {
-      int st;
-      waitpid(run[slot], &st, 0);
-      run[slot] = 0;
-    }
-    if (k >= nj) continue;
+  int running = 0;
+  for (size_t k = 0; k < nj; k++) {
     char cs[1200], dir[1200], sp[1300], log[1300];
     const char *bin = san;
     if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving or
                    * resolution: theirs; only = scaling: none */
-      int is43 = k >= nsan && k < n43, iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
+      int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
                    ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
                    ((!strcmp(only, "resolution")) != isl)))
@@ -545,6 +540,10 @@ static void prefetch(void) {
     }
     snprintf(sp, sizeof sp, "%s/summary.json", dir);
     if (access(sp, R_OK) == 0) continue;
+    if (running == 2) { /* a free slot: whichever run ends first */
+      int st;
+      if (waitpid(-1, &st, 0) > 0) running--;
+    }
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 1, log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -552,9 +551,11 @@ static void prefetch(void) {
     char *argv[] = {(char *)bin, "run", cs, "-o", dir, NULL};
     printf("prefetch: %s run %s -o %s (log %s)\n", bin, cs, dir, log);
     fflush(stdout);
-    if (posix_spawn(&run[slot], bin, &fa, NULL, argv, environ) != 0) run[slot] = 0;
+    pid_t pid;
+    if (posix_spawn(&pid, bin, &fa, NULL, argv, environ) == 0) running++;
     posix_spawn_file_actions_destroy(&fa);
   }
+  for (int st; running > 0 && waitpid(-1, &st, 0) > 0;) running--;
 }
 
 /* The co-moving lines' motion (comove.h), alone: two lines with patterns

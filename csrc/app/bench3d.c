@@ -138,7 +138,7 @@ static int td_step(void *vc, int step, double t, double dt, int its, const doubl
     film_contour fc;
     size_t miss;
     if (!film_contour_build(n, c->fm->g.x, c->nt, c->tri, c->h, 1.5 * c->ph->hstar, &fc)) {
-      if (film_contour_ring(&fc, M_PI / 2, 91, &c->r_cl, &c->aniso, &miss)) c->r_cl = c->aniso = NAN;
+      if (film_contour_ring(&fc, M_PI / 2, 91, 1, &c->r_cl, &c->aniso, &miss)) c->r_cl = c->aniso = NAN;
       film_contour_free(&fc);
     }
   }

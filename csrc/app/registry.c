@@ -3,6 +3,7 @@
  * (schema, key tables, run; models/model.h) and one line here. */
 #include "app/registry.h"
 
+#include "models/dewet3d/dewet3d.h"
 #include "models/dewetting/dewet.h"
 #include "models/electro/electro.h"
 #include "models/hertz/hertz.h"
@@ -11,6 +12,7 @@
 const wetad_model *const wetad_models[] = {
     &model_hertz_axi,
     &model_dewetting_axi,
+    &model_dewetting_3d,
     &model_electroadhesion,
     &model_pillar_cell,
 };

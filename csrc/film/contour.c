@@ -52,10 +52,10 @@ void film_contour_free(film_contour *c) {
   memset(c, 0, sizeof *c);
 }
 
-size_t film_contour_ray(const film_contour *c, double phi, double *r_max) {
+size_t film_contour_ray(const film_contour *c, double phi, double *r_min, double *r_max) {
   double ex = cos(phi), ey = sin(phi);
   size_t hits = 0, cap = 0;
-  double *rs = NULL;
+  double *rs = NULL, lo = INFINITY;
   *r_max = 0;
   for (size_t k = 0; k < c->n; k++) {
     const double *s = c->xy + 4 * k;
@@ -75,21 +75,24 @@ size_t film_contour_ray(const film_contour *c, double phi, double *r_max) {
       rs = g;
     }
     rs[hits++] = r;
-    *r_max = fmax(*r_max, r);
+    *r_max = fmax(*r_max, r), lo = fmin(lo, r);
   }
   free(rs);
+  if (r_min) *r_min = hits ? lo : 0;
   return hits;
 }
 
-int film_contour_ring(const film_contour *c, double phi0, size_t nphi, double *mean, double *aniso, size_t *missed) {
+int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, double *mean, double *aniso,
+                      size_t *missed) {
   double lo = INFINITY, hi = 0, sum = 0;
   size_t got = 0, miss = 0;
   for (size_t k = 0; k < nphi; k++) {
-    double phi = nphi > 1 ? phi0 * (double)k / (double)(nphi - 1) : 0, r;
-    if (!film_contour_ray(c, phi, &r)) {
+    double phi = nphi > 1 ? phi0 * (double)k / (double)(nphi - 1) : 0, r, rin;
+    if (!film_contour_ray(c, phi, &rin, &r)) {
       miss++;
       continue;
     }
+    if (inner) r = rin;
     lo = fmin(lo, r), hi = fmax(hi, r), sum += r, got++;
   }
   if (missed) *missed = miss;

@@ -26,12 +26,16 @@ int film_contour_build(size_t n, const double *xy, size_t nt, const size_t *tri,
                        film_contour *c);
 void film_contour_free(film_contour *c);
 /* the crossings of the ray from the origin at angle phi with the contour
- * (an end point that two segments share once): the largest radius
- * (*r_max) and how many there are; 0 crossings leave *r_max at 0 */
-size_t film_contour_ray(const film_contour *c, double phi, double *r_max);
-/* the outermost radius along nphi rays uniform over [0, phi0] (ends
- * included): mean, and (max - min) / mean; rays that miss the contour are
- * counted in *missed (may be NULL) and left out.  -1 if every ray misses. */
-int film_contour_ring(const film_contour *c, double phi0, size_t nphi, double *mean, double *aniso, size_t *missed);
+ * (an end point that two segments share once): the smallest and the
+ * largest radius (*r_min, may be NULL; *r_max) and how many there are; 0
+ * crossings leave both at 0 */
+size_t film_contour_ray(const film_contour *c, double phi, double *r_min, double *r_max);
+/* the outermost (inner = 0) or innermost (inner = 1: the line of a dry spot
+ * round the origin, before any rim further out) radius along nphi rays
+ * uniform over [0, phi0] (ends included): mean, and (max - min) / mean;
+ * rays that miss the contour are counted in *missed (may be NULL) and left
+ * out.  -1 if every ray misses. */
+int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, double *mean, double *aniso,
+                      size_t *missed);
 
 #endif

@@ -15,6 +15,7 @@ typedef struct {
   film_newton nt;
   int mf;                   /* the matrix-free Newton-Krylov solve (mfnk.h): an operator without a dense form */
   film_mf mfs;
+  filmts_stats *stats, stats0; /* the caller's counts (o->stats, may be NULL) and theirs before this run */
   Mat P;                    /* its preconditioner matrix */
   const filmts_motion *mv;  /* moving nodes, or NULL */
   double t_geo;             /* the time fm is at (moving nodes) */
@@ -262,6 +263,9 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
   PetscCall(VecRestoreArrayRead(X, &x));
   c->t_last = t;
   int stop = 0;
+  if (c->mf && c->stats) /* the counts so far, added to the caller's (a run of several stretches) */
+    c->stats->krylov_its = c->stats0.krylov_its + c->mfs.ksp_its,
+    c->stats->linear_solves = c->stats0.linear_solves + c->mfs.ksp_solves;
   if (c->cb && c->cb(c->ctx, (int)step, t, dt, (int)its, c->last, &stop)) c->cb_err = 1;
   if (stop || c->cb_err) {
     c->stop = 1;
@@ -442,7 +446,8 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     return -1;
   }
   int rc = -1;
-  ts_ctx c = {.fm = fm, .schur = sc != NULL, .mf = mf, .mv = mv, .t_geo = NAN, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N};
+  ts_ctx c = {.fm = fm, .schur = sc != NULL, .mf = mf, .mv = mv, .t_geo = NAN, .ph = ph, .o = o, .cb = cb, .ctx = ctx, .N = N,
+              .stats = o->stats, .stats0 = o->stats ? *o->stats : (filmts_stats){0}};
   c.J = sc || mf ? NULL : malloc(N * N * sizeof *c.J);
   c.last = malloc(2 * n * sizeof *c.last);
   if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
@@ -513,7 +518,9 @@ done:
   if (X) VecDestroy(&X);
   if (atol) VecDestroy(&atol);
   if (c.mf) {
-    if (o->stats) o->stats->krylov_its = c.mfs.ksp_its, o->stats->linear_solves = c.mfs.ksp_solves;
+    if (o->stats)
+      o->stats->krylov_its = c.stats0.krylov_its + c.mfs.ksp_its,
+      o->stats->linear_solves = c.stats0.linear_solves + c.mfs.ksp_solves;
     film_mf_destroy(&c.mfs); /* J and P are its */
     J = NULL;
   }

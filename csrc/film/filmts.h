@@ -37,7 +37,7 @@ typedef struct {
                            * (film/newton.h) */
   double krylov_rtol;     /* that GMRES's relative residual decrease (0: 1e-4; matrix-free: 1e-6) */
   filmts_scheme scheme;
-  filmts_stats *stats;    /* what the run's linear solves took (may be NULL) */
+  filmts_stats *stats;    /* the matrix-free linear solves are added to it, at every accepted step (may be NULL) */
   int mf_coarse;          /* matrix-free solve: add the coarse level to the near-field preconditioner (mfnk.h) */
 } filmts_opts;
 

@@ -1,6 +1,9 @@
 /* keys.c -- the case keys of the film layer: [film] (viscosity, film edge,
  * the grid keys the axisymmetric grid policy reads), [disjoining] (Eqs
- * 2.9-2.10) and [solver] (the time stepper and Newton, filmts.h). */
+ * 2.9-2.10), [kinematics] (Eq. 2.16), [defect] (Eq. 2.13), [output] and
+ * [solver] (the time stepper and Newton, filmts.h); and film_case_read,
+ * the one reader of the film's physics and solver keys for every film
+ * model. */
 #include <stdio.h>
 #include <string.h>
 
@@ -12,6 +15,16 @@ static const case_key film_keys_k[] = {
     NUM("film", "eta", DIM_VISCOSITY, NULL, 0, INF, LO, "liquid viscosity eta (Eq. 2.8)"),
     NUM("film", "R_out", DIM_LENGTH, "350 um", 0, INF, LO, "outer edge of the film, P_f = 0 there (Eq. 2.19)"),
     STR("film", "elastic", "on", "on|off|halfspace", "elastic hemisphere (off: rigid sphere, for tests; halfspace: the Boussinesq half-space alone, without the finite hemisphere's FE correction and without the tangential (Couette) part: the operator the 3-D film engine has so far, to compare it with)"),
+    NUM("disjoining", "S", DIM_TENSION, NULL, 0, INF, 0, "amplitude |S_Pi| of the disjoining pressure (Eq. 2.10)"),
+    NUM("disjoining", "h_star", DIM_LENGTH, NULL, 0, INF, LO, "length scale h* of the disjoining pressure (Eq. 2.9)"),
+    INT("disjoining", "n", NULL, 2, 100, 0, "repulsive exponent n of Eq. 2.9 (n > m)"),
+    INT("disjoining", "m", NULL, 2, 100, 0, "attractive exponent m of Eq. 2.9 (m >= 2)"),
+};
+const case_keys film_keys = CASE_KEYS(film_keys_k);
+
+/* the axisymmetric film's grid (models/dewetting/grid.c reads them; the
+ * 3-D film has its own mesh keys and refuses these) */
+static const case_key film_axi_grid_keys_k[] = {
     NUM("film", "dr", DIM_LENGTH, "1 um", 0, INF, LO, "film grid spacing away from the contact line"),
     NUM("film", "dr_cl", DIM_LENGTH, "0 um", 0, INF, 0, "film grid spacing in the window at the contact line (0 = l/2, l the cohesive zone (pi/8) E* |S| / Pi_max^2 of the case: README, \"Resolution\"; a spacing coarser than l gets a warning)"),
     NUM("film", "cl_window", DIM_LENGTH, "0 um", 0, INF, 0, "half-width of the fine window around every contact line (0 = 25 l)"),
@@ -22,12 +35,36 @@ static const case_key film_keys_k[] = {
     NUM("film", "grid_growth", DIM_NONE, "1.15", 1, 3, LO, "spacing growth per node out of the window"),
     STR("film", "motion", "fixed", "fixed|comoving", "film nodes fixed in the lab frame, or moving with the contact line (the front does not cross nodes; README, \"The co-moving contact line\")"),
     NUM("film", "comove_strain", DIM_NONE, "0.3", 0.01, 0.9, 0, "co-moving nodes: rebuild the grid when the stretched dry spot or the squeezed wet film has changed its spacing by this fraction"),
-    NUM("disjoining", "S", DIM_TENSION, NULL, 0, INF, 0, "amplitude |S_Pi| of the disjoining pressure (Eq. 2.10)"),
-    NUM("disjoining", "h_star", DIM_LENGTH, NULL, 0, INF, LO, "length scale h* of the disjoining pressure (Eq. 2.9)"),
-    INT("disjoining", "n", NULL, 2, 100, 0, "repulsive exponent n of Eq. 2.9 (n > m)"),
-    INT("disjoining", "m", NULL, 2, 100, 0, "attractive exponent m of Eq. 2.9 (m >= 2)"),
 };
-const case_keys film_keys = CASE_KEYS(film_keys_k);
+const case_keys film_axi_grid_keys = CASE_KEYS(film_axi_grid_keys_k);
+
+/* the approach (Eq. 2.16) and the defect (Eq. 2.13) */
+static const case_key film_motion_keys_k[] = {
+    STR("kinematics", "mode", "fhs", "fhs|linear", "substrate motion: Eq. 2.16 (fhs) or constant speed (linear)"),
+    NUM("kinematics", "b0", DIM_LENGTH, "0 um", -INF, INF, 0, "gap at the apex at t = 0, b0 of Eq. 2.16 (see README)"),
+    NUM("kinematics", "b1", DIM_LENGTH, "0 um", -INF, INF, 0, "final gap at the apex (negative: indentation), b1 of Eq. 2.16"),
+    NUM("kinematics", "t_c", DIM_TIME, "0.3 s", 0, INF, LO, "approach time constant t_c (Eq. 2.16)"),
+    NUM("kinematics", "h0", DIM_LENGTH, "1 um", 0, INF, LO, "linear mode: gap at t = 0"),
+    NUM("kinematics", "V", DIM_VELOCITY, "0 um/s", 0, INF, 0, "linear mode: approach speed"),
+    NUM("kinematics", "t_end", DIM_TIME, NULL, 0, INF, LO, "end of the simulated time"),
+    NUM("defect", "dh", DIM_LENGTH, "0 nm", 0, INF, 0, "defect height Delta h_d (Eq. 2.13)"),
+    NUM("defect", "w_d", DIM_LENGTH, "10 um", 0, INF, LO, "defect width w_d (Eq. 2.13): z_d vanishes at |r - r_d| = w_d, half height at w_d/2"),
+    NUM("defect", "r_d", DIM_LENGTH, "0 um", 0, INF, 0, "defect position r_d (Eq. 2.13)"),
+};
+const case_keys film_motion_keys = CASE_KEYS(film_motion_keys_k);
+
+/* what the run records and when it stops */
+static const case_key film_output_keys_k[] = {
+    NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
+    STR("output", "stop", "rcs", "rcs|t_end|td|r_stop|pattern", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, when r_cl reaches r_stop, or (roughness) r_start + 3 lambda"),
+    NUM("output", "profile_dt", DIM_TIME, "0 s", 0, INF, 0, "store the full-resolution film profile every profile_dt of simulated time (0 = never; with [roughness]: once r_cl > r_start - lambda)"),
+    NUM("output", "r_stop", DIM_LENGTH, "50 um", 0, INF, LO, "stop = r_stop: contact-line radius that ends the run"),
+    NUM("output", "checkpoint_s", DIM_TIME, "10 s", 0, INF, LO, "wall time between checkpoints of run.h5"),
+    STR("output", "reference", "-", NULL, "3-D models: the results directory of the axisymmetric run (model A, its run.h5 and summary.json) that the summary compares with, relative to the working directory (- = none)"),
+    INT("output", "getdp_checks", "3", 0, 100, 0, "output times at which getdp re-solves the full elastic field"),
+};
+const case_keys film_output_keys = CASE_KEYS(film_output_keys_k);
+
 
 /* time stepping and Newton */
 static const case_key film_solver_keys_k[] = {
@@ -48,3 +85,35 @@ static const case_key film_solver_keys_k[] = {
     NUM("solver", "krylov_rtol", DIM_NONE, "1e-4", 0, 1, LO, "with pc_keep_its > 0: GMRES's relative residual decrease per Newton iteration (inexact Newton; Newton's own tolerances decide convergence)"),
 };
 const case_keys film_solver_keys = CASE_KEYS(film_solver_keys_k);
+
+void film_case_read(const case_t *c, double P_ref, film_phys *ph, filmts_opts *o) {
+  *ph = (film_phys){.eta = case_num(c, "film", "eta"),
+                    .S = case_num(c, "disjoining", "S"),
+                    .hstar = case_num(c, "disjoining", "h_star"),
+                    .n = case_int(c, "disjoining", "n"),
+                    .m = case_int(c, "disjoining", "m"),
+                    .gap_mode = strcmp(case_str(c, "kinematics", "mode"), "linear") ? GAP_FHS : GAP_LINEAR,
+                    .b0 = case_num(c, "kinematics", "b0"),
+                    .b1 = case_num(c, "kinematics", "b1"),
+                    .t_c = case_num(c, "kinematics", "t_c"),
+                    .h0 = case_num(c, "kinematics", "h0"),
+                    .V = case_num(c, "kinematics", "V"),
+                    .P_ref = P_ref};
+  film_phys_init(ph);
+  *o = (filmts_opts){.t0 = 0,
+                     .t_end = case_num(c, "kinematics", "t_end"),
+                     .dt0 = case_num(c, "solver", "dt0"),
+                     .dt_min = case_num(c, "solver", "dt_min"),
+                     .dt_max = case_num(c, "solver", "dt_max"),
+                     .rtol = case_num(c, "solver", "rtol"),
+                     .atol_h = case_num(c, "solver", "atol_h"),
+                     .snes_rtol = case_num(c, "solver", "snes_rtol"),
+                     .snes_atol = case_num(c, "solver", "snes_atol"),
+                     .snes_stol = case_num(c, "solver", "snes_stol"),
+                     .max_steps = case_int(c, "solver", "max_steps"),
+                     .lag_jacobian = case_int(c, "solver", "lag_jacobian"),
+                     .pc_keep_its = case_int(c, "solver", "pc_keep_its"),
+                     .krylov_rtol = case_num(c, "solver", "krylov_rtol"),
+                     .newton_keep = case_num(c, "solver", "newton_keep"),
+                     .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
+}

@@ -19,7 +19,7 @@
 
 #include "base/num.h"
 
-#define REC_MAXF 4 /* fields per step, arrays per frame */
+#define REC_MAXF 5 /* fields per step, arrays per frame */
 
 /* frames: t, n, then k arrays of n (the first is the grid) */
 typedef struct {

@@ -91,3 +91,77 @@ int filmop_build(const filmop *f, const double *rho, size_t n, double *Gz, doubl
   free(Tz), free(Tr), free(k), free(w);
   return 0;
 }
+
+/* ---- the mode-0 correction on a triangle mesh ----------------------------- */
+
+typedef struct {
+  surfop *base;
+  const filmop *f;
+  size_t *k;        /* FE element of each node */
+  double *w;        /* weight of its right FE node */
+  double *a;        /* (2 pi / phi0) A_j: the node's share of the whole disc */
+  double *Fl;       /* FE hat forces under unit pressure */
+  double *qf, *uf;  /* scratch: FE pressures, FE displacements (m) */
+} axicorr;
+
+static void ac_apply(const surfop *op, const double *q, double *u) {
+  const axicorr *c = op->ctx;
+  size_t m = c->f->m, n = op->n;
+  c->base->apply(c->base, q, u);
+  memset(c->qf, 0, m * sizeof *c->qf);
+  for (size_t j = 0; j < n; j++) {
+    double F = c->a[j] * q[j];
+    c->qf[c->k[j]] += (1 - c->w[j]) * F;
+    c->qf[c->k[j] + 1] += c->w[j] * F;
+  }
+  for (size_t l = 0; l < m; l++) c->qf[l] /= c->Fl[l];
+  num_matvec(c->f->Cz, m, m, c->qf, c->uf);
+  for (size_t i = 0; i < n; i++) u[i] += (1 - c->w[i]) * c->uf[c->k[i]] + c->w[i] * c->uf[c->k[i] + 1];
+}
+
+static void ac_apply_t(const surfop *op, const double *q, double *v) {
+  const axicorr *c = op->ctx;
+  c->base->apply_t(c->base, q, v);
+}
+
+static void ac_aggregate(const surfop *op, const size_t *agg, size_t m, double *Gc) {
+  const axicorr *c = op->ctx;
+  c->base->aggregate(c->base, agg, m, Gc);
+}
+
+static void ac_destroy(surfop *op) {
+  axicorr *c = op->ctx;
+  if (!c) return;
+  surfop_free(c->base);
+  free(c->k), free(c->w), free(c->a), free(c->Fl), free(c->qf), free(c->uf);
+  free(c);
+}
+
+surfop *surfop_axicorr(surfop *base, const filmop *f, size_t n, const double *xy, size_t nt, const size_t *tri,
+                       double phi0) {
+  size_t m = f->m;
+  surfop *op = calloc(1, sizeof *op);
+  axicorr *c = calloc(1, sizeof *c);
+  if (c) {
+    c->k = malloc(n * sizeof *c->k), c->w = malloc(n * sizeof *c->w), c->a = calloc(n, sizeof *c->a);
+    c->Fl = malloc(m * sizeof *c->Fl), c->qf = malloc(m * sizeof *c->qf), c->uf = malloc(m * sizeof *c->uf);
+  }
+  if (!op || !c || !c->k || !c->w || !c->a || !c->Fl || !c->qf || !c->uf) {
+    if (c) free(c->k), free(c->w), free(c->a), free(c->Fl), free(c->qf), free(c->uf);
+    free(c), free(op);
+    return NULL;
+  }
+  for (size_t t = 0; t < nt; t++) { /* lumped P1 mass: a third of each triangle to its vertices */
+    const double *A = &xy[2 * tri[3 * t]], *B = &xy[2 * tri[3 * t + 1]], *C = &xy[2 * tri[3 * t + 2]];
+    double area = 0.5 * fabs((B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]));
+    for (int v = 0; v < 3; v++) c->a[tri[3 * t + v]] += area / 3 * (2 * M_PI / phi0);
+  }
+  for (size_t j = 0; j < n; j++) c->k[j] = locate(f->rf, m, hypot(xy[2 * j], xy[2 * j + 1]), &c->w[j]);
+  for (size_t l = 0; l < m; l++) c->Fl[l] = num_axi_hat_force(f->rf, m, l);
+  c->base = base, c->f = f;
+  *op = (surfop){.n = n, .ne = base->ne, .apply = ac_apply, .apply_t = base->apply_t ? ac_apply_t : NULL, .near_ia = base->near_ia,
+                 .near_ja = base->near_ja, .near_va = base->near_va,
+                 .aggregate = base->aggregate ? ac_aggregate : NULL, .destroy = ac_destroy, .ctx = c};
+  base->near_ia = NULL, base->near_ja = NULL, base->near_va = NULL; /* now op's */
+  return op;
+}

@@ -19,6 +19,8 @@
 
 #include <stddef.h>
 
+#include "solid/surfop.h"
+
 typedef struct {
   size_t m;          /* FE nodes used (r <= R_out) */
   double *rf;        /* their radii */
@@ -33,5 +35,21 @@ int filmop_init(filmop *f, const double *r_fe, size_t n_fe, const double *Gz_fe,
 void filmop_free(filmop *f);
 /* Operators on film radii rho[0..n-1] (within the FE range). */
 int filmop_build(const filmop *f, const double *rho, size_t n, double *Gz, double *Gr);
+
+/* The 3-D film's operator with the finite hemisphere's correction: u =
+ * base q + I C W q, where W takes the azimuthal mean of the nodal loads
+ * (lumped P1 areas A_j, the sector of angle phi0 [rad] standing for the
+ * whole disc: the FE hat l gets the force (2 pi / phi0) sum_j A_j
+ * phi_l(r_j) q_j, as a pressure over its own hat) and I interpolates C's
+ * response back to each node's radius.  That is the axisymmetric (mode 0)
+ * part of C: exact for an axisymmetric load, and for any other load it
+ * leaves out C's higher azimuthal modes (C is smooth: the clamped base and
+ * the hemisphere's curvature, hundreds of um away; README, "The 3-D film
+ * engine").  The near field, the coarse-level aggregation and the
+ * tangential rows are base's (the correction is low rank and left to the
+ * Krylov iteration).  Takes over base (freed with the result); NULL on out
+ * of memory (base then still the caller's). */
+surfop *surfop_axicorr(surfop *base, const filmop *f, size_t n, const double *xy, size_t nt, const size_t *tri,
+                       double phi0);
 
 #endif

@@ -9,7 +9,7 @@
 
 #define HCL 1.5 /* the contact line is where h = 1.5 h* (thesis 2.5.1) */
 
-extern const case_keys dewet_keys, dewet_output_keys;
+extern const case_keys dewet_keys;
 int dewet_validate(const case_t *c, char *err, size_t len);
 extern const wetad_model model_dewetting_axi;
 

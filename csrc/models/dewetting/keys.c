@@ -1,6 +1,7 @@
-/* keys.c -- the case keys of model dewetting_axi: [kinematics] (Eq. 2.16),
- * [defect] (Eq. 2.13), [substrate] (Fig 2.14's layer), [roughness]
- * (thesis 3.6.1), [output]; and the cross-key checks of a dewetting case. */
+/* keys.c -- the case keys of model dewetting_axi: [substrate] (Fig 2.14's
+ * layer), [roughness] (thesis 3.6.1); and the cross-key checks of a
+ * dewetting case.  [kinematics], [defect] and [output] are the film
+ * layer's (film/keys.c), shared with the 3-D model. */
 #include <stdio.h>
 #include <string.h>
 
@@ -9,18 +10,8 @@
 #include "film/keys.h"
 #include "solid/keys.h"
 
-/* the approach, the defect, the substrate, its roughness */
+/* the substrate, its roughness */
 static const case_key dewet_keys_k[] = {
-    STR("kinematics", "mode", "fhs", "fhs|linear", "substrate motion: Eq. 2.16 (fhs) or constant speed (linear)"),
-    NUM("kinematics", "b0", DIM_LENGTH, "0 um", -INF, INF, 0, "gap at the apex at t = 0, b0 of Eq. 2.16 (see README)"),
-    NUM("kinematics", "b1", DIM_LENGTH, "0 um", -INF, INF, 0, "final gap at the apex (negative: indentation), b1 of Eq. 2.16"),
-    NUM("kinematics", "t_c", DIM_TIME, "0.3 s", 0, INF, LO, "approach time constant t_c (Eq. 2.16)"),
-    NUM("kinematics", "h0", DIM_LENGTH, "1 um", 0, INF, LO, "linear mode: gap at t = 0"),
-    NUM("kinematics", "V", DIM_VELOCITY, "0 um/s", 0, INF, 0, "linear mode: approach speed"),
-    NUM("kinematics", "t_end", DIM_TIME, NULL, 0, INF, LO, "end of the simulated time"),
-    NUM("defect", "dh", DIM_LENGTH, "0 nm", 0, INF, 0, "defect height Delta h_d (Eq. 2.13)"),
-    NUM("defect", "w_d", DIM_LENGTH, "10 um", 0, INF, LO, "defect width w_d (Eq. 2.13): z_d vanishes at |r - r_d| = w_d, half height at w_d/2"),
-    NUM("defect", "r_d", DIM_LENGTH, "0 um", 0, INF, 0, "defect position r_d (Eq. 2.13)"),
     STR("substrate", "model", "rigid", "rigid|elastic", "substrate under the film: rigid flat, or an elastomer layer on a rigid support (thesis Fig 2.14)"),
     NUM("substrate", "Y_sub", DIM_PRESSURE, "0 Pa", 0, INF, D, "elastic substrate: Young's modulus of the layer (required when model = elastic)"),
     NUM("substrate", "nu_sub", DIM_NONE, "0.49", -1, 0.5, D | LO | HI, "elastic substrate: Poisson's ratio of the layer"),
@@ -34,16 +25,6 @@ static const case_key dewet_keys_k[] = {
 };
 const case_keys dewet_keys = CASE_KEYS(dewet_keys_k);
 
-/* what the run records and when it stops */
-static const case_key dewet_output_keys_k[] = {
-    NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
-    STR("output", "stop", "rcs", "rcs|t_end|td|r_stop|pattern", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, when r_cl reaches r_stop, or (roughness) r_start + 3 lambda"),
-    NUM("output", "profile_dt", DIM_TIME, "0 s", 0, INF, 0, "store the full-resolution film profile every profile_dt of simulated time (0 = never; with [roughness]: once r_cl > r_start - lambda)"),
-    NUM("output", "r_stop", DIM_LENGTH, "50 um", 0, INF, LO, "stop = r_stop: contact-line radius that ends the run"),
-    NUM("output", "checkpoint_s", DIM_TIME, "10 s", 0, INF, LO, "wall time between checkpoints of run.h5"),
-    INT("output", "getdp_checks", "3", 0, 100, 0, "output times at which getdp re-solves the full elastic field"),
-};
-const case_keys dewet_output_keys = CASE_KEYS(dewet_output_keys_k);
 
 int dewet_validate(const case_t *c, char *err, size_t len) {
   if (solid_validate_mesh(c, err, len)) return -1;
@@ -111,8 +92,8 @@ int dewet_validate(const case_t *c, char *err, size_t len) {
 }
 
 static const case_keys *const dewet_tables[] = {&solid_lens_keys,  &solid_material_keys, &solid_mesh_keys,
-                                                &film_keys,        &dewet_keys,          &film_solver_keys,
-                                                &dewet_output_keys, NULL};
+                                                &film_keys,        &film_axi_grid_keys,  &film_motion_keys,
+                                                &dewet_keys,       &film_solver_keys,    &film_output_keys, NULL};
 const wetad_model model_dewetting_axi = {
     {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect|substrate|roughness|solver|output",
      "axisymmetric soft-EHL dewetting (thesis 2.2.7)", dewet_validate, dewet_tables},

@@ -6,6 +6,7 @@
 
 #include "analytic/analytic.h"
 #include "models/dewetting/dewet_int.h"
+#include "film/keys.h"
 #include "solid/keys.h"
 
 /* The contact line's spacing and window from its cohesive zone l (E* of
@@ -54,35 +55,7 @@ static void read_grid(const case_t *c, dewet_params *pr) {
 }
 
 static void read_solver(const case_t *c, dewet_params *pr) {
-  pr->ph = (film_phys){.eta = case_num(c, "film", "eta"),
-                       .S = case_num(c, "disjoining", "S"),
-                       .hstar = case_num(c, "disjoining", "h_star"),
-                       .n = case_int(c, "disjoining", "n"),
-                       .m = case_int(c, "disjoining", "m"),
-                       .gap_mode = strcmp(case_str(c, "kinematics", "mode"), "linear") ? GAP_FHS : GAP_LINEAR,
-                       .b0 = case_num(c, "kinematics", "b0"),
-                       .b1 = case_num(c, "kinematics", "b1"),
-                       .t_c = case_num(c, "kinematics", "t_c"),
-                       .h0 = case_num(c, "kinematics", "h0"),
-                       .V = case_num(c, "kinematics", "V"),
-                       .P_ref = pr->Estar};
-  film_phys_init(&pr->ph);
-  pr->o = (filmts_opts){.t0 = 0,
-                        .t_end = case_num(c, "kinematics", "t_end"),
-                        .dt0 = case_num(c, "solver", "dt0"),
-                        .dt_min = case_num(c, "solver", "dt_min"),
-                        .dt_max = case_num(c, "solver", "dt_max"),
-                        .rtol = case_num(c, "solver", "rtol"),
-                        .atol_h = case_num(c, "solver", "atol_h"),
-                        .snes_rtol = case_num(c, "solver", "snes_rtol"),
-                        .snes_atol = case_num(c, "solver", "snes_atol"),
-                        .snes_stol = case_num(c, "solver", "snes_stol"),
-                        .max_steps = case_int(c, "solver", "max_steps"),
-                        .lag_jacobian = case_int(c, "solver", "lag_jacobian"),
-                        .pc_keep_its = case_int(c, "solver", "pc_keep_its"),
-                        .krylov_rtol = case_num(c, "solver", "krylov_rtol"),
-                        .newton_keep = case_num(c, "solver", "newton_keep"),
-                        .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
+  film_case_read(c, pr->Estar, &pr->ph, &pr->o);
   pr->schur = !strcmp(case_str(c, "solver", "linear"), "schur");
 }
 

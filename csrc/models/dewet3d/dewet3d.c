@@ -1,0 +1,568 @@
+/* dewet3d.c -- model dewetting_3d: the soft-EHL dewetting of model A on the
+ * 3-D film engine (issue 19): the film on a triangle mesh of the contact
+ * plane (a sector 0 <= phi <= phi0 with mirror planes), coupled to the lens
+ * through the half-space operator on its P1 hats (solid/trisurf.h, an
+ * H-matrix) plus the finite hemisphere's FE correction (its azimuthal mode
+ * 0, solid/filmop.h surfop_axicorr), solved matrix-free (film/mfnk.c)
+ * under the film driver (restarts, checkpoints, --resume).
+ *
+ *   film:        Eqs 2.8-2.10 on the triangles (film/mesh2d.c)
+ *   solid:       half-space P1 operator + the mode-0 FE correction
+ *                ([film] elastic = on) or the half-space alone (halfspace)
+ *   kinematics:  Eq. 2.16, the defect of Eq. 2.13 at r_d (on the axis:
+ *                fig2_9's)
+ *
+ * Run: wetad run cases/axi3d.case [--resume]        (make axi3d)
+ * Out: results/<case>/run.h5 (series t, dt, newton, h_apex, h_min, r_cl
+ *      (mean, min, max over phi), force, P_max; h and P on the nodes of the
+ *      mirror plane phi = 0; frames of the whole film (x, y, h, P) every
+ *      profile_dt and at the end: x, y, h, P and the lens's surface
+ *      displacement u; /mesh/xy, /mesh/tri), summary.json; then
+ *      scripts/plot_dewet3d.py: film.xdmf (+ .h5: h, P, Pi, u and the
+ *      contact line per frame, for ParaView) and the h(x, y) maps.
+ *
+ * Not yet (README, "The 3-D film engine"): the tangential (Couette) part of
+ * the operator, the FE correction's higher azimuthal modes, a mesh that
+ * follows the moving line, the getdp cross-check. */
+#define _GNU_SOURCE
+#include <hdf5.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "analytic/analytic.h"
+#include "base/h5out.h"
+#include "base/summary.h"
+#include "base/util.h"
+#include "film/contour.h"
+#include "film/driver.h"
+#include "film/keys.h"
+#include "film/recorder.h"
+#include "models/dewet3d/dewet3d.h"
+#include "solid/elastic.h"
+#include "solid/filmop.h"
+#include "solid/keys.h"
+#include "solid/trisurf.h"
+
+#define HCL 1.5 /* the contact line is where h = 1.5 h* (thesis 2.5.1) */
+#define NRAYS 91
+
+enum { S_T, S_DT, S_ITS, S_HAPEX, S_HMIN, S_RCL, S_RMIN, S_RMAX, S_FORCE, S_PMAX, S_NCOL };
+static const char *series_names[S_NCOL] = {"t",     "dt",       "newton",   "h_apex", "h_min",
+                                           "r_cl",  "r_cl_min", "r_cl_max", "force",  "P_max"};
+static const char *field_names[2] = {"h", "P"};
+
+typedef struct {
+  double R, Y, nu, Estar, dh, w_d, r_d, l_cz, r_stop, prof_dt, checkpoint_s;
+  int halfspace, stop_td;
+  double phi0;          /* [rad] */
+  mesh_sector ms;
+  film_phys ph;
+  filmts_opts o;
+  char reference[1024]; /* model A's results directory, or "" */
+  elastic_setup lens;
+} d3_params;
+
+/* ---- the case ------------------------------------------------------------ */
+
+static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
+  memset(pr, 0, sizeof *pr);
+  pr->R = case_num(c, "geometry", "R_L");
+  pr->Y = case_num(c, "material", "Y");
+  pr->nu = case_num(c, "material", "nu");
+  pr->Estar = hertz_estar(pr->Y, pr->nu);
+  pr->dh = case_num(c, "defect", "dh");
+  pr->w_d = case_num(c, "defect", "w_d");
+  pr->r_d = case_num(c, "defect", "r_d");
+  pr->halfspace = !strcmp(case_str(c, "film", "elastic"), "halfspace");
+  film_case_read(c, pr->Estar, &pr->ph, &pr->o);
+  const char *stop = case_str(c, "output", "stop"); /* unset (rcs, model A's default): at t_end */
+  pr->stop_td = !strcmp(stop, "td");
+  pr->r_stop = !strcmp(stop, "r_stop") ? case_num(c, "output", "r_stop") : 0;
+  pr->prof_dt = case_num(c, "output", "profile_dt");
+  pr->checkpoint_s = case_num(c, "output", "checkpoint_s");
+  const char *ref = case_str(c, "output", "reference");
+  snprintf(pr->reference, sizeof pr->reference, "%s", strcmp(ref, "-") ? ref : "");
+  /* the mesh: the line's size from its cohesive zone unless set */
+  mesh_sector *ms = &pr->ms;
+  ms->phi0 = case_num(c, "film_mesh", "phi0");
+  pr->phi0 = ms->phi0 * M_PI / 180;
+  ms->R_out = case_num(c, "film", "R_out");
+  pr->l_cz = cohesive_length(pr->Estar, pr->ph.S, pr->ph.hstar, pr->ph.n, pr->ph.m);
+  ms->lc_fine = case_num(c, "film_mesh", "lc_line");
+  if (!(ms->lc_fine > 0)) ms->lc_fine = case_num(c, "film_mesh", "cl_resolution") * pr->l_cz;
+  if (isfinite(pr->l_cz) && ms->lc_fine > pr->l_cz) {
+    const case_value *v = case_get(c, "film_mesh", "lc_line");
+    fprintf(stderr, "wetad: warning: %s:%d: [film_mesh] lc_line = %.4g um is coarser than the contact line's "
+            "cohesive zone l = %.3g nm (E* %.4g MPa, |S| %.3g mN/m): the line speed is not converged\n", c->path,
+            v->line, ms->lc_fine * 1e6, pr->l_cz * 1e9, pr->Estar / 1e6, pr->ph.S * 1e3);
+  }
+  ms->r_fine = case_num(c, "film_mesh", "r_line");
+  if (!(ms->r_fine > 0)) ms->r_fine = pr->r_stop > 0 ? 1.2 * pr->r_stop : 15e-6;
+  ms->lc_far = case_num(c, "film_mesh", "lc_far");
+  double b1 = pr->ph.b1;
+  ms->r_rim = case_num(c, "film_mesh", "r_rim");
+  if (!(ms->r_rim > 0) && b1 < 0) ms->r_rim = sqrt(pr->R * -b1); /* the Hertz radius of the final indentation */
+  ms->w_rim = case_num(c, "film_mesh", "w_rim");
+  if (!(ms->w_rim > 0)) ms->w_rim = ms->r_rim / 10;
+  ms->lc_rim = case_num(c, "film_mesh", "lc_rim");
+  if (!(ms->lc_rim > 0)) ms->lc_rim = ms->r_rim / 125;
+  if (ms->r_rim + ms->w_rim >= ms->R_out) ms->r_rim = 0; /* no band outside the film */
+  if (!(ms->lc_fine > 0) || !(ms->lc_fine < ms->lc_far)) {
+    snprintf(err, len, "%s: [film_mesh] lc_line = %g m must be positive and finer than lc_far = %g m", c->path,
+             ms->lc_fine, ms->lc_far);
+    return -1;
+  }
+  return solid_setup_read(c, &elastic_lens, &pr->lens, err, len);
+}
+
+/* ---- the run's state ------------------------------------------------------ */
+
+typedef struct {
+  const case_t *c;
+  const run_paths *p;
+  d3_params *pr;
+  size_t n, nt, *tri, *out;  /* nodes, triangles, the output nodes on phi = 0 */
+  double *xy, *gx;            /* node coordinates (2 per node), their x (the recorder's grid) */
+  unsigned char *outer;
+  film_mesh fm;
+  double *x, *h, *q;
+  recorder rec;
+  film_drive_result *drive;
+  filmts_stats fs;
+  hmat_stats hs;
+  double t_d, t_first, prof_next, last_print, wall0, t_mesh, t_op;
+  double r_at_stop, aniso_at_stop, t_at_stop;
+  int steps, tty, resumed;
+} d3;
+
+/* the film's mesh, its gap shape and defect, the operator */
+static int build(d3 *d, const filmop *fop, char *err, size_t len) {
+  d3_params *pr = d->pr;
+  char msh[4200];
+  util_path(msh, sizeof msh, "%s/film.msh", d->p->dir);
+  double t0 = util_now();
+  if (mesh_film_sector(&pr->ms, msh, &d->n, &d->xy, &d->nt, &d->tri, &d->outer, err, len)) return -1;
+  d->t_mesh += util_now() - t0;
+  size_t n = d->n;
+  double *s = malloc(n * sizeof *s), *zd = malloc(n * sizeof *zd);
+  d->x = malloc(2 * n * sizeof *d->x), d->h = malloc(n * sizeof *d->h), d->q = malloc(n * sizeof *d->q);
+  d->out = malloc(n * sizeof *d->out), d->gx = malloc(n * sizeof *d->gx);
+  int rc = -1;
+  if (!s || !zd || !d->x || !d->h || !d->q || !d->out || !d->gx) {
+    snprintf(err, len, "out of memory (%zu film nodes)", n);
+    goto done;
+  }
+  for (size_t i = 0; i < n; i++) {
+    double r = hypot(d->xy[2 * i], d->xy[2 * i + 1]);
+    d->gx[i] = d->xy[2 * i];
+    s[i] = pr->R - sqrt(pr->R * pr->R - r * r);
+    zd[i] = pr->dh * film_fhs(1 - 2 * fabs(r - pr->r_d) / pr->w_d); /* Eq. 2.13 */
+  }
+  if (film_mesh_tri(&d->fm, n, d->xy, d->nt, d->tri, d->outer, s, zd, NULL)) {
+    snprintf(err, len, "the film mesh of %s", msh);
+    goto done;
+  }
+  t0 = util_now();
+  int mirrors = (int)lround(180 / pr->ms.phi0); /* images of the sector pi / m (trisurf.h); 360 deg: none */
+  surfop *op = surfop_trisurf(n, d->xy, d->nt, d->tri, pr->ms.phi0 >= 360 ? 0 : mirrors, pr->Y, pr->nu, NULL,
+                              &d->hs, err, len);
+  if (!op) goto done;
+  if (fop) {
+    surfop *w = surfop_axicorr(op, fop, n, d->xy, d->nt, d->tri, pr->phi0);
+    if (!w) {
+      surfop_free(op);
+      snprintf(err, len, "out of memory (the FE correction)");
+      goto done;
+    }
+    op = w;
+  }
+  d->fm.op = op;
+  d->t_op += util_now() - t0;
+  rc = 0;
+done:
+  free(s), free(zd);
+  return rc;
+}
+
+/* the output nodes: those on the mirror plane phi = 0, by radius */
+static size_t mirror_nodes(const d3 *d, double *r) {
+  size_t k = 0;
+  for (size_t i = 0; i < d->n; i++)
+    if (fabs(d->xy[2 * i + 1]) <= 1e-9 * d->pr->ms.R_out && d->xy[2 * i] >= 0) d->out[k++] = i;
+  for (size_t a = 1; a < k; a++) /* insertion sort by x: a few hundred nodes */
+    for (size_t b = a; b > 0 && d->xy[2 * d->out[b - 1]] > d->xy[2 * d->out[b]]; b--) {
+      size_t tmp = d->out[b];
+      d->out[b] = d->out[b - 1], d->out[b - 1] = tmp;
+    }
+  for (size_t a = 0; a < k; a++) r[a] = d->xy[2 * d->out[a]];
+  return k;
+}
+
+/* the inner contact line (the dry spot round the apex): mean, min, max of
+ * r_cl(phi) over NRAYS rays, NAN while the apex is wet */
+static void contact_line(const d3 *d, double *mean, double *lo, double *hi, double *aniso) {
+  *mean = *lo = *hi = *aniso = NAN;
+  double apex = INFINITY;
+  for (size_t i = 0; i < d->n; i++)
+    if (hypot(d->xy[2 * i], d->xy[2 * i + 1]) < d->pr->w_d / 4 && d->pr->r_d == 0) apex = fmin(apex, d->h[i]);
+  if (!(apex < HCL * d->pr->ph.hstar) && d->pr->r_d == 0) return;
+  film_contour fc;
+  if (film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * d->pr->ph.hstar, &fc)) return;
+  double r0 = INFINITY, r1 = 0, sum = 0;
+  size_t got = 0;
+  for (size_t k = 0; k < NRAYS; k++) {
+    double rin, rout;
+    if (!film_contour_ray(&fc, d->pr->phi0 * (double)k / (NRAYS - 1), &rin, &rout)) continue;
+    r0 = fmin(r0, rin), r1 = fmax(r1, rin), sum += rin, got++;
+  }
+  film_contour_free(&fc);
+  if (!got) return;
+  *mean = sum / (double)got, *lo = r0, *hi = r1, *aniso = (r1 - r0) / *mean;
+}
+
+/* ---- the driver's hooks ------------------------------------------------- */
+
+static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors **sc, const filmts_motion **mv,
+                     double **x, char *err, size_t len) {
+  d3 *d = ctx;
+  if (!d->resumed && t == d->pr->o.t0 && film_initial(&d->fm, &d->pr->ph, t, d->x)) {
+    snprintf(err, len, "%s: no consistent initial film (gap b0 must leave h > 0 everywhere)", d->c->path);
+    return -1;
+  }
+  *fm = &d->fm, *sc = NULL, *mv = NULL, *x = d->x;
+  return 0;
+}
+
+static int hook_regrid(void *ctx, double t, const double *x, char *err, size_t len) {
+  (void)ctx, (void)x;
+  snprintf(err, len, "the 3-D film does not regrid yet (t = %g s)", t);
+  return -1;
+}
+
+static void progress(d3 *d, double t, double dt, int its, double hmin, double rcl, int force) {
+  double now = util_now();
+  if (!force && now - d->last_print < (d->tty ? 0.2 : 5.0)) return;
+  d->last_print = now;
+  char rc[32] = "-";
+  if (!isnan(rcl)) snprintf(rc, sizeof rc, "%.2f um", rcl * 1e6);
+  double gm = (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1);
+  fprintf(stderr, "%st = %9.4f s  dt = %8.2e s  step %6d  newton %2d  gmres %5.1f  h_min = %8.3f nm  r_cl = %s%s",
+          d->tty ? "\r" : "", t, dt, d->steps, its, gm, hmin * 1e9, rc, d->tty ? "\033[K" : "\n");
+  fflush(stderr);
+}
+
+/* a frame of the whole film: x, y, h, P and the lens's surface
+ * displacement u = G q (one operator product) */
+static int frame(d3 *d, double t) {
+  size_t n = d->n;
+  double *y = malloc(n * sizeof *y), *P = malloc(n * sizeof *P), *u = malloc(n * sizeof *u);
+  int rc = -1;
+  if (y && P && u) {
+    for (size_t i = 0; i < n; i++) y[i] = d->xy[2 * i + 1], P[i] = d->pr->ph.P_ref * d->x[n + i];
+    film_load(&d->fm, &d->pr->ph, d->x, d->q);
+    d->fm.op->apply(d->fm.op, d->q, u);
+    const double *a[4] = {y, d->h, P, u};
+    rc = rec_frame(&d->rec.prof, t, d->gx, n, a);
+  }
+  free(y), free(P), free(u);
+  return rc;
+}
+
+static int hook_step(void *ctx, int step, double t, double dt, int its, const double *x, film_action *act) {
+  d3 *d = ctx;
+  const d3_params *pr = d->pr;
+  size_t n = d->n;
+  if (x != d->x) memcpy(d->x, x, 2 * n * sizeof *x);
+  if (rec_set_state(&d->rec, d->gx, n, x)) return -1; /* the grid: the nodes' x (the mesh is the case's) */
+  if (step == 0 && rec_steps(&d->rec) > 0) return 0;   /* resumed: already stored */
+  double hmin = INFINITY, Pmax = -INFINITY, F = 0, h_apex = NAN, r_apex = INFINITY;
+  for (size_t i = 0; i < n; i++) {
+    d->h[i] = pr->ph.hstar * x[i];
+    hmin = fmin(hmin, d->h[i]), Pmax = fmax(Pmax, pr->ph.P_ref * x[n + i]);
+    double r = hypot(d->xy[2 * i], d->xy[2 * i + 1]);
+    if (r < r_apex) r_apex = r, h_apex = d->h[i];
+  }
+  film_load(&d->fm, &pr->ph, x, d->q);
+  for (size_t i = 0; i < n; i++) F += d->fm.g.a[i] * d->q[i];
+  F *= 2 * M_PI / pr->phi0; /* the whole lens */
+  double rcl, rlo, rhi, aniso;
+  contact_line(d, &rcl, &rlo, &rhi, &aniso);
+  double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax};
+  size_t no = d->rec.nout;
+  double *ho = malloc((no ? no : 1) * sizeof *ho), *Po = malloc((no ? no : 1) * sizeof *Po);
+  if (!ho || !Po) return free(ho), free(Po), -1;
+  for (size_t k = 0; k < no; k++) ho[k] = d->h[d->out[k]], Po[k] = pr->ph.P_ref * x[n + d->out[k]];
+  const double *fields[2] = {ho, Po};
+  int rc = rec_push(&d->rec, row, fields);
+  free(ho), free(Po);
+  if (rc) return -1;
+  if (step > 0) d->steps++;
+  if (isnan(d->t_d) && hmin <= HCL * pr->ph.hstar) d->t_d = t; /* the dewetting onset */
+  int stop = (pr->stop_td && !isnan(d->t_d)) || (pr->r_stop > 0 && rcl >= pr->r_stop);
+  if (pr->prof_dt > 0 && t >= d->prof_next) {
+    if (frame(d, t)) return -1;
+    while (d->prof_next <= t) d->prof_next += pr->prof_dt;
+  }
+  if (stop) d->r_at_stop = rcl, d->aniso_at_stop = aniso, d->t_at_stop = t;
+  *act = stop ? FILM_STOP : FILM_GO;
+  progress(d, t, dt, its, hmin, rcl, 0);
+  return 0;
+}
+
+/* ---- run.h5, film.xdmf ---------------------------------------------------- */
+
+typedef struct {
+  const d3 *d;
+  const char *status, *message;
+} run_attrs;
+
+static int write_attrs(hid_t file, void *ctx) {
+  const run_attrs *a = ctx;
+  const d3 *d = a->d;
+  int rc = h5out_provenance(file, d->c);
+  rc |= h5out_attr_string(file, "status", a->status);
+  rc |= h5out_attr_string(file, "message", a->message ? a->message : "");
+  rc |= h5out_attr_double(file, "E_star_Pa", d->pr->Estar);
+  rc |= h5out_attr_double(file, "disjoining_C_Pa", d->pr->ph.C);
+  rc |= h5out_attr_double(file, "cohesive_zone_m", d->pr->l_cz);
+  rc |= h5out_attr_double(file, "integrator_restarts", d->drive ? d->drive->restarts : 0);
+  hid_t g = H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) return -1;
+  size_t dims[2] = {d->n, 2};
+  rc |= h5out_dataset(g, "xy", 2, dims, d->xy);
+  hsize_t td[2] = {d->nt, 3}; /* the triangles as nt x 3 unsigned 64-bit integers (XDMF's topology) */
+  unsigned long long *t = malloc(3 * d->nt * sizeof *t);
+  hid_t sp = H5Screate_simple(2, td, NULL);
+  hid_t ds = t && sp >= 0 ? H5Dcreate2(g, "tri", H5T_STD_U64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT) : -1;
+  if (ds >= 0) {
+    for (size_t k = 0; k < 3 * d->nt; k++) t[k] = d->tri[k];
+    rc |= H5Dwrite(ds, H5T_NATIVE_ULLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, t) < 0;
+    H5Dclose(ds);
+  } else {
+    rc = -1;
+  }
+  if (sp >= 0) H5Sclose(sp);
+  free(t);
+  H5Gclose(g);
+  return rc;
+}
+
+static int write_run(const d3 *d, const char *status, const char *message) {
+  char path[4200];
+  util_path(path, sizeof path, "%s/run.h5", d->p->dir);
+  run_attrs a = {d, status, message};
+  return rec_write(&d->rec, path, write_attrs, &a);
+}
+
+static int hook_checkpoint(void *ctx) { return write_run(ctx, "running", NULL); }
+
+/* ---- model A's numbers, the summary --------------------------------------- */
+
+/* model A (the axisymmetric run of the same case) from its results
+ * directory: t_d and the first time its line reaches r */
+static void reference(const char *dir, double r, double *t_d, double *t_r) {
+  *t_d = *t_r = NAN;
+  if (!dir[0]) return;
+  char path[1200];
+  util_path(path, sizeof path, "%s/summary.json", dir);
+  json_t *j = json_load_file(path, 0, NULL);
+  json_t *v = j ? json_object_get(j, "t_d_s") : NULL;
+  if (json_is_number(v)) *t_d = json_number_value(v);
+  json_decref(j);
+  util_path(path, sizeof path, "%s/run.h5", dir);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return;
+  double *t = NULL, *rc = NULL;
+  int rk;
+  size_t dt[2], dr[2];
+  if (!h5in_dataset(f, "series/t", &rk, dt, &t) && !h5in_dataset(f, "series/r_cl", &rk, dr, &rc))
+    for (size_t i = 1; i < dt[0] && i < dr[0]; i++)
+      if (rc[i] >= r && !(rc[i - 1] >= r)) {
+        *t_r = isnan(rc[i - 1]) ? t[i] : t[i - 1] + (t[i] - t[i - 1]) * (r - rc[i - 1]) / (rc[i] - rc[i - 1]);
+        break;
+      }
+  free(t), free(rc);
+  H5Fclose(f);
+}
+
+/* the first time the mean line reaches r in the recorded series, linear
+ * between steps */
+static double time_at(const recorder *rec, double r) {
+  for (size_t i = 1; i < rec_steps(rec); i++) {
+    const double *a = rec_row(rec, i - 1), *b = rec_row(rec, i);
+    if (b[S_RCL] >= r && !(a[S_RCL] >= r))
+      return isnan(a[S_RCL]) ? b[S_T] : a[S_T] + (b[S_T] - a[S_T]) * (r - a[S_RCL]) / (b[S_RCL] - a[S_RCL]);
+  }
+  return NAN;
+}
+
+static int write_summary(const d3 *d, const char *status, double wall_film) {
+  const d3_params *pr = d->pr;
+  json_t *j = summary_new(d->c, status);
+  if (!j) return -1;
+  double r30 = pr->r_stop > 0 ? pr->r_stop : 30e-6;
+  double t30 = time_at(&d->rec, r30), ma_td, ma_t30;
+  reference(pr->reference, r30, &ma_td, &ma_t30);
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  summary_num(j, "t_d_s", d->t_d);
+  summary_num(j, "r_stop_m", r30);
+  summary_num(j, "t_r30_minus_td_s", t30 - d->t_d);
+  summary_num(j, "r_cl_anisotropy_30um", d->r_at_stop >= r30 ? d->aniso_at_stop : NAN);
+  summary_num(j, "model_a_t_d_s", ma_td);
+  summary_num(j, "model_a_t_r30_minus_td_s", ma_t30 - ma_td);
+  summary_num(j, "t_d_vs_model_a", d->t_d / ma_td - 1);
+  summary_num(j, "t_r30_minus_td_vs_model_a", (t30 - d->t_d) / (ma_t30 - ma_td) - 1);
+  summary_num(j, "t_end_s", rec_last(&d->rec, S_T));
+  summary_num(j, "r_cl_end_m", rec_last(&d->rec, S_RCL));
+  summary_num(j, "film_nodes_max", (double)d->n);
+  summary_num(j, "film_triangles", (double)d->nt);
+  summary_num(j, "steps", d->steps);
+  summary_num(j, "gmres_per_solve", (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1));
+  summary_num(j, "hmat_bytes", (double)d->hs.bytes);
+  summary_num(j, "hmat_compression", d->hs.compression);
+  summary_num(j, "cohesive_zone_m", pr->l_cz);
+  summary_num(j, "lc_line_m", pr->ms.lc_fine);
+  summary_num(j, "r_line_m", pr->ms.r_fine);
+  summary_num(j, "phi0_deg", pr->ms.phi0);
+  summary_num(j, "wall_mesh_s", d->t_mesh);
+  summary_num(j, "wall_operator_s", d->t_op);
+  summary_num(j, "wall_film_s", wall_film);
+  summary_num(j, "wall_s", util_now() - d->wall0);
+  summary_num(j, "peak_rss_bytes", (double)ru.ru_maxrss * 1024.0);
+  json_object_set_new(j, "elastic", json_string(pr->halfspace ? "halfspace" : "halfspace + FE correction (mode 0)"));
+  return summary_write(j, d->p->dir);
+}
+
+/* ---- the run ---------------------------------------------------------- */
+
+static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t len) {
+  char path[4200];
+  util_path(path, sizeof path, "%s/run.h5", d->p->dir);
+  if (rec_read(&d->rec, path, 1e-12 * d->pr->R, err, len)) return -1;
+  if (d->rec.ng != d->n) {
+    snprintf(err, len, "%s: the stored state has %zu nodes, the mesh %zu (was the case changed?)", path, d->rec.ng,
+             d->n);
+    return -1;
+  }
+  for (size_t i = 0; i < d->n; i++)
+    if (fabs(d->rec.g[i] - d->gx[i]) > 1e-12 * d->pr->R) {
+      snprintf(err, len, "%s: the stored state is on another mesh (node %zu)", path, i);
+      return -1;
+    }
+  memcpy(d->x, d->rec.x, 2 * d->n * sizeof *d->x);
+  for (size_t i = 0; i < d->n; i++) d->h[i] = d->pr->ph.hstar * d->x[i];
+  size_t ns = rec_steps(&d->rec);
+  o->t0 = rec_last(&d->rec, S_T);
+  *last_dt = rec_last(&d->rec, S_DT);
+  o->dt0 = fmax(*last_dt, o->dt_min * 10);
+  d->steps = (int)ns - 1;
+  d->resumed = 1;
+  for (size_t i = 0; i < ns && isnan(d->t_d); i++)
+    if (rec_row(&d->rec, i)[S_HMIN] <= HCL * d->pr->ph.hstar) d->t_d = rec_row(&d->rec, i)[S_T];
+  d->prof_next = o->t0 + d->pr->prof_dt;
+  fprintf(stderr, "wetad: resuming at t = %.6g s (step %d)\n", o->t0, d->steps);
+  return 0;
+}
+
+/* the FE correction (elastic = on): the lens's axisymmetric operator less
+ * the half-space, on its arc nodes within R_out; the film's edge moved onto
+ * the last of them, as model A's */
+static int fe_correction(d3 *d, elastic_op *op, filmop *fop, char *err, size_t len) {
+  d3_params *pr = d->pr;
+  int hit = 0;
+  double t0 = util_now();
+  if (elastic_mesh(&pr->lens, d->p, err, len)) return -1;
+  d->t_mesh += util_now() - t0, t0 = util_now();
+  if (elastic_operator(&pr->lens, d->p, op, &hit, err, len)) return -1;
+  d->t_op += util_now() - t0;
+  size_t m = 0;
+  while (m < op->n && op->r[m] <= pr->ms.R_out * (1 + 1e-12)) m++;
+  if (m < 10) {
+    snprintf(err, len, "%s: only %zu arc nodes with r <= R_out = %g m", d->c->path, m, pr->ms.R_out);
+    return -1;
+  }
+  pr->ms.R_out = op->r[m - 1];
+  if (filmop_init(fop, op->r, op->n, op->Gz, op->Gr, m, pr->Y, pr->nu)) {
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  fprintf(stderr, "wetad: FE correction from the lens operator (%zu arc nodes, %s)\n", m, hit ? "cache hit" : "built");
+  return 0;
+}
+
+int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
+  d3_params pr;
+  if (read_params(c, &pr, err, len)) return -1;
+  d3 d = {.c = c, .p = p, .pr = &pr, .t_d = NAN, .r_at_stop = NAN, .aniso_at_stop = NAN, .wall0 = util_now(),
+          .tty = isatty(2)};
+  elastic_op eop = {0};
+  filmop fop = {0};
+  int rc = -1;
+  if (util_mkdirs(p->dir)) {
+    snprintf(err, len, "cannot create %s", p->dir);
+    goto done;
+  }
+  if (!pr.halfspace && fe_correction(&d, &eop, &fop, err, len)) goto done;
+  if (build(&d, pr.halfspace ? NULL : &fop, err, len)) goto done;
+  fprintf(stderr, "wetad: film mesh %zu nodes, %zu triangles (line %.3g um within %.3g um, cohesive zone %.3g nm); "
+          "H-matrix %.1f MB (%.3f of dense) in %.1f s\n", d.n, d.nt, pr.ms.lc_fine * 1e6, pr.ms.r_fine * 1e6,
+          pr.l_cz * 1e9, d.hs.bytes / 1e6, d.hs.compression, d.t_op);
+  double *ro = malloc(d.n * sizeof *ro);
+  size_t nout = ro ? mirror_nodes(&d, ro) : 0;
+  if (!ro || rec_init(&d.rec, S_NCOL, series_names, nout, ro, 2, field_names)) {
+    free(ro);
+    snprintf(err, len, "out of memory");
+    goto done;
+  }
+  free(ro);
+  d.rec.prof.k = 5, d.rec.prof.names[0] = "x", d.rec.prof.names[1] = "y", d.rec.prof.names[2] = "h";
+  d.rec.prof.names[3] = "P", d.rec.prof.names[4] = "u";
+  filmts_opts o = pr.o;
+  o.stats = &d.fs;
+  film_drive_opts dopt = {pr.checkpoint_s, 3, 100, NAN, d.tty};
+  if (resume && resume_run(&d, &o, &dopt.last_dt, err, len)) goto done;
+  d.last_print = util_now();
+  film_hooks h = {&d, hook_grid, hook_step, hook_regrid, hook_checkpoint};
+  film_drive_result res = {0};
+  d.drive = &res;
+  char ferr[1024] = "";
+  double t_run0 = util_now();
+  if (film_drive(&pr.ph, &o, &dopt, &h, &res, ferr, sizeof ferr)) {
+    snprintf(err, len, "%s", ferr);
+    goto done;
+  }
+  double wall_film = util_now() - t_run0;
+  if (rec_steps(&d.rec)) {
+    const double *last = rec_row(&d.rec, rec_steps(&d.rec) - 1);
+    progress(&d, last[S_T], last[S_DT], (int)last[S_ITS], last[S_HMIN], last[S_RCL], 1);
+    if (d.tty) fputc('\n', stderr);
+  }
+  const char *status = res.failed ? "failed" : "done";
+  if (frame(&d, res.t) || write_run(&d, status, res.failed ? ferr : NULL) || write_summary(&d, status, wall_film)) {
+    snprintf(err, len, "cannot write the results in %s", p->dir);
+    goto done;
+  }
+  if (res.failed) {
+    snprintf(err, len, "%s: %s; everything up to t = %.6g s is in %s/run.h5, continue with `wetad run %s --resume`",
+             c->path, ferr, res.t, p->dir, c->path);
+    goto done;
+  }
+  printf("dewetting 3-D: t_d = %.4g s, r_cl = %.4g um at t = %.4g s, %d steps, %zu nodes, wall %.1f s (film %.1f s)\n",
+         d.t_d, rec_last(&d.rec, S_RCL) * 1e6, res.t, d.steps, d.n, util_now() - d.wall0, wall_film);
+  printf("results: %s/run.h5, %s/summary.json\n", p->dir, p->dir);
+  rc = 0;
+done:
+  rec_free(&d.rec);
+  film_mesh_free(&d.fm);
+  filmop_free(&fop);
+  elastic_op_free(&eop);
+  elastic_setup_free(&pr.lens);
+  free(d.xy), free(d.gx), free(d.tri), free(d.outer), free(d.x), free(d.h), free(d.q), free(d.out);
+  return rc;
+}

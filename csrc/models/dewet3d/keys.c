@@ -1,0 +1,95 @@
+/* keys.c -- the case keys of model dewetting_3d: [film_mesh] (the film's
+ * triangle mesh of the contact plane, geo/film_sector.geo), and the checks
+ * of a 3-D case: the axisymmetric grid keys and the outputs the 3-D model
+ * does not have are refused with file, line and key. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "base/case_keys.h"
+#include "film/keys.h"
+#include "models/dewet3d/dewet3d.h"
+#include "solid/keys.h"
+
+static const case_key dewet3d_mesh_keys_k[] = {
+    NUM("film_mesh", "phi0", DIM_NONE, "90", 0, 360, LO, "sector angle of the film [deg]: 45, 90, 180 or 360; mirror planes (no normal flux, Eq. 2.11) at phi = 0 and phi0"),
+    NUM("film_mesh", "lc_line", DIM_LENGTH, "0 um", 0, INF, 0, "triangle size where the contact line runs, r < r_line (0 = cl_resolution l, l the cohesive zone (pi/8) E* |S| / Pi_max^2; coarser than l gets a warning that names l)"),
+    NUM("film_mesh", "cl_resolution", DIM_NONE, "0.5", 0, 10, LO, "lc_line = 0: the line's triangle size in units of the cohesive zone l"),
+    NUM("film_mesh", "r_line", DIM_LENGTH, "0 um", 0, INF, 0, "radius of the region at lc_line round the apex (0 = 1.2 r_stop with stop = r_stop, else 15 um)"),
+    NUM("film_mesh", "lc_far", DIM_LENGTH, "8 um", 0, INF, LO, "triangle size at the film edge R_out"),
+    NUM("film_mesh", "r_rim", DIM_LENGTH, "0 um", 0, INF, 0, "centre of the rim band, where the contact spot's edge pinches (0 = the Hertz radius sqrt(R_L |b1|) of the final indentation; with b1 >= 0 no band)"),
+    NUM("film_mesh", "w_rim", DIM_LENGTH, "0 um", 0, INF, 0, "half-width of the rim band (0 = r_rim / 10)"),
+    NUM("film_mesh", "lc_rim", DIM_LENGTH, "0 um", 0, INF, 0, "triangle size in the rim band (0 = r_rim / 125: 2 um for fig2_9's 250 um contact)"),
+};
+const case_keys dewet3d_mesh_keys = CASE_KEYS(dewet3d_mesh_keys_k);
+
+/* a key of a shared section that the 3-D model has no use for, set in the
+ * case: an error naming it */
+static int refuse(const case_t *c, const char *sec, const char *key, const char *why, char *err, size_t len) {
+  const case_value *v = case_get(c, sec, key);
+  if (!v || v->line <= 0) return 0;
+  snprintf(err, len, "%s:%d: [%s] %s: not used by model dewetting_3d (%s)", c->path, v->line, sec, key, why);
+  return -1;
+}
+
+static int dewet3d_validate(const case_t *c, char *err, size_t len) {
+  if (solid_validate_mesh(c, err, len)) return -1;
+  static const char *const grid[] = {"dr", "dr_cl", "cl_window", "cl_resolution", "thin_window", "dr_watch",
+                                     "pinch_window", "grid_growth", "motion", "comove_strain"};
+  for (size_t k = 0; k < sizeof grid / sizeof grid[0]; k++)
+    if (refuse(c, "film", grid[k], "the axisymmetric film grid; the 3-D film's spacings are in [film_mesh]", err,
+               len))
+      return -1;
+  if (refuse(c, "output", "r0", "v_cl(r0) is the axisymmetric model's", err, len) ||
+      refuse(c, "solver", "linear", "the 3-D film's solve is matrix-free Newton-Krylov", err, len) ||
+      refuse(c, "solver", "pc_keep_its", "the 3-D film's solve is matrix-free Newton-Krylov", err, len))
+    return -1;
+  const case_value *g = case_get(c, "output", "getdp_checks");
+  if (g->line > 0 && g->num > 0) {
+    snprintf(err, len, "%s:%d: [output] getdp_checks: the 3-D model has no getdp cross-check yet (set 0)", c->path,
+             g->line);
+    return -1;
+  }
+  const case_value *st = case_get(c, "output", "stop");
+  if (st->line > 0 && strcmp(st->str, "r_stop") && strcmp(st->str, "td") && strcmp(st->str, "t_end")) {
+    snprintf(err, len, "%s:%d: [output] stop: '%s' is not one of r_stop|td|t_end (the 3-D model's stops)", c->path,
+             st->line, st->str);
+    return -1;
+  }
+  const case_value *ph = case_get(c, "film_mesh", "phi0");
+  if (ph->num != 45 && ph->num != 90 && ph->num != 180 && ph->num != 360) {
+    snprintf(err, len, "%s:%d: [film_mesh] phi0: %g is not one of 45, 90, 180, 360 (a sector whose mirror images "
+             "tile the plane)", c->path, ph->line, ph->num);
+    return -1;
+  }
+  const case_value *el = case_get(c, "film", "elastic");
+  if (!strcmp(el->str, "off")) {
+    snprintf(err, len, "%s:%d: [film] elastic: off (a rigid sphere) is not available in 3-D (on or halfspace)",
+             c->path, el->line);
+    return -1;
+  }
+  const case_value *n = case_get(c, "disjoining", "n"), *m = case_get(c, "disjoining", "m");
+  if (!(n->num > m->num)) {
+    snprintf(err, len, "%s:%d: [disjoining] n: nonphysical value: Eq. 2.9 needs n > m, got n = %g, m = %g",
+             c->path, n->line, n->num, m->num);
+    return -1;
+  }
+  const case_value *ro = case_get(c, "film", "R_out"), *rf = case_get(c, "mesh", "r_fine");
+  if (ro->num > rf->num) {
+    const case_value *at = ro->line ? ro : rf;
+    snprintf(err, len, "%s:%d: [%s] %s: the film edge R_out = %g must lie in the finely meshed region r_fine = %g "
+             "(SI)", c->path, at->line, at->key->section, at->key->key, ro->num, rf->num);
+    return -1;
+  }
+  return 0;
+}
+
+static const case_keys *const dewet3d_tables[] = {&solid_lens_keys,   &solid_material_keys, &solid_mesh_keys,
+                                                  &film_keys,         &film_axi_grid_keys,  &dewet3d_mesh_keys,
+                                                  &film_motion_keys,  &film_solver_keys,    &film_output_keys,
+                                                  NULL};
+const wetad_model model_dewetting_3d = {
+    {"dewetting_3d", "geometry|material|mesh|film|film_mesh|disjoining|kinematics|defect|solver|output",
+     "3-D soft-EHL dewetting on the film's triangle mesh (thesis 2.2.7, Figs 2.12-2.13)", dewet3d_validate,
+     dewet3d_tables},
+    model_dewetting_3d_run};
