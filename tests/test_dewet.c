@@ -9,6 +9,12 @@
  *  viscosity   doubling eta doubles the dewetting onset t_d and the time
  *      t_cs at which the contact line reaches r_cs, each to within 2%
  *      (thesis 2.5.1: the viscosity only rescales time).
+ *  d3_viscosity  the same on the 3-D film engine (model dewetting_3d,
+ *      tests/d3_eta.case and d3_2eta.case: dewet_tcs's lens on a coarse 45
+ *      degree sector, to a mean contact-line radius of 4 um): t_d and the
+ *      time from t_d to 4 um double to within 2% each; and t_d meets model
+ *      A's (dewet_tcs, the same physics on the line of nodes) to 2% (a
+ *      coarse mesh: 1 um triangles at the apex, 4 um at the rim).
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
  *      steps) up to r_cs.
@@ -53,9 +59,8 @@
  *      a pattern without room fixed (see the test's comment).
  *  viscosity, onset and grid run tests/dewet_tcs*.case: a reduced fig2_9
  *  (R_L = 1 mm, a = 120 um, 100 nm defect) whose contact line reaches r_cs
- *  within a test's budget.  The four runs are started together, two at a
- *  time, by the sanitized binary (WETAD_BIN_SAN) before the tests read them;
- *  grid43's two (tests/dewet_tcs43*.case) by the plain one, as scaling's.
+ *  within a test's budget.  Every run is started before the tests read
+ *  them, two at a time (prefetch: which binary runs which).
  */
 #include <check.h>
 #include <hdf5.h>
@@ -97,7 +102,7 @@ static json_t *run_case(const char *name, case_t **cp, run_paths *p) {
   char sp[1200];
   snprintf(sp, sizeof sp, "%s/summary.json", dir);
   if (access(sp, R_OK) != 0)
-    ck_assert_msg(model_dewetting_run(c, p, 0, err, sizeof err) == 0, "%s: %s", name, err);
+    ck_assert_msg(model_of(c)->run(c, p, 0, err, sizeof err) == 0, "%s: %s", name, err);
   json_error_t je;
   json_t *s = json_load_file(sp, 0, &je);
   ck_assert_msg(s, "%s: %s", sp, je.text);
@@ -186,6 +191,26 @@ START_TEST(viscosity) {
   ck_assert_msg(fabs(u2 / u1 / 2 - 1) <= 0.02, "t_cs ratio %.4f", u2 / u1);
   json_decref(s1), json_decref(s2);
   case_free(c1), case_free(c2);
+}
+END_TEST
+
+START_TEST(d3_viscosity) {
+  case_t *c1, *c2, *ca;
+  run_paths p1, p2, pa;
+  json_t *s1 = run_case("d3_eta", &c1, &p1), *s2 = run_case("d3_2eta", &c2, &p2);
+  json_t *sa = run_case("dewet_tcs", &ca, &pa);
+  double t1 = jget(s1, "t_d_s"), t2 = jget(s2, "t_d_s"), ta = jget(sa, "t_d_s");
+  double u1 = jget(s1, "t_rstop_minus_td_s"), u2 = jget(s2, "t_rstop_minus_td_s");
+  printf("d3_viscosity: 3-D film (%g nodes, 45 degree sector): t_d = %.5g s (eta), %.5g s (2 eta), ratio %.4f; "
+         "t(4 um) - t_d = %.5g s, %.5g s, ratio %.4f (want 2 within 2%%); model A's t_d %.5g s (3-D %+.2f%%, "
+         "tolerance 2%%)\n", jget(s1, "film_nodes_max"), t1, t2, t2 / t1, u1, u2, u2 / u1, ta, 100 * (t1 / ta - 1));
+  ck_assert_msg(isfinite(t1) && isfinite(t2) && isfinite(u1) && isfinite(u2) && u1 > 0,
+                "no dewetting onset, or the line did not reach 4 um");
+  ck_assert_msg(fabs(t2 / t1 / 2 - 1) <= 0.02, "t_d ratio %.4f", t2 / t1);
+  ck_assert_msg(fabs(u2 / u1 / 2 - 1) <= 0.02, "t(4 um) - t_d ratio %.4f", u2 / u1);
+  ck_assert_msg(fabs(t1 / ta - 1) <= 0.02, "3-D t_d %.4g s against model A's %.4g s", t1, ta);
+  json_decref(s1), json_decref(s2), json_decref(sa);
+  case_free(c1), case_free(c2), case_free(ca);
 }
 END_TEST
 
@@ -509,8 +534,8 @@ static void prefetch(void) {
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the longest first, so that the two slots end together */
   const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "dewet_tcs_fine", "dewet_tcs_2eta",
-                         "dewet_cm_half", "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm", "dewet_l1",
-                         "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
+                         "dewet_cm_half", "d3_2eta", "d3_eta", "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm",
+                         "dewet_l1", "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
   const size_t nd = sizeof names / sizeof names[0], nsan = 3, nj = nd + NSCALE;
   char cache[1024];
   snprintf(cache, sizeof cache, "%s/cache", out_dir());
@@ -519,12 +544,14 @@ static void prefetch(void) {
   for (size_t k = 0; k < nj; k++) {
     char cs[1200], dir[1200], sp[1300], log[1300];
     const char *bin = san;
-    if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving or
-                   * resolution: theirs; only = scaling: none */
+    if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving,
+                   * resolution or d3_viscosity: theirs; only = scaling: none */
       int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
+      int isd3 = !strncmp(names[k], "d3_", 3);
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
                    ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
-                   ((!strcmp(only, "resolution")) != isl)))
+                   ((!strcmp(only, "resolution")) != isl) ||
+                   (!strcmp(only, "d3_viscosity") ? !isd3 && strcmp(names[k], "dewet_tcs") : isd3)))
         continue;
       if (k >= nsan) bin = plain;
       snprintf(cs, sizeof cs, "tests/%s.case", names[k]);
@@ -660,6 +687,7 @@ int main(void) {
   const named_test tests[] = {
       {"squeeze", squeeze},
       {"viscosity", viscosity},
+      {"d3_viscosity", d3_viscosity},
       {"onset", onset},
       {"grid", grid},
       {"grid43", grid43},

@@ -136,7 +136,6 @@ typedef struct {
   filmts_stats fs;
   hmat_stats hs;
   double t_d, t_first, prof_next, last_print, wall0, t_mesh, t_op;
-  double r_at_stop, aniso_at_stop, t_at_stop;
   int steps, tty, resumed;
 } d3;
 
@@ -204,9 +203,10 @@ static size_t mirror_nodes(const d3 *d, double *r) {
 }
 
 /* the inner contact line (the dry spot round the apex): mean, min, max of
- * r_cl(phi) over NRAYS rays, NAN while the apex is wet */
-static void contact_line(const d3 *d, double *mean, double *lo, double *hi, double *aniso) {
-  *mean = *lo = *hi = *aniso = NAN;
+ * r_cl(phi) over NRAYS rays, NAN while the apex is wet (the anisotropy is
+ * (max - min) / mean) */
+static void contact_line(const d3 *d, double *mean, double *lo, double *hi) {
+  *mean = *lo = *hi = NAN;
   double apex = INFINITY;
   for (size_t i = 0; i < d->n; i++)
     if (hypot(d->xy[2 * i], d->xy[2 * i + 1]) < d->pr->w_d / 4 && d->pr->r_d == 0) apex = fmin(apex, d->h[i]);
@@ -222,7 +222,7 @@ static void contact_line(const d3 *d, double *mean, double *lo, double *hi, doub
   }
   film_contour_free(&fc);
   if (!got) return;
-  *mean = sum / (double)got, *lo = r0, *hi = r1, *aniso = (r1 - r0) / *mean;
+  *mean = sum / (double)got, *lo = r0, *hi = r1;
 }
 
 /* ---- the driver's hooks ------------------------------------------------- */
@@ -290,8 +290,8 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   film_load(&d->fm, &pr->ph, x, d->q);
   for (size_t i = 0; i < n; i++) F += d->fm.g.a[i] * d->q[i];
   F *= 2 * M_PI / pr->phi0; /* the whole lens */
-  double rcl, rlo, rhi, aniso;
-  contact_line(d, &rcl, &rlo, &rhi, &aniso);
+  double rcl, rlo, rhi;
+  contact_line(d, &rcl, &rlo, &rhi);
   double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax};
   size_t no = d->rec.nout;
   double *ho = malloc((no ? no : 1) * sizeof *ho), *Po = malloc((no ? no : 1) * sizeof *Po);
@@ -308,7 +308,6 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
     if (frame(d, t)) return -1;
     while (d->prof_next <= t) d->prof_next += pr->prof_dt;
   }
-  if (stop) d->r_at_stop = rcl, d->aniso_at_stop = aniso, d->t_at_stop = t;
   *act = stop ? FILM_STOP : FILM_GO;
   progress(d, t, dt, its, hmin, rcl, 0);
   return 0;
@@ -401,23 +400,36 @@ static double time_at(const recorder *rec, double r) {
   return NAN;
 }
 
+/* (max - min) / mean of r_cl(phi) at the first step whose mean reaches r */
+static double aniso_at(const recorder *rec, double r) {
+  for (size_t i = 0; i < rec_steps(rec); i++) {
+    const double *a = rec_row(rec, i);
+    if (a[S_RCL] >= r) return (a[S_RMAX] - a[S_RMIN]) / a[S_RCL];
+  }
+  return NAN;
+}
+
 static int write_summary(const d3 *d, const char *status, double wall_film) {
   const d3_params *pr = d->pr;
   json_t *j = summary_new(d->c, status);
   if (!j) return -1;
-  double r30 = pr->r_stop > 0 ? pr->r_stop : 30e-6;
-  double t30 = time_at(&d->rec, r30), ma_td, ma_t30;
+  double r30 = 30e-6, t30 = time_at(&d->rec, r30), ma_td, ma_t30; /* the comparison radius */
   reference(pr->reference, r30, &ma_td, &ma_t30);
+  double tst = pr->r_stop > 0 ? time_at(&d->rec, pr->r_stop) : NAN, ma_tst = NAN, dummy;
+  if (pr->r_stop > 0) reference(pr->reference, pr->r_stop, &dummy, &ma_tst);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   summary_num(j, "t_d_s", d->t_d);
-  summary_num(j, "r_stop_m", r30);
   summary_num(j, "t_r30_minus_td_s", t30 - d->t_d);
-  summary_num(j, "r_cl_anisotropy_30um", d->r_at_stop >= r30 ? d->aniso_at_stop : NAN);
+  summary_num(j, "r_cl_anisotropy_30um", aniso_at(&d->rec, r30));
   summary_num(j, "model_a_t_d_s", ma_td);
   summary_num(j, "model_a_t_r30_minus_td_s", ma_t30 - ma_td);
   summary_num(j, "t_d_vs_model_a", d->t_d / ma_td - 1);
   summary_num(j, "t_r30_minus_td_vs_model_a", (t30 - d->t_d) / (ma_t30 - ma_td) - 1);
+  summary_num(j, "r_stop_m", pr->r_stop > 0 ? pr->r_stop : NAN);
+  summary_num(j, "t_rstop_minus_td_s", tst - d->t_d);
+  summary_num(j, "r_cl_anisotropy_rstop", pr->r_stop > 0 ? aniso_at(&d->rec, pr->r_stop) : NAN);
+  summary_num(j, "model_a_t_rstop_minus_td_s", ma_tst - ma_td);
   summary_num(j, "t_end_s", rec_last(&d->rec, S_T));
   summary_num(j, "r_cl_end_m", rec_last(&d->rec, S_RCL));
   summary_num(j, "film_nodes_max", (double)d->n);
@@ -499,7 +511,7 @@ static int fe_correction(d3 *d, elastic_op *op, filmop *fop, char *err, size_t l
 int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
   d3_params pr;
   if (read_params(c, &pr, err, len)) return -1;
-  d3 d = {.c = c, .p = p, .pr = &pr, .t_d = NAN, .r_at_stop = NAN, .aniso_at_stop = NAN, .wall0 = util_now(),
+  d3 d = {.c = c, .p = p, .pr = &pr, .t_d = NAN, .wall0 = util_now(),
           .tty = isatty(2)};
   elastic_op eop = {0};
   filmop fop = {0};
