@@ -265,7 +265,8 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
   int stop = 0;
   if (c->mf && c->stats) /* the counts so far, added to the caller's (a run of several stretches) */
     c->stats->krylov_its = c->stats0.krylov_its + c->mfs.ksp_its,
-    c->stats->linear_solves = c->stats0.linear_solves + c->mfs.ksp_solves;
+    c->stats->linear_solves = c->stats0.linear_solves + c->mfs.ksp_solves,
+    c->stats->pc_factors = c->stats0.pc_factors + c->mfs.refactors;
   if (c->cb && c->cb(c->ctx, (int)step, t, dt, (int)its, c->last, &stop)) c->cb_err = 1;
   if (stop || c->cb_err) {
     c->stop = 1;
@@ -331,9 +332,10 @@ static PetscErrorCode poststep(TS ts) {
  * itself as a shell for J x (newton.h), else the dense 2n x 2n J */
 static PetscErrorCode matrices_setup(ts_ctx *c, const filmts_factors *sc, Mat *Jp) {
   PetscFunctionBeginUser;
-  if (c->mf)
+  if (c->mf) {
     PetscCall(film_mf_setup(&c->mfs, c->fm, c->ph, c->o->krylov_rtol, c->o->mf_coarse, Jp, &c->P));
-  else if (c->schur)
+    c->mfs.keep_its = c->o->pc_keep_its;
+  } else if (c->schur)
     PetscCall(film_newton_setup(&c->nt, c->fm, sc, c->ph, c->mv != NULL, c->o->pc_keep_its, c->o->krylov_rtol, Jp));
   else
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)c->N, (PetscInt)c->N, NULL, Jp));
@@ -520,7 +522,8 @@ done:
   if (c.mf) {
     if (o->stats)
       o->stats->krylov_its = c.stats0.krylov_its + c.mfs.ksp_its,
-      o->stats->linear_solves = c.stats0.linear_solves + c.mfs.ksp_solves;
+      o->stats->linear_solves = c.stats0.linear_solves + c.mfs.ksp_solves,
+      o->stats->pc_factors = c.stats0.pc_factors + c.mfs.refactors;
     film_mf_destroy(&c.mfs); /* J and P are its */
     J = NULL;
   }

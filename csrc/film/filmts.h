@@ -13,9 +13,10 @@
 
 typedef enum { FILMTS_BDF2 = 0, FILMTS_BEULER = 1 } filmts_scheme;
 
-/* the matrix-free solve's Krylov iterations and linear solves */
+/* the matrix-free solve's Krylov iterations, linear solves and
+ * preconditioner factorizations */
 typedef struct {
-  long krylov_its, linear_solves;
+  long krylov_its, linear_solves, pc_factors;
 } filmts_stats;
 
 typedef struct {
@@ -34,7 +35,8 @@ typedef struct {
   int pc_keep_its;        /* Schur solve: 0 = the exact Newton step (the factors refreshed at every
                            * Jacobian); k > 0 = GMRES with the exact J, the factors kept across
                            * iterations and steps until a solve takes more than k iterations
-                           * (film/newton.h) */
+                           * (film/newton.h); matrix-free: the near-field LU kept the same way
+                           * (and refactored when the step's shift changes by 2x; film/mfnk.h) */
   double krylov_rtol;     /* that GMRES's relative residual decrease (0: 1e-4; matrix-free: 1e-6) */
   filmts_scheme scheme;
   filmts_stats *stats;    /* the matrix-free linear solves are added to it, at every accepted step (may be NULL) */

@@ -168,6 +168,10 @@ PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const do
   int rc = film_jacobian_sparse(fm, mf->ph, t, x, xd, shift, &mf->sp);
   PetscCheck(rc >= 0, PETSC_COMM_SELF, PETSC_ERR_SUP, "the matrix-free solve has no tangential (Couette) part");
   if (rc) PetscFunctionReturn(0); /* outside the domain: SNES fails the step on the residual */
+  if (mf->keep_its > 0 && mf->factored && mf->cur_its <= mf->keep_its && shift <= 2 * mf->f_shift &&
+      shift >= 0.5 * mf->f_shift)
+    PetscFunctionReturn(0); /* the kept factors still precondition the current J well */
+  mf->factored = 1, mf->f_shift = shift, mf->refactors++;
   const film_sparse *s = &mf->sp;
   Mat P = mf->P;
   PetscCall(MatZeroEntries(P));
@@ -202,8 +206,8 @@ PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const do
 static PetscErrorCode count_its(KSP ksp, PetscInt it, PetscReal rnorm, void *ctx) {
   film_mf *mf = ctx;
   (void)ksp, (void)rnorm;
-  if (it == 0) mf->ksp_solves++;
-  else mf->ksp_its++;
+  if (it == 0) mf->ksp_solves++, mf->cur_its = 0;
+  else mf->ksp_its++, mf->cur_its++;
   return 0;
 }
 

@@ -35,6 +35,13 @@ typedef struct {
   Mat J, P;
   double rtol;
   long ksp_its, ksp_solves;
+  /* keep the near-field factors across Newton iterations and steps until
+   * a solve takes more than keep_its iterations or the time step's shift
+   * has changed by more than 2x (0: refactor at every Jacobian); J itself
+   * is always the current one */
+  int keep_its, factored;
+  long cur_its, refactors;
+  double f_shift;
   /* the coarse level (when the operator can aggregate itself): m
    * aggregates of the graph, agg[i] node i's, Gc = P^T Gz P (m x m), the
    * coarse Jacobian's LU (2m x 2m, column-major, pivots) */
@@ -49,7 +56,8 @@ typedef struct {
  * coarse (and an operator that aggregates) the two-level preconditioner */
 PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse, Mat *J,
                              Mat *P);
-/* the Jacobian at (t, x, xdot, shift): the sparse blocks, P's values */
+/* the Jacobian at (t, x, xdot, shift): the sparse blocks, and P's values
+ * and factors (unless kept, keep_its) */
 PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const double *xd, double shift);
 /* GMRES with the LU of P */
 PetscErrorCode film_mf_ksp(film_mf *mf, KSP ksp);

@@ -435,6 +435,7 @@ static int write_summary(const d3 *d, const char *status, double wall_film) {
   summary_num(j, "film_nodes_max", (double)d->n);
   summary_num(j, "film_triangles", (double)d->nt);
   summary_num(j, "steps", d->steps);
+  summary_num(j, "pc_factorizations", (double)d->fs.pc_factors);
   summary_num(j, "gmres_per_solve", (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1));
   summary_num(j, "hmat_bytes", (double)d->hs.bytes);
   summary_num(j, "hmat_compression", d->hs.compression);

@@ -41,8 +41,7 @@ static int dewet3d_validate(const case_t *c, char *err, size_t len) {
                len))
       return -1;
   if (refuse(c, "output", "r0", "v_cl(r0) is the axisymmetric model's", err, len) ||
-      refuse(c, "solver", "linear", "the 3-D film's solve is matrix-free Newton-Krylov", err, len) ||
-      refuse(c, "solver", "pc_keep_its", "the 3-D film's solve is matrix-free Newton-Krylov", err, len))
+      refuse(c, "solver", "linear", "the 3-D film's solve is matrix-free Newton-Krylov", err, len))
     return -1;
   const case_value *g = case_get(c, "output", "getdp_checks");
   if (g->line > 0 && g->num > 0) {
