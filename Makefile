@@ -234,7 +234,13 @@ bench: deps $(WETAD)
 	  (s['wall_s'], s['wall_film_s'], s['steps'], s['comoving_steps'], s['regrids'], s['wall_per_step_s'], s['wall_post_s'], \
 	   s['steps'] / f['steps'], s['wall_film_s'] / f['wall_film_s']))"
 	@$(WETAD) bench-surface 8 4 2 1 -o $(BUILD)/bench-surface
-	@$(WETAD) bench-axi3d -o $(BUILD)/bench-axi3d 2>/dev/null
+	@echo "axi3d to the dewetting onset (cases/axi3d.case with stop = td: model dewetting_3d, the H-matrix, the matrix-free solve):"
+	@rm -rf $(BUILD)/bench-axi3d && mkdir -p $(BUILD)/bench-axi3d && \
+	  sed -e 's/^stop .*/stop = td/' -e 's/^reference .*/reference = -/' cases/axi3d.case > $(BUILD)/bench-axi3d/axi3d_td.case && \
+	  $(WETAD) run $(BUILD)/bench-axi3d/axi3d_td.case -o $(BUILD)/bench-axi3d/run 2>/dev/null | tail -2
+	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-axi3d/run/summary.json')); \
+	  print('  axi3d to t_d: t_d %.4f s, %d nodes, H-matrix %.0f MB (%.3f of dense), wall %.0f s (mesh %.1f, operator %.1f, film %.0f; %d steps, %.1f GMRES a solve), peak RSS %.0f MB' % \
+	  (s['t_d_s'], s['film_nodes_max'], s['hmat_bytes'] / 1e6, s['hmat_compression'], s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['gmres_per_solve'], s['peak_rss_bytes'] / 1e6))"
 	@$(MAKE) --no-print-directory bench-pillar
 	@$(MAKE) --no-print-directory bench-electro
 	@$(MAKE) --no-print-directory bench-sweeps

@@ -9,12 +9,8 @@
  * nu = 0.49, the rigid gap closing at 30 um/s from 3 um) with the
  * matrix-free solve: wall per step, GMRES iterations per linear solve.
  *
- * `wetad bench-axi3d`: fig2_9's physics (the defect on the axis) on the
- * 3-D engine, the 90 degree sector with a rim band, run to the dewetting
- * onset t_d (the first step with h <= 1.5 h* anywhere): t_d, steps, wall,
- * peak memory, GMRES iterations, the first contact line's radius; to
- * compare with model A on the same operator (`[film] elastic = halfspace`,
- * README: t_d = 21.33 s). */
+ * (The coupled 3-D run is model dewetting_3d: `make bench` runs
+ * cases/axi3d.case to its dewetting onset.) */
 #include "app/bench3d.h"
 
 #include <math.h>
@@ -118,113 +114,9 @@ int bench_surface(const double *lc, size_t nlc, const char *dir, char *err, size
   return 0;
 }
 
-typedef struct {
-  const film_mesh *fm;
-  const film_phys *ph;
-  size_t nt;
-  const size_t *tri;
-  double *h, t_d, r_cl, aniso, t0;
-  int steps, tty;
-} td_ctx;
-
-static int td_step(void *vc, int step, double t, double dt, int its, const double *x, int *stop) {
-  td_ctx *c = vc;
-  size_t n = c->fm->g.n;
-  double hmin = INFINITY;
-  for (size_t i = 0; i < n; i++) c->h[i] = c->ph->hstar * x[i], hmin = fmin(hmin, c->h[i]);
-  c->steps = step;
-  if (hmin <= 1.5 * c->ph->hstar) {
-    c->t_d = t, *stop = 1;
-    film_contour fc;
-    size_t miss;
-    if (!film_contour_build(n, c->fm->g.x, c->nt, c->tri, c->h, 1.5 * c->ph->hstar, &fc)) {
-      if (film_contour_ring(&fc, M_PI / 2, 91, 1, &c->r_cl, &c->aniso, &miss)) c->r_cl = c->aniso = NAN;
-      film_contour_free(&fc);
-    }
-  }
-  fprintf(stderr, c->tty ? "\r  t = %9.4f s  dt = %.2e s  step %5d  newton %d  h_min = %8.3f nm  wall %6.0f s " :
-                           "  t = %9.4f s  dt = %.2e s  step %5d  newton %d  h_min = %8.3f nm  wall %6.0f s\n",
-          t, dt, step, its, hmin * 1e9, util_now() - c->t0);
-  return 0;
-}
-
-int bench_axi3d(const char *dir, char *err, size_t len) {
-  const double R = 1.7e-3, Y = 1.365e6, nu = 0.49, dh = 50e-9, wd = 10e-6;
-  if (util_mkdirs(dir)) {
-    snprintf(err, len, "cannot create %s", dir);
-    return -1;
-  }
-  char msh[1200];
-  util_path(msh, sizeof msh, "%s/axi3d.msh", dir);
-  mesh_sector ms = {.phi0 = 90, .R_out = 350e-6, .r_fine = 15e-6, .lc_fine = 0.5e-6, .lc_far = 8e-6,
-                    .r_rim = 245e-6, .w_rim = 25e-6, .lc_rim = 2e-6};
-  size_t n, nt, *tri;
-  double *xy;
-  unsigned char *outer;
-  double wall0 = util_now();
-  if (mesh_film_sector(&ms, msh, &n, &xy, &nt, &tri, &outer, err, len)) return -1;
-  int rc = -1;
-  double *s = malloc(n * sizeof *s), *zd = malloc(n * sizeof *zd), *x = malloc(2 * n * sizeof *x);
-  double *h = malloc(n * sizeof *h);
-  film_mesh fm = {0};
-  if (!s || !zd || !x || !h) {
-    snprintf(err, len, "out of memory (%zu nodes)", n);
-    goto done;
-  }
-  for (size_t i = 0; i < n; i++) {
-    double r = hypot(xy[2 * i], xy[2 * i + 1]);
-    s[i] = R - sqrt(R * R - r * r);
-    zd[i] = dh * film_fhs(1 - 2 * r / wd); /* fig2_9's defect (Eq. 2.13 read as in cases/fig2_9.case) */
-  }
-  if (film_mesh_tri(&fm, n, xy, nt, tri, outer, s, zd, NULL)) {
-    snprintf(err, len, "the film mesh of %s", msh);
-    goto done;
-  }
-  hmat_stats st;
-  double t0 = util_now();
-  fm.op = surfop_trisurf(n, xy, nt, tri, 2, Y, nu, NULL, &st, err, len);
-  if (!fm.op) goto done;
-  double t_op = util_now() - t0;
-  film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2, .gap_mode = GAP_FHS,
-                  .b0 = 36.76e-6, .b1 = -36.76e-6, .t_c = 0.3, .P_ref = Y / (1 - nu * nu)};
-  film_phys_init(&ph);
-  if (film_initial(&fm, &ph, 0, x)) {
-    snprintf(err, len, "no initial film");
-    goto done;
-  }
-  filmts_stats fs = {0};
-  filmts_opts o = {.t0 = 0, .t_end = 200, .dt0 = 1e-4, .dt_min = 1e-10, .dt_max = 0.5, .rtol = 1e-3,
-                   .atol_h = 1e-11, .snes_rtol = 1e-9, .snes_atol = 1e-7, .snes_stol = 1e-14, .newton_keep = 0.5,
-                   .lag_jacobian = 1, .scheme = FILMTS_BDF2, .stats = &fs};
-  td_ctx c = {.fm = &fm, .ph = &ph, .nt = nt, .tri = tri, .h = h, .t_d = NAN, .r_cl = NAN, .aniso = NAN,
-              .t0 = util_now(), .tty = isatty(2)};
-  double t;
-  if (filmts_run(&fm, NULL, &ph, &o, x, &t, td_step, &c, err, len)) goto done;
-  struct rusage ru;
-  getrusage(RUSAGE_SELF, &ru);
-  printf("%saxi3d to t_d (90 degree sector, %zu nodes, H-matrix %.1f s, %.0f MB): t_d = %.4f s (model A with the "
-         "half-space operator: 21.33 s), %d steps, %.1f GMRES its/solve, first contact line r = %.2f um "
-         "(anisotropy %.2f), wall %.0f s, peak RSS %.0f MB\n", c.tty ? "\n" : "", n, t_op, st.bytes / 1e6, c.t_d,
-         c.steps, (double)fs.krylov_its / (double)(fs.linear_solves ? fs.linear_solves : 1), c.r_cl * 1e6, c.aniso,
-         util_now() - wall0, ru.ru_maxrss / 1024.0);
-  rc = isnan(c.t_d) ? (snprintf(err, len, "no dewetting onset by t = %g s", t), -1) : 0;
-done:
-  film_mesh_free(&fm);
-  free(xy), free(tri), free(outer), free(s), free(zd), free(x), free(h);
-  return rc;
-}
-
 int bench3d_command(int argc, char **argv) {
   const char *cmd = argv[1];
   char err[2048];
-  if (!strcmp(cmd, "bench-axi3d")) {
-    const char *dir = argc > 3 && !strcmp(argv[2], "-o") ? argv[3] : "build/bench-axi3d";
-    if (bench_axi3d(dir, err, sizeof err)) {
-      fprintf(stderr, "wetad: %s\n", err);
-      return 1;
-    }
-    return 0;
-  }
   if (strcmp(cmd, "bench-surface")) return -1;
   double lc[16] = {8e-6, 4e-6, 2e-6};
   size_t nlc = 0;

@@ -7,10 +7,8 @@
 #include <stddef.h>
 
 int bench_surface(const double *lc, size_t nlc, const char *dir, char *err, size_t len);
-/* fig2_9's physics on the 3-D engine to the dewetting onset (bench3d.c) */
-int bench_axi3d(const char *dir, char *err, size_t len);
-/* `wetad bench-surface ...` and `wetad bench-axi3d ...` (argv as main's):
- * the exit status, or -1 when argv[1] is neither */
+/* `wetad bench-surface ...` (argv as main's): the exit status, or -1 when
+ * argv[1] is not bench-surface */
 int bench3d_command(int argc, char **argv);
 
 #endif

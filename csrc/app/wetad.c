@@ -10,8 +10,6 @@
  *                             matrix-free solve at mesh spacings LC_UM [um]
  *                             (default 8 4 2); meshes under -o DIR
  *                             (default build/bench-surface)
- *   wetad bench-axi3d [-o DIR]  fig2_9's physics on the 3-D engine to the
- *                             dewetting onset (~25 min)
  * Options: -o DIR  output directory (default results/<case name>)
  *          --resume  (run) continue from the last step stored in DIR/run.h5
  *
@@ -33,7 +31,6 @@ static void usage(FILE *f) {
           "usage: wetad check|mesh|operator|run|bench CASE [-o DIR] [--resume]\n"
           "       wetad models\n"
           "       wetad bench-surface [LC_UM ...] [-o DIR]\n"
-          "       wetad bench-axi3d [-o DIR]\n"
           "exit status: 0 ok, 1 tool or solver failure, 2 bad input\n");
 }
 
