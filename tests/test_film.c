@@ -550,6 +550,7 @@ ready:;
   film_phys_init(&ph);
   double *x = malloc(2 * n * sizeof *x), t, tend = 2.5e-6 / 30e-6;
   ck_assert(film_initial(&fm, &ph, 0, x) == 0);
+  ehl_stats = (filmts_stats){0}; /* filmts_run adds this run's solves to it */
   filmts_opts o = {.t0 = 0, .t_end = tend, .dt0 = tend * 1e-3, .dt_min = 1e-12, .dt_max = tend / 20,
                    .rtol = 1e-4, .atol_h = 1e-12, .snes_rtol = 1e-10, .snes_atol = 1e-12, .scheme = FILMTS_BDF2,
                    .stats = &ehl_stats, .mf_coarse = ehl_coarse};

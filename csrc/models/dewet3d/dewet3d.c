@@ -313,7 +313,7 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   return 0;
 }
 
-/* ---- run.h5, film.xdmf ---------------------------------------------------- */
+/* ---- run.h5 ------------------------------------------------------------------ */
 
 typedef struct {
   const d3 *d;
