@@ -15,6 +15,14 @@
  *      time from t_d to 4 um double to within 2% each; and t_d meets model
  *      A's (dewet_tcs, the same physics on the line of nodes) to 2% (a
  *      coarse mesh: 1 um triangles at the apex, 4 um at the rim).
+ *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C):
+ *      tests/dewet_tcs43.case with checkpoints every 2 s of wall, the signal
+ *      once its run.h5 exists: the run exits with status 1, keeps run.h5
+ *      (status "interrupted", no summary.json), and --resume ends with the
+ *      uninterrupted run's t_d and v_cl(r0) within 1e-3 and 1e-2 relative
+ *      (the resumed BDF2 starts again from the stored state without its
+ *      step history, so the runs agree to the integrator's tolerance, not
+ *      to round-off).
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
  *      steps) up to r_cs.
@@ -70,6 +78,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -83,6 +92,8 @@
 #include "base/h5out.h"
 #include "base/util.h"
 #include "tools/proc.h"
+
+extern char **environ;
 
 static const char *out_dir(void) {
   const char *o = getenv("WETAD_TEST_OUT");
@@ -211,6 +222,76 @@ START_TEST(d3_viscosity) {
   ck_assert_msg(fabs(t1 / ta - 1) <= 0.02, "3-D t_d %.4g s against model A's %.4g s", t1, ta);
   json_decref(s1), json_decref(s2), json_decref(sa);
   case_free(c1), case_free(c2), case_free(ca);
+}
+END_TEST
+
+/* spawn the plain (or sanitized) binary on case cs into dir; its pid */
+static pid_t spawn_run(const char *cs, const char *dir, const char *log, int resume) {
+  const char *bin = getenv("WETAD_BIN");
+  if (!bin || !*bin) bin = getenv("WETAD_BIN_SAN");
+  ck_assert_msg(bin && *bin, "WETAD_BIN or WETAD_BIN_SAN needed");
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log, O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  char *argv[] = {(char *)bin, "run", (char *)cs, "-o", (char *)dir, resume ? "--resume" : NULL, NULL};
+  pid_t pid = 0;
+  ck_assert(posix_spawn(&pid, bin, &fa, NULL, argv, environ) == 0);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+START_TEST(interrupt) {
+  case_t *c0;
+  run_paths p0;
+  json_t *s0 = run_case("dewet_tcs43", &c0, &p0);
+  char cs[1200], dir[1200], log[1300], h5[1300], sp[1300], err[1024];
+  snprintf(cs, sizeof cs, "%s/dewet_tcs43_int.case", out_dir());
+  snprintf(dir, sizeof dir, "%s/dewet_tcs43_int", out_dir());
+  snprintf(log, sizeof log, "%s.log", dir);
+  snprintf(h5, sizeof h5, "%s/run.h5", dir);
+  snprintf(sp, sizeof sp, "%s/summary.json", dir);
+  size_t n;
+  char *text = util_read_file("tests/dewet_tcs43.case", &n);
+  ck_assert(text);
+  size_t m = strlen(text) + 64;
+  char *t2 = malloc(m);
+  ck_assert(t2);
+  snprintf(t2, m, "%s\ncheckpoint_s = 2 s\n", text); /* the file ends in [output] */
+  ck_assert(util_write_file(cs, t2, strlen(t2)) == 0);
+  free(text), free(t2);
+  util_mkdirs(dir);
+  unlink(h5), unlink(sp), unlink(log);
+  pid_t pid = spawn_run(cs, dir, log, 0);
+  for (int k = 0; k < 6000 && access(h5, R_OK) != 0; k++) usleep(50000); /* the first checkpoint */
+  usleep(200000);
+  ck_assert(kill(pid, SIGTERM) == 0);
+  int st;
+  ck_assert(waitpid(pid, &st, 0) == pid);
+  int ec = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  char status[64] = "";
+  hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f >= 0) h5in_attr_string(f, "status", status, sizeof status), H5Fclose(f);
+  int had_summary = access(sp, R_OK) == 0;
+  pid = spawn_run(cs, dir, log, 1);
+  ck_assert(waitpid(pid, &st, 0) == pid);
+  int ec2 = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  json_error_t je;
+  json_t *s1 = json_load_file(sp, 0, &je);
+  snprintf(err, sizeof err, "%s", s1 ? "" : je.text);
+  double t0 = jget(s0, "t_d_s"), v0 = jget(s0, "v_cl_r0_m_per_s");
+  double t1 = s1 ? jget(s1, "t_d_s") : NAN, v1 = s1 ? jget(s1, "v_cl_r0_m_per_s") : NAN;
+  printf("interrupt: SIGTERM after the first checkpoint: exit %d, run.h5 status '%s', summary %s; --resume exit %d: "
+         "t_d %.7g s against %.7g s (%.1e, tolerance 1e-3), v_cl(r0) %.6g against %.6g um/s (%.1e, tolerance 1e-2)\n",
+         ec, status, had_summary ? "written (wrong)" : "none", ec2, t1, t0, fabs(t1 / t0 - 1), v1 * 1e6, v0 * 1e6,
+         fabs(v1 / v0 - 1));
+  ck_assert_msg(ec == 1 && !strcmp(status, "interrupted") && !had_summary, "the interrupted run did not keep a "
+                "resumable run.h5 (exit %d, status '%s'; see %s)", ec, status, log);
+  ck_assert_msg(ec2 == 0 && s1, "--resume failed (exit %d, %s; see %s)", ec2, err, log);
+  ck_assert(fabs(t1 / t0 - 1) <= 1e-3);
+  ck_assert(fabs(v1 / v0 - 1) <= 1e-2);
+  json_decref(s0), json_decref(s1);
+  case_free(c0);
 }
 END_TEST
 
@@ -526,7 +607,6 @@ END_TEST
  * (WETAD_BIN; the sanitized one without it): under ASan the twins took 520
  * of the suite's ~1000 s.  Without WETAD_BIN_SAN the tests run them in
  * process, one after another. */
-extern char **environ;
 static void prefetch(void) {
   const char *san = getenv("WETAD_BIN_SAN"), *plain = getenv("WETAD_BIN"), *only = getenv("WETAD_TEST_ONLY");
   if (!san || !*san || access(san, X_OK) != 0) return;
@@ -549,7 +629,8 @@ static void prefetch(void) {
       int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
       int isd3 = !strncmp(names[k], "d3_", 3);
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
-                   ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
+                   ((!strcmp(only, "grid43") || (!strcmp(only, "interrupt") && !strcmp(names[k], "dewet_tcs43"))) !=
+                    is43) || ((!strcmp(only, "comoving")) != iscm) ||
                    ((!strcmp(only, "resolution")) != isl) ||
                    (!strcmp(only, "d3_viscosity") ? !isd3 && strcmp(names[k], "dewet_tcs") : isd3)))
         continue;
@@ -688,6 +769,7 @@ int main(void) {
       {"squeeze", squeeze},
       {"viscosity", viscosity},
       {"d3_viscosity", d3_viscosity},
+      {"interrupt", interrupt},
       {"onset", onset},
       {"grid", grid},
       {"grid43", grid43},

@@ -162,6 +162,7 @@ int main(int argc, char **argv) {
     rc = bench(c, &lens, &p, err, sizeof err);
   } else if (!strcmp(cmd, "run")) {
     const wetad_model *m = model_of(c);
+    util_stop_on_signals(); /* SIGTERM, Ctrl-C: a film run stops after a checkpoint (film/driver.h) */
     if (m->run(c, &p, resume, err, sizeof err)) rc = 1;
   } else {
     fprintf(stderr, "wetad: unknown command '%s'\n", cmd);

@@ -36,5 +36,11 @@ const char *util_getdp_version(void);
 const char *util_git_revision(void);
 /* Seconds since an arbitrary origin (monotonic). */
 double util_now(void);
+/* SIGTERM and SIGINT ask a long run to stop at its next accepted step
+ * (a checkpoint, then --resume; a second signal ends the process at once):
+ * util_stop_on_signals() installs the handlers, util_stop_requested() is
+ * the signal's number once one arrived, else 0. */
+void util_stop_on_signals(void);
+int util_stop_requested(void);
 
 #endif

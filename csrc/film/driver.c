@@ -12,6 +12,7 @@ typedef struct {
   double last_dt;        /* dt of the last recorded step */
   double last_ckpt;      /* wall clock of the last checkpoint */
   film_action act;       /* a stop or regrid asked for in this stretch (FILM_GO: none) */
+  int interrupted;       /* a stop signal arrived (util_stop_requested) */
 } drive_ctx;
 
 static int on_step(void *vctx, int step, double t, double dt, int its, const double *x, int *stop) {
@@ -22,9 +23,10 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
   int rc = d->h->step(d->h->ctx, step, t, dt, its, x, &act);
   /* a stop or regrid asked for holds for the rest of the stretch: the step 0
    * of an integrator restarted after a failure must not clear it */
+  if (rc == 0 && util_stop_requested()) d->interrupted = 1, act = FILM_STOP; /* checkpoint, then stop */
   if (act != FILM_GO) d->act = act;
   *stop = act != FILM_GO;
-  if (d->h->checkpoint && util_now() - d->last_ckpt > d->o->checkpoint_s) {
+  if (d->h->checkpoint && (d->interrupted || util_now() - d->last_ckpt > d->o->checkpoint_s)) {
     d->last_ckpt = util_now();
     if (d->h->checkpoint(d->h->ctx)) rc = -1;
   }
@@ -68,7 +70,8 @@ int film_drive(const film_phys *ph, filmts_opts *o, const film_drive_opts *dopt,
     if (h->grid(h->ctx, res->t, &fm, &sc, &mv, &x, err, len)) return -1;
     d.act = FILM_GO;
     res->failed = stretch(ph, o, &d, fm, sc, mv, x, res, err, len) != 0;
-    if (res->failed || d.act != FILM_REGRID) break;
+    res->interrupted = d.interrupted;
+    if (res->failed || d.interrupted || d.act != FILM_REGRID) break;
     if (h->regrid(h->ctx, res->t, x, err, len)) return -1;
     o->t0 = res->t;
     o->dt0 = d.last_dt;

@@ -13,7 +13,11 @@
  * through with 3 Newton iterations each.  So a TS that fails even at dt_min
  * is restarted from its last accepted state with `fixed_steps` steps of a
  * tenth of the last accepted dt and no error control, then adaptive again;
- * a run that still cannot go on after `max_restarts` restarts stops. */
+ * a run that still cannot go on after `max_restarts` restarts stops.
+ *
+ * SIGTERM or SIGINT (base/util.h util_stop_requested, e.g. a cluster's
+ * preemption or Ctrl-C) stops the run at the next accepted step, after a
+ * checkpoint: res->interrupted, and the model keeps run.h5 for --resume. */
 #ifndef WETAD_DRIVER_H
 #define WETAD_DRIVER_H
 
@@ -52,6 +56,7 @@ typedef struct {
 typedef struct {
   double t;              /* time of the last accepted state [s] */
   int failed;            /* the integrator could not go on (reason in the err of film_drive) */
+  int interrupted;       /* stopped by a signal (util_stop_requested) after a checkpoint: resumable */
   int restarts, regrids;
 } film_drive_result;
 

@@ -556,6 +556,15 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
     progress(&d, last[S_T], last[S_DT], (int)last[S_ITS], last[S_HMIN], last[S_RCL], 1);
     if (d.tty) fputc('\n', stderr);
   }
+  if (res.interrupted) { /* a checkpoint, no summary: the run is not done */
+    if (write_run(&d, "interrupted", "stopped by a signal")) {
+      snprintf(err, len, "cannot write %s/run.h5", p->dir);
+      goto done;
+    }
+    snprintf(err, len, "%s: stopped by signal %d at t = %.6g s; everything up to there is in %s/run.h5, continue "
+             "with `wetad run %s --resume`", c->path, util_stop_requested(), res.t, p->dir, c->path);
+    goto done;
+  }
   const char *status = res.failed ? "failed" : "done";
   if (frame(&d, res.t) || write_run(&d, status, res.failed ? ferr : NULL) || write_summary(&d, status, wall_film)) {
     snprintf(err, len, "cannot write the results in %s", p->dir);

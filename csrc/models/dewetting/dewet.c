@@ -468,6 +468,15 @@ static void free_run(dewet *d, dewet_solids *s) {
 /* after the film run: run.h5, the getdp checks, the numbers, summary.json */
 static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const char *ferr, double wall0,
                   double t_film, char *err, size_t len) {
+  if (res->interrupted) { /* a checkpoint, no summary: the run is not done */
+    if (write_run(d, "interrupted", "stopped by a signal", NULL)) {
+      snprintf(err, len, "cannot write %s/run.h5", d->p->dir);
+      return -1;
+    }
+    snprintf(err, len, "%s: stopped by signal %d at t = %.6g s; everything up to there is in %s/run.h5, continue "
+             "with `wetad run %s --resume`", d->c->path, util_stop_requested(), res->t, d->p->dir, d->c->path);
+    return -1;
+  }
   const char *status = res->failed ? "failed" : "done";
   dewet_summary sm;
   dewet_extract(d->pr, &d->rec, &d->ev, &sm);
