@@ -16,13 +16,14 @@
  *      A's (dewet_tcs, the same physics on the line of nodes) to 2% (a
  *      coarse mesh: 1 um triangles at the apex, 4 um at the rim).
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C):
- *      tests/dewet_tcs43.case with checkpoints every 2 s of wall, the signal
+ *      tests/dewet_l1.case with checkpoints every 0.5 s of wall, the signal
  *      once its run.h5 exists: the run exits with status 1, keeps run.h5
  *      (status "interrupted", no summary.json), and --resume ends with the
- *      uninterrupted run's t_d and v_cl(r0) within 1e-3 and 1e-2 relative
- *      (the resumed BDF2 starts again from the stored state without its
- *      step history, so the runs agree to the integrator's tolerance, not
- *      to round-off).
+ *      uninterrupted run's t_d and t(15 um) - t_d within 3e-3 relative, the
+ *      case's own local-error tolerance rtol (the resumed BDF2 starts again
+ *      from the stored state without its step history, so the runs agree
+ *      to the integrator's tolerance, not to round-off; measured 3e-4 to
+ *      8e-4 in two runs signalled before t_d at different steps).
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
  *      steps) up to r_cs.
@@ -243,28 +244,27 @@ static pid_t spawn_run(const char *cs, const char *dir, const char *log, int res
 
 START_TEST(interrupt) {
   case_t *c0;
-  run_paths p0;
-  json_t *s0 = run_case("dewet_tcs43", &c0, &p0);
+  run_paths p0, p1;
+  json_t *s0 = run_case("dewet_l1", &c0, &p0);
   char cs[1200], dir[1200], log[1300], h5[1300], sp[1300], err[1024];
-  snprintf(cs, sizeof cs, "%s/dewet_tcs43_int.case", out_dir());
-  snprintf(dir, sizeof dir, "%s/dewet_tcs43_int", out_dir());
+  snprintf(cs, sizeof cs, "%s/dewet_l1_int.case", out_dir());
+  snprintf(dir, sizeof dir, "%s/dewet_l1_int", out_dir());
   snprintf(log, sizeof log, "%s.log", dir);
   snprintf(h5, sizeof h5, "%s/run.h5", dir);
   snprintf(sp, sizeof sp, "%s/summary.json", dir);
   size_t n;
-  char *text = util_read_file("tests/dewet_tcs43.case", &n);
+  char *text = util_read_file("tests/dewet_l1.case", &n);
   ck_assert(text);
   size_t m = strlen(text) + 64;
   char *t2 = malloc(m);
   ck_assert(t2);
-  snprintf(t2, m, "%s\ncheckpoint_s = 2 s\n", text); /* the file ends in [output] */
+  snprintf(t2, m, "%s\ncheckpoint_s = 0.5 s\n", text); /* the file ends in [output] */
   ck_assert(util_write_file(cs, t2, strlen(t2)) == 0);
   free(text), free(t2);
   util_mkdirs(dir);
   unlink(h5), unlink(sp), unlink(log);
   pid_t pid = spawn_run(cs, dir, log, 0);
-  for (int k = 0; k < 6000 && access(h5, R_OK) != 0; k++) usleep(50000); /* the first checkpoint */
-  usleep(200000);
+  for (int k = 0; k < 6000 && access(h5, R_OK) != 0; k++) usleep(20000); /* the first checkpoint */
   ck_assert(kill(pid, SIGTERM) == 0);
   int st;
   ck_assert(waitpid(pid, &st, 0) == pid);
@@ -279,17 +279,24 @@ START_TEST(interrupt) {
   json_error_t je;
   json_t *s1 = json_load_file(sp, 0, &je);
   snprintf(err, sizeof err, "%s", s1 ? "" : je.text);
-  double t0 = jget(s0, "t_d_s"), v0 = jget(s0, "v_cl_r0_m_per_s");
-  double t1 = s1 ? jget(s1, "t_d_s") : NAN, v1 = s1 ? jget(s1, "v_cl_r0_m_per_s") : NAN;
-  printf("interrupt: SIGTERM after the first checkpoint: exit %d, run.h5 status '%s', summary %s; --resume exit %d: "
-         "t_d %.7g s against %.7g s (%.1e, tolerance 1e-3), v_cl(r0) %.6g against %.6g um/s (%.1e, tolerance 1e-2)\n",
-         ec, status, had_summary ? "written (wrong)" : "none", ec2, t1, t0, fabs(t1 / t0 - 1), v1 * 1e6, v0 * 1e6,
-         fabs(v1 / v0 - 1));
   ck_assert_msg(ec == 1 && !strcmp(status, "interrupted") && !had_summary, "the interrupted run did not keep a "
                 "resumable run.h5 (exit %d, status '%s'; see %s)", ec, status, log);
   ck_assert_msg(ec2 == 0 && s1, "--resume failed (exit %d, %s; see %s)", ec2, err, log);
-  ck_assert(fabs(t1 / t0 - 1) <= 1e-3);
-  ck_assert(fabs(v1 / v0 - 1) <= 1e-2);
+  double r = case_num(c0, "output", "r_stop"), t0 = jget(s0, "t_d_s"), t1 = jget(s1, "t_d_s");
+  p1 = p0;
+  snprintf(p1.dir, sizeof p1.dir, "%s", dir);
+  run_data d0, d1;
+  read_run_h5(&p0, &d0);
+  read_run_h5(&p1, &d1);
+  double T0 = dewet_time_at(d0.t, d0.rcl, d0.ns, 1, r) - t0, T1 = dewet_time_at(d1.t, d1.rcl, d1.ns, 1, r) - t1;
+  printf("interrupt: SIGTERM after the first checkpoint: exit %d, run.h5 status '%s', summary %s; --resume exit %d: "
+         "t_d %.7g s against %.7g s (%.1e, tolerance 3e-3), t(%.3g um) - t_d %.6g against %.6g s (%.1e, tolerance "
+         "3e-3)\n", ec, status, had_summary ? "written (wrong)" : "none", ec2, t1, t0, fabs(t1 / t0 - 1), r * 1e6, T1,
+         T0, fabs(T1 / T0 - 1));
+  double rtol = case_num(c0, "solver", "rtol"); /* 3e-3 */
+  ck_assert(fabs(t1 / t0 - 1) <= rtol);
+  ck_assert(isfinite(T0) && T0 > 0 && fabs(T1 / T0 - 1) <= rtol);
+  free_run(&d0), free_run(&d1);
   json_decref(s0), json_decref(s1);
   case_free(c0);
 }
@@ -629,9 +636,9 @@ static void prefetch(void) {
       int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
       int isd3 = !strncmp(names[k], "d3_", 3);
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
-                   ((!strcmp(only, "grid43") || (!strcmp(only, "interrupt") && !strcmp(names[k], "dewet_tcs43"))) !=
-                    is43) || ((!strcmp(only, "comoving")) != iscm) ||
-                   ((!strcmp(only, "resolution")) != isl) ||
+                   ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
+                   ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && !strcmp(names[k], "dewet_l1"))) !=
+                    isl) ||
                    (!strcmp(only, "d3_viscosity") ? !isd3 && strcmp(names[k], "dewet_tcs") : isd3)))
         continue;
       if (k >= nsan) bin = plain;
