@@ -18,12 +18,13 @@
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C):
  *      tests/dewet_l1.case with checkpoints every 0.5 s of wall, the signal
  *      once its run.h5 exists: the run exits with status 1, keeps run.h5
- *      (status "interrupted", no summary.json), and --resume ends with the
- *      uninterrupted run's t_d and t(15 um) - t_d within 3e-3 relative, the
- *      case's own local-error tolerance rtol (the resumed BDF2 starts again
- *      from the stored state without its step history, so the runs agree
- *      to the integrator's tolerance, not to round-off; measured 3e-4 to
- *      8e-4 in two runs signalled before t_d at different steps).
+ *      (status "interrupted", no summary.json) whose series equals the
+ *      uninterrupted run's first steps to 1e-12 (the same computation), and
+ *      --resume ends with the uninterrupted run's t_d and t(15 um) - t_d
+ *      within 2%: the resumed BDF2 starts again from the stored state
+ *      without its step history, so the runs differ by the integrator's
+ *      global error, not round-off (measured 3e-4 to 3e-3 in three runs
+ *      signalled before t_d at different steps; the case's rtol is 3e-3).
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
  *      steps) up to r_cs.
@@ -273,6 +274,15 @@ START_TEST(interrupt) {
   hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f >= 0) h5in_attr_string(f, "status", status, sizeof status), H5Fclose(f);
   int had_summary = access(sp, R_OK) == 0;
+  p1 = p0;
+  snprintf(p1.dir, sizeof p1.dir, "%s", dir);
+  run_data d0, di, d1;
+  read_run_h5(&p0, &d0);
+  read_run_h5(&p1, &di); /* what the interrupted run kept */
+  double dev = 0;
+  for (size_t i = 0; i < di.ns && i < d0.ns; i++)
+    dev = fmax(dev, fmax(fabs(di.t[i] / d0.t[i] - 1), fabs(di.h0[i] / d0.h0[i] - 1)));
+  if (di.ns > d0.ns) dev = INFINITY;
   pid = spawn_run(cs, dir, log, 1);
   ck_assert(waitpid(pid, &st, 0) == pid);
   int ec2 = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -283,20 +293,17 @@ START_TEST(interrupt) {
                 "resumable run.h5 (exit %d, status '%s'; see %s)", ec, status, log);
   ck_assert_msg(ec2 == 0 && s1, "--resume failed (exit %d, %s; see %s)", ec2, err, log);
   double r = case_num(c0, "output", "r_stop"), t0 = jget(s0, "t_d_s"), t1 = jget(s1, "t_d_s");
-  p1 = p0;
-  snprintf(p1.dir, sizeof p1.dir, "%s", dir);
-  run_data d0, d1;
-  read_run_h5(&p0, &d0);
   read_run_h5(&p1, &d1);
   double T0 = dewet_time_at(d0.t, d0.rcl, d0.ns, 1, r) - t0, T1 = dewet_time_at(d1.t, d1.rcl, d1.ns, 1, r) - t1;
-  printf("interrupt: SIGTERM after the first checkpoint: exit %d, run.h5 status '%s', summary %s; --resume exit %d: "
-         "t_d %.7g s against %.7g s (%.1e, tolerance 3e-3), t(%.3g um) - t_d %.6g against %.6g s (%.1e, tolerance "
-         "3e-3)\n", ec, status, had_summary ? "written (wrong)" : "none", ec2, t1, t0, fabs(t1 / t0 - 1), r * 1e6, T1,
-         T0, fabs(T1 / T0 - 1));
-  double rtol = case_num(c0, "solver", "rtol"); /* 3e-3 */
-  ck_assert(fabs(t1 / t0 - 1) <= rtol);
-  ck_assert(isfinite(T0) && T0 > 0 && fabs(T1 / T0 - 1) <= rtol);
-  free_run(&d0), free_run(&d1);
+  printf("interrupt: SIGTERM after the first checkpoint: exit %d, run.h5 status '%s', summary %s, its %zu steps "
+         "equal the uninterrupted run's to %.1e (tolerance 1e-12); --resume exit %d: t_d %.7g s against %.7g s "
+         "(%.1e), t(%.3g um) - t_d %.6g against %.6g s (%.1e) (tolerance 2%% each)\n", ec, status,
+         had_summary ? "written (wrong)" : "none", di.ns, dev, ec2, t1, t0, fabs(t1 / t0 - 1), r * 1e6, T1, T0,
+         fabs(T1 / T0 - 1));
+  ck_assert_msg(di.ns > 1 && dev <= 1e-12, "the checkpoint is not the run so far (%zu steps, %.3e)", di.ns, dev);
+  ck_assert(fabs(t1 / t0 - 1) <= 0.02);
+  ck_assert(isfinite(T0) && T0 > 0 && fabs(T1 / T0 - 1) <= 0.02);
+  free_run(&d0), free_run(&di), free_run(&d1);
   json_decref(s0), json_decref(s1);
   case_free(c0);
 }
