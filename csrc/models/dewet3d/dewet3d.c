@@ -362,6 +362,17 @@ static int hook_checkpoint(void *ctx) { return write_run(ctx, "running", NULL); 
 
 /* ---- model A's numbers, the summary --------------------------------------- */
 
+/* the first time the line r (n values `stride` apart, as t) reaches x,
+ * linear between steps (the step itself where it first appears); NAN if
+ * never */
+static double crossing_time(const double *t, const double *r, size_t n, size_t stride, double x) {
+  for (size_t i = 1; i < n; i++) {
+    const double *a = r + (i - 1) * stride, *b = r + i * stride, *ta = t + (i - 1) * stride, *tb = t + i * stride;
+    if (*b >= x && !(*a >= x)) return isnan(*a) ? *tb : *ta + (*tb - *ta) * (x - *a) / (*b - *a);
+  }
+  return NAN;
+}
+
 /* model A (the axisymmetric run of the same case) from its results
  * directory: t_d and the first time its line reaches r */
 static void reference(const char *dir, double r, double *t_d, double *t_r) {
@@ -380,11 +391,7 @@ static void reference(const char *dir, double r, double *t_d, double *t_r) {
   int rk;
   size_t dt[2], dr[2];
   if (!h5in_dataset(f, "series/t", &rk, dt, &t) && !h5in_dataset(f, "series/r_cl", &rk, dr, &rc))
-    for (size_t i = 1; i < dt[0] && i < dr[0]; i++)
-      if (rc[i] >= r && !(rc[i - 1] >= r)) {
-        *t_r = isnan(rc[i - 1]) ? t[i] : t[i - 1] + (t[i] - t[i - 1]) * (r - rc[i - 1]) / (rc[i] - rc[i - 1]);
-        break;
-      }
+    *t_r = crossing_time(t, rc, dt[0] < dr[0] ? dt[0] : dr[0], 1, r);
   free(t), free(rc);
   H5Fclose(f);
 }
@@ -392,12 +399,8 @@ static void reference(const char *dir, double r, double *t_d, double *t_r) {
 /* the first time the mean line reaches r in the recorded series, linear
  * between steps */
 static double time_at(const recorder *rec, double r) {
-  for (size_t i = 1; i < rec_steps(rec); i++) {
-    const double *a = rec_row(rec, i - 1), *b = rec_row(rec, i);
-    if (b[S_RCL] >= r && !(a[S_RCL] >= r))
-      return isnan(a[S_RCL]) ? b[S_T] : a[S_T] + (b[S_T] - a[S_T]) * (r - a[S_RCL]) / (b[S_RCL] - a[S_RCL]);
-  }
-  return NAN;
+  size_t n = rec_steps(rec);
+  return n ? crossing_time(rec_row(rec, 0) + S_T, rec_row(rec, 0) + S_RCL, n, S_NCOL, r) : NAN;
 }
 
 /* (max - min) / mean of r_cl(phi) at the first step whose mean reaches r */
