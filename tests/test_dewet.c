@@ -16,15 +16,14 @@
  *      A's (dewet_tcs, the same physics on the line of nodes) to 2% (a
  *      coarse mesh: 1 um triangles at the apex, 4 um at the rim).
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C):
- *      tests/dewet_l1.case with checkpoints every 0.5 s of wall, the signal
- *      once its run.h5 exists: the run exits with status 1, keeps run.h5
+ *      tests/dewet_tcs43.case (fixed nodes) with checkpoints every 0.3 s of
+ *      wall, the signal once a checkpoint is half-way between t_d and the
+ *      end (after regrids): the run exits with status 1, keeps run.h5
  *      (status "interrupted", no summary.json) whose series equals the
- *      uninterrupted run's first steps to 1e-12 (the same computation), and
- *      --resume ends with the uninterrupted run's t_d and t(15 um) - t_d
- *      within 2%: the resumed BDF2 starts again from the stored state
- *      without its step history, so the runs differ by the integrator's
- *      global error, not round-off (measured 3e-4 to 3e-3 in three runs
- *      signalled before t_d at different steps; the case's rtol is 3e-3).
+ *      uninterrupted run's first steps to 1e-12, and --resume gives the
+ *      uninterrupted run's whole series and every number of its summary to
+ *      1e-12 (the same computation: the checkpoint keeps BDF2's history,
+ *      the grid's windows and the counters; measured 0).
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
  *      steps) up to r_cs.
@@ -243,29 +242,63 @@ static pid_t spawn_run(const char *cs, const char *dir, const char *log, int res
   return pid;
 }
 
+/* the last recorded time of a run.h5 being written (NAN while there is none) */
+static double last_time(const char *h5) {
+  double t = NAN, *v = NULL;
+  int rank;
+  size_t dims[2];
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = access(h5, R_OK) == 0 ? H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
+  if (f >= 0 && h5in_dataset(f, "series/t", &rank, dims, &v) == 0 && dims[0] > 0) t = v[dims[0] - 1];
+  free(v);
+  if (f >= 0) H5Fclose(f);
+  return t;
+}
+
+/* the worst relative difference between the numbers of summaries a and b
+ * (the wall times and the memory excepted; INFINITY when b lacks one) */
+static double summary_diff(json_t *a, json_t *b, char *worst, size_t len) {
+  const char *k;
+  json_t *v;
+  double dmax = 0;
+  snprintf(worst, len, "none");
+  json_object_foreach(a, k, v) {
+    if (!json_is_number(v) || strstr(k, "wall") || strstr(k, "rss")) continue;
+    double x = json_number_value(v), y = jget(b, k);
+    double d = x == y ? 0 : isnan(x) && isnan(y) ? 0 : fabs(y - x) / fmax(fabs(x), 1e-300);
+    if (!(d <= dmax)) dmax = isnan(d) ? INFINITY : d, snprintf(worst, len, "%s: %.17g against %.17g", k, y, x);
+  }
+  return dmax;
+}
+
 START_TEST(interrupt) {
   case_t *c0;
   run_paths p0, p1;
-  json_t *s0 = run_case("dewet_l1", &c0, &p0);
-  char cs[1200], dir[1200], log[1300], h5[1300], sp[1300], err[1024];
-  snprintf(cs, sizeof cs, "%s/dewet_l1_int.case", out_dir());
-  snprintf(dir, sizeof dir, "%s/dewet_l1_int", out_dir());
+  json_t *s0 = run_case("dewet_tcs43", &c0, &p0);
+  char cs[1200], dir[1200], log[1300], h5[1300], sp[1300], err[1024], worst[256];
+  snprintf(cs, sizeof cs, "%s/dewet_tcs43_int.case", out_dir());
+  snprintf(dir, sizeof dir, "%s/dewet_tcs43_int", out_dir());
   snprintf(log, sizeof log, "%s.log", dir);
   snprintf(h5, sizeof h5, "%s/run.h5", dir);
   snprintf(sp, sizeof sp, "%s/summary.json", dir);
   size_t n;
-  char *text = util_read_file("tests/dewet_l1.case", &n);
+  char *text = util_read_file("tests/dewet_tcs43.case", &n);
   ck_assert(text);
   size_t m = strlen(text) + 64;
   char *t2 = malloc(m);
   ck_assert(t2);
-  snprintf(t2, m, "%s\ncheckpoint_s = 0.5 s\n", text); /* the file ends in [output] */
+  snprintf(t2, m, "%s\ncheckpoint_s = 0.3 s\n", text); /* the file ends in [output] */
   ck_assert(util_write_file(cs, t2, strlen(t2)) == 0);
   free(text), free(t2);
   util_mkdirs(dir);
   unlink(h5), unlink(sp), unlink(log);
+  run_data d0, di, d1;
+  read_run_h5(&p0, &d0);
+  /* the signal half-way between t_d and the end, after regrids of the fine
+   * windows: the checkpoint has them and the integrator's history to keep */
+  double t_sig = 0.5 * (jget(s0, "t_d_s") + d0.t[d0.ns - 1]);
   pid_t pid = spawn_run(cs, dir, log, 0);
-  for (int k = 0; k < 6000 && access(h5, R_OK) != 0; k++) usleep(20000); /* the first checkpoint */
+  for (int k = 0; k < 30000 && !(last_time(h5) >= t_sig); k++) usleep(20000);
   ck_assert(kill(pid, SIGTERM) == 0);
   int st;
   ck_assert(waitpid(pid, &st, 0) == pid);
@@ -276,8 +309,6 @@ START_TEST(interrupt) {
   int had_summary = access(sp, R_OK) == 0;
   p1 = p0;
   snprintf(p1.dir, sizeof p1.dir, "%s", dir);
-  run_data d0, di, d1;
-  read_run_h5(&p0, &d0);
   read_run_h5(&p1, &di); /* what the interrupted run kept */
   double dev = 0;
   for (size_t i = 0; i < di.ns && i < d0.ns; i++)
@@ -292,17 +323,21 @@ START_TEST(interrupt) {
   ck_assert_msg(ec == 1 && !strcmp(status, "interrupted") && !had_summary, "the interrupted run did not keep a "
                 "resumable run.h5 (exit %d, status '%s'; see %s)", ec, status, log);
   ck_assert_msg(ec2 == 0 && s1, "--resume failed (exit %d, %s; see %s)", ec2, err, log);
-  double r = case_num(c0, "output", "r_stop"), t0 = jget(s0, "t_d_s"), t1 = jget(s1, "t_d_s");
   read_run_h5(&p1, &d1);
-  double T0 = dewet_time_at(d0.t, d0.rcl, d0.ns, 1, r) - t0, T1 = dewet_time_at(d1.t, d1.rcl, d1.ns, 1, r) - t1;
-  printf("interrupt: SIGTERM after the first checkpoint: exit %d, run.h5 status '%s', summary %s, its %zu steps "
-         "equal the uninterrupted run's to %.1e (tolerance 1e-12); --resume exit %d: t_d %.7g s against %.7g s "
-         "(%.1e), t(%.3g um) - t_d %.6g against %.6g s (%.1e) (tolerance 2%% each)\n", ec, status,
-         had_summary ? "written (wrong)" : "none", di.ns, dev, ec2, t1, t0, fabs(t1 / t0 - 1), r * 1e6, T1, T0,
-         fabs(T1 / T0 - 1));
+  double sdev = d1.ns == d0.ns ? 0 : INFINITY; /* the whole series of the resumed run */
+  for (size_t i = 0; i < d1.ns && i < d0.ns; i++)
+    sdev = fmax(sdev, fmax(fabs(d1.t[i] / d0.t[i] - 1), fabs(d1.h0[i] / d0.h0[i] - 1)));
+  double sm = summary_diff(s0, s1, worst, sizeof worst);
+  printf("interrupt: SIGTERM at t = %.4g s (t_d %.4g s, end %.4g s), checkpoints every 0.3 s: exit %d, run.h5 "
+         "status '%s', summary %s, its %zu steps equal the uninterrupted run's to %.1e (tolerance 1e-12); --resume "
+         "exit %d: %zu steps against %zu, series equal to %.1e, every summary number to %.1e (worst %s) "
+         "(tolerance 1e-12 each: the same computation, the integrator's history kept)\n", di.t[di.ns - 1],
+         jget(s0, "t_d_s"), d0.t[d0.ns - 1], ec, status, had_summary ? "written (wrong)" : "none", di.ns, dev, ec2,
+         d1.ns, d0.ns, sdev, sm, worst);
   ck_assert_msg(di.ns > 1 && dev <= 1e-12, "the checkpoint is not the run so far (%zu steps, %.3e)", di.ns, dev);
-  ck_assert(fabs(t1 / t0 - 1) <= 0.02);
-  ck_assert(isfinite(T0) && T0 > 0 && fabs(T1 / T0 - 1) <= 0.02);
+  ck_assert_msg(di.t[di.ns - 1] > jget(s0, "t_d_s"), "the signal came before t_d (%g s)", di.t[di.ns - 1]);
+  ck_assert_msg(sdev <= 1e-12, "the resumed run's series is not the uninterrupted one's (%.3e)", sdev);
+  ck_assert_msg(sm <= 1e-12, "the resumed run's summary differs (%s)", worst);
   free_run(&d0), free_run(&di), free_run(&d1);
   json_decref(s0), json_decref(s1);
   case_free(c0);
@@ -644,7 +679,7 @@ static void prefetch(void) {
       int isd3 = !strncmp(names[k], "d3_", 3);
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
                    ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
-                   ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && !strcmp(names[k], "dewet_l1"))) !=
+                   ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && !strcmp(names[k], "dewet_tcs43"))) !=
                     isl) ||
                    (!strcmp(only, "d3_viscosity") ? !isd3 && strcmp(names[k], "dewet_tcs") : isd3)))
         continue;

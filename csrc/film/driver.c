@@ -39,6 +39,7 @@ static int stretch(const film_phys *ph, filmts_opts *o, drive_ctx *d, film_mesh 
   int frun = 0;
   for (int tries = 0;;) {
     frun = o->t_end > o->t0 ? filmts_run_moving(fm, sc, mv, ph, o, x, &res->t, on_step, d, ferr, len) : 0;
+    o->resume = NULL; /* a resumed history serves the first run only */
     if (!frun && o->fixed_steps > 0 && d->act == FILM_GO && res->t < o->t_end) {
       o->fixed_steps = 0; /* through the hard part: adaptive again */
       o->t0 = res->t;

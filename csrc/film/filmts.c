@@ -4,10 +4,66 @@
 #include "film/newton.h"
 
 #include <petscts.h>
+#include <petsc/private/tsimpl.h> /* ts->data, ts->steps: the BDF history (below) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* TSBDF's history.  PETSc has no call that gets or sets it (TSTrajectory
+ * restores states, not BDF's history), so the checkpoint reads it from, and
+ * the resume writes it into, TSBDF's own data: the layout below is PETSc
+ * 3.18's TS_BDF (src/ts/impls/bdf/bdf.c).  It is checked at run time before
+ * any use (the order, the history vectors' class and size, an empty history
+ * after TSSetUp); a PETSc of another version, or a check that fails, gives
+ * the restart, with a warning. */
+#if PETSC_VERSION_MAJOR == 3 && PETSC_VERSION_MINOR == 18
+#define FILMTS_BDF_DATA 1
+typedef struct {
+  PetscInt k, n;
+  PetscReal time[6 + 2];
+  Vec work[6 + 2];
+  Vec tvwork[6 + 2];
+  PetscReal shift;
+  Vec vec_dot, vec_wrk, vec_lte;
+  PetscBool transientvar;
+  PetscInt order;
+  TSStepStatus status;
+} bdf_data;
+#else
+typedef struct {
+  PetscInt k, n;
+  PetscReal time[8];
+  Vec work[8];
+} bdf_data;
+#endif
+
+/* TSBDF's data of ts when it is a BDF2 whose first three history vectors
+ * are vectors of N, else NULL */
+static bdf_data *bdf_of(TS ts, size_t N) {
+#ifdef FILMTS_BDF_DATA
+  PetscBool is;
+  if (PetscObjectTypeCompare((PetscObject)ts, TSBDF, &is) || !is || !ts->data)
+    return NULL;
+  bdf_data *b = ts->data;
+  if (b->order != 2 || b->transientvar || b->k < 0 || b->k > 2 || b->n < 0 || b->n > 7) return NULL;
+  for (int i = 0; i < 3; i++) {
+    PetscInt sz;
+    if (!b->work[i] || ((PetscObject)b->work[i])->classid != VEC_CLASSID || VecGetSize(b->work[i], &sz) ||
+        (size_t)sz != N)
+      return NULL;
+  }
+  return b;
+#else
+  (void)ts, (void)N;
+  return NULL;
+#endif
+}
+
+void filmts_history_free(filmts_history *h) {
+  free(h->x);
+  *h = (filmts_history){0};
+}
 
 typedef struct {
   const film_mesh *fm;
@@ -233,6 +289,65 @@ static PetscErrorCode initial_guess(SNES snes, Vec X, void *vctx) {
   PetscFunctionReturn(0);
 }
 
+/* the history after an accepted step (X its state) into c->o->hist */
+static int history_get(ts_ctx *c, TS ts, Vec X) {
+  filmts_history *h = c->o->hist;
+  size_t N = c->N;
+  bdf_data *b = c->mv || c->o->scheme != FILMTS_BDF2 ? NULL : bdf_of(ts, N);
+  if (!b || b->k < 1) return -1;
+  if (h->N != N || !h->x) {
+    free(h->x);
+    h->x = malloc(3 * N * sizeof *h->x);
+    h->N = N;
+    if (!h->x) return -1;
+  }
+  Vec v[3] = {X, b->work[1], b->work[2]};
+  for (int i = 0; i < 3; i++) {
+    const PetscScalar *a;
+    if (VecGetArrayRead(v[i], &a)) return -1;
+    memcpy(h->x + (size_t)i * N, a, N * sizeof *a);
+    if (VecRestoreArrayRead(v[i], &a)) return -1;
+  }
+  PetscInt steps;
+  PetscReal dt;
+  if (TSGetStepNumber(ts, &steps) || TSGetTimeStep(ts, &dt)) return -1;
+  h->steps = steps, h->dt_next = dt, h->k = (int)b->k, h->nh = (int)b->n, h->nacc = c->nacc;
+  h->fixed_steps = c->o->fixed_steps;
+  h->t[0] = c->t_last, h->t[1] = b->time[1], h->t[2] = b->time[2];
+  h->valid = 1;
+  return 0;
+}
+
+/* The resume: TSBDF (set up, empty) goes on from the history h, as the TS
+ * that wrote it would have: its two history states and times, order and
+ * count, the step count and the next step; after the first state's
+ * callback the predictor's last two states (history_resumed).  0, or -1
+ * when h does not fit this run (nothing changed). */
+static int history_set(ts_ctx *c, TS ts, const filmts_history *h, const double *x) {
+  size_t N = c->N;
+  bdf_data *b = c->mv || c->o->scheme != FILMTS_BDF2 ? NULL : bdf_of(ts, N);
+  if (!b || b->k != 0 || b->n != 0 || !h->valid || h->N != N || !h->x || h->k < 1 || h->k > 2 || h->nh < 1 ||
+      h->t[0] != c->o->t0 || memcmp(h->x, x, N * sizeof *x) || !(h->dt_next > 0))
+    return -1;
+  for (int i = 1; i < 3; i++) {
+    PetscScalar *a;
+    if (VecGetArray(b->work[i], &a)) return -1;
+    memcpy(a, h->x + (size_t)i * N, N * sizeof *a);
+    if (VecRestoreArray(b->work[i], &a)) return -1;
+    b->time[i] = h->t[i];
+  }
+  b->k = h->k, b->n = h->nh;
+  if (TSSetStepNumber(ts, h->steps) || TSSetTimeStep(ts, h->dt_next)) return -1;
+  ts->steprestart = PETSC_FALSE; /* TSSolve restarts only a TS at step 0 */
+  return 0;
+}
+
+static void history_resumed(ts_ctx *c, const filmts_history *h) {
+  memcpy(c->prev, h->x + c->N, c->N * sizeof *c->prev);
+  c->t_prev = h->t[1];
+  c->nacc = h->nacc;
+}
+
 /* The step callback runs after every accepted step (TSPostStep, where a
  * TSSetConvergedReason ends TSSolve) and once for the initial state. */
 static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
@@ -262,6 +377,7 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
   c->nacc++;
   PetscCall(VecRestoreArrayRead(X, &x));
   c->t_last = t;
+  if (step > 0 && c->o->hist && history_get(c, ts, X)) c->o->hist->valid = 0;
   int stop = 0;
   if (c->mf && c->stats) /* the counts so far, added to the caller's (a run of several stretches) */
     c->stats->krylov_its = c->stats0.krylov_its + c->mfs.ksp_its,
@@ -488,7 +604,18 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
   }
   c.t_tv = o->t0;
   CHK(solver_setup(&c, J, X, &ts, &atol));
+  int resumed = 0;
+  if (o->resume) {
+    resumed = history_set(&c, ts, o->resume, x) == 0;
+    if (!resumed)
+      fprintf(stderr, "\nwetad: warning: the integrator's history at t = %.9g s does not fit this run (%s); "
+                      "BDF2 restarts there, and the run differs from an uninterrupted one by the "
+                      "integrator's error\n", o->t0,
+              c.mv ? "moving nodes" : o->scheme != FILMTS_BDF2 ? "not BDF2" : "another state, size or PETSc");
+  }
+  if (o->hist && !(resumed && o->hist == o->resume)) o->hist->valid = 0; /* a new TS: no history yet */
   CHK(call_back(ts, &c, 0));
+  if (resumed) history_resumed(&c, o->resume);
   PetscErrorCode perr = c.stop ? 0 : TSSolve(ts, X);
   TSConvergedReason reason;
   TSGetConvergedReason(ts, &reason);

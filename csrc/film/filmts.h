@@ -19,6 +19,32 @@ typedef struct {
   long krylov_its, linear_solves, pc_factors;
 } filmts_stats;
 
+/* The integrator's own state after an accepted step, kept with a
+ * checkpoint so that a resumed run continues as the uninterrupted one would
+ * have, step for step (the same steps, the same Newton iterates): BDF2's two
+ * history states and their times (TSBDF's, which after a restart include
+ * its half step, not only accepted states), the step the adaptor chose
+ * next, the TS's step count (which ends a stretch of fixed steps) and the
+ * predictor's count.  Without it a resumed BDF2 starts afresh (a backward
+ * Euler half step), and the resumed run differs from the uninterrupted one
+ * by the integrator's global error (measured 3e-4 to 8e-3 relative in t_d
+ * on tests/dewet_l1.case).  For BDF2 on fixed nodes (moving nodes: the
+ * history's transient variables are not kept, the resume restarts). */
+typedef struct {
+  int valid;              /* holds the state of the run's last accepted step */
+  size_t N;               /* unknowns */
+  long steps;             /* steps of this TS since it started */
+  int k, nh;              /* TSBDF's order in use and its history count */
+  int nacc;               /* accepted states of this TS, its first included (the predictor uses two) */
+  int fixed_steps;        /* the TS's fixed-step count (filmts_opts.fixed_steps; 0 adaptive) */
+  double t[3];            /* times of x: the accepted state, then TSBDF's two history states */
+  double dt_next;         /* the step the adaptor chose next [s] */
+  double *x;              /* 3 N: those states (owned by whoever keeps the history) */
+} filmts_history;
+
+/* free the history's states (the struct is left invalid) */
+void filmts_history_free(filmts_history *h);
+
 typedef struct {
   double t0, t_end;       /* time span [s] */
   double dt0;             /* first step [s] */
@@ -41,6 +67,10 @@ typedef struct {
   filmts_scheme scheme;
   filmts_stats *stats;    /* the matrix-free linear solves are added to it, at every accepted step (may be NULL) */
   int mf_coarse;          /* matrix-free solve: add the coarse level to the near-field preconditioner (mfnk.h) */
+  filmts_history *hist;   /* NULL, or kept current at every accepted step (invalid at a TS's first state) */
+  const filmts_history *resume; /* NULL, or the history this run continues from (valid, BDF2, fixed nodes,
+                                 * x and t0 its accepted state): the TS goes on as the one that wrote it;
+                                 * a history that does not fit gives a restart, with a warning */
 } filmts_opts;
 
 /* Called after every accepted step (and once at t0 with step 0).  Set *stop

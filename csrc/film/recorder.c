@@ -29,6 +29,7 @@ void rec_free(recorder *r) {
   free(r->g);
   free(r->x);
   r->r_out = r->g = r->x = NULL;
+  filmts_history_free(&r->hist);
 }
 
 size_t rec_steps(const recorder *r) { return r->series.n / r->ncol; }
@@ -77,26 +78,100 @@ void rec_frames_get(const rec_frames *f, size_t i, rec_frame_view *out) {
   for (int k = 0; k < f->k; k++) out->a[k] = f->v.v + off + 2 + (size_t)k * out->n;
 }
 
-static int write_profiles(const recorder *r, hid_t file) {
-  if (!r->prof.count) return 0;
-  hid_t pg = H5Gcreate2(file, "profiles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+/* the integrator's history (filmts_history) as /state/integrator */
+static const char *const hist_attr[] = {"steps", "k", "nh", "nacc", "fixed_steps", "t0", "t1", "t2", "dt_next"};
+#define NHIST_ATTR (sizeof hist_attr / sizeof *hist_attr)
+
+static int write_history(const filmts_history *h, hid_t st) {
+  hid_t g = H5Gcreate2(st, "integrator", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) return -1;
+  double v[NHIST_ATTR] = {(double)h->steps, h->k, h->nh, h->nacc, h->fixed_steps, h->t[0], h->t[1], h->t[2],
+                          h->dt_next};
+  size_t dx[2] = {3 * h->N, 0};
+  int rc = h5out_dataset(g, "x", 1, dx, h->x);
+  for (size_t i = 0; i < NHIST_ATTR; i++) rc |= h5out_attr_double(g, hist_attr[i], v[i]);
+  H5Gclose(g);
+  return rc;
+}
+
+/* the history in /state of a run.h5, if there is one (else h invalid) */
+static void read_history(filmts_history *h, hid_t st, size_t N) {
+  filmts_history_free(h);
+  if (H5Lexists(st, "integrator", H5P_DEFAULT) <= 0) return;
+  hid_t g = H5Gopen2(st, "integrator", H5P_DEFAULT);
+  if (g < 0) return;
+  double v[NHIST_ATTR];
+  int rank, rc = 0;
+  size_t dx[2];
+  for (size_t i = 0; i < NHIST_ATTR; i++) rc |= h5in_attr_double(g, hist_attr[i], &v[i]);
+  if (!rc && h5in_dataset(g, "x", &rank, dx, &h->x) == 0 && dx[0] == 3 * N) {
+    h->N = N, h->steps = (long)v[0], h->k = (int)v[1], h->nh = (int)v[2], h->nacc = (int)v[3];
+    h->fixed_steps = (int)v[4], h->t[0] = v[5], h->t[1] = v[6], h->t[2] = v[7], h->dt_next = v[8];
+    h->valid = 1;
+  } else {
+    filmts_history_free(h);
+  }
+  H5Gclose(g);
+}
+
+/* a frame array's dataset name: its own, else a0, a1, ... */
+static const char *frame_name(const rec_frames *f, int a, char *buf, size_t len) {
+  if (f->names[a]) return f->names[a];
+  snprintf(buf, len, "a%d", a);
+  return buf;
+}
+
+/* frames f as group /<group>/NNNNN/{<array>...} with attribute t */
+static int write_frames(const rec_frames *f, hid_t file, const char *group) {
+  if (!f->count) return 0;
+  hid_t pg = H5Gcreate2(file, group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   int rc = pg < 0;
-  for (size_t k = 0; pg >= 0 && k < r->prof.count && !rc; k++) {
+  for (size_t k = 0; pg >= 0 && k < f->count && !rc; k++) {
     rec_frame_view fv;
-    rec_frames_get(&r->prof, k, &fv);
-    char name[32];
+    rec_frames_get(f, k, &fv);
+    char name[32], an[16];
     snprintf(name, sizeof name, "%05zu", k);
     hid_t one = H5Gcreate2(pg, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     size_t dk[2] = {fv.n, 0};
     rc |= one < 0;
     if (one >= 0) {
       rc |= h5out_attr_double(one, "t", fv.t);
-      for (int a = 0; a < r->prof.k; a++) rc |= h5out_dataset(one, r->prof.names[a], 1, dk, fv.a[a]);
+      for (int a = 0; a < f->k; a++) rc |= h5out_dataset(one, frame_name(f, a, an, sizeof an), 1, dk, fv.a[a]);
       H5Gclose(one);
     }
   }
   if (pg >= 0) H5Gclose(pg);
   return rc;
+}
+
+/* read back the frames write_frames wrote (f->k and names as when written;
+ * none is fine); 0 or -1 */
+static int read_frames(rec_frames *f, hid_t file, const char *group) {
+  dvec_free(&f->v);
+  f->count = 0;
+  if (H5Lexists(file, group, H5P_DEFAULT) <= 0) return 0;
+  hid_t pg = H5Gopen2(file, group, H5P_DEFAULT);
+  int rc = pg < 0;
+  for (size_t k = 0; !rc; k++) {
+    char name[32], an[16];
+    snprintf(name, sizeof name, "%05zu", k);
+    if (H5Lexists(pg, name, H5P_DEFAULT) <= 0) break;
+    hid_t one = H5Gopen2(pg, name, H5P_DEFAULT);
+    double t, *a[REC_MAXF] = {0};
+    size_t n = 0;
+    rc = one < 0 || h5in_attr_double(one, "t", &t);
+    for (int i = 0; i < f->k && !rc; i++) {
+      int rank;
+      size_t dims[2];
+      rc = h5in_dataset(one, frame_name(f, i, an, sizeof an), &rank, dims, &a[i]) || (i && dims[0] != n);
+      n = dims[0];
+    }
+    if (!rc) rc = rec_frame(f, t, a[0], n, (const double *const *)a + 1);
+    for (int i = 0; i < REC_MAXF; i++) free(a[i]);
+    if (one >= 0) H5Gclose(one);
+  }
+  if (pg >= 0) H5Gclose(pg);
+  return rc ? -1 : 0;
 }
 
 int rec_write(const recorder *r, const char *path, int (*attrs)(hid_t file, void *ctx), void *ctx) {
@@ -118,7 +193,8 @@ int rec_write(const recorder *r, const char *path, int (*attrs)(hid_t file, void
   if (g >= 0) H5Gclose(g);
   size_t d2[2] = {ns, r->nout};
   for (size_t f = 0; f < r->nfield; f++) rc |= h5out_dataset(h.file, r->fields[f], 2, d2, r->field[f].v);
-  rc |= write_profiles(r, h.file);
+  rc |= write_frames(&r->prof, h.file, "profiles");
+  rc |= write_frames(&r->snap, h.file, "snapshots"); /* the cross-checks' states, for a resumed run's checks */
   if (r->x && r->g) { /* full-resolution state of the last step, for --resume */
     hid_t st = H5Gcreate2(h.file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     size_t dg[2] = {r->ng, 0}, dx[2] = {2 * r->ng, 0};
@@ -126,6 +202,7 @@ int rec_write(const recorder *r, const char *path, int (*attrs)(hid_t file, void
     if (st >= 0) {
       rc |= h5out_dataset(st, "r", 1, dg, r->g);
       rc |= h5out_dataset(st, "x", 1, dx, r->x);
+      if (r->hist.valid && r->hist.N == 2 * r->ng) rc |= write_history(&r->hist, st);
       H5Gclose(st);
     }
   }
@@ -200,6 +277,10 @@ int rec_read(recorder *r, const char *path, double r_tol, char *err, size_t len)
     return -1;
   }
   int rc = read_series(r, f, path, r_tol, err, len);
+  if (!rc && (read_frames(&r->prof, f, "profiles") || read_frames(&r->snap, f, "snapshots"))) {
+    snprintf(err, len, "--resume: %s: its profiles or snapshots cannot be read", path);
+    rc = -1;
+  }
   hid_t st = rc ? -1 : H5Lexists(f, "state", H5P_DEFAULT) > 0 ? H5Gopen2(f, "state", H5P_DEFAULT) : -1;
   if (!rc) {
     int rank;
@@ -209,6 +290,7 @@ int rec_read(recorder *r, const char *path, double r_tol, char *err, size_t len)
         dx[0] == 2 * dg[0]) {
       free(r->g), free(r->x);
       r->g = g, r->x = x, r->ng = dg[0];
+      read_history(&r->hist, st, dx[0]);
     } else {
       free(g), free(x);
       snprintf(err, len, "--resume: %s holds no full-resolution state", path);
@@ -218,4 +300,13 @@ int rec_read(recorder *r, const char *path, double r_tol, char *err, size_t len)
   if (st >= 0) H5Gclose(st);
   H5Fclose(f);
   return rc;
+}
+
+int rec_resume_opts(recorder *r, filmts_opts *o) {
+  o->hist = &r->hist;
+  if (!r->hist.valid || r->hist.t[0] != o->t0 || r->hist.N != 2 * r->ng) return 0;
+  o->resume = &r->hist;
+  o->dt0 = r->hist.dt_next;
+  o->fixed_steps = r->hist.fixed_steps;
+  return 1;
 }

@@ -6,7 +6,9 @@
  * read back for --resume.
  *
  * run.h5 layout: /r (output nodes), /series/<column>, /<field> (steps x
- * nodes), /profiles/NNNNN/{r, <array>...} with attribute t, /state/{r, x};
+ * nodes), /profiles/NNNNN/{r, <array>...} with attribute t, the same for
+ * /snapshots (arrays a0, a1, ... unless named), /state/{r, x},
+ * /state/integrator/x (3 x 2 ng) with the history's numbers as attributes;
  * the model adds its own attributes (provenance, status, ...) through the
  * `attrs` hook of rec_write.  Model-independent: the 3-D film engine writes
  * the same layout with its own columns and fields.
@@ -18,6 +20,7 @@
 #include <stddef.h>
 
 #include "base/num.h"
+#include "film/filmts.h"
 
 #define REC_MAXF 5 /* fields per step, arrays per frame */
 
@@ -43,6 +46,7 @@ typedef struct {
   size_t ng;                 /* full state of the last step: grid */
   double *g;                 /* ng coordinates */
   double *x;                 /* 2 ng unknowns */
+  filmts_history hist;       /* the integrator's history at that step (filmts.h; written when valid) */
 } recorder;
 
 /* cols and field names are borrowed (static strings); r_out is copied. */
@@ -72,8 +76,16 @@ void rec_frames_get(const rec_frames *f, size_t i, rec_frame_view *out);
 /* Write path atomically; attrs(file, ctx) adds the model's attributes
  * (may be NULL).  0 or -1. */
 int rec_write(const recorder *r, const char *path, int (*attrs)(hid_t file, void *ctx), void *ctx);
-/* Read back the series, the fields and the last state of a run.h5 written
- * by rec_write on the same output nodes (to r_tol); -1 with err. */
+/* Read back the series, the fields, the profiles and snapshots (their k and
+ * names set as when written) and the last state with the integrator's
+ * history of a run.h5 written by rec_write on the same output nodes (to
+ * r_tol); -1 with err. */
 int rec_read(recorder *r, const char *path, double r_tol, char *err, size_t len);
+
+/* After rec_read, a resume from the last step (o->t0 its time): the
+ * integrator goes on from the stored history (o->resume, dt0, fixed_steps;
+ * returns 1), or, without one that fits, restarts there (returns 0).
+ * o->hist is set to the recorder's history, kept current from then on. */
+int rec_resume_opts(recorder *r, filmts_opts *o);
 
 #endif

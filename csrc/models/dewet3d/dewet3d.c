@@ -482,7 +482,9 @@ static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t 
   for (size_t i = 0; i < ns && isnan(d->t_d); i++)
     if (rec_row(&d->rec, i)[S_HMIN] <= HCL * d->pr->ph.hstar) d->t_d = rec_row(&d->rec, i)[S_T];
   d->prof_next = o->t0 + d->pr->prof_dt;
-  fprintf(stderr, "wetad: resuming at t = %.6g s (step %d)\n", o->t0, d->steps);
+  int exact = rec_resume_opts(&d->rec, o);
+  fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
+          exact ? "the integrator's history kept: as if not stopped" : "no integrator history: BDF2 restarts");
   return 0;
 }
 
@@ -541,6 +543,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
   d.rec.prof.names[3] = "P", d.rec.prof.names[4] = "u";
   filmts_opts o = pr.o;
   o.stats = &d.fs;
+  o.hist = &d.rec.hist; /* kept with every checkpoint */
   film_drive_opts dopt = {pr.checkpoint_s, 3, 100, NAN, d.tty};
   if (resume && resume_run(&d, &o, &dopt.last_dt, err, len)) goto done;
   d.last_print = util_now();

@@ -123,6 +123,10 @@ static int move_state(dewet *d, char *err, size_t len) {
     return -1;
   }
   double V0 = 0, V1;
+  if (d->prev_ng == ng && !memcmp(d->prev_g, d->g, ng * sizeof *d->g)) { /* the same grid (a resume) */
+    memcpy(d->x, d->prev_x, 2 * ng * sizeof *d->x);
+    return 0;
+  }
   for (size_t i = 0; i < ng; i++) {
     d->x[i] = num_interp(d->prev_x, d->prev_g, d->prev_ng, d->g[i]);
     d->x[ng + i] = num_interp(d->prev_x + d->prev_ng, d->prev_g, d->prev_ng, d->g[i]);
@@ -149,7 +153,13 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors *
     d->ng = d->prev_ng;
     d->g = malloc(d->prev_ng * sizeof *d->g);
     if (d->g) memcpy(d->g, d->prev_g, d->prev_ng * sizeof *d->g);
-    dewet_set_windows(&d->gp, d->prev_x, d->prev_g, d->prev_ng, go->R_out);
+    if (d->resume_windows) { /* the windows of the grid that was stored: the same regrids as if not stopped */
+      d->gp.nfine = d->resume_gp.nfine, d->gp.ngw = d->resume_gp.ngw;
+      memcpy(d->gp.fine, d->resume_gp.fine, sizeof d->gp.fine);
+      memcpy(d->gp.gw, d->resume_gp.gw, sizeof d->gp.gw);
+    } else {
+      dewet_set_windows(&d->gp, d->prev_x, d->prev_g, d->prev_ng, go->R_out);
+    }
   } else {
     d->ng = dewet_make_grid(go->R_out, go->dr, go->dr_cl, go->growth, d->gp.gw, d->gp.ngw, &d->g);
   }
@@ -311,7 +321,48 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "integrator_restarts", d->drive ? d->drive->restarts : 0);
   rc |= h5out_attr_double(file, "regrid_volume_change_max", d->vol_jump);
   if (a->sm) rc |= dewet_write_eq2_2(file, a->sm);
+  /* what --resume needs to go on as if not stopped: the grid policy's
+   * windows (a regrid is due when a line nears their edges), the next
+   * profile time, the most islands at once */
+  rc |= h5out_attr_double(file, "islands_max", d->islands_max);
+  rc |= h5out_attr_double(file, "profile_next_s", d->prof_next);
+  rc |= h5out_attr_double(file, "moving_steps", d->moving_steps);
+  double w[4 * MAXWIN];
+  size_t dn[2] = {d->gp.nfine, 2}, dw[2] = {d->gp.ngw, 4};
+  for (size_t i = 0; i < d->gp.ngw; i++)
+    w[4 * i] = d->gp.gw[i].lo, w[4 * i + 1] = d->gp.gw[i].hi, w[4 * i + 2] = d->gp.gw[i].s, w[4 * i + 3] = d->gp.gw[i].off;
+  if (dn[0]) rc |= h5out_dataset(file, "grid_fine_windows", 2, dn, d->gp.fine);
+  if (dw[0]) rc |= h5out_dataset(file, "grid_windows", 2, dw, w);
   return rc;
+}
+
+/* the model's own state that write_attrs kept (--resume): 0, or -1 when a
+ * run.h5 of an older wetad lacks it (the resume then derives the windows
+ * from the stored state, and differs from an uninterrupted run) */
+static int read_model_state(dewet *d, const char *path, dewet_gridpol *gp) {
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return -1;
+  double im, pn, ms, rg, rs, vj;
+  int rc = h5in_attr_double(f, "islands_max", &im) || h5in_attr_double(f, "profile_next_s", &pn) ||
+           h5in_attr_double(f, "moving_steps", &ms) || h5in_attr_double(f, "regrids", &rg) ||
+           h5in_attr_double(f, "integrator_restarts", &rs) || h5in_attr_double(f, "regrid_volume_change_max", &vj);
+  double *fw = NULL, *w = NULL;
+  size_t dn[2] = {0, 0}, dw[2] = {0, 0};
+  int rank;
+  if (!rc && H5Lexists(f, "grid_fine_windows", H5P_DEFAULT) > 0)
+    rc = h5in_dataset(f, "grid_fine_windows", &rank, dn, &fw) || dn[0] > MAXWIN || dn[1] != 2;
+  if (!rc && H5Lexists(f, "grid_windows", H5P_DEFAULT) > 0)
+    rc = h5in_dataset(f, "grid_windows", &rank, dw, &w) || dw[0] > MAXWIN || dw[1] != 4;
+  if (!rc) {
+    d->islands_max = (int)im, d->prof_next = pn, d->moving_steps = (int)ms, d->vol_jump = vj;
+    d->regrids0 = (int)rg, d->restarts0 = (int)rs;
+    gp->nfine = dn[0], gp->ngw = dw[0];
+    if (dn[0]) memcpy(gp->fine, fw, 2 * dn[0] * sizeof *fw);
+    for (size_t i = 0; i < dw[0]; i++) gp->gw[i] = (gwin){w[4 * i], w[4 * i + 1], w[4 * i + 2], w[4 * i + 3]};
+  }
+  free(fw), free(w);
+  H5Fclose(f);
+  return rc ? -1 : 0;
 }
 
 static int write_run(const dewet *d, const char *status, const char *message, const dewet_summary *sm) {
@@ -346,7 +397,10 @@ static int resume_run(dewet *d, filmts_opts *o, double *last_dt, char *err, size
   d->resume_grid = d->steps > 0;
   for (size_t i = 0; i < ns; i++) dewet_events_step(&d->ev, &d->rec, i, d->pr->w_d);
   d->gp.dry = !isnan(d->ev.t_d);
-  fprintf(stderr, "wetad: resuming at t = %.6g s (step %d)\n", o->t0, d->steps);
+  d->resume_windows = d->resume_grid && read_model_state(d, path, &d->resume_gp) == 0;
+  int exact = rec_resume_opts(&d->rec, o);
+  fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
+          exact ? "the integrator's history kept: as if not stopped" : "no integrator history: BDF2 restarts");
   if (d->pr->stop_rcs && !isnan(d->ev.t_cs)) o->t_end = o->t0; /* already done */
   return 0;
 }
@@ -531,6 +585,7 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
   d.rec.prof.k = 2, d.rec.prof.names[0] = "r", d.rec.prof.names[1] = "h";
   dewet_gridpol_init(&d.gp, &pr.grid);
   filmts_opts o = pr.o;
+  o.hist = &d.rec.hist; /* kept with every checkpoint */
   film_drive_opts dopt = {pr.checkpoint_s, MAX_RESTARTS, FIXED_STEPS, NAN, isatty(2)};
   if (resume && resume_run(&d, &o, &dopt.last_dt, err, len)) goto done;
   d.tty = dopt.tty;
@@ -539,7 +594,7 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
   char ferr[1024] = "";
   dewet_set_windows(&d.gp, NULL, NULL, 0, pr.grid.R_out); /* the defect's window */
   film_hooks h = {&d, hook_grid, hook_step, hook_regrid, hook_checkpoint};
-  film_drive_result res = {0};
+  film_drive_result res = {.regrids = d.regrids0, .restarts = d.restarts0};
   d.drive = &res;
   if (film_drive(&pr.ph, &o, &dopt, &h, &res, ferr, sizeof ferr)) {
     snprintf(err, len, "%s", ferr);

@@ -94,6 +94,9 @@ typedef struct {
   double *prev_g, *prev_x; /* the state the next grid starts from (NULL: the initial film) */
   size_t prev_ng;
   int resume_grid;      /* the first grid is the stored one (resume) */
+  int resume_windows;   /* ... with the stored grid policy's windows (resume_gp) */
+  dewet_gridpol resume_gp;
+  int regrids0, restarts0; /* regrids and restarts before a resume */
   double vol_jump;      /* largest relative volume change at a regrid */
   int islands, islands_max; /* wet islands left behind the line: now, most at once (entrapment) */
   double prof_next;     /* next full-resolution profile [s] */
