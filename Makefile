@@ -76,7 +76,7 @@ axi3d_WHAT := fig2_9 on the 3-D film engine (90 degree sector) to a mean r_cl of
 axi3d_model_a_WHAT := model A of axi3d: fig2_9 to r_cl = 30 um
 PY := /usr/bin/python3
 
-.PHONY: all deps build test bench bench-electro bench-pillar bench-sweeps report help clean $(CASES) $(SWEEPS) $(GUI_MODELS:%=gui-%)
+.PHONY: FORCE all deps build test bench bench-electro bench-pillar bench-sweeps report help clean $(CASES) $(SWEEPS) $(GUI_MODELS:%=gui-%)
 .DELETE_ON_ERROR:
 
 all: deps build $(DEFAULT_CASE)
@@ -109,7 +109,11 @@ $(BUILD)/wetad-san: csrc/app/wetad.c $(BUILD)/libwetad-san.a
 
 # ---- cases: results/<case>/summary.json from cases/<case>.case
 results/%/summary.json: cases/%.case $(WETAD) $(wildcard geo/*.geo) $(PRO_SRC)
+ifeq ($(RUNNER),slurm)
+	WETAD=$(WETAD) $(PY) scripts/slurm_sweep.py case $< $(@D)
+else
 	$(WETAD) run $<
+endif
 
 $(CASES): %: results/%/summary.json
 
@@ -147,11 +151,17 @@ results/table5_1/lens_stress.png: results/table5_1/summary.json scripts/electro_
 # SWEEP_OUT moves the whole sweep (make bench runs fig5_6 in a fresh one).
 SWEEP_OUT ?= results
 export SWEEP_OUT
-define SWEEP_RULES
-$(1)_CASES := $$(shell $(PY) scripts/sweep.py list $(1) 2>/dev/null)
-.SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/cases/%.case)
-$(SWEEP_OUT)/$(1)/cases/%.case: cases/$($(1)_BASE).case scripts/sweep.py scripts/sweep_axi.py
-	@$(PY) scripts/sweep.py case $(1) $$*
+# RUNNER=local (default): make runs each case here, `make -j` side by side.
+# RUNNER=slurm: scripts/slurm_sweep.py submits what make would run here
+# (make -n RUNNER=local: the operator builds and the cases without an
+# up-to-date result) as Slurm job arrays and waits; the rules below then only
+# check that every result is there, and the collector runs as before
+# (README, "Running on a cluster").
+RUNNER ?= local
+ifeq ($(filter $(RUNNER),local slurm),)
+$(error RUNNER=$(RUNNER): local or slurm)
+endif
+define SWEEP_RUN_local
 $(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) $(foreach g,$($(1)_GEO),geo/$(g).geo) $(PRO_SRC)
 	@echo "$(1): $$* [$$$$(date +%T)]"
 	@$(WETAD) run $$< -o $$(@D) > $$(@D).log 2>&1 || (tail -3 $$(@D).log; exit 1)
@@ -159,6 +169,22 @@ $(SWEEP_OUT)/$(1)/.prep/%: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) $(foreach g,$
 	@mkdir -p $$(@D)
 	@$(WETAD) operator $$< -o $$@.d > $$@.log 2>&1 || (tail -3 $$@.log; exit 1)
 	@touch $$@
+endef
+define SWEEP_RUN_slurm
+$(SWEEP_OUT)/$(1)/.slurm-done: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/cases/%.case) $(WETAD) FORCE
+	@$(PY) scripts/slurm_sweep.py sweep $(1)
+	@touch $$@
+$(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/.slurm-done
+	@test -f $$@ || { echo "$(1): $$* has no result (see $$(@D).log)"; exit 1; }
+$(SWEEP_OUT)/$(1)/.prep/%: $(SWEEP_OUT)/$(1)/.slurm-done
+	@mkdir -p $$(@D); test -f $$@ || touch $$@
+endef
+define SWEEP_RULES
+$(1)_CASES := $$(shell $(PY) scripts/sweep.py list $(1) 2>/dev/null)
+.SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/cases/%.case)
+$(SWEEP_OUT)/$(1)/cases/%.case: cases/$($(1)_BASE).case scripts/sweep.py scripts/sweep_axi.py
+	@$(PY) scripts/sweep.py case $(1) $$*
+$$(eval $$(call SWEEP_RUN_$(RUNNER),$(1)))
 .SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/.prep/%)
 $(SWEEP_OUT)/$(1)/summary.json: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/%/summary.json) scripts/sweep.py scripts/sweep_axi.py
 	$(PY) scripts/sweep.py collect $(1)
@@ -182,7 +208,8 @@ $(foreach l,$(sort $(foreach p,$(SWEEP_ORDER),$(word 2,$(subst :, ,$(p))))),$(if
   $(eval $(SWEEP_OUT)/$(l)/summary.json: | $(call sweep_wait,$(l)))))
 
 # ---- tests
-TESTS := test_case test_analytic test_film test_trisurf test_elastic test_electro test_pillar test_formulations test_dewet
+TESTS := test_case test_analytic test_film test_trisurf test_elastic test_electro test_pillar test_formulations test_dewet \
+  test_slurm
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
 $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
@@ -196,7 +223,11 @@ PETSC_TESTS := test_film test_dewet
 # test_electro, test_pillar, test_formulations (gmsh and getdp, one core
 # each) and test_trisurf (the 3-D operator) run beside the others; their
 # output is printed at the end
-BG_TESTS := test_electro test_pillar test_formulations test_trisurf
+BG_TESTS := test_electro test_pillar test_formulations test_trisurf test_slurm
+# test_slurm is a script (a private Slurm cluster, make RUNNER=slurm): tests/test_slurm.sh
+$(BUILD)/tests/test_slurm: tests/test_slurm.sh $(WETAD)
+	@mkdir -p $(@D)
+	install -m 755 $< $@
 test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@echo "== layers (scripts/check_layers.py: includes only downwards, folder notes, sizes)"
@@ -317,6 +348,8 @@ help:
 	@echo "make report     results/REPORT.md: every reproduced number against the thesis's"
 	@echo "make test       test suite;  make bench  timings;  make deps  Debian packages"
 	@echo "make gui-MODEL  open pro/MODEL.pro with its .geo in the gmsh GUI (ONELAB; MODEL: $(GUI_MODELS))"
+	@echo "make TARGET RUNNER=slurm   the same on a Slurm cluster (site file scripts/slurm.site or SLURM_SITE;"
+	@echo "                 scripts/slurm_local.sh start|stop: a private one-node cluster here)"
 	@echo "case targets (results/<case>/):"
 	@$(foreach c,$(CASES) $(SWEEPS),printf "  make %-12s %s\n" "$(c)" "$($(c)_WHAT)";)
 

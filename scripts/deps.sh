@@ -8,6 +8,7 @@ PKGS=(
   libhdf5-dev hdf5-tools libinih-dev libjansson-dev check
   libpetsc-real-dev libopenblas-dev liblapack-dev libfftw3-dev
   python3-meshio python3-h5py python3-matplotlib python3-numpy python3-scipy
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -18,7 +18,7 @@
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C):
  *      tests/dewet_tcs43.case (fixed nodes) with checkpoints every 0.3 s of
  *      wall, the signal once a checkpoint is half-way between t_d and the
- *      end (after regrids): the run exits with status 1, keeps run.h5
+ *      end (after regrids): the run exits with status 75 (EX_TEMPFAIL), keeps run.h5
  *      (status "interrupted", no summary.json) whose series equals the
  *      uninterrupted run's first steps to 1e-12, and --resume gives the
  *      uninterrupted run's whole series and every number of its summary to
@@ -320,7 +320,7 @@ START_TEST(interrupt) {
   json_error_t je;
   json_t *s1 = json_load_file(sp, 0, &je);
   snprintf(err, sizeof err, "%s", s1 ? "" : je.text);
-  ck_assert_msg(ec == 1 && !strcmp(status, "interrupted") && !had_summary, "the interrupted run did not keep a "
+  ck_assert_msg(ec == 75 && !strcmp(status, "interrupted") && !had_summary, "the interrupted run did not keep a "
                 "resumable run.h5 (exit %d, status '%s'; see %s)", ec, status, log);
   ck_assert_msg(ec2 == 0 && s1, "--resume failed (exit %d, %s; see %s)", ec2, err, log);
   read_run_h5(&p1, &d1);

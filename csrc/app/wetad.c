@@ -163,7 +163,8 @@ int main(int argc, char **argv) {
   } else if (!strcmp(cmd, "run")) {
     const wetad_model *m = model_of(c);
     util_stop_on_signals(); /* SIGTERM, Ctrl-C: a film run stops after a checkpoint (film/driver.h) */
-    if (m->run(c, &p, resume, err, sizeof err)) rc = 1;
+    int mr = m->run(c, &p, resume, err, sizeof err);
+    if (mr) rc = mr == MODEL_INTERRUPTED ? WETAD_EXIT_INTERRUPTED : 1;
   } else {
     fprintf(stderr, "wetad: unknown command '%s'\n", cmd);
     usage(stderr);

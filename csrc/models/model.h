@@ -22,7 +22,11 @@
 
 /* Run the case: mesh, operators, solve, extraction; results in p->dir.
  * resume = continue from the last checkpoint in p->dir (models without
- * one refuse it).  0, or -1 with the reason in err. */
+ * one refuse it).  0, or -1 with the reason in err, or MODEL_INTERRUPTED
+ * when a stop signal ended the run after a checkpoint (resumable; the
+ * command's exit status is then WETAD_EXIT_INTERRUPTED). */
+#define MODEL_INTERRUPTED 2
+#define WETAD_EXIT_INTERRUPTED 75 /* EX_TEMPFAIL: try again (--resume) */
 typedef int (*model_run_fn)(const case_t *c, const run_paths *p, int resume, char *err, size_t len);
 
 typedef struct wetad_model {

@@ -136,7 +136,7 @@ typedef struct {
   filmts_stats fs;
   hmat_stats hs;
   double t_d, t_first, prof_next, last_print, wall0, t_mesh, t_op;
-  int steps, tty, resumed;
+  int steps, tty, resumed, restarts0;
 } d3;
 
 /* the film's mesh, its gap shape and defect, the operator */
@@ -330,6 +330,11 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "disjoining_C_Pa", d->pr->ph.C);
   rc |= h5out_attr_double(file, "cohesive_zone_m", d->pr->l_cz);
   rc |= h5out_attr_double(file, "integrator_restarts", d->drive ? d->drive->restarts : 0);
+  /* the solver's counts so far and the next profile time (--resume) */
+  rc |= h5out_attr_double(file, "krylov_its", (double)d->fs.krylov_its);
+  rc |= h5out_attr_double(file, "linear_solves", (double)d->fs.linear_solves);
+  rc |= h5out_attr_double(file, "pc_factorizations", (double)d->fs.pc_factors);
+  rc |= h5out_attr_double(file, "profile_next_s", d->prof_next);
   hid_t g = H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) return -1;
   size_t dims[2] = {d->n, 2};
@@ -482,6 +487,18 @@ static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t 
   for (size_t i = 0; i < ns && isnan(d->t_d); i++)
     if (rec_row(&d->rec, i)[S_HMIN] <= HCL * d->pr->ph.hstar) d->t_d = rec_row(&d->rec, i)[S_T];
   d->prof_next = o->t0 + d->pr->prof_dt;
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  double ki, ls, pf, rs, pn;
+  if (f >= 0 && !h5in_attr_double(f, "krylov_its", &ki) && !h5in_attr_double(f, "linear_solves", &ls) &&
+      !h5in_attr_double(f, "pc_factorizations", &pf) && !h5in_attr_double(f, "integrator_restarts", &rs) &&
+      !h5in_attr_double(f, "profile_next_s", &pn)) { /* as if not stopped (an older run.h5: counts from here) */
+    d->fs = (filmts_stats){(long)ki, (long)ls, (long)pf};
+    d->restarts0 = (int)rs, d->prof_next = pn;
+  }
+  if (f >= 0) H5Fclose(f);
+  double rcl = rec_last(&d->rec, S_RCL);
+  if ((d->pr->stop_td && !isnan(d->t_d)) || (d->pr->r_stop > 0 && rcl >= d->pr->r_stop))
+    o->t_end = o->t0; /* the run had reached its stop: nothing to add */
   int exact = rec_resume_opts(&d->rec, o);
   fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
           exact ? "the integrator's history kept: as if not stopped" : "no integrator history: BDF2 restarts");
@@ -548,7 +565,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
   if (resume && resume_run(&d, &o, &dopt.last_dt, err, len)) goto done;
   d.last_print = util_now();
   film_hooks h = {&d, hook_grid, hook_step, hook_regrid, hook_checkpoint};
-  film_drive_result res = {0};
+  film_drive_result res = {.restarts = d.restarts0};
   d.drive = &res;
   char ferr[1024] = "";
   double t_run0 = util_now();
@@ -569,6 +586,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
     }
     snprintf(err, len, "%s: stopped by signal %d at t = %.6g s; everything up to there is in %s/run.h5, continue "
              "with `wetad run %s --resume`", c->path, util_stop_requested(), res.t, p->dir, c->path);
+    rc = MODEL_INTERRUPTED;
     goto done;
   }
   const char *status = res.failed ? "failed" : "done";

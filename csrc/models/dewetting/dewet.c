@@ -529,7 +529,7 @@ static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const
     }
     snprintf(err, len, "%s: stopped by signal %d at t = %.6g s; everything up to there is in %s/run.h5, continue "
              "with `wetad run %s --resume`", d->c->path, util_stop_requested(), res->t, d->p->dir, d->c->path);
-    return -1;
+    return MODEL_INTERRUPTED;
   }
   const char *status = res->failed ? "failed" : "done";
   dewet_summary sm;
@@ -600,7 +600,9 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
     snprintf(err, len, "%s", ferr);
     goto done;
   }
-  if (snapshot(&d, res.t, dewet_state_phys(&d, d.x))) { /* the last state, for the getdp checks */
+  /* the last state, for the getdp checks (not kept by an interrupted run:
+   * its resumed run takes it at its own end) */
+  if (!res.interrupted && snapshot(&d, res.t, dewet_state_phys(&d, d.x))) {
     snprintf(err, len, "out of memory");
     goto done;
   }
