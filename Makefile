@@ -208,7 +208,7 @@ $(foreach l,$(sort $(foreach p,$(SWEEP_ORDER),$(word 2,$(subst :, ,$(p))))),$(if
   $(eval $(SWEEP_OUT)/$(l)/summary.json: | $(call sweep_wait,$(l)))))
 
 # ---- tests
-TESTS := test_case test_analytic test_film test_trisurf test_elastic test_electro test_pillar test_formulations test_dewet \
+TESTS := test_case test_analytic test_optics test_film test_trisurf test_elastic test_electro test_pillar test_formulations test_dewet \
   test_slurm
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
