@@ -135,6 +135,18 @@ results/axi3d/summary.json: results/axi3d_model_a/summary.json
 results/axi3d/axi3d.png: results/axi3d/summary.json scripts/plot_dewet3d.py
 	$(PY) scripts/plot_dewet3d.py results/axi3d $@
 
+# synthetic interferograms of a case's run (issue 21; [optics], README
+# "Synthetic interferograms"): make <case>-interferogram, e.g.
+# make fig2_9-interferogram: frames, movie, kymograph in
+# results/<case>/interferogram/
+INTERFEROGRAM_CASES := fig2_9 fig2_9_comoving soft_dewetting axi3d
+.PHONY: $(INTERFEROGRAM_CASES:%=%-interferogram)
+$(INTERFEROGRAM_CASES:%=%-interferogram): %-interferogram: results/%/interferogram/kymograph.png
+results/%/interferogram.h5: results/%/summary.json cases/%.case $(WETAD)
+	$(WETAD) interferogram cases/$*.case
+results/%/interferogram/kymograph.png: results/%/interferogram.h5 scripts/plot_interferogram.py
+	$(PY) scripts/plot_interferogram.py results/$*
+
 # dewetting on the soft substrate: the same panels
 soft_dewetting: results/soft_dewetting/soft_dewetting.png
 results/soft_dewetting/soft_dewetting.png: results/soft_dewetting/summary.json scripts/plot_dewetting.py

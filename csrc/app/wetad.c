@@ -18,21 +18,27 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "app/bench3d.h"
 #include "app/registry.h"
 #include "base/case.h"
+#include "base/h5out.h"
 #include "base/util.h"
+#include "film/interferogram.h"
 #include "solid/elastic.h"
 #include "solid/keys.h"
 
 static void usage(FILE *f) {
   fprintf(f,
           "usage: wetad check|mesh|operator|run|bench CASE [-o DIR] [--resume]\n"
+          "       wetad interferogram CASE [-o DIR]   synthetic interferograms of the run ([optics])\n"
           "       wetad models\n"
           "       wetad bench-surface [LC_UM ...] [-o DIR]\n"
-          "exit status: 0 ok, 1 tool or solver failure, 2 bad input\n");
+          "exit status: 0 ok, 1 tool or solver failure, 2 bad input, 75 stopped by a signal (resumable)\n");
 }
+
+static int provenance(hid_t file, void *ctx) { return h5out_provenance(file, ctx); }
 
 static int print_case(const case_t *c) {
   printf("case %s (model %s: %s)\n", c->name, c->model->name, c->model->what);
@@ -157,6 +163,16 @@ int main(int argc, char **argv) {
     else {
       printf("operator: %zu nodes, %s, %.2f s\n", op.n, hit ? "cache hit" : "built", util_now() - t0);
       elastic_op_free(&op);
+    }
+  } else if (!strcmp(cmd, "interferogram")) {
+    if (!case_uses(c, "optics")) {
+      snprintf(err, sizeof err, "%s: model %s has no film to image ([optics])", c->path, c->model->name);
+      rc = 2;
+    } else {
+      interfero_opts o;
+      interfero_movie mv;
+      interfero_read(c, &o, &mv);
+      if (film_interferogram(&o, &mv, p.dir, isatty(2), provenance, (void *)c, err, sizeof err)) rc = 1;
     }
   } else if (!strcmp(cmd, "bench")) {
     rc = bench(c, &lens, &p, err, sizeof err);

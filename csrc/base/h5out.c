@@ -111,6 +111,27 @@ int h5out_dataset_u64(hid_t loc, const char *name, size_t n, const unsigned long
   return rc;
 }
 
+hid_t h5out_stack_u16(hid_t loc, const char *name, size_t nf, size_t ny, size_t nx) {
+  hsize_t d[3] = {nf, ny, nx}, ch[3] = {1, ny, nx};
+  hid_t sp = H5Screate_simple(3, d, NULL), pl = H5Pcreate(H5P_DATASET_CREATE);
+  hid_t ds = -1;
+  if (sp >= 0 && pl >= 0 && H5Pset_chunk(pl, 3, ch) >= 0 && H5Pset_deflate(pl, 6) >= 0)
+    ds = H5Dcreate2(loc, name, H5T_NATIVE_USHORT, sp, H5P_DEFAULT, pl, H5P_DEFAULT);
+  if (pl >= 0) H5Pclose(pl);
+  if (sp >= 0) H5Sclose(sp);
+  return ds;
+}
+
+int h5out_stack_write(hid_t ds, size_t k, size_t ny, size_t nx, const unsigned short *img) {
+  hsize_t off[3] = {k, 0, 0}, cnt[3] = {1, ny, nx};
+  hid_t fs = H5Dget_space(ds), ms = H5Screate_simple(3, cnt, NULL);
+  int rc = fs < 0 || ms < 0 || H5Sselect_hyperslab(fs, H5S_SELECT_SET, off, NULL, cnt, NULL) < 0 ||
+           H5Dwrite(ds, H5T_NATIVE_USHORT, ms, fs, H5P_DEFAULT, img) < 0;
+  if (ms >= 0) H5Sclose(ms);
+  if (fs >= 0) H5Sclose(fs);
+  return rc ? -1 : 0;
+}
+
 int h5in_attr_double(hid_t loc, const char *name, double *v) {
   if (H5Aexists(loc, name) <= 0) return -1;
   hid_t a = H5Aopen(loc, name, H5P_DEFAULT);

@@ -30,6 +30,12 @@ int h5out_attr_string(hid_t loc, const char *name, const char *v);
 int h5out_dataset(hid_t loc, const char *name, int rank, const size_t dims[2], const double *data);
 int h5out_dataset_u64(hid_t loc, const char *name, size_t n, const unsigned long long *data);
 
+/* A stack of nf images of ny x nx unsigned 16-bit values (movies), chunked
+ * by image and deflate-compressed: the dataset (H5Dclose it), or -1; its
+ * image k written by h5out_stack_write (0 or -1). */
+hid_t h5out_stack_u16(hid_t loc, const char *name, size_t nf, size_t ny, size_t nx);
+int h5out_stack_write(hid_t ds, size_t k, size_t ny, size_t nx, const unsigned short *img);
+
 /* Reading back (caches, resume, tests). */
 int h5in_attr_double(hid_t loc, const char *name, double *v);
 int h5in_attr_string(hid_t loc, const char *name, char *buf, size_t len);

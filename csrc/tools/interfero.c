@@ -25,7 +25,10 @@ static const case_key interfero_keys_k[] = {
 };
 const case_keys interfero_keys = CASE_KEYS(interfero_keys_k);
 
-void interfero_read(const case_t *c, interfero_opts *o) {
+void interfero_read(const case_t *c, interfero_opts *o, interfero_movie *mv) {
+  *mv = (interfero_movie){.npx = (size_t)case_int(c, "optics", "image_px"),
+                          .frame_dt = case_num(c, "optics", "frame_dt"),
+                          .kymo_angle = case_num(c, "optics", "kymo_angle") * M_PI / 180};
   *o = (interfero_opts){.n_l = case_num(c, "optics", "n_liquid"),
                         .n_sub = case_num(c, "optics", "n_substrate"),
                         .n_lens = case_num(c, "optics", "n_lens"),

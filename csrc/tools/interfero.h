@@ -51,9 +51,16 @@ typedef struct {
   int n_cone, n_spec;        /* quadrature points over the cone and the spectrum */
 } interfero_opts;
 
+/* the movie: image size, time between frames, the kymograph's line */
+typedef struct {
+  size_t npx;          /* image width and height [pixels] */
+  double frame_dt;     /* [s] */
+  double kymo_angle;   /* the kymograph's line from the centre [rad from +x] */
+} interfero_movie;
+
 /* [optics] case keys and their reading */
 extern const case_keys interfero_keys;
-void interfero_read(const case_t *c, interfero_opts *o);
+void interfero_read(const case_t *c, interfero_opts *o, interfero_movie *mv);
 
 /* the quadrature of o: weights and values of cos(theta_l) and k = 1 / lambda
  * (n_cone * n_spec nodes; arrays of that size); the count */

@@ -8,6 +8,7 @@
 
 #include "base/case_keys.h"
 #include "film/keys.h"
+#include "tools/interfero.h"
 #include "models/dewet3d/dewet3d.h"
 #include "solid/keys.h"
 
@@ -86,9 +87,9 @@ static int dewet3d_validate(const case_t *c, char *err, size_t len) {
 static const case_keys *const dewet3d_tables[] = {&solid_lens_keys,   &solid_material_keys, &solid_mesh_keys,
                                                   &film_keys,         &film_axi_grid_keys,  &dewet3d_mesh_keys,
                                                   &film_motion_keys,  &film_solver_keys,    &film_output_keys,
-                                                  NULL};
+                                                  &interfero_keys,    NULL};
 const wetad_model model_dewetting_3d = {
-    {"dewetting_3d", "geometry|material|mesh|film|film_mesh|disjoining|kinematics|defect|solver|output",
+    {"dewetting_3d", "geometry|material|mesh|film|film_mesh|disjoining|kinematics|defect|solver|output|optics",
      "3-D soft-EHL dewetting on the film's triangle mesh (thesis 2.2.7, Figs 2.12-2.13)", dewet3d_validate,
      dewet3d_tables},
     model_dewetting_3d_run};

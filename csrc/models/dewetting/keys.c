@@ -8,6 +8,7 @@
 #include "base/case_keys.h"
 #include "models/dewetting/dewet.h"
 #include "film/keys.h"
+#include "tools/interfero.h"
 #include "solid/keys.h"
 
 /* the substrate, its roughness */
@@ -93,8 +94,8 @@ int dewet_validate(const case_t *c, char *err, size_t len) {
 
 static const case_keys *const dewet_tables[] = {&solid_lens_keys,  &solid_material_keys, &solid_mesh_keys,
                                                 &film_keys,        &film_axi_grid_keys,  &film_motion_keys,
-                                                &dewet_keys,       &film_solver_keys,    &film_output_keys, NULL};
+                                                &dewet_keys,       &film_solver_keys,    &film_output_keys, &interfero_keys, NULL};
 const wetad_model model_dewetting_axi = {
-    {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect|substrate|roughness|solver|output",
+    {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect|substrate|roughness|solver|output|optics",
      "axisymmetric soft-EHL dewetting (thesis 2.2.7)", dewet_validate, dewet_tables},
     model_dewetting_run};
