@@ -192,13 +192,15 @@ int h5in_dataset_u64(hid_t loc, const char *name, size_t *n, unsigned long long 
   hid_t ds = H5Dopen2(loc, name, H5P_DEFAULT);
   if (ds < 0) return -1;
   hid_t sp = H5Dget_space(ds);
-  hsize_t d[1] = {0};
-  int rc = -1;
-  if (H5Sget_simple_extent_ndims(sp) == 1 && H5Sget_simple_extent_dims(sp, d, NULL) >= 0) {
-    *data = malloc((d[0] ? d[0] : 1) * sizeof **data);
+  hsize_t d[8] = {0};
+  int rc = -1, rank = H5Sget_simple_extent_ndims(sp);
+  if (rank >= 1 && rank <= 8 && H5Sget_simple_extent_dims(sp, d, NULL) >= 0) {
+    size_t cnt = 1;
+    for (int k = 0; k < rank; k++) cnt *= (size_t)d[k];
+    *data = malloc((cnt ? cnt : 1) * sizeof **data);
     if (*data && H5Dread(ds, H5T_NATIVE_ULLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, *data) >= 0) {
       rc = 0;
-      *n = (size_t)d[0];
+      *n = cnt;
     } else {
       free(*data);
       *data = NULL;

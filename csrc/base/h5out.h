@@ -41,6 +41,7 @@ int h5in_attr_double(hid_t loc, const char *name, double *v);
 int h5in_attr_string(hid_t loc, const char *name, char *buf, size_t len);
 /* Allocates *data; dims[0..rank-1] filled (rank <= 2). */
 int h5in_dataset(hid_t loc, const char *name, int *rank, size_t dims[2], double **data);
+/* all the values of a uint64 dataset of any rank, row-major; n their count */
 int h5in_dataset_u64(hid_t loc, const char *name, size_t *n, unsigned long long **data);
 
 /* Parameters p[0..n-1] as double attributes of a new group `name` of loc
