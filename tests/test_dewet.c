@@ -86,6 +86,7 @@
 
 #include "analytic/analytic.h"
 #include "base/case.h"
+#include "base/num.h"
 #include "check_main.h"
 #include "models/dewetting/comove.h"
 #include "models/dewetting/dewet.h"
@@ -567,8 +568,8 @@ START_TEST(grid43) {
   read_run_h5(&p1, &d1);
   read_run_h5(&p2, &d2);
   double r_stop = case_num(c1, "output", "r_stop");
-  double T1 = dewet_time_at(d1.t, d1.rcl, d1.ns, 1, r_stop) - jget(s1, "t_d_s");
-  double T2 = dewet_time_at(d2.t, d2.rcl, d2.ns, 1, r_stop) - jget(s2, "t_d_s");
+  double T1 = num_first_crossing(d1.t, d1.rcl, d1.ns, 1, r_stop) - jget(s1, "t_d_s");
+  double T2 = num_first_crossing(d2.t, d2.rcl, d2.ns, 1, r_stop) - jget(s2, "t_d_s");
   double v1 = jget(s1, "v_cl_r0_m_per_s"), v2 = jget(s2, "v_cl_r0_m_per_s");
   printf("grid43: (4, 3), t(r_cl = %.3g um) - t_d = %.5g s (dr_cl 0.025 um), %.5g s (0.0125 um): %+.2f%%; "
          "v_cl(r0) %.5g / %.5g um/s: %+.2f%% (tolerance 3%% each)\n", r_stop * 1e6, T1, T2,
@@ -600,7 +601,7 @@ START_TEST(resolution) {
     s[k] = run_case(nm[k], &c[k], &p[k]);
     run_data d;
     read_run_h5(&p[k], &d);
-    T[k] = dewet_time_at(d.t, d.rcl, d.ns, 1, 15e-6) - jget(s[k], "t_d_s");
+    T[k] = num_first_crossing(d.t, d.rcl, d.ns, 1, 15e-6) - jget(s[k], "t_d_s");
     dr[k] = jget(s[k], "dr_cl_m"), l[k] = jget(s[k], "cohesive_zone_m");
     free_run(&d);
   }

@@ -74,3 +74,12 @@ double num_axi_hat_force(const double *r, size_t n, size_t j) {
   }
   return 2 * M_PI * F;
 }
+
+double num_first_crossing(const double *t, const double *r, size_t n, size_t stride, double x) {
+  if (n && r[0] >= x) return t[0];
+  for (size_t i = 1; i < n; i++) {
+    double a = r[(i - 1) * stride], b = r[i * stride], ta = t[(i - 1) * stride], tb = t[i * stride];
+    if (b >= x && !(a >= x)) return isnan(a) ? tb : ta + (tb - ta) * (x - a) / (b - a);
+  }
+  return NAN;
+}

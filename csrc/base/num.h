@@ -36,4 +36,10 @@ double num_dot(const double *a, const double *x, size_t n);
  * linear in r [m^2] */
 double num_axi_hat_force(const double *r, size_t n, size_t j);
 
+/* The first time a sampled series r (n values `stride` apart, as its
+ * times t) reaches x: linear between the samples where it crosses, the
+ * sample itself where r appears there (NAN before, e.g. a contact line not
+ * yet born) or already starts at or above x; NAN if never. */
+double num_first_crossing(const double *t, const double *r, size_t n, size_t stride, double x);
+
 #endif

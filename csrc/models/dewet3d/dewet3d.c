@@ -36,6 +36,7 @@
 
 #include "analytic/analytic.h"
 #include "base/h5out.h"
+#include "base/num.h"
 #include "base/summary.h"
 #include "base/util.h"
 #include "film/contour.h"
@@ -367,17 +368,6 @@ static int hook_checkpoint(void *ctx) { return write_run(ctx, "running", NULL); 
 
 /* ---- model A's numbers, the summary --------------------------------------- */
 
-/* the first time the line r (n values `stride` apart, as t) reaches x,
- * linear between steps (the step itself where it first appears); NAN if
- * never */
-static double crossing_time(const double *t, const double *r, size_t n, size_t stride, double x) {
-  for (size_t i = 1; i < n; i++) {
-    const double *a = r + (i - 1) * stride, *b = r + i * stride, *ta = t + (i - 1) * stride, *tb = t + i * stride;
-    if (*b >= x && !(*a >= x)) return isnan(*a) ? *tb : *ta + (*tb - *ta) * (x - *a) / (*b - *a);
-  }
-  return NAN;
-}
-
 /* model A (the axisymmetric run of the same case) from its results
  * directory: t_d and the first time its line reaches r */
 static void reference(const char *dir, double r, double *t_d, double *t_r) {
@@ -396,7 +386,7 @@ static void reference(const char *dir, double r, double *t_d, double *t_r) {
   int rk;
   size_t dt[2], dr[2];
   if (!h5in_dataset(f, "series/t", &rk, dt, &t) && !h5in_dataset(f, "series/r_cl", &rk, dr, &rc))
-    *t_r = crossing_time(t, rc, dt[0] < dr[0] ? dt[0] : dr[0], 1, r);
+    *t_r = num_first_crossing(t, rc, dt[0] < dr[0] ? dt[0] : dr[0], 1, r);
   free(t), free(rc);
   H5Fclose(f);
 }
@@ -405,7 +395,7 @@ static void reference(const char *dir, double r, double *t_d, double *t_r) {
  * between steps */
 static double time_at(const recorder *rec, double r) {
   size_t n = rec_steps(rec);
-  return n ? crossing_time(rec_row(rec, 0) + S_T, rec_row(rec, 0) + S_RCL, n, S_NCOL, r) : NAN;
+  return n ? num_first_crossing(rec_row(rec, 0) + S_T, rec_row(rec, 0) + S_RCL, n, S_NCOL, r) : NAN;
 }
 
 /* (max - min) / mean of r_cl(phi) at the first step whose mean reaches r */

@@ -17,11 +17,6 @@ extern const wetad_model model_dewetting_axi;
  * last step stored in DIR/run.h5. */
 int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len);
 
-/* First time the contact line r_cl reaches x, linear between steps (the
- * step itself where the line appears or jumps back); NAN if never.  t and
- * rcl hold n values `stride` apart (the run's series or plain arrays). */
-double dewet_time_at(const double *t, const double *rcl, size_t n, size_t stride, double x);
-
 /* The receding contact line of the dry spot nucleated in the defect zone
  * r <= r_def on the film h(r) (n nodes): the outer edge (h = 1.5 h*) of the
  * outermost dry region that starts there; a dry region that starts within

@@ -73,19 +73,6 @@ int dewet_events_step(dewet_events *ev, const recorder *rec, size_t i, double w_
   return 0;
 }
 
-/* first time r_cl reaches x (linear between steps); NAN if never */
-double dewet_time_at(const double *t, const double *rcl, size_t n, size_t stride, double x) {
-  for (size_t i = 1; i < n; i++) {
-    double r0 = rcl[(i - 1) * stride], r1 = rcl[i * stride];
-    if (!isnan(r1) && r1 >= x) {
-      double t0 = t[(i - 1) * stride], t1 = t[i * stride];
-      if (isnan(r0) || r0 >= r1) return t1;
-      return t0 + (t1 - t0) * (x - r0) / (r1 - r0);
-    }
-  }
-  return NAN;
-}
-
 #define SER(i, k) S[(i) * S_NCOL + (k)]
 
 /* at the onset (the last step before the dry spot): the peak pressure
@@ -243,8 +230,8 @@ void dewet_extract(const dewet_params *pr, const recorder *rec, const dewet_even
   s->eq21_A = s->eq22_kappa = s->eq22_tau = s->eq22_rms = NAN;
   s->rms_dev22 = s->kappa23 = s->v_avg = NAN;
   if (g->rlam > 0 && g->rper >= 3) { /* a rough run, or its flat reference (A = 0) over the same radii */
-    double t1 = dewet_time_at(S + S_T, S + S_RCL, ns, S_NCOL, g->rs + g->rlam),
-           t2 = dewet_time_at(S + S_T, S + S_RCL, ns, S_NCOL, g->rs + 3 * g->rlam);
+    double t1 = num_first_crossing(S + S_T, S + S_RCL, ns, S_NCOL, g->rs + g->rlam),
+           t2 = num_first_crossing(S + S_T, S + S_RCL, ns, S_NCOL, g->rs + 3 * g->rlam);
     if (t2 > t1) s->v_avg = 2 * g->rlam / (t2 - t1);
   }
   s->F_end = ns ? SER(ns - 1, S_F) : NAN;
