@@ -141,6 +141,7 @@ results/axi3d/axi3d.png: results/axi3d/summary.json scripts/plot_dewet3d.py
 # results/<case>/interferogram/
 INTERFEROGRAM_CASES := fig2_9 fig2_9_comoving soft_dewetting axi3d
 .PHONY: $(INTERFEROGRAM_CASES:%=%-interferogram)
+.SECONDARY: $(INTERFEROGRAM_CASES:%=results/%/interferogram.h5)
 $(INTERFEROGRAM_CASES:%=%-interferogram): %-interferogram: results/%/interferogram/kymograph.png
 results/%/interferogram.h5: results/%/summary.json cases/%.case $(WETAD)
 	$(WETAD) interferogram cases/$*.case
