@@ -64,6 +64,7 @@ def main(argv):
         scale = float(f.attrs["scale"])
         kym = f["kymograph"][:]
         kd = f["kymo_d"][:]
+        kt = f["kymo_t"][:] if "kymo_t" in f else t
         nf = frames.shape[0]
         picks = sorted(set(int(round(q)) for q in np.linspace(0, nf - 1, 4)))
         stage_imgs = {}
@@ -94,7 +95,7 @@ def main(argv):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.pcolormesh(kd * 1e6, t, kym / scale, cmap="gray", vmin=0, vmax=1, shading="nearest")
+    ax.pcolormesh(kd * 1e6, kt, kym / scale, cmap="gray", vmin=0, vmax=1, shading="nearest")
     ax.set_xlabel("distance from the centre along the line [um]")
     ax.set_ylabel("t [s]")
     ax.set_title("kymograph I(d, t) (synthetic, 450 nm)")

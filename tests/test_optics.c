@@ -20,6 +20,11 @@
  *  radial    the image of an axisymmetric film (a dry spot in a 100 nm film,
  *      blurred with the NA 0.45 PSF) is symmetric under x <-> y, x -> -x
  *      and y -> -y to 1e-12 of its maximum.
+ *  strip     the kymograph's strip (interfero_image_strip: a strip along
+ *      the line, starting a PSF's reach before the centre, its middle row)
+ *      equals the full image's row through the centre, pixel for pixel,
+ *      to 1e-12 of the maximum, away from the image's far edge (201 x 201
+ *      pixels, the radial film of `radial`).
  *  psf       the blur conserves the mean intensity of a random image to
  *      1e-12 relative, keeps a uniform image uniform to 1e-12, and a point's
  *      image has its first dark ring at the Airy radius 0.61 lambda / NA
@@ -42,6 +47,22 @@ static interfero_opts base_opts(void) {
 typedef struct {
   double alpha, x0;
 } wedge_film;
+
+typedef struct {
+  const double *r, *h;
+  size_t n;
+} radial_arg;
+
+/* h(r) linear between the points, the last value beyond */
+static double radial_of(void *ctx, double x, double y) {
+  const radial_arg *a = ctx;
+  double rr = hypot(x, y);
+  if (!(rr < a->r[a->n - 1])) return a->h[a->n - 1];
+  size_t i = 0;
+  while (a->r[i + 1] <= rr) i++;
+  double w = (rr - a->r[i]) / (a->r[i + 1] - a->r[i]);
+  return (1 - w) * a->h[i] + w * a->h[i + 1];
+}
 
 static double wedge_h(void *ctx, double x, double y) {
   const wedge_film *w = ctx;
@@ -206,6 +227,32 @@ START_TEST(radial) {
 }
 END_TEST
 
+START_TEST(strip) {
+  interfero_opts o = base_opts();
+  const size_t n = 2001, npx = 201, half = (npx - 1) / 2;
+  double r[2001], h[2001];
+  for (size_t i = 0; i < n; i++) {
+    r[i] = 60e-6 * (double)i / (double)(n - 1);
+    h[i] = r[i] < 10e-6 ? 5e-9 : 5e-9 + 100e-9 * tanh((r[i] - 10e-6) / 2e-6) + 2e-3 * (r[i] - 10e-6);
+  }
+  interfero_table t;
+  ck_assert(interfero_table_build(&t, &o, 200e-9, 0.01e-9) == 0);
+  size_t reach = (size_t)ceil(8 * 0.61 * o.lambda0 / o.NA / o.pixel) + 4, sy = 2 * reach + 1, sx = half + 1 + reach;
+  double *img = malloc(npx * npx * sizeof *img), *st = malloc(sx * sy * sizeof *st);
+  ck_assert(img && st && interfero_image_radial(&o, &t, r, h, n, npx, img) == 0);
+  ck_assert(interfero_image_strip(&o, &t, radial_of, &(radial_arg){r, h, n}, sx, sy, -(double)reach, 0, st) == 0);
+  double mx = 0, dev = 0;
+  for (size_t q = 0; q < npx * npx; q++) mx = fmax(mx, img[q]);
+  for (size_t k = 0; k + reach <= half; k++)
+    dev = fmax(dev, fabs(st[(sy / 2) * sx + reach + k] - img[half * npx + half + k]));
+  printf("strip: the kymograph strip's middle row against the image's row through the centre, %zu pixels: "
+         "%.2e of the maximum (tolerance 1e-12)\n", half + 1 - reach, dev / mx);
+  ck_assert(dev <= 1e-12 * mx);
+  free(img), free(st);
+  interfero_table_free(&t);
+}
+END_TEST
+
 START_TEST(psf) {
   interfero_opts o = base_opts();
   const size_t nx = 300, ny = 220;
@@ -243,6 +290,6 @@ END_TEST
 
 int main(void) {
   const named_test tests[] = {
-      {"wedge", wedge}, {"contrast", contrast}, {"dark", dark}, {"radial", radial}, {"psf", psf}};
+      {"wedge", wedge}, {"contrast", contrast}, {"dark", dark}, {"radial", radial}, {"strip", strip}, {"psf", psf}};
   return check_main("optics", 120, tests, sizeof tests / sizeof tests[0]);
 }

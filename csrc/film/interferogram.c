@@ -194,37 +194,78 @@ static double *prof_array(const film_src *s, size_t k, const char *name, size_t 
   return a;
 }
 
-/* the image of the film at frame time t (the time shown in *shown) */
-static int src_image(film_src *s, const interfero_opts *o, const interfero_table *tb, size_t npx, double t,
-                     double *img, double *shown) {
+/* the film at time t, ready to image (tri_h or radial_h on f): the time it
+ * shows in *shown; src_film_done frees what it holds */
+typedef struct {
+  double *h, *r;
+  size_t n;
+  double (*fn)(void *ctx, double x, double y);
+  void *ctx;
+} film_at_t;
+
+static double radial_h(void *ctx, double x, double y) {
+  const film_at_t *f = ctx;
+  double rr = hypot(x, y);
+  if (!(rr < f->r[f->n - 1])) return f->h[f->n - 1];
+  size_t lo = 0, hi = f->n - 1; /* bisection: r ascending */
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (f->r[mid] <= rr)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  double a = (rr - f->r[lo]) / (f->r[hi] - f->r[lo]);
+  return (1 - a) * f->h[lo] + a * f->h[hi];
+}
+
+static void src_film_done(film_at_t *f) {
+  free(f->h), free(f->r);
+  f->h = f->r = NULL;
+}
+
+static int src_film(film_src *s, double t, film_at_t *f, double *shown) {
+  *f = (film_at_t){0};
   if (s->profiles) {
     size_t k = 0;
     while (k + 1 < s->nprof && s->pt[k] < t) k++;
     *shown = s->pt[k];
-    size_t n = 0, n2 = 0;
-    double *h = prof_array(s, k, "h", &n), *r = s->three_d ? NULL : prof_array(s, k, "r", &n2);
-    int rc = -1;
-    if (h && s->three_d && n == s->tf.n) {
-      s->tf.h = h;
-      rc = interfero_image(o, tb, tri_h, &s->tf, npx, img);
-    } else if (h && r && n == n2) {
-      rc = interfero_image_radial(o, tb, r, h, n, npx, img);
+    size_t n2 = 0;
+    f->h = prof_array(s, k, "h", &f->n);
+    if (!f->h) return -1;
+    if (s->three_d) {
+      if (f->n != s->tf.n) return src_film_done(f), -1;
+      s->tf.h = f->h;
+      f->fn = tri_h, f->ctx = &s->tf;
+      return 0;
     }
-    free(h), free(r);
-    return rc;
+    f->r = prof_array(s, k, "r", &n2);
+    if (!f->r || n2 != f->n || f->n < 2) return src_film_done(f), -1;
+    f->fn = radial_h, f->ctx = f;
+    return 0;
   }
   size_t i = 0; /* the output nodes, linear in time */
   while (i + 1 < s->ns && s->st[i + 1] <= t) i++;
   double a = i + 1 < s->ns && s->st[i + 1] > s->st[i] ? (t - s->st[i]) / (s->st[i + 1] - s->st[i]) : 0;
   a = fmin(fmax(a, 0), 1);
-  double *h = malloc(s->nout * sizeof *h);
-  if (!h) return -1;
+  f->n = s->nout;
+  f->h = malloc(s->nout * sizeof *f->h), f->r = malloc(s->nout * sizeof *f->r);
+  if (!f->h || !f->r) return src_film_done(f), -1;
+  memcpy(f->r, s->r, s->nout * sizeof *f->r);
   for (size_t j = 0; j < s->nout; j++)
-    h[j] = (1 - a) * s->H[i * s->nout + j] + (i + 1 < s->ns ? a * s->H[(i + 1) * s->nout + j] : 0);
+    f->h[j] = (1 - a) * s->H[i * s->nout + j] + (i + 1 < s->ns ? a * s->H[(i + 1) * s->nout + j] : 0);
   *shown = t;
-  int rc = interfero_image_radial(o, tb, s->r, h, s->nout, npx, img);
-  free(h);
-  return rc;
+  f->fn = radial_h, f->ctx = f;
+  return 0;
+}
+
+/* the times t0, t0 + dt, ... and t1 itself (count; *ts malloc'd) */
+static size_t times(double t0, double t1, double dt, double **ts) {
+  size_t n = (size_t)floor((t1 - t0) / dt + 1e-9) + 1;
+  if (t0 + (double)(n - 1) * dt < t1 - 1e-9 * fmax(1, fabs(t1))) n++;
+  *ts = malloc(n * sizeof **ts);
+  for (size_t k = 0; *ts && k < n; k++) (*ts)[k] = k + 1 == n ? t1 : t0 + (double)k * dt;
+  return n;
 }
 
 /* the thickest film of the run, for the table's extent */
@@ -250,7 +291,7 @@ int film_interferogram(const interfero_opts *o, const interfero_movie *mv, const
   util_path(out, sizeof out, "%s/interferogram.h5", dir);
   film_src s;
   interfero_table tb = {0};
-  double *img = NULL, *kym = NULL, *kd = NULL, *ts = NULL;
+  double *img = NULL, *kym = NULL, *kd = NULL, *ts = NULL, *kt = NULL, *kts = NULL, *strip = NULL, *ft = NULL;
   unsigned short *u16 = NULL;
   int rc = -1;
   hid_t ds = -1;
@@ -262,50 +303,58 @@ int film_interferogram(const interfero_opts *o, const interfero_movie *mv, const
   double per = o->lambda0 / (2 * o->n_l);
   if (interfero_table_build(&tb, o, fmax(fmin(hm, coh), per), per / 2000)) goto oom;
   double t0 = src_t_start(&s), t1 = src_t_end(&s);
-  size_t nf = (size_t)floor((t1 - t0) / mv->frame_dt + 1e-9) + 1;
-  if (t0 + (double)(nf - 1) * mv->frame_dt < t1 - 1e-9 * fmax(1, t1)) nf++; /* and the last state */
+  size_t nf = times(t0, t1, mv->frame_dt, &ft), nkt = times(t0, t1, mv->kymo_dt, &kt);
   size_t npx = mv->npx, nk = npx / 2;
+  /* the kymograph's strip: wide enough that its middle row sees the whole PSF */
+  size_t reach = o->NA > 0 ? (size_t)ceil(8 * 0.61 * o->lambda0 / o->NA / o->pixel) + 4 : 0;
+  size_t sy = 2 * reach + 1, sx = nk + reach; /* and it starts `reach` before the centre: no mirror there */
   double scale = 0;
   for (size_t i = 0; i < tb.n; i++) scale = fmax(scale, tb.val[i]);
   scale *= 1.05;
-  img = malloc(npx * npx * sizeof *img), kym = malloc(nf * nk * sizeof *kym), kd = malloc(nk * sizeof *kd);
-  ts = malloc(nf * sizeof *ts), u16 = malloc(npx * npx * sizeof *u16);
-  if (!img || !kym || !kd || !ts || !u16) goto oom;
+  img = malloc(npx * npx * sizeof *img), kym = malloc(nkt * nk * sizeof *kym), kd = malloc(nk * sizeof *kd);
+  ts = malloc(nf * sizeof *ts), u16 = malloc(npx * npx * sizeof *u16), strip = malloc(sy * sx * sizeof *strip);
+  kts = malloc(nkt * sizeof *kts);
+  if (!ft || !kt || !img || !kym || !kd || !ts || !u16 || !strip || !kts) goto oom;
   if (h5out_open(&h, out)) {
     snprintf(err, len, "cannot write %s", out);
     goto done;
   }
   ds = h5out_stack_u16(h.file, "frames", nf, npx, npx);
   if (ds < 0) goto h5err;
-  double c = 0.5 * (double)(npx - 1), ca = cos(mv->kymo_angle), sa = sin(mv->kymo_angle);
   for (size_t k = 0; k < nk; k++) kd[k] = (double)k * o->pixel;
   double wall0 = util_now();
   for (size_t f = 0; f < nf; f++) {
-    double t = f + 1 == nf ? t1 : t0 + (double)f * mv->frame_dt;
-    if (src_image(&s, o, &tb, npx, t, img, &ts[f])) {
-      snprintf(err, len, "%s: the film at t = %g s cannot be imaged (out of memory or a profile unreadable)", path, t);
+    film_at_t fa;
+    if (src_film(&s, ft[f], &fa, &ts[f]) || interfero_image(o, &tb, fa.fn, fa.ctx, npx, img)) {
+      src_film_done(&fa);
+      snprintf(err, len, "%s: the film at t = %g s cannot be imaged (out of memory or a profile unreadable)", path,
+               ft[f]);
       goto done;
     }
+    src_film_done(&fa);
     for (size_t q = 0; q < npx * npx; q++) u16[q] = (unsigned short)lround(fmin(img[q] / scale, 1.0) * 65535);
     if (h5out_stack_write(ds, f, npx, npx, u16)) goto h5err;
-    for (size_t k = 0; k < nk; k++) { /* along the line: bilinear in the image (pixel centres at c +- ...) */
-      double px = c + kd[k] / o->pixel * ca, py = c + kd[k] / o->pixel * sa;
-      long i = (long)floor(px), j = (long)floor(py);
-      double a = px - (double)i, b = py - (double)j;
-      if (i < 0) i = 0, a = 0;
-      if (j < 0) j = 0, b = 0;
-      if ((size_t)i + 1 >= npx) i = (long)npx - 2, a = 1;
-      if ((size_t)j + 1 >= npx) j = (long)npx - 2, b = 1;
-      const double *p = img + (size_t)j * npx + (size_t)i;
-      kym[f * nk + k] = (1 - b) * ((1 - a) * p[0] + a * p[1]) + b * ((1 - a) * p[npx] + a * p[npx + 1]);
-    }
     if (tty || f + 1 == nf || f % 20 == 0)
       fprintf(stderr, "%sinterferogram: frame %zu / %zu, t = %.4g s, %.1f s%s", tty ? "\r" : "", f + 1, nf,
               ts[f], util_now() - wall0, tty ? "\033[K" : "\n");
   }
+  for (size_t f = 0; f < nkt; f++) { /* the kymograph: a strip along the line, its middle row */
+    film_at_t fa;
+    if (src_film(&s, kt[f], &fa, &kts[f]) ||
+        interfero_image_strip(o, &tb, fa.fn, fa.ctx, sx, sy, -(double)reach, mv->kymo_angle, strip)) {
+      src_film_done(&fa);
+      snprintf(err, len, "%s: the film at t = %g s cannot be imaged", path, kt[f]);
+      goto done;
+    }
+    src_film_done(&fa);
+    memcpy(kym + f * nk, strip + (sy / 2) * sx + reach, nk * sizeof *kym);
+    if (tty && (f % 10 == 0 || f + 1 == nkt))
+      fprintf(stderr, "\rinterferogram: kymograph row %zu / %zu, t = %.4g s\033[K", f + 1, nkt, kts[f]);
+  }
   if (tty) fputc('\n', stderr);
-  size_t d1[2] = {nf, 0}, d2[2] = {nf, nk}, dk[2] = {nk, 0};
+  size_t d1[2] = {nf, 0}, d2[2] = {nkt, nk}, dk[2] = {nk, 0}, dkt[2] = {nkt, 0};
   int w = h5out_dataset(h.file, "t", 1, d1, ts) || h5out_dataset(h.file, "kymograph", 2, d2, kym) ||
+          h5out_dataset(h.file, "kymo_t", 1, dkt, kts) ||
           h5out_dataset(h.file, "kymo_d", 1, dk, kd) || h5out_attr_double(h.file, "pixel_m", o->pixel) ||
           h5out_attr_double(h.file, "scale", scale) || h5out_attr_double(h.file, "n_liquid", o->n_l) ||
           h5out_attr_double(h.file, "n_substrate", o->n_sub) || h5out_attr_double(h.file, "n_lens", o->n_lens) ||
@@ -336,6 +385,6 @@ done:
   if (h.file >= 0) h5out_abort(&h);
   src_free(&s);
   interfero_table_free(&tb);
-  free(img), free(kym), free(kd), free(ts), free(u16);
+  free(img), free(kym), free(kd), free(ts), free(u16), free(kt), free(kts), free(strip), free(ft);
   return rc;
 }

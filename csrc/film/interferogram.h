@@ -17,9 +17,11 @@
  * mesh's nearest node.
  *
  * DIR/interferogram.h5: /t (frames), /frames (frames x npx x npx, uint16,
- * I = value / 65535 * scale, row 0 at the bottom), /kymograph (frames x nk:
- * the image along the kymograph line from the centre, bilinear, one pixel
- * apart), /kymo_d (nk, distance from the centre [m]); attributes pixel_m,
+ * I = value / 65535 * scale, row 0 at the bottom), /kymograph (rows x nk:
+ * every kymo_dt, the image along the kymograph line from the centre, one
+ * pixel apart: the middle row of a strip imaged along the line, wide
+ * enough for the whole PSF), /kymo_t (rows), /kymo_d (nk, distance from
+ * the centre [m]); attributes pixel_m,
  * scale, the optics, the source; and whatever attrs(file, ctx) adds
  * (provenance). */
 #ifndef WETAD_INTERFEROGRAM_H

@@ -22,12 +22,14 @@ static const case_key interfero_keys_k[] = {
     NUM("optics", "background", DIM_NONE, "0", 0, 1, 0, "incoherent background intensity from other interfaces (fraction of the incident light)"),
     NUM("optics", "frame_dt", DIM_TIME, "1 s", 0, INF, LO, "time between frames of the movie"),
     NUM("optics", "kymo_angle", DIM_NONE, "0", -360, 360, 0, "direction of the kymograph line from the image centre [degrees from +x]"),
+    NUM("optics", "kymo_dt", DIM_TIME, "0.1 s", 0, INF, LO, "time between the kymograph's rows (each a strip of the image along its line)"),
 };
 const case_keys interfero_keys = CASE_KEYS(interfero_keys_k);
 
 void interfero_read(const case_t *c, interfero_opts *o, interfero_movie *mv) {
   *mv = (interfero_movie){.npx = (size_t)case_int(c, "optics", "image_px"),
                           .frame_dt = case_num(c, "optics", "frame_dt"),
+                          .kymo_dt = case_num(c, "optics", "kymo_dt"),
                           .kymo_angle = case_num(c, "optics", "kymo_angle") * M_PI / 180};
   *o = (interfero_opts){.n_l = case_num(c, "optics", "n_liquid"),
                         .n_sub = case_num(c, "optics", "n_substrate"),
@@ -195,20 +197,30 @@ void interfero_bin(const double *f, size_t nx, size_t ny, int ss, double *out) {
     }
 }
 
-int interfero_image(const interfero_opts *o, const interfero_table *t, double (*hfun)(void *ctx, double x, double y),
-                    void *ctx, size_t npx, double *out) {
+int interfero_image_strip(const interfero_opts *o, const interfero_table *t,
+                          double (*hfun)(void *ctx, double x, double y), void *ctx, size_t nx, size_t ny, double i0,
+                          double angle, double *out) {
   int ss = o->supersample > 0 ? o->supersample : 1;
-  size_t nf = npx * (size_t)ss;
-  double dx = o->pixel / ss, c = 0.5 * (double)(nf - 1);
-  double *f = malloc(nf * nf * sizeof *f);
+  size_t fx = nx * (size_t)ss, fy = ny * (size_t)ss;
+  double dx = o->pixel / ss, ca = cos(angle), sa = sin(angle);
+  /* fine point (a, b) of pixel (i, j): the pixel centre + ((a + 1/2)/ss - 1/2) pixel */
+  double ox = i0 * o->pixel - 0.5 * (double)(ss - 1) * dx, oy = -0.5 * (double)(fy - 1) * dx;
+  double *f = malloc(fx * fy * sizeof *f);
   if (!f) return -1;
-  for (size_t j = 0; j < nf; j++)
-    for (size_t i = 0; i < nf; i++)
-      f[j * nf + i] = interfero_table_eval(t, hfun(ctx, ((double)i - c) * dx, ((double)j - c) * dx));
-  int rc = interfero_blur(o, f, nf, nf, dx);
-  if (!rc) interfero_bin(f, npx, npx, ss, out);
+  for (size_t j = 0; j < fy; j++)
+    for (size_t i = 0; i < fx; i++) {
+      double u = ox + (double)i * dx, v = oy + (double)j * dx;
+      f[j * fx + i] = interfero_table_eval(t, hfun(ctx, u * ca - v * sa, u * sa + v * ca));
+    }
+  int rc = interfero_blur(o, f, fx, fy, dx);
+  if (!rc) interfero_bin(f, nx, ny, ss, out);
   free(f);
   return rc;
+}
+
+int interfero_image(const interfero_opts *o, const interfero_table *t, double (*hfun)(void *ctx, double x, double y),
+                    void *ctx, size_t npx, double *out) {
+  return interfero_image_strip(o, t, hfun, ctx, npx, npx, -0.5 * (double)(npx - 1), 0, out);
 }
 
 typedef struct {

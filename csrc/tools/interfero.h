@@ -55,6 +55,7 @@ typedef struct {
 typedef struct {
   size_t npx;          /* image width and height [pixels] */
   double frame_dt;     /* [s] */
+  double kymo_dt;      /* the kymograph's time resolution [s] */
   double kymo_angle;   /* the kymograph's line from the centre [rad from +x] */
 } interfero_movie;
 
@@ -91,6 +92,15 @@ int interfero_blur(const interfero_opts *o, double *f, size_t nx, size_t ny, dou
  * supersampled grid, blurred, pixel-averaged.  0, or -1 out of memory. */
 int interfero_image(const interfero_opts *o, const interfero_table *t, double (*hfun)(void *ctx, double x, double y),
                     void *ctx, size_t npx, double *out);
+/* The same on an nx x ny strip of pixels whose pixel (i, j) is centred at
+ * x = (i + i0) pixel, y = (j - (ny - 1) / 2) pixel in a frame rotated by
+ * `angle` from the film's (the kymograph's line: i0 = 0 puts pixel 0 on the
+ * centre).  The blur mirrors the strip about its edges: within the PSF's
+ * reach of its long edges the strip is not the full image (keep ny well
+ * above 2 x 8 x 0.61 lambda / NA / pixel; the rows in the middle are). */
+int interfero_image_strip(const interfero_opts *o, const interfero_table *t,
+                          double (*hfun)(void *ctx, double x, double y), void *ctx, size_t nx, size_t ny, double i0,
+                          double angle, double *out);
 /* the same for an axisymmetric film h(r) (n points, r ascending from 0; h
  * beyond the last point: the last value; linear in between) */
 int interfero_image_radial(const interfero_opts *o, const interfero_table *t, const double *r, const double *h,
