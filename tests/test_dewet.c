@@ -15,15 +15,19 @@
  *      time from t_d to 4 um double to within 2% each; and t_d meets model
  *      A's (dewet_tcs, the same physics on the line of nodes) to 2% (a
  *      coarse mesh: 1 um triangles at the apex, 4 um at the rim).
- *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C):
- *      tests/dewet_tcs43.case (fixed nodes) with checkpoints every 0.3 s of
- *      wall, the signal once a checkpoint is half-way between t_d and the
- *      end (after regrids): the run exits with status 75 (EX_TEMPFAIL), keeps run.h5
- *      (status "interrupted", no summary.json) whose series equals the
- *      uninterrupted run's first steps to 1e-12, and --resume gives the
+ *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C),
+ *      twice: tests/dewet_tcs43.case (fixed nodes), checkpoints every 0.3 s
+ *      of wall, signalled once a checkpoint is half-way between t_d and the
+ *      end (after regrids); and tests/dewet_l1.case (co-moving nodes),
+ *      checkpoints every 0.02 s, signalled once r_cl >= 11.5 um, where the
+ *      line moves with its nodes (asserted: the kept run.h5's stretch is a
+ *      moving one).  Each run exits with status 75 (EX_TEMPFAIL), keeps
+ *      run.h5 (status "interrupted", no summary.json) whose series equals
+ *      the uninterrupted run's first steps to 1e-12, and --resume gives the
  *      uninterrupted run's whole series and every number of its summary to
- *      1e-12 (the same computation: the checkpoint keeps BDF2's history,
- *      the grid's windows and the counters; measured 0).
+ *      1e-12 (the same computation: the checkpoint keeps BDF2's history with
+ *      its transient variables, the grid's windows, the co-moving stretch's
+ *      node paths and the counters; measured 0).
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
  *      steps) up to r_cs.
@@ -243,14 +247,14 @@ static pid_t spawn_run(const char *cs, const char *dir, const char *log, int res
   return pid;
 }
 
-/* the last recorded time of a run.h5 being written (NAN while there is none) */
-static double last_time(const char *h5) {
+/* the last recorded value of a series of a run.h5 being written (NAN while there is none) */
+static double last_value(const char *h5, const char *col) {
   double t = NAN, *v = NULL;
   int rank;
   size_t dims[2];
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   hid_t f = access(h5, R_OK) == 0 ? H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
-  if (f >= 0 && h5in_dataset(f, "series/t", &rank, dims, &v) == 0 && dims[0] > 0) t = v[dims[0] - 1];
+  if (f >= 0 && h5in_dataset(f, col, &rank, dims, &v) == 0 && dims[0] > 0) t = v[dims[0] - 1];
   free(v);
   if (f >= 0) H5Fclose(f);
   return t;
@@ -272,41 +276,59 @@ static double summary_diff(json_t *a, json_t *b, char *worst, size_t len) {
   return dmax;
 }
 
-START_TEST(interrupt) {
+/* Case `name` (tests/<name>.case) with checkpoints every `ckpt` s of wall,
+ * SIGTERM once a checkpoint's series `col` reaches `at` (NAN: half-way in
+ * time between t_d and the end of the uninterrupted run), then --resume:
+ * the kept series and the resumed run against the uninterrupted one (the
+ * prefetched run of the same case).  *moving: the kept run was on a moving
+ * stretch (run.h5 /comove on). */
+static void interrupt_case(const char *name, const char *ckpt, const char *col, double at, int *moving) {
   case_t *c0;
   run_paths p0, p1;
-  json_t *s0 = run_case("dewet_tcs43", &c0, &p0);
-  char cs[1200], dir[1200], log[1300], h5[1300], sp[1300], err[1024], worst[256];
-  snprintf(cs, sizeof cs, "%s/dewet_tcs43_int.case", out_dir());
-  snprintf(dir, sizeof dir, "%s/dewet_tcs43_int", out_dir());
+  json_t *s0 = run_case(name, &c0, &p0);
+  char cs[1200], dir[1200], log[1300], h5[1300], sp[1300], err[1024], worst[256], src[256], series[64];
+  snprintf(cs, sizeof cs, "%s/%s_int.case", out_dir(), name);
+  snprintf(dir, sizeof dir, "%s/%s_int", out_dir(), name);
   snprintf(log, sizeof log, "%s.log", dir);
   snprintf(h5, sizeof h5, "%s/run.h5", dir);
   snprintf(sp, sizeof sp, "%s/summary.json", dir);
+  snprintf(src, sizeof src, "tests/%s.case", name);
+  snprintf(series, sizeof series, "series/%s", col);
   size_t n;
-  char *text = util_read_file("tests/dewet_tcs43.case", &n);
+  char *text = util_read_file(src, &n);
   ck_assert(text);
   size_t m = strlen(text) + 64;
   char *t2 = malloc(m);
   ck_assert(t2);
-  snprintf(t2, m, "%s\ncheckpoint_s = 0.3 s\n", text); /* the file ends in [output] */
+  snprintf(t2, m, "%s\ncheckpoint_s = %s\n", text, ckpt); /* the file ends in [output] */
   ck_assert(util_write_file(cs, t2, strlen(t2)) == 0);
   free(text), free(t2);
   util_mkdirs(dir);
   unlink(h5), unlink(sp), unlink(log);
   run_data d0, di, d1;
   read_run_h5(&p0, &d0);
-  /* the signal half-way between t_d and the end, after regrids of the fine
+  /* by default half-way between t_d and the end, after regrids of the fine
    * windows: the checkpoint has them and the integrator's history to keep */
-  double t_sig = 0.5 * (jget(s0, "t_d_s") + d0.t[d0.ns - 1]);
+  double t_sig = isnan(at) ? 0.5 * (jget(s0, "t_d_s") + d0.t[d0.ns - 1]) : at;
   pid_t pid = spawn_run(cs, dir, log, 0);
-  for (int k = 0; k < 30000 && !(last_time(h5) >= t_sig); k++) usleep(20000);
+  for (int k = 0; k < 30000 && !(last_value(h5, series) >= t_sig); k++) usleep(5000);
   ck_assert(kill(pid, SIGTERM) == 0);
   int st;
   ck_assert(waitpid(pid, &st, 0) == pid);
   int ec = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   char status[64] = "";
+  double on = 0;
   hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f >= 0) h5in_attr_string(f, "status", status, sizeof status), H5Fclose(f);
+  if (f >= 0) {
+    h5in_attr_string(f, "status", status, sizeof status);
+    if (H5Lexists(f, "comove", H5P_DEFAULT) > 0) {
+      hid_t g = H5Gopen2(f, "comove", H5P_DEFAULT);
+      h5in_attr_double(g, "on", &on);
+      H5Gclose(g);
+    }
+    H5Fclose(f);
+  }
+  *moving = on > 0;
   int had_summary = access(sp, R_OK) == 0;
   p1 = p0;
   snprintf(p1.dir, sizeof p1.dir, "%s", dir);
@@ -321,20 +343,21 @@ START_TEST(interrupt) {
   json_error_t je;
   json_t *s1 = json_load_file(sp, 0, &je);
   snprintf(err, sizeof err, "%s", s1 ? "" : je.text);
-  ck_assert_msg(ec == 75 && !strcmp(status, "interrupted") && !had_summary, "the interrupted run did not keep a "
-                "resumable run.h5 (exit %d, status '%s'; see %s)", ec, status, log);
-  ck_assert_msg(ec2 == 0 && s1, "--resume failed (exit %d, %s; see %s)", ec2, err, log);
+  ck_assert_msg(ec == 75 && !strcmp(status, "interrupted") && !had_summary, "%s: the interrupted run did not "
+                "keep a resumable run.h5 (exit %d, status '%s'; see %s)", name, ec, status, log);
+  ck_assert_msg(ec2 == 0 && s1, "%s: --resume failed (exit %d, %s; see %s)", name, ec2, err, log);
   read_run_h5(&p1, &d1);
   double sdev = d1.ns == d0.ns ? 0 : INFINITY; /* the whole series of the resumed run */
   for (size_t i = 0; i < d1.ns && i < d0.ns; i++)
     sdev = fmax(sdev, fmax(fabs(d1.t[i] / d0.t[i] - 1), fabs(d1.h0[i] / d0.h0[i] - 1)));
   double sm = summary_diff(s0, s1, worst, sizeof worst);
-  printf("interrupt: SIGTERM at t = %.4g s (t_d %.4g s, end %.4g s), checkpoints every 0.3 s: exit %d, run.h5 "
-         "status '%s', summary %s, its %zu steps equal the uninterrupted run's to %.1e (tolerance 1e-12); --resume "
-         "exit %d: %zu steps against %zu, series equal to %.1e, every summary number to %.1e (worst %s) "
-         "(tolerance 1e-12 each: the same computation, the integrator's history kept)\n", di.t[di.ns - 1],
-         jget(s0, "t_d_s"), d0.t[d0.ns - 1], ec, status, had_summary ? "written (wrong)" : "none", di.ns, dev, ec2,
-         d1.ns, d0.ns, sdev, sm, worst);
+  printf("interrupt: %s, SIGTERM once %s >= %.4g (a checkpoint at t = %.4g s; t_d %.4g s, end %.4g s; %s), "
+         "checkpoints every %s: exit %d, run.h5 status '%s', summary %s, its %zu steps equal the uninterrupted "
+         "run's to %.1e (tolerance 1e-12); --resume exit %d: %zu steps against %zu, series equal to %.1e, every "
+         "summary number to %.1e (worst %s) (tolerance 1e-12 each: the same computation, the integrator's "
+         "history kept)\n", name, col, t_sig, di.t[di.ns - 1], jget(s0, "t_d_s"), d0.t[d0.ns - 1],
+         *moving ? "on moving nodes" : "fixed nodes", ckpt, ec, status, had_summary ? "written (wrong)" : "none",
+         di.ns, dev, ec2, d1.ns, d0.ns, sdev, sm, worst);
   ck_assert_msg(di.ns > 1 && dev <= 1e-12, "the checkpoint is not the run so far (%zu steps, %.3e)", di.ns, dev);
   ck_assert_msg(di.t[di.ns - 1] > jget(s0, "t_d_s"), "the signal came before t_d (%g s)", di.t[di.ns - 1]);
   ck_assert_msg(sdev <= 1e-12, "the resumed run's series is not the uninterrupted one's (%.3e)", sdev);
@@ -342,6 +365,14 @@ START_TEST(interrupt) {
   free_run(&d0), free_run(&di), free_run(&d1);
   json_decref(s0), json_decref(s1);
   case_free(c0);
+}
+
+START_TEST(interrupt) {
+  int moving;
+  interrupt_case("dewet_tcs43", "0.3 s", "t", NAN, &moving); /* fixed nodes */
+  /* co-moving nodes: the line moves with its nodes beyond 5 cl_window = 10 um */
+  interrupt_case("dewet_l1", "0.02 s", "r_cl", 11.5e-6, &moving);
+  ck_assert_msg(moving, "dewet_l1 was not stopped on a moving stretch");
 }
 END_TEST
 
@@ -680,7 +711,7 @@ static void prefetch(void) {
       int isd3 = !strncmp(names[k], "d3_", 3);
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
                    ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
-                   ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && !strcmp(names[k], "dewet_tcs43"))) !=
+                   ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && (!strcmp(names[k], "dewet_tcs43") || !strcmp(names[k], "dewet_l1")))) !=
                     isl) ||
                    (!strcmp(only, "d3_viscosity") ? !isd3 && strcmp(names[k], "dewet_tcs") : isd3)))
         continue;

@@ -31,10 +31,11 @@ typedef struct {
   TSStepStatus status;
 } bdf_data;
 #else
-typedef struct {
+typedef struct { /* never filled: bdf_of gives NULL */
   PetscInt k, n;
   PetscReal time[8];
-  Vec work[8];
+  Vec work[8], tvwork[8];
+  PetscBool transientvar;
 } bdf_data;
 #endif
 
@@ -46,12 +47,17 @@ static bdf_data *bdf_of(TS ts, size_t N) {
   if (PetscObjectTypeCompare((PetscObject)ts, TSBDF, &is) || !is || !ts->data)
     return NULL;
   bdf_data *b = ts->data;
-  if (b->order != 2 || b->transientvar || b->k < 0 || b->k > 2 || b->n < 0 || b->n > 7) return NULL;
+  if (b->order != 2 || (b->transientvar != PETSC_TRUE && b->transientvar != PETSC_FALSE) || b->k < 0 || b->k > 2 ||
+      b->n < 0 || b->n > 7)
+    return NULL;
   for (int i = 0; i < 3; i++) {
     PetscInt sz;
-    if (!b->work[i] || ((PetscObject)b->work[i])->classid != VEC_CLASSID || VecGetSize(b->work[i], &sz) ||
-        (size_t)sz != N)
-      return NULL;
+    Vec v[2] = {b->work[i], i && b->transientvar ? b->tvwork[i] : NULL};
+    for (int q = 0; q < 2; q++)
+      if (q == 0 || v[1])
+        if (!v[q] || ((PetscObject)v[q])->classid != VEC_CLASSID || VecGetSize(v[q], &sz) || (size_t)sz != N)
+          return NULL;
+    if (i && b->transientvar && !b->tvwork[i]) return NULL;
   }
   return b;
 #else
@@ -61,7 +67,7 @@ static bdf_data *bdf_of(TS ts, size_t N) {
 }
 
 void filmts_history_free(filmts_history *h) {
-  free(h->x);
+  free(h->x), free(h->tv), free(h->A0);
   *h = (filmts_history){0};
 }
 
@@ -293,21 +299,25 @@ static PetscErrorCode initial_guess(SNES snes, Vec X, void *vctx) {
 static int history_get(ts_ctx *c, TS ts, Vec X) {
   filmts_history *h = c->o->hist;
   size_t N = c->N;
-  bdf_data *b = c->mv || c->o->scheme != FILMTS_BDF2 ? NULL : bdf_of(ts, N);
-  if (!b || b->k < 1) return -1;
-  if (h->N != N || !h->x) {
-    free(h->x);
+  bdf_data *b = c->o->scheme != FILMTS_BDF2 ? NULL : bdf_of(ts, N);
+  size_t ne = c->mv ? c->fm->g.ne : 0;
+  if (!b || b->k < 1 || (c->mv != NULL) != (b->transientvar == PETSC_TRUE)) return -1;
+  if (h->N != N || h->ne != ne || !h->x) {
+    free(h->x), free(h->tv), free(h->A0);
     h->x = malloc(3 * N * sizeof *h->x);
-    h->N = N;
-    if (!h->x) return -1;
+    h->tv = ne ? malloc(2 * N * sizeof *h->tv) : NULL;
+    h->A0 = ne ? malloc(ne * sizeof *h->A0) : NULL;
+    h->N = N, h->ne = ne;
+    if (!h->x || (ne && (!h->tv || !h->A0))) return -1;
   }
-  Vec v[3] = {X, b->work[1], b->work[2]};
-  for (int i = 0; i < 3; i++) {
+  Vec v[5] = {X, b->work[1], b->work[2], ne ? b->tvwork[1] : NULL, ne ? b->tvwork[2] : NULL};
+  for (int i = 0; i < (ne ? 5 : 3); i++) {
     const PetscScalar *a;
     if (VecGetArrayRead(v[i], &a)) return -1;
-    memcpy(h->x + (size_t)i * N, a, N * sizeof *a);
+    memcpy(i < 3 ? h->x + (size_t)i * N : h->tv + (size_t)(i - 3) * N, a, N * sizeof *a);
     if (VecRestoreArrayRead(v[i], &a)) return -1;
   }
+  if (ne) memcpy(h->A0, c->A0, ne * sizeof *h->A0);
   PetscInt steps;
   PetscReal dt;
   if (TSGetStepNumber(ts, &steps) || TSGetTimeStep(ts, &dt)) return -1;
@@ -325,9 +335,11 @@ static int history_get(ts_ctx *c, TS ts, Vec X) {
  * when h does not fit this run (nothing changed). */
 static int history_set(ts_ctx *c, TS ts, const filmts_history *h, const double *x) {
   size_t N = c->N;
-  bdf_data *b = c->mv || c->o->scheme != FILMTS_BDF2 ? NULL : bdf_of(ts, N);
+  bdf_data *b = c->o->scheme != FILMTS_BDF2 ? NULL : bdf_of(ts, N);
+  size_t ne = c->mv ? c->fm->g.ne : 0;
   if (!b || b->k != 0 || b->n != 0 || !h->valid || h->N != N || !h->x || h->k < 1 || h->k > 2 || h->nh < 1 ||
-      h->t[0] != c->o->t0 || memcmp(h->x, x, N * sizeof *x) || !(h->dt_next > 0))
+      h->t[0] != c->o->t0 || memcmp(h->x, x, N * sizeof *x) || !(h->dt_next > 0) ||
+      (c->mv != NULL) != (b->transientvar == PETSC_TRUE) || h->ne != ne || (ne && (!h->tv || !h->A0)))
     return -1;
   for (int i = 1; i < 3; i++) {
     PetscScalar *a;
@@ -335,7 +347,13 @@ static int history_set(ts_ctx *c, TS ts, const filmts_history *h, const double *
     memcpy(a, h->x + (size_t)i * N, N * sizeof *a);
     if (VecRestoreArray(b->work[i], &a)) return -1;
     b->time[i] = h->t[i];
+    if (ne) { /* the transient variables, as the run that wrote them had them */
+      if (VecGetArray(b->tvwork[i], &a)) return -1;
+      memcpy(a, h->tv + (size_t)(i - 1) * N, N * sizeof *a);
+      if (VecRestoreArray(b->tvwork[i], &a)) return -1;
+    }
   }
+  if (ne) memcpy(c->A0, h->A0, ne * sizeof *c->A0); /* that run's reference: C = (x, A - A0) */
   b->k = h->k, b->n = h->nh;
   if (TSSetStepNumber(ts, h->steps) || TSSetTimeStep(ts, h->dt_next)) return -1;
   ts->steprestart = PETSC_FALSE; /* TSSolve restarts only a TS at step 0 */
@@ -611,7 +629,7 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
       fprintf(stderr, "\nwetad: warning: the integrator's history at t = %.9g s does not fit this run (%s); "
                       "BDF2 restarts there, and the run differs from an uninterrupted one by the "
                       "integrator's error\n", o->t0,
-              c.mv ? "moving nodes" : o->scheme != FILMTS_BDF2 ? "not BDF2" : "another state, size or PETSc");
+              o->scheme != FILMTS_BDF2 ? "not BDF2" : "another state, size or PETSc");
   }
   if (o->hist && !(resumed && o->hist == o->resume)) o->hist->valid = 0; /* a new TS: no history yet */
   CHK(call_back(ts, &c, 0));

@@ -28,8 +28,9 @@ typedef struct {
  * predictor's count.  Without it a resumed BDF2 starts afresh (a backward
  * Euler half step), and the resumed run differs from the uninterrupted one
  * by the integrator's global error (measured 3e-4 to 8e-3 relative in t_d
- * on tests/dewet_l1.case).  For BDF2 on fixed nodes (moving nodes: the
- * history's transient variables are not kept, the resume restarts). */
+ * on tests/dewet_l1.case).  For BDF2; on moving nodes with the transient
+ * variables of the history and the run's reference areas (the nodes' paths
+ * are the model's to keep). */
 typedef struct {
   int valid;              /* holds the state of the run's last accepted step */
   size_t N;               /* unknowns */
@@ -40,6 +41,11 @@ typedef struct {
   double t[3];            /* times of x: the accepted state, then TSBDF's two history states */
   double dt_next;         /* the step the adaptor chose next [s] */
   double *x;              /* 3 N: those states (owned by whoever keeps the history) */
+  /* moving nodes: the transient variables C = (x, A - A0) of the two history
+   * states and the run's A0 (its faces' enclosed areas at its start) */
+  size_t ne;              /* faces (0: fixed nodes) */
+  double *tv;             /* 2 N */
+  double *A0;             /* ne */
 } filmts_history;
 
 /* free the history's states (the struct is left invalid) */

@@ -87,9 +87,11 @@ static int write_history(const filmts_history *h, hid_t st) {
   if (g < 0) return -1;
   double v[NHIST_ATTR] = {(double)h->steps, h->k, h->nh, h->nacc, h->fixed_steps, h->t[0], h->t[1], h->t[2],
                           h->dt_next};
-  size_t dx[2] = {3 * h->N, 0};
+  size_t dx[2] = {3 * h->N, 0}, dt[2] = {2 * h->N, 0}, da[2] = {h->ne, 0};
   int rc = h5out_dataset(g, "x", 1, dx, h->x);
   for (size_t i = 0; i < NHIST_ATTR; i++) rc |= h5out_attr_double(g, hist_attr[i], v[i]);
+  if (h->ne) /* moving nodes: the transient variables and the reference areas */
+    rc |= h5out_dataset(g, "tv", 1, dt, h->tv) || h5out_dataset(g, "A0", 1, da, h->A0);
   H5Gclose(g);
   return rc;
 }
@@ -104,9 +106,14 @@ static void read_history(filmts_history *h, hid_t st, size_t N) {
   int rank, rc = 0;
   size_t dx[2];
   for (size_t i = 0; i < NHIST_ATTR; i++) rc |= h5in_attr_double(g, hist_attr[i], &v[i]);
-  if (!rc && h5in_dataset(g, "x", &rank, dx, &h->x) == 0 && dx[0] == 3 * N) {
+  size_t dt[2] = {0, 0}, da[2] = {0, 0};
+  int moving = H5Lexists(g, "tv", H5P_DEFAULT) > 0;
+  if (!rc && h5in_dataset(g, "x", &rank, dx, &h->x) == 0 && dx[0] == 3 * N &&
+      (!moving || (h5in_dataset(g, "tv", &rank, dt, &h->tv) == 0 && dt[0] == 2 * N &&
+                   h5in_dataset(g, "A0", &rank, da, &h->A0) == 0))) {
     h->N = N, h->steps = (long)v[0], h->k = (int)v[1], h->nh = (int)v[2], h->nacc = (int)v[3];
     h->fixed_steps = (int)v[4], h->t[0] = v[5], h->t[1] = v[6], h->t[2] = v[7], h->dt_next = v[8];
+    h->ne = moving ? da[0] : 0;
     h->valid = 1;
   } else {
     filmts_history_free(h);

@@ -333,6 +333,7 @@ static int write_attrs(hid_t file, void *ctx) {
     w[4 * i] = d->gp.gw[i].lo, w[4 * i + 1] = d->gp.gw[i].hi, w[4 * i + 2] = d->gp.gw[i].s, w[4 * i + 3] = d->gp.gw[i].off;
   if (dn[0]) rc |= h5out_dataset(file, "grid_fine_windows", 2, dn, d->gp.fine);
   if (dw[0]) rc |= h5out_dataset(file, "grid_windows", 2, dw, w);
+  if (d->pr->comoving) rc |= dewet_moving_write(d, file); /* the tracked lines, the stretch's node paths */
   return rc;
 }
 
@@ -360,6 +361,8 @@ static int read_model_state(dewet *d, const char *path, dewet_gridpol *gp) {
     if (dn[0]) memcpy(gp->fine, fw, 2 * dn[0] * sizeof *fw);
     for (size_t i = 0; i < dw[0]; i++) gp->gw[i] = (gwin){w[4 * i], w[4 * i + 1], w[4 * i + 2], w[4 * i + 3]};
   }
+  /* co-moving runs: the lines and the stretch (without them the resume is not exact) */
+  if (!rc && d->pr->comoving) rc = dewet_moving_read(d, f);
   free(fw), free(w);
   H5Fclose(f);
   return rc ? -1 : 0;
@@ -398,10 +401,15 @@ static int resume_run(dewet *d, filmts_opts *o, double *last_dt, char *err, size
   for (size_t i = 0; i < ns; i++) dewet_events_step(&d->ev, &d->rec, i, d->pr->w_d);
   d->gp.dry = !isnan(d->ev.t_d);
   d->resume_windows = d->resume_grid && read_model_state(d, path, &d->resume_gp) == 0;
-  int exact = rec_resume_opts(&d->rec, o);
+  int exact = d->resume_windows && rec_resume_opts(&d->rec, o);
+  if (!exact) o->resume = NULL, o->hist = &d->rec.hist; /* without the model's state: a restart */
+  if (exact && d->cm.on) d->resume_x = d->rec.hist.x; /* on moving nodes the solver's unknowns are ALE volumes */
   fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
           exact ? "the integrator's history kept: as if not stopped" : "no integrator history: BDF2 restarts");
-  if (d->pr->stop_rcs && !isnan(d->ev.t_cs)) o->t_end = o->t0; /* already done */
+  double rcl = rec_last(&d->rec, S_RCL); /* the run had reached its stop (the hook's rules): nothing to add */
+  if ((d->pr->stop_rcs && !isnan(d->ev.t_cs)) || (d->pr->stop_td && !isnan(d->ev.t_d)) ||
+      (d->pr->r_stop > 0 && rcl >= d->pr->r_stop))
+    o->t_end = o->t0;
   return 0;
 }
 

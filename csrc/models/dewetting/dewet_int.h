@@ -115,7 +115,15 @@ typedef struct {
    * V(now) - the outflow since, over V(start); its largest magnitude */
   double *bal_x, bal_t, bal_V0, bal_out, bal_max;
   int moving_steps;     /* accepted steps on moving nodes */
+  int cm_resume;        /* --resume: cm, lines and abar are the stored stretch's (dewet_moving_read) */
+  const double *resume_x; /* --resume on moving nodes: the solver's unknowns (the integrator's history) */
 } dewet;
+
+/* the co-moving state (the tracked lines; on a moving stretch its node
+ * paths and reference areas) as /comove of run.h5, and read back for
+ * --resume (then dewet_moving_start continues that stretch).  0 or -1. */
+int dewet_moving_write(const dewet *d, hid_t file);
+int dewet_moving_read(dewet *d, hid_t file);
 
 /* the operators, gap shape and topography on the grid d->g: d->fm (dewet.c) */
 int dewet_build_film(dewet *d, int factors, char *err, size_t len);
