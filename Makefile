@@ -234,9 +234,10 @@ $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libweta
 # errors and undefined behaviour are still checked there.
 PETSC_TESTS := test_film test_dewet
 # test_electro, test_pillar, test_formulations (gmsh and getdp, one core
-# each) and test_trisurf (the 3-D operator) run beside the others; their
-# output is printed at the end
-BG_TESTS := test_electro test_pillar test_formulations test_trisurf test_slurm
+# each), test_trisurf (the 3-D operator), test_slurm (a private Slurm
+# cluster) and test_case (wetad check on malformed cases, light) run beside
+# the others; their output is printed at the end
+BG_TESTS := test_electro test_pillar test_formulations test_trisurf test_slurm test_case
 # test_slurm is a script (a private Slurm cluster, make RUNNER=slurm): tests/test_slurm.sh
 $(BUILD)/tests/test_slurm: tests/test_slurm.sh $(WETAD)
 	@mkdir -p $(@D)
@@ -247,6 +248,7 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@fail=0; $(PY) scripts/check_layers.py || fail=1; \
 	for t in $(BG_TESTS); do \
 	  (t0=$$(date +%s); WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=1 \
+	    WETAD_BIN_SAN=$(BUILD)/wetad-san WETAD_BIN=$(abspath $(WETAD)) \
 	    $(BUILD)/tests/$$t > $(BUILD)/test-out/$$t.out 2>&1; echo $$? > $(BUILD)/test-out/$$t.rc; \
 	    echo "   ($$t: $$(( $$(date +%s) - t0 )) s of wall)" >> $(BUILD)/test-out/$$t.out) & \
 	done; \
