@@ -234,10 +234,11 @@ $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libweta
 # errors and undefined behaviour are still checked there.
 PETSC_TESTS := test_film test_dewet
 # test_electro, test_pillar, test_formulations (gmsh and getdp, one core
-# each), test_trisurf (the 3-D operator), test_slurm (a private Slurm
-# cluster) and test_case (wetad check on malformed cases, light) run beside
-# the others; their output is printed at the end
-BG_TESTS := test_electro test_pillar test_formulations test_trisurf test_slurm test_case
+# each), test_trisurf (the 3-D operator) and test_slurm (a private Slurm
+# cluster) run beside the others; their output is printed at the end
+# (test_case beside them too made the whole slower, 1006 s against 982 s:
+# the suite is CPU-bound on 2 cores)
+BG_TESTS := test_electro test_pillar test_formulations test_trisurf test_slurm
 # test_slurm is a script (a private Slurm cluster, make RUNNER=slurm): tests/test_slurm.sh
 $(BUILD)/tests/test_slurm: tests/test_slurm.sh $(WETAD)
 	@mkdir -p $(@D)
