@@ -209,7 +209,7 @@ def report(label, tasks, logdir, t0):
         if os.path.exists(res) and os.path.getmtime(res) >= t0 - 1:
             continue
         bad += 1
-        log = os.path.join(ROOT, out + (".log" if kind == "prep" else ".log"))
+        log = os.path.join(ROOT, out + ".log")  # the task's wetad log (cmd_task)
         sys.stderr.write("%s: %s %s did not finish on Slurm; its log: %s (Slurm's: %s/wetad-*.out)\n" % (
             label, "operator for" if kind == "prep" else "case", os.path.basename(out), log, logdir))
         try:

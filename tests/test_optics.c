@@ -48,22 +48,6 @@ typedef struct {
   double alpha, x0;
 } wedge_film;
 
-typedef struct {
-  const double *r, *h;
-  size_t n;
-} radial_arg;
-
-/* h(r) linear between the points, the last value beyond */
-static double radial_of(void *ctx, double x, double y) {
-  const radial_arg *a = ctx;
-  double rr = hypot(x, y);
-  if (!(rr < a->r[a->n - 1])) return a->h[a->n - 1];
-  size_t i = 0;
-  while (a->r[i + 1] <= rr) i++;
-  double w = (rr - a->r[i]) / (a->r[i + 1] - a->r[i]);
-  return (1 - w) * a->h[i] + w * a->h[i + 1];
-}
-
 static double wedge_h(void *ctx, double x, double y) {
   const wedge_film *w = ctx;
   (void)y;
@@ -100,16 +84,6 @@ START_TEST(wedge) {
 }
 END_TEST
 
-/* (I_max - I_min) / (I_max + I_min) over one fringe centred at h */
-static double visibility(const interfero_opts *o, double h) {
-  double per = o->lambda0 / (2 * o->n_l), lo = INFINITY, hi = -INFINITY;
-  for (int i = 0; i <= 400; i++) {
-    double I = interfero_intensity(o, h - per / 2 + per * i / 400.0);
-    lo = fmin(lo, I), hi = fmax(hi, I);
-  }
-  return (hi - lo) / (hi + lo);
-}
-
 /* the closed forms of <cos phi> at h: over the spectrum (NA 0) or over the
  * cone (one wavelength) */
 static double closed_cos(const interfero_opts *o, double h) {
@@ -122,15 +96,36 @@ static double closed_cos(const interfero_opts *o, double h) {
   return 2 / b * (F1 - F0);
 }
 
-/* the visibility the two-beam formula I ~ 1 - <cos phi> gives, with the
- * closed forms, over the same fringe */
-static double visibility_formula(const interfero_opts *o, double h) {
+/* the two-beam intensity I ~ 1 - <cos phi> with the closed forms */
+static double two_beam(const interfero_opts *o, double h) { return 1 - closed_cos(o, h); }
+
+/* (I_max - I_min) / (I_max + I_min) of I(o, h) over one fringe centred at h */
+static double visibility(const interfero_opts *o, double h, double (*I)(const interfero_opts *, double)) {
   double per = o->lambda0 / (2 * o->n_l), lo = INFINITY, hi = -INFINITY;
   for (int i = 0; i <= 400; i++) {
-    double I = 1 - closed_cos(o, h - per / 2 + per * i / 400.0);
-    lo = fmin(lo, I), hi = fmax(hi, I);
+    double v = I(o, h - per / 2 + per * i / 400.0);
+    lo = fmin(lo, v), hi = fmax(hi, v);
   }
   return (hi - lo) / (hi + lo);
+}
+
+/* the visibility at h over a series of bandwidths (NA 0) or of NAs (one
+ * wavelength), printed against the two-beam formula's; asserts that it
+ * falls strictly; returns the largest |V - V_formula| */
+static double visibility_series(const interfero_opts *o, double h, const double *vals, int nv, int of_na) {
+  double prev = INFINITY, dev = 0;
+  for (int i = 0; i < nv; i++) {
+    interfero_opts v = *o;
+    if (of_na)
+      v.fwhm = 0, v.NA = vals[i];
+    else
+      v.NA = 0, v.fwhm = vals[i];
+    double V = visibility(&v, h, interfero_intensity), E = visibility(&v, h, two_beam);
+    printf(" %.4f (%.4f)", V, E);
+    ck_assert_msg(V < prev, "the visibility did not fall with the %s", of_na ? "NA" : "bandwidth");
+    dev = fmax(dev, fabs(V - E)), prev = V;
+  }
+  return dev;
 }
 
 START_TEST(contrast) {
@@ -149,26 +144,10 @@ START_TEST(contrast) {
          "%.2e (tolerance 1e-9)\n", worst_s, worst_c);
   ck_assert(worst_s <= 1e-9 && worst_c <= 1e-9);
   const double h = 1.5e-6, bw[] = {0, 10e-9, 20e-9, 40e-9}, na[] = {0, 0.2, 0.45, 0.8};
-  double prev = INFINITY, dev = 0;
   printf("contrast: visibility at h = 1.5 um (NA 0) against the two-beam formula's, bandwidth 0/10/20/40 nm:");
-  for (int i = 0; i < 4; i++) {
-    interfero_opts v = o;
-    v.NA = 0, v.fwhm = bw[i];
-    double V = visibility(&v, h), E = visibility_formula(&v, h);
-    printf(" %.4f (%.4f)", V, E);
-    ck_assert_msg(V < prev, "the visibility did not fall with the bandwidth");
-    dev = fmax(dev, fabs(V - E)), prev = V;
-  }
-  prev = INFINITY;
+  double dev = visibility_series(&o, h, bw, 4, 0);
   printf("; one wavelength, NA 0/0.2/0.45/0.8:");
-  for (int i = 0; i < 4; i++) {
-    interfero_opts v = o;
-    v.fwhm = 0, v.NA = na[i];
-    double V = visibility(&v, h), E = visibility_formula(&v, h);
-    printf(" %.4f (%.4f)", V, E);
-    ck_assert_msg(V < prev, "the visibility did not fall with the NA");
-    dev = fmax(dev, fabs(V - E)), prev = V;
-  }
+  dev = fmax(dev, visibility_series(&o, h, na, 4, 1));
   printf("; largest |V - V_formula| %.4f (tolerance 0.01: the Airy sum's terms beyond the two beams, ~2 r^2 = "
          "0.3%%)\n", dev);
   ck_assert(dev <= 0.01);
@@ -240,7 +219,7 @@ START_TEST(strip) {
   size_t reach = (size_t)ceil(8 * 0.61 * o.lambda0 / o.NA / o.pixel) + 4, sy = 2 * reach + 1, sx = half + 1 + reach;
   double *img = malloc(npx * npx * sizeof *img), *st = malloc(sx * sy * sizeof *st);
   ck_assert(img && st && interfero_image_radial(&o, &t, r, h, n, npx, img) == 0);
-  ck_assert(interfero_image_strip(&o, &t, radial_of, &(radial_arg){r, h, n}, sx, sy, -(double)reach, 0, st) == 0);
+  ck_assert(interfero_image_strip(&o, &t, interfero_radial_h, &(interfero_radial){r, h, n}, sx, sy, -(double)reach, 0, st) == 0);
   double mx = 0, dev = 0;
   for (size_t q = 0; q < npx * npx; q++) mx = fmax(mx, img[q]);
   for (size_t k = 0; k + reach <= half; k++)

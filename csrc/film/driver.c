@@ -80,3 +80,9 @@ int film_drive(const film_phys *ph, filmts_opts *o, const film_drive_opts *dopt,
   }
   return 0;
 }
+
+void film_drive_interrupted(const film_drive_result *res, const char *case_path, const char *dir, char *err,
+                            size_t len) {
+  snprintf(err, len, "%s: stopped by signal %d at t = %.6g s; everything up to there is in %s/run.h5, continue "
+           "with `wetad run %s --resume`", case_path, util_stop_requested(), res->t, dir, case_path);
+}

@@ -67,4 +67,9 @@ typedef struct {
 int film_drive(const film_phys *ph, filmts_opts *o, const film_drive_opts *dopt, const film_hooks *h,
                film_drive_result *res, char *err, size_t len);
 
+/* The message of a run a signal stopped (res->interrupted): the signal, the
+ * time, where the checkpoint is (dir/run.h5) and how to go on. */
+void film_drive_interrupted(const film_drive_result *res, const char *case_path, const char *dir, char *err,
+                            size_t len);
+
 #endif

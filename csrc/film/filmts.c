@@ -39,8 +39,17 @@ typedef struct { /* never filled: bdf_of gives NULL */
 } bdf_data;
 #endif
 
+#ifdef FILMTS_BDF_DATA
+/* v is a PETSc vector of N entries */
+static int vec_of(Vec v, size_t N) {
+  PetscInt sz;
+  return v && ((PetscObject)v)->classid == VEC_CLASSID && !VecGetSize(v, &sz) && (size_t)sz == N;
+}
+#endif
+
 /* TSBDF's data of ts when it is a BDF2 whose first three history vectors
- * are vectors of N, else NULL */
+ * (and, with a transient variable, the last two of its) are vectors of N,
+ * else NULL */
 static bdf_data *bdf_of(TS ts, size_t N) {
 #ifdef FILMTS_BDF_DATA
   PetscBool is;
@@ -50,15 +59,8 @@ static bdf_data *bdf_of(TS ts, size_t N) {
   if (b->order != 2 || (b->transientvar != PETSC_TRUE && b->transientvar != PETSC_FALSE) || b->k < 0 || b->k > 2 ||
       b->n < 0 || b->n > 7)
     return NULL;
-  for (int i = 0; i < 3; i++) {
-    PetscInt sz;
-    Vec v[2] = {b->work[i], i && b->transientvar ? b->tvwork[i] : NULL};
-    for (int q = 0; q < 2; q++)
-      if (q == 0 || v[1])
-        if (!v[q] || ((PetscObject)v[q])->classid != VEC_CLASSID || VecGetSize(v[q], &sz) || (size_t)sz != N)
-          return NULL;
-    if (i && b->transientvar && !b->tvwork[i]) return NULL;
-  }
+  for (int i = 0; i < 3; i++)
+    if (!vec_of(b->work[i], N) || (i && b->transientvar && !vec_of(b->tvwork[i], N))) return NULL;
   return b;
 #else
   (void)ts, (void)N;

@@ -194,29 +194,21 @@ static double *prof_array(const film_src *s, size_t k, const char *name, size_t 
   return a;
 }
 
-/* the film at time t, ready to image (tri_h or radial_h on f): the time it
- * shows in *shown; src_film_done frees what it holds */
+/* the film at time t, ready to image (tri_h on the mesh, or
+ * interfero_radial_h on rad): the time it shows in *shown; src_film_done
+ * frees what it holds */
 typedef struct {
   double *h, *r;
   size_t n;
+  interfero_radial rad;
   double (*fn)(void *ctx, double x, double y);
   void *ctx;
 } film_at_t;
 
-static double radial_h(void *ctx, double x, double y) {
-  const film_at_t *f = ctx;
-  double rr = hypot(x, y);
-  if (!(rr < f->r[f->n - 1])) return f->h[f->n - 1];
-  size_t lo = 0, hi = f->n - 1; /* bisection: r ascending */
-  while (hi - lo > 1) {
-    size_t mid = (lo + hi) / 2;
-    if (f->r[mid] <= rr)
-      lo = mid;
-    else
-      hi = mid;
-  }
-  double a = (rr - f->r[lo]) / (f->r[hi] - f->r[lo]);
-  return (1 - a) * f->h[lo] + a * f->h[hi];
+/* f's own r and h as an axisymmetric film */
+static void film_at_radial(film_at_t *f) {
+  f->rad = (interfero_radial){f->r, f->h, f->n};
+  f->fn = interfero_radial_h, f->ctx = &f->rad;
 }
 
 static void src_film_done(film_at_t *f) {
@@ -241,7 +233,7 @@ static int src_film(film_src *s, double t, film_at_t *f, double *shown) {
     }
     f->r = prof_array(s, k, "r", &n2);
     if (!f->r || n2 != f->n || f->n < 2) return src_film_done(f), -1;
-    f->fn = radial_h, f->ctx = f;
+    film_at_radial(f);
     return 0;
   }
   size_t i = 0; /* the output nodes, linear in time */
@@ -255,7 +247,7 @@ static int src_film(film_src *s, double t, film_at_t *f, double *shown) {
   for (size_t j = 0; j < s->nout; j++)
     f->h[j] = (1 - a) * s->H[i * s->nout + j] + (i + 1 < s->ns ? a * s->H[(i + 1) * s->nout + j] : 0);
   *shown = t;
-  f->fn = radial_h, f->ctx = f;
+  film_at_radial(f);
   return 0;
 }
 

@@ -223,13 +223,8 @@ int interfero_image(const interfero_opts *o, const interfero_table *t, double (*
   return interfero_image_strip(o, t, hfun, ctx, npx, npx, -0.5 * (double)(npx - 1), 0, out);
 }
 
-typedef struct {
-  const double *r, *h;
-  size_t n;
-} radial_film;
-
-static double radial_h(void *ctx, double x, double y) {
-  const radial_film *p = ctx;
+double interfero_radial_h(void *ctx, double x, double y) {
+  const interfero_radial *p = ctx;
   double rr = hypot(x, y);
   if (!(rr < p->r[p->n - 1])) return p->h[p->n - 1];
   size_t lo = 0, hi = p->n - 1; /* bisection: r ascending */
@@ -246,6 +241,6 @@ static double radial_h(void *ctx, double x, double y) {
 
 int interfero_image_radial(const interfero_opts *o, const interfero_table *t, const double *r, const double *h,
                            size_t n, size_t npx, double *out) {
-  radial_film p = {r, h, n};
-  return interfero_image(o, t, radial_h, &p, npx, out);
+  interfero_radial p = {r, h, n};
+  return interfero_image(o, t, interfero_radial_h, &p, npx, out);
 }

@@ -101,8 +101,15 @@ int interfero_image(const interfero_opts *o, const interfero_table *t, double (*
 int interfero_image_strip(const interfero_opts *o, const interfero_table *t,
                           double (*hfun)(void *ctx, double x, double y), void *ctx, size_t nx, size_t ny, double i0,
                           double angle, double *out);
-/* the same for an axisymmetric film h(r) (n points, r ascending from 0; h
- * beyond the last point: the last value; linear in between) */
+/* an axisymmetric film h(r) (n points, r ascending from 0; linear in
+ * between, the last value beyond), and its h(x, y) for interfero_image
+ * (ctx: an interfero_radial) */
+typedef struct {
+  const double *r, *h;
+  size_t n;
+} interfero_radial;
+double interfero_radial_h(void *ctx, double x, double y);
+/* the image of such a film */
 int interfero_image_radial(const interfero_opts *o, const interfero_table *t, const double *r, const double *h,
                            size_t n, size_t npx, double *out);
 

@@ -274,6 +274,12 @@ static int frame(d3 *d, double t) {
   return rc;
 }
 
+/* the run's stop ([output] stop) is reached: the onset or r_stop (rcl the
+ * mean line of the last step) */
+static int stop_reached(const d3 *d, double rcl) {
+  return (d->pr->stop_td && !isnan(d->t_d)) || (d->pr->r_stop > 0 && rcl >= d->pr->r_stop);
+}
+
 static int hook_step(void *ctx, int step, double t, double dt, int its, const double *x, film_action *act) {
   d3 *d = ctx;
   const d3_params *pr = d->pr;
@@ -304,7 +310,7 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   if (rc) return -1;
   if (step > 0) d->steps++;
   if (isnan(d->t_d) && hmin <= HCL * pr->ph.hstar) d->t_d = t; /* the dewetting onset */
-  int stop = (pr->stop_td && !isnan(d->t_d)) || (pr->r_stop > 0 && rcl >= pr->r_stop);
+  int stop = stop_reached(d, rcl);
   if (pr->prof_dt > 0 && t >= d->prof_next) {
     if (frame(d, t)) return -1;
     while (d->prof_next <= t) d->prof_next += pr->prof_dt;
@@ -486,9 +492,7 @@ static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t 
     d->restarts0 = (int)rs, d->prof_next = pn;
   }
   if (f >= 0) H5Fclose(f);
-  double rcl = rec_last(&d->rec, S_RCL);
-  if ((d->pr->stop_td && !isnan(d->t_d)) || (d->pr->r_stop > 0 && rcl >= d->pr->r_stop))
-    o->t_end = o->t0; /* the run had reached its stop: nothing to add */
+  if (stop_reached(d, rec_last(&d->rec, S_RCL))) o->t_end = o->t0; /* the run had reached its stop */
   int exact = rec_resume_opts(&d->rec, o);
   fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
           exact ? "the integrator's history kept: as if not stopped" : "no integrator history: BDF2 restarts");
@@ -574,8 +578,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
       snprintf(err, len, "cannot write %s/run.h5", p->dir);
       goto done;
     }
-    snprintf(err, len, "%s: stopped by signal %d at t = %.6g s; everything up to there is in %s/run.h5, continue "
-             "with `wetad run %s --resume`", c->path, util_stop_requested(), res.t, p->dir, c->path);
+    film_drive_interrupted(&res, c->path, p->dir, err, len);
     rc = MODEL_INTERRUPTED;
     goto done;
   }

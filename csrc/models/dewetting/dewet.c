@@ -279,6 +279,14 @@ done:
   return rc;
 }
 
+/* the run's stop ([output] stop) is reached: r_cs, the onset, r_stop (rcl
+ * the line of the last step; the events found so far) */
+static int stop_reached(const dewet *d, double rcl) {
+  const dewet_params *pr = d->pr;
+  return (pr->stop_rcs && !isnan(d->ev.t_cs)) || (pr->stop_td && !isnan(d->ev.t_d)) ||
+         (pr->r_stop > 0 && rcl >= pr->r_stop);
+}
+
 static int hook_step(void *ctx, int step, double t, double dt, int its, const double *xa, film_action *act) {
   dewet *d = ctx;
   const dewet_params *pr = d->pr;
@@ -290,8 +298,8 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   dewet_moving_accept(d, t, xa);
   dewet_lines_update(d, t);
   if (step > 0) d->steps++, d->moving_steps += d->cm.on;
-  int stop = dewet_events_step(&d->ev, &d->rec, rec_steps(&d->rec) - 1, pr->w_d) && pr->stop_rcs;
-  if ((pr->stop_td && !isnan(d->ev.t_d)) || (pr->r_stop > 0 && rcl >= pr->r_stop)) stop = 1;
+  dewet_events_step(&d->ev, &d->rec, rec_steps(&d->rec) - 1, pr->w_d);
+  int stop = stop_reached(d, rcl);
   d->gp.dry = !isnan(d->ev.t_d);
   *act = stop ? FILM_STOP : FILM_GO;
   /* the fine windows follow the contact lines */
@@ -406,10 +414,7 @@ static int resume_run(dewet *d, filmts_opts *o, double *last_dt, char *err, size
   if (exact && d->cm.on) d->resume_x = d->rec.hist.x; /* on moving nodes the solver's unknowns are ALE volumes */
   fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
           exact ? "the integrator's history kept: as if not stopped" : "no integrator history: BDF2 restarts");
-  double rcl = rec_last(&d->rec, S_RCL); /* the run had reached its stop (the hook's rules): nothing to add */
-  if ((d->pr->stop_rcs && !isnan(d->ev.t_cs)) || (d->pr->stop_td && !isnan(d->ev.t_d)) ||
-      (d->pr->r_stop > 0 && rcl >= d->pr->r_stop))
-    o->t_end = o->t0;
+  if (stop_reached(d, rec_last(&d->rec, S_RCL))) o->t_end = o->t0; /* the run had reached its stop */
   return 0;
 }
 
@@ -535,8 +540,7 @@ static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const
       snprintf(err, len, "cannot write %s/run.h5", d->p->dir);
       return -1;
     }
-    snprintf(err, len, "%s: stopped by signal %d at t = %.6g s; everything up to there is in %s/run.h5, continue "
-             "with `wetad run %s --resume`", d->c->path, util_stop_requested(), res->t, d->p->dir, d->c->path);
+    film_drive_interrupted(res, d->c->path, d->p->dir, err, len);
     return MODEL_INTERRUPTED;
   }
   const char *status = res->failed ? "failed" : "done";
