@@ -8,6 +8,7 @@
 #include "models/electro/electro.h"
 #include "models/hertz/hertz.h"
 #include "models/pillar/pillar.h"
+#include "models/thread/thread.h"
 
 const wetad_model *const wetad_models[] = {
     &model_hertz_axi,
@@ -15,6 +16,7 @@ const wetad_model *const wetad_models[] = {
     &model_dewetting_3d,
     &model_electroadhesion,
     &model_pillar_cell,
+    &model_thread,
 };
 const size_t wetad_models_len = sizeof wetad_models / sizeof wetad_models[0];
 

@@ -202,6 +202,13 @@ int film_mesh_axi(film_mesh *fm, size_t n, const double *r, const double *Gz, co
  * -1 on a degenerate triangle, a node index out of range or out of memory. */
 int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const size_t *tri,
                   const unsigned char *dirichlet, const double *s, const double *zd, size_t *n_negative);
+/* A film on the uniform grid of nx x ny nodes at (i dx, j dy), index
+ * i ny + j (mesh2d.c): periodic in y with period ny dy, mirror planes (no
+ * flux) at x = 0 and x = (nx - 1) dx, whose nodes have half cells; the
+ * five-point finite volumes (the cotangent weights of the grid's right
+ * triangles); no dirichlet node; s, zd at the nodes; rigid (no operator).
+ * 0, or -1 on bad sizes or out of memory. */
+int film_mesh_grid(film_mesh *fm, size_t nx, size_t ny, double dx, double dy, const double *s, const double *zd);
 void film_mesh_free(film_mesh *fm);
 
 #endif

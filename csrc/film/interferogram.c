@@ -17,6 +17,8 @@ typedef struct {
   const unsigned long long *tri;  /* nt x 3 */
   const double *h;                /* n: the frame's film */
   double phi0;                    /* the sector [rad] (2 pi: none) */
+  double box_x, box_y;            /* a periodic box instead (model thread): mirror plane x = 0, the box's
+                                   * edge box_x, period box_y [m]; 0: a sector */
   double x0, y0, cs;              /* the bucket grid: origin, cell size */
   size_t gx, gy;
   size_t *start, *list;           /* CSR: the triangles overlapping each cell */
@@ -40,7 +42,7 @@ static int tri_setup(tri_film *f) {
   /* the sector: the nodes reach phi0 (a full disc reaches 2 pi) */
   const double sectors[] = {M_PI / 4, M_PI / 2, M_PI};
   f->phi0 = 2 * M_PI;
-  for (int k = 0; k < 3; k++)
+  for (int k = 0; k < 3 && !(f->box_x > 0); k++)
     if (amax <= sectors[k] * (1 + 1e-6)) {
       f->phi0 = sectors[k];
       break;
@@ -81,7 +83,12 @@ static int tri_setup(tri_film *f) {
 static double tri_h(void *ctx, double x, double y) {
   const tri_film *f = ctx;
   double r = hypot(x, y);
-  if (f->phi0 < 2 * M_PI && r > 0) { /* fold into the sector across its mirror planes */
+  if (f->box_x > 0) { /* fold into the box: mirrored across x = 0, periodic in y; beyond box_x its edge
+                        * continues (the box's images across x = box_x are the model's, not the picture's) */
+    x = fmin(fabs(x), f->box_x);
+    y = fmod(y, f->box_y);
+    if (y < 0) y += f->box_y;
+  } else if (f->phi0 < 2 * M_PI && r > 0) { /* fold into the sector across its mirror planes */
     double ph = fmod(atan2(y, x) + 4 * M_PI, 2 * f->phi0);
     if (ph > f->phi0) ph = 2 * f->phi0 - ph;
     x = r * cos(ph), y = r * sin(ph);
@@ -163,6 +170,11 @@ static int src_open(film_src *s, const char *path, char *err, size_t len) {
       return -1;
     }
     s->tf = (tri_film){.n = d[0], .nt = nt / 3, .xy = s->xy, .tri = s->tri};
+    hid_t m = H5Gopen2(s->file, "mesh", H5P_DEFAULT);
+    if (m >= 0 && H5Aexists(m, "mirror_x_max_m") > 0 &&
+        (h5in_attr_double(m, "mirror_x_max_m", &s->tf.box_x) || h5in_attr_double(m, "period_y_m", &s->tf.box_y)))
+      s->tf.box_x = 0;
+    if (m >= 0) H5Gclose(m);
     if (tri_setup(&s->tf)) {
       snprintf(err, len, "out of memory");
       return -1;
@@ -352,7 +364,8 @@ int film_interferogram(const interfero_opts *o, const interfero_movie *mv, const
           h5out_attr_double(h.file, "n_substrate", o->n_sub) || h5out_attr_double(h.file, "n_lens", o->n_lens) ||
           h5out_attr_double(h.file, "wavelength_m", o->lambda0) || h5out_attr_double(h.file, "bandwidth_m", o->fwhm) ||
           h5out_attr_double(h.file, "NA", o->NA) || h5out_attr_double(h.file, "kymo_angle_rad", mv->kymo_angle) ||
-          h5out_attr_string(h.file, "source", s.three_d ? "3-D profiles, mirrored" : s.profiles ?
+          h5out_attr_string(h.file, "source", s.tf.box_x > 0 ? "3-D profiles of a periodic box, mirrored and repeated" :
+                            s.three_d ? "3-D profiles, mirrored" : s.profiles ?
                             "axisymmetric profiles, revolved" : "axisymmetric output nodes, revolved") ||
           (attrs && attrs(h.file, ctx));
   if (w) goto h5err;

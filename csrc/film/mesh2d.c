@@ -88,3 +88,32 @@ done:
   if (rc) film_mesh_free(fm);
   return rc;
 }
+
+int film_mesh_grid(film_mesh *fm, size_t nx, size_t ny, double dx, double dy, const double *s, const double *zd) {
+  memset(fm, 0, sizeof *fm);
+  if (nx < 2 || ny < 3 || !(dx > 0) || !(dy > 0)) return -1;
+  film_graph *g = &fm->g;
+  size_t n = nx * ny, ne = (nx - 1) * ny + nx * ny;
+  g->n = n, g->ne = ne;
+  g->a = malloc(n * sizeof *g->a), g->x = malloc(2 * n * sizeof *g->x), g->dirichlet = calloc(n, 1);
+  g->e = malloc(2 * ne * sizeof *g->e), g->w = malloc(ne * sizeof *g->w), g->lf = malloc(ne * sizeof *g->lf);
+  fm->topo.s = malloc(n * sizeof *fm->topo.s), fm->topo.zd = malloc(n * sizeof *fm->topo.zd);
+  if (!g->a || !g->x || !g->dirichlet || !g->e || !g->w || !g->lf || !fm->topo.s || !fm->topo.zd) {
+    film_mesh_free(fm);
+    return -1;
+  }
+  memcpy(fm->topo.s, s, n * sizeof *s);
+  memcpy(fm->topo.zd, zd, n * sizeof *zd);
+  size_t e = 0;
+  for (size_t i = 0; i < nx; i++) {
+    double half = i == 0 || i + 1 == nx ? 0.5 : 1; /* the mirror planes cut their nodes' cells in half */
+    for (size_t j = 0; j < ny; j++) {
+      size_t k = i * ny + j;
+      g->a[k] = half * dx * dy, g->x[2 * k] = (double)i * dx, g->x[2 * k + 1] = (double)j * dy;
+      if (i + 1 < nx) g->e[2 * e] = k, g->e[2 * e + 1] = k + ny, g->lf[e] = dy, g->w[e] = dy / dx, e++;
+      g->e[2 * e] = k, g->e[2 * e + 1] = i * ny + (j + 1) % ny; /* periodic in y */
+      g->lf[e] = half * dx, g->w[e] = half * dx / dy, e++;
+    }
+  }
+  return 0;
+}

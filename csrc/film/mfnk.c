@@ -155,8 +155,15 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
   mf->J = *J, mf->P = *P;
   PetscCall(PCCreate(PETSC_COMM_SELF, &mf->near));
   PetscCall(PCSetType(mf->near, PCLU));
-  /* partial pivoting: a P = 0 row has no diagonal in its own block */
-  PetscCall(PCFactorSetMatSolverType(mf->near, MATSOLVERSUPERLU));
+  /* SuperLU's partial pivoting where a P = 0 row has no diagonal in its
+   * own block (MUMPS's threshold pivoting failed there: the dewetting_3d
+   * runs stopped at dt_min); without such rows MUMPS (the thread's film:
+   * 18 s against SuperLU's 30 s, README) */
+  int dirichlet = 0;
+  for (size_t i = 0; i < n && !dirichlet; i++) dirichlet = fm->g.dirichlet[i];
+  PetscCall(PCFactorSetMatSolverType(mf->near, dirichlet ? MATSOLVERSUPERLU : MATSOLVERMUMPS));
+  PetscCall(PCSetOptionsPrefix(mf->near, "near_")); /* PETSC_OPTIONS="-near_..." (README) */
+  PetscCall(PCSetFromOptions(mf->near));
   if (coarse && op && op->aggregate) PetscCall(coarse_setup(mf));
   PetscFunctionReturn(0);
 }

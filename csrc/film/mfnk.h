@@ -20,6 +20,10 @@
  * Measured (README): in the contact regime 11-27 GMRES iterations instead
  * of 33-37, but each costs two products and two sparse solves: not faster
  * yet, so not the default.
+ * The LU of P: SuperLU (partial pivoting) when the film has P = 0 rows,
+ * else MUMPS (faster on the thread's periodic film); PETSc options with
+ * the prefix near_ change it (PETSC_OPTIONS="-near_pc_factor_mat_solver_type
+ * superlu").
  * Fixed nodes, no tangential part. */
 #ifndef WETAD_FILM_MFNK_H
 #define WETAD_FILM_MFNK_H

@@ -1,0 +1,162 @@
+/* specop.c -- see specop.h. */
+#include "solid/specop.h"
+
+#include <fftw3.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+  size_t nx, ny, mx, nq; /* grid, extended x (2 (nx - 1)), r2c columns (ny / 2 + 1) */
+  double dx, dy;
+  double *sym;           /* mx x nq: Gd / (mx ny) (the inverse FFT's scale folded in) */
+  double *ext;           /* mx x ny */
+  fftw_complex *spec;    /* mx x nq */
+  fftw_plan fwd, bwd;
+} spec_ctx;
+
+double specop_symbol(double k, double Estar, double nu, double H) {
+  double g = 2 / (Estar * k);
+  if (!(H > 0)) return g;
+  double t = k * H;
+  if (t > 20) return g; /* the layer's factor is 1 to round-off */
+  double ka = 3 - 4 * nu;
+  return g * (ka * sinh(2 * t) - 2 * t) / (ka * cosh(2 * t) + 2 * t * t + (1 + ka * ka) / 2);
+}
+
+/* the hat's transform, sinc^2 (kappa d / 2) */
+static double hat(double kappa, double d) {
+  double z = kappa * d / 2;
+  if (fabs(z) < 1e-8) return 1;
+  double s = sin(z) / z;
+  return s * s;
+}
+
+/* Gd(kx, ky) with its aliases; 0 at k = 0 (the caller's gauge) */
+static double discrete(double kx, double ky, double dx, double dy, double Estar, double nu, double H) {
+  double sum = 0;
+  int M = SPECOP_ALIAS;
+  for (int a = -M; a <= M; a++) {
+    double kxa = kx + 2 * M_PI * a / dx, sx = hat(kxa, dx);
+    if (sx == 0 || (a != 0 && kx == 0)) continue; /* the hat's zeros at the aliases of kx = 0 */
+    for (int b = -M; b <= M; b++) {
+      if (b != 0 && ky == 0) continue;
+      double kyb = ky + 2 * M_PI * b / dy, k = hypot(kxa, kyb);
+      if (k == 0) continue;
+      sum += specop_symbol(k, Estar, nu, H) * sx * hat(kyb, dy);
+    }
+  }
+  return sum;
+}
+
+static void spec_apply_raw(const spec_ctx *s, const double *q, double *u, int inverse) {
+  size_t nx = s->nx, ny = s->ny, mx = s->mx;
+  for (size_t i = 0; i < nx; i++) memcpy(s->ext + i * ny, q + i * ny, ny * sizeof *q);
+  for (size_t i = 1; i + 1 < nx; i++) memcpy(s->ext + (mx - i) * ny, q + i * ny, ny * sizeof *q);
+  fftw_execute(s->fwd);
+  double norm = 1.0 / ((double)mx * (double)ny);
+  for (size_t k = 0; k < mx * s->nq; k++) {
+    double f = inverse ? norm * norm / s->sym[k] : s->sym[k];
+    s->spec[k][0] *= f, s->spec[k][1] *= f;
+  }
+  fftw_execute(s->bwd);
+  memcpy(u, s->ext, nx * ny * sizeof *u);
+}
+
+static void spec_apply(const surfop *op, const double *q, double *u) { spec_apply_raw(op->ctx, q, u, 0); }
+
+void specop_solve(const surfop *op, const double *u, double *q) { spec_apply_raw(op->ctx, u, q, 1); }
+
+double specop_discrete(const surfop *op, size_t p, size_t q) {
+  const spec_ctx *s = op->ctx;
+  return s->sym[p * s->nq + q] * (double)s->mx * (double)s->ny;
+}
+
+static void spec_destroy(surfop *op) {
+  spec_ctx *s = op->ctx;
+  if (!s) return;
+  if (s->fwd) fftw_destroy_plan(s->fwd);
+  if (s->bwd) fftw_destroy_plan(s->bwd);
+  fftw_free(s->ext), fftw_free(s->spec);
+  free(s->sym), free(s);
+  op->ctx = NULL;
+}
+
+/* the near field: row r (the response node), the columns of the loads
+ * within SPECOP_NEAR in i and j (periodic in j), each with its mirror
+ * image folded in; K the response of the extended periodic grid to a unit
+ * nodal load at its origin (mx x ny) */
+static int near_field(surfop *op, const spec_ctx *s, const double *K) {
+  size_t nx = s->nx, ny = s->ny, mx = s->mx, R = SPECOP_NEAR, w = 2 * R + 1, n = nx * ny;
+  op->near_ia = malloc((n + 1) * sizeof *op->near_ia);
+  op->near_ja = malloc(n * w * w * sizeof *op->near_ja);
+  op->near_va = malloc(n * w * w * sizeof *op->near_va);
+  if (!op->near_ia || !op->near_ja || !op->near_va) return -1;
+  size_t p = 0;
+  for (size_t i = 0; i < nx; i++)
+    for (size_t j = 0; j < ny; j++) {
+      op->near_ia[i * ny + j] = p;
+      size_t i0 = i >= R ? i - R : 0, i1 = i + R < nx ? i + R : nx - 1;
+      for (size_t il = i0; il <= i1; il++)
+        for (size_t d = 0; d < w; d++) {
+          size_t jl = (j + ny + d - R) % ny, dj = (j + ny - jl) % ny;
+          /* the load at (il, jl) and its image at mx - il (none on a mirror plane) */
+          double v = K[((i + mx - il) % mx) * ny + dj];
+          if (il > 0 && il + 1 < nx) v += K[((i + il) % mx) * ny + dj];
+          op->near_ja[p] = il * ny + jl, op->near_va[p] = v, p++;
+        }
+    }
+  op->near_ia[n] = p;
+  return 0;
+}
+
+surfop *surfop_spectral(size_t nx, size_t ny, double dx, double dy, double Estar, double nu, double H, char *err,
+                        size_t len) {
+  if (nx < 2 || ny < 2 * SPECOP_NEAR + 1 || !(dx > 0) || !(dy > 0) || !(Estar > 0)) {
+    snprintf(err, len, "the spectral operator needs nx >= 2, ny >= %d and positive spacings and modulus (got %zu x %zu)",
+             2 * SPECOP_NEAR + 1, nx, ny);
+    return NULL;
+  }
+  surfop *op = calloc(1, sizeof *op);
+  spec_ctx *s = calloc(1, sizeof *s);
+  double *K = NULL;
+  if (!op || !s) goto oom;
+  op->ctx = s, op->destroy = spec_destroy, op->n = nx * ny, op->apply = spec_apply;
+  s->nx = nx, s->ny = ny, s->mx = 2 * (nx - 1), s->nq = ny / 2 + 1, s->dx = dx, s->dy = dy;
+  size_t mx = s->mx, nq = s->nq;
+  s->sym = malloc(mx * nq * sizeof *s->sym);
+  s->ext = fftw_malloc(mx * ny * sizeof *s->ext);
+  s->spec = fftw_malloc(mx * nq * sizeof *s->spec);
+  K = malloc(mx * ny * sizeof *K);
+  if (!s->sym || !s->ext || !s->spec || !K) goto oom;
+  s->fwd = fftw_plan_dft_r2c_2d((int)mx, (int)ny, s->ext, s->spec, FFTW_ESTIMATE);
+  s->bwd = fftw_plan_dft_c2r_2d((int)mx, (int)ny, s->spec, s->ext, FFTW_ESTIMATE);
+  if (!s->fwd || !s->bwd) goto oom;
+  double Lx = (double)(nx - 1) * dx, Ly = (double)ny * dy, g0 = INFINITY;
+  for (size_t p = 0; p <= mx / 2; p++)
+    for (size_t q = 0; q < nq; q++) {
+      double g = p || q ? discrete(M_PI * (double)p / Lx, 2 * M_PI * (double)q / Ly, dx, dy, Estar, nu, H) : 0;
+      s->sym[p * nq + q] = g;
+      if (p + q == 1) g0 = fmin(g0, g);
+      if (p > 0 && p < mx - p) s->sym[(mx - p) * nq + q] = g; /* even in kx */
+    }
+  s->sym[0] = g0; /* the gauge (specop.h) */
+  double norm = 1.0 / ((double)mx * (double)ny);
+  for (size_t k = 0; k < mx * nq; k++) s->sym[k] *= norm;
+  /* the kernel: the response to a unit load at the extended grid's origin */
+  memset(s->ext, 0, mx * ny * sizeof *s->ext);
+  s->ext[0] = 1;
+  fftw_execute(s->fwd);
+  for (size_t k = 0; k < mx * nq; k++) s->spec[k][0] *= s->sym[k], s->spec[k][1] *= s->sym[k];
+  fftw_execute(s->bwd);
+  memcpy(K, s->ext, mx * ny * sizeof *K);
+  if (near_field(op, s, K)) goto oom;
+  free(K);
+  return op;
+oom:
+  free(K);
+  surfop_free(op);
+  snprintf(err, len, "out of memory (the spectral operator of %zu x %zu nodes)", nx, ny);
+  return NULL;
+}
