@@ -40,11 +40,11 @@
 #include "film/driver.h"
 #include "film/keys.h"
 #include "film/recorder.h"
+#include "models/thread/analysis.h"
 #include "models/thread/thread.h"
 #include "solid/specop.h"
 
 #define HCL 1.5     /* wet where h > 1.5 h* (the contact line of thesis 2.5.1) */
-#define MIN_CELLS 4 /* a wet patch smaller than this many cells is not a droplet */
 
 enum { S_T, S_DT, S_ITS, S_HMIN, S_HMAX, S_NDROP, S_SPAN, S_WET, S_ASPMAX, S_ASPMEAN, S_VOL, S_LOAD, S_PMAX, S_MODE,
        S_MAMP, S_NCOL };
@@ -238,167 +238,26 @@ static void start_state(th *d) {
   }
 }
 
-/* ---- the droplets --------------------------------------------------------- */
-
-typedef struct {
-  int ndrop, spanning;
-  double wet, asp_max, asp_mean;
-} drops;
-
-/* the wet patches (h > 1.5 h*, four-neighbour, periodic in y): those that
- * span the period are threads; the others droplets, counted over the whole
- * thread (a patch on the axis is one droplet with its mirror image, any
- * other has an image across the axis), each with the aspect ratio
- * sqrt(I_max / I_min) of its footprint's second moments (1 for a disc) */
-static drops droplets(th *d) {
-  const th_params *pr = d->pr;
-  size_t nx = pr->nx, ny = pr->ny, n = d->n;
-  double dy = pr->Ly / (double)ny, hc = HCL * pr->ph.hstar;
-  drops r = {0, 0, 0, 0, 0};
-  for (size_t i = 0; i < n; i++) d->lab[i] = d->h[i] > hc ? -1 : 0;
-  int nlab = 0;
-  for (size_t s = 0; s < n; s++) {
-    if (d->lab[s] != -1) continue;
-    nlab++;
-    size_t top = 0;
-    d->stack[top++] = s, d->lab[s] = nlab, d->uy[s] = d->xy[2 * s + 1];
-    double A = 0, Sx = 0, Sy = 0, Sxx = 0, Syy = 0, Sxy = 0, ylo = INFINITY, yhi = -INFINITY;
-    int axis = 0, span = 0;
-    size_t cells = 0;
-    while (top) {
-      size_t k = d->stack[--top], i = k / ny, j = k % ny;
-      double a = d->fm.g.a[k], x = d->xy[2 * k], y = d->uy[k];
-      A += a, Sx += a * x, Sy += a * y, Sxx += a * x * x, Syy += a * y * y, Sxy += a * x * y, cells++;
-      ylo = fmin(ylo, y), yhi = fmax(yhi, y), axis |= i == 0;
-      size_t nb[4] = {i > 0 ? k - ny : k, i + 1 < nx ? k + ny : k, i * ny + (j + 1) % ny, i * ny + (j + ny - 1) % ny};
-      double yn[4] = {y, y, y + dy, y - dy};
-      for (int q = 0; q < 4; q++) {
-        size_t m = nb[q];
-        if (d->lab[m] == -1) {
-          d->lab[m] = nlab, d->uy[m] = yn[q], d->stack[top++] = m;
-        } else if (d->lab[m] == nlab && fabs(d->uy[m] - yn[q]) > 0.5 * pr->Ly) {
-          span = 1; /* reached again one period on: the patch wraps round */
-        }
-      }
-    }
-    span |= yhi - ylo >= pr->Ly - 1.5 * dy;
-    r.wet += 2 * A; /* with its mirror image */
-    if (span) {
-      r.spanning = 1;
-      continue;
-    }
-    if (cells < MIN_CELLS) continue;
-    double my = Sy / A, Iyy = Syy / A - my * my, Ixx, Ixy;
-    if (axis) { /* with its mirror image: centred on x = 0, symmetric */
-      Ixx = Sxx / A, Ixy = 0;
-    } else {
-      double mx = Sx / A;
-      Ixx = Sxx / A - mx * mx, Ixy = Sxy / A - mx * my;
-    }
-    double tr = 0.5 * (Ixx + Iyy), det = sqrt(fmax(0.25 * (Ixx - Iyy) * (Ixx - Iyy) + Ixy * Ixy, 0));
-    double asp = sqrt((tr + det) / fmax(tr - det, 1e-300));
-    int count = axis ? 1 : 2;
-    r.ndrop += count, r.asp_max = fmax(r.asp_max, asp), r.asp_mean += count * asp;
-  }
-  if (r.ndrop) r.asp_mean /= r.ndrop;
-  return r;
+static thread_grid grid_of(const th *d) {
+  return (thread_grid){d->pr->nx, d->pr->ny, d->pr->dx, d->pr->Lx, d->pr->Ly, d->fm.g.a, d->xy};
 }
 
-/* the wet width W(y_j) of every row across the thread, both sides of the
- * axis: twice the first crossing of h = 1.5 h* from the axis, linear
- * between nodes (0 where the axis is dry) -- continuous in the film, so
- * that perturbations far below the spacing are seen */
-static void wet_width(th *d) {
-  const th_params *pr = d->pr;
-  size_t nx = pr->nx, ny = pr->ny;
-  double hc = HCL * pr->ph.hstar;
-  for (size_t j = 0; j < ny; j++) {
-    const double *h = d->h + j;
-    double W = 0;
-    if (h[0] > hc) {
-      size_t i = 1;
-      while (i < nx && h[i * ny] > hc) i++;
-      double xc = i < nx ? ((double)(i - 1) + (h[(i - 1) * ny] - hc) / (h[(i - 1) * ny] - h[i * ny])) * pr->dx
-                         : pr->Lx;
-      W = 2 * xc;
-    }
-    d->W[j] = W;
-  }
-}
-
-/* the amplitude of mode m (1 .. ny / 2) of W relative to its mean (a
- * direct DFT of the ny rows) */
-static double width_amp(const double *W, size_t ny, size_t m) {
-  double re = 0, im = 0, mean = 0;
-  for (size_t j = 0; j < ny; j++) {
-    double ph = 2 * M_PI * (double)(m * j % ny) / (double)ny;
-    re += W[j] * cos(ph), im += W[j] * sin(ph), mean += W[j];
-  }
-  return mean > 0 ? 2 * hypot(re, im) / mean : 0;
-}
-
-#define MODES_MAX 64 /* the modes tracked: wavelengths down to Ly / 64 */
-
-static size_t modes_max(const th_params *pr) { return pr->ny / 2 < MODES_MAX ? pr->ny / 2 : MODES_MAX; }
-
-/* the dominant mode of W and its relative amplitude */
-static void width_mode(th *d, int *mode, double *amp) {
-  *mode = 0, *amp = 0;
-  for (size_t m = 1; m <= modes_max(d->pr); m++) {
-    double a = width_amp(d->W, d->pr->ny, m);
-    if (a > *amp) *amp = a, *mode = (int)m;
-  }
-}
-
-/* The fastest-growing wavelength: each mode's growth rate, the slope of
- * ln a_m(t) by least squares over the linear window [t_hi / 2, t_hi], t_hi
- * the first time a mode's amplitude reaches NONLINEAR_AMP (the first half,
- * where the initial cross-section relaxes, is left out), over the modes of
- * the growing band (BAND); the vertex of the parabola through the fastest
- * mode and its neighbours in k (the mode itself where a neighbour is not in
- * the band).  NAN when the thread never reached the nonlinear amplitude. */
-#define NONLINEAR_AMP 0.1
-#define BAND 0.1 /* modes below this fraction of the largest at t_hi are left out: the harmonics that the
-                  * growing band drives (they would show its growth rates summed) and the damped ones */
-static void fastest_mode(const th *d, double *lambda, double *sigma) {
-  const th_params *pr = d->pr;
+/* the fastest-growing wavelength of the run so far (analysis.h) */
+static void fastest(const th *d, double *lambda, double *sigma) {
   const recorder *r = &d->rec;
-  size_t ns = rec_steps(r), M = modes_max(pr), ihi = ns;
+  size_t ns = rec_steps(r);
+  double *t = malloc((ns ? ns : 1) * sizeof *t), *amp = malloc((ns ? ns : 1) * sizeof *amp);
+  unsigned char *span = malloc(ns ? ns : 1);
+  const double **W = malloc((ns ? ns : 1) * sizeof *W);
   *lambda = *sigma = NAN;
-  for (size_t i = 0; i < ns && ihi == ns; i++)
-    if (rec_row(r, i)[S_MAMP] >= NONLINEAR_AMP && rec_row(r, i)[S_SPAN]) ihi = i;
-  if (ihi == ns || ihi < 4) return;
-  double thi = rec_row(r, ihi)[S_T], tlo = 0.5 * thi;
-  double *sg = calloc(M + 2, sizeof *sg);
-  if (!sg) return;
-  size_t best = 0;
-  double amax = 0;
-  for (size_t m = 1; m <= M; m++) amax = fmax(amax, width_amp(rec_field(r, 2, ihi), pr->ny, m));
-  for (size_t m = 1; m <= M; m++) {
-    sg[m] = -INFINITY;
-    if (width_amp(rec_field(r, 2, ihi), pr->ny, m) < BAND * amax) continue; /* a harmonic, or damped */
-    double St = 0, Sa = 0, Stt = 0, Sta = 0, cnt = 0;
-    for (size_t i = 0; i <= ihi; i++) {
-      double t = rec_row(r, i)[S_T];
-      if (t < tlo) continue;
-      double a = width_amp(rec_field(r, 2, i), pr->ny, m);
-      if (!(a > 0)) continue;
-      double la = log(a);
-      St += t, Sa += la, Stt += t * t, Sta += t * la, cnt++;
+  if (t && amp && span && W) {
+    for (size_t i = 0; i < ns; i++) {
+      const double *row = rec_row(r, i);
+      t[i] = row[S_T], amp[i] = row[S_MAMP], span[i] = row[S_SPAN] != 0, W[i] = rec_field(r, 2, i);
     }
-    double den = cnt * Stt - St * St;
-    if (cnt >= 3 && den > 0) sg[m] = (cnt * Sta - St * Sa) / den;
-    if (isfinite(sg[m]) && (!best || sg[m] > sg[best])) best = m;
+    thread_fastest(t, amp, span, W, ns, d->pr->ny, d->pr->Ly, lambda, sigma);
   }
-  if (best && (best == 1 || best == M || !isfinite(sg[best - 1]) || !isfinite(sg[best + 1]))) {
-    *lambda = pr->Ly / (double)best, *sigma = sg[best]; /* no neighbour to interpolate with */
-  } else if (best) {
-    double a = sg[best - 1], b = sg[best], c = sg[best + 1], den = a - 2 * b + c;
-    double off = den < 0 ? 0.5 * (a - c) / den : 0; /* the vertex, in modes from best */
-    double k = 2 * M_PI * ((double)best + off) / pr->Ly;
-    *lambda = 2 * M_PI / k, *sigma = b - 0.25 * (a - c) * off;
-  }
-  free(sg);
+  free(t), free(amp), free(span), free(W);
 }
 
 /* ---- the driver's hooks ------------------------------------------------- */
@@ -417,7 +276,7 @@ static int hook_regrid(void *ctx, double t, const double *x, char *err, size_t l
   return -1;
 }
 
-static void progress(th *d, double t, double dt, int its, const drops *dr, int force) {
+static void progress(th *d, double t, double dt, int its, const thread_drops *dr, int force) {
   double now = util_now();
   if (!force && now - d->last_print < (d->tty ? 0.2 : 5.0)) return;
   d->last_print = now;
@@ -461,11 +320,12 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
     hmin = fmin(hmin, d->h[i]), hmax = fmax(hmax, d->h[i]), Pmax = fmax(Pmax, pr->ph.P_ref * x[n + i]);
     V += d->fm.g.a[i] * d->h[i], A += d->fm.g.a[i], Q += d->fm.g.a[i] * d->q[i];
   }
-  drops dr = droplets(d);
-  wet_width(d);
+  thread_grid tg = grid_of(d);
+  thread_drops dr = thread_droplets(&tg, d->h, HCL * pr->ph.hstar, d->lab, d->stack, d->uy);
+  thread_width(&tg, d->h, HCL * pr->ph.hstar, d->W);
   int mode;
   double amp;
-  width_mode(d, &mode, &amp);
+  thread_width_mode(d->W, pr->ny, &mode, &amp);
   double row[S_NCOL] = {t,      dt, its,   hmin, hmax, dr.ndrop, dr.spanning, dr.wet, dr.asp_max, dr.asp_mean,
                         V, Q / A, Pmax, mode, amp};
   size_t ny = pr->ny;
@@ -567,7 +427,7 @@ static int write_summary(const th *d, const char *status, double wall_film) {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   double W = 2 * pr->w, lam, sigma;
-  fastest_mode(d, &lam, &sigma);
+  fastest(d, &lam, &sigma);
   double ndrop = rec_last(&d->rec, S_NDROP), V1 = rec_last(&d->rec, S_VOL), broken = !isnan(d->t_break);
   summary_num(j, "thread_width_m", W);
   summary_num(j, "thread_height_m", pr->h_t);
@@ -695,7 +555,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
   double wall_film = util_now() - t_run0;
   if (rec_steps(&d.rec)) {
     const double *last = rec_row(&d.rec, rec_steps(&d.rec) - 1);
-    drops dr = {(int)last[S_NDROP], (int)last[S_SPAN], last[S_WET], last[S_ASPMAX], last[S_ASPMEAN]};
+    thread_drops dr = {(int)last[S_NDROP], (int)last[S_SPAN], last[S_WET], last[S_ASPMAX], last[S_ASPMEAN]};
     progress(&d, last[S_T], last[S_DT], (int)last[S_ITS], &dr, 1);
     if (d.tty) fputc('\n', stderr);
   }
@@ -719,7 +579,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
     goto done;
   }
   double lam, sigma;
-  fastest_mode(&d, &lam, &sigma);
+  fastest(&d, &lam, &sigma);
   printf("thread: width %.3g um, fastest-growing wavelength %.3g um (%.3g s^-1), breakup at t = %.4g s, %g droplets "
          "at t_end %.4g s, %d steps, %zu nodes, wall %.1f s\n", 2 * pr.w * 1e6, lam * 1e6, sigma, d.t_break,
          rec_last(&d.rec, S_NDROP), res.t, d.steps, d.n, util_now() - d.wall0);
