@@ -5,6 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+static PetscErrorCode vschur_prealloc(film_mf *mf, Mat *P);
+static PetscErrorCode vschur_assemble(film_mf *mf);
+
 static PetscErrorCode mult(Mat J, Vec v, Vec y) {
   film_mf *mf;
   const PetscScalar *a;
@@ -143,25 +146,31 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
   PetscCheck(!film_sparse_init(fm, &mf->sp), PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory (sparse Jacobian)");
   PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, mf, J));
   PetscCall(MatShellSetOperation(*J, MATOP_MULT, (void (*)(void))mult));
-  PetscInt *nnz = malloc(N * sizeof *nnz);
-  PetscCheck(nnz, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
   const surfop *op = fm->op;
-  for (size_t i = 0; i < n; i++) {
-    nnz[i] = (PetscInt)(2 * (mf->sp.ia[i + 1] - mf->sp.ia[i]));
-    nnz[n + i] = 1 + (op && op->near_ia ? (PetscInt)(2 * (op->near_ia[i + 1] - op->near_ia[i])) : 0);
+  int dirichlet = 0;
+  for (size_t i = 0; i < n && !dirichlet; i++) dirichlet = fm->g.dirichlet[i];
+  mf->vschur = op && op->solve && op->inv_ia && !dirichlet;
+  if (mf->vschur) {
+    PetscCall(vschur_prealloc(mf, P));
+  } else {
+    PetscInt *nnz = malloc(N * sizeof *nnz);
+    PetscCheck(nnz, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
+    for (size_t i = 0; i < n; i++) {
+      nnz[i] = (PetscInt)(2 * (mf->sp.ia[i + 1] - mf->sp.ia[i]));
+      nnz[n + i] = 1 + (op && op->near_ia ? (PetscInt)(2 * (op->near_ia[i + 1] - op->near_ia[i])) : 0);
+    }
+    PetscCall(MatCreateSeqAIJ(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, 0, nnz, P));
+    free(nnz);
   }
-  PetscCall(MatCreateSeqAIJ(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, 0, nnz, P));
-  free(nnz);
   mf->J = *J, mf->P = *P;
+  if (mf->vschur) *P = *J; /* the KSP's matrices have J's size: P (n x n) is the PCSHELL's own */
   PetscCall(PCCreate(PETSC_COMM_SELF, &mf->near));
-  PetscCall(PCSetType(mf->near, PCLU));
+  PetscCall(PCSetType(mf->near, mf->vschur ? PCILU : PCLU));
   /* SuperLU's partial pivoting where a P = 0 row has no diagonal in its
    * own block (MUMPS's threshold pivoting failed there: the dewetting_3d
    * runs stopped at dt_min); without such rows MUMPS (the thread's film:
    * 18 s against SuperLU's 30 s, README) */
-  int dirichlet = 0;
-  for (size_t i = 0; i < n && !dirichlet; i++) dirichlet = fm->g.dirichlet[i];
-  PetscCall(PCFactorSetMatSolverType(mf->near, dirichlet ? MATSOLVERSUPERLU : MATSOLVERMUMPS));
+  PetscCall(PCFactorSetMatSolverType(mf->near, mf->vschur ? MATSOLVERPETSC : dirichlet ? MATSOLVERSUPERLU : MATSOLVERMUMPS));
   PetscCall(PCSetOptionsPrefix(mf->near, "near_")); /* PETSC_OPTIONS="-near_..." (README) */
   PetscCall(PCSetFromOptions(mf->near));
   if (coarse && op && op->aggregate) PetscCall(coarse_setup(mf));
@@ -179,6 +188,12 @@ PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const do
       shift >= 0.5 * mf->f_shift)
     PetscFunctionReturn(0); /* the kept factors still precondition the current J well */
   mf->factored = 1, mf->f_shift = shift, mf->refactors++;
+  if (mf->vschur) {
+    PetscCall(vschur_assemble(mf));
+    PetscCall(PCSetOperators(mf->near, mf->P, mf->P));
+    PetscCall(PCSetUp(mf->near));
+    PetscFunctionReturn(0);
+  }
   const film_sparse *s = &mf->sp;
   Mat P = mf->P;
   PetscCall(MatZeroEntries(P));
@@ -210,6 +225,100 @@ PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const do
   PetscFunctionReturn(0);
 }
 
+/* the displacement-Schur preconditioner (mfnk.h): y = M^-1 r */
+static PetscErrorCode vschur_apply(PC pc, Vec r, Vec y) {
+  film_mf *mf;
+  PetscFunctionBeginUser;
+  PetscCall(PCShellGetContext(pc, &mf));
+  const film_mesh *fm = mf->fm;
+  const film_sparse *s = &mf->sp;
+  size_t n = fm->g.n;
+  double kp = mf->ph->P_ref / mf->ph->hstar;
+  const PetscScalar *ra;
+  PetscScalar *ya, *ta;
+  PetscCall(VecGetArrayRead(r, &ra));
+  PetscCall(VecGetArray(mf->vt, &ta));
+  for (size_t i = 0; i < n; i++) { /* t = r1 - L r2 */
+    double acc = ra[i];
+    for (size_t p = s->ia[i]; p < s->ia[i + 1]; p++) {
+      size_t j = s->ja[p];
+      acc -= (s->A[p] - s->B[p] * s->dpi[j] / kp) / s->c[j] * ra[n + j];
+    }
+    ta[i] = acc;
+  }
+  PetscCall(VecRestoreArray(mf->vt, &ta));
+  PetscCall(PCApply(mf->near, mf->vt, mf->vv));
+  const PetscScalar *va;
+  PetscCall(VecGetArrayRead(mf->vv, &va));
+  fm->op->solve(fm->op, va, mf->vw); /* w = Gz^-1 v */
+  PetscCall(VecGetArray(y, &ya));
+  for (size_t j = 0; j < n; j++) {
+    double g = (ra[n + j] + va[j]) / s->c[j];
+    ya[j] = g, ya[n + j] = (mf->vw[j] - s->dpi[j] * g) / kp;
+  }
+  PetscCall(VecRestoreArray(y, &ya));
+  PetscCall(VecRestoreArrayRead(mf->vv, &va));
+  PetscCall(VecRestoreArrayRead(r, &ra));
+  PetscFunctionReturn(0);
+}
+
+/* P = L + K N_inv (mfnk.h) into mf->P */
+static PetscErrorCode vschur_assemble(film_mf *mf) {
+  PetscFunctionBeginUser;
+  const film_sparse *s = &mf->sp;
+  const surfop *op = mf->fm->op;
+  size_t n = mf->fm->g.n;
+  double kp = mf->ph->P_ref / mf->ph->hstar;
+  Mat P = mf->P;
+  PetscCall(MatZeroEntries(P));
+  for (size_t i = 0; i < n; i++) {
+    PetscInt row = (PetscInt)i;
+    for (size_t p = s->ia[i]; p < s->ia[i + 1]; p++) {
+      size_t k = s->ja[p];
+      PetscInt col = (PetscInt)k;
+      double v = (s->A[p] - s->B[p] * s->dpi[k] / kp) / s->c[k], b = s->B[p] / kp;
+      PetscCall(MatSetValues(P, 1, &row, 1, &col, &v, ADD_VALUES));
+      for (size_t q = op->inv_ia[k]; q < op->inv_ia[k + 1]; q++) {
+        PetscInt cj = (PetscInt)op->inv_ja[q];
+        double w = b * op->inv_va[q];
+        PetscCall(MatSetValues(P, 1, &row, 1, &cj, &w, ADD_VALUES));
+      }
+    }
+  }
+  PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+/* the pattern of L + K N_inv: row i's columns (counted with a marker) */
+static PetscErrorCode vschur_prealloc(film_mf *mf, Mat *P) {
+  PetscFunctionBeginUser;
+  const film_sparse *s = &mf->sp;
+  const surfop *op = mf->fm->op;
+  size_t n = mf->fm->g.n;
+  PetscInt *nnz = malloc(n * sizeof *nnz);
+  size_t *mark = malloc(n * sizeof *mark);
+  PetscCheck(nnz && mark, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
+  for (size_t i = 0; i < n; i++) mark[i] = (size_t)-1;
+  for (size_t i = 0; i < n; i++) {
+    PetscInt c = 0;
+    for (size_t p = s->ia[i]; p < s->ia[i + 1]; p++) {
+      size_t k = s->ja[p];
+      if (mark[k] != i) mark[k] = i, c++;
+      for (size_t q = op->inv_ia[k]; q < op->inv_ia[k + 1]; q++)
+        if (mark[op->inv_ja[q]] != i) mark[op->inv_ja[q]] = i, c++;
+    }
+    nnz[i] = c;
+  }
+  PetscCall(MatCreateSeqAIJ(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, 0, nnz, P));
+  free(nnz), free(mark);
+  PetscCall(VecCreateSeq(PETSC_COMM_SELF, (PetscInt)n, &mf->vt));
+  PetscCall(VecDuplicate(mf->vt, &mf->vv));
+  mf->vw = malloc(n * sizeof *mf->vw);
+  PetscCheck(mf->vw, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode count_its(KSP ksp, PetscInt it, PetscReal rnorm, void *ctx) {
   film_mf *mf = ctx;
   (void)ksp, (void)rnorm;
@@ -229,8 +338,9 @@ PetscErrorCode film_mf_ksp(film_mf *mf, KSP ksp) {
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCSHELL));
   PetscCall(PCShellSetContext(pc, mf));
-  PetscCall(PCShellSetApply(pc, twolevel_apply));
-  PetscCall(PCShellSetName(pc, "near-field LU + coarse level"));
+  PetscCall(PCShellSetApply(pc, mf->vschur ? vschur_apply : twolevel_apply));
+  PetscCall(PCShellSetName(pc, mf->vschur ? "displacement Schur: LU of L + K N_inv, Gz^-1 by FFT"
+                                          : "near-field LU + coarse level"));
   PetscFunctionReturn(0);
 }
 
@@ -238,6 +348,9 @@ void film_mf_destroy(film_mf *mf) {
   film_sparse_free(&mf->sp);
   if (mf->near) PCDestroy(&mf->near);
   if (mf->tv) VecDestroy(&mf->tv);
+  if (mf->vt) VecDestroy(&mf->vt);
+  if (mf->vv) VecDestroy(&mf->vv);
+  free(mf->vw);
   if (mf->dv) VecDestroy(&mf->dv);
   free(mf->agg), free(mf->Gc), free(mf->Jc), free(mf->aw), free(mf->work), free(mf->piv);
   if (mf->J) MatDestroy(&mf->J);

@@ -21,9 +21,21 @@
  * of 33-37, but each costs two products and two sparse solves: not faster
  * yet, so not the default.
  * The LU of P: SuperLU (partial pivoting) when the film has P = 0 rows,
- * else MUMPS (faster on the thread's periodic film); PETSc options with
- * the prefix near_ change it (PETSC_OPTIONS="-near_pc_factor_mat_solver_type
- * superlu").
+ * else MUMPS.  PETSc options with the prefix near_ change it
+ * (PETSC_OPTIONS="-near_pc_factor_mat_solver_type superlu").
+ * An operator that inverts itself (surfop solve and the near field of
+ * Gz^-1, the spectral operator of solid/specop.h) on a film without P = 0
+ * rows gets instead the displacement-Schur preconditioner: with the load
+ * w = dpi dg + kp dp (kp = P_ref / h*) and v = Gz w the Newton system is
+ * exactly
+ *   (L + K Gz^-1) v = r1 - L r2,   L = (A - B diag(dpi) / kp) diag(1 / c),  K = B / kp,
+ *   dg = (r2 + v) / c,  dp = (Gz^-1 v - dpi dg) / kp,
+ * and the preconditioner is the ILU(0) of L + K N_inv (n x n, N_inv the
+ * near field of Gz^-1, whose kernel falls off as r^-3, not r^-1 as Gz's),
+ * Gz^-1 itself by FFT.  Measured on the thread's film of 25398 nodes (model
+ * thread, 19 steps): 9 s and 5.4 GMRES iterations a solve, against 97 s
+ * and 25 with the LU of the 2n x 2n near-field matrix (MUMPS); the LU of
+ * L + K N_inv (MUMPS) 18 s and 4.9.
  * Fixed nodes, no tangential part. */
 #ifndef WETAD_FILM_MFNK_H
 #define WETAD_FILM_MFNK_H
@@ -53,6 +65,9 @@ typedef struct {
   double *Gc, *Jc, *aw, *work;
   int *piv, have_coarse;
   PC near;             /* the LU of P, applied inside the two-level PCSHELL */
+  int vschur;          /* the displacement-Schur preconditioner (an operator that inverts itself) */
+  Vec vt, vv;          /* its n-vectors */
+  double *vw;          /* its scratch (n) */
   Vec tv, dv;          /* its scratch */
 } film_mf;
 

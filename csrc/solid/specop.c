@@ -86,17 +86,21 @@ static void spec_destroy(surfop *op) {
 /* the near field: row r (the response node), the columns of the loads
  * within SPECOP_NEAR in i and j (periodic in j), each with its mirror
  * image folded in; K the response of the extended periodic grid to a unit
- * nodal load at its origin (mx x ny) */
-static int near_field(surfop *op, const spec_ctx *s, const double *K) {
+ * nodal load at its origin (mx x ny); with keep_sum the diagonal takes the
+ * rest of the row's sum over the whole extended grid (Ksum), so that the
+ * truncated operator keeps the k = 0 value */
+static int near_field(size_t **ia_, size_t **ja_, double **va_, const spec_ctx *s, const double *K, int keep_sum,
+                      double Ksum) {
   size_t nx = s->nx, ny = s->ny, mx = s->mx, R = SPECOP_NEAR, w = 2 * R + 1, n = nx * ny;
-  op->near_ia = malloc((n + 1) * sizeof *op->near_ia);
-  op->near_ja = malloc(n * w * w * sizeof *op->near_ja);
-  op->near_va = malloc(n * w * w * sizeof *op->near_va);
-  if (!op->near_ia || !op->near_ja || !op->near_va) return -1;
+  size_t *ia = *ia_ = malloc((n + 1) * sizeof *ia), *ja = *ja_ = malloc(n * w * w * sizeof *ja);
+  double *va = *va_ = malloc(n * w * w * sizeof *va);
+  if (!ia || !ja || !va) return -1;
   size_t p = 0;
   for (size_t i = 0; i < nx; i++)
     for (size_t j = 0; j < ny; j++) {
-      op->near_ia[i * ny + j] = p;
+      ia[i * ny + j] = p;
+      size_t pd = p;
+      double sum = 0;
       size_t i0 = i >= R ? i - R : 0, i1 = i + R < nx ? i + R : nx - 1;
       for (size_t il = i0; il <= i1; il++)
         for (size_t d = 0; d < w; d++) {
@@ -104,11 +108,29 @@ static int near_field(surfop *op, const spec_ctx *s, const double *K) {
           /* the load at (il, jl) and its image at mx - il (none on a mirror plane) */
           double v = K[((i + mx - il) % mx) * ny + dj];
           if (il > 0 && il + 1 < nx) v += K[((i + il) % mx) * ny + dj];
-          op->near_ja[p] = il * ny + jl, op->near_va[p] = v, p++;
+          if (il == i && jl == j) pd = p;
+          ja[p] = il * ny + jl, va[p] = v, sum += v, p++;
         }
+      if (keep_sum) va[pd] += Ksum - sum;
     }
-  op->near_ia[n] = p;
+  ia[n] = p;
   return 0;
+}
+
+/* the response of the extended periodic grid to a unit nodal load at its
+ * origin under the symbol sym (or its inverse) */
+static void kernel(spec_ctx *s, double *K, int inverse) {
+  size_t mx = s->mx, ny = s->ny, nq = s->nq;
+  double norm = 1.0 / ((double)mx * (double)ny);
+  memset(s->ext, 0, mx * ny * sizeof *s->ext);
+  s->ext[0] = 1;
+  fftw_execute(s->fwd);
+  for (size_t k = 0; k < mx * nq; k++) {
+    double f = inverse ? norm * norm / s->sym[k] : s->sym[k];
+    s->spec[k][0] *= f, s->spec[k][1] *= f;
+  }
+  fftw_execute(s->bwd);
+  memcpy(K, s->ext, mx * ny * sizeof *K);
 }
 
 surfop *surfop_spectral(size_t nx, size_t ny, double dx, double dy, double Estar, double nu, double H, char *err,
@@ -144,14 +166,15 @@ surfop *surfop_spectral(size_t nx, size_t ny, double dx, double dy, double Estar
   s->sym[0] = g0; /* the gauge (specop.h) */
   double norm = 1.0 / ((double)mx * (double)ny);
   for (size_t k = 0; k < mx * nq; k++) s->sym[k] *= norm;
-  /* the kernel: the response to a unit load at the extended grid's origin */
-  memset(s->ext, 0, mx * ny * sizeof *s->ext);
-  s->ext[0] = 1;
-  fftw_execute(s->fwd);
-  for (size_t k = 0; k < mx * nq; k++) s->spec[k][0] *= s->sym[k], s->spec[k][1] *= s->sym[k];
-  fftw_execute(s->bwd);
-  memcpy(K, s->ext, mx * ny * sizeof *K);
-  if (near_field(op, s, K)) goto oom;
+  /* the near fields of Gz and of its inverse (whose kernel falls off as
+   * r^-3 against Gz's r^-1: its truncation is the better preconditioner) */
+  kernel(s, K, 0);
+  if (near_field(&op->near_ia, &op->near_ja, &op->near_va, s, K, 0, 0)) goto oom;
+  kernel(s, K, 1);
+  double Ksum = 0;
+  for (size_t k = 0; k < mx * ny; k++) Ksum += K[k];
+  if (near_field(&op->inv_ia, &op->inv_ja, &op->inv_va, s, K, 1, Ksum)) goto oom;
+  op->solve = specop_solve;
   free(K);
   return op;
 oom:

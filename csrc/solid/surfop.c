@@ -47,5 +47,6 @@ void surfop_free(surfop *op) {
   if (!op) return;
   if (op->destroy) op->destroy(op);
   free(op->near_ia), free(op->near_ja), free(op->near_va);
+  free(op->inv_ia), free(op->inv_ja), free(op->inv_va);
   free(op);
 }

@@ -30,6 +30,14 @@ struct surfop {
    * sparse part of a preconditioner; NULL without.  Owned (surfop_free). */
   size_t *near_ia, *near_ja;
   double *near_va;
+  /* an operator that inverts itself (the spectral one, solid/specop.h):
+   * q = Gz^-1 u, and the near field of Gz^-1 as CSR (inv_ia n + 1, inv_ja,
+   * inv_va; its rows keep the whole inverse's row sums), for the matrix-free
+   * solve's displacement-Schur preconditioner (film/mfnk.h); NULL without.
+   * Owned (surfop_free). */
+  void (*solve)(const surfop *op, const double *u, double *q);
+  size_t *inv_ia, *inv_ja;
+  double *inv_va;
   /* the aggregated operator Gc[I m + J] = sum_{i in I, j in J} Gz_ij over
    * the aggregates agg[i] in 0..m-1 (a coarse level for a preconditioner),
    * or NULL */

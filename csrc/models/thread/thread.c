@@ -529,6 +529,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
   d.rec.prof.k = 4, d.rec.prof.names[0] = "x", d.rec.prof.names[1] = "y", d.rec.prof.names[2] = "h";
   d.rec.prof.names[3] = "P";
   filmts_opts o = pr.o;
+
   o.stats = &d.fs;
   o.hist = &d.rec.hist;
   film_drive_opts dopt = {pr.checkpoint_s, 3, 100, NAN, d.tty};
