@@ -221,8 +221,8 @@ $(foreach l,$(sort $(foreach p,$(SWEEP_ORDER),$(word 2,$(subst :, ,$(p))))),$(if
   $(eval $(SWEEP_OUT)/$(l)/summary.json: | $(call sweep_wait,$(l)))))
 
 # ---- tests
-TESTS := test_case test_analytic test_optics test_film test_trisurf test_elastic test_electro test_pillar test_formulations test_dewet \
-  test_slurm
+TESTS := test_case test_analytic test_optics test_film test_trisurf test_thread test_elastic test_electro test_pillar test_formulations \
+  test_dewet test_slurm
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
 $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
@@ -232,13 +232,13 @@ $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libweta
 # Leak checking is off where PETSc initialises Open MPI: its plugins leak at
 # MPI_Init and are unloaded before LeakSanitizer can name them.  Memory
 # errors and undefined behaviour are still checked there.
-PETSC_TESTS := test_film test_dewet
+PETSC_TESTS := test_film test_dewet test_thread
 # test_electro, test_pillar, test_formulations (gmsh and getdp, one core
 # each), test_trisurf (the 3-D operator) and test_slurm (a private Slurm
 # cluster) run beside the others; their output is printed at the end
 # (test_case beside them too made the whole slower, 1006 s against 982 s:
 # the suite is CPU-bound on 2 cores)
-BG_TESTS := test_electro test_pillar test_formulations test_trisurf test_slurm
+BG_TESTS := test_electro test_pillar test_formulations test_trisurf test_thread test_slurm
 # test_slurm is a script (a private Slurm cluster, make RUNNER=slurm): tests/test_slurm.sh
 $(BUILD)/tests/test_slurm: tests/test_slurm.sh $(WETAD)
 	@mkdir -p $(@D)
@@ -248,7 +248,8 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@echo "== layers (scripts/check_layers.py: includes only downwards, folder notes, sizes)"
 	@fail=0; $(PY) scripts/check_layers.py || fail=1; \
 	for t in $(BG_TESTS); do \
-	  (t0=$$(date +%s); WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=1 \
+	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
+	  (t0=$$(date +%s); WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=$$lk \
 	    WETAD_BIN_SAN=$(BUILD)/wetad-san WETAD_BIN=$(abspath $(WETAD)) \
 	    $(BUILD)/tests/$$t > $(BUILD)/test-out/$$t.out 2>&1; echo $$? > $(BUILD)/test-out/$$t.rc; \
 	    echo "   ($$t: $$(( $$(date +%s) - t0 )) s of wall)" >> $(BUILD)/test-out/$$t.out) & \
@@ -263,7 +264,8 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	done; \
 	wait; \
 	for t in $(BG_TESTS); do \
-	  echo "== $$t (leak check 1, ran beside the others)"; cat $(BUILD)/test-out/$$t.out; \
+	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
+	  echo "== $$t (leak check $$lk, ran beside the others)"; cat $(BUILD)/test-out/$$t.out; \
 	  [ "$$(cat $(BUILD)/test-out/$$t.rc)" = 0 ] || fail=1; \
 	done; exit $$fail
 
