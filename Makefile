@@ -36,7 +36,7 @@ GUI_MODELS := hemisphere_axi substrate_axi pillar_cell electroadhesion
 
 # case -> thesis figure (make help)
 CASES := hertz fig2_9 fig2_9_comoving soft_dewetting table5_1 axi3d axi3d_model_a
-SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8
+SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8 fig6_2
 fig2_10_WHAT := r_cl(t) for (n, m) = (3,2), (4,3), (5,4) against Eqs 2.1-2.2, grid check (thesis Fig 2.10)
 fig2_11_WHAT := v_cl(r0) against Y and |S|, <h>_crit against Eq. 2.26 (thesis Fig 2.11)
 fig3_11_WHAT := contact line over a sinusoidal substrate: interface profiles (thesis Fig 3.11)
@@ -55,6 +55,8 @@ fig3_12_GEO := hemisphere_axi
 fig2_14_GEO := hemisphere_axi substrate_axi
 fig4_9_WHAT := pillar unit cell, free surface: delta + Delta z vs gap at constant p_av (thesis Fig 4.9)
 fig4_10_WHAT := pillar unit cell with penalty contact: s_cl vs F_p, F1 and F2 vs d_p (thesis Fig 4.10)
+fig6_2_WHAT := thread breakup into droplets for three widths, the wavelength against the width, interferograms (thesis Fig 6.2)
+fig6_2_BASE := fig6_2_base
 fig4_9_BASE := fig4_base
 fig4_10_BASE := fig4_base
 fig4_9_GEO := pillar_cell
@@ -195,15 +197,22 @@ endef
 define SWEEP_RULES
 $(1)_CASES := $$(shell $(PY) scripts/sweep.py list $(1) 2>/dev/null)
 .SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/cases/%.case)
-$(SWEEP_OUT)/$(1)/cases/%.case: cases/$($(1)_BASE).case scripts/sweep.py scripts/sweep_axi.py
+$(SWEEP_OUT)/$(1)/cases/%.case: cases/$($(1)_BASE).case scripts/sweep.py scripts/sweep_axi.py scripts/sweep_thread.py
 	@$(PY) scripts/sweep.py case $(1) $$*
 $$(eval $$(call SWEEP_RUN_$(RUNNER),$(1)))
 .SECONDARY: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/.prep/%)
-$(SWEEP_OUT)/$(1)/summary.json: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/%/summary.json) scripts/sweep.py scripts/sweep_axi.py
+$(SWEEP_OUT)/$(1)/summary.json: $$($(1)_CASES:%=$(SWEEP_OUT)/$(1)/%/summary.json) scripts/sweep.py scripts/sweep_axi.py \
+  scripts/sweep_thread.py
 	$(PY) scripts/sweep.py collect $(1)
 $(1): $(SWEEP_OUT)/$(1)/summary.json
 endef
 $(foreach s,$(SWEEPS),$(eval $(call SWEEP_RULES,$(s))))
+# fig6_2 (thread breakup): each width's synthetic interferograms too
+# (frames, movie, kymograph along the thread; [optics] of the base case)
+fig6_2: $(fig6_2_CASES:%=$(SWEEP_OUT)/fig6_2/%/interferogram/kymograph.png)
+$(SWEEP_OUT)/fig6_2/%/interferogram/kymograph.png: $(SWEEP_OUT)/fig6_2/%/summary.json scripts/plot_interferogram.py
+	$(WETAD) interferogram $(SWEEP_OUT)/fig6_2/cases/$*.case -o $(SWEEP_OUT)/fig6_2/$*
+	$(PY) scripts/plot_interferogram.py $(SWEEP_OUT)/fig6_2/$*
 # "sweep/case:sweep/leader": the case waits for the leader's mesh.  In the
 # axisymmetric sweeps (PREP_SWEEPS) the leader and the cases that share its
 # mesh wait only for `wetad operator` on the leader's case (mesh and elastic

@@ -8,7 +8,8 @@ droplet count against time.
 
 Stages: the start, the ripple (a third and two thirds of the way to the
 breakup), the last frame before the breakup, the first after it, and the
-end (the droplets rounded up).
+end (the droplets rounded up).  Also RESULTS_DIR/film.xdmf: every frame's h
+and P on the grid's triangles, for ParaView (it reads run.h5 in place).
 """
 import json
 import os
@@ -49,6 +50,26 @@ def stages(ts, t_break):
     return sorted(set(pick))
 
 
+def write_xdmf(d, f, fr):
+    """film.xdmf: a temporal collection of the frames on /mesh (run.h5 in place)"""
+    n, nt = f["mesh/xy"].shape[0], f["mesh/tri"].shape[0]
+    grids = []
+    for t, k in fr:
+        att = "".join('<Attribute Name="%s" Center="Node"><DataItem Dimensions="%d" Format="HDF">run.h5:/profiles/%s/%s'
+                      '</DataItem></Attribute>' % (a, n, k, a) for a in ("h", "P"))
+        grids.append('<Grid Name="t%s" GridType="Uniform"><Time Value="%.9g"/>'
+                     '<Topology TopologyType="Triangle" NumberOfElements="%d"><DataItem Dimensions="%d 3" '
+                     'NumberType="UInt" Precision="8" Format="HDF">run.h5:/mesh/tri</DataItem></Topology>'
+                     '<Geometry GeometryType="XY"><DataItem Dimensions="%d 2" Format="HDF">run.h5:/mesh/xy'
+                     '</DataItem></Geometry>%s</Grid>' % (k, t, nt, nt, n, att))
+    text = ('<?xml version="1.0"?><Xdmf Version="3.0"><Domain><Grid Name="film" GridType="Collection" '
+            'CollectionType="Temporal">%s</Grid></Domain></Xdmf>\n' % "".join(grids))
+    out = os.path.join(d, "film.xdmf")
+    with open(out + ".tmp", "w") as g:
+        g.write(text)
+    os.rename(out + ".tmp", out)
+
+
 def main(argv):
     if len(argv) != 3:
         sys.stderr.write(__doc__)
@@ -61,6 +82,7 @@ def main(argv):
         Lx, Ly = float(m.attrs["mirror_x_max_m"]), float(m.attrs["period_y_m"])
         hc = 1.5 * float(f.attrs["h_star_m"])  # the contact line
         fr = frames(f)
+        write_xdmf(d, f, fr)
         ts = [t for t, _ in fr]
         tb = s.get("breakup_time_s")
         tb = float(tb) if tb is not None else float("nan")

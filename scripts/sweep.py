@@ -3,7 +3,8 @@
 fig5_6, fig5_7, fig5_8 from cases/fig5_base.case), the pillar unit cell
 (thesis ch. 4, fig4_9, fig4_10 from cases/fig4_base.case) and the
 axisymmetric dewetting studies (thesis ch. 2-3, fig2_10, fig2_11, fig3_11,
-fig3_12, fig2_14: scripts/sweep_axi.py).
+fig3_12, fig2_14: scripts/sweep_axi.py) and the thread breakup (thesis 6.1,
+fig6_2: scripts/sweep_thread.py).
 
     sweep.py list SWEEP            the case names of the sweep (for make)
     sweep.py order SWEEP...        "sweep/case:sweep/leader" pairs: a case that
@@ -25,10 +26,13 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep_axi  # noqa: E402
+import sweep_thread  # noqa: E402
+
+MODULES = (sweep_axi, sweep_thread)  # sweeps defined in their own files
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BASES = {"fig5_6": "fig5_base", "fig5_7": "fig5_base", "fig5_8": "fig5_base",
-         "fig4_9": "fig4_base", "fig4_10": "fig4_base", **sweep_axi.BASES}
+         "fig4_9": "fig4_base", "fig4_10": "fig4_base", **sweep_axi.BASES, **sweep_thread.BASES}
 
 
 def base_path(sweep):
@@ -39,7 +43,7 @@ OUT = os.environ.get("SWEEP_OUT") or "results"
 
 # sections and keys whose values change the mesh
 MESH_KEYS = {"domain", "layers", "lens", "emesh", ("electrodes", "n_el"), ("electrodes", "a_el"),
-             ("electrodes", "b_el"), "pmesh", ("cell", "d_p"), ("cell", "r_p"), ("cell", "H")} | sweep_axi.MESH_KEYS
+             ("electrodes", "b_el"), "pmesh", ("cell", "d_p"), ("cell", "r_p"), ("cell", "H")} | sweep_axi.MESH_KEYS | sweep_thread.MESH_KEYS
 
 FIG5_6_DOC = """fig5_6: F_es against V0 (0.1 - 2.5 kV) for the electrostatic model, constant
 air conductivity, and Eq. 5.5 with the (E_c, s_L) pairs below; every point is
@@ -139,8 +143,9 @@ def electrodes_for_width(w_a):
 def cases(sweep):
     """ordered {name: {(section, key): value}} of the sweep's cases"""
     out = {}
-    if sweep in sweep_axi.BASES:
-        return sweep_axi.cases(sweep)
+    for mod in MODULES:
+        if sweep in mod.BASES:
+            return mod.cases(sweep)
     if sweep == "fig5_6":
         for m, model in LINEAR.items():
             for v in V0_KV:
@@ -673,8 +678,9 @@ def draw_contact_map(ax, run):
 
 def collect(sweep):
     res = load(sweep)
-    if sweep in sweep_axi.COLLECT:
-        summary, fig = sweep_axi.COLLECT[sweep](res, pyplot())
+    mod = next((m for m in MODULES if sweep in m.COLLECT), None)
+    if mod:
+        summary, fig = mod.COLLECT[sweep](res, pyplot())
     else:
         summary, fig = {"fig5_6": collect_fig5_6, "fig5_7": collect_fig5_7, "fig5_8": collect_fig5_8,
                         "fig4_9": collect_fig4_9, "fig4_10": collect_fig4_10}[sweep](res)

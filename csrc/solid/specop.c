@@ -7,6 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* LAPACK */
+void dgels_(const char *trans, const int *m, const int *n, const int *nrhs, double *a, const int *lda, double *b,
+            const int *ldb, double *work, const int *lwork, int *info);
+
 typedef struct {
   size_t nx, ny, mx, nq; /* grid, extended x (2 (nx - 1)), r2c columns (ny / 2 + 1) */
   double dx, dy;
@@ -133,6 +137,68 @@ static void kernel(spec_ctx *s, double *K, int inverse) {
   memcpy(K, s->ext, mx * ny * sizeof *K);
 }
 
+/* The near-field stencil of Gz^-1 for the preconditioner, fitted: the
+ * kernel c_ab at offsets |a|, |b| <= SPECOP_NEAR (even in both) whose
+ * symbol N(k) = sum c_ab cos(a kx dx) cos(b ky dy) is closest to the exact
+ * inverse symbol T = 1 / Gd in relative terms, sum_k ((N - T) / T)^2 over
+ * the grid's modes k != 0 (least squares, LAPACK dgels).  T grows as |k|,
+ * which no stencil can follow at k -> 0 (a stencil's symbol is a + b k^2
+ * there): truncating the kernel instead leaves the long waves ~ b k^2, too
+ * soft by (k dx)^-1, and GMRES must find every one of them; the fit keeps
+ * the whole range within a factor of a few.  Into K (the extended grid,
+ * mx x ny); 0, or -1 when the fit's symbol is not positive on every mode
+ * (then the caller truncates). */
+static int inverse_stencil(spec_ctx *s, double *K) {
+  size_t R = SPECOP_NEAR, nc = (R + 1) * (R + 1), mx = s->mx, ny = s->ny, nq = s->nq, nx = s->nx;
+  double Lx = (double)(nx - 1) * s->dx, Ly = (double)ny * s->dy;
+  size_t m = nx * nq - 1; /* the modes p = 0 .. nx - 1 (cosines), q = 0 .. ny / 2, less k = 0 */
+  double *A = malloc(m * nc * sizeof *A), *b = malloc((m > nc ? m : nc) * sizeof *b);
+  int rc = -1;
+  if (!A || !b) goto done;
+  size_t r = 0;
+  double norm = (double)mx * (double)ny;
+  for (size_t p = 0; p < nx; p++)
+    for (size_t q = 0; q < nq; q++) {
+      if (!p && !q) continue;
+      double kx = M_PI * (double)p / Lx, ky = 2 * M_PI * (double)q / Ly, T = 1 / (s->sym[p * nq + q] * norm);
+      for (size_t a = 0; a <= R; a++)
+        for (size_t c = 0; c <= R; c++) /* column-major m x nc, each row scaled by 1 / T */
+          A[(a * (R + 1) + c) * m + r] = (a ? 2 : 1) * (c ? 2 : 1) * cos((double)a * kx * s->dx) *
+                                         cos((double)c * ky * s->dy) / T;
+      b[r++] = 1;
+    }
+  int M = (int)m, N = (int)nc, one = 1, lw = -1, info = 0;
+  double wq;
+  dgels_("N", &M, &N, &one, A, &M, b, &M, &wq, &lw, &info);
+  lw = (int)wq;
+  double *work = malloc((size_t)(lw > 1 ? lw : 1) * sizeof *work);
+  if (!work) goto done;
+  dgels_("N", &M, &N, &one, A, &M, b, &M, work, &lw, &info);
+  free(work);
+  if (info) goto done;
+  for (size_t p = 0; p < nx; p++) /* positive on every mode, k = 0 too */
+    for (size_t q = 0; q < nq; q++) {
+      double kx = M_PI * (double)p / Lx, ky = 2 * M_PI * (double)q / Ly, N_ = 0;
+      for (size_t a = 0; a <= R; a++)
+        for (size_t c = 0; c <= R; c++)
+          N_ += b[a * (R + 1) + c] * (a ? 2 : 1) * (c ? 2 : 1) * cos((double)a * kx * s->dx) * cos((double)c * ky * s->dy);
+      if (!(N_ > 0)) goto done;
+    }
+  memset(K, 0, mx * ny * sizeof *K);
+  for (size_t a = 0; a <= R; a++)
+    for (size_t c = 0; c <= R; c++)
+      for (int sa = -1; sa <= 1; sa += 2)
+        for (int sc = -1; sc <= 1; sc += 2) {
+          if ((sa < 0 && !a) || (sc < 0 && !c)) continue;
+          size_t i = (mx + (size_t)((long)a * sa + (long)mx)) % mx, j = (ny + (size_t)((long)c * sc + (long)ny)) % ny;
+          K[i * ny + j] = b[a * (R + 1) + c];
+        }
+  rc = 0;
+done:
+  free(A), free(b);
+  return rc;
+}
+
 surfop *surfop_spectral(size_t nx, size_t ny, double dx, double dy, double Estar, double nu, double H, char *err,
                         size_t len) {
   if (nx < 2 || ny < 2 * SPECOP_NEAR + 1 || !(dx > 0) || !(dy > 0) || !(Estar > 0)) {
@@ -170,10 +236,14 @@ surfop *surfop_spectral(size_t nx, size_t ny, double dx, double dy, double Estar
    * r^-3 against Gz's r^-1: its truncation is the better preconditioner) */
   kernel(s, K, 0);
   if (near_field(&op->near_ia, &op->near_ja, &op->near_va, s, K, 0, 0)) goto oom;
-  kernel(s, K, 1);
-  double Ksum = 0;
-  for (size_t k = 0; k < mx * ny; k++) Ksum += K[k];
-  if (near_field(&op->inv_ia, &op->inv_ja, &op->inv_va, s, K, 1, Ksum)) goto oom;
+  if (inverse_stencil(s, K)) { /* the fit failed or is not positive: the truncated inverse, its row sums kept */
+    kernel(s, K, 1);
+    double Ksum = 0;
+    for (size_t k = 0; k < mx * ny; k++) Ksum += K[k];
+    if (near_field(&op->inv_ia, &op->inv_ja, &op->inv_va, s, K, 1, Ksum)) goto oom;
+  } else if (near_field(&op->inv_ia, &op->inv_ja, &op->inv_va, s, K, 0, 0)) {
+    goto oom;
+  }
   op->solve = specop_solve;
   free(K);
   return op;

@@ -68,6 +68,16 @@ void thread_width(const thread_grid *g, const double *h, double hc, double *W) {
   }
 }
 
+void thread_section(const thread_grid *g, const double *h, double h0, double *S) {
+  size_t nx = g->nx, ny = g->ny;
+  double dy = g->Ly / (double)ny;
+  for (size_t j = 0; j < ny; j++) {
+    double v = 0;
+    for (size_t i = 0; i < nx; i++) v += g->a[i * ny + j] * (h[i * ny + j] - h0);
+    S[j] = 2 * v / dy;
+  }
+}
+
 double thread_width_amp(const double *W, size_t ny, size_t m) {
   double re = 0, im = 0, mean = 0;
   for (size_t j = 0; j < ny; j++) {
@@ -94,7 +104,11 @@ void thread_fastest(const double *t, const double *amp, const unsigned char *spa
   for (size_t i = 0; i < ns && ihi == ns; i++)
     if (amp[i] >= THREAD_NONLINEAR_AMP && span[i]) ihi = i;
   if (ihi == ns || ihi < 4) return;
-  double tlo = 0.5 * t[ihi], amax = 0;
+  size_t ilo = 0; /* the end of the initial transient: the largest mode's smallest amplitude before t_hi */
+  for (size_t i = 1; i < ihi; i++)
+    if (amp[i] < amp[ilo]) ilo = i;
+  if (ihi - ilo < 3) ilo = ihi >= 3 ? ihi - 3 : 0;
+  double tlo = t[ilo], amax = 0;
   double *sg = malloc((M + 2) * sizeof *sg);
   if (!sg) return;
   for (size_t m = 1; m <= M; m++) amax = fmax(amax, thread_width_amp(W[ihi], ny, m));
@@ -114,12 +128,40 @@ void thread_fastest(const double *t, const double *amp, const unsigned char *spa
     if (cnt >= 3 && den > 0) sg[m] = (cnt * Sta - St * Sa) / den;
     if (isfinite(sg[m]) && (!best || sg[m] > sg[best])) best = m;
   }
-  if (best && (best == 1 || best == M || !isfinite(sg[best - 1]) || !isfinite(sg[best + 1]))) {
-    *lambda = Ly / (double)best, *sigma = sg[best];
-  } else if (best) {
-    double a = sg[best - 1], b = sg[best], c = sg[best + 1], den = a - 2 * b + c;
-    double off = den < 0 ? 0.5 * (a - c) / den : 0; /* the vertex, in modes from best */
-    *lambda = Ly / ((double)best + off), *sigma = b - 0.25 * (a - c) * off;
+  /* the parabola sigma = c0 + c1 m + c2 m^2 by least squares through the
+   * (up to) THREAD_FIT_MODES fastest modes of the band: its vertex */
+  size_t use[THREAD_FIT_MODES], nu = 0;
+  for (size_t k = 0; k < THREAD_FIT_MODES; k++) { /* the fastest, then the next, ... */
+    size_t pick = 0;
+    for (size_t m = 1; m <= M; m++) {
+      int taken = 0;
+      for (size_t q = 0; q < nu; q++) taken |= use[q] == m;
+      if (!taken && isfinite(sg[m]) && (!pick || sg[m] > sg[pick])) pick = m;
+    }
+    if (pick) use[nu++] = pick;
+  }
+  if (best) *lambda = Ly / (double)best, *sigma = sg[best];
+  if (nu >= 3) {
+    double S[5] = {0}, T[3] = {0}, lo = INFINITY, hi = 0; /* sums of m^0..4 and of sigma m^0..2 */
+    for (size_t q = 0; q < nu; q++) {
+      double x = (double)use[q], p = 1;
+      for (int e = 0; e < 5; e++) S[e] += p, p *= x;
+      T[0] += sg[use[q]], T[1] += sg[use[q]] * x, T[2] += sg[use[q]] * x * x;
+      lo = fmin(lo, x), hi = fmax(hi, x);
+    }
+    /* the 3 x 3 normal equations by Cramer's rule */
+    double a[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]}, {S[2], S[3], S[4]}}, c[3];
+    double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                 a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    for (int k = 0; k < 3 && det != 0; k++) {
+      double b[3][3];
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) b[i][j] = j == k ? T[i] : a[i][j];
+      c[k] = (b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
+              b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0])) / det;
+    }
+    double mv = det != 0 && c[2] < 0 ? -c[1] / (2 * c[2]) : NAN;
+    if (mv >= lo && mv <= hi) *lambda = Ly / mv, *sigma = c[0] + c[1] * mv + c[2] * mv * mv;
   }
   free(sg);
 }

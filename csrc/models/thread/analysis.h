@@ -37,6 +37,10 @@ thread_drops thread_droplets(const thread_grid *g, const double *h, double hc, i
  * where the axis is dry): continuous in the film, so that perturbations far
  * below the spacing are seen */
 void thread_width(const thread_grid *g, const double *h, double hc, double *W);
+/* the liquid's cross-section S(y_j) of every row (ny), both sides of the
+ * axis: the integral of h - h0 across [-Lx, Lx] [m^2] (h0 the dry film):
+ * smooth where the edge's position hops from node to node */
+void thread_section(const thread_grid *g, const double *h, double h0, double *S);
 /* the amplitude of mode m of W (ny rows) relative to its mean */
 double thread_width_amp(const double *W, size_t ny, size_t m);
 /* the modes tracked: 1 .. min(ny / 2, THREAD_MODES_MAX) */
@@ -46,18 +50,23 @@ size_t thread_modes_max(size_t ny);
 void thread_width_mode(const double *W, size_t ny, int *mode, double *amp);
 
 /* The fastest-growing wavelength from a run's steps i < ns (times t, the
- * largest mode's amplitude amp, spanning, the width W[i] of ny rows): each
+ * largest mode's amplitude amp, spanning, a profile W[i] of ny rows along
+ * the thread: the model gives its cross-section S, whose modes grow
+ * smoothly, not the wet width, whose edge hops from node to node): each
  * mode's growth rate, the slope of ln a_m(t) by least squares over the
- * linear window [t_hi / 2, t_hi], t_hi the first time the largest mode
- * reaches THREAD_NONLINEAR_AMP (the first half, where the initial
- * cross-section relaxes, is left out), over the modes of the growing band
+ * linear stage [t_lo, t_hi]: t_hi the first time the largest mode reaches
+ * THREAD_NONLINEAR_AMP, t_lo the time of the largest mode's smallest
+ * amplitude before it (the initial cross-section relaxes first, and the
+ * perturbation decays while it does; at least 3 steps), over the modes of
+ * the growing band
  * (at t_hi at least THREAD_BAND of the largest: the harmonics that the band
  * drives would show its growth rates summed); the vertex of the parabola
- * through the fastest mode and its neighbours in k (the mode itself where a
- * neighbour is not in the band).  lambda [m] and sigma [1/s], NAN when the
- * thread never reached the nonlinear amplitude. */
+ * sigma(m) through the THREAD_FIT_MODES = 3 fastest modes of the band (the
+ * fastest mode itself with fewer, or when the vertex lies outside them).  lambda [m] and sigma [1/s], NAN when
+ * the thread never reached the nonlinear amplitude. */
 #define THREAD_NONLINEAR_AMP 0.1
 #define THREAD_BAND 0.1
+#define THREAD_FIT_MODES 3
 void thread_fastest(const double *t, const double *amp, const unsigned char *span, const double *const *W, size_t ns,
                     size_t ny, double Ly, double *lambda, double *sigma);
 

@@ -47,11 +47,11 @@
 #define HCL 1.5     /* wet where h > 1.5 h* (the contact line of thesis 2.5.1) */
 
 enum { S_T, S_DT, S_ITS, S_HMIN, S_HMAX, S_NDROP, S_SPAN, S_WET, S_ASPMAX, S_ASPMEAN, S_VOL, S_LOAD, S_PMAX, S_MODE,
-       S_MAMP, S_NCOL };
+       S_MAMP, S_SAMP, S_NCOL };
 static const char *series_names[S_NCOL] = {"t",          "dt",         "newton",      "h_min",     "h_max",
                                            "n_droplets", "spanning",   "wet_area",    "aspect_max", "aspect_mean",
-                                           "volume",     "mean_load",  "P_max",       "width_mode", "width_mode_amp"};
-static const char *field_names[3] = {"h", "P", "width"};
+                                           "volume",     "mean_load",  "P_max",       "width_mode", "width_mode_amp", "section_mode_amp"};
+static const char *field_names[4] = {"h", "P", "width", "section"};
 
 typedef struct {
   double Y, nu, Estar, H, w, h_t, p_inf, Lx, Ly, dx, eps, l_cz, prof_dt, checkpoint_s, round_aspect, h_inf;
@@ -150,7 +150,7 @@ typedef struct {
   /* the droplet analysis' scratch */
   int *lab;
   size_t *stack;
-  double *uy, *W;
+  double *uy, *W, *Sec;
   double t_break, mode_break, amp_break, t_round, vol0, prof_next, last_print, wall0, t_op;
   int steps, tty, resumed, restarts0, ndrop_break;
 } th;
@@ -196,9 +196,10 @@ static int build(th *d, char *err, size_t len) {
   d->x = malloc(2 * n * sizeof *d->x), d->h = malloc(n * sizeof *d->h), d->q = malloc(n * sizeof *d->q);
   d->out = malloc(ny * sizeof *d->out), d->lab = malloc(n * sizeof *d->lab);
   d->stack = malloc(n * sizeof *d->stack), d->uy = malloc(n * sizeof *d->uy), d->W = malloc(ny * sizeof *d->W);
+  d->Sec = malloc(ny * sizeof *d->Sec);
   double *zero = calloc(n, sizeof *zero);
   int rc = -1;
-  if (!d->xy || !d->gx || !d->x || !d->h || !d->q || !d->out || !d->lab || !d->stack || !d->uy || !d->W || !zero ||
+  if (!d->xy || !d->gx || !d->x || !d->h || !d->q || !d->out || !d->lab || !d->stack || !d->uy || !d->W || !d->Sec || !zero ||
       triangles(d)) {
     snprintf(err, len, "out of memory (%zu film nodes)", n);
     goto done;
@@ -253,7 +254,7 @@ static void fastest(const th *d, double *lambda, double *sigma) {
   if (t && amp && span && W) {
     for (size_t i = 0; i < ns; i++) {
       const double *row = rec_row(r, i);
-      t[i] = row[S_T], amp[i] = row[S_MAMP], span[i] = row[S_SPAN] != 0, W[i] = rec_field(r, 2, i);
+      t[i] = row[S_T], amp[i] = row[S_SAMP], span[i] = row[S_SPAN] != 0, W[i] = rec_field(r, 3, i);
     }
     thread_fastest(t, amp, span, W, ns, d->pr->ny, d->pr->Ly, lambda, sigma);
   }
@@ -326,13 +327,17 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   int mode;
   double amp;
   thread_width_mode(d->W, pr->ny, &mode, &amp);
+  thread_section(&tg, d->h, pr->h_inf, d->Sec);
+  int smode;
+  double samp;
+  thread_width_mode(d->Sec, pr->ny, &smode, &samp);
   double row[S_NCOL] = {t,      dt, its,   hmin, hmax, dr.ndrop, dr.spanning, dr.wet, dr.asp_max, dr.asp_mean,
-                        V, Q / A, Pmax, mode, amp};
+                        V, Q / A, Pmax, mode, amp, samp};
   size_t ny = pr->ny;
   double *Po = malloc(ny * sizeof *Po);
   if (!Po) return -1;
   for (size_t j = 0; j < ny; j++) Po[j] = pr->ph.P_ref * x[n + j];
-  const double *fields[3] = {d->h, Po, d->W}; /* the axis: nodes 0 .. ny - 1; W along it */
+  const double *fields[4] = {d->h, Po, d->W, d->Sec}; /* the axis: nodes 0 .. ny - 1; W, the section along it */
   int rc = rec_push(&d->rec, row, fields);
   free(Po);
   if (rc) return -1;
@@ -521,7 +526,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
   double *yo = malloc(pr.ny * sizeof *yo);
   if (!yo) goto oom;
   for (size_t j = 0; j < pr.ny; j++) yo[j] = d.xy[2 * j + 1];
-  if (rec_init(&d.rec, S_NCOL, series_names, pr.ny, yo, 3, field_names)) {
+  if (rec_init(&d.rec, S_NCOL, series_names, pr.ny, yo, 4, field_names)) {
     free(yo);
     goto oom;
   }
@@ -593,6 +598,6 @@ done:
   rec_free(&d.rec);
   film_mesh_free(&d.fm);
   free(d.xy), free(d.gx), free(d.tri), free(d.x), free(d.h), free(d.q), free(d.out);
-  free(d.lab), free(d.stack), free(d.uy), free(d.W);
+  free(d.lab), free(d.stack), free(d.uy), free(d.W), free(d.Sec);
   return rc;
 }
