@@ -299,6 +299,11 @@ bench: deps $(WETAD)
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-axi3d/run/summary.json')); \
 	  print('  axi3d to t_d: t_d %.4f s, %d nodes, H-matrix %.0f MB (%.3f of dense), wall %.0f s (mesh %.1f, operator %.1f, film %.0f; %d steps, %.1f GMRES a solve), peak RSS %.0f MB' % \
 	  (s['t_d_s'], s['film_nodes_max'], s['hmat_bytes'] / 1e6, s['hmat_compression'], s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['gmres_per_solve'], s['peak_rss_bytes'] / 1e6))"
+	@echo "thread breakup (cases/fig6_2_base.case, w = 0.5 um: model thread, the spectral operator, the displacement-Schur preconditioner):"
+	@rm -rf $(BUILD)/bench-thread && $(WETAD) run cases/fig6_2_base.case -o $(BUILD)/bench-thread 2>/dev/null | tail -2
+	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-thread/summary.json')); \
+	  print('  thread w = 0.5 um: %d nodes, %d steps, %.1f GMRES a solve, wall %.1f s (operator %.2f, film %.1f), peak RSS %.0f MB' % \
+	  (s['film_nodes'], s['steps'], s['gmres_per_solve'], s['wall_s'], s['wall_operator_s'], s['wall_film_s'], s['peak_rss_bytes'] / 1e6))"
 	@$(MAKE) --no-print-directory bench-pillar
 	@$(MAKE) --no-print-directory bench-electro
 	@$(MAKE) --no-print-directory bench-sweeps

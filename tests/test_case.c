@@ -107,6 +107,8 @@ static const struct { const char *file; int line; const char *msg; } bad[] = {
     {"electro_a_ge_b", 4, "[electrodes] a_el: a_el = 0.0002 must be smaller than b_el"},
     {"d3_axi_grid_key", 11, "[film] dr_cl: not used by model dewetting_3d (the axisymmetric film grid"},
     {"d3_phi0", 12, "[film_mesh] phi0: 60 is not one of 45, 90, 180, 360"},
+    {"thread_wide", 16, "[thread] half_width: 2 um must be smaller than the box across the thread, Lx = 1.5 um"},
+    {"thread_kinematics", 15, "[kinematics] b0: not used by model thread"},
 };
 
 START_TEST(bad_in_process) {

@@ -55,6 +55,12 @@ static int thread_validate(const case_t *c, char *err, size_t len) {
              n->line, n->num, m->num);
     return -1;
   }
+  const case_value *w = case_get(c, "thread", "half_width"), *Lx = case_get(c, "thread", "Lx");
+  if (Lx->num > 0 && w->num >= Lx->num) {
+    snprintf(err, len, "%s:%d: [thread] half_width: %g um must be smaller than the box across the thread, Lx = %g um",
+             c->path, w->line, w->num * 1e6, Lx->num * 1e6);
+    return -1;
+  }
   const case_value *S = case_get(c, "disjoining", "S");
   if (!(S->num > 0)) {
     snprintf(err, len, "%s:%d: [disjoining] S: the thread needs |S| > 0 (its dry film and its contact lines)",

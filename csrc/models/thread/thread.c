@@ -118,11 +118,6 @@ static int read_params(const case_t *c, th_params *pr, char *err, size_t len) {
              pr->Lx * 1e6, pr->Ly * 1e6, pr->nx, pr->ny, pr->dx * 1e9);
     return -1;
   }
-  if (pr->w >= pr->Lx) {
-    snprintf(err, len, "%s:%d: [thread] half_width = %g um: the thread must fit in the box, Lx = %g um", c->path,
-             case_get(c, "thread", "half_width")->line, pr->w * 1e6, pr->Lx * 1e6);
-    return -1;
-  }
   /* the film's own kinematics: a fixed gap (set at the start from p_inf) */
   pr->ph.gap_mode = GAP_LINEAR, pr->ph.V = 0;
   pr->h_inf = dry_film(&pr->ph, pr->p_inf);
