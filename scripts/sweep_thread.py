@@ -2,7 +2,7 @@
 by scripts/sweep.py (list / order / case / collect): fig6_2, the breakup of
 threads of three widths, and the grid check of the narrowest.  The
 collector writes per width the breakup time, the droplets, the
-fastest-growing wavelength, the droplets' end aspect ratios, and the fit of
+selected wavelength, the droplets' end aspect ratios, and the fit of
 the wavelength against the width (the thesis's open question, L1246:
 "Further research could try to determine the scaling of the instability
 wavelength with the rim or thread width"); the readings are in FIG6_2_DOC,
@@ -25,10 +25,13 @@ at l) for threads of half-width w = %s um (widths W = 2w), each in a box of
 Lx = 4w across (mirror planes at the axis and at Lx) and Ly = 40w along
 (periodic), from the tunnel crack's Griffith cross-section with 2%% rms edge
 perturbations of random phase, until every droplet's footprint has an
-aspect ratio <= 1.1.  wavelength_m is the fastest-growing wavelength: the
-growth rates of the wet width's Fourier modes, fitted over the second half
-of the linear stage, the vertex of the parabola through the fastest mode and
-its neighbours.  The grid check reruns w = %g um at half the spacing (40 nm,
+aspect ratio <= 1.1.  wavelength_m is the selected wavelength: the peak of the
+spectrum of the liquid's cross-section along the thread when its largest mode
+first reaches 10%% (the onset of the nonlinear stage), refined by the vertex
+of the parabola through ln(amplitude) of the peak mode and its neighbours
+(the modes start from equal amplitudes).  The wider threads relax for
+seconds before they ripple (their modes decay, then grow), so the selection
+is that of the whole history, not of one growth rate.  The grid check reruns w = %g um at half the spacing (40 nm,
 l/2).  At twice the spacing (160 nm, 2l) the thread never breaks (200 s):
 the contact lines are lattice-trapped."""
 
@@ -103,7 +106,7 @@ def collect_fig6_2(res, plt):
                "wavelength_over_width": fit.get("wavelength_over_width", float("nan")),
                "wavelength_fit": fit, "breakup_time_fit": tfit, "grid_check": grid}
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    ax[0].plot(W * 1e6, lam * 1e6, "o", label="fastest-growing wavelength")
+    ax[0].plot(W * 1e6, lam * 1e6, "o", label="selected wavelength")
     if fit:
         x = np.linspace(0, W.max() * 1.15, 10)
         ax[0].plot(x * 1e6, fit["wavelength_over_width"] * x * 1e6, "k--",

@@ -27,19 +27,18 @@
  *      round droplet, a strip along the thread spans the period and is no
  *      droplet; the wet width of a straight thread of half-width w is 2w
  *      to 1e-12 (the linear crossing of a linear edge is exact).
- *  ana_rates    the fastest-growing wavelength from synthetic mode
- *      amplitudes a_m(t) = a0 exp(sigma_m t), sigma_m a parabola in k with
- *      its vertex between modes 4 and 5 (sigma_m = 5 - 0.8 (m - 4.37)^2 s^-1,
- *      exactly what the parabola through three modes finds): the wavelength
- *      Ly / 4.37 and the rate 5 s^-1 recovered to 1e-9.
+ *  ana_rates    the selected wavelength from synthetic mode amplitudes
+ *      a_m(t) = a0 exp(sigma_m t), sigma_m a parabola in m with its vertex
+ *      between modes 4 and 5 (sigma_m = 5 - 0.8 (m - 4.37)^2 s^-1: ln a_m
+ *      is then a parabola in m at every time, with the same vertex): the
+ *      wavelength Ly / 4.37 and the rate 5 s^-1 recovered to 1e-9.
  *  thread_run   tests/thread_small.case (the fig6_2 base case in a 1.5 x
  *      10 um box, 2500 nodes) runs until its droplets are round: the thread
  *      breaks, into at least 2 droplets, each footprint's aspect ratio at
  *      most 1.1; the liquid volume is conserved to 1e-10 and the mean load
  *      stays the contact pressure to 1e-9 (load control by the spectral
- *      operator's gauge); the fastest-growing wavelength lies between W and
- *      Ly (a mode of the box that is neither the grid's nor the box's
- *      largest: the band exists).
+ *      operator's gauge); the selected wavelength lies between W and Ly (a
+ *      mode of the box that is neither the grid's nor the box's largest).
  */
 #include <check.h>
 #include <math.h>
@@ -262,8 +261,8 @@ START_TEST(ana_rates) {
     thread_width_mode(W[i], ny, &mode, &amp[i]);
   }
   double lam, sigma;
-  thread_fastest(t, amp, span, W, ns, ny, Ly, &lam, &sigma);
-  printf("thread_rates: fastest-growing wavelength %.9g um against %.9g um, growth rate %.9g against %.9g s^-1\n",
+  thread_selected(t, amp, span, W, ns, ny, Ly, &lam, &sigma);
+  printf("thread_rates: selected wavelength %.9g um against %.9g um, growth rate %.9g against %.9g s^-1\n",
          lam * 1e6, 2 * M_PI / kstar * 1e6, sigma, s0);
   ck_assert(fabs(lam * kstar / (2 * M_PI) - 1) <= 1e-9);
   ck_assert(fabs(sigma / s0 - 1) <= 1e-9);
@@ -277,7 +276,7 @@ START_TEST(thread_run) {
   double dv = jnum(s, "volume_change_rel"), dl = jnum(s, "mean_load_change_rel"), lam = jnum(s, "wavelength_m");
   double W = jnum(s, "thread_width_m"), Ly = jnum(s, "box_Ly_m");
   printf("thread_run: breakup at %.4g s into %g droplets, end aspect %.4f (tolerance 1.1), volume change %.2e "
-         "(tolerance 1e-10), mean load change %.2e (tolerance 1e-9), fastest-growing wavelength %.3g um (W %.3g, "
+         "(tolerance 1e-10), mean load change %.2e (tolerance 1e-9), selected wavelength %.3g um (W %.3g, "
          "Ly %.3g um)\n", tb, nd, asp, dv, dl, lam * 1e6, W * 1e6, Ly * 1e6);
   ck_assert(isfinite(tb) && tb > 0 && nd >= 2 && asp <= 1.1);
   ck_assert(fabs(dv) <= 1e-10 && fabs(dl) <= 1e-9);

@@ -97,71 +97,50 @@ void thread_width_mode(const double *W, size_t ny, int *mode, double *amp) {
   }
 }
 
-void thread_fastest(const double *t, const double *amp, const unsigned char *span, const double *const *W, size_t ns,
+/* the vertex of the parabola through (m - 1, a), (m, b), (m + 1, c): its
+ * offset from m (0 when it is not a maximum) */
+static double vertex(double a, double b, double c) {
+  double den = a - 2 * b + c;
+  return den < 0 ? 0.5 * (a - c) / den : 0;
+}
+
+void thread_selected(const double *t, const double *amp, const unsigned char *span, const double *const *W, size_t ns,
                     size_t ny, double Ly, double *lambda, double *sigma) {
   size_t M = thread_modes_max(ny), ihi = ns;
   *lambda = *sigma = NAN;
   for (size_t i = 0; i < ns && ihi == ns; i++)
     if (amp[i] >= THREAD_NONLINEAR_AMP && span[i]) ihi = i;
-  if (ihi == ns || ihi < 4) return;
-  size_t ilo = 0; /* the end of the initial transient: the largest mode's smallest amplitude before t_hi */
-  for (size_t i = 1; i < ihi; i++)
-    if (amp[i] < amp[ilo]) ilo = i;
-  if (ihi - ilo < 3) ilo = ihi >= 3 ? ihi - 3 : 0;
-  double tlo = t[ilo], amax = 0;
-  double *sg = malloc((M + 2) * sizeof *sg);
-  if (!sg) return;
-  for (size_t m = 1; m <= M; m++) amax = fmax(amax, thread_width_amp(W[ihi], ny, m));
-  size_t best = 0;
-  for (size_t m = 1; m <= M; m++) {
-    sg[m] = -INFINITY;
-    if (thread_width_amp(W[ihi], ny, m) < THREAD_BAND * amax) continue;
+  if (ihi == ns || ihi < 3) return;
+  /* the selected mode: the spectrum's peak at t_hi, refined in ln a */
+  size_t best = 1;
+  for (size_t m = 2; m <= M; m++)
+    if (thread_width_amp(W[ihi], ny, m) > thread_width_amp(W[ihi], ny, best)) best = m;
+  double la[3] = {NAN, NAN, NAN}, off = 0;
+  if (best > 1 && best < M) {
+    for (int k = 0; k < 3; k++) la[k] = log(thread_width_amp(W[ihi], ny, best - 1 + (size_t)k));
+    off = vertex(la[0], la[1], la[2]);
+  }
+  *lambda = Ly / ((double)best + off);
+  /* the growth rates of the peak and its neighbours over the last
+   * THREAD_EFOLDS e-folds of the peak's amplitude before t_hi, at the vertex */
+  double a_hi = thread_width_amp(W[ihi], ny, best), a_lo = a_hi * exp(-THREAD_EFOLDS);
+  size_t ilo = ihi;
+  while (ilo > 0 && thread_width_amp(W[ilo - 1], ny, best) > a_lo) ilo--;
+  if (ilo > 0) ilo--;
+  if (ihi - ilo < 2) return;
+  double sg[3] = {NAN, NAN, NAN};
+  for (int k = 0; k < 3; k++) {
+    size_t m = best - 1 + (size_t)k;
+    if (m < 1 || m > M) continue;
     double St = 0, Sa = 0, Stt = 0, Sta = 0, cnt = 0;
-    for (size_t i = 0; i <= ihi; i++) {
-      if (t[i] < tlo) continue;
+    for (size_t i = ilo; i <= ihi; i++) {
       double a = thread_width_amp(W[i], ny, m);
       if (!(a > 0)) continue;
-      double la = log(a);
-      St += t[i], Sa += la, Stt += t[i] * t[i], Sta += t[i] * la, cnt++;
+      St += t[i], Sa += log(a), Stt += t[i] * t[i], Sta += t[i] * log(a), cnt++;
     }
     double den = cnt * Stt - St * St;
-    if (cnt >= 3 && den > 0) sg[m] = (cnt * Sta - St * Sa) / den;
-    if (isfinite(sg[m]) && (!best || sg[m] > sg[best])) best = m;
+    if (cnt >= 3 && den > 0) sg[k] = (cnt * Sta - St * Sa) / den;
   }
-  /* the parabola sigma = c0 + c1 m + c2 m^2 by least squares through the
-   * (up to) THREAD_FIT_MODES fastest modes of the band: its vertex */
-  size_t use[THREAD_FIT_MODES], nu = 0;
-  for (size_t k = 0; k < THREAD_FIT_MODES; k++) { /* the fastest, then the next, ... */
-    size_t pick = 0;
-    for (size_t m = 1; m <= M; m++) {
-      int taken = 0;
-      for (size_t q = 0; q < nu; q++) taken |= use[q] == m;
-      if (!taken && isfinite(sg[m]) && (!pick || sg[m] > sg[pick])) pick = m;
-    }
-    if (pick) use[nu++] = pick;
-  }
-  if (best) *lambda = Ly / (double)best, *sigma = sg[best];
-  if (nu >= 3) {
-    double S[5] = {0}, T[3] = {0}, lo = INFINITY, hi = 0; /* sums of m^0..4 and of sigma m^0..2 */
-    for (size_t q = 0; q < nu; q++) {
-      double x = (double)use[q], p = 1;
-      for (int e = 0; e < 5; e++) S[e] += p, p *= x;
-      T[0] += sg[use[q]], T[1] += sg[use[q]] * x, T[2] += sg[use[q]] * x * x;
-      lo = fmin(lo, x), hi = fmax(hi, x);
-    }
-    /* the 3 x 3 normal equations by Cramer's rule */
-    double a[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]}, {S[2], S[3], S[4]}}, c[3];
-    double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                 a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    for (int k = 0; k < 3 && det != 0; k++) {
-      double b[3][3];
-      for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) b[i][j] = j == k ? T[i] : a[i][j];
-      c[k] = (b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
-              b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0])) / det;
-    }
-    double mv = det != 0 && c[2] < 0 ? -c[1] / (2 * c[2]) : NAN;
-    if (mv >= lo && mv <= hi) *lambda = Ly / mv, *sigma = c[0] + c[1] * mv + c[2] * mv * mv;
-  }
-  free(sg);
+  *sigma = isfinite(sg[0]) && isfinite(sg[2]) ? sg[1] + 0.5 * off * (sg[2] - sg[0]) + 0.5 * off * off * (sg[0] - 2 * sg[1] + sg[2])
+                                              : sg[1];
 }

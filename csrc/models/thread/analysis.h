@@ -49,25 +49,23 @@ size_t thread_modes_max(size_t ny);
 /* the largest mode of W and its relative amplitude */
 void thread_width_mode(const double *W, size_t ny, int *mode, double *amp);
 
-/* The fastest-growing wavelength from a run's steps i < ns (times t, the
- * largest mode's amplitude amp, spanning, a profile W[i] of ny rows along
- * the thread: the model gives its cross-section S, whose modes grow
- * smoothly, not the wet width, whose edge hops from node to node): each
- * mode's growth rate, the slope of ln a_m(t) by least squares over the
- * linear stage [t_lo, t_hi]: t_hi the first time the largest mode reaches
- * THREAD_NONLINEAR_AMP, t_lo the time of the largest mode's smallest
- * amplitude before it (the initial cross-section relaxes first, and the
- * perturbation decays while it does; at least 3 steps), over the modes of
- * the growing band
- * (at t_hi at least THREAD_BAND of the largest: the harmonics that the band
- * drives would show its growth rates summed); the vertex of the parabola
- * sigma(m) through the THREAD_FIT_MODES = 3 fastest modes of the band (the
- * fastest mode itself with fewer, or when the vertex lies outside them).  lambda [m] and sigma [1/s], NAN when
- * the thread never reached the nonlinear amplitude. */
+/* The selected wavelength from a run's steps i < ns (times t, the largest
+ * mode's amplitude amp, spanning, a profile W[i] of ny rows along the
+ * thread: the model gives its cross-section S, whose modes grow smoothly,
+ * not the wet width, whose edge hops from node to node): the peak of the
+ * spectrum at t_hi, the first time a mode reaches THREAD_NONLINEAR_AMP,
+ * refined by the vertex of the parabola through ln a of the peak and its
+ * neighbours.  The modes start from equal amplitudes (the case's
+ * perturbation), so this is the mode that grew most; where the thread's
+ * cross-section relaxes slowly first (the wider threads: their modes decay
+ * for seconds, then grow), it is the mode selected at the onset of the
+ * nonlinear stage, not that of a fixed growth rate.  sigma: the growth
+ * rate there, fitted over the last THREAD_EFOLDS e-folds of the peak's
+ * amplitude before t_hi (peak and neighbours, at the vertex).  lambda [m]
+ * and sigma [1/s], NAN when no mode reached the nonlinear amplitude. */
 #define THREAD_NONLINEAR_AMP 0.1
-#define THREAD_BAND 0.1
-#define THREAD_FIT_MODES 3
-void thread_fastest(const double *t, const double *amp, const unsigned char *span, const double *const *W, size_t ns,
+#define THREAD_EFOLDS 2.0
+void thread_selected(const double *t, const double *amp, const unsigned char *span, const double *const *W, size_t ns,
                     size_t ny, double Ly, double *lambda, double *sigma);
 
 #endif

@@ -238,8 +238,8 @@ static thread_grid grid_of(const th *d) {
   return (thread_grid){d->pr->nx, d->pr->ny, d->pr->dx, d->pr->Lx, d->pr->Ly, d->fm.g.a, d->xy};
 }
 
-/* the fastest-growing wavelength of the run so far (analysis.h) */
-static void fastest(const th *d, double *lambda, double *sigma) {
+/* the selected wavelength of the run so far (analysis.h) */
+static void selected(const th *d, double *lambda, double *sigma) {
   const recorder *r = &d->rec;
   size_t ns = rec_steps(r);
   double *t = malloc((ns ? ns : 1) * sizeof *t), *amp = malloc((ns ? ns : 1) * sizeof *amp);
@@ -251,7 +251,7 @@ static void fastest(const th *d, double *lambda, double *sigma) {
       const double *row = rec_row(r, i);
       t[i] = row[S_T], amp[i] = row[S_SAMP], span[i] = row[S_SPAN] != 0, W[i] = rec_field(r, 3, i);
     }
-    thread_fastest(t, amp, span, W, ns, d->pr->ny, d->pr->Ly, lambda, sigma);
+    thread_selected(t, amp, span, W, ns, d->pr->ny, d->pr->Ly, lambda, sigma);
   }
   free(t), free(amp), free(span), free(W);
 }
@@ -427,7 +427,7 @@ static int write_summary(const th *d, const char *status, double wall_film) {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   double W = 2 * pr->w, lam, sigma;
-  fastest(d, &lam, &sigma);
+  selected(d, &lam, &sigma);
   double ndrop = rec_last(&d->rec, S_NDROP), V1 = rec_last(&d->rec, S_VOL), broken = !isnan(d->t_break);
   summary_num(j, "thread_width_m", W);
   summary_num(j, "thread_height_m", pr->h_t);
@@ -580,8 +580,8 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
     goto done;
   }
   double lam, sigma;
-  fastest(&d, &lam, &sigma);
-  printf("thread: width %.3g um, fastest-growing wavelength %.3g um (%.3g s^-1), breakup at t = %.4g s, %g droplets "
+  selected(&d, &lam, &sigma);
+  printf("thread: width %.3g um, selected wavelength %.3g um (growing at %.3g s^-1), breakup at t = %.4g s, %g droplets "
          "at t_end %.4g s, %d steps, %zu nodes, wall %.1f s\n", 2 * pr.w * 1e6, lam * 1e6, sigma, d.t_break,
          rec_last(&d.rec, S_NDROP), res.t, d.steps, d.n, util_now() - d.wall0);
   printf("results: %s/run.h5, %s/summary.json\n", p->dir, p->dir);
