@@ -1,8 +1,8 @@
 /* analysis.h -- what model thread measures on its film, on plain arrays
  * (the grid of film/mesh2d.c film_mesh_grid: nx x ny nodes, index i ny + j,
  * periodic in y, mirror plane x = 0): the wet patches and their shapes, the
- * thread's wet width along its axis, and the fastest-growing wavelength
- * from the width's modes over time. */
+ * thread's wet width and cross-section along its axis, and the selected
+ * wavelength from the cross-section's modes over time. */
 #ifndef WETAD_THREAD_ANALYSIS_H
 #define WETAD_THREAD_ANALYSIS_H
 
