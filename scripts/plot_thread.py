@@ -88,25 +88,26 @@ def main(argv):
         tb = float(tb) if tb is not None else float("nan")
         pick = stages(ts, tb)
         maps = [(ts[i], field(f, fr[i][1], nx, ny)) for i in pick]
-        ser = {k: np.asarray(f["series"][k]) for k in ("t", "n_droplets", "width_mode", "width_mode_amp", "spanning")}
+        ser = {k: np.asarray(f["series"][k]) for k in ("t", "n_droplets", "section_mode_amp", "spanning")}
     x = np.linspace(-Lx, Lx, 2 * nx - 1) * 1e6
     y = np.arange(ny) * Ly / ny * 1e6
     vmax = max(float(h.max()) for _, h in maps) * 1e9
     fig = plt.figure(figsize=(9, 1.0 + 1.05 * len(maps) + 2.6))
-    gs = fig.add_gridspec(len(maps) + 1, 1, height_ratios=[1] * len(maps) + [2.4])
+    gs = fig.add_gridspec(len(maps) + 1, 1, height_ratios=[1] * len(maps) + [2.4], hspace=0.35,
+                          left=0.1, right=0.8, top=0.97, bottom=0.07)
     for k, (t, h) in enumerate(maps):
         ax = fig.add_subplot(gs[k])
         im = ax.pcolormesh(y, x, h * 1e9, shading="auto", cmap="viridis", vmin=0, vmax=vmax)
         ax.contour(y, x, h, levels=[hc], colors="w", linewidths=0.6)
         ax.set_aspect("equal")
         ax.set_ylabel("x [um]")
-        ax.text(1.01, 0.5, "(%s) t = %.3g s" % ("abcdefgh"[k], t), transform=ax.transAxes, va="center", fontsize=8)
+        ax.text(1.02, 0.5, "(%s) t = %.3g s" % ("abcdefgh"[k], t), transform=ax.transAxes, va="center", fontsize=8)
         if k < len(maps) - 1:
             ax.set_xticklabels([])
     ax.set_xlabel("y along the thread [um]")
-    fig.colorbar(im, ax=fig.axes[: len(maps)], label="h [nm]", shrink=0.6)
+    fig.colorbar(im, cax=fig.add_axes([0.93, 0.45, 0.015, 0.45]), label="h [nm]")
     ax = fig.add_subplot(gs[-1])
-    ax.plot(ser["t"], ser["width_mode_amp"], "C0", label="amplitude of the width's dominant mode")
+    ax.plot(ser["t"], ser["section_mode_amp"], "C0", label="largest mode of the cross-section")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("relative amplitude")
     ax.set_yscale("log")
@@ -116,7 +117,7 @@ def main(argv):
     ax2.plot(ser["t"], ser["n_droplets"], "C1", label="droplets")
     ax2.set_ylabel("droplets", color="C1")
     lam = s.get("wavelength_m")
-    ax.set_title("thread width %.3g um: breakup at %s s, wavelength %s um, %s droplets, end aspect %s" % (
+    ax.set_title("thread width %.3g um: breakup at %s s, selected wavelength %s um, %s droplets, end aspect %s" % (
         s["thread_width_m"] * 1e6, fmt(s.get("breakup_time_s")), fmt(lam, 1e6), fmt(s.get("n_droplets")),
         fmt(s.get("aspect_ratio_max_end"))), fontsize=8)
     fig.savefig(out + ".tmp.png", dpi=110, bbox_inches="tight")

@@ -13,8 +13,9 @@
  *      eigenvector, G q = Gd q to 1e-12 of max |u|; Gz^-1 (specop_solve)
  *      undoes Gz to 1e-10; the near field of Gz equals Gz's own columns
  *      (unit loads, mirror images folded in) to 1e-12, also on the mirror
- *      planes; the near field of Gz^-1 equals its columns off the diagonal
- *      and each of its rows sums to the whole inverse's row sum (1e-9).
+ *      planes; the preconditioner's stencil of Gz^-1, fitted to the inverse
+ *      symbol, is within a factor 4 of it on every mode of the box (the
+ *      truncated kernel is ~ k^2 at long waves, where the inverse is ~ |k|).
  *  spec_hertz   the Hertz pressure p = p0 (1 - r^2 / a^2)^1/2 on the
  *      half-space (a = 2 um centred on the mirror plane of a 20 x 40 um box,
  *      a / 25 spacing): u(0) - u(r) = pi p0 r^2 / (4 a E*) inside the
@@ -115,32 +116,39 @@ START_TEST(spec_apply) {
   ck_assert(es <= 1e-10 * qm);
   /* the near fields against the operators' own columns, at nodes on and off the mirror planes */
   size_t nodes[3] = {0 * ny + 3, 1 * ny + 0, 11 * ny + 39};
-  double en = 0, ei = 0, erow = 0;
+  double en = 0;
   for (int c = 0; c < 3; c++) {
     size_t l = nodes[c];
     memset(q, 0, n * sizeof *q);
     q[l] = 1;
     op->apply(op, q, u);
-    specop_solve(op, q, w);
-    double gmax = 0, imax = 0;
-    for (size_t k = 0; k < n; k++) gmax = fmax(gmax, fabs(u[k])), imax = fmax(imax, fabs(w[k]));
+    double gmax = 0;
+    for (size_t k = 0; k < n; k++) gmax = fmax(gmax, fabs(u[k]));
     for (size_t r = 0; r < n; r++) { /* row r's entry in column l */
       for (size_t p = op->near_ia[r]; p < op->near_ia[r + 1]; p++)
         if (op->near_ja[p] == l) en = fmax(en, fabs(op->near_va[p] - u[r]) / gmax);
-      for (size_t p = op->inv_ia[r]; p < op->inv_ia[r + 1]; p++)
-        if (op->inv_ja[p] == l && r != l) ei = fmax(ei, fabs(op->inv_va[p] - w[r]) / imax);
     }
   }
-  for (size_t k = 0; k < n; k++) q[k] = 1;
-  specop_solve(op, q, w); /* the whole inverse's row sums */
-  for (size_t r = 0; r < n; r++) {
-    double s = 0;
-    for (size_t p = op->inv_ia[r]; p < op->inv_ia[r + 1]; p++) s += op->inv_va[p];
-    erow = fmax(erow, fabs(s - w[r]) / fabs(w[r]));
-  }
-  printf("spec_apply: near field of Gz against its columns %.2e, of Gz^-1 off the diagonal %.2e (tolerance "
-         "1e-12), Gz^-1's near rows' sums %.2e of the whole inverse's (tolerance 1e-9)\n", en, ei, erow);
-  ck_assert(en <= 1e-12 && ei <= 1e-12 && erow <= 1e-9);
+  /* the fitted stencil of Gz^-1 (specop.c inverse_stencil) is diagonal on the box's cosine modes too: its
+   * symbol against the exact inverse's, 1 / Gd, over every mode */
+  double rmin = INFINITY, rmax = 0;
+  for (size_t p = 0; p < nx; p++)
+    for (size_t qq = 0; qq <= ny / 2; qq++) {
+      if (!p && !qq) continue;
+      for (size_t i = 0; i < nx; i++)
+        for (size_t j = 0; j < ny; j++)
+          q[i * ny + j] = cos(M_PI * (double)(p * i) * dx / Lx) * cos(2 * M_PI * (double)(qq * j) * dy / Ly);
+      size_t r = 3 * ny + 7; /* a node where the mode is not small */
+      double Nq = 0;
+      for (size_t k = op->inv_ia[r]; k < op->inv_ia[r + 1]; k++) Nq += op->inv_va[k] * q[op->inv_ja[k]];
+      if (fabs(q[r]) < 0.2) continue;
+      double ratio = Nq / q[r] * specop_discrete(op, p, qq);
+      rmin = fmin(rmin, ratio), rmax = fmax(rmax, ratio);
+    }
+  printf("spec_apply: near field of Gz against its columns %.2e (tolerance 1e-12); the fitted stencil of Gz^-1 over the exact inverse symbol %.3f .. %.3f on every mode "
+         "(tolerance: within a factor 4)\n", en, rmin, rmax);
+  ck_assert(en <= 1e-12);
+  ck_assert(rmin >= 0.25 && rmax <= 4);
   free(q), free(u), free(w);
   surfop_free(op);
 }

@@ -105,9 +105,10 @@ static int read_params(const case_t *c, th_params *pr, char *err, size_t len) {
     snprintf(err, len, "%s: [thread] spacing: none set and no cohesive zone to derive it from (|S| = 0?)", c->path);
     return -1;
   }
-  if (isfinite(pr->l_cz) && pr->dx > pr->l_cz * (1 + 1e-9))
-    fprintf(stderr, "wetad: warning: %s:%d: [thread] the grid spacing %.4g nm is coarser than the contact line's "
-            "cohesive zone l = %.3g nm (E* %.4g MPa, |S| %.3g mN/m): the line speed is not converged\n", c->path,
+  if (isfinite(pr->l_cz) && pr->dx > 0.5 * pr->l_cz * (1 + 1e-9))
+    fprintf(stderr, "wetad: warning: %s:%d: [thread] the grid spacing %.4g nm is coarser than half the contact "
+            "line's cohesive zone l = %.3g nm (E* %.4g MPa, |S| %.3g mN/m): not converged (halving a spacing of l "
+            "moved the w = 0.5 um thread's wavelength by 16%% and its breakup time by 39%%, README)\n", c->path,
             sv->line > 0 ? sv->line : case_get(c, "thread", "cl_resolution")->line, pr->dx * 1e9, pr->l_cz * 1e9,
             pr->Estar / 1e6, pr->ph.S * 1e3);
   pr->nx = (size_t)ceil(pr->Lx / pr->dx - 1e-9) + 1;
@@ -147,6 +148,8 @@ typedef struct {
   size_t *stack;
   double *uy, *W, *Sec;
   double t_break, mode_break, amp_break, t_round, vol0, prof_next, last_print, wall0, t_op;
+  double wall_before, film_before; /* wall and film wall of the runs before a --resume [s] */
+  double t_run0;                   /* when this run's film solve started (util_now) */
   int steps, tty, resumed, restarts0, ndrop_break;
 } th;
 
@@ -386,6 +389,8 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "mode_amp_break", d->amp_break);
   rc |= h5out_attr_double(file, "ndrop_break", d->ndrop_break);
   rc |= h5out_attr_double(file, "t_round_s", d->t_round);
+  rc |= h5out_attr_double(file, "wall_s", d->wall_before + util_now() - d->wall0);
+  rc |= h5out_attr_double(file, "wall_film_s", d->film_before + (d->t_run0 > 0 ? util_now() - d->t_run0 : 0));
   hid_t g = H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) return -1;
   size_t dims[2] = {d->n, 2};
@@ -459,8 +464,8 @@ static int write_summary(const th *d, const char *status, double wall_film) {
   summary_num(j, "steps", d->steps);
   summary_num(j, "gmres_per_solve", (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1));
   summary_num(j, "wall_operator_s", d->t_op);
-  summary_num(j, "wall_film_s", wall_film);
-  summary_num(j, "wall_s", util_now() - d->wall0);
+  summary_num(j, "wall_film_s", d->film_before + wall_film); /* over every run of a resumed case */
+  summary_num(j, "wall_s", d->wall_before + util_now() - d->wall0);
   summary_num(j, "peak_rss_bytes", (double)ru.ru_maxrss * 1024.0);
   json_object_set_new(j, "solid", json_string(pr->H > 0 ? "layer on a rigid base" : "half-space"));
   return summary_write(j, d->p->dir);
@@ -493,6 +498,8 @@ static int resume_run(th *d, filmts_opts *o, double *last_dt, char *err, size_t 
   for (int k = 0; ok && k < 10; k++) ok = !h5in_attr_double(f, names[k], &v[k]);
   double nb = 0, tr = NAN;
   ok = ok && !h5in_attr_double(f, "ndrop_break", &nb) && !h5in_attr_double(f, "t_round_s", &tr);
+  if (ok && (h5in_attr_double(f, "wall_s", &d->wall_before) || h5in_attr_double(f, "wall_film_s", &d->film_before)))
+    d->wall_before = d->film_before = 0; /* an older run.h5: the wall counts from here */
   if (f >= 0) H5Fclose(f);
   if (!ok) {
     snprintf(err, len, "%s: not a checkpoint of model thread (attributes missing)", path);
@@ -548,7 +555,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
   film_drive_result res = {.restarts = d.restarts0};
   d.drive = &res;
   char ferr[1024] = "";
-  double t_run0 = util_now();
+  double t_run0 = d.t_run0 = util_now();
   if (film_drive(&pr.ph, &o, &dopt, &h, &res, ferr, sizeof ferr)) {
     snprintf(err, len, "%s", ferr);
     goto done;
@@ -583,7 +590,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
   selected(&d, &lam, &sigma);
   printf("thread: width %.3g um, selected wavelength %.3g um (growing at %.3g s^-1), breakup at t = %.4g s, %g droplets "
          "at t_end %.4g s, %d steps, %zu nodes, wall %.1f s\n", 2 * pr.w * 1e6, lam * 1e6, sigma, d.t_break,
-         rec_last(&d.rec, S_NDROP), res.t, d.steps, d.n, util_now() - d.wall0);
+         rec_last(&d.rec, S_NDROP), res.t, d.steps, d.n, d.wall_before + util_now() - d.wall0);
   printf("results: %s/run.h5, %s/summary.json\n", p->dir, p->dir);
   rc = 0;
   goto done;
