@@ -373,7 +373,7 @@ report: $(filter $(CASES) $(SWEEPS),$(MAKECMDGOALS))
 # gmsh finds the .geo next to the .pro, as ONELAB expects) and every output
 $(GUI_MODELS:%=gui-%): gui-%: deps
 	scripts/gui_pair.sh $* results/gui/$*
-	gmsh results/gui/$*/$*.pro -setstring Solver.Executable0 getdp
+	gmsh results/gui/$*/$*.pro -setstring Solver.Executable0 getdp -setnumber Solver.Timeout 60
 
 help:
 	@echo "make            deps + build + default case ($(DEFAULT_CASE))"

@@ -413,7 +413,9 @@ START_TEST(gui_pair) {
   proc_argv g = {0};
   ck_assert(!proc_argv_add(&g, "gmsh") && !proc_argv_addf(&g, "%s/hemisphere_axi.pro", dir) &&
             !proc_argv_add(&g, "-run") && !proc_argv_add(&g, "-setstring") &&
-            !proc_argv_add(&g, "Solver.Executable0") && !proc_argv_add(&g, "getdp"));
+            !proc_argv_add(&g, "Solver.Executable0") && !proc_argv_add(&g, "getdp") &&
+            /* gmsh waits Solver.Timeout (5 s) for getdp to connect; on a loaded machine getdp took 5.6 s to start */
+            !proc_argv_add(&g, "-setnumber") && !proc_argv_add(&g, "Solver.Timeout") && !proc_argv_add(&g, "60"));
   ck_assert_msg(proc_run(&g, log, err, sizeof err) == 0, "%s", err);
   proc_argv_free(&g);
   snprintf(p, sizeof p, "%s/u_centre.txt", dir);
