@@ -234,7 +234,7 @@ TESTS := test_case test_analytic test_optics test_film test_trisurf test_thread 
   test_dewet test_slurm
 # The whole suite runs under AddressSanitizer + UBSan (library, tests, and
 # the wetad command the tests execute).
-$(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
+$(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h tests/run_spawn.h $(BUILD)/libwetad-san.a $(BUILD)/wetad-san
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(shell pkg-config --cflags check) $< $(BUILD)/libwetad-san.a $(CHECK_LIBS) $(LDLIBS) -o $@
 

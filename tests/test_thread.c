@@ -40,9 +40,17 @@
  *      stays the contact pressure to 1e-9 (load control by the spectral
  *      operator's gauge); the selected wavelength lies between W and Ly (a
  *      mode of the box that is neither the grid's nor the box's largest).
+ *  thread_resume the same case run by the wetad command with checkpoints
+ *      every 0.05 s of wall, stopped by SIGTERM once its series reaches
+ *      t = 0.5 s (before the breakup), then --resume: exit 75, then 0, and
+ *      every number of the resumed run's summary equal to the
+ *      uninterrupted run's (wall times excepted) to 1e-12 (the integrator's
+ *      history, the breakup's record and the counters are kept).
  */
 #include <check.h>
 #include <math.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,6 +59,7 @@
 #include "models/thread/analysis.h"
 #include "models/thread/thread.h"
 #include "run_case.h"
+#include "run_spawn.h"
 #include "solid/specop.h"
 
 static const double Y = 1.365e6, NU = 0.49;
@@ -293,8 +302,54 @@ START_TEST(thread_run) {
 }
 END_TEST
 
+/* thread_small stopped by SIGTERM mid-way (its series at t >= 0.5 s, before the breakup at ~0.83 s), then
+ * --resume: exit status 75, and every number of the resumed run's summary equal to the uninterrupted one's */
+START_TEST(thread_resume) {
+  json_t *s0 = run_case_with("thread_small", model_thread_run); /* in process, as thread_run */
+  char cs[1200], dir[1200], log[1300], h5[1300], sp[1300], worst[256];
+  snprintf(cs, sizeof cs, "%s/thread_small_int.case", out_dir());
+  snprintf(dir, sizeof dir, "%s/thread_small_int", out_dir());
+  snprintf(log, sizeof log, "%s.log", dir);
+  snprintf(h5, sizeof h5, "%s/run.h5", dir);
+  snprintf(sp, sizeof sp, "%s/summary.json", dir);
+  size_t n;
+  char *text = util_read_file("tests/thread_small.case", &n);
+  ck_assert(text);
+  size_t m = strlen(text) + 64;
+  char *t2 = malloc(m);
+  ck_assert(t2);
+  snprintf(t2, m, "%s\ncheckpoint_s = 0.05 s\n", text); /* the file ends in [output] */
+  ck_assert(util_write_file(cs, t2, strlen(t2)) == 0);
+  free(text), free(t2);
+  util_mkdirs(dir);
+  unlink(h5), unlink(sp), unlink(log);
+  pid_t pid = spawn_run(cs, dir, log, 0);
+  double t_sig = 0.5;
+  for (int k = 0; k < 60000 && !(last_value(h5, "series/t") >= t_sig); k++) usleep(5000);
+  ck_assert(kill(pid, SIGTERM) == 0);
+  int st;
+  ck_assert(waitpid(pid, &st, 0) == pid);
+  int ec = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  double t_kept = last_value(h5, "series/t");
+  pid = spawn_run(cs, dir, log, 1);
+  ck_assert(waitpid(pid, &st, 0) == pid);
+  int ec2 = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  json_error_t je;
+  json_t *s1 = json_load_file(sp, 0, &je);
+  ck_assert_msg(s1, "%s: %s", sp, je.text);
+  double d = summary_diff(s0, s1, worst, sizeof worst);
+  printf("thread_resume: stopped at t = %.4g s (exit %d, want 75), resumed (exit %d): the summary's numbers differ "
+         "by %.2e at most (%s; tolerance 1e-12)\n", t_kept, ec, ec2, d, worst);
+  ck_assert(ec == 75 && ec2 == 0);
+  ck_assert(t_kept < jnum(s0, "breakup_time_s"));
+  ck_assert(d <= 1e-12);
+  json_decref(s0), json_decref(s1);
+}
+END_TEST
+
 int main(void) {
   named_test t[] = {{"spec_symbol", spec_symbol}, {"spec_apply", spec_apply}, {"spec_hertz", spec_hertz},
-                    {"ana_drops", ana_drops}, {"ana_rates", ana_rates}, {"thread_run", thread_run}};
+                    {"ana_drops", ana_drops}, {"ana_rates", ana_rates}, {"thread_run", thread_run},
+                    {"thread_resume", thread_resume}};
   return check_main("thread", 600, t, sizeof t / sizeof t[0]);
 }
