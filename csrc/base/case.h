@@ -118,6 +118,14 @@ tool_param *tool_params_join(const tool_param *a, size_t na, const tool_param *b
 int case_check_less(const case_t *c, const char *s1, const char *k1, const char *s2,
                     const char *k2, char *err, size_t len);
 
+/* For validators: a key of a shared section that the case's model has no
+ * use for, set in the case: -1 with "file:line: [section] key: not used by
+ * model <name> (why)" in err; 0 when it is not set.  case_refuse_all: the
+ * first of keys[0..n-1] that is set. */
+int case_refuse(const case_t *c, const char *section, const char *key, const char *why, char *err, size_t len);
+int case_refuse_all(const case_t *c, const char *section, const char *const *keys, size_t n, const char *why,
+                    char *err, size_t len);
+
 /* Edit distance, for "did you mean" suggestions. */
 size_t case_edit_distance(const char *a, const char *b);
 

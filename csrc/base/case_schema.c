@@ -36,6 +36,21 @@ int case_check_less(const case_t *c, const char *s1, const char *k1, const char 
   return -1;
 }
 
+int case_refuse(const case_t *c, const char *section, const char *key, const char *why, char *err, size_t len) {
+  const case_value *v = case_get(c, section, key);
+  if (!v || v->line <= 0) return 0;
+  snprintf(err, len, "%s:%d: [%s] %s: not used by model %s (%s)", c->path, v->line, section, key, c->model->name,
+           why);
+  return -1;
+}
+
+int case_refuse_all(const case_t *c, const char *section, const char *const *keys, size_t n, const char *why,
+                    char *err, size_t len) {
+  for (size_t k = 0; k < n; k++)
+    if (case_refuse(c, section, keys[k], why, err, len)) return -1;
+  return 0;
+}
+
 int case_schema_init(const case_model *const *models, size_t n) {
   static case_key *all;
   static const case_keys *seen[64];

@@ -117,3 +117,20 @@ void film_case_read(const case_t *c, double P_ref, film_phys *ph, filmts_opts *o
                      .newton_keep = case_num(c, "solver", "newton_keep"),
                      .scheme = strcmp(case_str(c, "solver", "scheme"), "beuler") ? FILMTS_BDF2 : FILMTS_BEULER};
 }
+
+int film_check_exponents(const case_t *c, char *err, size_t len) {
+  const case_value *n = case_get(c, "disjoining", "n"), *m = case_get(c, "disjoining", "m");
+  if (n->num > m->num) return 0;
+  snprintf(err, len, "%s:%d: [disjoining] n: nonphysical value: Eq. 2.9 needs n > m, got n = %g, m = %g", c->path,
+           n->line, n->num, m->num);
+  return -1;
+}
+
+int film_check_edge(const case_t *c, char *err, size_t len) {
+  const case_value *ro = case_get(c, "film", "R_out"), *rf = case_get(c, "mesh", "r_fine");
+  if (ro->num <= rf->num) return 0;
+  const case_value *at = ro->line ? ro : rf;
+  snprintf(err, len, "%s:%d: [%s] %s: the film edge R_out = %g must lie in the finely meshed region r_fine = %g (SI)",
+           c->path, at->line, at->key->section, at->key->key, ro->num, rf->num);
+  return -1;
+}

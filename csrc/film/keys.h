@@ -12,4 +12,12 @@ extern const case_keys film_keys, film_axi_grid_keys, film_motion_keys, film_out
  * [kinematics]) from the case, SI. */
 void film_case_read(const case_t *c, double P_ref, film_phys *ph, filmts_opts *o);
 
+/* For validators: Eq. 2.9's exponents, n > m; 0, or -1 with file, line and
+ * key in err. */
+int film_check_exponents(const case_t *c, char *err, size_t len);
+/* For validators of a film under the lens: its edge [film] R_out inside the
+ * lens's finely meshed region [mesh] r_fine; 0, or -1 with file, line and
+ * key in err. */
+int film_check_edge(const case_t *c, char *err, size_t len);
+
 #endif

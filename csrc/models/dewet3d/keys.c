@@ -1,7 +1,8 @@
 /* keys.c -- the case keys of model dewetting_3d: [film_mesh] (the film's
  * triangle mesh of the contact plane, geo/film_sector.geo), and the checks
  * of a 3-D case: the axisymmetric grid keys and the outputs the 3-D model
- * does not have are refused with file, line and key. */
+ * does not have are refused with file, line and key (base/case.h
+ * case_refuse). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -24,25 +25,14 @@ static const case_key dewet3d_mesh_keys_k[] = {
 };
 const case_keys dewet3d_mesh_keys = CASE_KEYS(dewet3d_mesh_keys_k);
 
-/* a key of a shared section that the 3-D model has no use for, set in the
- * case: an error naming it */
-static int refuse(const case_t *c, const char *sec, const char *key, const char *why, char *err, size_t len) {
-  const case_value *v = case_get(c, sec, key);
-  if (!v || v->line <= 0) return 0;
-  snprintf(err, len, "%s:%d: [%s] %s: not used by model dewetting_3d (%s)", c->path, v->line, sec, key, why);
-  return -1;
-}
-
 static int dewet3d_validate(const case_t *c, char *err, size_t len) {
   if (solid_validate_mesh(c, err, len)) return -1;
   static const char *const grid[] = {"dr", "dr_cl", "cl_window", "cl_resolution", "thin_window", "dr_watch",
                                      "pinch_window", "grid_growth", "motion", "comove_strain"};
-  for (size_t k = 0; k < sizeof grid / sizeof grid[0]; k++)
-    if (refuse(c, "film", grid[k], "the axisymmetric film grid; the 3-D film's spacings are in [film_mesh]", err,
-               len))
-      return -1;
-  if (refuse(c, "output", "r0", "v_cl(r0) is the axisymmetric model's", err, len) ||
-      refuse(c, "solver", "linear", "the 3-D film's solve is matrix-free Newton-Krylov", err, len))
+  if (case_refuse_all(c, "film", grid, sizeof grid / sizeof grid[0],
+                      "the axisymmetric film grid; the 3-D film's spacings are in [film_mesh]", err, len) ||
+      case_refuse(c, "output", "r0", "v_cl(r0) is the axisymmetric model's", err, len) ||
+      case_refuse(c, "solver", "linear", "the 3-D film's solve is matrix-free Newton-Krylov", err, len))
     return -1;
   const case_value *g = case_get(c, "output", "getdp_checks");
   if (g->line > 0 && g->num > 0) {
@@ -68,20 +58,7 @@ static int dewet3d_validate(const case_t *c, char *err, size_t len) {
              c->path, el->line);
     return -1;
   }
-  const case_value *n = case_get(c, "disjoining", "n"), *m = case_get(c, "disjoining", "m");
-  if (!(n->num > m->num)) {
-    snprintf(err, len, "%s:%d: [disjoining] n: nonphysical value: Eq. 2.9 needs n > m, got n = %g, m = %g",
-             c->path, n->line, n->num, m->num);
-    return -1;
-  }
-  const case_value *ro = case_get(c, "film", "R_out"), *rf = case_get(c, "mesh", "r_fine");
-  if (ro->num > rf->num) {
-    const case_value *at = ro->line ? ro : rf;
-    snprintf(err, len, "%s:%d: [%s] %s: the film edge R_out = %g must lie in the finely meshed region r_fine = %g "
-             "(SI)", c->path, at->line, at->key->section, at->key->key, ro->num, rf->num);
-    return -1;
-  }
-  return 0;
+  return film_check_exponents(c, err, len) || film_check_edge(c, err, len) ? -1 : 0;
 }
 
 static const case_keys *const dewet3d_tables[] = {&solid_lens_keys,   &solid_material_keys, &solid_mesh_keys,

@@ -29,20 +29,7 @@ const case_keys dewet_keys = CASE_KEYS(dewet_keys_k);
 
 int dewet_validate(const case_t *c, char *err, size_t len) {
   if (solid_validate_mesh(c, err, len)) return -1;
-  const case_value *n = case_get(c, "disjoining", "n"), *m = case_get(c, "disjoining", "m");
-  const case_value *ro = case_get(c, "film", "R_out"), *rf = case_get(c, "mesh", "r_fine");
-  if (ro->num > rf->num) {
-    const case_value *at = ro->line ? ro : rf;
-    snprintf(err, len, "%s:%d: [%s] %s: the film edge R_out = %g must lie in the finely meshed "
-             "region r_fine = %g (SI)", c->path, at->line, at->key->section, at->key->key,
-             ro->num, rf->num);
-    return -1;
-  }
-  if (!(n->num > m->num)) {
-    snprintf(err, len, "%s:%d: [disjoining] n: nonphysical value: Eq. 2.9 needs n > m, got n = %g, m = %g",
-             c->path, n->line, n->num, m->num);
-    return -1;
-  }
+  if (film_check_edge(c, err, len) || film_check_exponents(c, err, len)) return -1;
   const case_value *sm = case_get(c, "substrate", "model"), *ys = case_get(c, "substrate", "Y_sub");
   const case_value *fe = case_get(c, "film", "elastic");
   if (!strcmp(sm->str, "elastic") && !strcmp(fe->str, "halfspace")) {
@@ -65,7 +52,7 @@ int dewet_validate(const case_t *c, char *err, size_t len) {
              "dr_cl = %g (0 = dr_cl) (SI)", c->path, dw->line, dw->num, dcl->num);
     return -1;
   }
-  const case_value *A = case_get(c, "roughness", "A");
+  const case_value *A = case_get(c, "roughness", "A"), *ro = case_get(c, "film", "R_out");
   if (A->num > 0) {
     const case_value *rs = case_get(c, "roughness", "r_start"), *la = case_get(c, "roughness", "lambda");
     double end = rs->num + case_num(c, "roughness", "periods") * la->num;

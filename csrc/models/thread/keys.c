@@ -27,34 +27,19 @@ static const case_key thread_keys_k[] = {
 };
 const case_keys thread_keys = CASE_KEYS(thread_keys_k);
 
-static int refuse(const case_t *c, const char *sec, const char *key, const char *why, char *err, size_t len) {
-  const case_value *v = case_get(c, sec, key);
-  if (!v || v->line <= 0) return 0;
-  snprintf(err, len, "%s:%d: [%s] %s: not used by model thread (%s)", c->path, v->line, sec, key, why);
-  return -1;
-}
-
 static int thread_validate(const case_t *c, char *err, size_t len) {
-  static const char *const kin[] = {"mode", "b0", "b1", "t_c", "h0", "V"};
-  for (size_t k = 0; k < sizeof kin / sizeof kin[0]; k++)
-    if (refuse(c, "kinematics", kin[k], "the solid is pressed by [thread] pressure; only t_end is read", err, len))
-      return -1;
-  static const char *const def[] = {"dh", "w_d", "r_d"};
-  for (size_t k = 0; k < sizeof def / sizeof def[0]; k++)
-    if (refuse(c, "defect", def[k], "the thread is perturbed by [thread] perturbation", err, len)) return -1;
-  static const char *const out[] = {"r0", "stop", "r_stop", "reference", "getdp_checks"};
-  for (size_t k = 0; k < sizeof out / sizeof out[0]; k++)
-    if (refuse(c, "output", out[k], "the thread's stop is [thread] stop", err, len)) return -1;
-  if (refuse(c, "film", "R_out", "the film fills a periodic box ([thread] Lx, Ly)", err, len) ||
-      refuse(c, "film", "elastic", "the solid is [thread] layer", err, len) ||
-      refuse(c, "solver", "linear", "the thread's solve is matrix-free Newton-Krylov", err, len))
+  static const char *const kin[] = {"mode", "b0", "b1", "t_c", "h0", "V"}, *const def[] = {"dh", "w_d", "r_d"},
+                           *const out[] = {"r0", "stop", "r_stop", "reference", "getdp_checks"};
+  if (case_refuse_all(c, "kinematics", kin, sizeof kin / sizeof kin[0],
+                      "the solid is pressed by [thread] pressure; only t_end is read", err, len) ||
+      case_refuse_all(c, "defect", def, sizeof def / sizeof def[0], "the thread is perturbed by [thread] perturbation",
+                      err, len) ||
+      case_refuse_all(c, "output", out, sizeof out / sizeof out[0], "the thread's stop is [thread] stop", err, len) ||
+      case_refuse(c, "film", "R_out", "the film fills a periodic box ([thread] Lx, Ly)", err, len) ||
+      case_refuse(c, "film", "elastic", "the solid is [thread] layer", err, len) ||
+      case_refuse(c, "solver", "linear", "the thread's solve is matrix-free Newton-Krylov", err, len) ||
+      film_check_exponents(c, err, len))
     return -1;
-  const case_value *n = case_get(c, "disjoining", "n"), *m = case_get(c, "disjoining", "m");
-  if (!(n->num > m->num)) {
-    snprintf(err, len, "%s:%d: [disjoining] n: nonphysical value: Eq. 2.9 needs n > m, got n = %g, m = %g", c->path,
-             n->line, n->num, m->num);
-    return -1;
-  }
   const case_value *w = case_get(c, "thread", "half_width"), *Lx = case_get(c, "thread", "Lx");
   if (Lx->num > 0 && w->num >= Lx->num) {
     snprintf(err, len, "%s:%d: [thread] half_width: %g um must be smaller than the box across the thread, Lx = %g um",
