@@ -317,3 +317,47 @@ int rec_resume_opts(recorder *r, filmts_opts *o) {
   o->fixed_steps = r->hist.fixed_steps;
   return 1;
 }
+
+int rec_resume_fixed(recorder *r, const char *path, const double *g, size_t n, double tol, size_t ct, size_t cdt,
+                     double *x, filmts_opts *o, double *last_dt, char *err, size_t len) {
+  if (rec_read(r, path, tol, err, len)) return -1;
+  if (r->ng != n) {
+    snprintf(err, len, "%s: the stored state has %zu nodes, the mesh %zu (was the case changed?)", path, r->ng, n);
+    return -1;
+  }
+  for (size_t i = 0; i < n; i++)
+    if (fabs(r->g[i] - g[i]) > tol) {
+      snprintf(err, len, "%s: the stored state is on another mesh (node %zu)", path, i);
+      return -1;
+    }
+  memcpy(x, r->x, 2 * n * sizeof *x);
+  o->t0 = rec_last(r, ct);
+  *last_dt = rec_last(r, cdt);
+  o->dt0 = fmax(*last_dt, o->dt_min * 10);
+  return 0;
+}
+
+hid_t rec_write_mesh(hid_t file, size_t n, const double *xy, size_t nt, const size_t *tri) {
+  hid_t g = H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) return -1;
+  size_t dims[2] = {n, 2};
+  int rc = h5out_dataset(g, "xy", 2, dims, xy);
+  hsize_t td[2] = {nt, 3};
+  unsigned long long *t = malloc(3 * nt * sizeof *t);
+  hid_t sp = H5Screate_simple(2, td, NULL);
+  hid_t ds = t && sp >= 0 ? H5Dcreate2(g, "tri", H5T_STD_U64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT) : -1;
+  if (ds >= 0) {
+    for (size_t k = 0; k < 3 * nt; k++) t[k] = tri[k];
+    rc |= H5Dwrite(ds, H5T_NATIVE_ULLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, t) < 0;
+    H5Dclose(ds);
+  } else {
+    rc = -1;
+  }
+  if (sp >= 0) H5Sclose(sp);
+  free(t);
+  if (rc) {
+    H5Gclose(g);
+    return -1;
+  }
+  return g;
+}

@@ -88,4 +88,17 @@ int rec_read(recorder *r, const char *path, double r_tol, char *err, size_t len)
  * o->hist is set to the recorder's history, kept current from then on. */
 int rec_resume_opts(recorder *r, filmts_opts *o);
 
+/* A fixed-node film run's resume from path: rec_read (output nodes to
+ * tol), the stored state's grid against g (n coordinates, to tol: the same
+ * case's mesh), x (2 n) from it, and from its last step (series columns
+ * ct, cdt) o->t0, o->dt0 (at least 10 dt_min) and *last_dt.  0, or -1 with
+ * err. */
+int rec_resume_fixed(recorder *r, const char *path, const double *g, size_t n, double tol, size_t ct, size_t cdt,
+                     double *x, filmts_opts *o, double *last_dt, char *err, size_t len);
+
+/* /mesh of a 3-D film's run.h5: xy (n x 2) and tri (nt x 3 unsigned 64-bit
+ * integers, XDMF's topology); the open group (the caller may add
+ * attributes, and closes it), or -1 */
+hid_t rec_write_mesh(hid_t file, size_t n, const double *xy, size_t nt, const size_t *tri);
+
 #endif

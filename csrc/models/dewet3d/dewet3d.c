@@ -342,23 +342,8 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "linear_solves", (double)d->fs.linear_solves);
   rc |= h5out_attr_double(file, "pc_factorizations", (double)d->fs.pc_factors);
   rc |= h5out_attr_double(file, "profile_next_s", d->prof_next);
-  hid_t g = H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t g = rec_write_mesh(file, d->n, d->xy, d->nt, d->tri);
   if (g < 0) return -1;
-  size_t dims[2] = {d->n, 2};
-  rc |= h5out_dataset(g, "xy", 2, dims, d->xy);
-  hsize_t td[2] = {d->nt, 3}; /* the triangles as nt x 3 unsigned 64-bit integers (XDMF's topology) */
-  unsigned long long *t = malloc(3 * d->nt * sizeof *t);
-  hid_t sp = H5Screate_simple(2, td, NULL);
-  hid_t ds = t && sp >= 0 ? H5Dcreate2(g, "tri", H5T_STD_U64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT) : -1;
-  if (ds >= 0) {
-    for (size_t k = 0; k < 3 * d->nt; k++) t[k] = d->tri[k];
-    rc |= H5Dwrite(ds, H5T_NATIVE_ULLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, t) < 0;
-    H5Dclose(ds);
-  } else {
-    rc = -1;
-  }
-  if (sp >= 0) H5Sclose(sp);
-  free(t);
   H5Gclose(g);
   return rc;
 }
@@ -461,23 +446,10 @@ static int write_summary(const d3 *d, const char *status, double wall_film) {
 static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t len) {
   char path[4200];
   util_path(path, sizeof path, "%s/run.h5", d->p->dir);
-  if (rec_read(&d->rec, path, 1e-12 * d->pr->R, err, len)) return -1;
-  if (d->rec.ng != d->n) {
-    snprintf(err, len, "%s: the stored state has %zu nodes, the mesh %zu (was the case changed?)", path, d->rec.ng,
-             d->n);
+  if (rec_resume_fixed(&d->rec, path, d->gx, d->n, 1e-12 * d->pr->R, S_T, S_DT, d->x, o, last_dt, err, len))
     return -1;
-  }
-  for (size_t i = 0; i < d->n; i++)
-    if (fabs(d->rec.g[i] - d->gx[i]) > 1e-12 * d->pr->R) {
-      snprintf(err, len, "%s: the stored state is on another mesh (node %zu)", path, i);
-      return -1;
-    }
-  memcpy(d->x, d->rec.x, 2 * d->n * sizeof *d->x);
   for (size_t i = 0; i < d->n; i++) d->h[i] = d->pr->ph.hstar * d->x[i];
   size_t ns = rec_steps(&d->rec);
-  o->t0 = rec_last(&d->rec, S_T);
-  *last_dt = rec_last(&d->rec, S_DT);
-  o->dt0 = fmax(*last_dt, o->dt_min * 10);
   d->steps = (int)ns - 1;
   d->resumed = 1;
   for (size_t i = 0; i < ns && isnan(d->t_d); i++)

@@ -391,27 +391,12 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "t_round_s", d->t_round);
   rc |= h5out_attr_double(file, "wall_s", d->wall_before + util_now() - d->wall0);
   rc |= h5out_attr_double(file, "wall_film_s", d->film_before + (d->t_run0 > 0 ? util_now() - d->t_run0 : 0));
-  hid_t g = H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t g = rec_write_mesh(file, d->n, d->xy, d->nt, d->tri);
   if (g < 0) return -1;
-  size_t dims[2] = {d->n, 2};
-  rc |= h5out_dataset(g, "xy", 2, dims, d->xy);
   rc |= h5out_attr_double(g, "grid_nx", (double)pr->nx);
   rc |= h5out_attr_double(g, "grid_ny", (double)pr->ny);
   rc |= h5out_attr_double(g, "mirror_x_max_m", pr->Lx); /* the interferogram folds the plane into the box */
   rc |= h5out_attr_double(g, "period_y_m", pr->Ly);
-  hsize_t td[2] = {d->nt, 3};
-  unsigned long long *t = malloc(3 * d->nt * sizeof *t);
-  hid_t sp = H5Screate_simple(2, td, NULL);
-  hid_t ds = t && sp >= 0 ? H5Dcreate2(g, "tri", H5T_STD_U64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT) : -1;
-  if (ds >= 0) {
-    for (size_t k = 0; k < 3 * d->nt; k++) t[k] = d->tri[k];
-    rc |= H5Dwrite(ds, H5T_NATIVE_ULLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, t) < 0;
-    H5Dclose(ds);
-  } else {
-    rc = -1;
-  }
-  if (sp >= 0) H5Sclose(sp);
-  free(t);
   H5Gclose(g);
   return rc;
 }
@@ -476,18 +461,10 @@ static int write_summary(const th *d, const char *status, double wall_film) {
 static int resume_run(th *d, filmts_opts *o, double *last_dt, char *err, size_t len) {
   char path[4200];
   util_path(path, sizeof path, "%s/run.h5", d->p->dir);
-  if (rec_read(&d->rec, path, 1e-12 * d->pr->Lx, err, len)) return -1;
-  if (d->rec.ng != d->n) {
-    snprintf(err, len, "%s: the stored state has %zu nodes, the grid %zu (was the case changed?)", path, d->rec.ng,
-             d->n);
+  if (rec_resume_fixed(&d->rec, path, d->gx, d->n, 1e-12 * d->pr->Lx, S_T, S_DT, d->x, o, last_dt, err, len))
     return -1;
-  }
-  memcpy(d->x, d->rec.x, 2 * d->n * sizeof *d->x);
   for (size_t i = 0; i < d->n; i++) d->h[i] = d->pr->ph.hstar * d->x[i];
   size_t ns = rec_steps(&d->rec);
-  o->t0 = rec_last(&d->rec, S_T);
-  *last_dt = rec_last(&d->rec, S_DT);
-  o->dt0 = fmax(*last_dt, o->dt_min * 10);
   d->steps = (int)ns - 1;
   d->resumed = 1;
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
