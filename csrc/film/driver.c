@@ -86,3 +86,9 @@ void film_drive_interrupted(const film_drive_result *res, const char *case_path,
   snprintf(err, len, "%s: stopped by signal %d at t = %.6g s; everything up to there is in %s/run.h5, continue "
            "with `wetad run %s --resume`", case_path, util_stop_requested(), res->t, dir, case_path);
 }
+
+void film_drive_failed(const film_drive_result *res, const char *ferr, const char *case_path, const char *dir,
+                       char *err, size_t len) {
+  snprintf(err, len, "%s: %s; everything up to t = %.6g s is in %s/run.h5, continue with `wetad run %s --resume`",
+           case_path, ferr, res->t, dir, case_path);
+}

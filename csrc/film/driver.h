@@ -71,5 +71,10 @@ int film_drive(const film_phys *ph, filmts_opts *o, const film_drive_opts *dopt,
  * time, where the checkpoint is (dir/run.h5) and how to go on. */
 void film_drive_interrupted(const film_drive_result *res, const char *case_path, const char *dir, char *err,
                             size_t len);
+/* The message of a run whose integrator gave up (res->failed, the reason
+ * ferr of film_drive): the reason, the time, where everything so far is
+ * (dir/run.h5) and how to go on. */
+void film_drive_failed(const film_drive_result *res, const char *ferr, const char *case_path, const char *dir,
+                       char *err, size_t len);
 
 #endif

@@ -560,8 +560,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
     goto done;
   }
   if (res.failed) {
-    snprintf(err, len, "%s: %s; everything up to t = %.6g s is in %s/run.h5, continue with `wetad run %s --resume`",
-             c->path, ferr, res.t, p->dir, c->path);
+    film_drive_failed(&res, ferr, c->path, p->dir, err, len);
     goto done;
   }
   printf("dewetting 3-D: t_d = %.4g s, r_cl = %.4g um at t = %.4g s, %d steps, %zu nodes, wall %.1f s (film %.1f s)\n",

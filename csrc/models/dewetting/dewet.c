@@ -567,8 +567,7 @@ static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const
     return -1;
   }
   if (res->failed) {
-    snprintf(err, len, "%s: %s; everything up to t = %.6g s is in %s/run.h5, continue with "
-             "`wetad run %s --resume`", d->c->path, ferr, res->t, d->p->dir, d->c->path);
+    film_drive_failed(res, ferr, d->c->path, d->p->dir, err, len);
     return -1;
   }
   printf("dewetting: t_d = %.4g s, r_cs = %.4g um, t_cs = %.4g s, %zu steps, wall %.1f s "

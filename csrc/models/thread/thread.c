@@ -559,8 +559,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
     goto done;
   }
   if (res.failed) {
-    snprintf(err, len, "%s: %s; everything up to t = %.6g s is in %s/run.h5, continue with `wetad run %s --resume`",
-             c->path, ferr, res.t, p->dir, c->path);
+    film_drive_failed(&res, ferr, c->path, p->dir, err, len);
     goto done;
   }
   double lam, sigma;
