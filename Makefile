@@ -242,6 +242,8 @@ $(BUILD)/tests/%: tests/%.c tests/check_main.h tests/run_case.h tests/run_spawn.
 # MPI_Init and are unloaded before LeakSanitizer can name them.  Memory
 # errors and undefined behaviour are still checked there.
 PETSC_TESTS := test_film test_dewet test_thread
+# shell: lk = 1 (leak checking) unless test $$t is one of PETSC_TESTS
+LEAK_CHECK = lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac;
 # test_electro, test_pillar, test_formulations (gmsh and getdp, one core
 # each), test_trisurf (the 3-D operator) and test_slurm (a private Slurm
 # cluster) run beside the others; their output is printed at the end
@@ -257,14 +259,14 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@echo "== layers (scripts/check_layers.py: includes only downwards, folder notes, sizes)"
 	@fail=0; $(PY) scripts/check_layers.py || fail=1; \
 	for t in $(BG_TESTS); do \
-	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
+	  $(LEAK_CHECK) \
 	  (t0=$$(date +%s); WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=$$lk \
 	    WETAD_BIN_SAN=$(BUILD)/wetad-san WETAD_BIN=$(abspath $(WETAD)) \
 	    $(BUILD)/tests/$$t > $(BUILD)/test-out/$$t.out 2>&1; echo $$? > $(BUILD)/test-out/$$t.rc; \
 	    echo "   ($$t: $$(( $$(date +%s) - t0 )) s of wall)" >> $(BUILD)/test-out/$$t.out) & \
 	done; \
 	for t in $(filter-out $(BG_TESTS),$(TESTS)); do \
-	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
+	  $(LEAK_CHECK) \
 	  echo "== $$t (leak check $$lk)"; t0=$$(date +%s); \
 	  WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san WETAD_BIN=$(abspath $(WETAD)) \
 	    ASAN_OPTIONS=detect_leaks=$$lk \
@@ -273,7 +275,7 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	done; \
 	wait; \
 	for t in $(BG_TESTS); do \
-	  lk=1; case " $(PETSC_TESTS) " in *" $$t "*) lk=0;; esac; \
+	  $(LEAK_CHECK) \
 	  echo "== $$t (leak check $$lk, ran beside the others)"; cat $(BUILD)/test-out/$$t.out; \
 	  [ "$$(cat $(BUILD)/test-out/$$t.rc)" = 0 ] || fail=1; \
 	done; exit $$fail

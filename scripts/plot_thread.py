@@ -9,7 +9,7 @@ droplet count against time.
 Stages: the start, the ripple (a third and two thirds of the way to the
 breakup), the last frame before the breakup, the first after it, and the
 end (the droplets rounded up).  Also RESULTS_DIR/film.xdmf: every frame's h
-and P on the grid's triangles, for ParaView (it reads run.h5 in place).
+and P on the grid's triangles, for ParaView (+ film.h5).
 """
 import json
 import os
@@ -17,10 +17,14 @@ import sys
 
 import h5py
 import matplotlib
+import meshio
 import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import xdmf_out  # noqa: E402
 
 
 def frames(f):
@@ -51,23 +55,14 @@ def stages(ts, t_break):
 
 
 def write_xdmf(d, f, fr):
-    """film.xdmf: a temporal collection of the frames on /mesh (run.h5 in place)"""
-    n, nt = f["mesh/xy"].shape[0], f["mesh/tri"].shape[0]
-    grids = []
-    for t, k in fr:
-        att = "".join('<Attribute Name="%s" Center="Node"><DataItem Dimensions="%d" Format="HDF">run.h5:/profiles/%s/%s'
-                      '</DataItem></Attribute>' % (a, n, k, a) for a in ("h", "P"))
-        grids.append('<Grid Name="t%s" GridType="Uniform"><Time Value="%.9g"/>'
-                     '<Topology TopologyType="Triangle" NumberOfElements="%d"><DataItem Dimensions="%d 3" '
-                     'NumberType="UInt" Precision="8" Format="HDF">run.h5:/mesh/tri</DataItem></Topology>'
-                     '<Geometry GeometryType="XY"><DataItem Dimensions="%d 2" Format="HDF">run.h5:/mesh/xy'
-                     '</DataItem></Geometry>%s</Grid>' % (k, t, nt, nt, n, att))
-    text = ('<?xml version="1.0"?><Xdmf Version="3.0"><Domain><Grid Name="film" GridType="Collection" '
-            'CollectionType="Temporal">%s</Grid></Domain></Xdmf>\n' % "".join(grids))
-    out = os.path.join(d, "film.xdmf")
-    with open(out + ".tmp", "w") as g:
-        g.write(text)
-    os.rename(out + ".tmp", out)
+    """film.xdmf (+ film.h5): h and P of every frame on the grid's triangles (scripts/xdmf_out.py)"""
+    xy, tri = f["mesh/xy"][()], f["mesh/tri"][()].astype(np.int64)
+    pts = np.column_stack([xy, np.zeros(len(xy))])
+    with xdmf_out.writing(d, "film") as tmp:
+        with meshio.xdmf.TimeSeriesWriter(tmp + ".xdmf") as w:
+            w.write_points_cells(pts, [("triangle", tri)])
+            for t, k in fr:
+                w.write_data(t, point_data={a: f["profiles"][k][a][()] for a in ("h", "P")})
 
 
 def main(argv):

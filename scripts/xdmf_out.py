@@ -1,5 +1,6 @@
 """xdmf_out.py -- atomic XDMF + HDF5 output through meshio, for the
-ParaView exports (fields_xdmf.py, electro_post.py, pillar_post.py).
+ParaView exports (fields_xdmf.py, electro_post.py, pillar_post.py,
+plot_dewet3d.py, plot_thread.py).
 
     with xdmf_out.writing(run_dir) as tmp:       # cwd is run_dir inside
         meshio.write(tmp + ".xdmf", mesh)        # or TimeSeriesWriter(tmp + ".xdmf")

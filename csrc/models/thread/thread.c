@@ -136,7 +136,7 @@ typedef struct {
   const case_t *c;
   const run_paths *p;
   th_params *pr;
-  size_t n, nt, *tri, *out;
+  size_t n, nt, *tri;
   double *xy, *gx;
   film_mesh fm;
   double *x, *h, *q;
@@ -192,12 +192,12 @@ static int build(th *d, char *err, size_t len) {
   d->n = n;
   d->xy = malloc(2 * n * sizeof *d->xy), d->gx = malloc(n * sizeof *d->gx);
   d->x = malloc(2 * n * sizeof *d->x), d->h = malloc(n * sizeof *d->h), d->q = malloc(n * sizeof *d->q);
-  d->out = malloc(ny * sizeof *d->out), d->lab = malloc(n * sizeof *d->lab);
+  d->lab = malloc(n * sizeof *d->lab);
   d->stack = malloc(n * sizeof *d->stack), d->uy = malloc(n * sizeof *d->uy), d->W = malloc(ny * sizeof *d->W);
   d->Sec = malloc(ny * sizeof *d->Sec);
   double *zero = calloc(n, sizeof *zero);
   int rc = -1;
-  if (!d->xy || !d->gx || !d->x || !d->h || !d->q || !d->out || !d->lab || !d->stack || !d->uy || !d->W || !d->Sec || !zero ||
+  if (!d->xy || !d->gx || !d->x || !d->h || !d->q || !d->lab || !d->stack || !d->uy || !d->W || !d->Sec || !zero ||
       triangles(d)) {
     snprintf(err, len, "out of memory (%zu film nodes)", n);
     goto done;
@@ -208,7 +208,6 @@ static int build(th *d, char *err, size_t len) {
   }
   memcpy(d->xy, d->fm.g.x, 2 * n * sizeof *d->xy);
   for (size_t i = 0; i < n; i++) d->gx[i] = d->xy[2 * i];
-  for (size_t j = 0; j < ny; j++) d->out[j] = j; /* the axis x = 0 */
   double t0 = util_now();
   d->fm.op = surfop_spectral(nx, ny, pr->dx, pr->Ly / (double)ny, pr->Estar, pr->nu, pr->H, err, len);
   d->t_op = util_now() - t0;
@@ -410,23 +409,24 @@ static int write_run(const th *d, const char *status, const char *message) {
 
 static int hook_checkpoint(void *ctx) { return write_run(ctx, "running", NULL); }
 
-static int write_summary(const th *d, const char *status, double wall_film) {
+/* summary.json; *lam, *sigma: the selected wavelength and its growth rate (for the closing line) */
+static int write_summary(const th *d, const char *status, double wall_film, double *lam, double *sigma) {
   const th_params *pr = d->pr;
   json_t *j = summary_new(d->c, status);
   if (!j) return -1;
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
-  double W = 2 * pr->w, lam, sigma;
-  selected(d, &lam, &sigma);
+  double W = 2 * pr->w;
+  selected(d, lam, sigma);
   double ndrop = rec_last(&d->rec, S_NDROP), V1 = rec_last(&d->rec, S_VOL), broken = !isnan(d->t_break);
   summary_num(j, "thread_width_m", W);
   summary_num(j, "thread_height_m", pr->h_t);
   summary_num(j, "breakup_time_s", d->t_break);
   summary_num(j, "n_droplets", broken ? ndrop : 0);
   summary_num(j, "n_droplets_at_breakup", broken ? d->ndrop_break : 0);
-  summary_num(j, "wavelength_m", lam);
-  summary_num(j, "wavelength_over_width", lam / W);
-  summary_num(j, "growth_rate_max_per_s", sigma);
+  summary_num(j, "wavelength_m", *lam);
+  summary_num(j, "wavelength_over_width", *lam / W);
+  summary_num(j, "growth_rate_max_per_s", *sigma);
   summary_num(j, "wavelength_at_breakup_m", d->mode_break > 0 ? pr->Ly / d->mode_break : NAN);
   summary_num(j, "width_mode_at_breakup", d->mode_break);
   summary_num(j, "width_mode_amplitude_at_breakup", d->amp_break);
@@ -554,7 +554,9 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
     goto done;
   }
   const char *status = res.failed ? "failed" : "done";
-  if (frame(&d, res.t) || write_run(&d, status, res.failed ? ferr : NULL) || write_summary(&d, status, wall_film)) {
+  double lam, sigma;
+  if (frame(&d, res.t) || write_run(&d, status, res.failed ? ferr : NULL) ||
+      write_summary(&d, status, wall_film, &lam, &sigma)) {
     snprintf(err, len, "cannot write the results in %s", p->dir);
     goto done;
   }
@@ -562,8 +564,6 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
     film_drive_failed(&res, ferr, c->path, p->dir, err, len);
     goto done;
   }
-  double lam, sigma;
-  selected(&d, &lam, &sigma);
   printf("thread: width %.3g um, selected wavelength %.3g um (growing at %.3g s^-1), breakup at t = %.4g s, %g droplets "
          "at t_end %.4g s, %d steps, %zu nodes, wall %.1f s\n", 2 * pr.w * 1e6, lam * 1e6, sigma, d.t_break,
          rec_last(&d.rec, S_NDROP), res.t, d.steps, d.n, d.wall_before + util_now() - d.wall0);
@@ -575,7 +575,7 @@ oom:
 done:
   rec_free(&d.rec);
   film_mesh_free(&d.fm);
-  free(d.xy), free(d.gx), free(d.tri), free(d.x), free(d.h), free(d.q), free(d.out);
+  free(d.xy), free(d.gx), free(d.tri), free(d.x), free(d.h), free(d.q);
   free(d.lab), free(d.stack), free(d.uy), free(d.W), free(d.Sec);
   return rc;
 }
