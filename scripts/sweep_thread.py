@@ -17,11 +17,11 @@ BASES = {"fig6_2": "fig6_2_base"}
 MESH_KEYS = {"thread"}  # a thread case makes its own grid: none waits for another
 
 HALF_WIDTHS_UM = [0.5, 0.75, 1.0]
-GRID_CHECK_UM = 0.5   # its spacing halved: cl_resolution 0.5 (40 nm)
+GRID_CHECK_UM = 0.5   # its spacing halved: cl_resolution 0.25 (20 nm, l/4)
 FIG6_2_DOC = """fig6_2: cases/fig6_2_base.case (its readings: fig2_9's elastomer as a
 half-space under a mean contact pressure of 100 kPa, fig2_9's liquid and
 (3, 2) isotherm, h* = 5 nm, |S| = 2.5 mN/m, cohesive zone l = 80 nm, the grid
-at l) for threads of half-width w = %s um (widths W = 2w), each in a box of
+at l/2 = 40 nm) for threads of half-width w = %s um (widths W = 2w), each in a box of
 Lx = 4w across (mirror planes at the axis and at Lx) and Ly = 40w along
 (periodic), from the tunnel crack's Griffith cross-section with 2%% rms edge
 perturbations of random phase, until every droplet's footprint has an
@@ -31,9 +31,10 @@ first reaches 10%% (the onset of the nonlinear stage), refined by the vertex
 of the parabola through ln(amplitude) of the peak mode and its neighbours
 (the modes start from equal amplitudes).  The wider threads relax for
 seconds before they ripple (their modes decay, then grow), so the selection
-is that of the whole history, not of one growth rate.  The grid check reruns w = %g um at half the spacing (40 nm,
-l/2).  At twice the spacing (160 nm, 2l) the thread never breaks (200 s):
-the contact lines are lattice-trapped."""
+is that of the whole history, not of one growth rate.  The grid check reruns w = %g um at half the spacing (20 nm,
+l/4).  At l (80 nm) the w = 0.5 um wavelength came out 16%% shorter and its
+breakup 39%% earlier than at l/2, and the w = 0.75 um thread lattice-pinned
+(its edge on a node line); at 2l (160 nm) the thread never breaks (200 s)."""
 
 
 def tag(x):
@@ -48,15 +49,17 @@ def cases(sweep):
     if sweep != "fig6_2":
         raise SystemExit("sweep_thread.py: unknown sweep %r" % sweep)
     out = {}
-    # the largest first: make -j starts the cases in this order
+    # the largest first (the grid check at l/4 has as many nodes as the
+    # widest thread at l/2): make -j starts the cases in this order
+    fine = {}
     for w in reversed(HALF_WIDTHS_UM):
         s = (w / HALF_WIDTHS_UM[0]) ** 2  # the thread's times grow about as w^2
         over = {("thread", "half_width"): "%g um" % w, ("output", "profile_dt"): "%.3g s" % (0.02 * s),
                 ("optics", "frame_dt"): "%.3g s" % (0.05 * s), ("optics", "kymo_dt"): "%.3g s" % (0.01 * s)}
         out[case_name(w)] = over
         if w == GRID_CHECK_UM:
-            out[case_name(w, True)] = {**over, ("thread", "cl_resolution"): "0.5"}
-    return out
+            fine[case_name(w, True)] = {**over, ("thread", "cl_resolution"): "0.25"}
+    return {**fine, **out}
 
 
 def num(v):
@@ -115,7 +118,7 @@ def collect_fig6_2(res, plt):
     sp = [num(res[case_name(w)]["drop_spacing_m"]) for w in widths]
     ax[0].plot(W * 1e6, np.array(sp) * 1e6, "s", mfc="none", label="droplet spacing at the end")
     ax[0].plot([g["thread_width_m"] * 1e6], [num(f["wavelength_m"]) * 1e6], "x", color="C3",
-               label="grid check (l/2)")
+               label="grid check (l/4)")
     ax[0].set_xlabel("thread width W [um]")
     ax[0].set_ylabel("wavelength [um]")
     ax[0].set_xlim(0)

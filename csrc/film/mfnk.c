@@ -165,12 +165,21 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
   mf->J = *J, mf->P = *P;
   if (mf->vschur) *P = *J; /* the KSP's matrices have J's size: P (n x n) is the PCSHELL's own */
   PetscCall(PCCreate(PETSC_COMM_SELF, &mf->near));
+  /* L + K N_inv: BoomerAMG where PETSc has hypre (Debian's has), else
+   * ILU(0).  Measured on the thread's film (fig6_2_base at l/2, 25398
+   * nodes, the whole run of 105 steps): BoomerAMG 16.3 GMRES iterations
+   * a solve and 195 s, its MUMPS LU 20.5 and 282 s, ILU(0) ~72 late in
+   * the run and 350 s; on 6474 nodes 12.2, 10.0 and 24.6 (mfnk.h) */
+#ifdef PETSC_HAVE_HYPRE
+  PetscCall(PCSetType(mf->near, mf->vschur ? PCHYPRE : PCLU));
+#else
   PetscCall(PCSetType(mf->near, mf->vschur ? PCILU : PCLU));
+#endif
   /* SuperLU's partial pivoting where a P = 0 row has no diagonal in its
    * own block (MUMPS's threshold pivoting failed there: the dewetting_3d
    * runs stopped at dt_min); without such rows MUMPS (the thread's film:
    * 18 s against SuperLU's 30 s, README) */
-  PetscCall(PCFactorSetMatSolverType(mf->near, mf->vschur ? MATSOLVERPETSC : dirichlet ? MATSOLVERSUPERLU : MATSOLVERMUMPS));
+  if (!mf->vschur) PetscCall(PCFactorSetMatSolverType(mf->near, dirichlet ? MATSOLVERSUPERLU : MATSOLVERMUMPS));
   PetscCall(PCSetOptionsPrefix(mf->near, "near_")); /* PETSC_OPTIONS="-near_..." (README) */
   PetscCall(PCSetFromOptions(mf->near));
   if (coarse && op && op->aggregate) PetscCall(coarse_setup(mf));
@@ -339,7 +348,7 @@ PetscErrorCode film_mf_ksp(film_mf *mf, KSP ksp) {
   PetscCall(PCSetType(pc, PCSHELL));
   PetscCall(PCShellSetContext(pc, mf));
   PetscCall(PCShellSetApply(pc, mf->vschur ? vschur_apply : twolevel_apply));
-  PetscCall(PCShellSetName(pc, mf->vschur ? "displacement Schur: LU of L + K N_inv, Gz^-1 by FFT"
+  PetscCall(PCShellSetName(pc, mf->vschur ? "displacement Schur: AMG (or ILU) of L + K N_inv, Gz^-1 by FFT"
                                           : "near-field LU + coarse level"));
   PetscFunctionReturn(0);
 }

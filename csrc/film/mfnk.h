@@ -30,12 +30,15 @@
  * exactly
  *   (L + K Gz^-1) v = r1 - L r2,   L = (A - B diag(dpi) / kp) diag(1 / c),  K = B / kp,
  *   dg = (r2 + v) / c,  dp = (Gz^-1 v - dpi dg) / kp,
- * and the preconditioner is the ILU(0) of L + K N_inv (n x n, N_inv the
- * near field of Gz^-1, whose kernel falls off as r^-3, not r^-1 as Gz's),
- * Gz^-1 itself by FFT.  Measured on the thread's film of 25398 nodes (model
- * thread, 19 steps): 9 s and 5.4 GMRES iterations a solve, against 97 s
- * and 25 with the LU of the 2n x 2n near-field matrix (MUMPS); the LU of
- * L + K N_inv (MUMPS) 18 s and 4.9.
+ * and the preconditioner is one BoomerAMG V-cycle (hypre; ILU(0) where
+ * PETSc lacks hypre) of L + K N_inv (n x n, N_inv the near field of
+ * Gz^-1, whose kernel falls off as r^-3, not r^-1 as Gz's), Gz^-1 itself
+ * by FFT.  Measured on the thread's film of 25398 nodes (model thread, 19
+ * steps): ILU(0) 9 s and 5.4 GMRES iterations a solve, against 97 s and 25
+ * with the LU of the 2n x 2n near-field matrix (MUMPS); the LU of
+ * L + K N_inv (MUMPS) 18 s and 4.9.  Over a whole run (105 steps, the
+ * droplets forming) ILU(0) degrades to ~72 iterations a solve (350 s);
+ * BoomerAMG keeps 16.3 (195 s), the exact LU of L + K N_inv 20.5 (282 s).
  * Fixed nodes, no tangential part. */
 #ifndef WETAD_FILM_MFNK_H
 #define WETAD_FILM_MFNK_H
