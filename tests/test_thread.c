@@ -45,7 +45,8 @@
  *      t = 0.5 s (before the breakup), then --resume: exit 75, then 0, and
  *      every number of the resumed run's summary equal to the
  *      uninterrupted run's (wall times excepted) to 1e-12 (the integrator's
- *      history, the breakup's record and the counters are kept).
+ *      history, the breakup's record and the counters are kept), and its
+ *      wall_s at least the interrupted run's (the wall summed over runs).
  */
 #include <check.h>
 #include <math.h>
@@ -330,7 +331,10 @@ START_TEST(thread_resume) {
   int st;
   ck_assert(waitpid(pid, &st, 0) == pid);
   int ec = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  double t_kept = last_value(h5, "series/t");
+  double t_kept = last_value(h5, "series/t"), wall_int = NAN;
+  hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
+  ck_assert(f >= 0 && h5in_attr_double(f, "wall_s", &wall_int) == 0);
+  H5Fclose(f);
   pid = spawn_run(cs, dir, log, 1);
   ck_assert(waitpid(pid, &st, 0) == pid);
   int ec2 = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -343,6 +347,11 @@ START_TEST(thread_resume) {
   ck_assert(ec == 75 && ec2 == 0);
   ck_assert(t_kept < jnum(s0, "breakup_time_s"));
   ck_assert(d <= 1e-12);
+  /* the wall time is summed over the runs (film/recorder.h rec_clock):
+   * the resumed summary's is at least the interrupted run's */
+  double wall_end = jnum(s1, "wall_s");
+  printf("thread_resume: wall %.3g s when stopped, %.3g s over both runs (want >= the first)\n", wall_int, wall_end);
+  ck_assert(wall_int > 0 && wall_end >= wall_int);
   json_decref(s0), json_decref(s1);
 }
 END_TEST

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "base/h5out.h"
+#include "base/util.h"
 
 int rec_init(recorder *r, size_t ncol, const char *const *cols, size_t nout, const double *r_out,
              size_t nfield, const char *const *fields) {
@@ -181,10 +182,24 @@ static int read_frames(rec_frames *f, hid_t file, const char *group) {
   return rc ? -1 : 0;
 }
 
+double rec_wall(const recorder *r) { return r->clock.before + (r->clock.start > 0 ? util_now() - r->clock.start : 0); }
+
+double rec_wall_film(const recorder *r) {
+  const rec_clock *c = &r->clock;
+  if (!(c->film_start > 0)) return c->film_before;
+  return c->film_before + (c->film_end > 0 ? c->film_end : util_now()) - c->film_start;
+}
+
+void rec_film_begin(recorder *r) { r->clock.film_start = util_now(), r->clock.film_end = 0; }
+
+void rec_film_end(recorder *r) { r->clock.film_end = util_now(); }
+
 int rec_write(const recorder *r, const char *path, int (*attrs)(hid_t file, void *ctx), void *ctx) {
   h5out h;
   if (h5out_open(&h, path)) return -1;
   int rc = attrs ? attrs(h.file, ctx) : 0;
+  rc |= h5out_attr_double(h.file, "wall_s", rec_wall(r));
+  rc |= h5out_attr_double(h.file, "wall_film_s", rec_wall_film(r));
   size_t d1[2] = {r->nout, 0};
   rc |= h5out_dataset(h.file, "r", 1, d1, r->r_out);
   size_t ns = rec_steps(r);
@@ -284,6 +299,8 @@ int rec_read(recorder *r, const char *path, double r_tol, char *err, size_t len)
     return -1;
   }
   int rc = read_series(r, f, path, r_tol, err, len);
+  if (!rc && (h5in_attr_double(f, "wall_s", &r->clock.before) || h5in_attr_double(f, "wall_film_s", &r->clock.film_before)))
+    r->clock.before = r->clock.film_before = 0; /* an older run.h5: the wall counts from here */
   if (!rc && (read_frames(&r->prof, f, "profiles") || read_frames(&r->snap, f, "snapshots"))) {
     snprintf(err, len, "--resume: %s: its profiles or snapshots cannot be read", path);
     rc = -1;

@@ -24,6 +24,12 @@
 
 #define REC_MAXF 5 /* fields per step, arrays per frame */
 
+/* this run's start, its film solve's start and end (util_now; 0: not
+ * yet), and the wall and film wall of the runs before a --resume */
+typedef struct {
+  double start, film_start, film_end, before, film_before;
+} rec_clock;
+
 /* frames: t, n, then k arrays of n (the first is the grid) */
 typedef struct {
   int k;                       /* arrays per frame, the grid included */
@@ -47,7 +53,18 @@ typedef struct {
   double *g;                 /* ng coordinates */
   double *x;                 /* 2 ng unknowns */
   filmts_history hist;       /* the integrator's history at that step (filmts.h; written when valid) */
+  rec_clock clock;           /* the wall clock over the run and its resumes */
 } recorder;
+
+/* The wall time of a run summed over its --resumes: rec_write stores it as
+ * run.h5's attributes wall_s and wall_film_s, rec_read takes them back
+ * (0 from a run.h5 without them).  The model sets start (util_now at its
+ * own start, after rec_init) and brackets its film solve by
+ * rec_film_begin / rec_film_end. */
+double rec_wall(const recorder *r);      /* the runs before + this one so far [s] */
+double rec_wall_film(const recorder *r); /* the same for the film solves [s] */
+void rec_film_begin(recorder *r);
+void rec_film_end(recorder *r);
 
 /* cols and field names are borrowed (static strings); r_out is copied. */
 int rec_init(recorder *r, size_t ncol, const char *const *cols, size_t nout, const double *r_out,

@@ -398,7 +398,7 @@ static double aniso_at(const recorder *rec, double r) {
   return NAN;
 }
 
-static int write_summary(const d3 *d, const char *status, double wall_film) {
+static int write_summary(const d3 *d, const char *status) {
   const d3_params *pr = d->pr;
   json_t *j = summary_new(d->c, status);
   if (!j) return -1;
@@ -434,8 +434,8 @@ static int write_summary(const d3 *d, const char *status, double wall_film) {
   summary_num(j, "phi0_deg", pr->ms.phi0);
   summary_num(j, "wall_mesh_s", d->t_mesh);
   summary_num(j, "wall_operator_s", d->t_op);
-  summary_num(j, "wall_film_s", wall_film);
-  summary_num(j, "wall_s", util_now() - d->wall0);
+  summary_num(j, "wall_film_s", rec_wall_film(&d->rec)); /* over every run of a resumed case */
+  summary_num(j, "wall_s", rec_wall(&d->rec));
   summary_num(j, "peak_rss_bytes", (double)ru.ru_maxrss * 1024.0);
   json_object_set_new(j, "elastic", json_string(pr->halfspace ? "halfspace" : "halfspace + FE correction (mode 0)"));
   return summary_write(j, d->p->dir);
@@ -522,6 +522,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
     goto done;
   }
   free(ro);
+  d.rec.clock.start = d.wall0;
   d.rec.prof.k = 5, d.rec.prof.names[0] = "x", d.rec.prof.names[1] = "y", d.rec.prof.names[2] = "h";
   d.rec.prof.names[3] = "P", d.rec.prof.names[4] = "u";
   filmts_opts o = pr.o;
@@ -534,12 +535,12 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
   film_drive_result res = {.restarts = d.restarts0};
   d.drive = &res;
   char ferr[1024] = "";
-  double t_run0 = util_now();
+  rec_film_begin(&d.rec);
   if (film_drive(&pr.ph, &o, &dopt, &h, &res, ferr, sizeof ferr)) {
     snprintf(err, len, "%s", ferr);
     goto done;
   }
-  double wall_film = util_now() - t_run0;
+  rec_film_end(&d.rec);
   if (rec_steps(&d.rec)) {
     const double *last = rec_row(&d.rec, rec_steps(&d.rec) - 1);
     progress(&d, last[S_T], last[S_DT], (int)last[S_ITS], last[S_HMIN], last[S_RCL], 1);
@@ -555,7 +556,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
     goto done;
   }
   const char *status = res.failed ? "failed" : "done";
-  if (frame(&d, res.t) || write_run(&d, status, res.failed ? ferr : NULL) || write_summary(&d, status, wall_film)) {
+  if (frame(&d, res.t) || write_run(&d, status, res.failed ? ferr : NULL) || write_summary(&d, status)) {
     snprintf(err, len, "cannot write the results in %s", p->dir);
     goto done;
   }
@@ -564,7 +565,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
     goto done;
   }
   printf("dewetting 3-D: t_d = %.4g s, r_cl = %.4g um at t = %.4g s, %d steps, %zu nodes, wall %.1f s (film %.1f s)\n",
-         d.t_d, rec_last(&d.rec, S_RCL) * 1e6, res.t, d.steps, d.n, util_now() - d.wall0, wall_film);
+         d.t_d, rec_last(&d.rec, S_RCL) * 1e6, res.t, d.steps, d.n, rec_wall(&d.rec), rec_wall_film(&d.rec));
   printf("results: %s/run.h5, %s/summary.json\n", p->dir, p->dir);
   rc = 0;
 done:

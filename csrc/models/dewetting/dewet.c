@@ -533,8 +533,8 @@ static void free_run(dewet *d, dewet_solids *s) {
 }
 
 /* after the film run: run.h5, the getdp checks, the numbers, summary.json */
-static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const char *ferr, double wall0,
-                  double t_film, char *err, size_t len) {
+static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const char *ferr, char *err,
+                  size_t len) {
   if (res->interrupted) { /* a checkpoint, no summary: the run is not done */
     if (write_run(d, "interrupted", "stopped by a signal", NULL)) {
       snprintf(err, len, "cannot write %s/run.h5", d->p->dir);
@@ -558,7 +558,8 @@ static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const
     mismatch = isnan(ms) ? ms : fmax(mismatch, ms);
   }
   if (gerr[0]) fprintf(stderr, "wetad: getdp cross-check failed: %s\n", gerr);
-  dewet_run_info ri = {status, util_now() - wall0, s->t_mesh, s->t_op, t_film, util_now() - tp0,
+  /* the walls over every run of a resumed case (film/recorder.h) */
+  dewet_run_info ri = {status, rec_wall(&d->rec), s->t_mesh, s->t_op, rec_wall_film(&d->rec), util_now() - tp0,
                        mismatch, d->islands, d->islands_max,
                        d->pr->o.scheme == FILMTS_BEULER ? d->bal_max : NAN, d->moving_steps,
                        d->drive ? d->drive->regrids : 0};
@@ -572,7 +573,7 @@ static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const
   }
   printf("dewetting: t_d = %.4g s, r_cs = %.4g um, t_cs = %.4g s, %zu steps, wall %.1f s "
          "(film %.1f s), getdp mismatch %.2e\n",
-         sm.t_d, sm.r_cs * 1e6, sm.t_cs, sm.steps, util_now() - wall0, t_film, mismatch);
+         sm.t_d, sm.r_cs * 1e6, sm.t_cs, sm.steps, rec_wall(&d->rec), rec_wall_film(&d->rec), mismatch);
   printf("results: %s/run.h5, %s/summary.json\n", d->p->dir, d->p->dir);
   return 0;
 }
@@ -592,6 +593,7 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
     snprintf(err, len, "out of memory");
     goto done;
   }
+  d.rec.clock.start = wall0;
   d.rec.snap.k = 3; /* g, h, P */
   d.rec.prof.k = 2, d.rec.prof.names[0] = "r", d.rec.prof.names[1] = "h";
   dewet_gridpol_init(&d.gp, &pr.grid);
@@ -601,7 +603,7 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
   if (resume && resume_run(&d, &o, &dopt.last_dt, err, len)) goto done;
   d.tty = dopt.tty;
   d.last_print = util_now();
-  double t_run0 = util_now();
+  rec_film_begin(&d.rec);
   char ferr[1024] = "";
   dewet_set_windows(&d.gp, NULL, NULL, 0, pr.grid.R_out); /* the defect's window */
   film_hooks h = {&d, hook_grid, hook_step, hook_regrid, hook_checkpoint};
@@ -617,13 +619,13 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
     snprintf(err, len, "out of memory");
     goto done;
   }
-  double t_film = util_now() - t_run0;
+  rec_film_end(&d.rec);
   if (rec_steps(&d.rec)) {
     const double *last = rec_row(&d.rec, rec_steps(&d.rec) - 1);
     progress(&d, last[S_T], last[S_DT], (int)last[S_ITS], last[S_HMIN], last[S_RCL], 1);
     if (d.tty) fputc('\n', stderr);
   }
-  rc = finish(&d, &s, &res, ferr, wall0, t_film, err, len);
+  rc = finish(&d, &s, &res, ferr, err, len);
 done:
   free_run(&d, &s);
   dewet_params_free(&pr);

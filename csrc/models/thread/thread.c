@@ -148,8 +148,6 @@ typedef struct {
   size_t *stack;
   double *uy, *W, *Sec;
   double t_break, mode_break, amp_break, t_round, vol0, prof_next, last_print, wall0, t_op;
-  double wall_before, film_before; /* wall and film wall of the runs before a --resume [s] */
-  double t_run0;                   /* when this run's film solve started (util_now) */
   int steps, tty, resumed, restarts0, ndrop_break;
 } th;
 
@@ -388,8 +386,6 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "mode_amp_break", d->amp_break);
   rc |= h5out_attr_double(file, "ndrop_break", d->ndrop_break);
   rc |= h5out_attr_double(file, "t_round_s", d->t_round);
-  rc |= h5out_attr_double(file, "wall_s", d->wall_before + util_now() - d->wall0);
-  rc |= h5out_attr_double(file, "wall_film_s", d->film_before + (d->t_run0 > 0 ? util_now() - d->t_run0 : 0));
   hid_t g = rec_write_mesh(file, d->n, d->xy, d->nt, d->tri);
   if (g < 0) return -1;
   rc |= h5out_attr_double(g, "grid_nx", (double)pr->nx);
@@ -410,7 +406,7 @@ static int write_run(const th *d, const char *status, const char *message) {
 static int hook_checkpoint(void *ctx) { return write_run(ctx, "running", NULL); }
 
 /* summary.json; *lam, *sigma: the selected wavelength and its growth rate (for the closing line) */
-static int write_summary(const th *d, const char *status, double wall_film, double *lam, double *sigma) {
+static int write_summary(const th *d, const char *status, double *lam, double *sigma) {
   const th_params *pr = d->pr;
   json_t *j = summary_new(d->c, status);
   if (!j) return -1;
@@ -449,8 +445,8 @@ static int write_summary(const th *d, const char *status, double wall_film, doub
   summary_num(j, "steps", d->steps);
   summary_num(j, "gmres_per_solve", (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1));
   summary_num(j, "wall_operator_s", d->t_op);
-  summary_num(j, "wall_film_s", d->film_before + wall_film); /* over every run of a resumed case */
-  summary_num(j, "wall_s", d->wall_before + util_now() - d->wall0);
+  summary_num(j, "wall_film_s", rec_wall_film(&d->rec)); /* over every run of a resumed case */
+  summary_num(j, "wall_s", rec_wall(&d->rec));
   summary_num(j, "peak_rss_bytes", (double)ru.ru_maxrss * 1024.0);
   json_object_set_new(j, "solid", json_string(pr->H > 0 ? "layer on a rigid base" : "half-space"));
   return summary_write(j, d->p->dir);
@@ -475,8 +471,6 @@ static int resume_run(th *d, filmts_opts *o, double *last_dt, char *err, size_t 
   for (int k = 0; ok && k < 10; k++) ok = !h5in_attr_double(f, names[k], &v[k]);
   double nb = 0, tr = NAN;
   ok = ok && !h5in_attr_double(f, "ndrop_break", &nb) && !h5in_attr_double(f, "t_round_s", &tr);
-  if (ok && (h5in_attr_double(f, "wall_s", &d->wall_before) || h5in_attr_double(f, "wall_film_s", &d->film_before)))
-    d->wall_before = d->film_before = 0; /* an older run.h5: the wall counts from here */
   if (f >= 0) H5Fclose(f);
   if (!ok) {
     snprintf(err, len, "%s: not a checkpoint of model thread (attributes missing)", path);
@@ -510,6 +504,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
     goto oom;
   }
   free(yo);
+  d.rec.clock.start = d.wall0;
   d.rec.prof.k = 4, d.rec.prof.names[0] = "x", d.rec.prof.names[1] = "y", d.rec.prof.names[2] = "h";
   d.rec.prof.names[3] = "P";
   filmts_opts o = pr.o;
@@ -532,12 +527,12 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
   film_drive_result res = {.restarts = d.restarts0};
   d.drive = &res;
   char ferr[1024] = "";
-  double t_run0 = d.t_run0 = util_now();
+  rec_film_begin(&d.rec);
   if (film_drive(&pr.ph, &o, &dopt, &h, &res, ferr, sizeof ferr)) {
     snprintf(err, len, "%s", ferr);
     goto done;
   }
-  double wall_film = util_now() - t_run0;
+  rec_film_end(&d.rec);
   if (rec_steps(&d.rec)) {
     const double *last = rec_row(&d.rec, rec_steps(&d.rec) - 1);
     thread_drops dr = {(int)last[S_NDROP], (int)last[S_SPAN], last[S_WET], last[S_ASPMAX], last[S_ASPMEAN]};
@@ -556,7 +551,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
   const char *status = res.failed ? "failed" : "done";
   double lam, sigma;
   if (frame(&d, res.t) || write_run(&d, status, res.failed ? ferr : NULL) ||
-      write_summary(&d, status, wall_film, &lam, &sigma)) {
+      write_summary(&d, status, &lam, &sigma)) {
     snprintf(err, len, "cannot write the results in %s", p->dir);
     goto done;
   }
@@ -566,7 +561,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
   }
   printf("thread: width %.3g um, selected wavelength %.3g um (growing at %.3g s^-1), breakup at t = %.4g s, %g droplets "
          "at t_end %.4g s, %d steps, %zu nodes, wall %.1f s\n", 2 * pr.w * 1e6, lam * 1e6, sigma, d.t_break,
-         rec_last(&d.rec, S_NDROP), res.t, d.steps, d.n, d.wall_before + util_now() - d.wall0);
+         rec_last(&d.rec, S_NDROP), res.t, d.steps, d.n, rec_wall(&d.rec));
   printf("results: %s/run.h5, %s/summary.json\n", p->dir, p->dir);
   rc = 0;
   goto done;
