@@ -103,11 +103,14 @@ $(BUILD)/libwetad.a: $(LIB_OBJ)
 $(BUILD)/libwetad-san.a: $(LIB_SAN_OBJ)
 	ar rcs $@ $^
 
+# the revision the binary is linked from (summary.json build_revision,
+# run.h5 wetad_build_revision; git_revision is the tree's at run time)
+BUILD_REV = -DWETAD_BUILD_REV='"'"$$(git -C $(CURDIR) describe --always --dirty --abbrev=12 2>/dev/null || echo unknown)"'"'
 $(WETAD): csrc/app/wetad.c $(BUILD)/libwetad.a
-	$(CC) $(CPPFLAGS) $(CFLAGS) $< $(BUILD)/libwetad.a $(LDLIBS) -o $@
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(BUILD_REV) $< $(BUILD)/libwetad.a $(LDLIBS) -o $@
 
 $(BUILD)/wetad-san: csrc/app/wetad.c $(BUILD)/libwetad-san.a
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $< $(BUILD)/libwetad-san.a $(LDLIBS) -o $@
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(BUILD_REV) $< $(BUILD)/libwetad-san.a $(LDLIBS) -o $@
 
 # ---- cases: results/<case>/summary.json from cases/<case>.case
 results/%/summary.json: cases/%.case $(WETAD) $(wildcard geo/*.geo) $(PRO_SRC)

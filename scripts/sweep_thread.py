@@ -32,8 +32,8 @@ of the parabola through ln(amplitude) of the peak mode and its neighbours
 (the modes start from equal amplitudes).  The wider threads relax for
 seconds before they ripple (their modes decay, then grow), so the selection
 is that of the whole history, not of one growth rate.  The grid check reruns w = %g um at half the spacing (20 nm,
-l/4).  At l (80 nm) the w = 0.5 um wavelength came out 16%% shorter and its
-breakup 39%% earlier than at l/2, and the w = 0.75 um thread lattice-pinned
+l/4).  At l (80 nm) the w = 0.5 um wavelength came out 14%% shorter and its
+breakup 27%% earlier than at l/2, and the w = 0.75 um thread lattice-pinned
 (its edge on a node line); at 2l (160 nm) the thread never breaks (200 s)."""
 
 

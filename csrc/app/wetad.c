@@ -88,7 +88,12 @@ static int bench(const case_t *c, const elastic_setup *lens, run_paths *p, char 
   return hit ? 0 : 1;
 }
 
+#ifndef WETAD_BUILD_REV
+#define WETAD_BUILD_REV "unknown"
+#endif
+
 int main(int argc, char **argv) {
+  util_set_build_revision(WETAD_BUILD_REV); /* the Makefile's link rule: git describe then */
   if (argc < 2) {
     usage(stderr);
     return 2;

@@ -68,6 +68,7 @@ int h5out_provenance(hid_t loc, const case_t *c) {
   snprintf(h5v, sizeof h5v, "%u.%u.%u", maj, min, rel);
   rc |= h5out_attr_string(loc, "created", buf);
   rc |= h5out_attr_string(loc, "wetad_git_revision", util_git_revision());
+  rc |= h5out_attr_string(loc, "wetad_build_revision", util_build_revision());
   rc |= h5out_attr_string(loc, "gmsh_version", util_gmsh_version());
   rc |= h5out_attr_string(loc, "getdp_version", util_getdp_version());
   rc |= h5out_attr_string(loc, "hdf5_version", h5v);

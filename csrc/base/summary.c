@@ -21,6 +21,7 @@ void summary_num(json_t *j, const char *key, double v) {
 int summary_write(json_t *j, const char *dir) {
   if (!j) return -1;
   json_object_set_new(j, "git_revision", json_string(util_git_revision()));
+  json_object_set_new(j, "build_revision", json_string(util_build_revision())); /* the code that ran (util.h) */
   char *txt = json_dumps(j, JSON_INDENT(2) | JSON_REAL_PRECISION(10));
   json_decref(j);
   char path[4200];

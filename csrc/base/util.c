@@ -207,6 +207,12 @@ const char *util_git_revision(void) {
   return cached(v, sizeof v, argv);
 }
 
+static const char *build_revision;
+
+const char *util_build_revision(void) { return build_revision && build_revision[0] ? build_revision : "unknown"; }
+
+void util_set_build_revision(const char *rev) { build_revision = rev; }
+
 double util_now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);

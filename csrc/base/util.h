@@ -34,6 +34,12 @@ const char *util_root(void);
 const char *util_gmsh_version(void);
 const char *util_getdp_version(void);
 const char *util_git_revision(void);
+/* the revision the running binary was built from (git describe at its
+ * link, -dirty if the tree had changes then: the code that ran), set by
+ * the wetad command; "unknown" in a program that did not set it (the
+ * tests' in-process runs).  util_git_revision is the tree's at run time. */
+const char *util_build_revision(void);
+void util_set_build_revision(const char *rev);
 /* Seconds since an arbitrary origin (monotonic). */
 double util_now(void);
 /* SIGTERM and SIGINT ask a long run to stop at its next accepted step

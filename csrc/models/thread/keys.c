@@ -18,7 +18,7 @@ static const case_key thread_keys_k[] = {
     NUM("thread", "Lx", DIM_LENGTH, "0 um", 0, INF, 0, "the box across the thread, from its axis to the next mirror plane (0 = 4 w)"),
     NUM("thread", "Ly", DIM_LENGTH, "0 um", 0, INF, 0, "the period along the thread (0 = 40 w)"),
     NUM("thread", "spacing", DIM_LENGTH, "0 nm", 0, INF, 0, "grid spacing (0 = cl_resolution l, l the cohesive zone (pi/8) E* |S| / Pi_max^2; coarser than l/2 gets a warning that names l)"),
-    NUM("thread", "cl_resolution", DIM_NONE, "0.5", 0, 10, LO, "spacing = 0: the grid spacing in units of the cohesive zone l (at 1 the w = 0.5 um thread's wavelength is 16% and its breakup time 39% off the l/2 values: README, \"Thread breakup\")"),
+    NUM("thread", "cl_resolution", DIM_NONE, "0.5", 0, 10, LO, "spacing = 0: the grid spacing in units of the cohesive zone l (at 1 the w = 0.5 um thread's wavelength is 14% shorter and its breakup 27% earlier than at l/2, which l/4 moves by -1.6% and -3.5%: README, \"Thread breakup\")"),
     NUM("thread", "perturbation", DIM_NONE, "0.02", 0, 0.5, 0, "rms relative perturbation of the thread's edges (modes of random phase)"),
     INT("thread", "modes", "0", 0, 100000, 0, "perturbed modes m = 1 .. modes of the period (0 = Ly / w: wavelengths down to w)"),
     INT("thread", "seed", "1", 0, 2147483647, 0, "seed of the perturbation's phases (erand48)"),

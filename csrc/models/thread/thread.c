@@ -106,10 +106,11 @@ static int read_params(const case_t *c, th_params *pr, char *err, size_t len) {
     return -1;
   }
   if (isfinite(pr->l_cz) && pr->dx > 0.5 * pr->l_cz * (1 + 1e-9))
-    fprintf(stderr, "wetad: warning: %s:%d: [thread] the grid spacing %.4g nm is coarser than half the contact "
-            "line's cohesive zone l = %.3g nm (E* %.4g MPa, |S| %.3g mN/m): not converged (halving a spacing of l "
-            "moved the w = 0.5 um thread's wavelength by 16%% and its breakup time by 39%%, README)\n", c->path,
-            sv->line > 0 ? sv->line : case_get(c, "thread", "cl_resolution")->line, pr->dx * 1e9, pr->l_cz * 1e9,
+    fprintf(stderr, "wetad: warning: %s:%d: [thread] the grid spacing %.4g nm is coarser than l/2 = %.3g nm, l the "
+            "contact line's cohesive zone (E* %.4g MPa, |S| %.3g mN/m): not converged (fig6_2's w = 0.5 um thread: "
+            "at l its wavelength came out 14%% shorter and its breakup 27%% earlier than at l/2; l/4 moves them by "
+            "-1.6%% and -3.5%%, README)\n", c->path,
+            sv->line > 0 ? sv->line : case_get(c, "thread", "cl_resolution")->line, pr->dx * 1e9, 0.5 * pr->l_cz * 1e9,
             pr->Estar / 1e6, pr->ph.S * 1e3);
   pr->nx = (size_t)ceil(pr->Lx / pr->dx - 1e-9) + 1;
   pr->ny = (size_t)ceil(pr->Ly / pr->dx - 1e-9);
