@@ -80,6 +80,9 @@ MpiDefault=none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
+# the backfill pass every 2 s (default 30): a requeued task released to start
+# 3 s later (slurm_sweep.py wait) is started within ~2 s of that
+SchedulerParameters=bf_interval=2
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 ReturnToService=2

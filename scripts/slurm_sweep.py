@@ -30,8 +30,10 @@ local path does.  Rerunning the make command after a failure submits only
 what make still finds to do: the cases without a finished result.
 
 While waiting, a requeued task of this sweep that Slurm holds back by its
-requeue delay (reason BeginTime) is released at once (scontrol update
-StartTime=now): on a busy cluster it still queues like any job.
+requeue delay (reason BeginTime, ~2 minutes) is released to start 3 s
+later (scontrol update StartTime=now+3; at once, an attempt can land in
+the second in which slurmd revoked the killed one's credential, and is
+killed): on a busy cluster it still queues like any job.
 """
 import configparser
 import os
@@ -159,11 +161,23 @@ def submit(name, tasks, opts, after, logdir):
 
 
 def squeue(jobs):
-    p = subprocess.run(["squeue", "-h", "-r", "-j", ",".join(jobs), "-o", "%i %T %r"],
+    """[id, state, start time, reason] of each task still known"""
+    p = subprocess.run(["squeue", "-h", "-r", "-j", ",".join(jobs), "-o", "%i %T %S %r"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if p.returncode:  # ids no longer known: all done
         return []
-    return [line.split(None, 2) for line in p.stdout.splitlines() if line.strip()]
+    return [line.split(None, 3) for line in p.stdout.splitlines() if line.strip()]
+
+
+def epoch(stamp):
+    """squeue's start time (2026-12-22T00:16:47) in seconds, or None (N/A)"""
+    try:
+        return time.mktime(time.strptime(stamp, "%Y-%m-%dT%H:%M:%S"))
+    except (TypeError, ValueError):
+        return None
+
+
+RELEASE_S = 3  # a requeued task starts this long after its release (wait)
 
 
 def wait(label, jobs, total):
@@ -172,8 +186,15 @@ def wait(label, jobs, total):
     while True:
         rows = squeue(jobs)
         for r in rows:  # a requeued task held back by Slurm's requeue delay
-            if r[1] == "PENDING" and len(r) > 2 and r[2].strip() == "BeginTime":
-                subprocess.run(["scontrol", "update", "JobId=" + r[0], "StartTime=now"],
+            # released to start RELEASE_S from now, not at once: slurmd
+            # revokes the killed attempt's credential with a resolution of
+            # a second, and an attempt launched within that second is
+            # killed ("Job credential revoked", seen in a CI run: the
+            # release 0.6 s after the requeue, the launch 0.1 s later)
+            start = epoch(r[2]) if len(r) > 3 else None
+            if (r[1] == "PENDING" and len(r) > 3 and r[3].strip() == "BeginTime" and
+                    start is not None and start > time.time() + RELEASE_S + 2):
+                subprocess.run(["scontrol", "update", "JobId=" + r[0], "StartTime=now+%d" % RELEASE_S],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         running = sum(r[1] == "RUNNING" for r in rows)
         pending = sum(r[1] == "PENDING" for r in rows)
