@@ -81,7 +81,8 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
 # the backfill pass every 2 s (default 30): a requeued task released to start
-# 3 s later (slurm_sweep.py wait) is started within ~2 s of that
+# 3 s later (slurm_sweep.py wait) starts at a following pass (measured: 1 s
+# after its begin time in one test_slurm run, 32 s in another)
 SchedulerParameters=bf_interval=2
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none

@@ -191,9 +191,10 @@ def wait(label, jobs, total):
             # a second, and an attempt launched within that second is
             # killed ("Job credential revoked", seen in a CI run: the
             # release 0.6 s after the requeue, the launch 0.1 s later)
-            start = epoch(r[2]) if len(r) > 3 else None
-            if (r[1] == "PENDING" and len(r) > 3 and r[3].strip() == "BeginTime" and
-                    start is not None and start > time.time() + RELEASE_S + 2):
+            if len(r) < 4 or r[1] != "PENDING" or r[3].strip() != "BeginTime":
+                continue
+            start = epoch(r[2])
+            if start is not None and start > time.time() + RELEASE_S + 2:
                 subprocess.run(["scontrol", "update", "JobId=" + r[0], "StartTime=now+%d" % RELEASE_S],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         running = sum(r[1] == "RUNNING" for r in rows)
