@@ -18,7 +18,9 @@ PKG = petsc hdf5-openmpi inih jansson fftw3
 CPPFLAGS = -Icsrc -DWETAD_ROOT='"$(ROOT)"' $(shell pkg-config --cflags $(PKG))
 CFLAGS ?= -O2 -g
 CFLAGS += -std=gnu11 -Wall -Wextra -Wshadow -Wno-unused-parameter
-LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -llapack -lblas -lm
+LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -llapack -lblas -lmvec -lm
+# the half-space ring kernel's loops call glibc's vector log (libmvec)
+VECMATH = -fopenmp-simd -fno-math-errno
 SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 CHECK_LIBS = $(shell pkg-config --libs check)
 
@@ -96,6 +98,8 @@ $(BUILD)/obj/%.o: csrc/%.c $(HDR) | deps
 $(BUILD)/san/%.o: csrc/%.c $(HDR) | deps
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) -c $< -o $@
+
+$(BUILD)/obj/solid/halfspace.o $(BUILD)/san/solid/halfspace.o: CFLAGS += $(VECMATH)
 
 $(BUILD)/libwetad.a: $(LIB_OBJ)
 	ar rcs $@ $^

@@ -7,6 +7,7 @@
 
 #include <check.h>
 #include <fcntl.h>
+#include <errno.h>
 #include <hdf5.h>
 #include <jansson.h>
 #include <math.h>
@@ -32,7 +33,12 @@ __attribute__((unused)) static pid_t spawn_run(const char *cs, const char *dir, 
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   char *argv[] = {(char *)bin, "run", (char *)cs, "-o", (char *)dir, resume ? "--resume" : NULL, NULL};
   pid_t pid = 0;
-  ck_assert(posix_spawn(&pid, bin, &fa, NULL, argv, environ) == 0);
+  int rc = posix_spawn(&pid, bin, &fa, NULL, argv, environ);
+  if (rc == ETXTBSY || rc == EAGAIN) { /* a transient refusal (seen once in a full suite): once more */
+    sleep(1);
+    rc = posix_spawn(&pid, bin, &fa, NULL, argv, environ);
+  }
+  ck_assert_msg(rc == 0, "posix_spawn %s: %s", bin, strerror(rc));
   posix_spawn_file_actions_destroy(&fa);
   return pid;
 }

@@ -41,6 +41,20 @@
  *      the largest deviation from the closed-form profile (elliptic
  *      integrals by the AGM) over the grid falls under refinement (1.4e-3
  *      -> 7.4e-4 of 2 p a / E*: the staircase edge).
+ *  axi_quadrature  the axisymmetric half-space compliance (solid/halfspace.h,
+ *      P1 hats on a film grid: 2 um spacing, a 2 um window at 40 nm and
+ *      15% grading between, as a co-moving film at fig2_9's cohesive zone)
+ *      against an independent quadrature of the same integrals: the ring
+ *      kernel by the AGM (to round-off), 20-point Gauss-Legendre on every
+ *      element, cut geometrically toward a logarithmic singularity (the
+ *      collocation radius on or near the element), the last 1e-9 r next to
+ *      it by the kernel's leading logarithm.  Of each row's largest entry:
+ *      hats more than one element from r_i to 3e-8 (the elliptic
+ *      integral's polynomial fit is good to 2e-8 of K; the far field's 2-,
+ *      4- and 8-point rules to < 1e-9 of an element's part; measured
+ *      7.6e-9), hats on or next to r_i to 2e-6 (measured 8.1e-7: the
+ *      singular elements' 20-point rule on (phi B - phi_c B_c) ln|r - s|,
+ *      whose remainder is ~(s - c) ln|s - c| at the end c).
  */
 #include <check.h>
 #include <math.h>
@@ -53,6 +67,7 @@
 #include "base/case.h"
 #include "solid/elastic.h"
 #include "solid/fftop.h"
+#include "solid/halfspace.h"
 #include "solid/keys.h"
 #include "tools/mesh.h"
 #include "base/util.h"
@@ -505,6 +520,117 @@ START_TEST(fft_hertz) {
 }
 END_TEST
 
+/* 20-point Gauss-Legendre on [-1, 1] (the test's own table) */
+static const double QX[10] = {0.0765265211334973, 0.2277858511416451, 0.3737060887154195, 0.5108670019508271,
+                              0.6360536807265150, 0.7463319064601508, 0.8391169718222188, 0.9122344282513259,
+                              0.9639719272779138, 0.9931285991850949};
+static const double QW[10] = {0.1527533871307258, 0.1491729864726037, 0.1420961093183820, 0.1316886384491766,
+                              0.1181945319615184, 0.1019301198172404, 0.0832767415767048, 0.0626720483341091,
+                              0.0406014298003869, 0.0176140071391521};
+
+/* the ring kernel s/(r+s) K(k), k^2 = 4 r s / (r+s)^2, K by the AGM:
+ * K = pi / (2 AGM(1, k')), k' = |r - s| / (r + s) without cancellation */
+static double ring_kernel(double r, double s) {
+  double a = 1, b = fabs(r - s) / (r + s);
+  for (int i = 0; i < 60 && fabs(a - b) > 1e-16 * a; i++) {
+    double an = 0.5 * (a + b);
+    b = sqrt(a * b), a = an;
+  }
+  return s / (r + s) * M_PI / (2 * a);
+}
+
+/* int_lo^hi phi(s) ring_kernel(r, s) ds, phi linear from fa at a to fb at b
+ * (r not inside (lo, hi)).  Toward the end nearest r the interval is cut
+ * geometrically (the far 3/4 of what remains by 20-point Gauss-Legendre,
+ * ~3^-40 there) until what remains is no longer than its distance from r
+ * (then Gauss on it), or, touching r, shorter than 1e-9 r: that last piece
+ * by the kernel's leading term 0.5 [ln 8r - ln|r - s|] (k' -> 0), exactly */
+static double gauss_piece(double r, double p, double q, double a, double b, double fa, double fb) {
+  double I = 0;
+  for (int k = 0; k < 20; k++) {
+    double u = k < 10 ? -QX[9 - k] : QX[k - 10], w = k < 10 ? QW[9 - k] : QW[k - 10];
+    double s = p + 0.5 * (u + 1) * (q - p);
+    I += 0.5 * (q - p) * w * (fa + (fb - fa) * (s - a) / (b - a)) * ring_kernel(r, s);
+  }
+  return I;
+}
+
+static double ref_piece(double r, double lo, double hi, double a, double b, double fa, double fb) {
+  if (r == 0) return gauss_piece(r, lo, hi, a, b, fa, fb); /* on the axis K = pi/2: no singularity */
+  int toward_lo = fabs(r - lo) <= fabs(r - hi);
+  double x0 = lo, x1 = hi, I = 0;
+  for (;;) {
+    double len = x1 - x0, dist = toward_lo ? fabs(x0 - r) : fabs(x1 - r);
+    if (len <= dist) return I + gauss_piece(r, x0, x1, a, b, fa, fb);
+    if (dist == 0 && len < 1e-9 * r) {
+      double sm = 0.5 * (x0 + x1), phi = fa + (fb - fa) * (sm - a) / (b - a);
+      return I + phi * 0.5 * (len * log(8 * r) - (len * log(len) - len));
+    }
+    if (toward_lo)
+      I += gauss_piece(r, x0 + 0.25 * len, x1, a, b, fa, fb), x1 = x0 + 0.25 * len;
+    else
+      I += gauss_piece(r, x0, x1 - 0.25 * len, a, b, fa, fb), x0 = x1 - 0.25 * len;
+  }
+}
+
+START_TEST(axi_quadrature) {
+  /* the grid: 2 um to 350 um, a 40 nm window on [100, 102] um, 15% grading */
+  size_t cap = 2000, n = 0;
+  double *g = malloc(cap * sizeof *g);
+  ck_assert(g);
+  double r = 0, lo = 100e-6, hi = 102e-6, fine = 40e-9, dr = 2e-6;
+  while (r < 350e-6 && n < cap) {
+    g[n++] = r;
+    double d = r < lo ? lo - r : (r > hi ? r - hi : 0);
+    r += fmin(dr, fine + 0.15 * d); /* the spacing grows by ~15% a node out of the window */
+  }
+  double Y = 1.365e6, nu = 0.49, Es = Y / (1 - nu * nu), cz = 4 / (M_PI * Es);
+  double *G = malloc(n * n * sizeof *G);
+  ck_assert(G);
+  halfspace_axi_compliance(g, n, Y, nu, G, NULL);
+  double worst = 0, far_err[3] = {0, 0, 0};
+  size_t wi = 0, wj = 0;
+  double *ref = malloc(n * sizeof *ref);
+  ck_assert(ref);
+  for (size_t i = 0; i < n; i++) {
+    memset(ref, 0, n * sizeof *ref);
+    double ri = g[i];
+    for (size_t e = 0; e + 1 < n; e++) {
+      double a = g[e], b = g[e + 1];
+      if (ri > a && ri < b) { /* split at the collocation radius */
+        ref[e] += ref_piece(ri, a, ri, a, b, 1, 0) + ref_piece(ri, ri, b, a, b, 1, 0);
+        ref[e + 1] += ref_piece(ri, a, ri, a, b, 0, 1) + ref_piece(ri, ri, b, a, b, 0, 1);
+      } else {
+        ref[e] += ref_piece(ri, a, b, a, b, 1, 0);
+        ref[e + 1] += ref_piece(ri, a, b, a, b, 0, 1);
+      }
+    }
+    double rmax = 0, emax = 0;
+    size_t ej = 0;
+    for (size_t j = 0; j < n; j++) rmax = fmax(rmax, fabs(cz * ref[j]));
+    for (size_t j = 0; j < n; j++) {
+      double e = fabs(G[i * n + j] - cz * ref[j]);
+      /* the hat's support [g_j-1, g_j+1] against its distance from r_i, in its own longest element */
+      double sl = g[j > 0 ? j - 1 : 0], sh = g[j + 1 < n ? j + 1 : j], Lh = fmax(g[j] - sl, sh - g[j]);
+      double dh = ri < sl ? sl - ri : (ri > sh ? ri - sh : 0);
+      int band = dh < Lh ? 0 : dh < 32 * Lh ? 1 : 2;
+      far_err[band] = fmax(far_err[band], e / rmax);
+      if (e > emax) emax = e, ej = j;
+    }
+    if (emax / rmax > worst) worst = emax / rmax, wi = i, wj = ej;
+  }
+  printf("axi_quadrature: the half-space ring compliance on a graded %zu-node grid (40 nm to 2 um) against the "
+         "AGM kernel by subdivided Gauss quadrature, of each row's largest entry: worst %.2e (r = %.4g um, hat "
+         "at %.4g um); by the hat's distance from r: within one element %.2e (tolerance 2e-6), 1-32 elements "
+         "%.2e, beyond %.2e (tolerance 3e-8)\n", n, worst, g[wi] * 1e6, g[wj] * 1e6, far_err[0], far_err[1],
+         far_err[2]);
+  ck_assert_msg(far_err[0] <= 2e-6, "near-field compliance off by %.3e of the row's largest", far_err[0]);
+  ck_assert_msg(far_err[1] <= 3e-8 && far_err[2] <= 3e-8, "compliance off by %.3e / %.3e of the row's largest",
+                far_err[1], far_err[2]);
+  free(g), free(G), free(ref);
+}
+END_TEST
+
 int main(void) {
   if (wetad_registry_init()) return EXIT_FAILURE; /* the case schema */
   Suite *s = suite_create("elastic");
@@ -515,6 +641,7 @@ int main(void) {
   tcase_add_test(tp, fft_direct);
   tcase_add_test(tp, fft_hertz);
   tcase_add_test(tp, fft_disc);
+  tcase_add_test(tp, axi_quadrature);
   suite_add_tcase(s, tp);
   TCase *to = tcase_create("operator");
   tcase_set_timeout(to, 600);

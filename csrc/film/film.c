@@ -346,8 +346,10 @@ int film_sparse_init(const film_mesh *fm, film_sparse *J) {
   J->B = calloc(J->nnz, sizeof *J->B);
   J->dpi = calloc(2 * n, sizeof *J->dpi);
   J->work = calloc(2 * n, sizeof *J->work);
+  J->cpl = calloc(2 * ne + n, sizeof *J->cpl);
+  J->dqd = J->cpl ? J->cpl + 2 * ne : NULL;
   size_t *pos = malloc(n * sizeof *pos);
-  if (!J->ia || !J->ja || !J->diag || !J->epos || !J->A || !J->B || !J->dpi || !J->work || !pos) {
+  if (!J->ia || !J->ja || !J->diag || !J->epos || !J->A || !J->B || !J->dpi || !J->work || !J->cpl || !pos) {
     free(pos);
     film_sparse_free(J);
     return -1;
@@ -372,13 +374,19 @@ int film_sparse_init(const film_mesh *fm, film_sparse *J) {
 
 void film_sparse_free(film_sparse *J) {
   free(J->ia), free(J->ja), free(J->diag), free(J->epos), free(J->A), free(J->B), free(J->dpi), free(J->work);
+  free(J->cpl);
   memset(J, 0, sizeof *J);
 }
 
 int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                          const double *xdot, double shift, film_sparse *J) {
-  size_t n = fm->g.n;
   if (fm->op && (fm->op->Gv || fm->op->apply_t)) return -1; /* the Couette term is dense */
+  return film_jacobian_stencil(fm, ph, t, x, xdot, shift, J);
+}
+
+int film_jacobian_stencil(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                          const double *xdot, double shift, film_sparse *J) {
+  size_t n = fm->g.n;
   work w;
   int rc = work_fill(fm, ph, t, x, xdot, &w);
   if (rc) return rc;
@@ -389,10 +397,14 @@ int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, con
   }
   memset(J->A, 0, J->nnz * sizeof *J->A);
   memset(J->B, 0, J->nnz * sizeof *J->B);
+  const int ale = fm->ale.abar != NULL;
+  J->couette = fm->op && fm->op->apply_t && xdot;
+  J->kq = ale ? (t > fm->ale.t_prev ? 1 / (t - fm->ale.t_prev) : 0) : shift; /* as film_jacobian_blocks */
   for (size_t k = 0; k < n; k++) {
     hsk[k] = ph->hstar * w.c[k];
     J->dpi[k] = w.dpi[k] * w.c[k];
     J->c[k] = w.c[k];
+    J->dqd[k] = ale || !xdot ? 0 : w.d2pi[k] * ph->hstar * ph->hstar * xdot[k];
     if (fm->g.dirichlet[k])
       J->B[J->diag[k]] = 1;
     else
@@ -409,6 +421,10 @@ int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, con
       size_t pL = J->epos[4 * e + 2 * side], pR = J->epos[4 * e + 2 * side + 1];
       J->A[pL] += sgn * d[0], J->A[pR] += sgn * d[1];
       J->B[pL] += sgn * d[2], J->B[pR] += sgn * d[3];
+    }
+    for (int side = 0; side < 2; side++) {
+      size_t row = side ? R : L;
+      J->cpl[2 * e + side] = fm->g.dirichlet[row] ? 0 : (side ? -coup : coup) / (w.A[row] * ph->hstar);
     }
   }
   free(hsk);

@@ -161,6 +161,14 @@ typedef struct {
   double *A, *B;    /* nnz values */
   double *dpi, *c;  /* n each */
   double *work;     /* 2 n: film_jacobian_apply's scratch (so a product allocates nothing) */
+  /* film_jacobian_stencil: the Couette term's part of J, which is dense
+   * through the operator's tangential part Gv (ne x n, face displacement
+   * per load): row L of the mass rows gains cpl[2e] (Gv v)_e and row R
+   * cpl[2e + 1] (Gv v)_e, v = kq P_ref y2 + (kq h* dpi + dqd) y1 (couette 0:
+   * none) */
+  int couette;
+  double kq;
+  double *cpl, *dqd; /* 2 ne, n */
 } film_sparse;
 int film_sparse_init(const film_mesh *fm, film_sparse *J);
 void film_sparse_free(film_sparse *J);
@@ -168,6 +176,10 @@ void film_sparse_free(film_sparse *J);
  * tangential part */
 int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                          const double *xdot, double shift, film_sparse *J);
+/* the same stencil part whatever the operator: with a tangential part it is
+ * J less the Couette term's dense coupling (a preconditioner's Jacobian) */
+int film_jacobian_stencil(const film_mesh *fm, const film_phys *ph, double t, const double *x,
+                          const double *xdot, double shift, film_sparse *J);
 /* Jv = J v (2n), one operator product (J's scratch: not reentrant): 0 */
 int film_jacobian_apply(const film_mesh *fm, const film_phys *ph, const film_sparse *J, const double *v,
                         double *Jv);

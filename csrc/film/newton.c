@@ -63,6 +63,42 @@ static PetscErrorCode mult(Mat J, Vec X, Vec Y) {
   PetscFunctionReturn(0);
 }
 
+/* moving nodes: y = J x from J's stencil, its Couette term through the
+ * operator's tangential part and the elastic rows through Gz (newton.h) */
+static PetscErrorCode mult_z(Mat J, Vec X, Vec Y) {
+  film_newton *nt;
+  const PetscScalar *x;
+  PetscScalar *y;
+  PetscFunctionBeginUser;
+  PetscCall(MatShellGetContext(J, &nt));
+  size_t n = nt->n;
+  const film_sparse *sj = &nt->sj;
+  const film_mesh *fm = nt->fm;
+  double Pr = nt->ph->P_ref, hs = nt->ph->hstar, c1 = Pr / hs;
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArray(Y, &y));
+  const PetscScalar *x1 = x, *x2 = x + n;
+  for (size_t i = 0; i < n; i++) {
+    double s = 0;
+    for (size_t p = sj->ia[i]; p < sj->ia[i + 1]; p++) s += sj->A[p] * x1[sj->ja[p]] + sj->B[p] * x2[sj->ja[p]];
+    y[i] = s;
+    nt->q[i] = sj->dpi[i] * x1[i] + c1 * x2[i];
+  }
+  if (sj->couette) {
+    for (size_t k = 0; k < n; k++) nt->v[k] = sj->kq * Pr * x2[k] + (sj->kq * hs * sj->dpi[k] + sj->dqd[k]) * x1[k];
+    fm->op->apply_t(fm->op, nt->v, nt->ue);
+    for (size_t e = 0; e < fm->g.ne; e++) {
+      y[fm->g.e[2 * e]] += sj->cpl[2 * e] * nt->ue[e];
+      y[fm->g.e[2 * e + 1]] += sj->cpl[2 * e + 1] * nt->ue[e];
+    }
+  }
+  fm->op->apply(fm->op, nt->q, nt->u);
+  for (size_t i = 0; i < n; i++) y[n + i] = sj->c[i] * x1[i] - nt->u[i];
+  PetscCall(VecRestoreArray(Y, &y));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscFunctionReturn(0);
+}
+
 /* The Schur solve of the Jacobian at the last refresh: with D^-1 = -(h* / P_ref) K,
  *   S y1 = r1 + (h* / P_ref) B K r2,   y2 = -(h* / P_ref) K (r2 - C y1). */
 static PetscErrorCode pc_apply(PC pc, Vec R, Vec Y) {
@@ -94,6 +130,72 @@ static PetscErrorCode pc_apply(PC pc, Vec R, Vec Y) {
   PetscFunctionReturn(0);
 }
 
+/* moving nodes: the load-Schur solve (newton.h), z = S_z^-1 (r1 - M diag(1/c) r2),
+ * y1 = (r2 + Gz z) / c, y2 = (h* / P_ref)(z - Pi' c y1) */
+static PetscErrorCode pc_apply_z(PC pc, Vec R, Vec Y) {
+  film_newton *nt;
+  const PetscScalar *r;
+  PetscScalar *y, *z, *gz;
+  PetscFunctionBeginUser;
+  PetscCall(PCShellGetContext(pc, &nt));
+  if (nt->lu_failed) {
+    PetscCall(PCSetFailedReason(pc, PC_FACTOR_NUMERIC_ZEROPIVOT));
+    PetscCall(VecSet(Y, 0.0));
+    PetscFunctionReturn(0);
+  }
+  size_t n = nt->n;
+  double c0 = nt->ph->hstar / nt->ph->P_ref;
+  const film_sparse *sp = &nt->sj; /* its pattern; M's values are the refresh's */
+  PetscCall(VecGetArrayRead(R, &r));
+  const PetscScalar *r1 = r, *r2 = r + n;
+  for (size_t i = 0; i < n; i++) nt->t1[i] = r2[i] * nt->cinv[i];
+  PetscCall(VecGetArray(nt->w2, &z));
+  for (size_t i = 0; i < n; i++) {
+    double s = r1[i];
+    for (size_t p = sp->ia[i]; p < sp->ia[i + 1]; p++) s -= nt->Mv[p] * nt->t1[sp->ja[p]];
+    z[i] = s;
+  }
+  PetscCall(VecRestoreArray(nt->w2, &z));
+  PetscCall(MatSolveTranspose(nt->Sf, nt->w2, nt->w1)); /* z (the factor is of S_z^T) */
+  PetscCall(MatMult(nt->Gzp, nt->w1, nt->w2));          /* Gz z */
+  PetscCall(VecGetArrayRead(nt->w1, (const PetscScalar **)&z));
+  PetscCall(VecGetArrayRead(nt->w2, (const PetscScalar **)&gz));
+  PetscCall(VecGetArray(Y, &y));
+  for (size_t i = 0; i < n; i++) {
+    y[i] = (r2[i] + gz[i]) * nt->cinv[i];
+    y[n + i] = c0 * (z[i] - nt->dpz[i] * y[i]);
+  }
+  PetscCall(VecRestoreArray(Y, &y));
+  PetscCall(VecRestoreArrayRead(nt->w2, (const PetscScalar **)&gz));
+  PetscCall(VecRestoreArrayRead(nt->w1, (const PetscScalar **)&z));
+  PetscCall(VecRestoreArrayRead(R, &r));
+  PetscFunctionReturn(0);
+}
+
+/* moving nodes: S_z and M of the current J's stencil, and the copies of
+ * 1/c and Pi' c the solve uses (row-major S_z: PETSc sees S_z^T) */
+static PetscErrorCode zschur_build(film_newton *nt, const film_mesh *fm) {
+  size_t n = nt->n;
+  double c0 = nt->ph->hstar / nt->ph->P_ref;
+  const film_sparse *sp = &nt->sj;
+  PetscFunctionBeginUser;
+  const double *Gz = fm->op->Gz;
+  for (size_t i = 0; i < n; i++) nt->cinv[i] = 1 / sp->c[i], nt->dpz[i] = sp->dpi[i];
+  for (size_t i = 0; i < n; i++) {
+    double *Si = &nt->S[i * n];
+    memset(Si, 0, n * sizeof *Si);
+    for (size_t p = sp->ia[i]; p < sp->ia[i + 1]; p++) {
+      size_t j = sp->ja[p];
+      double m = sp->A[p] - c0 * sp->B[p] * sp->dpi[j], f = m * nt->cinv[j];
+      const double *Gj = &Gz[j * n];
+      nt->Mv[p] = m;
+      for (size_t k = 0; k < n; k++) Si[k] += f * Gj[k];
+      Si[j] += c0 * sp->B[p];
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode dense(size_t n, double *a, Mat *M) {
   PetscFunctionBeginUser;
   PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, a, M));
@@ -108,16 +210,30 @@ PetscErrorCode film_newton_setup(film_newton *nt, const film_mesh *fm, const fil
   nt->n = n, nt->ph = ph, nt->moving = moving, nt->keep_its = keep_its > 0 ? keep_its : 0;
   nt->rtol = rtol > 0 ? rtol : 1e-4;
   nt->sc = moving ? NULL : sc;
-  nt->A = malloc(n * n * sizeof *nt->A);
-  nt->B = malloc(n * n * sizeof *nt->B);
+  nt->zs = moving;
+  PetscCheck(!moving || (fm->op && fm->op->Gz), PETSC_COMM_SELF, PETSC_ERR_SUP,
+             "the Schur solve on moving nodes needs the operator's dense Gz");
+  if (nt->zs) {
+    size_t ne = fm->g.ne;
+    PetscCheck(film_sparse_init(fm, &nt->sj) == 0, PETSC_COMM_SELF, PETSC_ERR_MEM, "film stencil");
+    nt->Mv = malloc(nt->sj.nnz * sizeof *nt->Mv);
+    nt->cinv = malloc((6 * n + ne) * sizeof *nt->cinv);
+    PetscCheck(nt->Mv && nt->cinv, PETSC_COMM_SELF, PETSC_ERR_MEM, "film load-Schur preconditioner");
+    nt->dpz = nt->cinv + n, nt->t1 = nt->cinv + 2 * n, nt->q = nt->cinv + 3 * n;
+    nt->u = nt->cinv + 4 * n, nt->v = nt->cinv + 5 * n, nt->ue = nt->cinv + 6 * n;
+  } else {
+    nt->A = malloc(n * n * sizeof *nt->A);
+    nt->B = malloc(n * n * sizeof *nt->B);
+    PetscCheck(nt->A && nt->B, PETSC_COMM_SELF, PETSC_ERR_MEM, "film Jacobian blocks");
+    memset(nt->A, 0, n * n * sizeof *nt->A);
+    memset(nt->B, 0, n * n * sizeof *nt->B);
+    PetscCall(dense(n, nt->A, &nt->Am));
+    PetscCall(dense(n, nt->B, &nt->Bm));
+  }
   nt->S = malloc(n * n * sizeof *nt->S);
   nt->dpi = malloc(n * sizeof *nt->dpi);
-  PetscCheck(nt->A && nt->B && nt->S && nt->dpi, PETSC_COMM_SELF, PETSC_ERR_MEM, "film Jacobian blocks");
-  memset(nt->A, 0, n * n * sizeof *nt->A);
-  memset(nt->B, 0, n * n * sizeof *nt->B);
+  PetscCheck(nt->S && nt->dpi, PETSC_COMM_SELF, PETSC_ERR_MEM, "film Jacobian blocks");
   memset(nt->S, 0, n * n * sizeof *nt->S);
-  PetscCall(dense(n, nt->A, &nt->Am));
-  PetscCall(dense(n, nt->B, &nt->Bm));
   PetscCall(dense(n, nt->S, &nt->Sm));
   PetscCall(dense(n, NULL, &nt->Gzm));
   PetscCall(dense(n, NULL, &nt->Gzp));
@@ -136,18 +252,19 @@ PetscErrorCode film_newton_setup(film_newton *nt, const film_mesh *fm, const fil
   PetscCall(film_newton_geometry(nt, fm));
   PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)(2 * n), (PetscInt)(2 * n), (PetscInt)(2 * n),
                            (PetscInt)(2 * n), nt, J));
-  PetscCall(MatShellSetOperation(*J, MATOP_MULT, (void (*)(void))mult));
+  PetscCall(MatShellSetOperation(*J, MATOP_MULT, nt->zs ? (void (*)(void))mult_z : (void (*)(void))mult));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode film_newton_geometry(film_newton *nt, const film_mesh *fm) {
   PetscScalar *c;
   PetscFunctionBeginUser;
+  nt->fm = fm;
+  if (nt->zs) PetscFunctionReturn(0); /* J reads the film's operator itself */
   PetscCall(film_dense_fill(nt->Gzm, fm->op->Gz, nt->n));
   PetscCall(VecGetArray(nt->cv, &c));
   for (size_t i = 0; i < nt->n; i++) c[i] = fm->ale.abar ? fm->ale.abar[i] / fm->g.a[i] : 1.0;
   PetscCall(VecRestoreArray(nt->cv, &c));
-  nt->own_stale = 1;
   PetscFunctionReturn(0);
 }
 
@@ -171,16 +288,21 @@ PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ks
   int due;
   PetscFunctionBeginUser;
   PetscCall(pc_due(nt, ksp, &due));
-  if (due && nt->moving && nt->own_stale) { /* K, Gv K of the nodes' current positions */
-    char err[256];
-    nt->lu_failed = filmts_schur(fm, &nt->own, err, sizeof err) != 0;
-    nt->sc = nt->lu_failed ? NULL : &nt->own;
-    nt->own_stale = 0;
-    if (!nt->sc) { /* a singular Gz: this Newton step fails at the PC */
-      nt->have_pc = 0;
-      PetscFunctionReturn(0);
-    }
-    PetscCall(film_dense_fill(nt->Kp, nt->sc->K, n));
+  if (nt->zs) { /* moving nodes: J's stencil, and the load-Schur factor when due (fm may be a
+                  * copy holding this step's sweep rates: J's products use nt->fm, the geometry's) */
+    int rc = film_jacobian_stencil(fm, nt->ph, t, x, xd, shift, &nt->sj);
+    PetscCheck(rc >= 0, PETSC_COMM_SELF, PETSC_ERR_MEM, "film stencil Jacobian");
+    if (rc > 0 || !due) PetscFunctionReturn(0); /* rc > 0: outside the domain, SNES fails the step */
+    PetscCall(zschur_build(nt, fm));
+    PetscScalar *sm;
+    PetscCall(MatDenseGetArray(nt->Sm, &sm));
+    PetscCall(MatDenseRestoreArray(nt->Sm, &sm));
+    MatFactorInfo info;
+    PetscCall(MatFactorInfoInitialize(&info));
+    nt->lu_failed = MatLUFactorNumeric(nt->Sf, nt->Sm, &info) != 0;
+    PetscCall(film_dense_fill(nt->Gzp, fm->op->Gz, n));
+    nt->have_pc = !nt->lu_failed;
+    PetscFunctionReturn(0);
   }
   due = due && nt->sc;
   film_jacobian_blocks(fm, nt->ph, t, x, xd, shift, nt->A, nt->B, due ? nt->S : NULL, due ? nt->sc->K : NULL,
@@ -210,18 +332,20 @@ PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ks
 PetscErrorCode film_newton_ksp(film_newton *nt, KSP ksp) {
   PC pc;
   PetscFunctionBeginUser;
-  if (nt->keep_its > 0) { /* right preconditioning: GMRES's residual is J's */
+  if (nt->keep_its > 0 || nt->zs) { /* right preconditioning: GMRES's residual is J's */
+    int its = nt->keep_its > 0 ? 4 * nt->keep_its : 60;
     PetscCall(KSPSetType(ksp, KSPGMRES));
     PetscCall(KSPSetPCSide(ksp, PC_RIGHT));
-    PetscCall(KSPGMRESSetRestart(ksp, 4 * nt->keep_its));
-    PetscCall(KSPSetTolerances(ksp, nt->rtol, 0.0, PETSC_DEFAULT, 4 * nt->keep_its));
+    PetscCall(KSPGMRESSetRestart(ksp, its));
+    PetscCall(KSPSetTolerances(ksp, nt->keep_its > 0 ? nt->rtol : 1e-9, 0.0, PETSC_DEFAULT, its));
   } else
     PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCSHELL));
   PetscCall(PCShellSetContext(pc, nt));
-  PetscCall(PCShellSetApply(pc, pc_apply));
-  PetscCall(PCShellSetName(pc, "film Schur complement (n x n dense LU)"));
+  PetscCall(PCShellSetApply(pc, nt->zs ? pc_apply_z : pc_apply));
+  PetscCall(PCShellSetName(pc, nt->zs ? "film load-Schur complement (n x n dense LU, no Couette term)"
+                                      : "film Schur complement (n x n dense LU)"));
   PetscFunctionReturn(0);
 }
 
@@ -232,7 +356,8 @@ void film_newton_destroy(film_newton *nt) {
   Vec *vecs[] = {&nt->w1, &nt->w2, &nt->dpiv, &nt->dpip, &nt->cv, &nt->cvp, &nt->in1, &nt->in2, &nt->out1, &nt->out2};
   for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
     if (*vecs[i]) VecDestroy(vecs[i]);
-  filmts_factors_free(&nt->own);
+  if (nt->zs) film_sparse_free(&nt->sj);
+  free(nt->Mv), free(nt->cinv);
   free(nt->A), free(nt->B), free(nt->S), free(nt->dpi);
   memset(nt, 0, sizeof *nt);
 }

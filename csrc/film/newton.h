@@ -9,12 +9,25 @@
  * inverse and the Krylov method is PREONLY: the exact Newton step.  With
  * keep_its > 0 it is kept across Newton iterations and time steps, GMRES
  * (right-preconditioned, so its residual is J's) solves with the exact J
- * of the current state, and the factors (S's LU and, on moving nodes, K
- * and Gv K of the nodes' current positions) are rebuilt only when the last
- * solve took more than keep_its iterations or failed.  The film's Jacobian
+ * of the current state, and the factor (S's LU; on moving nodes S_z's,
+ * below) is rebuilt only when the last solve took more than keep_its
+ * iterations or failed.  The film's Jacobian
  * changes slowly where nothing crosses the nodes (co-moving nodes, the
  * quasi-steady film away from the line), so most steps then cost O(n^2)
- * instead of O(n^3).  Newton converges to the same tolerances either way. */
+ * instead of O(n^3).  Newton converges to the same tolerances either way.
+ *
+ * On moving nodes K = Gz^-1 and Gv K would change with the positions at
+ * every step (4.7 n^3 a step).  There the preconditioner eliminates the
+ * load increment instead, z = Pi' c y1 + (P_ref / h*) y2, which needs no
+ * inverse of Gz: the elastic rows give y1 = (r2 + Gz z) / c, and the mass
+ * rows' stencil part (film_jacobian_stencil: J less the Couette term's
+ * dense coupling) leaves
+ *   S_z z = r1 - M diag(1/c) r2,  S_z = M diag(1/c) Gz + (h* / P_ref) B_s,
+ *   M = A_s - (h* / P_ref) B_s diag(Pi' c),   y2 = (h* / P_ref)(z - Pi' c y1),
+ * built in O(n^2) from the stencil and factored by one n x n LU.  It omits
+ * the Couette term (~2% at nu = 0.49), so GMRES (right-preconditioned)
+ * solves with the exact J: to 1e-9 when keep_its = 0 (the Newton step as
+ * exact as PREONLY's), to rtol with keep_its > 0. */
 #ifndef WETAD_FILM_NEWTON_H
 #define WETAD_FILM_NEWTON_H
 
@@ -25,7 +38,7 @@
 typedef struct {
   size_t n;
   const film_phys *ph;
-  int moving;           /* nodes move: the factors follow the geometry (own) */
+  int moving;           /* nodes move: the load-Schur solve (zs) */
   int keep_its;         /* 0: refresh at every Jacobian (PREONLY); > 0: GMRES, refresh past this many iterations */
   double rtol;          /* GMRES's relative residual decrease */
   /* the current Jacobian: row-major A and B (seen by PETSc as A^T, B^T),
@@ -34,18 +47,25 @@ typedef struct {
   Mat Am, Bm, Gzm;
   Vec dpiv, cv;
   /* the preconditioner: the Schur solve of the Jacobian at its last refresh */
-  const filmts_factors *sc; /* fixed nodes: the caller's; moving: &own */
-  filmts_factors own;
-  int own_stale;        /* moving: the geometry changed since own was built */
+  const filmts_factors *sc; /* fixed nodes: the caller's K, Gv K */
   double *S;
   Mat Sm, Sf, Kp, Bp, Gzp;
   Vec dpip, cvp;
   int have_pc, lu_failed;
+  /* moving nodes: J as its stencil plus the Couette term through the
+   * operator (no dense blocks), and the load-Schur preconditioner (no K;
+   * see above) */
+  int zs;
+  const film_mesh *fm; /* the current geometry's film (its operator) */
+  film_sparse sj;      /* the current J's stencil part and Couette coefficients */
+  double *Mv;          /* nnz: M on the stencil, at the last refresh */
+  double *cinv, *dpz;  /* n: 1 / c and Pi' c at the last refresh */
+  double *t1, *q, *u, *v, *ue; /* scratch: n each, ue ne */
   Vec w1, w2, in1, in2, out1, out2; /* scratch; array-less views of the halves of a 2n-vector */
 } film_newton;
 
 /* n x n blocks for fm (sc: the Schur factors on fixed nodes; moving nodes
- * build their own), the shell J (2n x 2n) to hand to SNES.  0 or PETSc's
+ * need none), the shell J (2n x 2n) to hand to SNES.  0 or PETSc's
  * error. */
 PetscErrorCode film_newton_setup(film_newton *nt, const film_mesh *fm, const filmts_factors *sc,
                                  const film_phys *ph, int moving, int keep_its, double rtol, Mat *J);

@@ -2,6 +2,7 @@
 #include "solid/halfspace.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const double KA[5] = {1.38629436112, 0.09666344259, 0.03590092383, 0.03742563713,
@@ -54,6 +55,27 @@ static void kernel_parts(double r, double s, double *A, double *B) {
 /* F(x) = x ln|x| - x, an antiderivative of ln|x| */
 static double Flog(double x) { return x == 0 ? 0 : x * log(fabs(x)) - x; }
 
+/* the kernel s/(r+s) K(k) in one logarithm, s/(r+s) [P(m1) - Q(m1) ln m1],
+ * where s is not close to r (m1 far from 0) */
+static double kernel_far(double r, double s) {
+  double sm = r + s;
+  if (sm <= 0) return 0;
+  double q = (r - s) / sm, m1 = q * q;
+  return (s / sm) * (poly(KA, m1) - poly(KB, m1) * log(m1));
+}
+
+/* the far field: an element at dist >= 64 L from r by the 2-point rule,
+ * error ~rho^-4 < 3e-10 of its part (the kernel itself is good to 2e-8) */
+static void far2(double r, double a, double L, double fa1, double fb1, double fa2, double fb2, double *I1,
+                 double *I2) {
+  double sum1 = 0, sum2 = 0;
+  for (int k = 0; k < 2; k++) {
+    double w = 0.5 * (1 + (k ? 0.5773502691896258 : -0.5773502691896258)), g = kernel_far(r, a + w * L);
+    sum1 += g * (fa1 + (fb1 - fa1) * w), sum2 += g * (fa2 + (fb2 - fa2) * w);
+  }
+  *I1 = 0.5 * L * sum1, *I2 = 0.5 * L * sum2;
+}
+
 /* int_a^b phi(s) s/(r+s) K ds for two linear phi on the same element at
  * once (the two hats sharing it), one evaluation of the kernel per point:
  * phi1 = (fa1 -> fb1), phi2 = (fa2 -> fb2), r not inside (a, b) (the
@@ -65,6 +87,10 @@ static void piece2(double r, double a, double b, double fa1, double fb1, double 
   *I1 = *I2 = 0;
   if (L <= 0) return;
   double dist = r < a ? a - r : (r > b ? r - b : 0);
+  if (dist >= 64 * L) {
+    far2(r, a, L, fa1, fb1, fa2, fb2, I1, I2);
+    return;
+  }
   int near = dist < L;
   double c = r <= a ? a : b, Bc = 0, Ac;
   double fc1 = r <= a ? fa1 : fb1, fc2 = r <= a ? fa2 : fb2;
@@ -77,10 +103,15 @@ static void piece2(double r, double a, double b, double fa1, double fb1, double 
     double u = k < half ? -X[half - 1 - k] : X[k - half], wq = k < half ? Wt[half - 1 - k] : Wt[k - half];
     double s = a + 0.5 * (u + 1) * L, A, B, w = (s - a) / L;
     double phi1 = fa1 + (fb1 - fa1) * w, phi2 = fa2 + (fb2 - fa2) * w;
+    if (!near) { /* the kernel in one logarithm, as far2 */
+      double g = kernel_far(r, s);
+      sum1 += wq * phi1 * g, sum2 += wq * phi2 * g;
+      continue;
+    }
     kernel_parts(r, s, &A, &B);
     double lg = log(fabs(r - s));
-    sum1 += wq * (phi1 * A - (phi1 * B - (near ? gc1 : 0)) * lg);
-    sum2 += wq * (phi2 * A - (phi2 * B - (near ? gc2 : 0)) * lg);
+    sum1 += wq * (phi1 * A - (phi1 * B - gc1) * lg);
+    sum2 += wq * (phi2 * A - (phi2 * B - gc2) * lg);
   }
   sum1 *= 0.5 * L, sum2 *= 0.5 * L;
   if (near) {
@@ -90,12 +121,55 @@ static void piece2(double r, double a, double b, double fa1, double fb1, double 
   *I1 = sum1, *I2 = sum2;
 }
 
+/* glibc's vector logarithm (libmvec: the loops below call it four or two
+ * values at a time; built with -fopenmp-simd -fno-math-errno, Makefile) */
+#pragma omp declare simd notinbranch
+extern double log(double);
+
+/* m whole elements (a, L) away from r (dist >= L: no singularity subtracted),
+ * the Gauss rule of `half` positive nodes X, weights W on each: both hats'
+ * halves into fall, rise (accumulated there point by point, the elements
+ * side by side in vector lanes) */
+__attribute__((target_clones("avx2", "default"))) static void batch(double r, const double *a, const double *L,
+                                                                    size_t m, const double *X, const double *W,
+                                                                    int half, double *fall, double *rise) {
+  memset(fall, 0, m * sizeof *fall);
+  memset(rise, 0, m * sizeof *rise);
+  for (int j = 0; j < 2 * half; j++) {
+    double u = j < half ? -X[half - 1 - j] : X[j - half], wq = j < half ? W[half - 1 - j] : W[j - half];
+    double w = 0.5 * (u + 1);
+#pragma omp simd
+    for (size_t k = 0; k < m; k++) {
+      double s = a[k] + w * L[k], sm = r + s, q = (r - s) / sm, m1 = q * q;
+      double kv = 0.5 * L[k] * wq * (s / sm) * (poly(KA, m1) - poly(KB, m1) * log(m1));
+      fall[k] += kv * (1 - w), rise[k] += kv * w;
+    }
+  }
+}
+
+/* the rules by distance in element lengths, as piece2's: >= 64 L two points,
+ * >= 8 L four, >= 2 L eight, >= L twenty */
+static const double GX2[1] = {0.5773502691896258}, GW2[1] = {1.0};
+enum { NCLASS = 4 };
+
 /* row i of the compliance: element by element, each element's two hat
- * halves from one set of kernel evaluations (split at r when it is inside) */
-static void compliance_row(const double *rn, size_t n, double r, double *row) {
+ * halves from one set of kernel evaluations; an element away from r
+ * (dist >= L) in its class's vector pass, one near r (or split at r when
+ * r is inside it) by piece2 (wk: 5 NCLASS n scratch; NULL: all by piece2) */
+static void compliance_row(const double *rn, size_t n, double r, double *row, double *wk) {
+  static const double *CX[NCLASS] = {GX2, GX4, GX8, GX}, *CW[NCLASS] = {GW2, GW4, GW8, GW};
+  static const int CH[NCLASS] = {1, 2, 4, 10};
+  size_t m[NCLASS] = {0};
   memset(row, 0, n * sizeof *row);
   for (size_t e = 0; e + 1 < n; e++) {
-    double a = rn[e], b = rn[e + 1], fall, rise;
+    double a = rn[e], b = rn[e + 1], L = b - a, fall, rise;
+    double dist = r < a ? a - r : (r > b ? r - b : 0);
+    if (wk && L > 0 && dist >= L) {
+      int c = dist >= 64 * L ? 0 : dist >= 8 * L ? 1 : dist >= 2 * L ? 2 : 3;
+      double *w = wk + (size_t)c * 5 * n;
+      w[m[c]] = a, w[n + m[c]] = L, w[2 * n + m[c]] = (double)e, m[c]++;
+      continue;
+    }
     if (r > a && r < b) {
       double fr = (b - r) / (b - a), f1, r1, f2, r2;
       piece2(r, a, r, 1, fr, 0, 1 - fr, &f1, &r1);
@@ -106,6 +180,14 @@ static void compliance_row(const double *rn, size_t n, double r, double *row) {
     }
     row[e] += fall;
     row[e + 1] += rise;
+  }
+  for (int c = 0; wk && c < NCLASS; c++) {
+    double *w = wk + (size_t)c * 5 * n;
+    batch(r, w, w + n, m[c], CX[c], CW[c], CH[c], w + 3 * n, w + 4 * n);
+    for (size_t k = 0; k < m[c]; k++) {
+      size_t e = (size_t)w[2 * n + k];
+      row[e] += w[3 * n + k], row[e + 1] += w[4 * n + k];
+    }
   }
 }
 
@@ -129,14 +211,26 @@ void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, do
                               double *Gr) {
   double Estar = Y / (1 - nu * nu), cz = 4 / (M_PI * Estar);
   double cr = -(1 - 2 * nu) * (1 + nu) / Y;
+  double *mom = Gr ? malloc(n * sizeof *mom) : NULL; /* each hat's whole moment (without: per pair) */
+  for (size_t j = 0; mom && j < n; j++) mom[j] = hat_moment(r, n, j, r[j + 1 < n ? j + 1 : j]);
+  double *wk = malloc(5 * NCLASS * (n ? n : 1) * sizeof *wk); /* without: every element by piece2 */
   for (size_t i = 0; i < n; i++) {
     double *row = &Gz[i * n];
-    compliance_row(r, n, r[i], row);
+    compliance_row(r, n, r[i], row, wk);
+    for (size_t j = 0; j < n; j++) row[j] *= cz;
+    if (!Gr) continue;
+    /* u_r(r_i) = cr/r_i int_0^r_i q s ds: a hat below r_i counts whole (its
+     * moment to its top, r[j+1] <= r_i for sorted nodes), one above not at all */
+    double *gr = &Gr[i * n], ci = r[i] > 0 ? cr / r[i] : 0;
     for (size_t j = 0; j < n; j++) {
-      row[j] *= cz;
-      if (Gr) Gr[i * n + j] = r[i] > 0 ? cr * hat_moment(r, n, j, r[i]) / r[i] : 0;
+      size_t jt = j + 1 < n ? j + 1 : j;
+      if (ci == 0 || (j > 0 && r[j - 1] >= r[i]))
+        gr[j] = 0;
+      else
+        gr[j] = ci * (mom && r[jt] <= r[i] ? mom[j] : hat_moment(r, n, j, r[i]));
     }
   }
+  free(mom), free(wk);
 }
 
 void halfspace_tri_compliance(const double *xy, const double *a, size_t n, int m, double Y, double nu,

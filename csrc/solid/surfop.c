@@ -1,16 +1,24 @@
 /* surfop.c -- the dense surface operator (see surfop.h). */
 #include "solid/surfop.h"
 
+#include <petscsys.h>
+#include <petscblaslapack.h>
+
 #include <stdlib.h>
 #include <string.h>
 
+/* u = G q, G row-major rows x n: column-major it is G^T (n x rows), so BLAS
+ * dgemv of its transpose (the scalar loop it replaces, unvectorised, was a
+ * third of a co-moving fig2_9 run's time) */
 static void dense_rows(const double *G, size_t rows, size_t n, const double *q, double *u) {
-  for (size_t i = 0; i < rows; i++) {
-    const double *g = &G[i * n];
-    double s = 0;
-    for (size_t j = 0; j < n; j++) s += g[j] * q[j];
-    u[i] = s;
+  if (!rows) return;
+  if (!n) {
+    memset(u, 0, rows * sizeof *u);
+    return;
   }
+  PetscBLASInt m = (PetscBLASInt)n, r = (PetscBLASInt)rows, one = 1;
+  PetscScalar a = 1, b = 0;
+  BLASgemv_("T", &m, &r, &a, G, &m, q, &one, &b, u, &one);
 }
 
 static void dense_apply(const surfop *op, const double *q, double *u) { dense_rows(op->Gz, op->n, op->n, q, u); }
