@@ -92,7 +92,7 @@ static int one(double lc, const char *dir, char *err, size_t len) {
   printf("  %6zu nodes (lc %4.1f um): H-matrix build %7.2f s, %7.1f MB (%.3f of dense), rank mean %4.1f max %2zu; "
          "product %.4f s (error %.1e of max |u|); matrix-free BDF2 %.3f s/step, %.1f GMRES its/solve; peak RSS "
          "%.0f MB\n", n, lc * 1e6, t_build, st.bytes / 1e6, st.compression, st.mean_rank, st.max_rank, t_apply,
-         emax / umax, t_steps / 8, (double)fs.krylov_its / (double)(fs.linear_solves ? fs.linear_solves : 1),
+         emax / umax, t_steps / 8, filmts_gmres_per_solve(&fs),
          ru.ru_maxrss / 1024.0);
   fflush(stdout);
   rc = 0;

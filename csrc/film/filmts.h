@@ -19,6 +19,11 @@ typedef struct {
   long krylov_its, linear_solves, pc_factors;
 } filmts_stats;
 
+/* Krylov iterations per linear solve (0 before the first) */
+static inline double filmts_gmres_per_solve(const filmts_stats *s) {
+  return (double)s->krylov_its / (double)(s->linear_solves ? s->linear_solves : 1);
+}
+
 /* The integrator's own state after an accepted step, kept with a
  * checkpoint so that a resumed run continues as the uninterrupted one would
  * have, step for step (the same steps, the same Newton iterates): BDF2's two

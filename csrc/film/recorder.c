@@ -378,3 +378,23 @@ hid_t rec_write_mesh(hid_t file, size_t n, const double *xy, size_t nt, const si
   }
   return g;
 }
+
+int rec_write_counters(hid_t file, const filmts_stats *fs, int restarts, double profile_next) {
+  int rc = h5out_attr_double(file, "integrator_restarts", restarts);
+  rc |= h5out_attr_double(file, "krylov_its", (double)fs->krylov_its);
+  rc |= h5out_attr_double(file, "linear_solves", (double)fs->linear_solves);
+  rc |= h5out_attr_double(file, "pc_factorizations", (double)fs->pc_factors);
+  rc |= h5out_attr_double(file, "profile_next_s", profile_next);
+  return rc ? -1 : 0;
+}
+
+int rec_read_counters(hid_t file, filmts_stats *fs, int *restarts, double *profile_next) {
+  double ki, ls, pf, rs, pn;
+  if (file < 0 || h5in_attr_double(file, "krylov_its", &ki) || h5in_attr_double(file, "linear_solves", &ls) ||
+      h5in_attr_double(file, "pc_factorizations", &pf) || h5in_attr_double(file, "integrator_restarts", &rs) ||
+      h5in_attr_double(file, "profile_next_s", &pn))
+    return -1;
+  *fs = (filmts_stats){(long)ki, (long)ls, (long)pf};
+  *restarts = (int)rs, *profile_next = pn;
+  return 0;
+}

@@ -117,5 +117,13 @@ int rec_resume_fixed(recorder *r, const char *path, const double *g, size_t n, d
  * integers, XDMF's topology); the open group (the caller may add
  * attributes, and closes it), or -1 */
 hid_t rec_write_mesh(hid_t file, size_t n, const double *xy, size_t nt, const size_t *tri);
+/* The matrix-free solver's counts so far, the integrator's restarts and the
+ * next profile time as attributes of run.h5's root, for --resume to go on
+ * counting (krylov_its, linear_solves, pc_factorizations,
+ * integrator_restarts, profile_next_s).  rec_read_counters: 0 when all
+ * five are there (an older run.h5 lacks them: the caller counts from the
+ * resume), -1 otherwise. */
+int rec_write_counters(hid_t file, const filmts_stats *fs, int restarts, double profile_next);
+int rec_read_counters(hid_t file, filmts_stats *fs, int *restarts, double *profile_next);
 
 #endif

@@ -251,7 +251,7 @@ static void progress(d3 *d, double t, double dt, int its, double hmin, double rc
   d->last_print = now;
   char rc[32] = "-";
   if (!isnan(rcl)) snprintf(rc, sizeof rc, "%.2f um", rcl * 1e6);
-  double gm = (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1);
+  double gm = filmts_gmres_per_solve(&d->fs);
   fprintf(stderr, "%st = %9.4f s  dt = %8.2e s  step %6d  newton %2d  gmres %5.1f  h_min = %8.3f nm  r_cl = %s%s",
           d->tty ? "\r" : "", t, dt, d->steps, its, gm, hmin * 1e9, rc, d->tty ? "\033[K" : "\n");
   fflush(stderr);
@@ -336,12 +336,7 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "E_star_Pa", d->pr->Estar);
   rc |= h5out_attr_double(file, "disjoining_C_Pa", d->pr->ph.C);
   rc |= h5out_attr_double(file, "cohesive_zone_m", d->pr->l_cz);
-  rc |= h5out_attr_double(file, "integrator_restarts", d->drive ? d->drive->restarts : 0);
-  /* the solver's counts so far and the next profile time (--resume) */
-  rc |= h5out_attr_double(file, "krylov_its", (double)d->fs.krylov_its);
-  rc |= h5out_attr_double(file, "linear_solves", (double)d->fs.linear_solves);
-  rc |= h5out_attr_double(file, "pc_factorizations", (double)d->fs.pc_factors);
-  rc |= h5out_attr_double(file, "profile_next_s", d->prof_next);
+  rc |= rec_write_counters(file, &d->fs, d->drive ? d->drive->restarts : 0, d->prof_next); /* (--resume) */
   hid_t g = rec_write_mesh(file, d->n, d->xy, d->nt, d->tri);
   if (g < 0) return -1;
   H5Gclose(g);
@@ -425,7 +420,7 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "film_triangles", (double)d->nt);
   summary_num(j, "steps", d->steps);
   summary_num(j, "pc_factorizations", (double)d->fs.pc_factors);
-  summary_num(j, "gmres_per_solve", (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1));
+  summary_num(j, "gmres_per_solve", filmts_gmres_per_solve(&d->fs));
   summary_num(j, "hmat_bytes", (double)d->hs.bytes);
   summary_num(j, "hmat_compression", d->hs.compression);
   summary_num(j, "cohesive_zone_m", pr->l_cz);
@@ -456,13 +451,11 @@ static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t 
     if (rec_row(&d->rec, i)[S_HMIN] <= HCL * d->pr->ph.hstar) d->t_d = rec_row(&d->rec, i)[S_T];
   d->prof_next = o->t0 + d->pr->prof_dt;
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  double ki, ls, pf, rs, pn;
-  if (f >= 0 && !h5in_attr_double(f, "krylov_its", &ki) && !h5in_attr_double(f, "linear_solves", &ls) &&
-      !h5in_attr_double(f, "pc_factorizations", &pf) && !h5in_attr_double(f, "integrator_restarts", &rs) &&
-      !h5in_attr_double(f, "profile_next_s", &pn)) { /* as if not stopped (an older run.h5: counts from here) */
-    d->fs = (filmts_stats){(long)ki, (long)ls, (long)pf};
-    d->restarts0 = (int)rs, d->prof_next = pn;
-  }
+  /* the counts as if not stopped (an older run.h5 lacks them: counted from here) */
+  filmts_stats fs;
+  int rs;
+  double pn;
+  if (!rec_read_counters(f, &fs, &rs, &pn)) d->fs = fs, d->restarts0 = rs, d->prof_next = pn;
   if (f >= 0) H5Fclose(f);
   if (stop_reached(d, rec_last(&d->rec, S_RCL))) o->t_end = o->t0; /* the run had reached its stop */
   int exact = rec_resume_opts(&d->rec, o);

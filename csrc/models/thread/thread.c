@@ -277,7 +277,7 @@ static void progress(th *d, double t, double dt, int its, const thread_drops *dr
   double now = util_now();
   if (!force && now - d->last_print < (d->tty ? 0.2 : 5.0)) return;
   d->last_print = now;
-  double gm = (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1);
+  double gm = filmts_gmres_per_solve(&d->fs);
   fprintf(stderr, "%st = %9.4f s  dt = %8.2e s  step %6d  newton %2d  gmres %5.1f  %s  droplets %3d  aspect %5.2f%s",
           d->tty ? "\r" : "", t, dt, d->steps, its, gm, dr->spanning ? "thread" : "broken", dr->ndrop,
           dr->asp_max, d->tty ? "\033[K" : "\n");
@@ -376,11 +376,7 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "h_inf_m", pr->h_inf);
   rc |= h5out_attr_double(file, "h_star_m", pr->ph.hstar);
   rc |= h5out_attr_double(file, "thread_height_m", pr->h_t);
-  rc |= h5out_attr_double(file, "integrator_restarts", d->drive ? d->drive->restarts : 0);
-  rc |= h5out_attr_double(file, "krylov_its", (double)d->fs.krylov_its);
-  rc |= h5out_attr_double(file, "linear_solves", (double)d->fs.linear_solves);
-  rc |= h5out_attr_double(file, "pc_factorizations", (double)d->fs.pc_factors);
-  rc |= h5out_attr_double(file, "profile_next_s", d->prof_next);
+  rc |= rec_write_counters(file, &d->fs, d->drive ? d->drive->restarts : 0, d->prof_next);
   rc |= h5out_attr_double(file, "volume0_m3", d->vol0);
   rc |= h5out_attr_double(file, "t_break_s", d->t_break);
   rc |= h5out_attr_double(file, "mode_break", d->mode_break);
@@ -444,7 +440,7 @@ static int write_summary(const th *d, const char *status, double *lam, double *s
   summary_num(j, "t_end_s", rec_last(&d->rec, S_T));
   summary_num(j, "film_nodes", (double)d->n);
   summary_num(j, "steps", d->steps);
-  summary_num(j, "gmres_per_solve", (double)d->fs.krylov_its / (double)(d->fs.linear_solves ? d->fs.linear_solves : 1));
+  summary_num(j, "gmres_per_solve", filmts_gmres_per_solve(&d->fs));
   summary_num(j, "wall_operator_s", d->t_op);
   summary_num(j, "wall_film_s", rec_wall_film(&d->rec)); /* over every run of a resumed case */
   summary_num(j, "wall_s", rec_wall(&d->rec));
@@ -465,11 +461,10 @@ static int resume_run(th *d, filmts_opts *o, double *last_dt, char *err, size_t 
   d->steps = (int)ns - 1;
   d->resumed = 1;
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  double v[10];
-  const char *names[10] = {"krylov_its", "linear_solves", "pc_factorizations", "integrator_restarts", "profile_next_s",
-                           "volume0_m3", "t_break_s", "mode_break", "mode_amp_break", "gap_m"};
-  int ok = f >= 0;
-  for (int k = 0; ok && k < 10; k++) ok = !h5in_attr_double(f, names[k], &v[k]);
+  double v[5];
+  const char *names[5] = {"volume0_m3", "t_break_s", "mode_break", "mode_amp_break", "gap_m"};
+  int ok = f >= 0 && !rec_read_counters(f, &d->fs, &d->restarts0, &d->prof_next);
+  for (int k = 0; ok && k < 5; k++) ok = !h5in_attr_double(f, names[k], &v[k]);
   double nb = 0, tr = NAN;
   ok = ok && !h5in_attr_double(f, "ndrop_break", &nb) && !h5in_attr_double(f, "t_round_s", &tr);
   if (f >= 0) H5Fclose(f);
@@ -477,9 +472,8 @@ static int resume_run(th *d, filmts_opts *o, double *last_dt, char *err, size_t 
     snprintf(err, len, "%s: not a checkpoint of model thread (attributes missing)", path);
     return -1;
   }
-  d->fs = (filmts_stats){(long)v[0], (long)v[1], (long)v[2]};
-  d->restarts0 = (int)v[3], d->prof_next = v[4], d->vol0 = v[5], d->t_break = v[6], d->mode_break = v[7];
-  d->amp_break = v[8], d->pr->ph.h0 = v[9], d->ndrop_break = (int)nb, d->t_round = tr;
+  d->vol0 = v[0], d->t_break = v[1], d->mode_break = v[2];
+  d->amp_break = v[3], d->pr->ph.h0 = v[4], d->ndrop_break = (int)nb, d->t_round = tr;
   if (stop_reached(d, rec_row(&d->rec, ns - 1))) o->t_end = o->t0;
   int exact = rec_resume_opts(&d->rec, o);
   fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
