@@ -345,7 +345,7 @@ int film_sparse_init(const film_mesh *fm, film_sparse *J) {
   J->A = calloc(J->nnz, sizeof *J->A);
   J->B = calloc(J->nnz, sizeof *J->B);
   J->dpi = calloc(2 * n, sizeof *J->dpi);
-  J->work = calloc(2 * n, sizeof *J->work);
+  J->work = calloc(3 * n + ne, sizeof *J->work);
   J->cpl = calloc(2 * ne + n, sizeof *J->cpl);
   J->dqd = J->cpl ? J->cpl + 2 * ne : NULL;
   size_t *pos = malloc(n * sizeof *pos);
@@ -441,6 +441,15 @@ int film_jacobian_apply(const film_mesh *fm, const film_phys *ph, const film_spa
     for (size_t p = J->ia[i]; p < J->ia[i + 1]; p++) s += J->A[p] * v[J->ja[p]] + J->B[p] * v[n + J->ja[p]];
     Jv[i] = s;
     q[i] = J->dpi[i] * v[i] + ph->P_ref / ph->hstar * v[n + i];
+  }
+  if (J->couette) { /* the Couette term through the operator's tangential part (film_jacobian_stencil) */
+    double *w = J->work + 2 * n, *ue = J->work + 3 * n, kP = J->kq * ph->P_ref, kh = J->kq * ph->hstar;
+    for (size_t k = 0; k < n; k++) w[k] = kP * v[n + k] + (kh * J->dpi[k] + J->dqd[k]) * v[k];
+    fm->op->apply_t(fm->op, w, ue);
+    for (size_t e = 0; e < fm->g.ne; e++) {
+      Jv[fm->g.e[2 * e]] += J->cpl[2 * e] * ue[e];
+      Jv[fm->g.e[2 * e + 1]] += J->cpl[2 * e + 1] * ue[e];
+    }
   }
   if (fm->op)
     fm->op->apply(fm->op, q, u);

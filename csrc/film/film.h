@@ -160,7 +160,7 @@ typedef struct {
   size_t *epos;     /* 4 ne: positions of (L, L), (L, R), (R, L), (R, R) of edge (L, R) */
   double *A, *B;    /* nnz values */
   double *dpi, *c;  /* n each */
-  double *work;     /* 2 n: film_jacobian_apply's scratch (so a product allocates nothing) */
+  double *work;     /* 3 n + ne: film_jacobian_apply's scratch (so a product allocates nothing) */
   /* film_jacobian_stencil: the Couette term's part of J, which is dense
    * through the operator's tangential part Gv (ne x n, face displacement
    * per load): row L of the mass rows gains cpl[2e] (Gv v)_e and row R
@@ -180,7 +180,8 @@ int film_jacobian_sparse(const film_mesh *fm, const film_phys *ph, double t, con
  * J less the Couette term's dense coupling (a preconditioner's Jacobian) */
 int film_jacobian_stencil(const film_mesh *fm, const film_phys *ph, double t, const double *x,
                           const double *xdot, double shift, film_sparse *J);
-/* Jv = J v (2n), one operator product (J's scratch: not reentrant): 0 */
+/* Jv = J v (2n), one operator product, and a tangential one for the Couette
+ * term when J has it (J's scratch: not reentrant): 0 */
 int film_jacobian_apply(const film_mesh *fm, const film_phys *ph, const film_sparse *J, const double *v,
                         double *Jv);
 

@@ -8,15 +8,15 @@
 static PetscErrorCode vschur_prealloc(film_mf *mf, Mat *P);
 static PetscErrorCode vschur_assemble(film_mf *mf);
 
-static PetscErrorCode mult(Mat J, Vec v, Vec y) {
-  film_mf *mf;
+PetscErrorCode film_jv_mult(Mat J, Vec v, Vec y) {
+  film_jv *jv;
   const PetscScalar *a;
   PetscScalar *b;
   PetscFunctionBeginUser;
-  PetscCall(MatShellGetContext(J, &mf));
+  PetscCall(MatShellGetContext(J, &jv));
   PetscCall(VecGetArrayRead(v, &a));
   PetscCall(VecGetArray(y, &b));
-  int rc = film_jacobian_apply(mf->fm, mf->ph, &mf->sp, a, b);
+  int rc = film_jacobian_apply(jv->fm, jv->ph, jv->J, a, b);
   PetscCall(VecRestoreArray(y, &b));
   PetscCall(VecRestoreArrayRead(v, &a));
   PetscCheck(!rc, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory in the Jacobian product");
@@ -144,8 +144,9 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
   mf->fm = fm, mf->ph = ph, mf->rtol = rtol > 0 ? rtol : 1e-6;
   size_t n = fm->g.n, N = 2 * n;
   PetscCheck(!film_sparse_init(fm, &mf->sp), PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory (sparse Jacobian)");
-  PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, mf, J));
-  PetscCall(MatShellSetOperation(*J, MATOP_MULT, (void (*)(void))mult));
+  mf->jv = (film_jv){fm, ph, &mf->sp};
+  PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, (PetscInt)N, (PetscInt)N, &mf->jv, J));
+  PetscCall(MatShellSetOperation(*J, MATOP_MULT, (void (*)(void))film_jv_mult));
   const surfop *op = fm->op;
   int dirichlet = 0;
   for (size_t i = 0; i < n && !dirichlet; i++) dirichlet = fm->g.dirichlet[i];

@@ -47,10 +47,21 @@
 
 #include "film/film.h"
 
+/* J v of a film's stencil Jacobian (film_jacobian_apply) as a PETSc shell
+ * product: the shell's context is a film_jv, which its owner keeps current
+ * (the matrix-free solve below, and newton.h's on moving nodes) */
+typedef struct {
+  const film_mesh *fm;
+  const film_phys *ph;
+  const film_sparse *J;
+} film_jv;
+PetscErrorCode film_jv_mult(Mat J, Vec X, Vec Y);
+
 typedef struct {
   const film_mesh *fm;
   const film_phys *ph;
   film_sparse sp;
+  film_jv jv; /* J's shell context: fm, ph, &sp */
   Mat J, P;
   double rtol;
   long ksp_its, ksp_solves;

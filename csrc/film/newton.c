@@ -63,42 +63,6 @@ static PetscErrorCode mult(Mat J, Vec X, Vec Y) {
   PetscFunctionReturn(0);
 }
 
-/* moving nodes: y = J x from J's stencil, its Couette term through the
- * operator's tangential part and the elastic rows through Gz (newton.h) */
-static PetscErrorCode mult_z(Mat J, Vec X, Vec Y) {
-  film_newton *nt;
-  const PetscScalar *x;
-  PetscScalar *y;
-  PetscFunctionBeginUser;
-  PetscCall(MatShellGetContext(J, &nt));
-  size_t n = nt->n;
-  const film_sparse *sj = &nt->sj;
-  const film_mesh *fm = nt->fm;
-  double Pr = nt->ph->P_ref, hs = nt->ph->hstar, c1 = Pr / hs;
-  PetscCall(VecGetArrayRead(X, &x));
-  PetscCall(VecGetArray(Y, &y));
-  const PetscScalar *x1 = x, *x2 = x + n;
-  for (size_t i = 0; i < n; i++) {
-    double s = 0;
-    for (size_t p = sj->ia[i]; p < sj->ia[i + 1]; p++) s += sj->A[p] * x1[sj->ja[p]] + sj->B[p] * x2[sj->ja[p]];
-    y[i] = s;
-    nt->q[i] = sj->dpi[i] * x1[i] + c1 * x2[i];
-  }
-  if (sj->couette) {
-    for (size_t k = 0; k < n; k++) nt->v[k] = sj->kq * Pr * x2[k] + (sj->kq * hs * sj->dpi[k] + sj->dqd[k]) * x1[k];
-    fm->op->apply_t(fm->op, nt->v, nt->ue);
-    for (size_t e = 0; e < fm->g.ne; e++) {
-      y[fm->g.e[2 * e]] += sj->cpl[2 * e] * nt->ue[e];
-      y[fm->g.e[2 * e + 1]] += sj->cpl[2 * e + 1] * nt->ue[e];
-    }
-  }
-  fm->op->apply(fm->op, nt->q, nt->u);
-  for (size_t i = 0; i < n; i++) y[n + i] = sj->c[i] * x1[i] - nt->u[i];
-  PetscCall(VecRestoreArray(Y, &y));
-  PetscCall(VecRestoreArrayRead(X, &x));
-  PetscFunctionReturn(0);
-}
-
 /* The Schur solve of the Jacobian at the last refresh: with D^-1 = -(h* / P_ref) K,
  *   S y1 = r1 + (h* / P_ref) B K r2,   y2 = -(h* / P_ref) K (r2 - C y1). */
 static PetscErrorCode pc_apply(PC pc, Vec R, Vec Y) {
@@ -214,13 +178,11 @@ PetscErrorCode film_newton_setup(film_newton *nt, const film_mesh *fm, const fil
   PetscCheck(!moving || (fm->op && fm->op->Gz), PETSC_COMM_SELF, PETSC_ERR_SUP,
              "the Schur solve on moving nodes needs the operator's dense Gz");
   if (nt->zs) {
-    size_t ne = fm->g.ne;
     PetscCheck(film_sparse_init(fm, &nt->sj) == 0, PETSC_COMM_SELF, PETSC_ERR_MEM, "film stencil");
     nt->Mv = malloc(nt->sj.nnz * sizeof *nt->Mv);
-    nt->cinv = malloc((6 * n + ne) * sizeof *nt->cinv);
+    nt->cinv = malloc(3 * n * sizeof *nt->cinv);
     PetscCheck(nt->Mv && nt->cinv, PETSC_COMM_SELF, PETSC_ERR_MEM, "film load-Schur preconditioner");
-    nt->dpz = nt->cinv + n, nt->t1 = nt->cinv + 2 * n, nt->q = nt->cinv + 3 * n;
-    nt->u = nt->cinv + 4 * n, nt->v = nt->cinv + 5 * n, nt->ue = nt->cinv + 6 * n;
+    nt->dpz = nt->cinv + n, nt->t1 = nt->cinv + 2 * n;
   } else {
     nt->A = malloc(n * n * sizeof *nt->A);
     nt->B = malloc(n * n * sizeof *nt->B);
@@ -250,16 +212,18 @@ PetscErrorCode film_newton_setup(film_newton *nt, const film_mesh *fm, const fil
   for (size_t i = 0; i < 4; i++) PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, NULL, views[i]));
   if (sc && !moving) PetscCall(film_dense_fill(nt->Kp, sc->K, n));
   PetscCall(film_newton_geometry(nt, fm));
+  /* moving nodes: J x from J's stencil, its Couette term through the
+   * operator's tangential part and the elastic rows through Gz */
   PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)(2 * n), (PetscInt)(2 * n), (PetscInt)(2 * n),
-                           (PetscInt)(2 * n), nt, J));
-  PetscCall(MatShellSetOperation(*J, MATOP_MULT, nt->zs ? (void (*)(void))mult_z : (void (*)(void))mult));
+                           (PetscInt)(2 * n), nt->zs ? (void *)&nt->jv : (void *)nt, J));
+  PetscCall(MatShellSetOperation(*J, MATOP_MULT, nt->zs ? (void (*)(void))film_jv_mult : (void (*)(void))mult));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode film_newton_geometry(film_newton *nt, const film_mesh *fm) {
   PetscScalar *c;
   PetscFunctionBeginUser;
-  nt->fm = fm;
+  nt->fm = fm, nt->jv = (film_jv){fm, nt->ph, &nt->sj};
   if (nt->zs) PetscFunctionReturn(0); /* J reads the film's operator itself */
   PetscCall(film_dense_fill(nt->Gzm, fm->op->Gz, nt->n));
   PetscCall(VecGetArray(nt->cv, &c));

@@ -34,6 +34,7 @@
 #include <petscksp.h>
 
 #include "film/filmts.h"
+#include "film/mfnk.h"
 
 typedef struct {
   size_t n;
@@ -58,9 +59,10 @@ typedef struct {
   int zs;
   const film_mesh *fm; /* the current geometry's film (its operator) */
   film_sparse sj;      /* the current J's stencil part and Couette coefficients */
+  film_jv jv;          /* J's shell context (fm, ph, &sj) */
   double *Mv;          /* nnz: M on the stencil, at the last refresh */
   double *cinv, *dpz;  /* n: 1 / c and Pi' c at the last refresh */
-  double *t1, *q, *u, *v, *ue; /* scratch: n each, ue ne */
+  double *t1;          /* n: scratch */
   Vec w1, w2, in1, in2, out1, out2; /* scratch; array-less views of the halves of a 2n-vector */
 } film_newton;
 
