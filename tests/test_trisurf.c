@@ -53,7 +53,16 @@
  *      q(r) through a smooth K gives at every node the axisymmetric
  *      filmop_build's correction of the same load on a 1 um radial grid,
  *      within 1e-3 of its largest value (the lumped P1 areas at 12 um
- *      against the radial hats; measured 9.9e-5).
+ *      against the radial hats; measured 9.9e-5, 1.1e-4 since filmop_build
+ *      transfers loads by overlap).
+ *  axi_transfer  filmop_build's load transfer from the film to the FE
+ *      hats (by overlap, int phi_l phi_b r dr / int phi_l r dr) keeps the
+ *      force on film grids that slide over the FE grid: on 3 um grids
+ *      shifted by 0 to 2.6 um against FE radii at 2 um, a force-proportional
+ *      C_il = c(r_i) F_l answers c(r) times the load's force at every node
+ *      to 1e-12 (measured 1.2e-14).  (Its purpose, a load field that stays
+ *      smooth on the FE hats whatever the shift, is measured on fig2_9's
+ *      co-moving nodes: README.)
  */
 #include <check.h>
 #include <math.h>
@@ -521,10 +530,57 @@ START_TEST(tri_axicorr) {
 }
 END_TEST
 
+
+/* filmop_build's correction alone (G - half-space) on a film grid of spacing
+ * dr shifted by s, loaded by radial_load: into u (n), the grid into g */
+static size_t shifted_correction(const filmop *f, double dr, double s, double rmax, double **g, double **u) {
+  size_t n = 0;
+  *g = malloc(400 * sizeof **g), *u = malloc(400 * sizeof **u);
+  ck_assert(*g && *u);
+  (*g)[n++] = 0;
+  for (double r = s > 0 ? s : dr; r < rmax && n < 400; r += dr) (*g)[n++] = r;
+  double *G = malloc(n * n * sizeof *G), *H = malloc(n * n * sizeof *H);
+  ck_assert(G && H);
+  ck_assert(filmop_build(f, *g, n, G, NULL) == 0);
+  halfspace_axi_compliance(*g, n, Y, NU, H, NULL);
+  for (size_t i = 0; i < n; i++) {
+    double v = 0;
+    for (size_t j = 0; j < n; j++) v += (G[i * n + j] - H[i * n + j]) * radial_load((*g)[j]);
+    (*u)[i] = v;
+  }
+  free(G), free(H);
+  return n;
+}
+
+START_TEST(axi_transfer) {
+  filmop f;
+  /* C_il = c(r_i) F_l answers c(r) x the load's force whatever the shift */
+  synthetic_filmop(&f, 151, 2e-6, 0);
+  double ef = 0;
+  for (int k = 0; k <= 4; k++) {
+    double *g, *u;
+    size_t n = shifted_correction(&f, 3e-6, 0.65e-6 * k, 280e-6, &g, &u);
+    double F = 0;
+    for (size_t j = 0; j < n; j++) F += num_axi_hat_force(g, n, j) * radial_load(g[j]);
+    for (size_t i = 0; i < n; i++) {
+      size_t l = (size_t)fmin(floor(g[i] / 2e-6), 149.0);
+      double w = g[i] / 2e-6 - (double)l, r0 = f.rf[l] / 300e-6, r1 = f.rf[l + 1] / 300e-6;
+      double c = (1 - w) * 1e-5 * (1 - 0.4 * r0 * r0) + w * 1e-5 * (1 - 0.4 * r1 * r1); /* c read by interpolation */
+      ef = fmax(ef, fabs(u[i] - c * F) / fabs(c * F));
+    }
+    free(g), free(u);
+  }
+  filmop_free(&f);
+  printf("axi_transfer: film grids at 3 um shifted by 0 .. 2.6 um over FE radii at 2 um, force-proportional C: "
+         "%.2e (tolerance 1e-12)\n", ef);
+  ck_assert_msg(ef <= 1e-12, "the transfer loses force: %.3e", ef);
+}
+END_TEST
+
 int main(void) {
   named_test t[] = {{"tri_kernel", tri_kernel}, {"tri_hmat", tri_hmat}, {"tri_hertz", tri_hertz},
                     {"tri_disc", tri_disc},
                     {"tri_contour", tri_contour},
-                    {"tri_wedge", tri_wedge}, {"tri_axicorr", tri_axicorr}};
+                    {"tri_wedge", tri_wedge}, {"tri_axicorr", tri_axicorr}, {"axi_transfer", axi_transfer}};
   return check_main("trisurf", 600, t, sizeof t / sizeof t[0]);
 }

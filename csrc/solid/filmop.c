@@ -56,28 +56,98 @@ static size_t locate(const double *rf, size_t m, double x, double *w) {
   return lo;
 }
 
+/* The film's load on the FE hats, consistently: film hat b's force goes to
+ * FE hat l in proportion to their overlap, W_lb = int phi_l phi_b r dr /
+ * int phi_l r dr (a uniform film pressure is a uniform FE pressure, and
+ * the force is kept: what lies beyond the FE arc goes to its last hat).
+ * Point weights by position instead (b's whole force on the two FE nodes
+ * round rho_b) leave FE hats between film nodes unloaded, a comb whose
+ * phase changes as film nodes slide over the FE grid: on co-moving nodes
+ * that made P behind the line rough by a few kPa.  CSR by film node
+ * (*ia: n + 1, *il, *wv); 0 or -1 (memory). */
+static int transfer(const filmop *f, const double *rho, size_t n, size_t **ia, size_t **il, double **wv) {
+  size_t m = f->m, cap = 4 * (n + m) + 8, nnz = 0;
+  const double *rf = f->rf;
+  double *M = calloc(cap, sizeof *M); /* per (b, l) pair, accumulated in a small per-b window */
+  size_t *col = malloc(cap * sizeof *col), *ptr = calloc(n + 1, sizeof *ptr);
+  if (!M || !col || !ptr) {
+    free(M), free(col), free(ptr);
+    return -1;
+  }
+  static const double gx[2] = {0.2113248654051871, 0.7886751345948129}; /* 2-point Gauss on [0, 1] */
+  for (size_t b = 0; b < n; b++) {
+    ptr[b] = nnz;
+    double lo = b > 0 ? rho[b - 1] : rho[0], hi = b + 1 < n ? rho[b + 1] : rho[n - 1];
+    /* the FE hats that can overlap [lo, hi] */
+    size_t l0 = 0, l1 = m - 1;
+    while (l0 + 1 < m && rf[l0 + 1] <= lo) l0++;
+    while (l1 > 0 && rf[l1 - 1] >= hi) l1--;
+    if (nnz + (l1 - l0 + 1) > cap) {
+      size_t nc = 2 * cap + (l1 - l0 + 1);
+      double *M2 = realloc(M, nc * sizeof *M);
+      if (M2) M = M2;
+      size_t *c2 = M2 ? realloc(col, nc * sizeof *col) : NULL;
+      if (!M2 || !c2) {
+        free(M), free(col), free(ptr);
+        return -1;
+      }
+      col = c2;
+      memset(M + cap, 0, (nc - cap) * sizeof *M);
+      cap = nc;
+    }
+    for (size_t l = l0; l <= l1; l++) col[nnz + (l - l0)] = l, M[nnz + (l - l0)] = 0;
+    /* the film hat's two elements, cut at the FE nodes */
+    for (int side = 0; side < 2; side++) {
+      double a = side ? rho[b] : lo, c = side ? hi : rho[b];
+      if (!(c > a)) continue;
+      double x0 = a;
+      while (x0 < c) {
+        size_t e = l0; /* the FE element holding x0 (or the last one) */
+        while (e + 1 < m && rf[e + 1] <= x0) e++;
+        double x1 = e + 1 < m ? fmin(c, rf[e + 1]) : c;
+        if (!(x1 > x0)) x1 = c;
+        for (int q = 0; q < 2; q++) {
+          double x = x0 + gx[q] * (x1 - x0), wq = 0.5 * (x1 - x0) * x;
+          double pb = side ? (c - x) / (c - a) : (x - a) / (c - a); /* phi_b */
+          if (e + 1 < m && x <= rf[m - 1]) {
+            double u = (x - rf[e]) / (rf[e + 1] - rf[e]);
+            M[nnz + (e - l0)] += wq * pb * (1 - u);
+            if (e + 1 <= l1) M[nnz + (e + 1 - l0)] += wq * pb * u;
+          } else { /* beyond the FE arc: the last hat */
+            M[nnz + (l1 - l0)] += wq * pb;
+          }
+        }
+        x0 = x1;
+      }
+    }
+    for (size_t l = l0; l <= l1; l++) M[nnz + (l - l0)] *= 2 * M_PI / num_axi_hat_force(rf, m, l);
+    nnz += l1 - l0 + 1;
+  }
+  ptr[n] = nnz;
+  *ia = ptr, *il = col, *wv = M;
+  return 0;
+}
+
 int filmop_build(const filmop *f, const double *rho, size_t n, double *Gz, double *Gr) {
   size_t m = f->m;
   halfspace_axi_compliance(rho, n, f->Y, f->nu, Gz, Gr);
-  /* T = C W (m x n): film hat b -> FE hats l with weights phi_l(rho_b) F_b / F_l */
+  /* T = C W (m x n): film hat b -> FE hats l with the overlap weights */
   double *Tz = calloc(m * n, sizeof *Tz), *Tr = calloc(m * n, sizeof *Tr);
-  size_t *k = malloc(n * sizeof *k);
-  double *w = malloc(n * sizeof *w);
-  if (!Tz || !Tr || !k || !w) {
+  size_t *k = malloc(n * sizeof *k), *ia = NULL, *il = NULL;
+  double *w = malloc(n * sizeof *w), *wv = NULL;
+  if (!Tz || !Tr || !k || !w || transfer(f, rho, n, &ia, &il, &wv)) {
     free(Tz), free(Tr), free(k), free(w);
     return -1;
   }
-  for (size_t b = 0; b < n; b++) {
-    k[b] = locate(f->rf, m, rho[b], &w[b]);
-    double Fb = num_axi_hat_force(rho, n, b);
-    double wl[2] = {(1 - w[b]) * Fb / num_axi_hat_force(f->rf, m, k[b]),
-                    w[b] * Fb / num_axi_hat_force(f->rf, m, k[b] + 1)};
-    for (size_t i = 0; i < m; i++)
-      for (int s = 0; s < 2; s++) {
-        size_t l = k[b] + (size_t)s;
-        Tz[i * n + b] += f->Cz[i * m + l] * wl[s];
-        Tr[i * n + b] += f->Cr[i * m + l] * wl[s];
-      }
+  for (size_t b = 0; b < n; b++) k[b] = locate(f->rf, m, rho[b], &w[b]);
+  for (size_t i = 0; i < m; i++) {
+    const double *cz = &f->Cz[i * m], *cr = &f->Cr[i * m];
+    double *tz = &Tz[i * n], *tr = &Tr[i * n];
+    for (size_t b = 0; b < n; b++) {
+      double sz = 0, sr = 0;
+      for (size_t p = ia[b]; p < ia[b + 1]; p++) sz += cz[il[p]] * wv[p], sr += cr[il[p]] * wv[p];
+      tz[b] = sz, tr[b] = sr;
+    }
   }
   /* G += I T: row a interpolates rows k[a], k[a]+1 of T */
   for (size_t a = 0; a < n; a++) {
@@ -88,7 +158,7 @@ int filmop_build(const filmop *f, const double *rho, size_t n, double *Gz, doubl
       if (Gr) Gr[a * n + b] += (1 - w[a]) * s0[b] + w[a] * s1[b];
     }
   }
-  free(Tz), free(Tr), free(k), free(w);
+  free(Tz), free(Tr), free(k), free(w), free(ia), free(il), free(wv);
   return 0;
 }
 
