@@ -174,10 +174,9 @@ PetscErrorCode film_newton_setup(film_newton *nt, const film_mesh *fm, const fil
   nt->n = n, nt->ph = ph, nt->moving = moving, nt->keep_its = keep_its > 0 ? keep_its : 0;
   nt->rtol = rtol > 0 ? rtol : 1e-4;
   nt->sc = moving ? NULL : sc;
-  nt->zs = moving;
   PetscCheck(!moving || (fm->op && fm->op->Gz), PETSC_COMM_SELF, PETSC_ERR_SUP,
              "the Schur solve on moving nodes needs the operator's dense Gz");
-  if (nt->zs) {
+  if (moving) {
     PetscCheck(film_sparse_init(fm, &nt->sj) == 0, PETSC_COMM_SELF, PETSC_ERR_MEM, "film stencil");
     nt->Mv = malloc(nt->sj.nnz * sizeof *nt->Mv);
     nt->cinv = malloc(3 * n * sizeof *nt->cinv);
@@ -193,30 +192,34 @@ PetscErrorCode film_newton_setup(film_newton *nt, const film_mesh *fm, const fil
     PetscCall(dense(n, nt->B, &nt->Bm));
   }
   nt->S = malloc(n * n * sizeof *nt->S);
-  nt->dpi = malloc(n * sizeof *nt->dpi);
-  PetscCheck(nt->S && nt->dpi, PETSC_COMM_SELF, PETSC_ERR_MEM, "film Jacobian blocks");
+  PetscCheck(nt->S, PETSC_COMM_SELF, PETSC_ERR_MEM, "film Schur complement");
   memset(nt->S, 0, n * n * sizeof *nt->S);
   PetscCall(dense(n, nt->S, &nt->Sm));
-  PetscCall(dense(n, NULL, &nt->Gzm));
   PetscCall(dense(n, NULL, &nt->Gzp));
-  PetscCall(dense(n, NULL, &nt->Kp));
-  PetscCall(dense(n, NULL, &nt->Bp));
   MatFactorInfo info;
   PetscCall(MatFactorInfoInitialize(&info));
   PetscCall(MatGetFactor(nt->Sm, MATSOLVERPETSC, MAT_FACTOR_LU, &nt->Sf));
   PetscCall(MatLUFactorSymbolic(nt->Sf, nt->Sm, NULL, NULL, &info));
   PetscCall(VecCreateSeq(PETSC_COMM_SELF, (PetscInt)n, &nt->w1));
-  Vec *dup[] = {&nt->w2, &nt->dpiv, &nt->dpip, &nt->cv, &nt->cvp};
-  for (size_t i = 0; i < sizeof dup / sizeof *dup; i++) PetscCall(VecDuplicate(nt->w1, dup[i]));
-  Vec *views[] = {&nt->in1, &nt->in2, &nt->out1, &nt->out2};
-  for (size_t i = 0; i < 4; i++) PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, NULL, views[i]));
-  if (sc && !moving) PetscCall(film_dense_fill(nt->Kp, sc->K, n));
+  PetscCall(VecDuplicate(nt->w1, &nt->w2));
+  if (!moving) { /* the blocks' products and the Schur solve by K (mult, pc_apply) */
+    nt->dpi = malloc(n * sizeof *nt->dpi);
+    PetscCheck(nt->dpi, PETSC_COMM_SELF, PETSC_ERR_MEM, "film Jacobian blocks");
+    PetscCall(dense(n, NULL, &nt->Gzm));
+    PetscCall(dense(n, NULL, &nt->Kp));
+    PetscCall(dense(n, NULL, &nt->Bp));
+    Vec *dup[] = {&nt->dpiv, &nt->dpip, &nt->cv, &nt->cvp};
+    for (size_t i = 0; i < sizeof dup / sizeof *dup; i++) PetscCall(VecDuplicate(nt->w1, dup[i]));
+    Vec *views[] = {&nt->in1, &nt->in2, &nt->out1, &nt->out2};
+    for (size_t i = 0; i < 4; i++) PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, NULL, views[i]));
+    if (sc) PetscCall(film_dense_fill(nt->Kp, sc->K, n));
+  }
   PetscCall(film_newton_geometry(nt, fm));
   /* moving nodes: J x from J's stencil, its Couette term through the
    * operator's tangential part and the elastic rows through Gz */
   PetscCall(MatCreateShell(PETSC_COMM_SELF, (PetscInt)(2 * n), (PetscInt)(2 * n), (PetscInt)(2 * n),
-                           (PetscInt)(2 * n), nt->zs ? (void *)&nt->jv : (void *)nt, J));
-  PetscCall(MatShellSetOperation(*J, MATOP_MULT, nt->zs ? (void (*)(void))film_jv_mult : (void (*)(void))mult));
+                           (PetscInt)(2 * n), moving ? (void *)&nt->jv : (void *)nt, J));
+  PetscCall(MatShellSetOperation(*J, MATOP_MULT, moving ? (void (*)(void))film_jv_mult : (void (*)(void))mult));
   PetscFunctionReturn(0);
 }
 
@@ -224,7 +227,7 @@ PetscErrorCode film_newton_geometry(film_newton *nt, const film_mesh *fm) {
   PetscScalar *c;
   PetscFunctionBeginUser;
   nt->fm = fm, nt->jv = (film_jv){fm, nt->ph, &nt->sj};
-  if (nt->zs) PetscFunctionReturn(0); /* J reads the film's operator itself */
+  if (nt->moving) PetscFunctionReturn(0); /* J reads the film's operator itself */
   PetscCall(film_dense_fill(nt->Gzm, fm->op->Gz, nt->n));
   PetscCall(VecGetArray(nt->cv, &c));
   for (size_t i = 0; i < nt->n; i++) c[i] = fm->ale.abar ? fm->ale.abar[i] / fm->g.a[i] : 1.0;
@@ -252,7 +255,7 @@ PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ks
   int due;
   PetscFunctionBeginUser;
   PetscCall(pc_due(nt, ksp, &due));
-  if (nt->zs) { /* moving nodes: J's stencil, and the load-Schur factor when due (fm may be a
+  if (nt->moving) { /* moving nodes: J's stencil, and the load-Schur factor when due (fm may be a
                   * copy holding this step's sweep rates: J's products use nt->fm, the geometry's) */
     int rc = film_jacobian_stencil(fm, nt->ph, t, x, xd, shift, &nt->sj);
     PetscCheck(rc >= 0, PETSC_COMM_SELF, PETSC_ERR_MEM, "film stencil Jacobian");
@@ -296,7 +299,7 @@ PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ks
 PetscErrorCode film_newton_ksp(film_newton *nt, KSP ksp) {
   PC pc;
   PetscFunctionBeginUser;
-  if (nt->keep_its > 0 || nt->zs) { /* right preconditioning: GMRES's residual is J's */
+  if (nt->keep_its > 0 || nt->moving) { /* right preconditioning: GMRES's residual is J's */
     int its = nt->keep_its > 0 ? 4 * nt->keep_its : 60;
     PetscCall(KSPSetType(ksp, KSPGMRES));
     PetscCall(KSPSetPCSide(ksp, PC_RIGHT));
@@ -307,8 +310,8 @@ PetscErrorCode film_newton_ksp(film_newton *nt, KSP ksp) {
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCSHELL));
   PetscCall(PCShellSetContext(pc, nt));
-  PetscCall(PCShellSetApply(pc, nt->zs ? pc_apply_z : pc_apply));
-  PetscCall(PCShellSetName(pc, nt->zs ? "film load-Schur complement (n x n dense LU, no Couette term)"
+  PetscCall(PCShellSetApply(pc, nt->moving ? pc_apply_z : pc_apply));
+  PetscCall(PCShellSetName(pc, nt->moving ? "film load-Schur complement (n x n dense LU, no Couette term)"
                                       : "film Schur complement (n x n dense LU)"));
   PetscFunctionReturn(0);
 }
@@ -320,7 +323,7 @@ void film_newton_destroy(film_newton *nt) {
   Vec *vecs[] = {&nt->w1, &nt->w2, &nt->dpiv, &nt->dpip, &nt->cv, &nt->cvp, &nt->in1, &nt->in2, &nt->out1, &nt->out2};
   for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
     if (*vecs[i]) VecDestroy(vecs[i]);
-  if (nt->zs) film_sparse_free(&nt->sj);
+  if (nt->moving) film_sparse_free(&nt->sj);
   free(nt->Mv), free(nt->cinv);
   free(nt->A), free(nt->B), free(nt->S), free(nt->dpi);
   memset(nt, 0, sizeof *nt);

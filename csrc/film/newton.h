@@ -39,7 +39,7 @@
 typedef struct {
   size_t n;
   const film_phys *ph;
-  int moving;           /* nodes move: the load-Schur solve (zs) */
+  int moving;           /* nodes move: J by its stencil, the load-Schur solve (below) */
   int keep_its;         /* 0: refresh at every Jacobian (PREONLY); > 0: GMRES, refresh past this many iterations */
   double rtol;          /* GMRES's relative residual decrease */
   /* the current Jacobian: row-major A and B (seen by PETSc as A^T, B^T),
@@ -54,9 +54,8 @@ typedef struct {
   Vec dpip, cvp;
   int have_pc, lu_failed;
   /* moving nodes: J as its stencil plus the Couette term through the
-   * operator (no dense blocks), and the load-Schur preconditioner (no K;
-   * see above) */
-  int zs;
+   * operator (no dense blocks, nor the fixed nodes' views and copies
+   * above), and the load-Schur preconditioner (no K; see above) */
   const film_mesh *fm; /* the current geometry's film (its operator) */
   film_sparse sj;      /* the current J's stencil part and Couette coefficients */
   film_jv jv;          /* J's shell context (fm, ph, &sj) */

@@ -55,70 +55,34 @@ static void kernel_parts(double r, double s, double *A, double *B) {
 /* F(x) = x ln|x| - x, an antiderivative of ln|x| */
 static double Flog(double x) { return x == 0 ? 0 : x * log(fabs(x)) - x; }
 
-/* the kernel s/(r+s) K(k) in one logarithm, s/(r+s) [P(m1) - Q(m1) ln m1],
- * where s is not close to r (m1 far from 0) */
-static double kernel_far(double r, double s) {
-  double sm = r + s;
-  if (sm <= 0) return 0;
-  double q = (r - s) / sm, m1 = q * q;
-  return (s / sm) * (poly(KA, m1) - poly(KB, m1) * log(m1));
-}
-
-/* the far field: an element at dist >= 64 L from r by the 2-point rule,
- * error ~rho^-4 < 3e-10 of its part (the kernel itself is good to 2e-8) */
-static void far2(double r, double a, double L, double fa1, double fb1, double fa2, double fb2, double *I1,
-                 double *I2) {
-  double sum1 = 0, sum2 = 0;
-  for (int k = 0; k < 2; k++) {
-    double w = 0.5 * (1 + (k ? 0.5773502691896258 : -0.5773502691896258)), g = kernel_far(r, a + w * L);
-    sum1 += g * (fa1 + (fb1 - fa1) * w), sum2 += g * (fa2 + (fb2 - fa2) * w);
-  }
-  *I1 = 0.5 * L * sum1, *I2 = 0.5 * L * sum2;
-}
-
-/* int_a^b phi(s) s/(r+s) K ds for two linear phi on the same element at
- * once (the two hats sharing it), one evaluation of the kernel per point:
- * phi1 = (fa1 -> fb1), phi2 = (fa2 -> fb2), r not inside (a, b) (the
- * caller splits there); near the log singularity phi B at the nearest end
- * is subtracted and integrated in closed form */
+/* int_a^b phi(s) s/(r+s) K ds for two linear phi on an element next to r
+ * (closer than its length, or split at r when r is inside it), both hats
+ * from one set of kernel evaluations: phi1 = (fa1 -> fb1), phi2 = (fa2 ->
+ * fb2), r not inside (a, b); phi B at the end nearest r is subtracted from
+ * the log singularity and integrated in closed form, the rest by 20-point
+ * Gauss-Legendre (the elements away from r: batch below) */
 static void piece2(double r, double a, double b, double fa1, double fb1, double fa2, double fb2, double *I1,
                    double *I2) {
   double L = b - a;
   *I1 = *I2 = 0;
   if (L <= 0) return;
-  double dist = r < a ? a - r : (r > b ? r - b : 0);
-  if (dist >= 64 * L) {
-    far2(r, a, L, fa1, fb1, fa2, fb2, I1, I2);
-    return;
-  }
-  int near = dist < L;
-  double c = r <= a ? a : b, Bc = 0, Ac;
+  double c = r <= a ? a : b, Bc, Ac;
   double fc1 = r <= a ? fa1 : fb1, fc2 = r <= a ? fa2 : fb2;
-  if (near) kernel_parts(r, c, &Ac, &Bc);
+  kernel_parts(r, c, &Ac, &Bc);
   double gc1 = fc1 * Bc, gc2 = fc2 * Bc;
   double sum1 = 0, sum2 = 0;
-  int half = dist >= 8 * L ? 2 : dist >= 2 * L ? 4 : 10;
-  const double *X = half == 2 ? GX4 : half == 4 ? GX8 : GX, *Wt = half == 2 ? GW4 : half == 4 ? GW8 : GW;
-  for (int k = 0; k < 2 * half; k++) {
-    double u = k < half ? -X[half - 1 - k] : X[k - half], wq = k < half ? Wt[half - 1 - k] : Wt[k - half];
+  for (int k = 0; k < 20; k++) {
+    double u = k < 10 ? -GX[9 - k] : GX[k - 10], wq = k < 10 ? GW[9 - k] : GW[k - 10];
     double s = a + 0.5 * (u + 1) * L, A, B, w = (s - a) / L;
     double phi1 = fa1 + (fb1 - fa1) * w, phi2 = fa2 + (fb2 - fa2) * w;
-    if (!near) { /* the kernel in one logarithm, as far2 */
-      double g = kernel_far(r, s);
-      sum1 += wq * phi1 * g, sum2 += wq * phi2 * g;
-      continue;
-    }
     kernel_parts(r, s, &A, &B);
     double lg = log(fabs(r - s));
     sum1 += wq * (phi1 * A - (phi1 * B - gc1) * lg);
     sum2 += wq * (phi2 * A - (phi2 * B - gc2) * lg);
   }
   sum1 *= 0.5 * L, sum2 *= 0.5 * L;
-  if (near) {
-    double F = Flog(b - r) - Flog(a - r);
-    sum1 -= gc1 * F, sum2 -= gc2 * F;
-  }
-  *I1 = sum1, *I2 = sum2;
+  double F = Flog(b - r) - Flog(a - r);
+  *I1 = sum1 - gc1 * F, *I2 = sum2 - gc2 * F;
 }
 
 /* glibc's vector logarithm (libmvec: the loops below call it four or two
@@ -147,15 +111,17 @@ __attribute__((target_clones("avx2", "default"))) static void batch(double r, co
   }
 }
 
-/* the rules by distance in element lengths, as piece2's: >= 64 L two points,
- * >= 8 L four, >= 2 L eight, >= L twenty */
+/* the rules by distance in element lengths: >= 64 L two points (error
+ * ~rho^-4 < 3e-10 of the element's part; the kernel itself is good to
+ * 2e-8), >= 8 L four, >= 2 L eight, >= L twenty (rho^-2m below 1e-12) */
 static const double GX2[1] = {0.5773502691896258}, GW2[1] = {1.0};
 enum { NCLASS = 4 };
 
 /* row i of the compliance: element by element, each element's two hat
  * halves from one set of kernel evaluations; an element away from r
  * (dist >= L) in its class's vector pass, one near r (or split at r when
- * r is inside it) by piece2 (wk: 5 NCLASS n scratch; NULL: all by piece2) */
+ * r is inside it) by piece2 (wk: 5 NCLASS n scratch; NULL: the passes one
+ * element at a time) */
 static void compliance_row(const double *rn, size_t n, double r, double *row, double *wk) {
   static const double *CX[NCLASS] = {GX2, GX4, GX8, GX}, *CW[NCLASS] = {GW2, GW4, GW8, GW};
   static const int CH[NCLASS] = {1, 2, 4, 10};
@@ -164,10 +130,15 @@ static void compliance_row(const double *rn, size_t n, double r, double *row, do
   for (size_t e = 0; e + 1 < n; e++) {
     double a = rn[e], b = rn[e + 1], L = b - a, fall, rise;
     double dist = r < a ? a - r : (r > b ? r - b : 0);
-    if (wk && L > 0 && dist >= L) {
+    if (L > 0 && dist >= L) {
       int c = dist >= 64 * L ? 0 : dist >= 8 * L ? 1 : dist >= 2 * L ? 2 : 3;
-      double *w = wk + (size_t)c * 5 * n;
-      w[m[c]] = a, w[n + m[c]] = L, w[2 * n + m[c]] = (double)e, m[c]++;
+      if (wk) {
+        double *w = wk + (size_t)c * 5 * n;
+        w[m[c]] = a, w[n + m[c]] = L, w[2 * n + m[c]] = (double)e, m[c]++;
+      } else {
+        batch(r, &a, &L, 1, CX[c], CW[c], CH[c], &fall, &rise);
+        row[e] += fall, row[e + 1] += rise;
+      }
       continue;
     }
     if (r > a && r < b) {
@@ -213,7 +184,7 @@ void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, do
   double cr = -(1 - 2 * nu) * (1 + nu) / Y;
   double *mom = Gr ? malloc(n * sizeof *mom) : NULL; /* each hat's whole moment (without: per pair) */
   for (size_t j = 0; mom && j < n; j++) mom[j] = hat_moment(r, n, j, r[j + 1 < n ? j + 1 : j]);
-  double *wk = malloc(5 * NCLASS * (n ? n : 1) * sizeof *wk); /* without: every element by piece2 */
+  double *wk = malloc(5 * NCLASS * (n ? n : 1) * sizeof *wk); /* without: one element a pass */
   for (size_t i = 0; i < n; i++) {
     double *row = &Gz[i * n];
     compliance_row(r, n, r[i], row, wk);
