@@ -434,8 +434,8 @@ static double fft_hertz_err(int per_a, double *dfull) {
 
 /* complete elliptic integrals K(k), E(k) by the arithmetic-geometric mean
  * (to round-off; the test's reference, independent of halfspace_ellk) */
-static void ellke(double k, double *K, double *E) {
-  double a = 1, b = sqrt(1 - k * k), c = k, sum = 0.5 * c * c, pw = 0.5;
+static void ellke_kc(double k, double kc, double *K, double *E) {
+  double a = 1, b = kc, c = k, sum = 0.5 * c * c, pw = 0.5;
   for (int i = 0; i < 40 && fabs(c) > 1e-17; i++) {
     double an = 0.5 * (a + b);
     c = 0.5 * (a - b), b = sqrt(a * b), a = an, pw *= 2;
@@ -444,6 +444,9 @@ static void ellke(double k, double *K, double *E) {
   *K = M_PI / (2 * a);
   *E = *K * (1 - sum);
 }
+
+/* the same of k alone (k' = (1 - k^2)^1/2) */
+static void ellke(double k, double *K, double *E) { ellke_kc(k, sqrt(1 - k * k), K, E); }
 
 /* Boussinesq's uniform pressure p on the disc r < a (K. L. Johnson, Contact
  * Mechanics, Eqs 3.41-3.42): u = 4 p a E(r/a) / (pi E*) inside, 4 p r
@@ -528,15 +531,12 @@ static const double QW[10] = {0.1527533871307258, 0.1491729864726037, 0.14209610
                               0.1181945319615184, 0.1019301198172404, 0.0832767415767048, 0.0626720483341091,
                               0.0406014298003869, 0.0176140071391521};
 
-/* the ring kernel s/(r+s) K(k), k^2 = 4 r s / (r+s)^2, K by the AGM:
- * K = pi / (2 AGM(1, k')), k' = |r - s| / (r + s) without cancellation */
+/* the ring kernel s/(r+s) K(k), k^2 = 4 r s / (r+s)^2, K by the AGM of
+ * ellke_kc with k' = |r - s| / (r + s) taken without cancellation */
 static double ring_kernel(double r, double s) {
-  double a = 1, b = fabs(r - s) / (r + s);
-  for (int i = 0; i < 60 && fabs(a - b) > 1e-16 * a; i++) {
-    double an = 0.5 * (a + b);
-    b = sqrt(a * b), a = an;
-  }
-  return s / (r + s) * M_PI / (2 * a);
+  double K, E;
+  ellke_kc(2 * sqrt(r * s) / (r + s), fabs(r - s) / (r + s), &K, &E);
+  return s / (r + s) * K;
 }
 
 /* int_lo^hi phi(s) ring_kernel(r, s) ds, phi linear from fa at a to fb at b
