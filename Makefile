@@ -37,7 +37,7 @@ PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 GUI_MODELS := hemisphere_axi substrate_axi pillar_cell electroadhesion
 
 # case -> thesis figure (make help)
-CASES := hertz fig2_9 fig2_9_comoving soft_dewetting table5_1 axi3d axi3d_model_a
+CASES := hertz fig2_9 fig2_9_lattice soft_dewetting table5_1 axi3d axi3d_model_a
 SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8 fig6_2
 fig2_10_WHAT := r_cl(t) for (n, m) = (3,2), (4,3), (5,4) against Eqs 2.1-2.2, grid check (thesis Fig 2.10)
 fig2_11_WHAT := v_cl(r0) against Y and |S|, <h>_crit against Eq. 2.26 (thesis Fig 2.11)
@@ -45,7 +45,7 @@ fig3_11_WHAT := contact line over a sinusoidal substrate: interface profiles (th
 fig3_12_WHAT := v_avg over a sinusoidal substrate against A and lambda, entrapment (thesis Fig 3.12)
 fig2_14_WHAT := squeeze film on a rigid and on a soft substrate, force ratio (thesis Fig 2.14)
 soft_dewetting_WHAT := dewetting on the soft substrate of Fig 2.14 with disjoining pressure (beyond the thesis)
-fig2_10_BASE := fig2_9
+fig2_10_BASE := fig2_9_lattice
 fig2_11_BASE := fig2_11_base
 fig3_11_BASE := fig3_12_base
 fig3_12_BASE := fig3_12_base
@@ -73,8 +73,8 @@ fig5_6_WHAT := F_es vs V0: electrostatic, constant and field-dependent air condu
 fig5_7_WHAT := F_es vs lens bulk and surface conductivity, Eq. 5.9 fits, lambda (thesis Fig 5.7)
 fig5_8_WHAT := F_es vs sigma_air, sigma_e, eps_L, eps_e, w_a, h_e (thesis Fig 5.8)
 hertz_WHAT := elastic surface operator of the hemisphere vs Hertz (thesis 2.2.3, 2.2.7; Hertz ref. 73)
-fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2) (thesis Fig 2.9, Fig 2.10)
-fig2_9_comoving_WHAT := fig2_9 on co-moving nodes at the contact-line resolution derived from its cohesive zone
+fig2_9_WHAT := axisymmetric soft-EHL dewetting, (n,m) = (3,2), co-moving contact line at the resolution derived from its cohesive zone (thesis Fig 2.9, Fig 2.10)
+fig2_9_lattice_WHAT := fig2_9 on the fixed 0.1 um lattice it used before issue 18 (for comparison; fig2_10's base)
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 axi3d_WHAT := fig2_9 on the 3-D film engine (90 degree sector) to a mean r_cl of 30 um, against model A (issue 19)
 axi3d_model_a_WHAT := model A of axi3d: fig2_9 to r_cl = 30 um
@@ -132,10 +132,10 @@ results/fig2_9/fig2_9.png: results/fig2_9/summary.json scripts/plot_dewetting.py
 	$(PY) scripts/plot_dewetting.py results/fig2_9 $@
 	$(PY) scripts/fields_xdmf.py results/fig2_9
 
-# fig2_9 on co-moving nodes: the same panels
-fig2_9_comoving: results/fig2_9_comoving/fig2_9_comoving.png
-results/fig2_9_comoving/fig2_9_comoving.png: results/fig2_9_comoving/summary.json scripts/plot_dewetting.py
-	$(PY) scripts/plot_dewetting.py results/fig2_9_comoving $@
+# fig2_9 on the fixed lattice: the same panels
+fig2_9_lattice: results/fig2_9_lattice/fig2_9_lattice.png
+results/fig2_9_lattice/fig2_9_lattice.png: results/fig2_9_lattice/summary.json scripts/plot_dewetting.py
+	$(PY) scripts/plot_dewetting.py results/fig2_9_lattice $@
 
 # fig2_9 on the 3-D film engine (issue 19), against model A run to the same
 # contact-line radius: the maps, film.xdmf, contact_lines.h5
@@ -148,7 +148,7 @@ results/axi3d/axi3d.png: results/axi3d/summary.json scripts/plot_dewet3d.py
 # "Synthetic interferograms"): make <case>-interferogram, e.g.
 # make fig2_9-interferogram: frames, movie, kymograph in
 # results/<case>/interferogram/
-INTERFEROGRAM_CASES := fig2_9 fig2_9_comoving soft_dewetting axi3d
+INTERFEROGRAM_CASES := fig2_9 fig2_9_lattice soft_dewetting axi3d
 .PHONY: $(INTERFEROGRAM_CASES:%=%-interferogram)
 .SECONDARY: $(INTERFEROGRAM_CASES:%=results/%/interferogram.h5)
 $(INTERFEROGRAM_CASES:%=%-interferogram): %-interferogram: results/%/interferogram/kymograph.png
@@ -289,17 +289,18 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 
 bench: deps $(WETAD)
 	$(WETAD) bench cases/hertz.case
-	@echo "fig2_9 (the whole case, fresh results directory):"
-	@rm -rf $(BUILD)/bench-fig2_9 && $(WETAD) run cases/fig2_9.case -o $(BUILD)/bench-fig2_9 2>/dev/null | tail -2
+	@echo "fig2_9 (cases/fig2_9.case, co-moving nodes: the whole case, fresh results directory, cold operator cache):"
+	@rm -rf $(BUILD)/bench-fig2_9 $(BUILD)/bench-cache && mkdir -p $(BUILD)/bench-cache && \
+	  WETAD_CACHE=$(abspath $(BUILD)/bench-cache) $(WETAD) run cases/fig2_9.case -o $(BUILD)/bench-fig2_9 2>/dev/null | tail -2
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
-	  print('  fig2_9 wall %.1f s: mesh %.2f, operator %.2f, film %.1f (%d steps, %.4f s/step), post %.2f' % \
-	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['wall_per_step_s'], s['wall_post_s']))"
-	@echo "fig2_9 on co-moving nodes at the derived resolution (cases/fig2_9_comoving.case):"
-	@rm -rf $(BUILD)/bench-fig2_9c && $(WETAD) run cases/fig2_9_comoving.case -o $(BUILD)/bench-fig2_9c 2>/dev/null | tail -2
-	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9c/summary.json')); f = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
-	  print('  fig2_9_comoving wall %.1f s: film %.1f (%d steps, %d on moving nodes, %d regrids, %.4f s/step), post %.2f; against the fixed lattice: steps %.2f x, film wall %.2f x' % \
-	  (s['wall_s'], s['wall_film_s'], s['steps'], s['comoving_steps'], s['regrids'], s['wall_per_step_s'], s['wall_post_s'], \
-	   s['steps'] / f['steps'], s['wall_film_s'] / f['wall_film_s']))"
+	  print('  fig2_9 wall %.1f s (goal 60 s, target 20 s): mesh %.2f, operator %.2f, film %.1f (%d steps, %d on moving nodes, %d regrids, %.4f s/step), post %.2f' % \
+	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['comoving_steps'], s['regrids'], s['wall_per_step_s'], s['wall_post_s']))"
+	@echo "fig2_9 on the fixed 0.1 um lattice (cases/fig2_9_lattice.case, operator from results/cache):"
+	@rm -rf $(BUILD)/bench-fig2_9l && $(WETAD) run cases/fig2_9_lattice.case -o $(BUILD)/bench-fig2_9l 2>/dev/null | tail -2
+	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9l/summary.json')); f = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
+	  print('  fig2_9_lattice wall %.1f s: film %.1f (%d steps, %.4f s/step), post %.2f; co-moving against it: steps %.2f x, film wall %.2f x' % \
+	  (s['wall_s'], s['wall_film_s'], s['steps'], s['wall_per_step_s'], s['wall_post_s'], \
+	   f['steps'] / s['steps'], f['wall_film_s'] / s['wall_film_s']))"
 	@$(WETAD) bench-surface 8 4 2 1 -o $(BUILD)/bench-surface
 	@echo "axi3d to the dewetting onset (cases/axi3d.case with stop = td: model dewetting_3d, the H-matrix, the matrix-free solve):"
 	@rm -rf $(BUILD)/bench-axi3d && mkdir -p $(BUILD)/bench-axi3d && \

@@ -10,7 +10,7 @@ import os
 
 import numpy as np
 
-BASES = {"fig2_10": "fig2_9", "fig2_11": "fig2_11_base", "fig3_11": "fig3_12_base",
+BASES = {"fig2_10": "fig2_9_lattice", "fig2_11": "fig2_11_base", "fig3_11": "fig3_12_base",
          "fig3_12": "fig3_12_base", "fig2_14": "fig2_14_base"}
 MESH_KEYS = {"geometry", "mesh", ("substrate", "H_sub"), ("substrate", "R_sub")}
 
