@@ -10,7 +10,7 @@ import os
 
 import numpy as np
 
-BASES = {"fig2_10": "fig2_9_lattice", "fig2_11": "fig2_11_base", "fig3_11": "fig3_12_base",
+BASES = {"fig2_10": "fig2_9", "fig2_11": "fig2_11_base", "fig3_11": "fig3_12_base",
          "fig3_12": "fig3_12_base", "fig2_14": "fig2_14_base"}
 MESH_KEYS = {"geometry", "mesh", ("substrate", "H_sub"), ("substrate", "R_sub")}
 
@@ -22,7 +22,12 @@ NM = [(3, 2), (4, 3), (5, 4)]
 # by -12% from 0.05 to 0.025 um, -0.5% to 0.0125 um, +0.06% to 0.00625 um;
 # t_d -> r_cl = 15 um of (5, 4) by -18% from 0.025 to 0.0125 um and -3.3%
 # to 0.00625 um.
-DR_CL_UM = {(3, 2): 0.1, (4, 3): 0.025, (5, 4): 0.00625}
+# (3, 2) is fig2_9 itself: co-moving nodes at the spacing derived from its
+# cohesive zone (l/2 = 40 nm; the halved run sets cl_resolution = 0.25).
+# (4, 3) and (5, 4) stay on fixed nodes at these spacings: on moving nodes
+# their rims dry early and their lines' patterns cost more steps than the
+# lattice (README, "The co-moving contact line").
+DR_CL_UM = {(3, 2): None, (4, 3): 0.025, (5, 4): 0.00625}
 # The fine (4, 3) and (5, 4) grids are affordable only in narrow windows: a
 # 1 um half-width round each contact line (instead of 3 um) and a
 # nucleation watch only where the wet film is thinner than 3 h* (instead of
@@ -37,11 +42,14 @@ R_GRID_UM = {(3, 2): 50, (4, 3): 50, (5, 4): 15}
 FIG2_10_DOC = """fig2_10: the fig2_9 case for (n, m) = (3, 2), (4, 3), (5, 4), each also
 with the contact-line spacing dr_cl halved up to r_cl = 50 um (15 um for
 (5, 4), whose halved spacing is 3 nm; the grid check: the time from t_d to
-that r_cl may change by less than 3%%).
+that r_cl may change by less than 3%%).  (3, 2) is fig2_9 on co-moving nodes
+at the spacing derived from its cohesive zone (l/2 = 40 nm, halved:
+cl_resolution = 0.25); (4, 3) and (5, 4) run on fixed nodes
+(motion = fixed), where their rims' events cost fewer steps.
 dr_cl follows the cohesive zone of the contact line, which shrinks with n
 and m; (4, 3) and (5, 4) use fine windows of half-width 1 um round the
 contact lines and a nucleation watch where h < 3 h* ([film] cl_window,
-thin_window), (3, 2) fig2_9's 3 um and 10 h*.  r_cl/r_cs is compared with Eq. 2.2 in the run's
+thin_window), (3, 2) fig2_9's derived 25 l = 2 um and 10 h*.  r_cl/r_cs is compared with Eq. 2.2 in the run's
 own time, (t - t_d)/(t_cs - t_d) = I(x; kappa)/I(1; kappa), with kappa of
 Eq. 2.3 evaluated with h = <h>_crit and the run's r_cs: no fitted
 parameter.  rms_dev_eq2_2 is the RMS of r_cl/r_cs minus that curve over
@@ -72,10 +80,10 @@ FIG3_12_DOC = """fig3_12: the fig2_9 case (lc_fine = 2 um) with |S| = 8 mN/m (ch
 measured S = -8 +- 2 mN/m, Eq. 3.2; fig2_9 has 2.5) and the substrate profile
 z = A sin(2 pi (r - r_start) / lambda) on r_start = 30 um ... r_start + 4 lambda
 (thesis 3.6.1 leaves r_start, the number of periods and its sign open);
-dr_cl = 0.05 um round the contact lines and the nucleation watch (the
-cohesive zone is ~25 nm at 8 mN/m), [roughness] dr = max(dr_cl, lambda / 40)
-over the rest of the pattern (40 nodes a wavelength: 0.05 / 0.075 / 0.15 um
-at lambda = 2 / 3 / 6 um).
+the contact lines on co-moving nodes at dr_cl = l/2 = 12.5 nm (the cohesive
+zone l is 25 nm at 8 mN/m; the moving nodes see the pattern at their own
+positions), [roughness] dr = lambda / 40 over the rest of the pattern (40
+nodes a wavelength: 0.05 / 0.075 / 0.15 um at lambda = 2 / 3 / 6 um).
 v_avg = 2 lambda / (time from r_start + lambda to r_start + 3 lambda): two
 wavelengths after the first.  A = 0 is the flat reference over the same
 radii.  Over the pattern a dry spot nucleated within one wavelength ahead of
@@ -88,12 +96,9 @@ radius there, v_avg_over_flat = v_avg / v_avg of the A = 0 run of the same
 lambda.  With fig2_9's |S| = 2.5 mN/m the line already hops at A = 20 nm,
 lambda = 2 um, and once it hops the wait for the next apex shortens as A
 grows (v_avg 4.36 / 1.82 / 2.58 um/s at A = 0 / 20 / 50 nm, not monotonic)."""
-DR_CL_FIG3_12_UM = 0.05
-
-
 def fig3_12_dr(lam_um):
-    """[roughness] dr of a fig3_12 run: 40 nodes a wavelength, never finer than dr_cl"""
-    return max(DR_CL_FIG3_12_UM, lam_um / 40)
+    """[roughness] dr of a fig3_12 run: 40 nodes a wavelength"""
+    return lam_um / 40
 
 
 FIG3_11 = {"A50_l2p86": (50, 2.86, "10 ms"), "A20_l1p144": (20, 1.144, "1 ms")}
@@ -122,9 +127,14 @@ def cases(sweep):
         # (5,4) alone takes ~45 min (the rest ~30 min on the other core)
         for (n, m) in reversed(NM):
             for fine in (0, 1):
-                dr = DR_CL_UM[(n, m)] / (2 if fine else 1)
                 o = {("disjoining", "n"): "%d" % n, ("disjoining", "m"): "%d" % m,
-                     ("film", "dr_cl"): "%g um" % dr, ("output", "getdp_checks"): "0"}
+                     ("output", "getdp_checks"): "0"}
+                if DR_CL_UM[(n, m)] is None:  # fig2_9's co-moving nodes, derived spacing
+                    if fine:
+                        o[("film", "cl_resolution")] = "0.25"
+                else:
+                    o[("film", "motion")], o[("solver", "pc_keep_its")] = "fixed", "0"
+                    o[("film", "dr_cl")] = "%g um" % (DR_CL_UM[(n, m)] / (2 if fine else 1))
                 if (n, m) in WINDOWS:
                     o[("film", "cl_window")], o[("film", "thin_window")] = WINDOWS[(n, m)]
                 if fine and (n, m) == (5, 4):
@@ -152,7 +162,8 @@ def cases(sweep):
     elif sweep == "fig3_11":
         for name, (a, lam, dt) in FIG3_11.items():
             out[name] = {("roughness", "A"): "%g nm" % a, ("roughness", "lambda"): "%g um" % lam,
-                         ("film", "dr_cl"): "0.05 um", ("output", "profile_dt"): dt}
+                         ("film", "dr_cl"): "0.05 um", ("film", "motion"): "fixed",
+                         ("solver", "pc_keep_its"): "0", ("output", "profile_dt"): dt}
     elif sweep == "fig2_14":
         out["rigid"] = {("substrate", "model"): "rigid"}
         out["soft"] = {("substrate", "model"): "elastic"}
@@ -217,7 +228,7 @@ def collect_fig2_10(res, plt):
         rg = R_GRID_UM[(n, m)] * 1e-6
         d0 = time_at(res, k, rg) - num(s["t_d_s"])
         d1 = time_at(res, kf, rg) - num(sf["t_d_s"])
-        grid[key] = {"dr_cl_m": DR_CL_UM[(n, m)] * 1e-6, "r_cl_m": rg, "t_to_r_cl_minus_td_s": d0,
+        grid[key] = {"dr_cl_m": num(s.get("dr_cl_m")), "motion": s.get("motion"), "r_cl_m": rg, "t_to_r_cl_minus_td_s": d0,
                      "t_to_r_cl_minus_td_half_dr_cl_s": d1, "rel_change": rel(d1, d0),
                      "converged": bool(abs(rel(d1, d0)) < GRID_TOL)}
         with run_h5(res, k) as f:
@@ -245,7 +256,8 @@ def collect_fig2_10(res, plt):
     summary = {"rms_dev_eq2_2": rms, "eq2_3_kappa": kap, "grid_check": grid,
                "rms_dev_decreases": bool(vals[0] > vals[1] > vals[2]),
                "thesis": {"statement": "(4, 3) and (5, 4) converge towards Eq. 2.2; (3, 2) differs significantly"},
-               "choices": FIG2_10_DOC % ", ".join("(%d,%d): %g" % (n, m, DR_CL_UM[(n, m)]) for n, m in NM)}
+               "choices": FIG2_10_DOC % ", ".join("(%d,%d): %s" % (n, m, "l/2, co-moving" if DR_CL_UM[(n, m)] is None
+                                                             else "%g" % DR_CL_UM[(n, m)]) for n, m in NM)}
     return summary, fig
 
 
@@ -310,9 +322,12 @@ def collect_fig2_11(res, plt):
 
 def hops(res, name):
     """how the line crossed the v_avg window [r_start + lambda, r_start + 3 lambda]:
-    the jumps of r_cl by more than lambda / 4 in one step (a secondary dry spot
-    ahead joining it) and the longest time the line stayed within lambda / 4
-    of one radius there (a pinned line)"""
+    the jumps of r_cl by more than lambda / 4 in one step at more than 10 times
+    the line's mean speed over the window (a secondary dry spot ahead joining
+    it: the line's outer edge jumps to the spot's; the speed condition keeps a
+    long step of a moving line from counting, as co-moving nodes take: the
+    flat A = 0, lambda = 2 um run advanced 0.5 um in one step) and the longest
+    time the line stayed within lambda / 4 of one radius there (a pinned line)"""
     with run_h5(res, name) as f:
         t, r = f["series/t"][:], f["series/r_cl"][:]
         rs = float(f["parameters"].attrs["roughness.r_start"])
@@ -321,8 +336,10 @@ def hops(res, name):
     ok = np.isfinite(r)
     t, r = t[ok], r[ok]
     win = (r >= lo) & (r <= hi)
-    dr = np.diff(r)
-    n_hops = int(np.sum((dr > lam / 4) & win[1:]))
+    dr, dt = np.diff(r), np.diff(t)
+    iw = np.flatnonzero(win)
+    v_mean = (r[iw[-1]] - r[iw[0]]) / (t[iw[-1]] - t[iw[0]]) if len(iw) > 1 and t[iw[-1]] > t[iw[0]] else 0.0
+    n_hops = int(np.sum((dr > lam / 4) & (dr > 10 * v_mean * dt) & win[1:]))
     pin, i0 = 0.0, None
     for i in np.flatnonzero(win):
         if i0 is None or r[i] - r[i0] > lam / 4:
