@@ -117,11 +117,17 @@ $(BUILD)/wetad-san: csrc/app/wetad.c $(BUILD)/libwetad-san.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(BUILD_REV) $< $(BUILD)/libwetad-san.a $(LDLIBS) -o $@
 
 # ---- cases: results/<case>/summary.json from cases/<case>.case
+# A case run alone (make without -j) gives OpenBLAS every core for its
+# dense LU and products (fig2_9: 46 s of wall against 51 s on one thread);
+# under make -j each run keeps one thread (wetad's default), as the sweeps
+# do.  WETAD_BLAS_THREADS set by the caller wins.
+NPROC := $(shell nproc 2>/dev/null || echo 1)
+CASE_BLAS_THREADS = $(if $(filter -j%,$(MAKEFLAGS)),1,$(NPROC))
 results/%/summary.json: cases/%.case $(WETAD) $(wildcard geo/*.geo) $(PRO_SRC)
 ifeq ($(RUNNER),slurm)
 	WETAD=$(WETAD) $(PY) scripts/slurm_sweep.py case $< $(@D)
 else
-	$(WETAD) run $<
+	WETAD_BLAS_THREADS=$${WETAD_BLAS_THREADS:-$(CASE_BLAS_THREADS)} $(WETAD) run $<
 endif
 
 $(CASES): %: results/%/summary.json
@@ -289,9 +295,9 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 
 bench: deps $(WETAD)
 	$(WETAD) bench cases/hertz.case
-	@echo "fig2_9 (cases/fig2_9.case, co-moving nodes: the whole case, fresh results directory, cold operator cache):"
+	@echo "fig2_9 (cases/fig2_9.case, co-moving nodes: the whole case, fresh results directory, cold operator cache, $(NPROC) BLAS threads):"
 	@rm -rf $(BUILD)/bench-fig2_9 $(BUILD)/bench-cache && mkdir -p $(BUILD)/bench-cache && \
-	  WETAD_CACHE=$(abspath $(BUILD)/bench-cache) $(WETAD) run cases/fig2_9.case -o $(BUILD)/bench-fig2_9 2>/dev/null | tail -2
+	  WETAD_BLAS_THREADS=$(NPROC) WETAD_CACHE=$(abspath $(BUILD)/bench-cache) $(WETAD) run cases/fig2_9.case -o $(BUILD)/bench-fig2_9 2>/dev/null | tail -2
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
 	  print('  fig2_9 wall %.1f s (goal 60 s, target 20 s): mesh %.2f, operator %.2f, film %.1f (%d steps, %d on moving nodes, %d regrids, %.4f s/step), post %.2f' % \
 	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['comoving_steps'], s['regrids'], s['wall_per_step_s'], s['wall_post_s']))"
