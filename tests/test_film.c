@@ -197,18 +197,20 @@ static void jacobian_check(int moving) {
 }
 
 /* The matrix-free Jacobian action (film_jacobian_apply: the sparse mass rows
- * and one H-matrix product) on the 45 degree sector's triangles with the P1
- * operator against central differences of the residual along random
+ * and one H-matrix product; with the operator's tangential part also the
+ * Couette term through two more) on the 45 degree sector's triangles with
+ * the P1 operator against central differences of the residual along random
  * directions, h random in 3..203 nm where Pi matters */
-START_TEST(jacobian_mf) {
+static void jacobian_mf_check(int tangential) {
   const double Y = 1.365e6, nu = 0.49, shift = 37.0, t = 0.2;
   film_mesh fm;
   size_t neg, *tri, nt;
   tri_film(45, 1.7e-3, &fm, &neg, &tri, &nt);
   size_t n = fm.g.n, N = 2 * n;
   char err[512];
-  fm.op = surfop_trisurf(n, fm.g.x, nt, tri, 4, Y, nu, NULL, NULL, err, sizeof err);
-  ck_assert_msg(fm.op, "%s", err);
+  fm.op = surfop_trisurf(n, fm.g.x, nt, tri, 4, Y, nu, tangential ? fm.g.ne : 0, tangential ? fm.g.e : NULL, NULL,
+                         NULL, err, sizeof err);
+  ck_assert_msg(fm.op && (fm.op->apply_t != NULL) == tangential, "%s", err);
   free(tri);
   film_phys ph = {.eta = 0.2646, .S = 2.5e-3, .hstar = 5e-9, .n = 3, .m = 2,
                   .gap_mode = GAP_FHS, .b0 = 36.76e-6, .b1 = -36.76e-6, .t_c = 0.3, .P_ref = 1e5};
@@ -226,13 +228,24 @@ START_TEST(jacobian_mf) {
   }
   film_sparse sp;
   ck_assert(film_sparse_init(&fm, &sp) == 0);
-  ck_assert(film_jacobian_sparse(&fm, &ph, t, x, xd, shift, &sp) == 0);
-  double worst = 0;
+  /* the stencil alone refuses a tangential part; the stencil Jacobian carries it */
+  ck_assert(film_jacobian_sparse(&fm, &ph, t, x, xd, shift, &sp) == (tangential ? -1 : 0));
+  ck_assert(film_jacobian_stencil(&fm, &ph, t, x, xd, shift, &sp) == 0);
+  ck_assert(sp.couette == tangential);
+  double worst = 0, couette_share = 0;
   for (int dir = 0; dir < 4; dir++) {
     for (size_t i = 0; i < N; i++) /* dir 0: h only, 1: p only, 2, 3: both */
       v[i] = (dir == 1 && i < n) || (dir == 0 && i >= n) ? 0 : (double)rand() / RAND_MAX - 0.5;
     for (size_t i = 0; i < n; i++) v[i] *= 0.05 * x[i]; /* a few % of each h */
     ck_assert(film_jacobian_apply(&fm, &ph, &sp, v, Jv) == 0);
+    if (tangential) { /* the Couette term's share of J v, which the check must see */
+      sp.couette = 0;
+      ck_assert(film_jacobian_apply(&fm, &ph, &sp, v, Fp) == 0);
+      sp.couette = 1;
+      double dc = 0, jm = 0;
+      for (size_t i = 0; i < N; i++) dc = fmax(dc, fabs(Jv[i] - Fp[i])), jm = fmax(jm, fabs(Jv[i]));
+      couette_share = fmax(couette_share, dc / jm);
+    }
     const double eps = 1e-4;
     for (int sgn = -1; sgn <= 1; sgn += 2) {
       for (size_t i = 0; i < N; i++) xp[i] = x[i] + sgn * eps * v[i], xdp[i] = xd[i] + sgn * shift * eps * v[i];
@@ -245,12 +258,20 @@ START_TEST(jacobian_mf) {
     }
     worst = fmax(worst, dmax / jmax);
   }
-  printf("jacobian_mf: %zu nodes on triangles, H-matrix operator: ||J v - FD|| / ||J v|| = %.2e over 4 random "
-         "directions (tolerance 1e-6)\n", n, worst);
+  printf("jacobian_mf: %zu nodes on triangles, H-matrix operator%s: ||J v - FD|| / ||J v|| = %.2e over 4 "
+         "random directions (tolerance 1e-6)", n, tangential ? " with its tangential (Couette) part" : "", worst);
+  if (tangential) printf("; the Couette term is %.2e of J v (must be > 1e-4: the check sees it)", couette_share);
+  printf("\n");
   ck_assert(worst <= 1e-6);
+  ck_assert(!tangential || couette_share > 1e-4);
   film_sparse_free(&sp);
   free(x), free(xd), free(v), free(xp), free(xdp), free(Fp), free(Fm), free(Jv);
   film_mesh_free(&fm);
+}
+
+START_TEST(jacobian_mf) {
+  jacobian_mf_check(0);
+  jacobian_mf_check(1);
 }
 END_TEST
 
@@ -509,7 +530,7 @@ static void ehl_run(int tri, double *h_apex, double *F, size_t *nn) {
     tri_film(45, R, &fm, &neg, &tri3, &nt3);
     n = fm.g.n;
     char e3[512];
-    if (!ehl_H) ehl_H = surfop_trisurf(n, fm.g.x, nt3, tri3, 4, Y, nu, NULL, NULL, e3, sizeof e3);
+    if (!ehl_H) ehl_H = surfop_trisurf(n, fm.g.x, nt3, tri3, 4, Y, nu, 0, NULL, NULL, NULL, e3, sizeof e3);
     ck_assert_msg(ehl_H, "%s", e3);
     if (tri == 3) { /* the H-matrix: the matrix-free Newton-Krylov solve */
       fm.op = borrowed(ehl_H);

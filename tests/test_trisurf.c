@@ -55,6 +55,24 @@
  *      within 1e-3 of its largest value (the lumped P1 areas at 12 um
  *      against the radial hats; measured 9.9e-5, 1.1e-4 since filmop_build
  *      transfers loads by overlap).
+ *  tri_tangent_kernel  one triangle's exact tangential hat integrals
+ *      int_T lambda_k (y - x) / |y - x|^2 dA (both components) against an
+ *      independent Duffy quadrature about x (each edge's triangle (x, A, B)
+ *      mapped from the unit square by y = x + u (A - x + v (B - A)), which
+ *      cancels the 1/rho; 8-point Gauss in u, composite 8-point Gauss on 200
+ *      panels in v) at the tri_kernel points: <= 1e-10 of the hat's |I|
+ *      near (vertices, edge, inside, outside, 4 diameters), <= 1e-7 where
+ *      the far-field rule takes over (11, 20, 60 diameters).
+ *  tri_tangent_disc  a uniform pressure p on the disc r < a (the 90 degree
+ *      sector with its images): the surface's in-plane displacement is
+ *      Boussinesq's -(1 - 2 nu)(1 + nu) p r / (2 Y) (Johnson Eq. 3.30a) at
+ *      every film edge (the mean of its nodes' vectors along it) within
+ *      0.5% of its value at r = a, at lc = a/20 and a/40.
+ *  tri_tangent_wedge  as tri_wedge for the tangential part: the sector's
+ *      node vectors with its images (the images' vectors turned back)
+ *      against the reflected whole disc by direct sums, 1e-12 of the largest;
+ *      the edge values through the sector's and the disc's H-matrices
+ *      (eps 1e-10) against the direct sums' edge values, 1e-8.
  *  axi_transfer  filmop_build's load transfer from the film to the FE
  *      hats (by overlap, int phi_l phi_b r dr / int phi_l r dr) keeps the
  *      force on film grids that slide over the FE grid: on 3 um grids
@@ -73,6 +91,7 @@
 #include "base/num.h"
 #include "check_main.h"
 #include "film/contour.h"
+#include "film/film.h"
 #include "solid/filmop.h"
 #include "solid/halfspace.h"
 #include "solid/hmat.h"
@@ -182,7 +201,7 @@ START_TEST(tri_hmat) {
   sector(90, 300e-6, 4e-6, &m);
   char err[1024];
   hmat_stats st;
-  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, NULL, &st, err, sizeof err);
+  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, 0, NULL, NULL, &st, err, sizeof err);
   ck_assert_msg(op, "%s", err);
   trisurf *K = trisurf_new(m.n, m.xy, m.nt, m.tri, 2, Y, NU, err, sizeof err);
   ck_assert_msg(K, "%s", err);
@@ -220,7 +239,7 @@ static double hertz_err(double div, size_t *nn) {
   tmesh m;
   sector(90, 1.1 * a, a / div, &m);
   char err[1024];
-  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, NULL, NULL, err, sizeof err);
+  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, 0, NULL, NULL, NULL, err, sizeof err);
   ck_assert_msg(op, "%s", err);
   double *q = malloc(m.n * sizeof *q), *u = malloc(m.n * sizeof *u);
   ck_assert(q && u);
@@ -261,7 +280,7 @@ static void disc_err(double div, double *ec, double *ee, size_t *nn) {
   tmesh m;
   sector(90, a, a / div, &m);
   char err[1024];
-  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, NULL, NULL, err, sizeof err);
+  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, 0, NULL, NULL, NULL, err, sizeof err);
   ck_assert_msg(op, "%s", err);
   double *q = malloc(m.n * sizeof *q), *u = malloc(m.n * sizeof *u);
   ck_assert(q && u);
@@ -393,8 +412,8 @@ START_TEST(tri_wedge) {
   trisurf *Kf = trisurf_new(f.n, f.xy, f.nt, f.tri, 0, Y, NU, err, sizeof err);
   ck_assert_msg(Ks && Kf, "%s", err);
   hmat_opts ho = {.eps = 1e-10};
-  surfop *Os = surfop_trisurf(s.n, s.xy, s.nt, s.tri, 2, Y, NU, &ho, NULL, err, sizeof err);
-  surfop *Of = surfop_trisurf(f.n, f.xy, f.nt, f.tri, 0, Y, NU, &ho, NULL, err, sizeof err);
+  surfop *Os = surfop_trisurf(s.n, s.xy, s.nt, s.tri, 2, Y, NU, 0, NULL, &ho, NULL, err, sizeof err);
+  surfop *Of = surfop_trisurf(f.n, f.xy, f.nt, f.tri, 0, Y, NU, 0, NULL, &ho, NULL, err, sizeof err);
   ck_assert_msg(Os && Of, "%s", err);
   double *qs = malloc(s.n * sizeof *qs), *qf = malloc(f.n * sizeof *qf), *us = malloc(s.n * sizeof *us);
   double *uf = malloc(f.n * sizeof *uf), *rs = malloc(s.n * sizeof *rs), *rf = malloc(f.n * sizeof *rf);
@@ -437,6 +456,187 @@ START_TEST(tri_wedge) {
   free(qs), free(qf), free(us), free(uf), free(rs), free(rf), free(map);
   trisurf_free(Ks), trisurf_free(Kf);
   surfop_free(Os), surfop_free(Of);
+  tmesh_free(&s), tmesh_free(&f);
+}
+END_TEST
+
+/* int_T lambda_k (y - x) / |y - x|^2 dA, component comp (0 x, 1 y), by
+ * Duffy quadrature of each edge's triangle (x, A, B), signed by c */
+static double duffy_ref(const double *x, const double P[3][2], int k, int comp) {
+  const double *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
+  double a2 = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
+  double sum = 0;
+  for (int e = 0; e < 3; e++) {
+    const double *A = P[e], *Bv = P[(e + 1) % 3];
+    double ax = A[0] - x[0], ay = A[1] - x[1], Lx = Bv[0] - A[0], Ly = Bv[1] - A[1], c = ax * Ly - ay * Lx;
+    if (fabs(c) < 1e-14 * (Lx * Lx + Ly * Ly)) continue; /* no area */
+    const int panels = 200;
+    for (int p = 0; p < panels; p++)
+      for (int qv = 0; qv < 8; qv++) {
+        double v = (p + 0.5 + 0.5 * (qv < 4 ? -GLX[3 - qv] : GLX[qv - 4])) / panels;
+        double wv = 0.5 * GLW[qv < 4 ? 3 - qv : qv - 4] / panels;
+        double dx = ax + v * Lx, dy = ay + v * Ly, r2 = dx * dx + dy * dy, comp_v = comp ? dy : dx;
+        for (int qu = 0; qu < 8; qu++) {
+          double u = 0.5 + 0.5 * (qu < 4 ? -GLX[3 - qu] : GLX[qu - 4]), wu = 0.5 * GLW[qu < 4 ? 3 - qu : qu - 4];
+          double yx = x[0] + u * dx, yy = x[1] + u * dy;
+          double lam = ((B[0] - yx) * (C[1] - yy) - (B[1] - yy) * (C[0] - yx)) / a2;
+          sum += wu * wv * lam * comp_v / r2 * c;
+        }
+      }
+  }
+  return sum;
+}
+
+START_TEST(tri_tangent_kernel) {
+  const double P[3][2] = {{0, 0}, {1.0, 0.2}, {0.3, 1.1}};
+  const double diam = hypot(0.7, 0.9);
+  double cx = (P[0][0] + P[1][0] + P[2][0]) / 3, cy = (P[0][1] + P[1][1] + P[2][1]) / 3;
+  double obs[][2] = {{0, 0},     {1.0, 0.2},   {0.3, 1.1},  {0.5, 0.1},   {0.4, 0.4}, {0.05, 0.5},
+                     {-0.2, 0.3}, {1.1, 0.2},  {cx + 4 * diam, cy}, {cx + 11 * diam, cy + 2 * diam}, {cx + 20 * diam, cy - 3 * diam},
+                     {cx - 60 * diam, cy + 10 * diam}};
+  const size_t nobs = sizeof obs / sizeof obs[0];
+  double worst_near = 0, worst_far = 0;
+  for (size_t o = 0; o < nobs; o++) {
+    double xy[8] = {P[0][0], P[0][1], P[1][0], P[1][1], P[2][0], P[2][1], obs[o][0], obs[o][1]};
+    size_t tri[3] = {0, 1, 2};
+    char err[256];
+    int at_vertex = o < 3;
+    /* nu = 0, Y = 1 / (2 pi): the tangential constant (1 - 2 nu)(1 + nu) / (2 pi Y) is 1 */
+    trisurf *K = trisurf_new(at_vertex ? 3 : 4, xy, 1, tri, 0, 1 / (2 * M_PI), 0.0, err, sizeof err);
+    ck_assert_msg(K, "%s", err);
+    double row[2][4];
+    for (int c = 0; c < 2; c++) {
+      trisurf_set_component(K, c + 1);
+      trisurf_row(K, at_vertex ? o : 3, row[c]);
+    }
+    double dist = hypot(obs[o][0] - cx, obs[o][1] - cy) / diam;
+    for (int k = 0; k < 3; k++) {
+      double rx = duffy_ref(obs[o], P, k, 0), ry = duffy_ref(obs[o], P, k, 1), mag = hypot(rx, ry);
+      double e = hypot(row[0][k] - rx, row[1][k] - ry) / mag;
+      if (dist > 10)
+        worst_far = fmax(worst_far, e);
+      else
+        worst_near = fmax(worst_near, e);
+    }
+    trisurf_free(K);
+  }
+  printf("tri_tangent_kernel: exact tangential hat integrals against Duffy quadrature: worst %.2e of |I| "
+         "(tolerance 1e-10; vertices, edge, inside, outside, 4 diameters), far-field rule worst %.2e (tolerance "
+         "1e-7; 11, 20 and 60 diameters)\n", worst_near, worst_far);
+  ck_assert(worst_near <= 1e-10);
+  ck_assert(worst_far <= 1e-7);
+}
+END_TEST
+
+/* the film edges of a triangle mesh (film_mesh_tri's graph) */
+static void mesh_edges(const tmesh *m, film_mesh *fm) {
+  double *z = calloc(m->n, sizeof *z);
+  ck_assert(z);
+  ck_assert(film_mesh_tri(fm, m->n, m->xy, m->nt, m->tri, NULL, z, z, NULL) == 0);
+  free(z);
+}
+
+/* edge e's value of a nodal vector field U (2 per node): the mean of its
+ * nodes' vectors along the edge from L to R (what apply_t gives) */
+static double edge_value(const double *xy, const size_t *e, const double *U) {
+  size_t L = e[0], R = e[1];
+  double dx = xy[2 * R] - xy[2 * L], dy = xy[2 * R + 1] - xy[2 * L + 1], l = hypot(dx, dy);
+  return 0.5 * ((U[2 * L] + U[2 * R]) * dx + (U[2 * L + 1] + U[2 * R + 1]) * dy) / l;
+}
+
+static double tangent_disc_err(double div, size_t *nn) {
+  const double a = 250e-6, p = 1e4, C = (1 - 2 * NU) * (1 + NU) * p / (2 * Y);
+  tmesh m;
+  sector(90, a, a / div, &m);
+  film_mesh fm;
+  mesh_edges(&m, &fm);
+  char err[1024];
+  surfop *op = surfop_trisurf(m.n, m.xy, m.nt, m.tri, 2, Y, NU, fm.g.ne, fm.g.e, NULL, NULL, err, sizeof err);
+  ck_assert_msg(op && op->apply_t && op->ne == fm.g.ne, "%s", err);
+  double *q = malloc(m.n * sizeof *q), *v = malloc(fm.g.ne * sizeof *v), *U = malloc(2 * m.n * sizeof *U);
+  ck_assert(q && v && U);
+  for (size_t i = 0; i < m.n; i++) q[i] = p, U[2 * i] = -C * m.xy[2 * i], U[2 * i + 1] = -C * m.xy[2 * i + 1];
+  op->apply_t(op, q, v);
+  double e = 0;
+  for (size_t k = 0; k < fm.g.ne; k++) e = fmax(e, fabs(v[k] - edge_value(m.xy, fm.g.e + 2 * k, U)));
+  *nn = m.n;
+  free(q), free(v), free(U);
+  surfop_free(op);
+  film_mesh_free(&fm);
+  tmesh_free(&m);
+  return e / (C * a);
+}
+
+START_TEST(tri_tangent_disc) {
+  size_t n20, n40;
+  double e20 = tangent_disc_err(20, &n20), e40 = tangent_disc_err(40, &n40);
+  printf("tri_tangent_disc: uniform pressure on a disc (90 degree sector with images): in-plane displacement "
+         "along every edge against -(1 - 2 nu)(1 + nu) p r / (2 Y): %.2e of its value at r = a at a/20 (%zu "
+         "nodes), %.2e at a/40 (%zu nodes) (tolerance 0.5%%)\n", e20, n20, e40, n40);
+  ck_assert(e20 <= 5e-3 && e40 <= 5e-3);
+}
+END_TEST
+
+START_TEST(tri_tangent_wedge) {
+  tmesh s, f;
+  sector(90, 300e-6, 12e-6, &s);
+  size_t *map = malloc(4 * s.n * sizeof *map);
+  ck_assert(map);
+  reflect_quadrant(&s, &f, map);
+  film_mesh fs, ff;
+  mesh_edges(&s, &fs);
+  mesh_edges(&f, &ff);
+  char err[1024];
+  trisurf *Ks = trisurf_new(s.n, s.xy, s.nt, s.tri, 2, Y, NU, err, sizeof err);
+  trisurf *Kf = trisurf_new(f.n, f.xy, f.nt, f.tri, 0, Y, NU, err, sizeof err);
+  ck_assert_msg(Ks && Kf, "%s", err);
+  hmat_opts ho = {.eps = 1e-10};
+  surfop *Os = surfop_trisurf(s.n, s.xy, s.nt, s.tri, 2, Y, NU, fs.g.ne, fs.g.e, &ho, NULL, err, sizeof err);
+  surfop *Of = surfop_trisurf(f.n, f.xy, f.nt, f.tri, 0, Y, NU, ff.g.ne, ff.g.e, &ho, NULL, err, sizeof err);
+  ck_assert_msg(Os && Of, "%s", err);
+  double *qs = malloc(s.n * sizeof *qs), *qf = malloc(f.n * sizeof *qf), *rs = malloc(s.n * sizeof *rs);
+  double *rf = malloc(f.n * sizeof *rf), *Us = malloc(2 * s.n * sizeof *Us), *Uf = malloc(2 * f.n * sizeof *Uf);
+  double *vs = malloc(fs.g.ne * sizeof *vs), *vf = malloc(ff.g.ne * sizeof *vf);
+  ck_assert(qs && qf && rs && rf && Us && Uf && vs && vf);
+  for (size_t i = 0; i < s.n; i++) qs[i] = smooth_load(s.xy + 2 * i);
+  for (size_t i = 0; i < f.n; i++) qf[i] = smooth_load(f.xy + 2 * i);
+  /* every node's vector by direct sums, on the sector (images) and on the disc */
+  for (int c = 0; c < 2; c++) {
+    trisurf_set_component(Ks, c + 1), trisurf_set_component(Kf, c + 1);
+    for (size_t i = 0; i < s.n; i++) {
+      trisurf_row(Ks, i, rs);
+      double a = 0;
+      for (size_t j = 0; j < s.n; j++) a += rs[j] * qs[j];
+      Us[2 * i + c] = a;
+    }
+    for (size_t i = 0; i < f.n; i++) {
+      trisurf_row(Kf, i, rf);
+      double b = 0;
+      for (size_t j = 0; j < f.n; j++) b += rf[j] * qf[j];
+      Uf[2 * i + c] = b;
+    }
+  }
+  double umax = 0, e_direct = 0, e_hs = 0, e_hf = 0;
+  for (size_t i = 0; i < f.n; i++) umax = fmax(umax, hypot(Uf[2 * i], Uf[2 * i + 1]));
+  for (size_t i = 0; i < s.n; i++) {
+    size_t k = map[4 * i];
+    e_direct = fmax(e_direct, hypot(Us[2 * i] - Uf[2 * k], Us[2 * i + 1] - Uf[2 * k + 1]));
+  }
+  Os->apply_t(Os, qs, vs);
+  Of->apply_t(Of, qf, vf);
+  for (size_t k = 0; k < fs.g.ne; k++) e_hs = fmax(e_hs, fabs(vs[k] - edge_value(s.xy, fs.g.e + 2 * k, Us)));
+  for (size_t k = 0; k < ff.g.ne; k++) e_hf = fmax(e_hf, fabs(vf[k] - edge_value(f.xy, ff.g.e + 2 * k, Uf)));
+  printf("tri_tangent_wedge: in-plane displacement, 90 degree sector (%zu nodes, images) against the reflected "
+         "whole disc (%zu nodes) by direct sums %.2e of the largest (tolerance 1e-12); edge values through the "
+         "H-matrices against the direct sums: sector %.2e, disc %.2e (tolerance 1e-8)\n", s.n, f.n,
+         e_direct / umax, e_hs / umax, e_hf / umax);
+  ck_assert(umax > 0);
+  ck_assert(e_direct <= 1e-12 * umax);
+  ck_assert(e_hs <= 1e-8 * umax && e_hf <= 1e-8 * umax);
+  free(qs), free(qf), free(rs), free(rf), free(Us), free(Uf), free(vs), free(vf), free(map);
+  trisurf_free(Ks), trisurf_free(Kf);
+  surfop_free(Os), surfop_free(Of);
+  film_mesh_free(&fs), film_mesh_free(&ff);
   tmesh_free(&s), tmesh_free(&f);
 }
 END_TEST
@@ -581,6 +781,8 @@ int main(void) {
   named_test t[] = {{"tri_kernel", tri_kernel}, {"tri_hmat", tri_hmat}, {"tri_hertz", tri_hertz},
                     {"tri_disc", tri_disc},
                     {"tri_contour", tri_contour},
-                    {"tri_wedge", tri_wedge}, {"tri_axicorr", tri_axicorr}, {"axi_transfer", axi_transfer}};
+                    {"tri_wedge", tri_wedge}, {"tri_tangent_kernel", tri_tangent_kernel},
+                    {"tri_tangent_disc", tri_tangent_disc}, {"tri_tangent_wedge", tri_tangent_wedge},
+                    {"tri_axicorr", tri_axicorr}, {"axi_transfer", axi_transfer}};
   return check_main("trisurf", 600, t, sizeof t / sizeof t[0]);
 }

@@ -55,7 +55,7 @@ static int one(double lc, const char *dir, char *err, size_t len) {
   }
   hmat_stats st;
   double t0 = util_now();
-  fm.op = surfop_trisurf(n, xy, nt, tri, 4, Y, nu, NULL, &st, err, len);
+  fm.op = surfop_trisurf(n, xy, nt, tri, 4, Y, nu, 0, NULL, NULL, &st, err, len);
   double t_build = util_now() - t0;
   if (!fm.op) goto done;
   t0 = util_now();

@@ -574,9 +574,9 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     return -1;
   }
   int mf = fm->op && !fm->op->Gz;
-  if (mf && (mv || sc || fm->op->apply_t)) {
+  if (mf && (mv || sc)) {
     snprintf(err, len, "the matrix-free Newton-Krylov solve (an operator without a dense form) is for fixed "
-                       "nodes, without Schur factors and without a tangential part");
+                       "nodes, without Schur factors");
     return -1;
   }
   if (sc && (sc->n != n || !sc->K)) {

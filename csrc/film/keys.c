@@ -14,7 +14,7 @@
 static const case_key film_keys_k[] = {
     NUM("film", "eta", DIM_VISCOSITY, NULL, 0, INF, LO, "liquid viscosity eta (Eq. 2.8)"),
     NUM("film", "R_out", DIM_LENGTH, "350 um", 0, INF, LO, "outer edge of the film, P_f = 0 there (Eq. 2.19)"),
-    STR("film", "elastic", "on", "on|off|halfspace", "elastic hemisphere (off: rigid sphere, for tests; halfspace: the Boussinesq half-space alone, without the finite hemisphere's FE correction and without the tangential (Couette) part: the operator the 3-D film engine has so far, to compare it with)"),
+    STR("film", "elastic", "on", "on|off|halfspace", "elastic hemisphere (off: rigid sphere, for tests; halfspace: the Boussinesq half-space alone, without the finite hemisphere's FE correction and without the tangential (Couette) part: to compare the 3-D film engine's half-space with)"),
     NUM("disjoining", "S", DIM_TENSION, NULL, 0, INF, 0, "amplitude |S_Pi| of the disjoining pressure (Eq. 2.10)"),
     NUM("disjoining", "h_star", DIM_LENGTH, NULL, 0, INF, LO, "length scale h* of the disjoining pressure (Eq. 2.9)"),
     INT("disjoining", "n", NULL, 2, 100, 0, "repulsive exponent n of Eq. 2.9 (n > m)"),

@@ -191,8 +191,10 @@ PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const do
   PetscFunctionBeginUser;
   const film_mesh *fm = mf->fm;
   size_t n = fm->g.n;
-  int rc = film_jacobian_sparse(fm, mf->ph, t, x, xd, shift, &mf->sp);
-  PetscCheck(rc >= 0, PETSC_COMM_SELF, PETSC_ERR_SUP, "the matrix-free solve has no tangential (Couette) part");
+  /* J's stencil, and with a tangential part its Couette term, which J x applies through the
+   * operator's tangential product (film_jacobian_apply) and the preconditioner leaves out */
+  int rc = film_jacobian_stencil(fm, mf->ph, t, x, xd, shift, &mf->sp);
+  PetscCheck(rc >= 0, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory in the film's sparse Jacobian");
   if (rc) PetscFunctionReturn(0); /* outside the domain: SNES fails the step on the residual */
   if (mf->keep_its > 0 && mf->factored && mf->cur_its <= mf->keep_its && shift <= 2 * mf->f_shift &&
       shift >= 0.5 * mf->f_shift)

@@ -39,7 +39,10 @@
  * L + K N_inv (MUMPS) 18 s and 4.9.  Over a whole run (105 steps, the
  * droplets forming) ILU(0) degrades to ~72 iterations a solve (350 s);
  * BoomerAMG keeps 16.3 (195 s), the exact LU of L + K N_inv 20.5 (282 s).
- * Fixed nodes, no tangential part. */
+ * Fixed nodes.  With the operator's tangential part, J x carries the
+ * Couette term (film_jacobian_apply through its tangential product) and the
+ * preconditioners leave it out (its coupling is dense; ~2% at nu = 0.49),
+ * as the co-moving load-Schur preconditioner does (film/newton.h). */
 #ifndef WETAD_FILM_MFNK_H
 #define WETAD_FILM_MFNK_H
 

@@ -16,7 +16,9 @@ struct trisurf {
   double *tdiam;  /* nt: each triangle's longest edge */
   double *qp;     /* 35 nt: each triangle's far-field rule (hat_potential) */
   int m, ng;      /* sector pi / m, 2 m images (1 without) */
+  int comp;       /* what trisurf_fill gives: 0 normal, 1 / 2 the tangential x / y component */
   double c;       /* 1 / (pi E*) */
+  double ct;      /* (1 - 2 nu)(1 + nu) / (2 pi Y): the tangential response */
   long *colpos;   /* n: a block's column of each node, -1 (fill's scratch) */
   size_t *tlist;  /* nt: the triangles a block's columns touch */
   unsigned *tstamp, stamp;
@@ -74,17 +76,101 @@ static void hat_potential(const double *x, const double *const P[3], double diam
   }
 }
 
-/* the images of x (ng points) */
-static void images(const trisurf *K, const double *x, double *ix) {
+/* int_T lambda_k(y) (y - x) / |y - x|^2 dA for the three hats (out[2k],
+ * out[2k + 1]: x and y): the kernel of the tangential surface displacement.
+ * Exact as hat_potential: about x the triangle is the signed sum of the
+ * triangles (x, A, B) on its edges, and in polar coordinates about x
+ * int_(x,A,B) f(y) (y - x) / rho^2 dA = c int_0^1 (y(t) - x) (f(x) + f(y(t)))
+ * / (2 rho(t)^2) dt along y(t) = A + t (B - A), c = (A - x) x (B - A) (the
+ * ray's integral of a linear f is its mean times the ray's length, and
+ * dtheta = c / rho^2 dt), which needs M_k = int_0^1 t^k / rho^2 dt:
+ * rho^2 = (l t + s0)^2 + d^2, so M0 = atan2(l d, d^2 + s0 s1) / (l d),
+ * M1 = (ln(r1 / r0) - s0 l M0) / l^2 and l^2 M2 + 2 s0 l M1 + r0^2 M0 = 1.
+ * Beyond FAR diameters the same degree-5 rule as hat_potential. */
+static void hat_tangent(const double *x, const double *const P[3], double diam, const double *qp, double out[6]) {
+  double gx = (P[0][0] + P[1][0] + P[2][0]) / 3 - x[0], gy = (P[0][1] + P[1][1] + P[2][1]) / 3 - x[1];
+  double area2 = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
+  for (int k = 0; k < 6; k++) out[k] = 0;
+  if (gx * gx + gy * gy > FAR * FAR * diam * diam) {
+    for (int q = 0; q < 7; q++, qp += 5) {
+      double yx = qp[0] - x[0], yy = qp[1] - x[1], w = 1 / (yx * yx + yy * yy);
+      for (int k = 0; k < 3; k++) out[2 * k] += w * yx * qp[2 + k], out[2 * k + 1] += w * yy * qp[2 + k];
+    }
+    return;
+  }
+  double lam[3], rv[3];
+  for (int k = 0; k < 3; k++) {
+    const double *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
+    lam[k] = ((B[0] - x[0]) * (C[1] - x[1]) - (B[1] - x[1]) * (C[0] - x[0])) / area2;
+    rv[k] = hypot(P[k][0] - x[0], P[k][1] - x[1]);
+  }
+  for (int a = 0; a < 3; a++) {
+    int b = (a + 1) % 3;
+    const double *A = P[a], *B = P[b];
+    double Lx = B[0] - A[0], Ly = B[1] - A[1], l2 = Lx * Lx + Ly * Ly, l = sqrt(l2);
+    double ax = A[0] - x[0], ay = A[1] - x[1];
+    double c = ax * Ly - ay * Lx, d = fabs(c) / l;
+    if (d <= 1e-13 * l) continue; /* (x, A, B) has no area */
+    double s0 = (ax * Lx + ay * Ly) / l, s1 = s0 + l, r0 = rv[a], r1 = rv[b];
+    double M0 = atan2(l * d, d * d + s0 * s1) / (l * d);
+    double M1 = (log(r1 / r0) - s0 * l * M0) / l2;
+    double M2 = (1 - 2 * s0 * l * M1 - r0 * r0 * M0) / l2;
+    for (int k = 0; k < 3; k++) {
+      double g0 = lam[k] + (k == a), g1 = (double)(k == b) - (double)(k == a);
+      out[2 * k] += 0.5 * c * (ax * g0 * M0 + (ax * g1 + Lx * g0) * M1 + Lx * g1 * M2);
+      out[2 * k + 1] += 0.5 * c * (ay * g0 * M0 + (ay * g1 + Ly * g0) * M1 + Ly * g1 * M2);
+    }
+  }
+}
+
+/* the images g x of x (ng points) and, for the tangential kernel, the
+ * inverse maps g^-1 (4 per image, row-major; NULL: not wanted): a load on
+ * the image g T seen from x is the load on T seen from g^-1 x, its vector
+ * turned back by g (g's rotations by 2 pi g / m, and the reflections
+ * y -> -y followed by them, which are their own inverses) */
+static void images(const trisurf *K, const double *x, double *ix, double *M) {
   if (K->m == 0) {
     ix[0] = x[0], ix[1] = x[1];
+    if (M) M[0] = 1, M[1] = 0, M[2] = 0, M[3] = 1;
     return;
   }
   double r = hypot(x[0], x[1]), t = atan2(x[1], x[0]);
   for (int g = 0; g < K->ng; g++) {
-    double tg = g < K->m ? t + 2 * M_PI * g / K->m : -t + 2 * M_PI * (g - K->m) / K->m;
+    double th = 2 * M_PI * (g < K->m ? g : g - K->m) / K->m, tg = g < K->m ? t + th : -t + th;
     ix[2 * g] = r * cos(tg), ix[2 * g + 1] = r * sin(tg);
+    if (!M) continue;
+    double cs = cos(th), sn = sin(th), *Mg = M + 4 * g;
+    if (g < K->m) /* g = R(th), g^-1 = R(-th) */
+      Mg[0] = cs, Mg[1] = sn, Mg[2] = -sn, Mg[3] = cs;
+    else /* g = R(th) F = g^-1 */
+      Mg[0] = cs, Mg[1] = sn, Mg[2] = sn, Mg[3] = -cs;
   }
+}
+
+/* the hats' responses of triangle P at x over every image: K->comp 0 the
+ * normal potentials (o[k]), else the tangential vectors (o[2k], o[2k+1]) */
+static void hat_images(const trisurf *K, const double *ix, const double *M, const double *const P[3], size_t t,
+                       double o[6]) {
+  for (int k = 0; k < 6; k++) o[k] = 0;
+  for (int g = 0; g < K->ng; g++) {
+    double og[6];
+    if (K->comp == 0) {
+      hat_potential(ix + 2 * g, P, K->tdiam[t], K->qp + 35 * t, og);
+      o[0] += og[0], o[1] += og[1], o[2] += og[2];
+      continue;
+    }
+    hat_tangent(ix + 2 * g, P, K->tdiam[t], K->qp + 35 * t, og);
+    const double *Mg = M + 4 * g;
+    for (int k = 0; k < 3; k++) {
+      double vx = og[2 * k], vy = og[2 * k + 1];
+      o[2 * k] += Mg[0] * vx + Mg[1] * vy, o[2 * k + 1] += Mg[2] * vx + Mg[3] * vy;
+    }
+  }
+}
+
+/* hat k's entry of o (hat_images) for K->comp, with its constant */
+static double hat_entry(const trisurf *K, const double o[6], int k) {
+  return K->comp == 0 ? K->c * o[k] : K->ct * o[2 * k + K->comp - 1];
 }
 
 /* every triangle that touches one of the block's columns is integrated
@@ -92,7 +178,7 @@ static void images(const trisurf *K, const double *x, double *ix) {
  * are theirs (fill is sequential: K's scratch) */
 void trisurf_fill(void *ctx, const size_t *rows, size_t nr, const size_t *cols, size_t nc, double *out) {
   trisurf *K = ctx;
-  double ix[128];
+  double ix[128], M[256];
   size_t nl = 0;
   if (++K->stamp == 0) memset(K->tstamp, 0, K->nt * sizeof *K->tstamp), K->stamp = 1;
   for (size_t b = 0; b < nc; b++) {
@@ -105,20 +191,16 @@ void trisurf_fill(void *ctx, const size_t *rows, size_t nr, const size_t *cols, 
   }
   memset(out, 0, nr * nc * sizeof *out);
   for (size_t a = 0; a < nr; a++) {
-    images(K, K->xy + 2 * rows[a], ix);
+    images(K, K->xy + 2 * rows[a], ix, K->comp ? M : NULL);
     double *o_row = out + a * nc;
     for (size_t l = 0; l < nl; l++) {
       const size_t *v = K->tri + 3 * K->tlist[l];
       const double *P[3] = {K->xy + 2 * v[0], K->xy + 2 * v[1], K->xy + 2 * v[2]};
-      double o[3] = {0, 0, 0};
-      for (int g = 0; g < K->ng; g++) {
-        double og[3];
-        hat_potential(ix + 2 * g, P, K->tdiam[K->tlist[l]], K->qp + 35 * K->tlist[l], og);
-        o[0] += og[0], o[1] += og[1], o[2] += og[2];
-      }
+      double o[6];
+      hat_images(K, ix, M, P, K->tlist[l], o);
       for (int k = 0; k < 3; k++) {
         long pb = K->colpos[v[k]];
-        if (pb >= 0) o_row[pb] += K->c * o[k];
+        if (pb >= 0) o_row[pb] += hat_entry(K, o, k);
       }
     }
   }
@@ -126,19 +208,19 @@ void trisurf_fill(void *ctx, const size_t *rows, size_t nr, const size_t *cols, 
 }
 
 void trisurf_row(const trisurf *K, size_t i, double *row) {
-  double ix[128];
-  images(K, K->xy + 2 * i, ix);
+  double ix[128], M[256];
+  images(K, K->xy + 2 * i, ix, K->comp ? M : NULL);
   memset(row, 0, K->n * sizeof *row);
   for (size_t t = 0; t < K->nt; t++) {
     const size_t *v = K->tri + 3 * t;
     const double *P[3] = {K->xy + 2 * v[0], K->xy + 2 * v[1], K->xy + 2 * v[2]};
-    for (int g = 0; g < K->ng; g++) {
-      double o[3];
-      hat_potential(ix + 2 * g, P, K->tdiam[t], K->qp + 35 * t, o);
-      for (int k = 0; k < 3; k++) row[v[k]] += K->c * o[k];
-    }
+    double o[6];
+    hat_images(K, ix, M, P, t, o);
+    for (int k = 0; k < 3; k++) row[v[k]] += hat_entry(K, o, k);
   }
 }
+
+void trisurf_set_component(trisurf *K, int comp) { K->comp = comp >= 0 && comp <= 2 ? comp : 0; }
 
 const double *trisurf_ext(const trisurf *K) { return K->ext; }
 
@@ -152,6 +234,7 @@ trisurf *trisurf_new(size_t n, const double *xy, size_t nt, const size_t *tri, i
   if (!K) goto oom;
   K->n = n, K->nt = nt, K->m = m, K->ng = m > 0 ? 2 * m : 1;
   K->c = (1 - nu * nu) / (M_PI * Y);
+  K->ct = (1 - 2 * nu) * (1 + nu) / (2 * M_PI * Y);
   K->xy = malloc(2 * n * sizeof *K->xy);
   K->tri = malloc(3 * nt * sizeof *K->tri);
   K->adj0 = calloc(n + 1, sizeof *K->adj0);
@@ -220,10 +303,38 @@ void trisurf_free(trisurf *K) {
   free(K);
 }
 
-static void hm_apply(const surfop *op, const double *q, double *u) { hmat_apply(op->ctx, q, u); }
-static void hm_destroy(surfop *op) { hmat_free(op->ctx); }
+/* the operator's context: the normal H-matrix and, with a tangential part,
+ * the H-matrices of the displacement's x and y components at the nodes,
+ * read at the film's edges as the mean of their two nodes along the edge */
+typedef struct {
+  hmat *Hz, *Hx, *Hy;
+  size_t ne, *e;    /* the edges (L, R) */
+  double *tau;      /* 2 ne: half the unit vector from L to R */
+  double *ux, *uy;  /* n: scratch */
+} tsop;
+
+static void hm_apply(const surfop *op, const double *q, double *u) {
+  const tsop *c = op->ctx;
+  hmat_apply(c->Hz, q, u);
+}
+static void hm_apply_t(const surfop *op, const double *q, double *v) {
+  const tsop *c = op->ctx;
+  hmat_apply(c->Hx, q, c->ux);
+  hmat_apply(c->Hy, q, c->uy);
+  for (size_t e = 0; e < c->ne; e++) {
+    size_t L = c->e[2 * e], R = c->e[2 * e + 1];
+    v[e] = (c->ux[L] + c->ux[R]) * c->tau[2 * e] + (c->uy[L] + c->uy[R]) * c->tau[2 * e + 1];
+  }
+}
+static void hm_destroy(surfop *op) {
+  tsop *c = op->ctx;
+  if (!c) return;
+  hmat_free(c->Hz), hmat_free(c->Hx), hmat_free(c->Hy);
+  free(c->e), free(c->tau), free(c->ux), free(c->uy), free(c);
+}
 static void hm_aggregate(const surfop *op, const size_t *agg, size_t m, double *Gc) {
-  hmat_aggregate(op->ctx, agg, m, Gc);
+  const tsop *c = op->ctx;
+  hmat_aggregate(c->Hz, agg, m, Gc);
 }
 
 /* the H-matrix's dense-block entries between nodes closer than
@@ -250,24 +361,53 @@ static int near_field(const hmat *H, const trisurf *K, surfop *op) {
 }
 
 surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
-                       const hmat_opts *o, hmat_stats *st, char *err, size_t len) {
+                       size_t ne, const size_t *e, const hmat_opts *o, hmat_stats *st, char *err, size_t len) {
   trisurf *K = trisurf_new(n, xy, nt, tri, m, Y, nu, err, len);
   if (!K) return NULL;
   hmat_opts ho = o ? *o : (hmat_opts){0};
   ho.m = m;
-  hmat *H = hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len);
-  surfop *op = H ? calloc(1, sizeof *op) : NULL;
-  if (H && (!op || near_field(H, K, op))) {
-    free(op);
-    op = NULL;
-    snprintf(err, len, "trisurf: out of memory");
+  surfop *op = calloc(1, sizeof *op);
+  tsop *c = calloc(1, sizeof *c);
+  if (!op || !c) goto oom;
+  op->ctx = c, op->destroy = hm_destroy;
+  c->Hz = hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len);
+  if (!c->Hz) goto fail;
+  if (near_field(c->Hz, K, op)) goto oom;
+  if (st) hmat_get_stats(c->Hz, st);
+  if (ne > 0) {
+    c->ne = ne, c->e = malloc(2 * ne * sizeof *c->e), c->tau = malloc(2 * ne * sizeof *c->tau);
+    c->ux = malloc(n * sizeof *c->ux), c->uy = malloc(n * sizeof *c->uy);
+    if (!c->e || !c->tau || !c->ux || !c->uy) goto oom;
+    for (size_t k = 0; k < ne; k++) {
+      size_t L = e[2 * k], R = e[2 * k + 1];
+      if (L >= n || R >= n || L == R) {
+        snprintf(err, len, "trisurf: edge %zu (%zu, %zu) is not an edge of %zu nodes", k, L, R, n);
+        goto fail;
+      }
+      double dx = xy[2 * R] - xy[2 * L], dy = xy[2 * R + 1] - xy[2 * L + 1], l = hypot(dx, dy);
+      c->e[2 * k] = L, c->e[2 * k + 1] = R, c->tau[2 * k] = 0.5 * dx / l, c->tau[2 * k + 1] = 0.5 * dy / l;
+    }
+    trisurf_set_component(K, 1);
+    c->Hx = hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len);
+    trisurf_set_component(K, 2);
+    c->Hy = c->Hx ? hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len) : NULL;
+    if (!c->Hy) goto fail;
+    if (st) { /* the three matrices' storage together */
+      hmat_stats sx, sy;
+      hmat_get_stats(c->Hx, &sx), hmat_get_stats(c->Hy, &sy);
+      st->bytes += sx.bytes + sy.bytes;
+      st->compression = st->bytes / (8.0 * (double)n * (double)n);
+    }
+    op->ne = ne, op->apply_t = hm_apply_t;
   }
   trisurf_free(K);
-  if (!op) {
-    hmat_free(H);
-    return NULL;
-  }
-  if (st) hmat_get_stats(H, st);
-  op->n = n, op->apply = hm_apply, op->destroy = hm_destroy, op->aggregate = hm_aggregate, op->ctx = H;
+  op->n = n, op->apply = hm_apply, op->aggregate = hm_aggregate;
   return op;
+oom:
+  snprintf(err, len, "trisurf: out of memory (%zu nodes)", n);
+fail:
+  trisurf_free(K);
+  surfop_free(op);
+  if (!op) free(c);
+  return NULL;
 }

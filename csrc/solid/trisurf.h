@@ -17,9 +17,17 @@
  * accurate at any spacing, however graded (the contact line's 10 nm beside
  * microns elsewhere), as the axisymmetric one is.
  *
- * Stored as a hierarchical matrix (solid/hmat.h): O(N log N) memory and
- * product; the dense form is never built.  The tangential part (the
- * Couette term of Eq. 2.12) is not here yet. */
+ * The tangential part (the Couette term of Eq. 2.12): the surface's
+ * in-plane displacement under the same loads (Boussinesq; Johnson, Contact
+ * Mechanics, Eq. 3.19a, a point load P gives -(1 - 2 nu)(1 + nu) P / (2 pi
+ * Y rho) towards it), u_t(x) = (1 - 2 nu)(1 + nu) / (2 pi Y) sum_j p_j
+ * sum_g int phi_j(g^-1 y) (y - x) / |y - x|^2 dA, its x and y components at
+ * the nodes, each exact per triangle in closed form as the normal one
+ * (hat_tangent), the images' vectors turned back by their maps.  The
+ * lens's alone, as in model A (a rigid counter-surface).
+ *
+ * Stored as hierarchical matrices (solid/hmat.h): O(N log N) memory and
+ * product; the dense form is never built. */
 #ifndef WETAD_TRISURF_H
 #define WETAD_TRISURF_H
 
@@ -35,6 +43,10 @@ typedef struct trisurf trisurf;
 trisurf *trisurf_new(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
                      char *err, size_t len);
 void trisurf_free(trisurf *k);
+/* what trisurf_fill and trisurf_row give: 0 the normal G (the default),
+ * 1 and 2 the x and y components of the tangential displacement per nodal
+ * pressure */
+void trisurf_set_component(trisurf *k, int comp);
 /* the entries G_ij (an hmat_fill_fn; ctx is the trisurf) */
 void trisurf_fill(void *ctx, const size_t *rows, size_t nr, const size_t *cols, size_t nc, double *out);
 /* row i of G (n values) by the direct sum over every triangle: the
@@ -43,10 +55,13 @@ void trisurf_row(const trisurf *k, size_t i, double *row);
 /* each node's support radius (the farthest vertex of its triangles) */
 const double *trisurf_ext(const trisurf *k);
 
-/* The operator u = G q as a matrix-free surfop (no tangential rows), G
- * compressed by hmat_build with the sector's images; o NULL: defaults.
- * Stats of the compression to *st (may be NULL). */
+/* The operator u = G q as a matrix-free surfop, G compressed by hmat_build
+ * with the sector's images; o NULL: defaults.  With ne > 0 edges e (2 node
+ * indices each, the film's: film.h) it has a tangential part, v = Gv q the
+ * in-plane displacement along each edge from L to R at its middle (the mean
+ * of its nodes' vectors; two more H-matrices); ne = 0: none.  Stats of the
+ * compression (all matrices' storage) to *st (may be NULL). */
 surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
-                       const hmat_opts *o, hmat_stats *st, char *err, size_t len);
+                       size_t ne, const size_t *e, const hmat_opts *o, hmat_stats *st, char *err, size_t len);
 
 #endif

@@ -7,8 +7,9 @@
  * under the film driver (restarts, checkpoints, --resume).
  *
  *   film:        Eqs 2.8-2.10 on the triangles (film/mesh2d.c)
- *   solid:       half-space P1 operator + the mode-0 FE correction
- *                ([film] elastic = on) or the half-space alone (halfspace)
+ *   solid:       half-space P1 operator with its tangential part (the
+ *                Couette term) + the mode-0 FE correction ([film] elastic
+ *                = on) or the normal half-space alone (halfspace)
  *   kinematics:  Eq. 2.16, the defect of Eq. 2.13 at r_d (on the axis:
  *                fig2_9's)
  *
@@ -21,8 +22,8 @@
  *      scripts/plot_dewet3d.py: film.xdmf (+ .h5: h, P, Pi, u and the
  *      contact line per frame, for ParaView) and the h(x, y) maps.
  *
- * Not yet (README, "The 3-D film engine"): the tangential (Couette) part of
- * the operator, the FE correction's higher azimuthal modes, a mesh that
+ * Not yet (README, "The 3-D film engine"): the FE correction's higher
+ * azimuthal modes, a mesh that
  * follows the moving line, the getdp cross-check. */
 #define _GNU_SOURCE
 #include <hdf5.h>
@@ -169,7 +170,11 @@ static int build(d3 *d, const filmop *fop, char *err, size_t len) {
   }
   t0 = util_now();
   int mirrors = (int)lround(180 / pr->ms.phi0); /* images of the sector pi / m (trisurf.h); 360 deg: none */
-  surfop *op = surfop_trisurf(n, d->xy, d->nt, d->tri, pr->ms.phi0 >= 360 ? 0 : mirrors, pr->Y, pr->nu, NULL,
+  /* the tangential part (the Couette term) with the hemisphere, as model A's; the
+   * half-space alone has none (elastic = halfspace, model A's too) */
+  size_t ne = fop ? d->fm.g.ne : 0;
+  surfop *op = surfop_trisurf(n, d->xy, d->nt, d->tri, pr->ms.phi0 >= 360 ? 0 : mirrors, pr->Y, pr->nu, ne,
+                              ne ? d->fm.g.e : NULL, NULL,
                               &d->hs, err, len);
   if (!op) goto done;
   if (fop) {
