@@ -52,9 +52,13 @@
  *      to 1e-12 (the transfer conserves force); (b) an axisymmetric load
  *      q(r) through a smooth K gives at every node the axisymmetric
  *      filmop_build's correction of the same load on a 1 um radial grid,
- *      within 1e-3 of its largest value (the lumped P1 areas at 12 um
- *      against the radial hats; measured 9.9e-5, 1.1e-4 since filmop_build
- *      transfers loads by overlap).
+ *      within 1e-3 of its largest value at 12 and 6 um triangles, falling
+ *      at second order (ratio > 3; measured 9.0e-4, 2.1e-4: the P1 load on
+ *      the triangles against the radial hats); (c) the loads go to the FE
+ *      hats by overlap (int phi_j phi_l dA), so a uniform pressure through
+ *      C = 1e-5 I is a uniform FE pressure, to 5e-3 (measured 1.1e-3; the
+ *      point transfer by the nodes' radii that it replaced left a comb,
+ *      off by 33 times the pressure at 12 um triangles on 2 um FE radii).
  *  tri_tangent_kernel  one triangle's exact tangential hat integrals
  *      int_T lambda_k (y - x) / |y - x|^2 dA (both components) against an
  *      independent Duffy quadrature about x (each edge's triangle (x, A, B)
@@ -663,6 +667,41 @@ static void synthetic_filmop(filmop *f, size_t m, double dr, int smooth) {
 
 static double radial_load(double r) { return 1e3 * exp(-r * r / (100e-6 * 100e-6)); }
 
+/* the mode-0 correction of an axisymmetric load on the sector's nodes
+ * against filmop_build's on a 1 um radial grid (the same smooth synthetic C),
+ * relative to the largest */
+static double axicorr_radial_err(const tmesh *s) {
+  size_t n = s->n, m = 151;
+  filmop f;
+  synthetic_filmop(&f, m, 2e-6, 1);
+  surfop *zb = malloc(sizeof *zb);
+  ck_assert(zb);
+  *zb = (surfop){.n = n, .apply = zero_apply};
+  surfop *op = surfop_axicorr(zb, &f, n, s->xy, s->nt, s->tri, M_PI / 2);
+  ck_assert(op);
+  double *q = malloc(n * sizeof *q), *u = malloc(n * sizeof *u);
+  ck_assert(q && u);
+  for (size_t i = 0; i < n; i++) q[i] = radial_load(hypot(s->xy[2 * i], s->xy[2 * i + 1]));
+  op->apply(op, q, u);
+  size_t ng = 301;
+  double *g = malloc(ng * sizeof *g), *Gz = malloc(ng * ng * sizeof *Gz), *Hz = malloc(ng * ng * sizeof *Hz);
+  double *qg = malloc(ng * sizeof *qg), *ug = calloc(ng, sizeof *ug);
+  ck_assert(g && Gz && Hz && qg && ug);
+  for (size_t i = 0; i < ng; i++) g[i] = 1e-6 * (double)i, qg[i] = radial_load(g[i]);
+  ck_assert(filmop_build(&f, g, ng, Gz, NULL) == 0);
+  halfspace_axi_compliance(g, ng, Y, NU, Hz, NULL);
+  for (size_t i = 0; i < ng; i++)
+    for (size_t j = 0; j < ng; j++) ug[i] += (Gz[i * ng + j] - Hz[i * ng + j]) * qg[j];
+  double eb = 0, ubmax = 0;
+  for (size_t i = 0; i < ng; i++) ubmax = fmax(ubmax, fabs(ug[i]));
+  for (size_t i = 0; i < n; i++)
+    eb = fmax(eb, fabs(u[i] - num_interp(ug, g, ng, hypot(s->xy[2 * i], s->xy[2 * i + 1]))));
+  surfop_free(op);
+  filmop_free(&f);
+  free(q), free(u), free(g), free(Gz), free(Hz), free(qg), free(ug);
+  return eb / ubmax;
+}
+
 START_TEST(tri_axicorr) {
   tmesh s;
   sector(90, 300e-6, 12e-6, &s);
@@ -697,35 +736,61 @@ START_TEST(tri_axicorr) {
   }
   surfop_free(op);
   filmop_free(&f);
-  /* (b) an axisymmetric load through a smooth C against filmop_build on a radial grid */
-  synthetic_filmop(&f, m, 2e-6, 1);
-  zb = malloc(sizeof *zb);
-  ck_assert(zb);
-  *zb = zero;
-  op = surfop_axicorr(zb, &f, n, s.xy, s.nt, s.tri, M_PI / 2);
-  ck_assert(op);
-  for (size_t i = 0; i < n; i++) q[i] = radial_load(hypot(s.xy[2 * i], s.xy[2 * i + 1]));
-  op->apply(op, q, u);
-  size_t ng = 301;
-  double *g = malloc(ng * sizeof *g), *Gz = malloc(ng * ng * sizeof *Gz), *Hz = malloc(ng * ng * sizeof *Hz);
-  double *qg = malloc(ng * sizeof *qg), *ug = calloc(ng, sizeof *ug);
-  ck_assert(g && Gz && Hz && qg && ug);
-  for (size_t i = 0; i < ng; i++) g[i] = 1e-6 * (double)i, qg[i] = radial_load(g[i]);
-  ck_assert(filmop_build(&f, g, ng, Gz, NULL) == 0);
-  halfspace_axi_compliance(g, ng, Y, NU, Hz, NULL);
-  for (size_t i = 0; i < ng; i++)
-    for (size_t j = 0; j < ng; j++) ug[i] += (Gz[i * ng + j] - Hz[i * ng + j]) * qg[j];
-  double eb = 0, ubmax = 0;
-  for (size_t i = 0; i < ng; i++) ubmax = fmax(ubmax, fabs(ug[i]));
-  for (size_t i = 0; i < n; i++) eb = fmax(eb, fabs(u[i] - num_interp(ug, g, ng, hypot(s.xy[2 * i], s.xy[2 * i + 1]))));
+  /* (b) an axisymmetric load through a smooth C against filmop_build on a
+   * radial grid, at 12 and 6 um triangles */
+  double eb12 = axicorr_radial_err(&s), eb6;
+  {
+    tmesh s6;
+    sector(90, 300e-6, 6e-6, &s6);
+    eb6 = axicorr_radial_err(&s6);
+    tmesh_free(&s6);
+  }
+  /* (c) a uniform pressure through C = 1e-5 I (u_i = 1e-5 x the FE pressure
+   * read at r_i): the FE pressure is uniform, against the point transfer's
+   * comb (each node's lumped force on the two FE nodes round its radius) */
+  double ec = 0, ec_point = 0;
+  {
+    double *rf = malloc(m * sizeof *rf), *G = malloc(m * m * sizeof *G), *qp = calloc(m, sizeof *qp);
+    ck_assert(rf && G && qp);
+    for (size_t l = 0; l < m; l++) rf[l] = 2e-6 * (double)l;
+    halfspace_axi_compliance(rf, m, Y, NU, G, NULL);
+    for (size_t l = 0; l < m; l++) G[l * m + l] += 1e-5;
+    ck_assert(filmop_init(&f, rf, m, G, G, m, Y, NU) == 0);
+    zb = malloc(sizeof *zb);
+    ck_assert(zb);
+    *zb = zero;
+    op = surfop_axicorr(zb, &f, n, s.xy, s.nt, s.tri, M_PI / 2);
+    ck_assert(op);
+    for (size_t i = 0; i < n; i++) q[i] = 1;
+    op->apply(op, q, u);
+    for (size_t j = 0; j < n; j++) { /* the point transfer, for contrast */
+      double r = hypot(s.xy[2 * j], s.xy[2 * j + 1]), w;
+      size_t e = (size_t)fmin(floor(r / 2e-6), (double)(m - 2));
+      w = r / 2e-6 - (double)e;
+      qp[e] += (1 - w) * 4 * a[j], qp[e + 1] += w * 4 * a[j];
+    }
+    for (size_t i = 0; i < n; i++) {
+      double r = hypot(s.xy[2 * i], s.xy[2 * i + 1]), w;
+      if (r > 296e-6) continue; /* the arc's last hats are partly outside the polygon */
+      size_t e = (size_t)fmin(floor(r / 2e-6), (double)(m - 2));
+      w = r / 2e-6 - (double)e;
+      ec = fmax(ec, fabs(u[i] / 1e-5 - 1));
+      double qpi = (1 - w) * qp[e] / num_axi_hat_force(rf, m, e) + w * qp[e + 1] / num_axi_hat_force(rf, m, e + 1);
+      ec_point = fmax(ec_point, fabs(qpi - 1));
+    }
+    surfop_free(op);
+    filmop_free(&f);
+    free(rf), free(G), free(qp);
+  }
   printf("tri_axicorr: the FE correction's mode 0 on the 90 degree sector (%zu nodes, FE radii at 2 um): "
          "force-proportional C %.2e of max |u| (tolerance 1e-12); axisymmetric load against the radial filmop "
-         "%.2e of max |u| (tolerance 1e-3)\n", n, ea / umax, eb / ubmax);
+         "%.2e of max |u| at 12 um triangles, %.2e at 6 um (tolerance 1e-3, falling at second order: ratio %.1f > 3); "
+         "a uniform pressure's FE pressure uniform to %.2e (tolerance 5e-3; the point transfer's comb: %.2e)\n",
+         n, ea / umax, eb12, eb6, eb12 / eb6, ec, ec_point);
   ck_assert(ea <= 1e-12 * umax);
-  ck_assert(eb <= 1e-3 * ubmax);
-  surfop_free(op);
-  filmop_free(&f);
-  free(q), free(u), free(a), free(g), free(Gz), free(Hz), free(qg), free(ug);
+  ck_assert(eb12 <= 1e-3 && eb6 <= 1e-3 && eb12 > 3 * eb6);
+  ck_assert(ec <= 5e-3);
+  free(q), free(u), free(a);
   tmesh_free(&s);
 }
 END_TEST

@@ -169,8 +169,8 @@ typedef struct {
   const filmop *f;
   size_t *k;        /* FE element of each node */
   double *w;        /* weight of its right FE node */
-  double *a;        /* (2 pi / phi0) A_j: the node's share of the whole disc */
-  double *Fl;       /* FE hat forces under unit pressure */
+  size_t *l0, *ia;  /* node j's FE hats l0[j] .. and its weights W[ia[j] .. ia[j + 1]) */
+  double *W;        /* the pressure transfer: FE pressure l += W q_j */
   double *qf, *uf;  /* scratch: FE pressures, FE displacements (m) */
 } axicorr;
 
@@ -179,12 +179,8 @@ static void ac_apply(const surfop *op, const double *q, double *u) {
   size_t m = c->f->m, n = op->n;
   c->base->apply(c->base, q, u);
   memset(c->qf, 0, m * sizeof *c->qf);
-  for (size_t j = 0; j < n; j++) {
-    double F = c->a[j] * q[j];
-    c->qf[c->k[j]] += (1 - c->w[j]) * F;
-    c->qf[c->k[j] + 1] += c->w[j] * F;
-  }
-  for (size_t l = 0; l < m; l++) c->qf[l] /= c->Fl[l];
+  for (size_t j = 0; j < n; j++)
+    for (size_t p = c->ia[j]; p < c->ia[j + 1]; p++) c->qf[c->l0[j] + (p - c->ia[j])] += c->W[p] * q[j];
   num_matvec(c->f->Cz, m, m, c->qf, c->uf);
   for (size_t i = 0; i < n; i++) u[i] += (1 - c->w[i]) * c->uf[c->k[i]] + c->w[i] * c->uf[c->k[i] + 1];
 }
@@ -203,8 +199,121 @@ static void ac_destroy(surfop *op) {
   axicorr *c = op->ctx;
   if (!c) return;
   surfop_free(c->base);
-  free(c->k), free(c->w), free(c->a), free(c->Fl), free(c->qf), free(c->uf);
+  free(c->k), free(c->w), free(c->l0), free(c->ia), free(c->W), free(c->qf), free(c->uf);
   free(c);
+}
+
+/* The P1 hats' loads on the FE hats by overlap, as filmop_build's transfer
+ * on the axisymmetric film: W_lj = (2 pi / phi0) int phi_j(x) phi_l(|x|) dA
+ * / F_l (F_l the FE hat's force under unit pressure), so that a uniform
+ * film pressure is a uniform FE pressure and the whole disc's force is
+ * kept (sum_l W_lj F_l = (2 pi / phi0) int phi_j dA: the FE hats are a
+ * partition of unity and the rule integrates phi_j exactly; beyond the
+ * FE arc the last hat).  A point transfer by the nodes' radii (the lumped
+ * P1 forces on the two FE nodes round each node, as here before) leaves FE
+ * hats between the nodes' radii unloaded wherever the triangles are larger
+ * than the FE spacing: a comb of loads, which on moving nodes moves.  Each
+ * triangle in s^2 sub-triangles, s = ceil(4 diam / h) (h the FE spacing at
+ * its centroid's radius), the 3-point degree-2 rule on each. */
+/* the quadrature of triangle t (see ac_transfer): each point's radius and
+ * barycentric coordinates (3 each) into r, lam (at most 3 SUBMAX^2); its
+ * point count, and the weight of each in *wq */
+#define SUBMAX 64
+static size_t tri_points(const filmop *f, const double *xy, const size_t *v, double phi0, double *r, double *lam,
+                         double *wq) {
+  static const double QA = 2.0 / 3, QB = 1.0 / 6; /* the 3-point rule's barycentric points */
+  size_t m = f->m;
+  const double *P[3] = {&xy[2 * v[0]], &xy[2 * v[1]], &xy[2 * v[2]]};
+  double area = 0.5 * fabs((P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]));
+  double diam = 0, gx = 0, gy = 0, w;
+  for (int a = 0; a < 3; a++) {
+    diam = fmax(diam, hypot(P[a][0] - P[(a + 1) % 3][0], P[a][1] - P[(a + 1) % 3][1]));
+    gx += P[a][0] / 3, gy += P[a][1] / 3;
+  }
+  size_t e = locate(f->rf, m, hypot(gx, gy), &w);
+  int s = (int)fmin(SUBMAX, fmax(1, ceil(4 * diam / (f->rf[e + 1] - f->rf[e]))));
+  *wq = (2 * M_PI / phi0) * area / ((double)s * s) / 3;
+  size_t np = 0;
+  for (int i = 0; i < s; i++)
+    for (int k = 0; k + i < s; k++)
+      for (int up = 0; up < 2; up++) { /* the sub-triangles (i, k), upright and, inside, upside down */
+        if (up && i + k + 1 >= s) continue;
+        double b0[3][2] = {{i, k}, {i + 1, k}, {i, k + 1}}, b1[3][2] = {{i + 1, k}, {i + 1, k + 1}, {i, k + 1}};
+        double (*b)[2] = up ? b1 : b0;
+        for (int q = 0; q < 3; q++, np++) {
+          double l1 = 0, l2 = 0;
+          for (int a = 0; a < 3; a++) {
+            double wa = a == q ? QA : QB;
+            l1 += wa * b[a][0] / s, l2 += wa * b[a][1] / s;
+          }
+          double *L = &lam[3 * np];
+          L[0] = 1 - l1 - l2, L[1] = l1, L[2] = l2;
+          r[np] = hypot(L[0] * P[0][0] + L[1] * P[1][0] + L[2] * P[2][0], L[0] * P[0][1] + L[1] * P[1][1] + L[2] * P[2][1]);
+        }
+      }
+  return np;
+}
+
+/* The P1 hats' loads on the FE hats by overlap, as filmop_build's transfer
+ * on the axisymmetric film: W_lj = (2 pi / phi0) int phi_j(x) phi_l(|x|) dA
+ * / F_l (F_l the FE hat's force under unit pressure), so that a uniform
+ * film pressure is a uniform FE pressure and the whole disc's force is
+ * kept (sum_l W_lj F_l = (2 pi / phi0) int phi_j dA: the FE hats are a
+ * partition of unity and the rule integrates phi_j exactly; beyond the
+ * FE arc the last hat).  A point transfer by the nodes' radii (the lumped
+ * P1 forces on the two FE nodes round each node, as here before) leaves FE
+ * hats between the nodes' radii unloaded wherever the triangles are larger
+ * than the FE spacing: a comb of loads, which on moving nodes moves.  Each
+ * triangle in s^2 sub-triangles, s = ceil(4 diam / h) (h the FE spacing at
+ * its centroid's radius, s <= 64), the 3-point degree-2 rule on each. */
+static int ac_transfer(axicorr *c, size_t n, const double *xy, size_t nt, const size_t *tri, double phi0) {
+  const filmop *f = c->f;
+  size_t m = f->m;
+  size_t *l1 = malloc(n * sizeof *l1);
+  double *r = malloc(3 * SUBMAX * SUBMAX * sizeof *r), *lam = malloc(9 * SUBMAX * SUBMAX * sizeof *lam), wq, u;
+  c->l0 = malloc(n * sizeof *c->l0), c->ia = malloc((n + 1) * sizeof *c->ia);
+  if (!l1 || !r || !lam || !c->l0 || !c->ia) {
+    free(l1), free(r), free(lam);
+    return -1;
+  }
+  for (size_t j = 0; j < n; j++) c->l0[j] = m, l1[j] = 0;
+  for (size_t t = 0; t < nt; t++) { /* the FE hats each node's quadrature points reach */
+    size_t np = tri_points(f, xy, &tri[3 * t], phi0, r, lam, &wq);
+    for (size_t p = 0; p < np; p++) {
+      size_t e = locate(f->rf, m, r[p], &u);
+      for (int a = 0; a < 3; a++) {
+        size_t j = tri[3 * t + a];
+        if (e < c->l0[j]) c->l0[j] = e;
+        if (e + 1 > l1[j]) l1[j] = e + 1;
+      }
+    }
+  }
+  c->ia[0] = 0;
+  for (size_t j = 0; j < n; j++) {
+    if (c->l0[j] > l1[j]) c->l0[j] = l1[j] = 0; /* a node of no triangle */
+    c->ia[j + 1] = c->ia[j] + (l1[j] - c->l0[j] + 1);
+  }
+  free(l1);
+  c->W = calloc(c->ia[n], sizeof *c->W);
+  if (!c->W) {
+    free(r), free(lam);
+    return -1;
+  }
+  for (size_t t = 0; t < nt; t++) {
+    const size_t *v = &tri[3 * t];
+    size_t np = tri_points(f, xy, v, phi0, r, lam, &wq);
+    for (size_t p = 0; p < np; p++) {
+      size_t el = locate(f->rf, m, r[p], &u); /* beyond the arc: the last hat (u = 1) */
+      for (int a = 0; a < 3; a++) {
+        double g = wq * lam[3 * p + a], *Wj = c->W + c->ia[v[a]] - c->l0[v[a]];
+        Wj[el] += (1 - u) * g, Wj[el + 1] += u * g;
+      }
+    }
+  }
+  free(r), free(lam);
+  for (size_t j = 0; j < n; j++)
+    for (size_t p = c->ia[j]; p < c->ia[j + 1]; p++) c->W[p] /= num_axi_hat_force(f->rf, m, c->l0[j] + (p - c->ia[j]));
+  return 0;
 }
 
 surfop *surfop_axicorr(surfop *base, const filmop *f, size_t n, const double *xy, size_t nt, const size_t *tri,
@@ -213,22 +322,17 @@ surfop *surfop_axicorr(surfop *base, const filmop *f, size_t n, const double *xy
   surfop *op = calloc(1, sizeof *op);
   axicorr *c = calloc(1, sizeof *c);
   if (c) {
-    c->k = malloc(n * sizeof *c->k), c->w = malloc(n * sizeof *c->w), c->a = calloc(n, sizeof *c->a);
-    c->Fl = malloc(m * sizeof *c->Fl), c->qf = malloc(m * sizeof *c->qf), c->uf = malloc(m * sizeof *c->uf);
+    c->k = malloc(n * sizeof *c->k), c->w = malloc(n * sizeof *c->w);
+    c->qf = malloc(m * sizeof *c->qf), c->uf = malloc(m * sizeof *c->uf);
+    c->f = f;
   }
-  if (!op || !c || !c->k || !c->w || !c->a || !c->Fl || !c->qf || !c->uf) {
-    if (c) free(c->k), free(c->w), free(c->a), free(c->Fl), free(c->qf), free(c->uf);
+  if (!op || !c || !c->k || !c->w || !c->qf || !c->uf || ac_transfer(c, n, xy, nt, tri, phi0)) {
+    if (c) free(c->k), free(c->w), free(c->l0), free(c->ia), free(c->W), free(c->qf), free(c->uf);
     free(c), free(op);
     return NULL;
   }
-  for (size_t t = 0; t < nt; t++) { /* lumped P1 mass: a third of each triangle to its vertices */
-    const double *A = &xy[2 * tri[3 * t]], *B = &xy[2 * tri[3 * t + 1]], *C = &xy[2 * tri[3 * t + 2]];
-    double area = 0.5 * fabs((B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]));
-    for (int v = 0; v < 3; v++) c->a[tri[3 * t + v]] += area / 3 * (2 * M_PI / phi0);
-  }
   for (size_t j = 0; j < n; j++) c->k[j] = locate(f->rf, m, hypot(xy[2 * j], xy[2 * j + 1]), &c->w[j]);
-  for (size_t l = 0; l < m; l++) c->Fl[l] = num_axi_hat_force(f->rf, m, l);
-  c->base = base, c->f = f;
+  c->base = base;
   *op = (surfop){.n = n, .ne = base->ne, .apply = ac_apply, .apply_t = base->apply_t ? ac_apply_t : NULL, .near_ia = base->near_ia,
                  .near_ja = base->near_ja, .near_va = base->near_va,
                  .aggregate = base->aggregate ? ac_aggregate : NULL, .destroy = ac_destroy, .ctx = c};
