@@ -158,42 +158,6 @@ static double polar_ref(const double *x, const double P[3][2], int k) {
   return sum;
 }
 
-START_TEST(tri_kernel) {
-  const double P[3][2] = {{0, 0}, {1.0, 0.2}, {0.3, 1.1}};
-  const double diam = hypot(0.7, 0.9);
-  double cx = (P[0][0] + P[1][0] + P[2][0]) / 3, cy = (P[0][1] + P[1][1] + P[2][1]) / 3;
-  double obs[][2] = {{0, 0},     {1.0, 0.2},   {0.3, 1.1},  {0.5, 0.1},   {0.4, 0.4}, {0.05, 0.5},
-                     {-0.2, 0.3}, {1.1, 0.2},  {cx + 4 * diam, cy}, {cx + 11 * diam, cy + 2 * diam}, {cx + 20 * diam, cy - 3 * diam},
-                     {cx - 60 * diam, cy + 10 * diam}};
-  const size_t nobs = sizeof obs / sizeof obs[0];
-  double worst_near = 0, worst_far = 0;
-  for (size_t o = 0; o < nobs; o++) {
-    double xy[8] = {P[0][0], P[0][1], P[1][0], P[1][1], P[2][0], P[2][1], obs[o][0], obs[o][1]};
-    size_t tri[3] = {0, 1, 2};
-    char err[256];
-    int at_vertex = o < 3;
-    trisurf *K = trisurf_new(at_vertex ? 3 : 4, xy, 1, tri, 0, 1.0, 0.0, err, sizeof err);
-    ck_assert_msg(K, "%s", err);
-    double row[4];
-    trisurf_row(K, at_vertex ? o : 3, row);
-    double dist = hypot(obs[o][0] - cx, obs[o][1] - cy) / diam;
-    for (int k = 0; k < 3; k++) {
-      double ref = polar_ref(obs[o], P, k), got = row[k] * M_PI; /* E* = 1: G = I / pi */
-      double e = fabs(got / ref - 1);
-      if (dist > 10)
-        worst_far = fmax(worst_far, e);
-      else
-        worst_near = fmax(worst_near, e);
-    }
-    trisurf_free(K);
-  }
-  printf("tri_kernel: exact hat potentials against polar quadrature: worst %.2e (tolerance 1e-10; vertices, edge, "
-         "inside, outside, 4 diameters), far-field rule worst %.2e (tolerance 1e-7; 11, 20 and 60 diameters)\n",
-         worst_near, worst_far);
-  ck_assert(worst_near <= 1e-10);
-  ck_assert(worst_far <= 1e-7);
-}
-END_TEST
 
 static double smooth_load(const double *x) {
   double r = hypot(x[0], x[1]);
@@ -405,12 +369,19 @@ static void reflect_quadrant(const tmesh *s, tmesh *f, size_t *map) {
       for (int k = 0; k < 3; k++) f->tri[3 * (g * s->nt + t) + k] = map[4 * s->tri[3 * t + k] + g];
 }
 
+/* the 90 degree sector at 12 um (radius 300 um) and its reflected whole
+ * disc; the node map of reflect_quadrant */
+static size_t *wedge_meshes(tmesh *s, tmesh *f) {
+  sector(90, 300e-6, 12e-6, s);
+  size_t *map = malloc(4 * s->n * sizeof *map);
+  ck_assert(map);
+  reflect_quadrant(s, f, map);
+  return map;
+}
+
 START_TEST(tri_wedge) {
   tmesh s, f;
-  sector(90, 300e-6, 12e-6, &s);
-  size_t *map = malloc(4 * s.n * sizeof *map);
-  ck_assert(map);
-  reflect_quadrant(&s, &f, map);
+  size_t *map = wedge_meshes(&s, &f);
   char err[1024];
   trisurf *Ks = trisurf_new(s.n, s.xy, s.nt, s.tri, 2, Y, NU, err, sizeof err);
   trisurf *Kf = trisurf_new(f.n, f.xy, f.nt, f.tri, 0, Y, NU, err, sizeof err);
@@ -491,7 +462,13 @@ static double duffy_ref(const double *x, const double P[3][2], int k, int comp) 
   return sum;
 }
 
-START_TEST(tri_tangent_kernel) {
+/* one triangle's exact hat integrals (trisurf_row) against the quadrature
+ * references at vertices, on an edge, inside, just outside and at 4
+ * diameters (worst_near) and at 11, 20 and 60 diameters, where the
+ * far-field rule takes over (worst_far): the normal potentials against
+ * polar_ref, relative; tangential: both components against duffy_ref,
+ * relative to the hat's |I| */
+static void kernel_errors(int tangential, double *worst_near, double *worst_far) {
   const double P[3][2] = {{0, 0}, {1.0, 0.2}, {0.3, 1.1}};
   const double diam = hypot(0.7, 0.9);
   double cx = (P[0][0] + P[1][0] + P[2][0]) / 3, cy = (P[0][1] + P[1][1] + P[2][1]) / 3;
@@ -499,31 +476,52 @@ START_TEST(tri_tangent_kernel) {
                      {-0.2, 0.3}, {1.1, 0.2},  {cx + 4 * diam, cy}, {cx + 11 * diam, cy + 2 * diam}, {cx + 20 * diam, cy - 3 * diam},
                      {cx - 60 * diam, cy + 10 * diam}};
   const size_t nobs = sizeof obs / sizeof obs[0];
-  double worst_near = 0, worst_far = 0;
+  *worst_near = *worst_far = 0;
   for (size_t o = 0; o < nobs; o++) {
     double xy[8] = {P[0][0], P[0][1], P[1][0], P[1][1], P[2][0], P[2][1], obs[o][0], obs[o][1]};
     size_t tri[3] = {0, 1, 2};
     char err[256];
     int at_vertex = o < 3;
-    /* nu = 0, Y = 1 / (2 pi): the tangential constant (1 - 2 nu)(1 + nu) / (2 pi Y) is 1 */
-    trisurf *K = trisurf_new(at_vertex ? 3 : 4, xy, 1, tri, 0, 1 / (2 * M_PI), 0.0, err, sizeof err);
+    /* normal: E* = 1 (Y = 1, nu = 0), G = I / pi; tangential: Y = 1 / (2 pi), nu = 0, whose constant
+     * (1 - 2 nu)(1 + nu) / (2 pi Y) is 1 */
+    trisurf *K = trisurf_new(at_vertex ? 3 : 4, xy, 1, tri, 0, tangential ? 1 / (2 * M_PI) : 1.0, 0.0, err, sizeof err);
     ck_assert_msg(K, "%s", err);
     double row[2][4];
-    for (int c = 0; c < 2; c++) {
-      trisurf_set_component(K, c + 1);
+    for (int c = 0; c < (tangential ? 2 : 1); c++) {
+      trisurf_set_component(K, tangential ? c + 1 : 0);
       trisurf_row(K, at_vertex ? o : 3, row[c]);
     }
     double dist = hypot(obs[o][0] - cx, obs[o][1] - cy) / diam;
     for (int k = 0; k < 3; k++) {
-      double rx = duffy_ref(obs[o], P, k, 0), ry = duffy_ref(obs[o], P, k, 1), mag = hypot(rx, ry);
-      double e = hypot(row[0][k] - rx, row[1][k] - ry) / mag;
+      double e;
+      if (tangential) {
+        double rx = duffy_ref(obs[o], P, k, 0), ry = duffy_ref(obs[o], P, k, 1);
+        e = hypot(row[0][k] - rx, row[1][k] - ry) / hypot(rx, ry);
+      } else
+        e = fabs(row[0][k] * M_PI / polar_ref(obs[o], P, k) - 1);
       if (dist > 10)
-        worst_far = fmax(worst_far, e);
+        *worst_far = fmax(*worst_far, e);
       else
-        worst_near = fmax(worst_near, e);
+        *worst_near = fmax(*worst_near, e);
     }
     trisurf_free(K);
   }
+}
+
+START_TEST(tri_kernel) {
+  double worst_near, worst_far;
+  kernel_errors(0, &worst_near, &worst_far);
+  printf("tri_kernel: exact hat potentials against polar quadrature: worst %.2e (tolerance 1e-10; vertices, edge, "
+         "inside, outside, 4 diameters), far-field rule worst %.2e (tolerance 1e-7; 11, 20 and 60 diameters)\n",
+         worst_near, worst_far);
+  ck_assert(worst_near <= 1e-10);
+  ck_assert(worst_far <= 1e-7);
+}
+END_TEST
+
+START_TEST(tri_tangent_kernel) {
+  double worst_near, worst_far;
+  kernel_errors(1, &worst_near, &worst_far);
   printf("tri_tangent_kernel: exact tangential hat integrals against Duffy quadrature: worst %.2e of |I| "
          "(tolerance 1e-10; vertices, edge, inside, outside, 4 diameters), far-field rule worst %.2e (tolerance "
          "1e-7; 11, 20 and 60 diameters)\n", worst_near, worst_far);
@@ -583,10 +581,7 @@ END_TEST
 
 START_TEST(tri_tangent_wedge) {
   tmesh s, f;
-  sector(90, 300e-6, 12e-6, &s);
-  size_t *map = malloc(4 * s.n * sizeof *map);
-  ck_assert(map);
-  reflect_quadrant(&s, &f, map);
+  size_t *map = wedge_meshes(&s, &f);
   film_mesh fs, ff;
   mesh_edges(&s, &fs);
   mesh_edges(&f, &ff);
