@@ -18,9 +18,10 @@ PKG = petsc hdf5-openmpi inih jansson fftw3
 CPPFLAGS = -Icsrc -DWETAD_ROOT='"$(ROOT)"' $(shell pkg-config --cflags $(PKG))
 CFLAGS ?= -O2 -g
 CFLAGS += -std=gnu11 -Wall -Wextra -Wshadow -Wno-unused-parameter
-LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -llapack -lblas -lmvec -lm
-# the half-space ring kernel's loops call glibc's vector log (libmvec)
-VECMATH = -fopenmp-simd -fno-math-errno
+LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -llapack -lblas -lmvec -lm -fopenmp
+# the half-space ring kernel's loops call glibc's vector log (libmvec); its
+# rows run on util_threads() OpenMP threads ($WETAD_THREADS)
+VECMATH = -fopenmp -fno-math-errno
 SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 CHECK_LIBS = $(shell pkg-config --libs check)
 
@@ -117,17 +118,17 @@ $(BUILD)/wetad-san: csrc/app/wetad.c $(BUILD)/libwetad-san.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) $(BUILD_REV) $< $(BUILD)/libwetad-san.a $(LDLIBS) -o $@
 
 # ---- cases: results/<case>/summary.json from cases/<case>.case
-# A case run alone (make without -j) gives OpenBLAS every core for its
-# dense LU and products (fig2_9: 46 s of wall against 51 s on one thread);
+# A case run alone (make without -j) gives OpenBLAS and the ring kernel
+# every core (fig2_9: 46 s of wall against 51 s on one thread);
 # under make -j each run keeps one thread (wetad's default), as the sweeps
-# do.  WETAD_BLAS_THREADS set by the caller wins.
+# do.  WETAD_THREADS set by the caller wins.
 NPROC := $(shell nproc 2>/dev/null || echo 1)
-CASE_BLAS_THREADS = $(if $(filter -j%,$(MAKEFLAGS)),1,$(NPROC))
+CASE_THREADS = $(if $(filter -j%,$(MAKEFLAGS)),1,$(NPROC))
 results/%/summary.json: cases/%.case $(WETAD) $(wildcard geo/*.geo) $(PRO_SRC)
 ifeq ($(RUNNER),slurm)
 	WETAD=$(WETAD) $(PY) scripts/slurm_sweep.py case $< $(@D)
 else
-	WETAD_BLAS_THREADS=$${WETAD_BLAS_THREADS:-$(CASE_BLAS_THREADS)} $(WETAD) run $<
+	WETAD_THREADS=$${WETAD_THREADS:-$(CASE_THREADS)} $(WETAD) run $<
 endif
 
 $(CASES): %: results/%/summary.json
@@ -295,9 +296,9 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 
 bench: deps $(WETAD)
 	$(WETAD) bench cases/hertz.case
-	@echo "fig2_9 (cases/fig2_9.case, co-moving nodes: the whole case, fresh results directory, cold operator cache, $(NPROC) BLAS threads):"
+	@echo "fig2_9 (cases/fig2_9.case, co-moving nodes: the whole case, fresh results directory, cold operator cache, $(NPROC) threads):"
 	@rm -rf $(BUILD)/bench-fig2_9 $(BUILD)/bench-cache && mkdir -p $(BUILD)/bench-cache && \
-	  WETAD_BLAS_THREADS=$(NPROC) WETAD_CACHE=$(abspath $(BUILD)/bench-cache) $(WETAD) run cases/fig2_9.case -o $(BUILD)/bench-fig2_9 2>/dev/null | tail -2
+	  WETAD_THREADS=$(NPROC) WETAD_CACHE=$(abspath $(BUILD)/bench-cache) $(WETAD) run cases/fig2_9.case -o $(BUILD)/bench-fig2_9 2>/dev/null | tail -2
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-fig2_9/summary.json')); \
 	  print('  fig2_9 wall %.1f s (goal 60 s, target 20 s): mesh %.2f, operator %.2f, film %.1f (%d steps, %d on moving nodes, %d regrids, %.4f s/step), post %.2f' % \
 	  (s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['comoving_steps'], s['regrids'], s['wall_per_step_s'], s['wall_post_s']))"

@@ -54,7 +54,9 @@
  *      4- and 8-point rules to < 1e-9 of an element's part; measured
  *      7.6e-9), hats on or next to r_i to 2e-6 (measured 8.1e-7: the
  *      singular elements' 20-point rule on (phi B - phi_c B_c) ln|r - s|,
- *      whose remainder is ~(s - c) ln|s - c| at the end c).
+ *      whose remainder is ~(s - c) ln|s - c| at the end c).  And G, G_r
+ *      computed on two threads ($WETAD_THREADS = 2, the rows in parallel)
+ *      equal one thread's bit for bit.
  */
 #include <check.h>
 #include <math.h>
@@ -585,9 +587,19 @@ START_TEST(axi_quadrature) {
     r += fmin(dr, fine + 0.15 * d); /* the spacing grows by ~15% a node out of the window */
   }
   double Y = 1.365e6, nu = 0.49, Es = Y / (1 - nu * nu), cz = 4 / (M_PI * Es);
-  double *G = malloc(n * n * sizeof *G);
-  ck_assert(G);
-  halfspace_axi_compliance(g, n, Y, nu, G, NULL);
+  double *G = malloc(n * n * sizeof *G), *G2 = malloc(n * n * sizeof *G2), *R1 = malloc(n * n * sizeof *R1);
+  double *R2 = malloc(n * n * sizeof *R2);
+  ck_assert(G && G2 && R1 && R2);
+  /* the rows run on $WETAD_THREADS threads (util_threads): each row as on one
+   * thread, so G and G_r do not depend on the count, bit for bit */
+  setenv("WETAD_THREADS", "1", 1);
+  halfspace_axi_compliance(g, n, Y, nu, G, R1);
+  setenv("WETAD_THREADS", "2", 1);
+  halfspace_axi_compliance(g, n, Y, nu, G2, R2);
+  unsetenv("WETAD_THREADS");
+  ck_assert_msg(memcmp(G, G2, n * n * sizeof *G) == 0 && memcmp(R1, R2, n * n * sizeof *R1) == 0,
+                "the ring kernel on two threads differs from one thread's");
+  free(G2), free(R1), free(R2);
   double worst = 0, far_err[3] = {0, 0, 0};
   size_t wi = 0, wj = 0;
   double *ref = malloc(n * sizeof *ref);
@@ -622,8 +634,8 @@ START_TEST(axi_quadrature) {
   printf("axi_quadrature: the half-space ring compliance on a graded %zu-node grid (40 nm to 2 um) against the "
          "AGM kernel by subdivided Gauss quadrature, of each row's largest entry: worst %.2e (r = %.4g um, hat "
          "at %.4g um); by the hat's distance from r: within one element %.2e (tolerance 2e-6), 1-32 elements "
-         "%.2e, beyond %.2e (tolerance 3e-8)\n", n, worst, g[wi] * 1e6, g[wj] * 1e6, far_err[0], far_err[1],
-         far_err[2]);
+         "%.2e, beyond %.2e (tolerance 3e-8); on 2 threads bit for bit the same\n", n, worst, g[wi] * 1e6,
+         g[wj] * 1e6, far_err[0], far_err[1], far_err[2]);
   ck_assert_msg(far_err[0] <= 2e-6, "near-field compliance off by %.3e of the row's largest", far_err[0]);
   ck_assert_msg(far_err[1] <= 3e-8 && far_err[2] <= 3e-8, "compliance off by %.3e / %.3e of the row's largest",
                 far_err[1], far_err[2]);

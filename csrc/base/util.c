@@ -240,3 +240,9 @@ void util_stop_on_signals(void) {
 }
 
 int util_stop_requested(void) { return (int)stop_signal; }
+
+int util_threads(void) {
+  const char *e = getenv("WETAD_THREADS");
+  int k = e ? atoi(e) : 0;
+  return k > 0 ? k : 1;
+}

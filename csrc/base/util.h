@@ -42,6 +42,12 @@ const char *util_build_revision(void);
 void util_set_build_revision(const char *rev);
 /* Seconds since an arbitrary origin (monotonic). */
 double util_now(void);
+
+/* the threads a process may use for its dense kernels (OpenBLAS, the ring
+ * kernel): $WETAD_THREADS if set and > 0, else 1 (the dense systems of a few
+ * hundred unknowns; make's case rule sets it to the cores when make runs
+ * without -j) */
+int util_threads(void);
 /* SIGTERM and SIGINT ask a long run to stop at its next accepted step
  * (a checkpoint, then --resume; a second signal ends the process at once):
  * util_stop_on_signals() installs the handlers, util_stop_requested() is

@@ -2,6 +2,8 @@
  * Gv K (see filmts.h): dense LU by PETSc (LAPACK), the product by BLAS. */
 #include "film/filmts.h"
 
+#include "base/util.h"
+
 #include <petscmat.h>
 #include <petscblaslapack.h>
 #include <stdio.h>
@@ -23,10 +25,7 @@ int filmts_init(void) {
   if (petsc_ready) return 0;
   int argc = 1;
   char *args[] = {"wetad", NULL}, **argv = args;
-  if (openblas_set_num_threads) {
-    const char *e = getenv("WETAD_BLAS_THREADS");
-    openblas_set_num_threads(e && atoi(e) > 0 ? atoi(e) : 1);
-  }
+  if (openblas_set_num_threads) openblas_set_num_threads(util_threads());
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return -1;
   PetscPushErrorHandler(PetscReturnErrorHandler, NULL); /* errors come back as codes */
   petsc_ready = 1;

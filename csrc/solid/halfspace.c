@@ -1,6 +1,8 @@
 /* halfspace.c -- see halfspace.h. */
 #include "solid/halfspace.h"
 
+#include "base/util.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -184,7 +186,13 @@ void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, do
   double cr = -(1 - 2 * nu) * (1 + nu) / Y;
   double *mom = Gr ? malloc(n * sizeof *mom) : NULL; /* each hat's whole moment (without: per pair) */
   for (size_t j = 0; mom && j < n; j++) mom[j] = hat_moment(r, n, j, r[j + 1 < n ? j + 1 : j]);
+  /* rows in parallel where the process may use several threads (util_threads:
+   * each row is computed as on one thread, so G does not depend on the count) */
+  int nth = n >= 64 ? util_threads() : 1;
+#pragma omp parallel num_threads(nth) if (nth > 1)
+  {
   double *wk = malloc(5 * NCLASS * (n ? n : 1) * sizeof *wk); /* without: one element a pass */
+#pragma omp for schedule(dynamic, 8)
   for (size_t i = 0; i < n; i++) {
     double *row = &Gz[i * n];
     compliance_row(r, n, r[i], row, wk);
@@ -201,7 +209,9 @@ void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, do
         gr[j] = ci * (mom && r[jt] <= r[i] ? mom[j] : hat_moment(r, n, j, r[i]));
     }
   }
-  free(mom), free(wk);
+  free(wk);
+  }
+  free(mom);
 }
 
 void halfspace_tri_compliance(const double *xy, const double *a, size_t n, int m, double Y, double nu,
