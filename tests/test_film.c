@@ -60,6 +60,18 @@
  *      the time-integrated outflow through the edge to 1e-8 relative over
  *      the run (the finite-volume scheme is conservative), with the dense
  *      and with the Schur Newton solve; their final h agree to 1e-7.
+ *  remap        the conservative transfer between triangle meshes
+ *      (film/remap.h) of a film with a smooth part and a front (a 2 um tanh
+ *      step at r = 50 um) on the 90 degree sector of 100 um at 4 um: (a) to
+ *      the same mesh with its interior nodes moved (up to 0.3 of their
+ *      shortest edge; the same boundary) the volume sum A_k f_k is kept to
+ *      1e-12 with no area uncovered; (b) a smooth field to another gmsh
+ *      mesh at 3/4 the spacing and back equals itself at the nodes within 1%
+ *      of its largest value at 4 um and at 2 um, the error falling at second
+ *      order (ratio > 2.5, measured 3.2; the cell mean of a P1 field is O(h^2 f'') off its
+ *      nodal value); (c) to the 3 um mesh, whose polygonal arc differs, the
+ *      volume changes by less than the uncovered area times the field's
+ *      largest value.
  */
 #include <check.h>
 #include <math.h>
@@ -71,6 +83,7 @@
 #include "base/num.h"
 #include "film/film.h"
 #include "film/filmts.h"
+#include "film/remap.h"
 #include "base/util.h"
 #include "solid/halfspace.h"
 #include "solid/surfop.h"
@@ -1006,6 +1019,123 @@ START_TEST(gcl_restart) {
 }
 END_TEST
 
+/* the sector's gmsh mesh at lc (radius R) */
+static void remap_mesh(double R, double lc, size_t *n, double **xy, size_t *nt, size_t **tri, unsigned char **outer) {
+  char msh[1200], err[4096];
+  const char *o = getenv("WETAD_TEST_OUT");
+  snprintf(msh, sizeof msh, "%s/remap_%g_%g.msh", o && *o ? o : "build/test-out", R, lc);
+  mesh_sector ms = {.phi0 = 90, .R_out = R, .r_fine = R, .lc_fine = lc, .lc_far = lc};
+  ck_assert_msg(mesh_film_sector(&ms, msh, n, xy, nt, tri, outer, err, sizeof err) == 0, "%s", err);
+}
+
+/* f (on mesh a) to mesh c and back: the largest change at a's nodes, and
+ * f's largest value in *fmax_ */
+static double remap_round_trip(size_t nc, const double *xc, size_t ntc, const size_t *tc, size_t na,
+                               const double *xa, size_t nta, const size_t *ta, const double *f, double *fmax_) {
+  double *fc = malloc(nc * sizeof *fc), *fb = malloc(na * sizeof *fb), e = 0;
+  char err[512];
+  ck_assert(fc && fb);
+  ck_assert_msg(film_remap(na, xa, nta, ta, f, nc, xc, ntc, tc, fc, NULL, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(film_remap(nc, xc, ntc, tc, fc, na, xa, nta, ta, fb, NULL, err, sizeof err) == 0, "%s", err);
+  *fmax_ = 0;
+  for (size_t i = 0; i < na; i++) *fmax_ = fmax(*fmax_, f[i]), e = fmax(e, fabs(fb[i] - f[i]));
+  free(fc), free(fb);
+  return e / *fmax_;
+}
+
+/* sum of the dual areas times f (a third of each triangle to its corners) */
+static double remap_volume(size_t nt, const double *xy, const size_t *tri, const double *f) {
+  double v = 0;
+  for (size_t t = 0; t < nt; t++) {
+    const double *A = &xy[2 * tri[3 * t]], *B = &xy[2 * tri[3 * t + 1]], *C = &xy[2 * tri[3 * t + 2]];
+    double a = 0.5 * fabs((B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]));
+    for (int k = 0; k < 3; k++) v += a / 3 * f[tri[3 * t + k]];
+  }
+  return v;
+}
+
+static double remap_field(const double *x, int front) {
+  double r = hypot(x[0], x[1]);
+  return 50e-9 + 1e-6 * exp(-r * r / (40e-6 * 40e-6)) + (front ? 20e-9 * tanh((r - 50e-6) / 2e-6) : 0);
+}
+
+START_TEST(remap) {
+  const double R = 100e-6;
+  size_t na, nta, *ta, nc, ntc, *tc;
+  double *xa, *xc;
+  unsigned char *oa, *oc;
+  remap_mesh(R, 4e-6, &na, &xa, &nta, &ta, &oa);
+  remap_mesh(R, 3e-6, &nc, &xc, &ntc, &tc, &oc);
+  /* (a) the same mesh, interior nodes moved: the shortest edge at each node */
+  double *emin = malloc(na * sizeof *emin), *xb = malloc(2 * na * sizeof *xb);
+  ck_assert(emin && xb);
+  for (size_t i = 0; i < na; i++) emin[i] = INFINITY;
+  for (size_t t = 0; t < nta; t++)
+    for (int k = 0; k < 3; k++) {
+      size_t a = ta[3 * t + k], b = ta[3 * t + (k + 1) % 3];
+      double l = hypot(xa[2 * a] - xa[2 * b], xa[2 * a + 1] - xa[2 * b + 1]);
+      emin[a] = fmin(emin[a], l), emin[b] = fmin(emin[b], l);
+    }
+  srand(5);
+  memcpy(xb, xa, 2 * na * sizeof *xb);
+  for (size_t i = 0; i < na; i++) {
+    double x = xa[2 * i], y = xa[2 * i + 1];
+    if (oa[i] || fabs(x) <= 1e-12 || fabs(y) <= 1e-12 || hypot(x, y) >= R * (1 - 1e-9)) continue;
+    double ang = 2 * M_PI * rand() / RAND_MAX, d = 0.3 * emin[i] * rand() / RAND_MAX;
+    xb[2 * i] += d * cos(ang), xb[2 * i + 1] += d * sin(ang);
+  }
+  for (size_t t = 0; t < nta; t++) { /* every triangle keeps its orientation */
+    const size_t *v = &ta[3 * t];
+    double sa = (xa[2 * v[1]] - xa[2 * v[0]]) * (xa[2 * v[2] + 1] - xa[2 * v[0] + 1]) -
+                (xa[2 * v[1] + 1] - xa[2 * v[0] + 1]) * (xa[2 * v[2]] - xa[2 * v[0]]);
+    double sb = (xb[2 * v[1]] - xb[2 * v[0]]) * (xb[2 * v[2] + 1] - xb[2 * v[0] + 1]) -
+                (xb[2 * v[1] + 1] - xb[2 * v[0] + 1]) * (xb[2 * v[2]] - xb[2 * v[0]]);
+    ck_assert(sa * sb > 0);
+  }
+  double *fa = malloc(na * sizeof *fa), *fb = malloc(na * sizeof *fb), *fc = malloc(nc * sizeof *fc);
+  ck_assert(fa && fb && fc);
+  for (size_t i = 0; i < na; i++) fa[i] = remap_field(&xa[2 * i], 1);
+  char err[512];
+  double unc_b, unc_c, area = 0;
+  double *one = malloc(na * sizeof *one);
+  ck_assert(one);
+  for (size_t i = 0; i < na; i++) one[i] = 1;
+  area = remap_volume(nta, xa, ta, one);
+  ck_assert_msg(film_remap(na, xa, nta, ta, fa, na, xb, nta, ta, fb, &unc_b, err, sizeof err) == 0, "%s", err);
+  double va = remap_volume(nta, xa, ta, fa), vb = remap_volume(nta, xb, ta, fb), ea = fabs(vb / va - 1);
+  /* (b) a smooth field there and back through the 3 um mesh, and the same at half the spacings */
+  for (size_t i = 0; i < na; i++) fa[i] = remap_field(&xa[2 * i], 0);
+  ck_assert_msg(film_remap(na, xa, nta, ta, fa, nc, xc, ntc, tc, fc, &unc_c, err, sizeof err) == 0, "%s", err);
+  double fmax_ = 0, e1 = remap_round_trip(nc, xc, ntc, tc, na, xa, nta, ta, fa, &fmax_);
+  double e2;
+  {
+    size_t n2, nt2, *t2, n3, nt3, *t3;
+    double *x2, *x3, f2max = 0;
+    unsigned char *o2, *o3;
+    remap_mesh(R, 2e-6, &n2, &x2, &nt2, &t2, &o2);
+    remap_mesh(R, 1.5e-6, &n3, &x3, &nt3, &t3, &o3);
+    double *f2 = malloc(n2 * sizeof *f2);
+    ck_assert(f2);
+    for (size_t i = 0; i < n2; i++) f2[i] = remap_field(&x2[2 * i], 0);
+    e2 = remap_round_trip(n3, x3, nt3, t3, n2, x2, nt2, t2, f2, &f2max);
+    free(f2), free(x2), free(t2), free(o2), free(x3), free(t3), free(o3);
+  }
+  /* (c) the volume through the differently polygonised arc */
+  double vsa = remap_volume(nta, xa, ta, fa), vc = remap_volume(ntc, xc, tc, fc);
+  printf("remap: %zu -> %zu nodes (interior moved): volume kept to %.2e (tolerance 1e-12), uncovered %.2e of the "
+         "area; smooth field to a 3/4-spacing mesh and back: %.2e of its largest at 4 um, %.2e at 2 um (tolerance "
+         "1e-2, ratio %.1f > 2.5); through the other arc the volume changes by %.2e, the uncovered area %.2e of the "
+         "whole times the largest value %.2e\n", na, na, ea, unc_b / area, e1, e2, e1 / e2, fabs(vc - vsa) / vsa,
+         unc_c / area, unc_c * fmax_ / vsa);
+  ck_assert(ea <= 1e-12);
+  ck_assert(unc_b <= 1e-12 * area);
+  ck_assert(e1 <= 1e-2 && e2 <= 1e-2 && e1 > 2.5 * e2);
+  ck_assert(fabs(vc - vsa) <= unc_c * fmax_ + 1e-12 * vsa);
+  free(emin), free(xb), free(fa), free(fb), free(fc), free(one);
+  free(xa), free(ta), free(oa), free(xc), free(tc), free(oc);
+}
+END_TEST
+
 int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
@@ -1019,6 +1149,7 @@ int main(void) {
       {"tri_images", tri_images},
       {"volume", volume},
       {"volume_moving", volume_moving},
+      {"remap", remap},
       {"gcl", gcl},
       {"gcl_restart", gcl_restart}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);

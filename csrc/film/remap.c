@@ -1,0 +1,201 @@
+/* remap.c -- the conservative transfer between triangle meshes (see remap.h). */
+#include "film/remap.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PMAX 16 /* a triangle clipped by a quadrilateral has at most 7 vertices */
+
+/* the polygon p (np points) clipped to the left of the directed line a -> b */
+static int clip(const double (*p)[2], int np, const double *a, const double *b, double (*out)[2]) {
+  int no = 0;
+  double ex = b[0] - a[0], ey = b[1] - a[1];
+  for (int i = 0; i < np; i++) {
+    const double *P = p[i], *Q = p[(i + 1) % np];
+    double sp = ex * (P[1] - a[1]) - ey * (P[0] - a[0]), sq = ex * (Q[1] - a[1]) - ey * (Q[0] - a[0]);
+    if (sp >= 0 && no < PMAX) out[no][0] = P[0], out[no][1] = P[1], no++;
+    if ((sp >= 0) != (sq >= 0) && no < PMAX) {
+      double t = sp / (sp - sq);
+      out[no][0] = P[0] + t * (Q[0] - P[0]), out[no][1] = P[1] + t * (Q[1] - P[1]), no++;
+    }
+  }
+  return no;
+}
+
+/* area and centroid of a polygon (counter-clockwise) */
+static double poly_area(const double (*p)[2], int np, double *cx, double *cy) {
+  double a = 0, sx = 0, sy = 0;
+  for (int i = 0; i < np; i++) {
+    const double *P = p[i], *Q = p[(i + 1) % np];
+    double c = P[0] * Q[1] - Q[0] * P[1];
+    a += c, sx += (P[0] + Q[0]) * c, sy += (P[1] + Q[1]) * c;
+  }
+  if (fabs(a) > 0) *cx = sx / (3 * a), *cy = sy / (3 * a);
+  return 0.5 * a;
+}
+
+/* the triangle's vertices counter-clockwise */
+static void ccw(const double *xy, const size_t *t, const double *P[3]) {
+  const double *A = &xy[2 * t[0]], *B = &xy[2 * t[1]], *C = &xy[2 * t[2]];
+  double a2 = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+  P[0] = A, P[1] = a2 > 0 ? B : C, P[2] = a2 > 0 ? C : B;
+}
+
+/* the old triangles in the buckets of a uniform grid over their bounding box */
+typedef struct {
+  double x0, y0, x1, y1, hx, hy;
+  size_t nx, ny, *b0, *bl; /* bucket b holds bl[b0[b] .. b0[b + 1]) */
+} bgrid;
+
+static size_t bx(const bgrid *g, double x) { return (size_t)fmin((double)g->nx - 1, fmax(0, floor((x - g->x0) / g->hx))); }
+static size_t by(const bgrid *g, double y) { return (size_t)fmin((double)g->ny - 1, fmax(0, floor((y - g->y0) / g->hy))); }
+
+static int bgrid_build(bgrid *g, size_t n0, const double *xy0, size_t nt0, const size_t *tri0) {
+  double asum = 0;
+  g->x0 = g->y0 = INFINITY, g->x1 = g->y1 = -INFINITY;
+  for (size_t i = 0; i < n0; i++)
+    g->x0 = fmin(g->x0, xy0[2 * i]), g->x1 = fmax(g->x1, xy0[2 * i]), g->y0 = fmin(g->y0, xy0[2 * i + 1]),
+    g->y1 = fmax(g->y1, xy0[2 * i + 1]);
+  for (size_t t = 0; t < nt0; t++) {
+    const double *P[3];
+    ccw(xy0, &tri0[3 * t], P);
+    asum += 0.5 * ((P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]));
+  }
+  double h = 2 * sqrt(asum / (double)nt0); /* about two triangles a bucket */
+  g->nx = (size_t)fmin(4096, floor((g->x1 - g->x0) / h) + 1), g->ny = (size_t)fmin(4096, floor((g->y1 - g->y0) / h) + 1);
+  g->hx = (g->x1 - g->x0) / (double)g->nx + 1e-300, g->hy = (g->y1 - g->y0) / (double)g->ny + 1e-300;
+  size_t nb = g->nx * g->ny, *fill = NULL;
+  g->b0 = calloc(nb + 1, sizeof *g->b0), g->bl = NULL;
+  if (!g->b0) return -1;
+  for (int pass = 0; pass < 2; pass++) {
+    for (size_t t = 0; t < nt0; t++) {
+      const size_t *v = &tri0[3 * t];
+      double tx0 = INFINITY, ty0 = INFINITY, tx1 = -INFINITY, ty1 = -INFINITY;
+      for (int k = 0; k < 3; k++) {
+        const double *p = &xy0[2 * v[k]];
+        tx0 = fmin(tx0, p[0]), tx1 = fmax(tx1, p[0]), ty0 = fmin(ty0, p[1]), ty1 = fmax(ty1, p[1]);
+      }
+      for (size_t i = bx(g, tx0); i <= bx(g, tx1); i++)
+        for (size_t j = by(g, ty0); j <= by(g, ty1); j++) {
+          if (pass == 0)
+            g->b0[i * g->ny + j + 1]++;
+          else
+            g->bl[fill[i * g->ny + j]++] = t;
+        }
+    }
+    if (pass == 0) {
+      for (size_t b = 0; b < nb; b++) g->b0[b + 1] += g->b0[b];
+      g->bl = malloc((g->b0[nb] ? g->b0[nb] : 1) * sizeof *g->bl), fill = malloc(nb * sizeof *fill);
+      if (!g->bl || !fill) {
+        free(fill);
+        return -1;
+      }
+      memcpy(fill, g->b0, nb * sizeof *fill);
+    }
+  }
+  free(fill);
+  return 0;
+}
+
+/* the new triangle P (counter-clockwise, nodes vi): its three corner cells
+ * clipped against the old triangle Q, the integrals of the old field and
+ * the covered areas added to mass and cov */
+static void corner_cells(const double *const P[3], const size_t vi[3], const double *const Q[3], const double *fq,
+                         double *mass, double *cov) {
+  double aq = 0.5 * ((Q[1][0] - Q[0][0]) * (Q[2][1] - Q[0][1]) - (Q[1][1] - Q[0][1]) * (Q[2][0] - Q[0][0]));
+  if (!(aq > 0)) return;
+  double g[2] = {(P[0][0] + P[1][0] + P[2][0]) / 3, (P[0][1] + P[1][1] + P[2][1]) / 3};
+  for (int k = 0; k < 3; k++) { /* corner k's cell: P_k, mid(k, k+1), g, mid(k-1, k) */
+    const double *A = P[k], *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
+    double c4[4][2] = {{A[0], A[1]}, {0.5 * (A[0] + B[0]), 0.5 * (A[1] + B[1])}, {g[0], g[1]},
+                       {0.5 * (A[0] + C[0]), 0.5 * (A[1] + C[1])}};
+    double poly[PMAX][2], tmp[PMAX][2];
+    int np = 3;
+    for (int q = 0; q < 3; q++) poly[q][0] = Q[q][0], poly[q][1] = Q[q][1];
+    for (int e = 0; e < 4 && np > 0; e++) {
+      np = clip((const double(*)[2])poly, np, c4[e], c4[(e + 1) % 4], tmp);
+      memcpy(poly, tmp, (size_t)np * sizeof *poly);
+    }
+    if (np < 3) continue;
+    double cx = 0, cy = 0, ap = poly_area((const double(*)[2])poly, np, &cx, &cy);
+    if (!(ap > 0)) continue;
+    double l0 = ((Q[2][0] - Q[1][0]) * (cy - Q[1][1]) - (Q[2][1] - Q[1][1]) * (cx - Q[1][0])) / (2 * aq);
+    double l1 = ((Q[0][0] - Q[2][0]) * (cy - Q[2][1]) - (Q[0][1] - Q[2][1]) * (cx - Q[2][0])) / (2 * aq);
+    mass[vi[k]] += ap * (l0 * fq[0] + l1 * fq[1] + (1 - l0 - l1) * fq[2]), cov[vi[k]] += ap;
+  }
+}
+
+int film_remap(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
+               const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
+               size_t len) {
+  if (n0 < 3 || nt0 < 1 || n1 < 3 || nt1 < 1) {
+    snprintf(err, len, "remap: empty mesh (%zu / %zu nodes, %zu / %zu triangles)", n0, n1, nt0, nt1);
+    return -1;
+  }
+  for (size_t k = 0; k < 3 * nt0; k++)
+    if (tri0[k] >= n0) {
+      snprintf(err, len, "remap: old triangle %zu has a node out of range", k / 3);
+      return -1;
+    }
+  for (size_t k = 0; k < 3 * nt1; k++)
+    if (tri1[k] >= n1) {
+      snprintf(err, len, "remap: new triangle %zu has a node out of range", k / 3);
+      return -1;
+    }
+  bgrid G = {0};
+  unsigned *stamp = calloc(nt0, sizeof *stamp), st = 0;
+  double *mass = calloc(n1, sizeof *mass), *cov = calloc(n1, sizeof *cov), *area = calloc(n1, sizeof *area);
+  int rc = -1;
+  if (!stamp || !mass || !cov || !area || bgrid_build(&G, n0, xy0, nt0, tri0)) {
+    snprintf(err, len, "remap: out of memory (%zu -> %zu nodes)", n0, n1);
+    goto done;
+  }
+  for (size_t t = 0; t < nt1; t++) {
+    const double *P[3];
+    ccw(xy1, &tri1[3 * t], P);
+    size_t vi[3]; /* the node of each P */
+    for (int k = 0; k < 3; k++) vi[k] = (size_t)(P[k] - xy1) / 2;
+    double at = 0.5 * ((P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]));
+    if (!(at > 0)) {
+      snprintf(err, len, "remap: new triangle %zu is degenerate", t);
+      goto done;
+    }
+    for (int k = 0; k < 3; k++) area[vi[k]] += at / 3;
+    double tx0 = fmin(P[0][0], fmin(P[1][0], P[2][0])), tx1 = fmax(P[0][0], fmax(P[1][0], P[2][0]));
+    double ty0 = fmin(P[0][1], fmin(P[1][1], P[2][1])), ty1 = fmax(P[0][1], fmax(P[1][1], P[2][1]));
+    if (tx1 < G.x0 || tx0 > G.x1 || ty1 < G.y0 || ty0 > G.y1) continue;
+    if (++st == 0) memset(stamp, 0, nt0 * sizeof *stamp), st = 1;
+    for (size_t i = bx(&G, tx0); i <= bx(&G, tx1); i++)
+      for (size_t j = by(&G, ty0); j <= by(&G, ty1); j++)
+        for (size_t p = G.b0[i * G.ny + j]; p < G.b0[i * G.ny + j + 1]; p++) {
+          size_t u = G.bl[p];
+          if (stamp[u] == st) continue;
+          stamp[u] = st;
+          const double *Q[3];
+          ccw(xy0, &tri0[3 * u], Q);
+          double fq[3];
+          for (int k = 0; k < 3; k++) fq[k] = f0[(size_t)(Q[k] - xy0) / 2];
+          corner_cells(P, vi, Q, fq, mass, cov);
+        }
+  }
+  double unc = 0;
+  for (size_t k = 0; k < n1; k++) {
+    if (!(area[k] > 0)) { /* a node of no triangle: nothing to carry */
+      f1[k] = 0;
+      continue;
+    }
+    if (!(cov[k] > 1e-12 * area[k])) {
+      snprintf(err, len, "remap: new node %zu at (%g, %g) lies outside the old mesh", k, xy1[2 * k], xy1[2 * k + 1]);
+      goto done;
+    }
+    f1[k] = mass[k] / cov[k];
+    unc += fmax(0, area[k] - cov[k]);
+  }
+  if (uncovered) *uncovered = unc;
+  rc = 0;
+done:
+  free(G.b0), free(G.bl), free(stamp), free(mass), free(cov), free(area);
+  return rc;
+}

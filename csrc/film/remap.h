@@ -1,0 +1,37 @@
+/* remap.h -- a film field from one triangle mesh of the contact plane to
+ * another, conserving its integral: the transfer a 3-D film needs when it
+ * is remeshed round a moving contact line (issue 19).
+ *
+ * The film's volume on a triangle mesh is sum_i A_i h_i over the
+ * median-dual cells (film/mesh2d.c), which is exactly int h_P1 dA of the P1
+ * interpolant (each corner of a triangle is a third of it).  So the
+ * conservative transfer gives new node k the mean of the old P1 field over
+ * its new dual cell,
+ *
+ *   f1_k = int_{D1_k} f0_P1 dA / |D1_k|,
+ *
+ * each new triangle's three corner cells (vertex, edge midpoints, centroid:
+ * convex quadrilaterals) clipped against the old triangles that overlap
+ * them (Sutherland-Hodgman; a linear field's integral over a polygon is its
+ * value at the centroid times the area).  Where the two meshes cover the
+ * same domain, sum_k |D1_k| f1_k = sum_i |D0_i| f0_i to round-off; where
+ * part of a new cell lies outside the old mesh (a polygonal arc meshed
+ * differently) the mean is over the covered part and the uncovered area is
+ * reported.  Second-order accurate for a smooth field (the cell mean of a
+ * P1 field differs from its nodal value by O(h^2 f'')); like any
+ * conservative remap of cell means it smears a front by about a cell. */
+#ifndef WETAD_FILM_REMAP_H
+#define WETAD_FILM_REMAP_H
+
+#include <stddef.h>
+
+/* f1 (n1) from f0 (n0) on the old mesh (xy0: 2 per node, tri0: 3 node
+ * indices per triangle, either orientation) to the new one; *uncovered
+ * (may be NULL): the new dual area that no old triangle covers.  0, or -1
+ * with a reason (bad input, out of memory, a new node whose cell no old
+ * triangle touches). */
+int film_remap(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
+               const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
+               size_t len);
+
+#endif
