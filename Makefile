@@ -18,10 +18,9 @@ PKG = petsc hdf5-openmpi inih jansson fftw3
 CPPFLAGS = -Icsrc -DWETAD_ROOT='"$(ROOT)"' $(shell pkg-config --cflags $(PKG))
 CFLAGS ?= -O2 -g
 CFLAGS += -std=gnu11 -Wall -Wextra -Wshadow -Wno-unused-parameter
-LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -llapack -lblas -lmvec -lm -fopenmp
-# the half-space ring kernel's loops call glibc's vector log (libmvec); its
-# rows run on util_threads() OpenMP threads ($WETAD_THREADS)
-VECMATH = -fopenmp -fno-math-errno
+LDLIBS = $(shell pkg-config --libs $(PKG)) -lgmsh -llapack -lblas -lmvec -lm -lpthread
+# the half-space ring kernel's loops call glibc's vector log (libmvec)
+VECMATH = -fopenmp-simd -fno-math-errno
 SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 CHECK_LIBS = $(shell pkg-config --libs check)
 

@@ -4,6 +4,7 @@
 #include "base/util.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -180,27 +181,26 @@ static double hat_moment(const double *rn, size_t n, size_t j, double r) {
   return I;
 }
 
-void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, double *Gz,
-                              double *Gr) {
-  double Estar = Y / (1 - nu * nu), cz = 4 / (M_PI * Estar);
-  double cr = -(1 - 2 * nu) * (1 + nu) / Y;
-  double *mom = Gr ? malloc(n * sizeof *mom) : NULL; /* each hat's whole moment (without: per pair) */
-  for (size_t j = 0; mom && j < n; j++) mom[j] = hat_moment(r, n, j, r[j + 1 < n ? j + 1 : j]);
-  /* rows in parallel where the process may use several threads (util_threads:
-   * each row is computed as on one thread, so G does not depend on the count) */
-  int nth = n >= 64 ? util_threads() : 1;
-#pragma omp parallel num_threads(nth) if (nth > 1)
-  {
+/* rows k0, k0 + step, ... of halfspace_axi_compliance (one thread's share) */
+typedef struct {
+  const double *r, *mom;
+  size_t n, k0, step;
+  double cz, cr, *Gz, *Gr;
+} axi_rows;
+
+static void *axi_rows_run(void *arg) {
+  const axi_rows *a = arg;
+  const double *r = a->r, *mom = a->mom;
+  size_t n = a->n;
   double *wk = malloc(5 * NCLASS * (n ? n : 1) * sizeof *wk); /* without: one element a pass */
-#pragma omp for schedule(dynamic, 8)
-  for (size_t i = 0; i < n; i++) {
-    double *row = &Gz[i * n];
+  for (size_t i = a->k0; i < n; i += a->step) {
+    double *row = &a->Gz[i * n];
     compliance_row(r, n, r[i], row, wk);
-    for (size_t j = 0; j < n; j++) row[j] *= cz;
-    if (!Gr) continue;
+    for (size_t j = 0; j < n; j++) row[j] *= a->cz;
+    if (!a->Gr) continue;
     /* u_r(r_i) = cr/r_i int_0^r_i q s ds: a hat below r_i counts whole (its
      * moment to its top, r[j+1] <= r_i for sorted nodes), one above not at all */
-    double *gr = &Gr[i * n], ci = r[i] > 0 ? cr / r[i] : 0;
+    double *gr = &a->Gr[i * n], ci = r[i] > 0 ? a->cr / r[i] : 0;
     for (size_t j = 0; j < n; j++) {
       size_t jt = j + 1 < n ? j + 1 : j;
       if (ci == 0 || (j > 0 && r[j - 1] >= r[i]))
@@ -210,6 +210,34 @@ void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, do
     }
   }
   free(wk);
+  return NULL;
+}
+
+void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, double *Gz,
+                              double *Gr) {
+  double Estar = Y / (1 - nu * nu), cz = 4 / (M_PI * Estar);
+  double cr = -(1 - 2 * nu) * (1 + nu) / Y;
+  double *mom = Gr ? malloc(n * sizeof *mom) : NULL; /* each hat's whole moment (without: per pair) */
+  for (size_t j = 0; mom && j < n; j++) mom[j] = hat_moment(r, n, j, r[j + 1 < n ? j + 1 : j]);
+  /* the rows interleaved over the threads the process may use (util_threads;
+   * plain threads that end with the call: OpenMP's spinning workers cost more
+   * than they gave beside OpenBLAS's threads, measured on fig2_9). Each row
+   * is computed as on one thread, so G does not depend on the count. */
+  enum { TMAX = 16 };
+  size_t nth = n >= 64 ? (size_t)util_threads() : 1;
+  if (nth > TMAX) nth = TMAX;
+  axi_rows job[TMAX];
+  pthread_t tid[TMAX];
+  int started[TMAX] = {0};
+  for (size_t k = 0; k < nth; k++)
+    job[k] = (axi_rows){.r = r, .mom = mom, .n = n, .k0 = k, .step = nth, .cz = cz, .cr = cr, .Gz = Gz, .Gr = Gr};
+  for (size_t k = 1; k < nth; k++) started[k] = pthread_create(&tid[k], NULL, axi_rows_run, &job[k]) == 0;
+  axi_rows_run(&job[0]);
+  for (size_t k = 1; k < nth; k++) {
+    if (started[k])
+      pthread_join(tid[k], NULL);
+    else
+      axi_rows_run(&job[k]); /* no thread: its rows here */
   }
   free(mom);
 }

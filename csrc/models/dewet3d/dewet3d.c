@@ -437,7 +437,7 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "wall_film_s", rec_wall_film(&d->rec)); /* over every run of a resumed case */
   summary_num(j, "wall_s", rec_wall(&d->rec));
   summary_num(j, "peak_rss_bytes", (double)ru.ru_maxrss * 1024.0);
-  json_object_set_new(j, "elastic", json_string(pr->halfspace ? "halfspace" : "halfspace + FE correction (mode 0)"));
+  json_object_set_new(j, "elastic", json_string(pr->halfspace ? "halfspace" : "halfspace (normal and tangential) + FE correction (mode 0)"));
   return summary_write(j, d->p->dir);
 }
 
