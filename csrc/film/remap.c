@@ -36,11 +36,25 @@ static double poly_area(const double (*p)[2], int np, double *cx, double *cy) {
   return 0.5 * a;
 }
 
+/* twice the signed area of the triangle (A, B, C) */
+static double area2(const double *A, const double *B, const double *C) {
+  return (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+}
+
 /* the triangle's vertices counter-clockwise */
 static void ccw(const double *xy, const size_t *t, const double *P[3]) {
   const double *A = &xy[2 * t[0]], *B = &xy[2 * t[1]], *C = &xy[2 * t[2]];
-  double a2 = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+  double a2 = area2(A, B, C);
   P[0] = A, P[1] = a2 > 0 ? B : C, P[2] = a2 > 0 ? C : B;
+}
+
+/* the bounding box (x0, x1, y0, y1) of triangle t */
+static void tri_box(const double *xy, const size_t *t, double box[4]) {
+  box[0] = box[2] = INFINITY, box[1] = box[3] = -INFINITY;
+  for (int k = 0; k < 3; k++) {
+    const double *p = &xy[2 * t[k]];
+    box[0] = fmin(box[0], p[0]), box[1] = fmax(box[1], p[0]), box[2] = fmin(box[2], p[1]), box[3] = fmax(box[3], p[1]);
+  }
 }
 
 /* the old triangles in the buckets of a uniform grid over their bounding box */
@@ -61,7 +75,7 @@ static int bgrid_build(bgrid *g, size_t n0, const double *xy0, size_t nt0, const
   for (size_t t = 0; t < nt0; t++) {
     const double *P[3];
     ccw(xy0, &tri0[3 * t], P);
-    asum += 0.5 * ((P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]));
+    asum += 0.5 * area2(P[0], P[1], P[2]);
   }
   double h = 2 * sqrt(asum / (double)nt0); /* about two triangles a bucket */
   g->nx = (size_t)fmin(4096, floor((g->x1 - g->x0) / h) + 1), g->ny = (size_t)fmin(4096, floor((g->y1 - g->y0) / h) + 1);
@@ -71,14 +85,10 @@ static int bgrid_build(bgrid *g, size_t n0, const double *xy0, size_t nt0, const
   if (!g->b0) return -1;
   for (int pass = 0; pass < 2; pass++) {
     for (size_t t = 0; t < nt0; t++) {
-      const size_t *v = &tri0[3 * t];
-      double tx0 = INFINITY, ty0 = INFINITY, tx1 = -INFINITY, ty1 = -INFINITY;
-      for (int k = 0; k < 3; k++) {
-        const double *p = &xy0[2 * v[k]];
-        tx0 = fmin(tx0, p[0]), tx1 = fmax(tx1, p[0]), ty0 = fmin(ty0, p[1]), ty1 = fmax(ty1, p[1]);
-      }
-      for (size_t i = bx(g, tx0); i <= bx(g, tx1); i++)
-        for (size_t j = by(g, ty0); j <= by(g, ty1); j++) {
+      double box[4];
+      tri_box(xy0, &tri0[3 * t], box);
+      for (size_t i = bx(g, box[0]); i <= bx(g, box[1]); i++)
+        for (size_t j = by(g, box[2]); j <= by(g, box[3]); j++) {
           if (pass == 0)
             g->b0[i * g->ny + j + 1]++;
           else
@@ -104,7 +114,7 @@ static int bgrid_build(bgrid *g, size_t n0, const double *xy0, size_t nt0, const
  * the covered areas added to mass and cov */
 static void corner_cells(const double *const P[3], const size_t vi[3], const double *const Q[3], const double *fq,
                          double *mass, double *cov) {
-  double aq = 0.5 * ((Q[1][0] - Q[0][0]) * (Q[2][1] - Q[0][1]) - (Q[1][1] - Q[0][1]) * (Q[2][0] - Q[0][0]));
+  double aq = 0.5 * area2(Q[0], Q[1], Q[2]);
   if (!(aq > 0)) return;
   double g[2] = {(P[0][0] + P[1][0] + P[2][0]) / 3, (P[0][1] + P[1][1] + P[2][1]) / 3};
   for (int k = 0; k < 3; k++) { /* corner k's cell: P_k, mid(k, k+1), g, mid(k-1, k) */
@@ -121,8 +131,7 @@ static void corner_cells(const double *const P[3], const size_t vi[3], const dou
     if (np < 3) continue;
     double cx = 0, cy = 0, ap = poly_area((const double(*)[2])poly, np, &cx, &cy);
     if (!(ap > 0)) continue;
-    double l0 = ((Q[2][0] - Q[1][0]) * (cy - Q[1][1]) - (Q[2][1] - Q[1][1]) * (cx - Q[1][0])) / (2 * aq);
-    double l1 = ((Q[0][0] - Q[2][0]) * (cy - Q[2][1]) - (Q[0][1] - Q[2][1]) * (cx - Q[2][0])) / (2 * aq);
+    double c[2] = {cx, cy}, l0 = area2(Q[1], Q[2], c) / (2 * aq), l1 = area2(Q[2], Q[0], c) / (2 * aq);
     mass[vi[k]] += ap * (l0 * fq[0] + l1 * fq[1] + (1 - l0 - l1) * fq[2]), cov[vi[k]] += ap;
   }
 }
@@ -157,18 +166,18 @@ int film_remap(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, con
     ccw(xy1, &tri1[3 * t], P);
     size_t vi[3]; /* the node of each P */
     for (int k = 0; k < 3; k++) vi[k] = (size_t)(P[k] - xy1) / 2;
-    double at = 0.5 * ((P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]));
+    double at = 0.5 * area2(P[0], P[1], P[2]);
     if (!(at > 0)) {
       snprintf(err, len, "remap: new triangle %zu is degenerate", t);
       goto done;
     }
     for (int k = 0; k < 3; k++) area[vi[k]] += at / 3;
-    double tx0 = fmin(P[0][0], fmin(P[1][0], P[2][0])), tx1 = fmax(P[0][0], fmax(P[1][0], P[2][0]));
-    double ty0 = fmin(P[0][1], fmin(P[1][1], P[2][1])), ty1 = fmax(P[0][1], fmax(P[1][1], P[2][1]));
-    if (tx1 < G.x0 || tx0 > G.x1 || ty1 < G.y0 || ty0 > G.y1) continue;
+    double box[4];
+    tri_box(xy1, &tri1[3 * t], box);
+    if (box[1] < G.x0 || box[0] > G.x1 || box[3] < G.y0 || box[2] > G.y1) continue;
     if (++st == 0) memset(stamp, 0, nt0 * sizeof *stamp), st = 1;
-    for (size_t i = bx(&G, tx0); i <= bx(&G, tx1); i++)
-      for (size_t j = by(&G, ty0); j <= by(&G, ty1); j++)
+    for (size_t i = bx(&G, box[0]); i <= bx(&G, box[1]); i++)
+      for (size_t j = by(&G, box[2]); j <= by(&G, box[3]); j++)
         for (size_t p = G.b0[i * G.ny + j]; p < G.b0[i * G.ny + j + 1]; p++) {
           size_t u = G.bl[p];
           if (stamp[u] == st) continue;

@@ -38,18 +38,27 @@ static const double DUN_B[3] = {1.0 / 3, 0.470142064105115, 0.101286507323456};
  * error there is below ~(1 / FAR)^6 (test_trisurf tri_kernel measures it
  * against the exact form: 1.4e-9 at 11 diameters) */
 #define FAR 10.0
-static void hat_potential(const double *x, const double *const P[3], double diam, const double *qp, double out[3]) {
+
+/* is x beyond FAR diameters from the triangle's centroid (the far rule's domain) */
+static int far_from(const double *x, const double *const P[3], double diam) {
   double gx = (P[0][0] + P[1][0] + P[2][0]) / 3 - x[0], gy = (P[0][1] + P[1][1] + P[2][1]) / 3 - x[1];
+  return gx * gx + gy * gy > FAR * FAR * diam * diam;
+}
+
+/* What both exact kernels integrate with, about x: the triangle P as the
+ * signed sum of the triangles (x, A, B) on its edges (A = P[e], B = P[e+1]),
+ * each with c = (A - x) x (B - A) (twice its signed area), the edge's
+ * length l, x's distance d from the edge's line and its foot's position s0
+ * (s1 = s0 + l) along it, and |A - x|, |B - x|; no area: skip.  lam: the
+ * hats' linear extensions at x. */
+typedef struct {
+  double Lx, Ly, l, l2, ax, ay, c, d, s0, s1, r0, r1;
+  int skip;
+} tri_edge;
+
+static void near_geometry(const double *x, const double *const P[3], double lam[3], tri_edge E[3]) {
   double area2 = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
-  out[0] = out[1] = out[2] = 0;
-  if (gx * gx + gy * gy > FAR * FAR * diam * diam) {
-    for (int q = 0; q < 7; q++, qp += 5) { /* x, y, and the three hats' weights */
-      double yx = qp[0] - x[0], yy = qp[1] - x[1], w = 1 / sqrt(yx * yx + yy * yy);
-      out[0] += w * qp[2], out[1] += w * qp[3], out[2] += w * qp[4];
-    }
-    return;
-  }
-  double lam[3], rv[3]; /* the hats' linear extensions at x; |P_k - x| */
+  double rv[3]; /* |P_k - x| */
   for (int k = 0; k < 3; k++) {
     const double *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
     lam[k] = ((B[0] - x[0]) * (C[1] - x[1]) - (B[1] - x[1]) * (C[0] - x[0])) / area2;
@@ -59,66 +68,87 @@ static void hat_potential(const double *x, const double *const P[3], double diam
   for (int a = 0; a < 3; a++) {
     int b = (a + 1) % 3;
     const double *A = P[a], *B = P[b];
-    double Lx = B[0] - A[0], Ly = B[1] - A[1], l2 = Lx * Lx + Ly * Ly, l = sqrt(l2);
-    double ax = A[0] - x[0], ay = A[1] - x[1];
-    double c = ax * Ly - ay * Lx; /* twice the signed area of (x, A, B) */
-    double d = fabs(c) / l;       /* x's distance from the edge's line */
-    if (d <= 1e-13 * l) continue; /* (x, A, B) has no area */
-    double s0 = (ax * Lx + ay * Ly) / l, s1 = s0 + l, r0 = rv[a], r1 = rv[b], d2 = d * d;
+    tri_edge *e = &E[a];
+    e->Lx = B[0] - A[0], e->Ly = B[1] - A[1], e->l2 = e->Lx * e->Lx + e->Ly * e->Ly, e->l = sqrt(e->l2);
+    e->ax = A[0] - x[0], e->ay = A[1] - x[1];
+    e->c = e->ax * e->Ly - e->ay * e->Lx;
+    e->d = fabs(e->c) / e->l;
+    e->skip = e->d <= 1e-13 * e->l;
+    e->s0 = (e->ax * e->Lx + e->ay * e->Ly) / e->l, e->s1 = e->s0 + e->l, e->r0 = rv[a], e->r1 = rv[b];
+  }
+}
+
+/* int_T lambda_k(y) / |x - y| dA for the three hats (barycentric
+ * coordinates) of the triangle P[0..2] (counter-clockwise, diameter diam):
+ * exact (near_geometry: in polar coordinates about x the 1/rho cancels the
+ * area element, and int_(x,A,B) f / rho dA = c int_0^1 (f(x) + f(y(t))) /
+ * (2 rho(t)) dt along the edge, two logarithms); at a distance from the
+ * centroid over FAR diameters the degree-5 rule (qp: its points and the
+ * hats' weights, 5 per point), whose relative error there is below
+ * ~(1 / FAR)^6 (test_trisurf tri_kernel measures it against the exact form:
+ * 1.4e-9 at 11 diameters) */
+static void hat_potential(const double *x, const double *const P[3], double diam, const double *qp, double out[3]) {
+  out[0] = out[1] = out[2] = 0;
+  if (far_from(x, P, diam)) {
+    for (int q = 0; q < 7; q++, qp += 5) { /* x, y, and the three hats' weights */
+      double yx = qp[0] - x[0], yy = qp[1] - x[1], w = 1 / sqrt(yx * yx + yy * yy);
+      out[0] += w * qp[2], out[1] += w * qp[3], out[2] += w * qp[4];
+    }
+    return;
+  }
+  double lam[3];
+  tri_edge E[3];
+  near_geometry(x, P, lam, E);
+  for (int a = 0; a < 3; a++) {
+    const tri_edge *e = &E[a];
+    if (e->skip) continue;
+    int b = (a + 1) % 3;
+    double l = e->l, s0 = e->s0, s1 = e->s1, r0 = e->r0, r1 = e->r1, d2 = e->d * e->d;
     /* ln((s1 + rho1) / (s0 + rho0)), each factor without cancellation ((s + rho)(rho - s) = d^2) */
     double f1 = s1 >= 0 ? s1 + r1 : d2 / (r1 - s1), f0 = s0 >= 0 ? s0 + r0 : d2 / (r0 - s0);
-    double J0 = log(f1 / f0) / l;               /* int_0^1 dt / rho */
-    double J1 = ((r1 - r0) - s0 * l * J0) / l2; /* int_0^1 t dt / rho */
+    double J0 = log(f1 / f0) / l;                  /* int_0^1 dt / rho */
+    double J1 = ((r1 - r0) - s0 * l * J0) / e->l2; /* int_0^1 t dt / rho */
     for (int k = 0; k < 3; k++) {
       double fa = k == a, fb = k == b;
-      out[k] += 0.5 * c * ((lam[k] + fa) * J0 + (fb - fa) * J1);
+      out[k] += 0.5 * e->c * ((lam[k] + fa) * J0 + (fb - fa) * J1);
     }
   }
 }
 
 /* int_T lambda_k(y) (y - x) / |y - x|^2 dA for the three hats (out[2k],
  * out[2k + 1]: x and y): the kernel of the tangential surface displacement.
- * Exact as hat_potential: about x the triangle is the signed sum of the
- * triangles (x, A, B) on its edges, and in polar coordinates about x
+ * Exact as hat_potential (near_geometry), and in polar coordinates about x
  * int_(x,A,B) f(y) (y - x) / rho^2 dA = c int_0^1 (y(t) - x) (f(x) + f(y(t)))
- * / (2 rho(t)^2) dt along y(t) = A + t (B - A), c = (A - x) x (B - A) (the
- * ray's integral of a linear f is its mean times the ray's length, and
- * dtheta = c / rho^2 dt), which needs M_k = int_0^1 t^k / rho^2 dt:
- * rho^2 = (l t + s0)^2 + d^2, so M0 = atan2(l d, d^2 + s0 s1) / (l d),
- * M1 = (ln(r1 / r0) - s0 l M0) / l^2 and l^2 M2 + 2 s0 l M1 + r0^2 M0 = 1.
- * Beyond FAR diameters the same degree-5 rule as hat_potential. */
+ * / (2 rho(t)^2) dt along y(t) = A + t (B - A) (the ray's integral of a
+ * linear f is its mean times the ray's length, and dtheta = c / rho^2 dt),
+ * which needs M_k = int_0^1 t^k / rho^2 dt: rho^2 = (l t + s0)^2 + d^2, so
+ * M0 = atan2(l d, d^2 + s0 s1) / (l d), M1 = (ln(r1 / r0) - s0 l M0) / l^2
+ * and l^2 M2 + 2 s0 l M1 + r0^2 M0 = 1.  Beyond FAR diameters the same
+ * degree-5 rule as hat_potential. */
 static void hat_tangent(const double *x, const double *const P[3], double diam, const double *qp, double out[6]) {
-  double gx = (P[0][0] + P[1][0] + P[2][0]) / 3 - x[0], gy = (P[0][1] + P[1][1] + P[2][1]) / 3 - x[1];
-  double area2 = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
   for (int k = 0; k < 6; k++) out[k] = 0;
-  if (gx * gx + gy * gy > FAR * FAR * diam * diam) {
+  if (far_from(x, P, diam)) {
     for (int q = 0; q < 7; q++, qp += 5) {
       double yx = qp[0] - x[0], yy = qp[1] - x[1], w = 1 / (yx * yx + yy * yy);
       for (int k = 0; k < 3; k++) out[2 * k] += w * yx * qp[2 + k], out[2 * k + 1] += w * yy * qp[2 + k];
     }
     return;
   }
-  double lam[3], rv[3];
-  for (int k = 0; k < 3; k++) {
-    const double *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
-    lam[k] = ((B[0] - x[0]) * (C[1] - x[1]) - (B[1] - x[1]) * (C[0] - x[0])) / area2;
-    rv[k] = hypot(P[k][0] - x[0], P[k][1] - x[1]);
-  }
+  double lam[3];
+  tri_edge E[3];
+  near_geometry(x, P, lam, E);
   for (int a = 0; a < 3; a++) {
+    const tri_edge *e = &E[a];
+    if (e->skip) continue;
     int b = (a + 1) % 3;
-    const double *A = P[a], *B = P[b];
-    double Lx = B[0] - A[0], Ly = B[1] - A[1], l2 = Lx * Lx + Ly * Ly, l = sqrt(l2);
-    double ax = A[0] - x[0], ay = A[1] - x[1];
-    double c = ax * Ly - ay * Lx, d = fabs(c) / l;
-    if (d <= 1e-13 * l) continue; /* (x, A, B) has no area */
-    double s0 = (ax * Lx + ay * Ly) / l, s1 = s0 + l, r0 = rv[a], r1 = rv[b];
-    double M0 = atan2(l * d, d * d + s0 * s1) / (l * d);
-    double M1 = (log(r1 / r0) - s0 * l * M0) / l2;
-    double M2 = (1 - 2 * s0 * l * M1 - r0 * r0 * M0) / l2;
+    double l = e->l, l2 = e->l2, d = e->d, s0 = e->s0;
+    double M0 = atan2(l * d, d * d + s0 * e->s1) / (l * d);
+    double M1 = (log(e->r1 / e->r0) - s0 * l * M0) / l2;
+    double M2 = (1 - 2 * s0 * l * M1 - e->r0 * e->r0 * M0) / l2;
     for (int k = 0; k < 3; k++) {
       double g0 = lam[k] + (k == a), g1 = (double)(k == b) - (double)(k == a);
-      out[2 * k] += 0.5 * c * (ax * g0 * M0 + (ax * g1 + Lx * g0) * M1 + Lx * g1 * M2);
-      out[2 * k + 1] += 0.5 * c * (ay * g0 * M0 + (ay * g1 + Ly * g0) * M1 + Ly * g1 * M2);
+      out[2 * k] += 0.5 * e->c * (e->ax * g0 * M0 + (e->ax * g1 + e->Lx * g0) * M1 + e->Lx * g1 * M2);
+      out[2 * k + 1] += 0.5 * e->c * (e->ay * g0 * M0 + (e->ay * g1 + e->Ly * g0) * M1 + e->Ly * g1 * M2);
     }
   }
 }
