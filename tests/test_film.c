@@ -83,6 +83,7 @@
 #include "base/num.h"
 #include "film/film.h"
 #include "film/filmts.h"
+#include "film/band.h"
 #include "film/remap.h"
 #include "base/util.h"
 #include "solid/halfspace.h"
@@ -1136,6 +1137,105 @@ START_TEST(remap) {
 }
 END_TEST
 
+/* A mesh with a line band (film/band.h): a band round a circle from mirror
+ * to mirror (kind 0), round a half circle about a point of the mirror plane
+ * (kind 1) and round a closed circle in the whole disc (kind 2), glued into
+ * gmsh's mesh of the rest.  Checks, each exact up to round-off on a valid
+ * conforming mesh: every cotangent weight >= 0 to round-off (1e-12 of the
+ * largest: the glue and the Delaunay diagonals, whose weight on a circle is
+ * exactly zero), the triangles' areas sum to gmsh's own mesh's
+ * (no gap, no overlap; 1e-12), the discrete Laplacian of a linear field
+ * vanishes at every interior node (1e-9 of its terms), the band's line
+ * layer lies on the circle (chords at the tangential spacing: within
+ * dt^2 / (8 rho)), and a field remapped from gmsh's own mesh keeps its
+ * volume (1e-12). */
+static void band_case(int kind, double phi0, double cx, double cy, double rho0, const char *tag) {
+  char msh[1200], err[4096];
+  const char *od = getenv("WETAD_TEST_OUT");
+  double R = 100e-6;
+  mesh_sector ms = {.phi0 = phi0, .R_out = R, .r_fine = R, .lc_fine = 4e-6, .lc_far = 8e-6};
+  size_t nray = 181;
+  double rho[181], psi1 = kind == 0 ? phi0 * M_PI / 180 : M_PI;
+  for (size_t i = 0; i < nray; i++) rho[i] = rho0;
+  band_opts bo = {.delta = 0.05e-6, .w_in = 0.5e-6, .w_out = 0.5e-6, .dt = 0.5e-6, .grow = 1.25};
+  band b;
+  ck_assert_msg(band_build(kind, cx, cy, rho, nray, 0, psi1, phi0 * M_PI / 180, 0.95 * R, &bo, &b, err, sizeof err) == 0,
+                "%s", err);
+  snprintf(msh, sizeof msh, "%s/band_%s.msh", od && *od ? od : "build/test-out", tag);
+  size_t n, nt, *tri, n0, nt0, *tri0;
+  double *xy, *xy0;
+  unsigned char *outer, *outer0;
+  ck_assert_msg(band_mesh(&b, &ms, msh, &n, &xy, &nt, &tri, &outer, err, sizeof err) == 0, "%s", err);
+  snprintf(msh, sizeof msh, "%s/band_%s_plain.msh", od && *od ? od : "build/test-out", tag);
+  ck_assert_msg(mesh_film_sector(&ms, msh, &n0, &xy0, &nt0, &tri0, &outer0, err, sizeof err) == 0, "%s", err);
+  /* (a) the weights */
+  double *z = calloc(n, sizeof *z);
+  film_mesh fm;
+  size_t neg;
+  ck_assert(z && film_mesh_tri(&fm, n, xy, nt, tri, outer, z, z, &neg) == 0);
+  /* the Delaunay diagonal of a cyclic trapezoid has weight zero: count
+   * only weights negative beyond round-off (1e-12 of the largest) */
+  double wmax = 0;
+  for (size_t e = 0; e < fm.g.ne; e++) wmax = fmax(wmax, fabs(fm.g.w[e]));
+  neg = 0;
+  for (size_t e = 0; e < fm.g.ne; e++) neg += fm.g.w[e] < -1e-12 * wmax;
+  /* (b) the area */
+  double *one = malloc((n > n0 ? n : n0) * sizeof *one);
+  ck_assert(one);
+  for (size_t i = 0; i < (n > n0 ? n : n0); i++) one[i] = 1;
+  double A = remap_volume(nt, xy, tri, one), A0 = remap_volume(nt0, xy0, tri0, one);
+  free(one);
+  /* (c) the Laplacian of f = 3 x - 2 y at the interior nodes */
+  double *lap = calloc(n, sizeof *lap), *mag = calloc(n, sizeof *mag), lmax = 0;
+  ck_assert(lap && mag);
+  for (size_t e = 0; e < fm.g.ne; e++) {
+    size_t a = fm.g.e[2 * e], c = fm.g.e[2 * e + 1];
+    double df = 3 * (xy[2 * c] - xy[2 * a]) - 2 * (xy[2 * c + 1] - xy[2 * a + 1]);
+    lap[a] += fm.g.w[e] * df, lap[c] -= fm.g.w[e] * df;
+    mag[a] += fabs(fm.g.w[e] * df), mag[c] += fabs(fm.g.w[e] * df);
+  }
+  /* interior: off the mirror planes and the arc */
+  for (size_t i = 0; i < n; i++) {
+    double r = hypot(xy[2 * i], xy[2 * i + 1]), ph = atan2(xy[2 * i + 1], xy[2 * i]);
+    int bnd = outer[i] || r < 1e-12 ||
+              (phi0 < 360 && (fabs(xy[2 * i + 1]) < 1e-12 * R || fabs(ph - phi0 * M_PI / 180) < 1e-9));
+    if (!bnd && mag[i] > 0) lmax = fmax(lmax, fabs(lap[i]) / mag[i]);
+  }
+  /* (d) the line layer on the circle */
+  double dev = 0;
+  for (size_t j = 0; j < b.np; j++) {
+    const double *p = b.xy + 2 * (j * b.nl + b.kline);
+    dev = fmax(dev, fabs(hypot(p[0] - cx, p[1] - cy) - rho0));
+  }
+  double chord = bo.dt * bo.dt / (8 * rho0);
+  /* (e) a field from gmsh's own mesh to the banded one */
+  double *f0 = malloc(n0 * sizeof *f0), *f1 = malloc(n * sizeof *f1), unc;
+  ck_assert(f0 && f1);
+  for (size_t i = 0; i < n0; i++) f0[i] = 1 + 0.5 * sin(xy0[2 * i] / 13e-6) * cos(xy0[2 * i + 1] / 7e-6);
+  ck_assert_msg(film_remap(n0, xy0, nt0, tri0, f0, n, xy, nt, tri, f1, &unc, err, sizeof err) == 0, "%s", err);
+  double v0 = remap_volume(nt0, xy0, tri0, f0), v1 = remap_volume(nt, xy, tri, f1);
+  printf("band %s: %zu band nodes (%zu rungs x %zu layers), %zu nodes in all (%zu without the band); negative "
+         "weights %zu; area %.2e of gmsh's; Laplacian of a linear field %.2e; line layer off the circle by %.2e um "
+         "(chords %.2e um); remapped volume %.2e (uncovered %.2e)\n", tag, b.np * b.nl, b.np, b.nl, n, n0, neg,
+         fabs(A / A0 - 1), lmax, dev * 1e6, chord * 1e6, fabs(v1 / v0 - 1), unc / A0);
+  ck_assert(neg == 0);
+  ck_assert(fabs(A / A0 - 1) <= 1e-12);
+  ck_assert(lmax <= 1e-9);
+  ck_assert(dev <= chord * 1.01 + 1e-15);
+  ck_assert(fabs(v1 / v0 - 1) <= 1e-12);
+  film_mesh_free(&fm);
+  band_free(&b);
+  free(z), free(lap), free(mag), free(f0), free(f1);
+  free(xy), free(tri), free(outer), free(xy0), free(tri0), free(outer0);
+}
+
+START_TEST(band_mesh_test) {
+  band_case(0, 90, 0, 0, 20e-6, "apex");
+  band_case(1, 90, 60e-6, 0, 15e-6, "mirror");
+  band_case(2, 360, 30e-6, 20e-6, 12e-6, "closed");
+}
+END_TEST
+
 int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
@@ -1150,6 +1250,7 @@ int main(void) {
       {"volume", volume},
       {"volume_moving", volume_moving},
       {"remap", remap},
+      {"band_mesh", band_mesh_test},
       {"gcl", gcl},
       {"gcl_restart", gcl_restart}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);

@@ -60,6 +60,8 @@ int mesh_group_triangles(const char *msh, const char *name, mesh_nodes *nodes, s
 typedef struct {
   double phi0, R_out, r_fine, lc_fine, lc_far;
   double r_rim, w_rim, lc_rim; /* a band of lc_rim within w_rim of r = r_rim (r_rim 0: none) */
+  const char *band_file;       /* a line band's boundary (film/band.h band_write_geo; NULL: none) */
+  double lc_band;              /* the size at that band's boundary */
 } mesh_sector;
 int mesh_film_sector(const mesh_sector *s, const char *msh, size_t *n, double **xy, size_t *nt, size_t **tri,
                      unsigned char **outer, char *err, size_t len);

@@ -1,0 +1,552 @@
+/* band.c -- the fine band of a 3-D film mesh round a contact line (see
+ * band.h). */
+#include "film/band.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/num.h"
+#include "tools/mesh.h"
+
+void band_free(band *b) {
+  free(b->s), free(b->line), free(b->nrm), free(b->xy), free(b->tri);
+  memset(b, 0, sizeof *b);
+}
+
+/* the offsets: the core (uniform delta over [-w_in, w_out]) and the growth
+ * beyond it to the spacing dt, the inner side no wider than win_max */
+static int layers(const band_opts *o, double win_max, band *b, char *err, size_t len) {
+  size_t ni = (size_t)ceil(o->w_in / o->delta - 1e-9), no = (size_t)ceil(o->w_out / o->delta - 1e-9);
+  if ((double)ni * o->delta >= win_max) {
+    snprintf(err, len, "the band's core (%.3g um inward) is wider than the line's curvature allows (%.3g um)",
+             (double)ni * o->delta * 1e6, win_max * 1e6);
+    return -1;
+  }
+  double in[512], out[512];
+  size_t gi = 0, go = 0;
+  double d = o->delta, w = (double)ni * o->delta;
+  while (d < o->dt && gi < 500) { /* inward growth, within win_max */
+    d = fmin(d * o->grow, o->dt);
+    if (w + d >= win_max) break;
+    w += d, in[gi++] = w;
+  }
+  d = o->delta, w = (double)no * o->delta;
+  while (d < o->dt && go < 500) {
+    d = fmin(d * o->grow, o->dt);
+    w += d, out[go++] = w;
+  }
+  b->nl = gi + ni + 1 + no + go;
+  b->s = malloc(b->nl * sizeof *b->s);
+  if (!b->s) {
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  size_t k = 0;
+  for (size_t i = gi; i-- > 0;) b->s[k++] = -in[i];
+  for (size_t i = ni; i > 0; i--) b->s[k++] = -(double)i * o->delta;
+  b->kline = k;
+  b->s[k++] = 0;
+  for (size_t i = 1; i <= no; i++) b->s[k++] = (double)i * o->delta;
+  for (size_t i = 0; i < go; i++) b->s[k++] = out[i];
+  return 0;
+}
+
+/* the curve rho(psi) as points, resampled uniformly in arc length at about
+ * dt (np points; closed: no repeated end) */
+static int resample(const band *b, const double *rho, size_t nray, double psi0, double psi1, double dt,
+                    double **pts, size_t *np) {
+  int closed = b->kind == 2;
+  size_t m = closed ? nray + 1 : nray;
+  double *p = malloc(2 * m * sizeof *p), *L = malloc(m * sizeof *L);
+  if (!p || !L) return free(p), free(L), -1;
+  for (size_t i = 0; i < m; i++) {
+    size_t r = i % nray;
+    double psi = closed ? 2 * M_PI * (double)r / (double)nray : psi0 + (psi1 - psi0) * (double)i / (double)(nray - 1);
+    p[2 * i] = b->cx + rho[r] * cos(psi), p[2 * i + 1] = b->cy + rho[r] * sin(psi);
+    L[i] = i ? L[i - 1] + hypot(p[2 * i] - p[2 * i - 2], p[2 * i + 1] - p[2 * i - 1]) : 0;
+  }
+  size_t nseg = (size_t)ceil(L[m - 1] / dt);
+  if (nseg < 8) nseg = 8;
+  *np = closed ? nseg : nseg + 1;
+  double *q = malloc(2 * *np * sizeof *q);
+  if (!q) return free(p), free(L), -1;
+  size_t a = 0;
+  for (size_t j = 0; j < *np; j++) {
+    double sj = L[m - 1] * (double)j / (double)nseg;
+    while (a + 2 < m && L[a + 1] < sj) a++;
+    double f = (L[a + 1] > L[a]) ? (sj - L[a]) / (L[a + 1] - L[a]) : 0;
+    q[2 * j] = p[2 * a] + f * (p[2 * a + 2] - p[2 * a]);
+    q[2 * j + 1] = p[2 * a + 1] + f * (p[2 * a + 3] - p[2 * a + 1]);
+  }
+  free(p), free(L);
+  *pts = q;
+  return 0;
+}
+
+/* the mirror plane's direction (phi = a) */
+static void mirror_dir(double a, double *d) {
+  d[0] = cos(a), d[1] = sin(a);
+  for (int i = 0; i < 2; i++)
+    if (fabs(d[i]) < 1e-15) d[i] = 0;
+}
+
+/* the normals away from c, the end ones turned into their mirror planes
+ * (and the end points put on them) */
+static void normals(band *b, double phi0) {
+  size_t np = b->np;
+  int closed = b->kind == 2;
+  for (size_t j = 0; j < np; j++) {
+    size_t jm = closed ? (j + np - 1) % np : (j ? j - 1 : 0), jp = closed ? (j + 1) % np : (j + 1 < np ? j + 1 : j);
+    double tx = b->line[2 * jp] - b->line[2 * jm], ty = b->line[2 * jp + 1] - b->line[2 * jm + 1];
+    double t = hypot(tx, ty);
+    b->nrm[2 * j] = ty / t, b->nrm[2 * j + 1] = -tx / t;
+  }
+  if (closed) return;
+  for (int e = 0; e < 2; e++) {
+    size_t j = e ? np - 1 : 0;
+    double d[2];
+    mirror_dir(b->kind == 0 && e ? phi0 : 0, d);
+    double *p = b->line + 2 * j, *n = b->nrm + 2 * j, a = p[0] * d[0] + p[1] * d[1];
+    p[0] = a * d[0], p[1] = a * d[1];
+    double sg = n[0] * d[0] + n[1] * d[1] >= 0 ? 1 : -1;
+    n[0] = sg * d[0], n[1] = sg * d[1];
+  }
+}
+
+/* twice the signed area of (a, b, c) */
+static double area2(const double *a, const double *b, const double *c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+/* the angle at b of the triangle (a, b, c) */
+static double angle(const double *a, const double *b, const double *c) {
+  double ux = a[0] - b[0], uy = a[1] - b[1], vx = c[0] - b[0], vy = c[1] - b[1];
+  return atan2(fabs(ux * vy - uy * vx), ux * vx + uy * vy);
+}
+
+/* the quads split along their Delaunay diagonals, counter-clockwise */
+static int triangulate(band *b, char *err, size_t len) {
+  size_t np = b->np, nl = b->nl, nq = b->kind == 2 ? np : np - 1;
+  b->nt = 2 * nq * (nl - 1);
+  b->tri = malloc(3 * b->nt * sizeof *b->tri);
+  if (!b->tri) {
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  size_t t = 0;
+  for (size_t j = 0; j < nq; j++)
+    for (size_t k = 0; k + 1 < nl; k++) {
+      size_t j1 = (j + 1) % np, v[4] = {j * nl + k, j1 * nl + k, j1 * nl + k + 1, j * nl + k + 1};
+      const double *P[4];
+      for (int i = 0; i < 4; i++) P[i] = b->xy + 2 * v[i];
+      /* the layers fold over where a quad's orientation flips (clockwise:
+       * j runs counter-clockwise about c, k away from it) */
+      if (!(area2(P[0], P[1], P[2]) < 0 && area2(P[0], P[2], P[3]) < 0 && area2(P[0], P[1], P[3]) < 0 &&
+            area2(P[1], P[2], P[3]) < 0)) {
+        snprintf(err, len, "the band's layers fold over at rung %zu, layer %zu (offset %.3g um): the line is "
+                 "curved more tightly than the band is wide", j, k, b->s[k] * 1e6);
+        return -1;
+      }
+      int ac = angle(P[0], P[1], P[2]) + angle(P[0], P[3], P[2]) <= M_PI;
+      size_t *o = b->tri + 3 * t;
+      if (ac) {
+        o[0] = v[0], o[1] = v[2], o[2] = v[1], o[3] = v[0], o[4] = v[3], o[5] = v[2];
+      } else {
+        o[0] = v[0], o[1] = v[3], o[2] = v[1], o[3] = v[1], o[4] = v[3], o[5] = v[2];
+      }
+      t += 2;
+    }
+  return 0;
+}
+
+int band_build(int kind, double cx, double cy, const double *rho, size_t nray, double psi0, double psi1,
+               double phi0, double r_max, const band_opts *o, band *b, char *err, size_t len) {
+  memset(b, 0, sizeof *b);
+  b->kind = kind, b->cx = cx, b->cy = cy;
+  if (!(o->delta > 0 && o->dt >= o->delta && o->grow > 1 && o->w_in >= 0 && o->w_out >= 0) || nray < 3 ||
+      kind < 0 || kind > 2) {
+    snprintf(err, len, "bad band parameters (delta %g, dt %g, grow %g, %zu rays)", o->delta, o->dt, o->grow, nray);
+    return -1;
+  }
+  double rmin = INFINITY;
+  for (size_t i = 0; i < nray; i++) rmin = fmin(rmin, rho[i]);
+  if (!(rmin > 0)) {
+    snprintf(err, len, "the line's radius about its centre is not positive");
+    return -1;
+  }
+  if (resample(b, rho, nray, psi0, psi1, o->dt, &b->line, &b->np)) goto oom;
+  b->nrm = malloc(2 * b->np * sizeof *b->nrm);
+  if (!b->nrm) goto oom;
+  normals(b, phi0);
+  /* the inner side no wider than 0.6 of the smallest radius about c (its
+   * layers meet at c) */
+  if (layers(o, 0.6 * rmin, b, err, len)) goto fail;
+  size_t np = b->np, nl = b->nl;
+  b->xy = malloc(2 * np * nl * sizeof *b->xy);
+  if (!b->xy) goto oom;
+  for (size_t j = 0; j < np; j++)
+    for (size_t k = 0; k < nl; k++) {
+      double *x = b->xy + 2 * (j * nl + k);
+      x[0] = b->line[2 * j] + b->s[k] * b->nrm[2 * j];
+      x[1] = b->line[2 * j + 1] + b->s[k] * b->nrm[2 * j + 1];
+      double r = hypot(x[0], x[1]), ph = atan2(x[1], x[0]);
+      int on_mirror = kind < 2 && (j == 0 || j == np - 1);
+      if (r > r_max || (!on_mirror && phi0 < 2 * M_PI - 1e-12 && r > 0 && (ph < -1e-12 || ph > phi0 + 1e-12))) {
+        snprintf(err, len, "the band leaves the film at rung %zu, layer %zu (r = %.4g um, phi = %.4g deg)", j, k,
+                 r * 1e6, ph * 180 / M_PI);
+        goto fail;
+      }
+    }
+  if (triangulate(b, err, len)) goto fail;
+  return 0;
+oom:
+  snprintf(err, len, "out of memory");
+fail:
+  band_free(b);
+  return -1;
+}
+
+int band_on_boundary(const band *b, size_t j, size_t k) {
+  return k == 0 || k + 1 == b->nl || (b->kind < 2 && (j == 0 || j + 1 == b->np));
+}
+
+/* even-odd crossings of the ray from (x, y) towards +x with segment (p, q) */
+static int crosses(const double *p, const double *q, double x, double y) {
+  if ((p[1] > y) == (q[1] > y)) return 0;
+  return x < p[0] + (y - p[1]) * (q[0] - p[0]) / (q[1] - p[1]);
+}
+
+int band_contains(const band *b, double x, double y) {
+  size_t np = b->np, nl = b->nl;
+  int in = 0;
+#define NODE(j, k) (b->xy + 2 * ((j) * nl + (k)))
+  if (b->kind == 2) {
+    for (size_t j = 0; j < np; j++) {
+      size_t j1 = (j + 1) % np;
+      in ^= crosses(NODE(j, 0), NODE(j1, 0), x, y);
+      in ^= crosses(NODE(j, nl - 1), NODE(j1, nl - 1), x, y);
+    }
+    return in;
+  }
+  for (size_t j = 0; j + 1 < np; j++) {
+    in ^= crosses(NODE(j, 0), NODE(j + 1, 0), x, y);
+    in ^= crosses(NODE(j, nl - 1), NODE(j + 1, nl - 1), x, y);
+  }
+  for (size_t k = 0; k + 1 < nl; k++) {
+    in ^= crosses(NODE(0, k), NODE(0, k + 1), x, y);
+    in ^= crosses(NODE(np - 1, k), NODE(np - 1, k + 1), x, y);
+  }
+#undef NODE
+  return in;
+}
+
+double band_offset(const band *b, const double *xy, size_t n) {
+  double worst = 0;
+  for (size_t i = 0; i < n; i++) {
+    size_t jb = 0;
+    double db = INFINITY;
+    for (size_t j = 0; j < b->np; j++) {
+      double d = hypot(xy[2 * i] - b->line[2 * j], xy[2 * i + 1] - b->line[2 * j + 1]);
+      if (d < db) db = d, jb = j;
+    }
+    double off = (xy[2 * i] - b->line[2 * jb]) * b->nrm[2 * jb] + (xy[2 * i + 1] - b->line[2 * jb + 1]) * b->nrm[2 * jb + 1];
+    worst = fmax(worst, fabs(off));
+  }
+  return worst;
+}
+
+/* ---- the geometry for gmsh ---------------------------------------------- */
+
+#define PT(j, k) (1000 + (j) * b->nl + (k))
+
+/* rung j's segments from layer k0 to k1 as fixed curves of mirror chain m;
+ * the next free curve tag */
+static size_t rung(FILE *f, const band *b, int m, size_t j, size_t k0, size_t k1, size_t L) {
+  size_t steps = k1 > k0 ? k1 - k0 : k0 - k1;
+  for (size_t i = 0; i < steps; i++, L++) {
+    size_t k = k1 > k0 ? k0 + i : k0 - i, kn = k1 > k0 ? k + 1 : k - 1;
+    fprintf(f, "Line(%zu) = {%zu, %zu}; mirror%d[] += %zu; fixed[] += %zu;\n", L, PT(j, k), PT(j, kn), m, L, L);
+  }
+  return L;
+}
+
+int band_write_geo(const band *b, double phi0, double R_out, const char *path, char *err, size_t len) {
+  (void)R_out;
+  char tmp[4200];
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
+  if (!f) {
+    snprintf(err, len, "cannot write %s", tmp);
+    return -1;
+  }
+  size_t np = b->np, nl = b->nl, L = 1000;
+  int narc = (int)ceil(phi0 * 180 / M_PI / 90 - 1e-9), pe = 2 + narc; /* the geo's far point on mirror 1 */
+  fprintf(f, "// the line band's boundary (generated by wetad: film/band.c); included by geo/film_sector.geo\n");
+  for (size_t j = 0; j < np; j++)
+    for (size_t k = 0; k < nl; k++)
+      if (band_on_boundary(b, j, k))
+        fprintf(f, "Point(%zu) = {%.17g, %.17g, 0};\n", PT(j, k), b->xy[2 * (j * nl + k)], b->xy[2 * (j * nl + k) + 1]);
+  /* the rows (embedded, fixed) */
+  fprintf(f, "embed[] = {};\nfixed[] = {};\n");
+  size_t nseg = b->kind == 2 ? np : np - 1;
+  for (size_t r = 0; r < 2; r++) {
+    size_t k = r ? nl - 1 : 0;
+    for (size_t j = 0; j < nseg; j++) {
+      fprintf(f, "Line(%zu) = {%zu, %zu}; embed[] += %zu; fixed[] += %zu;\n", L, PT(j, k), PT((j + 1) % np, k), L,
+              L);
+      L++;
+    }
+  }
+  fprintf(f, "mirror0[] = {};\nmirror1[] = {};\n");
+  /* a rung as fixed segments of mirror chain m, from layer k0 to k1 */
+#define RUNG(m, j, k0, k1) L = rung(f, b, m, j, k0, k1, L)
+#define FREE(m, a, c)                                                                   \
+  do {                                                                                  \
+    fprintf(f, "Line(%zu) = {%zu, %zu}; mirror%d[] += %zu;\n", L, (size_t)(a), (size_t)(c), m, L); \
+    L++;                                                                                \
+  } while (0)
+  if (b->kind == 0) { /* mirror 0: apex, rung 0 outward, the far point; mirror 1: back */
+    FREE(0, 1, PT(0, 0));
+    RUNG(0, 0, 0, nl - 1);
+    FREE(0, PT(0, nl - 1), 2);
+    FREE(1, pe, PT(np - 1, nl - 1));
+    RUNG(1, np - 1, nl - 1, 0);
+    FREE(1, PT(np - 1, 0), 1);
+  } else if (b->kind == 1) { /* both rungs on mirror 0: the far one (psi = pi) first from the apex */
+    FREE(0, 1, PT(np - 1, nl - 1));
+    RUNG(0, np - 1, nl - 1, 0);
+    FREE(0, PT(np - 1, 0), PT(0, 0));
+    RUNG(0, 0, 0, nl - 1);
+    FREE(0, PT(0, nl - 1), 2);
+    FREE(1, pe, 1);
+  } else if (phi0 < 2 * M_PI - 1e-12) {
+    FREE(0, 1, 2);
+    FREE(1, pe, 1);
+  }
+#undef RUNG
+#undef FREE
+  int bad = ferror(f);
+  if (fclose(f) || bad || rename(tmp, path)) {
+    snprintf(err, len, "cannot write %s", path);
+    return -1;
+  }
+  return 0;
+}
+
+/* ---- the joined mesh ----------------------------------------------------- */
+
+static const double *g_xy;
+static int cmp_x(const void *a, const void *b) {
+  double xa = g_xy[2 * *(const size_t *)a], xb = g_xy[2 * *(const size_t *)b];
+  return (xa > xb) - (xa < xb);
+}
+
+/* a boundary edge (one triangle) whose opposite angle is obtuse has a
+ * negative cotangent weight (gmsh's frontal mesher leaves a few where a
+ * mirror plane's free segment meets the band's corner): split that
+ * triangle at the foot of its obtuse vertex on the edge, two right
+ * triangles whose boundary edges face acute angles.  Returns the splits,
+ * or -1 on out of memory. */
+typedef struct {
+  size_t a, b, t;
+} bedge;
+static int cmp_bedge(const void *x, const void *y) {
+  const bedge *p = x, *q = y;
+  if (p->a != q->a) return (p->a > q->a) - (p->a < q->a);
+  return (p->b > q->b) - (p->b < q->b);
+}
+static long split_obtuse_boundary(size_t *n, double **xy, size_t *nt, size_t **tri, unsigned char **outer) {
+  size_t m = 3 * *nt;
+  bedge *e = malloc(m * sizeof *e);
+  if (!e) return -1;
+  for (size_t t = 0; t < *nt; t++)
+    for (int k = 0; k < 3; k++) {
+      size_t a = (*tri)[3 * t + (size_t)k], b = (*tri)[3 * t + (size_t)(k + 1) % 3];
+      e[3 * t + (size_t)k] = (bedge){a < b ? a : b, a < b ? b : a, t};
+    }
+  qsort(e, m, sizeof *e, cmp_bedge);
+  long splits = 0;
+  for (size_t i = 0; i < m; i++) {
+    int single = !(i + 1 < m && e[i + 1].a == e[i].a && e[i + 1].b == e[i].b) &&
+                 !(i > 0 && e[i - 1].a == e[i].a && e[i - 1].b == e[i].b);
+    if (!single) continue;
+    size_t t = e[i].t, *v = *tri + 3 * t, c = v[0] + v[1] + v[2] - e[i].a - e[i].b;
+    const double *A = *xy + 2 * e[i].a, *B = *xy + 2 * e[i].b, *C = *xy + 2 * c;
+    double ux = A[0] - C[0], uy = A[1] - C[1], wx = B[0] - C[0], wy = B[1] - C[1];
+    if (ux * wx + uy * wy >= -1e-12 * (ux * ux + uy * uy + wx * wx + wy * wy)) continue; /* not obtuse at C */
+    double dx = B[0] - A[0], dy = B[1] - A[1], f = ((C[0] - A[0]) * dx + (C[1] - A[1]) * dy) / (dx * dx + dy * dy);
+    double *x2 = realloc(*xy, 2 * (*n + 1) * sizeof *x2);
+    if (!x2) return free(e), -1;
+    *xy = x2;
+    unsigned char *o2 = realloc(*outer, *n + 1);
+    if (!o2) return free(e), -1;
+    *outer = o2;
+    size_t *t2 = realloc(*tri, 3 * (*nt + 1) * sizeof *t2);
+    if (!t2) return free(e), -1;
+    *tri = t2;
+    size_t F = (*n)++, ea = e[i].a, eb = e[i].b;
+    (*xy)[2 * F] = (*xy)[2 * ea] + f * dx, (*xy)[2 * F + 1] = (*xy)[2 * ea + 1] + f * dy;
+    (*outer)[F] = (*outer)[ea] && (*outer)[eb];
+    /* triangle t keeps its orientation: replace b by F in it, and add (F, b, c) in the same sense */
+    v = *tri + 3 * t;
+    size_t w[3] = {v[0], v[1], v[2]}, nw[3];
+    for (int k = 0; k < 3; k++) {
+      v[k] = w[k] == eb ? F : w[k];
+      nw[k] = w[k] == ea ? F : w[k];
+    }
+    memcpy(*tri + 3 * (*nt)++, nw, sizeof nw);
+    splits++;
+  }
+  free(e);
+  return splits;
+}
+
+/* cot of the angle at p in the triangle (p, u, v) */
+static double cot3(const double *p, const double *u, const double *v) {
+  double ux = u[0] - p[0], uy = u[1] - p[1], vx = v[0] - p[0], vy = v[1] - p[1];
+  return (ux * vx + uy * vy) / fabs(ux * vy - uy * vx);
+}
+
+/* Lawson flips of the interior edges whose cotangent weight is negative
+ * (gmsh leaves the odd one beside the band's boundary rows): a flipped
+ * edge of a convex quadrilateral is its Delaunay diagonal.  Returns the
+ * flips, or -1 on out of memory. */
+static long flip_negative(const double *xy, size_t nt, size_t *tri) {
+  long flips = 0;
+  bedge *e = malloc(3 * nt * sizeof *e);
+  if (!e) return -1;
+  for (int pass = 0; pass < 20; pass++) {
+    size_t m = 3 * nt;
+    for (size_t t = 0; t < nt; t++)
+      for (int k = 0; k < 3; k++) {
+        size_t a = tri[3 * t + (size_t)k], b = tri[3 * t + (size_t)(k + 1) % 3];
+        e[3 * t + (size_t)k] = (bedge){a < b ? a : b, a < b ? b : a, t};
+      }
+    qsort(e, m, sizeof *e, cmp_bedge);
+    long now = 0;
+    for (size_t i = 0; i + 1 < m; i++) {
+      if (e[i + 1].a != e[i].a || e[i + 1].b != e[i].b) continue;
+      size_t t0 = e[i].t, t1 = e[i + 1].t, a = e[i].a, b = e[i].b, *v0 = tri + 3 * t0, *v1 = tri + 3 * t1;
+      size_t c = v0[0] + v0[1] + v0[2] - a - b, d = v1[0] + v1[1] + v1[2] - a - b;
+      if (c == d) continue;
+      const double *A = xy + 2 * a, *B = xy + 2 * b, *C = xy + 2 * c, *D = xy + 2 * d;
+      if (cot3(C, A, B) + cot3(D, A, B) >= -1e-12) continue;
+      /* convex: c and d on either side of ab, a and b on either side of cd */
+      if (area2(A, B, C) * area2(A, B, D) >= 0 || area2(C, D, A) * area2(C, D, B) >= 0) continue;
+      /* keep each triangle's orientation: (c, d, x) with the sense of t0 */
+      double s0 = area2(xy + 2 * v0[0], xy + 2 * v0[1], xy + 2 * v0[2]);
+      size_t n0[3] = {c, d, a}, n1[3] = {d, c, b};
+      if ((area2(C, D, A) > 0) != (s0 > 0)) n0[0] = d, n0[1] = c;
+      if ((area2(D, C, B) > 0) != (s0 > 0)) n1[0] = c, n1[1] = d;
+      memcpy(v0, n0, sizeof n0), memcpy(v1, n1, sizeof n1);
+      now++;
+      i++; /* t0 and t1 changed: their other edges wait for the next pass */
+    }
+    flips += now;
+    if (!now) break;
+  }
+  free(e);
+  return flips;
+}
+
+int band_glue(const band *b, size_t n0, const double *xy0, size_t nt0, const size_t *tri0,
+              const unsigned char *outer0, size_t *n, double **xy, size_t *nt, size_t **tri, unsigned char **outer,
+              char *err, size_t len) {
+  size_t nb = b->np * b->nl;
+  size_t *keep = calloc(n0, sizeof *keep), *bmap = malloc(nb * sizeof *bmap), *ord = malloc(n0 * sizeof *ord);
+  unsigned char *tin = calloc(nt0 ? nt0 : 1, 1);
+  *xy = NULL, *tri = NULL, *outer = NULL;
+  int rc = -1;
+  if (!keep || !bmap || !ord || !tin) goto oom;
+  /* gmsh's triangles outside the band, and the nodes they use */
+  size_t kt = 0;
+  for (size_t t = 0; t < nt0; t++) {
+    const size_t *v = tri0 + 3 * t;
+    double x = (xy0[2 * v[0]] + xy0[2 * v[1]] + xy0[2 * v[2]]) / 3;
+    double y = (xy0[2 * v[0] + 1] + xy0[2 * v[1] + 1] + xy0[2 * v[2] + 1]) / 3;
+    tin[t] = (unsigned char)band_contains(b, x, y);
+    if (tin[t]) continue;
+    kt++;
+    for (int i = 0; i < 3; i++) keep[v[i]] = 1;
+  }
+  /* the band's boundary nodes are gmsh's (the geo's points): match them by
+   * position among gmsh's nodes sorted by x (an end rung's inner nodes lie
+   * on the mirror plane, in no kept triangle: kept for the band's) */
+  for (size_t i = 0; i < n0; i++) ord[i] = i;
+  g_xy = xy0;
+  qsort(ord, n0, sizeof *ord, cmp_x);
+  double tol = 1e-6 * b->s[b->kline + 1];
+  for (size_t j = 0; j < b->np; j++)
+    for (size_t k = 0; k < b->nl; k++) {
+      size_t id = j * b->nl + k;
+      const double *p = b->xy + 2 * id;
+      bmap[id] = (size_t)-1;
+      if (!band_on_boundary(b, j, k)) continue;
+      size_t lo = 0, hi = n0; /* first sorted node with x >= p.x - tol */
+      while (lo < hi) {
+        size_t mid = (lo + hi) / 2;
+        if (xy0[2 * ord[mid]] < p[0] - tol) lo = mid + 1;
+        else hi = mid;
+      }
+      for (size_t a = lo; a < n0 && xy0[2 * ord[a]] <= p[0] + tol; a++)
+        if (fabs(xy0[2 * ord[a] + 1] - p[1]) <= tol) bmap[id] = ord[a];
+      if (bmap[id] == (size_t)-1) {
+        snprintf(err, len, "the band's boundary node (%zu, %zu) at (%.6g, %.6g) um is not in gmsh's mesh", j, k,
+                 p[0] * 1e6, p[1] * 1e6);
+        goto done;
+      }
+      keep[bmap[id]] = 1;
+    }
+  size_t next = 0;
+  for (size_t i = 0; i < n0; i++) keep[i] = keep[i] ? ++next : 0; /* new number + 1 */
+  size_t nn = next;
+  for (size_t id = 0; id < nb; id++) bmap[id] = bmap[id] == (size_t)-1 ? nn++ : keep[bmap[id]] - 1;
+  *n = nn, *nt = kt + b->nt;
+  *xy = malloc(2 * nn * sizeof **xy), *tri = malloc(3 * *nt * sizeof **tri), *outer = calloc(nn, 1);
+  if (!*xy || !*tri || !*outer) goto oom;
+  for (size_t i = 0; i < n0; i++)
+    if (keep[i]) {
+      size_t a = keep[i] - 1;
+      (*xy)[2 * a] = xy0[2 * i], (*xy)[2 * a + 1] = xy0[2 * i + 1], (*outer)[a] = outer0 ? outer0[i] : 0;
+    }
+  for (size_t id = 0; id < nb; id++)
+    if (bmap[id] >= next) (*xy)[2 * bmap[id]] = b->xy[2 * id], (*xy)[2 * bmap[id] + 1] = b->xy[2 * id + 1];
+  size_t t1 = 0;
+  for (size_t t = 0; t < nt0; t++) {
+    if (tin[t]) continue;
+    for (int i = 0; i < 3; i++) (*tri)[3 * t1 + (size_t)i] = keep[tri0[3 * t + (size_t)i]] - 1;
+    t1++;
+  }
+  for (size_t t = 0; t < b->nt; t++, t1++)
+    for (int i = 0; i < 3; i++) (*tri)[3 * t1 + (size_t)i] = bmap[b->tri[3 * t + (size_t)i]];
+  if (flip_negative(*xy, *nt, *tri) < 0 || split_obtuse_boundary(n, xy, nt, tri, outer) < 0) goto oom;
+  rc = 0;
+  goto done;
+oom:
+  snprintf(err, len, "out of memory");
+done:
+  if (rc) {
+    free(*xy), free(*tri), free(*outer);
+    *xy = NULL, *tri = NULL, *outer = NULL;
+  }
+  free(keep), free(bmap), free(ord), free(tin);
+  return rc;
+}
+
+int band_mesh(const band *b, const mesh_sector *msv, const char *msh, size_t *n, double **xy, size_t *nt, size_t **tri,
+              unsigned char **outer, char *err, size_t len) {
+  mesh_sector ms = *msv;
+  char geo[4200];
+  snprintf(geo, sizeof geo, "%s.band.geo", msh);
+  if (band_write_geo(b, ms.phi0 * M_PI / 180, ms.R_out, geo, err, len)) return -1;
+  ms.band_file = geo;
+  ms.lc_band = b->s[b->nl - 1] - b->s[b->nl - 2];
+  size_t n0, nt0, *t0;
+  double *x0;
+  unsigned char *o0;
+  if (mesh_film_sector(&ms, msh, &n0, &x0, &nt0, &t0, &o0, err, len)) return -1;
+  int rc = band_glue(b, n0, x0, nt0, t0, o0, n, xy, nt, tri, outer, err, len);
+  free(x0), free(t0), free(o0);
+  return rc;
+}
