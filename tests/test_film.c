@@ -1229,7 +1229,65 @@ static void band_case(int kind, double phi0, double cx, double cy, double rho0, 
   free(xy), free(tri), free(outer), free(xy0), free(tri0), free(outer0);
 }
 
+/* r_split: two band meshes round lines 0.5 um apart keep every node beyond
+ * r_split where it was (exactly), and the cell transfer between them
+ * (film_remap_cells) leaves a field there as it was (1e-13) while keeping
+ * the total (1e-12) */
+static void band_split(void) {
+  char msh[1200], err[4096];
+  const char *od = getenv("WETAD_TEST_OUT");
+  mesh_sector ms = {.phi0 = 45, .R_out = 200e-6, .r_fine = 6e-6, .lc_fine = 1e-6, .lc_far = 20e-6, .r_rim = 120e-6,
+                    .w_rim = 12e-6, .lc_rim = 4e-6, .r_split = 6e-6};
+  size_t n[2], nt[2], *tri[2];
+  double *xy[2];
+  unsigned char *outer[2];
+  for (int m = 0; m < 2; m++) {
+    double rho[181];
+    for (int i = 0; i < 181; i++) rho[i] = (3 + 0.5 * m) * 1e-6;
+    band_opts bo = {.delta = 40e-9, .w_in = 0.5e-6, .w_out = 0.5e-6, .dt = 0.15e-6, .grow = 1.25, .lam = 4e-6};
+    band b;
+    ck_assert_msg(band_build(0, 0, 0, rho, 181, 0, M_PI / 4, M_PI / 4, 5.8e-6, &bo, &b, err, sizeof err) == 0, "%s", err);
+    snprintf(msh, sizeof msh, "%s/band_split%d.msh", od && *od ? od : "build/test-out", m);
+    ck_assert_msg(band_mesh(&b, &ms, msh, &n[m], &xy[m], &nt[m], &tri[m], &outer[m], err, sizeof err) == 0, "%s", err);
+    band_free(&b);
+  }
+  size_t out0 = 0, same = 0;
+  for (size_t i = 0; i < n[0]; i++) {
+    if (!(hypot(xy[0][2 * i], xy[0][2 * i + 1]) > 6.001e-6)) continue;
+    out0++;
+    for (size_t j = 0; j < n[1]; j++)
+      if (xy[0][2 * i] == xy[1][2 * j] && xy[0][2 * i + 1] == xy[1][2 * j + 1]) {
+        same++;
+        break;
+      }
+  }
+  double *f0 = malloc(n[0] * sizeof *f0), *f1 = malloc(n[1] * sizeof *f1), *one = malloc(n[0] * sizeof *one);
+  ck_assert(f0 && f1 && one);
+  for (size_t i = 0; i < n[0]; i++) f0[i] = 1 + 0.5 * sin(xy[0][2 * i] / 13e-6) * cos(xy[0][2 * i + 1] / 7e-6), one[i] = 1;
+  ck_assert_msg(film_remap_cells(n[0], xy[0], nt[0], tri[0], f0, n[1], xy[1], nt[1], tri[1], f1, NULL, err, sizeof err) == 0,
+                "%s", err);
+  double v0 = remap_volume(nt[0], xy[0], tri[0], f0), v1 = remap_volume(nt[1], xy[1], tri[1], f1), dmax = 0;
+  /* nodes beyond the split whose cells lie wholly beyond it (off the split arc's ring) */
+  for (size_t i = 0; i < n[0]; i++) {
+    if (!(hypot(xy[0][2 * i], xy[0][2 * i + 1]) > 8e-6)) continue;
+    for (size_t j = 0; j < n[1]; j++)
+      if (xy[0][2 * i] == xy[1][2 * j] && xy[0][2 * i + 1] == xy[1][2 * j + 1]) {
+        dmax = fmax(dmax, fabs(f1[j] - f0[i]));
+        break;
+      }
+  }
+  printf("band split: %zu of %zu nodes beyond r_split in the same place after the line moved 0.5 um; the cell "
+         "transfer keeps the total to %.2e (tolerance 1e-12) and the field beyond 8 um to %.2e (tolerance 1e-13)\n",
+         same, out0, fabs(v1 / v0 - 1), dmax);
+  ck_assert(out0 > 100 && same == out0);
+  ck_assert(fabs(v1 / v0 - 1) <= 1e-12);
+  ck_assert(dmax <= 1e-13); /* round-off of the clipped areas' sums (values ~1.5) */
+  free(f0), free(f1), free(one);
+  for (int m = 0; m < 2; m++) free(xy[m]), free(tri[m]), free(outer[m]);
+}
+
 START_TEST(band_mesh_test) {
+  band_split();
   band_case(0, 90, 0, 0, 20e-6, "apex");
   band_case(1, 90, 60e-6, 0, 15e-6, "mirror");
   band_case(2, 360, 30e-6, 20e-6, 12e-6, "closed");

@@ -16,13 +16,17 @@ void band_free(band *b) {
 
 /* the offsets: the core (uniform delta over [-w_in, w_out]) and the growth
  * beyond it to the spacing dt, the inner side no wider than win_max */
-static int layers(const band_opts *o, double win_max, band *b, char *err, size_t len) {
-  size_t ni = (size_t)ceil(o->w_in / o->delta - 1e-9), no = (size_t)ceil(o->w_out / o->delta - 1e-9);
-  if ((double)ni * o->delta >= win_max) {
-    snprintf(err, len, "the band's core (%.3g um inward) is wider than the line's curvature allows (%.3g um)",
-             (double)ni * o->delta * 1e6, win_max * 1e6);
+static int layers(const band_opts *o, double win_max, double wout_max, band *b, char *err, size_t len) {
+  /* a core wider than the curvature allows is narrowed to 0.8 of it (the
+   * line is then followed by more frequent remeshes) */
+  double wi = fmin(o->w_in, 0.8 * win_max), wo = fmin(o->w_out, 0.8 * wout_max);
+  size_t ni = (size_t)floor(wi / o->delta + 1e-9), no = (size_t)floor(wo / o->delta + 1e-9);
+  if (ni < 1 || no < 1) {
+    snprintf(err, len, "the line is curved too tightly for its band (radius of curvature %.3g um inward, %.3g um "
+             "outward, spacing across it %.3g nm)", win_max / 0.6 * 1e6, wout_max / 0.6 * 1e6, o->delta * 1e9);
     return -1;
   }
+  b->w_in = (double)ni * o->delta, b->w_out = (double)no * o->delta;
   double in[512], out[512];
   size_t gi = 0, go = 0;
   double d = o->delta, w = (double)ni * o->delta;
@@ -34,6 +38,7 @@ static int layers(const band_opts *o, double win_max, band *b, char *err, size_t
   d = o->delta, w = (double)no * o->delta;
   while (d < o->dt && go < 500) {
     d = fmin(d * o->grow, o->dt);
+    if (w + d >= wout_max) break;
     w += d, out[go++] = w;
   }
   b->nl = gi + ni + 1 + no + go;
@@ -50,6 +55,38 @@ static int layers(const band_opts *o, double win_max, band *b, char *err, size_t
   for (size_t i = 1; i <= no; i++) b->s[k++] = (double)i * o->delta;
   for (size_t i = 0; i < go; i++) b->s[k++] = out[i];
   return 0;
+}
+
+/* rho(psi) low-pass filtered: its cosine series in psi (kinds 0 and 1: a
+ * curve even about both mirror planes, so meeting them at right angles;
+ * the trapezoidal rule on the uniform rays makes the modes orthogonal:
+ * DCT-I) or its Fourier series (kind 2) up to K modes, K from the
+ * shortest wavelength lam along the line that is kept.  The band only has to follow the line, and a contour read off a
+ * coarse mesh is polygonal at its triangles' size. */
+static void smooth(int kind, const double *rho, size_t nray, double psi0, double psi1, double lam, double *out) {
+  double mean = 0;
+  for (size_t i = 0; i < nray; i++) mean += rho[i] / (double)nray;
+  double span = kind == 2 ? 2 * M_PI : psi1 - psi0, Lline = span * mean;
+  size_t K = (size_t)floor(Lline / lam * (kind == 2 ? 1 : 2));
+  if (K > nray / 4) K = nray / 4;
+  if (K > 48) K = 48;
+  for (size_t i = 0; i < nray; i++) out[i] = 0;
+  size_t N = kind == 2 ? nray : nray - 1;
+  for (size_t k = 0; k <= K; k++)
+    for (int sn = 0; sn < (kind == 2 && k > 0 ? 2 : 1); sn++) {
+      double a = 0, nrm = 0;
+      for (size_t i = 0; i < nray; i++) {
+        double w = (kind != 2 && (i == 0 || i == nray - 1)) ? 0.5 : 1;
+        double arg = (double)k * (double)i * (kind == 2 ? 2 * M_PI : M_PI) / (double)N;
+        double f = sn ? sin(arg) : cos(arg);
+        a += w * f * rho[i], nrm += w * f * f;
+      }
+      a /= nrm;
+      for (size_t i = 0; i < nray; i++) {
+        double arg = (double)k * (double)i * (kind == 2 ? 2 * M_PI : M_PI) / (double)N;
+        out[i] += a * (sn ? sin(arg) : cos(arg));
+      }
+    }
 }
 
 /* the curve rho(psi) as points, resampled uniformly in arc length at about
@@ -115,6 +152,38 @@ static void normals(band *b, double phi0) {
 }
 
 /* twice the signed area of (a, b, c) */
+static double area2(const double *a, const double *b, const double *c);
+
+/* the smallest radius of curvature of the centre line where it bends
+ * towards c (*in) and away from it (*out), from the circles through
+ * neighbouring points (at a mirror plane the neighbour's image) */
+static void curvature(const band *b, double phi0, double *in, double *out) {
+  *in = *out = INFINITY;
+  size_t np = b->np;
+  for (size_t j = 0; j < np; j++) {
+    double P[2], Q[2];
+    const double *M = b->line + 2 * j;
+    if (b->kind == 2 || (j > 0 && j + 1 < np)) {
+      memcpy(P, b->line + 2 * ((j + np - 1) % np), sizeof P);
+      memcpy(Q, b->line + 2 * ((j + 1) % np), sizeof Q);
+    } else { /* reflect the one neighbour in the end's mirror plane */
+      const double *N = b->line + 2 * (j ? j - 1 : 1);
+      double d[2];
+      mirror_dir(b->kind == 0 && j ? phi0 : 0, d);
+      double a = N[0] * d[0] + N[1] * d[1];
+      double R[2] = {2 * a * d[0] - N[0], 2 * a * d[1] - N[1]};
+      memcpy(P, j ? N : R, sizeof P), memcpy(Q, j ? R : N, sizeof Q);
+    }
+    double A2 = area2(P, M, Q), a = hypot(M[0] - P[0], M[1] - P[1]), c = hypot(Q[0] - M[0], Q[1] - M[1]),
+           e = hypot(Q[0] - P[0], Q[1] - P[1]);
+    if (fabs(A2) < 1e-300) continue;
+    double R = a * c * e / (2 * fabs(A2));
+    /* counter-clockwise about c: a left turn (A2 > 0) bends towards c */
+    if (A2 > 0) *in = fmin(*in, R);
+    else *out = fmin(*out, R);
+  }
+}
+
 static double area2(const double *a, const double *b, const double *c) {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
@@ -175,13 +244,23 @@ int band_build(int kind, double cx, double cy, const double *rho, size_t nray, d
     snprintf(err, len, "the line's radius about its centre is not positive");
     return -1;
   }
-  if (resample(b, rho, nray, psi0, psi1, o->dt, &b->line, &b->np)) goto oom;
+  double *rs = malloc(nray * sizeof *rs);
+  if (!rs) goto oom;
+  smooth(kind, rho, nray, psi0, psi1, fmax(o->lam, 8 * o->dt), rs);
+  rmin = INFINITY;
+  for (size_t i = 0; i < nray; i++) rmin = fmin(rmin, rs[i]);
+  int bad = resample(b, rs, nray, psi0, psi1, o->dt, &b->line, &b->np);
+  free(rs);
+  if (bad) goto oom;
   b->nrm = malloc(2 * b->np * sizeof *b->nrm);
   if (!b->nrm) goto oom;
   normals(b, phi0);
-  /* the inner side no wider than 0.6 of the smallest radius about c (its
-   * layers meet at c) */
-  if (layers(o, 0.6 * rmin, b, err, len)) goto fail;
+  /* each side no wider than 0.6 of the smallest radius of curvature that
+   * bends towards it (its normals meet there), the inner one also than 0.6
+   * of the smallest radius about c */
+  double rc_in, rc_out;
+  curvature(b, phi0, &rc_in, &rc_out);
+  if (layers(o, 0.6 * fmin(rmin, rc_in), 0.6 * rc_out, b, err, len)) goto fail;
   size_t np = b->np, nl = b->nl;
   b->xy = malloc(2 * np * nl * sizeof *b->xy);
   if (!b->xy) goto oom;
@@ -241,8 +320,8 @@ int band_contains(const band *b, double x, double y) {
   return in;
 }
 
-double band_offset(const band *b, const double *xy, size_t n) {
-  double worst = 0;
+void band_offset(const band *b, const double *xy, size_t n, double *lo, double *hi) {
+  *lo = INFINITY, *hi = -INFINITY;
   for (size_t i = 0; i < n; i++) {
     size_t jb = 0;
     double db = INFINITY;
@@ -251,14 +330,25 @@ double band_offset(const band *b, const double *xy, size_t n) {
       if (d < db) db = d, jb = j;
     }
     double off = (xy[2 * i] - b->line[2 * jb]) * b->nrm[2 * jb] + (xy[2 * i + 1] - b->line[2 * jb + 1]) * b->nrm[2 * jb + 1];
-    worst = fmax(worst, fabs(off));
+    *lo = fmin(*lo, off), *hi = fmax(*hi, off);
   }
-  return worst;
 }
 
 /* ---- the geometry for gmsh ---------------------------------------------- */
 
 #define PT(j, k) (1000 + (j) * b->nl + (k))
+
+/* a point's tag in the geo: a number, or the geo's variable for the
+ * mirror chains' far ends (M0_END, M1_START: the film's edge, or the
+ * split circle r_split of geo/film_sector.geo) */
+#define M0_END ((size_t)-2)
+#define M1_START ((size_t)-3)
+static const char *tagname(size_t t, char *buf) {
+  if (t == M0_END) return "m0_end";
+  if (t == M1_START) return "m1_start";
+  snprintf(buf, 32, "%zu", t);
+  return buf;
+}
 
 /* rung j's segments from layer k0 to k1 as fixed curves of mirror chain m;
  * the next free curve tag */
@@ -281,7 +371,6 @@ int band_write_geo(const band *b, double phi0, double R_out, const char *path, c
     return -1;
   }
   size_t np = b->np, nl = b->nl, L = 1000;
-  int narc = (int)ceil(phi0 * 180 / M_PI / 90 - 1e-9), pe = 2 + narc; /* the geo's far point on mirror 1 */
   fprintf(f, "// the line band's boundary (generated by wetad: film/band.c); included by geo/film_sector.geo\n");
   for (size_t j = 0; j < np; j++)
     for (size_t k = 0; k < nl; k++)
@@ -303,14 +392,15 @@ int band_write_geo(const band *b, double phi0, double R_out, const char *path, c
 #define RUNG(m, j, k0, k1) L = rung(f, b, m, j, k0, k1, L)
 #define FREE(m, a, c)                                                                   \
   do {                                                                                  \
-    fprintf(f, "Line(%zu) = {%zu, %zu}; mirror%d[] += %zu;\n", L, (size_t)(a), (size_t)(c), m, L); \
+    fprintf(f, "Line(%zu) = {%s, %s}; mirror%d[] += %zu;\n", L, tagname(a, ta), tagname(c, tc), m, L); \
     L++;                                                                                \
   } while (0)
+  char ta[32], tc[32];
   if (b->kind == 0) { /* mirror 0: apex, rung 0 outward, the far point; mirror 1: back */
     FREE(0, 1, PT(0, 0));
     RUNG(0, 0, 0, nl - 1);
-    FREE(0, PT(0, nl - 1), 2);
-    FREE(1, pe, PT(np - 1, nl - 1));
+    FREE(0, PT(0, nl - 1), M0_END);
+    FREE(1, M1_START, PT(np - 1, nl - 1));
     RUNG(1, np - 1, nl - 1, 0);
     FREE(1, PT(np - 1, 0), 1);
   } else if (b->kind == 1) { /* both rungs on mirror 0: the far one (psi = pi) first from the apex */
@@ -318,11 +408,11 @@ int band_write_geo(const band *b, double phi0, double R_out, const char *path, c
     RUNG(0, np - 1, nl - 1, 0);
     FREE(0, PT(np - 1, 0), PT(0, 0));
     RUNG(0, 0, 0, nl - 1);
-    FREE(0, PT(0, nl - 1), 2);
-    FREE(1, pe, 1);
+    FREE(0, PT(0, nl - 1), M0_END);
+    FREE(1, M1_START, 1);
   } else if (phi0 < 2 * M_PI - 1e-12) {
-    FREE(0, 1, 2);
-    FREE(1, pe, 1);
+    FREE(0, 1, M0_END);
+    FREE(1, M1_START, 1);
   }
 #undef RUNG
 #undef FREE

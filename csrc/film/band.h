@@ -43,6 +43,8 @@ typedef struct {
   double w_out;
   double dt;      /* the spacing along the line [m] */
   double grow;    /* the layers' growth ratio beyond the core (> 1) */
+  double lam;     /* the shortest wavelength of the line's shape kept (at least 8 dt; the
+                   * line's rho(psi) is low-pass filtered: its cosine or Fourier series) [m] */
 } band_opts;
 
 typedef struct {
@@ -50,6 +52,8 @@ typedef struct {
   double cx, cy;     /* the centre */
   size_t np, nl;     /* rungs (along the line) and layers (across it) */
   size_t kline;      /* the layer of the line itself (s = 0) */
+  double w_in, w_out; /* the core's half-widths as built (narrower than asked where the line
+                       * is curved more tightly than 1/0.8 of them allow) */
   double *s;         /* nl offsets */
   double *line;      /* 2 np: the centre line */
   double *nrm;       /* 2 np: its normals */
@@ -62,7 +66,8 @@ typedef struct {
  * (psi1 - psi0) / (nray - 1) for kinds 0 and 1 (both ends on the mirror
  * planes), psi_i = 2 pi i / nray for kind 2), in the sector of angle phi0
  * [rad].  Fails with a reason (the core wider than the curve allows, a
- * layer folding over, a node outside the sector or beyond r_max). */
+ * layer folding over, a node outside the sector or beyond r_max); a core
+ * wider than the line's curvature allows is narrowed (b->w_in, w_out). */
 int band_build(int kind, double cx, double cy, const double *rho, size_t nray, double psi0, double psi1,
                double phi0, double r_max, const band_opts *o, band *b, char *err, size_t len);
 void band_free(band *b);
@@ -72,10 +77,10 @@ void band_free(band *b);
 int band_on_boundary(const band *b, size_t j, size_t k);
 /* is the point inside the band (its boundary polygon, even-odd) */
 int band_contains(const band *b, double x, double y);
-/* the largest distance of the points (xy, n of them) from the band's
- * centre line, measured along the rungs' normals where they fall between
- * the band's ends (the line's drift since the band was built) */
-double band_offset(const band *b, const double *xy, size_t n);
+/* the smallest and largest signed offset of the points (xy, n of them)
+ * from the band's centre line along the normal of its nearest node (away
+ * from c positive): the line's drift since the band was built */
+void band_offset(const band *b, const double *xy, size_t n, double *lo, double *hi);
 
 /* The band's boundary for geo/film_sector.geo (`band_file`): its nodes as
  * points, its boundary rows as curves embedded in the film (2 nodes each,

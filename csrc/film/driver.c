@@ -12,6 +12,7 @@ typedef struct {
   double last_dt;        /* dt of the last recorded step */
   double last_ckpt;      /* wall clock of the last checkpoint */
   film_action act;       /* a stop or regrid asked for in this stretch (FILM_GO: none) */
+  double after_fixed_dt; /* the step to go on with after a regrid's fixed steps (0: none) */
   int interrupted;       /* a stop signal arrived (util_stop_requested) */
 } drive_ctx;
 
@@ -43,7 +44,8 @@ static int stretch(const film_phys *ph, filmts_opts *o, drive_ctx *d, film_mesh 
     if (!frun && o->fixed_steps > 0 && d->act == FILM_GO && res->t < o->t_end) {
       o->fixed_steps = 0; /* through the hard part: adaptive again */
       o->t0 = res->t;
-      o->dt0 = d->last_dt;
+      o->dt0 = d->after_fixed_dt > 0 ? d->after_fixed_dt : d->last_dt; /* after a regrid's fixed steps: the step before them */
+      d->after_fixed_dt = 0;
       continue;
     }
     o->fixed_steps = 0;
@@ -76,6 +78,10 @@ int film_drive(const film_phys *ph, filmts_opts *o, const film_drive_opts *dopt,
     if (h->regrid(h->ctx, res->t, x, err, len)) return -1;
     o->t0 = res->t;
     o->dt0 = d.last_dt;
+    if (dopt->regrid_fixed_steps > 0) {
+      o->fixed_steps = dopt->regrid_fixed_steps, o->dt0 = fmax(dopt->regrid_dt_factor * d.last_dt, 10 * o->dt_min);
+      d.after_fixed_dt = d.last_dt;
+    }
     res->regrids++;
   }
   return 0;

@@ -51,6 +51,16 @@ typedef struct {
   int fixed_steps;       /* steps without error control after a restart */
   double last_dt;        /* last accepted step before this run [s] (resume), NAN: a fresh start */
   int tty;               /* progress lines go to a terminal (messages start on a new line) */
+  /* > 0: after a regrid, this many steps of regrid_dt_factor times the
+   * last dt without error control, then adaptive again at the last dt.
+   * A state moved onto a new mesh by a conservative transfer (which smears
+   * a front by a cell) is not consistent with its algebraic (elastic)
+   * rows: BDF2's error estimate then rejects every step down to dt_min,
+   * and a tiny step fails too (h pinned by the mass rows, the whole
+   * mismatch lands on P through the first-kind elastic rows); a few steps
+   * at a tenth of dt relax it (measured on the 3-D line band); 0: none */
+  int regrid_fixed_steps;
+  double regrid_dt_factor;
 } film_drive_opts;
 
 typedef struct {

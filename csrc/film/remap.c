@@ -109,36 +109,64 @@ static int bgrid_build(bgrid *g, size_t n0, const double *xy0, size_t nt0, const
   return 0;
 }
 
+/* corner k's median-dual cell of the counter-clockwise triangle P: P_k,
+ * mid(k, k+1), the centroid, mid(k-1, k) */
+static void corner_quad(const double *const P[3], int k, double c4[4][2]) {
+  const double *A = P[k], *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
+  double g[2] = {(P[0][0] + P[1][0] + P[2][0]) / 3, (P[0][1] + P[1][1] + P[2][1]) / 3};
+  double q[4][2] = {{A[0], A[1]}, {0.5 * (A[0] + B[0]), 0.5 * (A[1] + B[1])}, {g[0], g[1]},
+                    {0.5 * (A[0] + C[0]), 0.5 * (A[1] + C[1])}};
+  memcpy(c4, q, sizeof q);
+}
+
+/* the polygon poly (np points) clipped to the convex quadrilateral c4 */
+static int clip_quad(double (*poly)[2], int np, double c4[4][2]) {
+  double tmp[PMAX][2];
+  for (int e = 0; e < 4 && np > 0; e++) {
+    np = clip((const double(*)[2])poly, np, c4[e], c4[(e + 1) % 4], tmp);
+    memcpy(poly, tmp, (size_t)np * sizeof *poly);
+  }
+  return np;
+}
+
 /* the new triangle P (counter-clockwise, nodes vi): its three corner cells
  * clipped against the old triangle Q, the integrals of the old field and
- * the covered areas added to mass and cov */
+ * the covered areas added to mass and cov.  cells = 0: the old field is its
+ * P1 interpolant; 1: constant on the old median-dual cells (each new corner
+ * cell clipped again against Q's three corner cells) */
 static void corner_cells(const double *const P[3], const size_t vi[3], const double *const Q[3], const double *fq,
-                         double *mass, double *cov) {
+                         int cells, double *mass, double *cov) {
   double aq = 0.5 * area2(Q[0], Q[1], Q[2]);
   if (!(aq > 0)) return;
-  double g[2] = {(P[0][0] + P[1][0] + P[2][0]) / 3, (P[0][1] + P[1][1] + P[2][1]) / 3};
-  for (int k = 0; k < 3; k++) { /* corner k's cell: P_k, mid(k, k+1), g, mid(k-1, k) */
-    const double *A = P[k], *B = P[(k + 1) % 3], *C = P[(k + 2) % 3];
-    double c4[4][2] = {{A[0], A[1]}, {0.5 * (A[0] + B[0]), 0.5 * (A[1] + B[1])}, {g[0], g[1]},
-                       {0.5 * (A[0] + C[0]), 0.5 * (A[1] + C[1])}};
-    double poly[PMAX][2], tmp[PMAX][2];
+  for (int k = 0; k < 3; k++) {
+    double c4[4][2], poly[PMAX][2];
+    corner_quad(P, k, c4);
     int np = 3;
     for (int q = 0; q < 3; q++) poly[q][0] = Q[q][0], poly[q][1] = Q[q][1];
-    for (int e = 0; e < 4 && np > 0; e++) {
-      np = clip((const double(*)[2])poly, np, c4[e], c4[(e + 1) % 4], tmp);
-      memcpy(poly, tmp, (size_t)np * sizeof *poly);
-    }
+    np = clip_quad(poly, np, c4);
     if (np < 3) continue;
     double cx = 0, cy = 0, ap = poly_area((const double(*)[2])poly, np, &cx, &cy);
     if (!(ap > 0)) continue;
-    double c[2] = {cx, cy}, l0 = area2(Q[1], Q[2], c) / (2 * aq), l1 = area2(Q[2], Q[0], c) / (2 * aq);
-    mass[vi[k]] += ap * (l0 * fq[0] + l1 * fq[1] + (1 - l0 - l1) * fq[2]), cov[vi[k]] += ap;
+    if (!cells) {
+      double c[2] = {cx, cy}, l0 = area2(Q[1], Q[2], c) / (2 * aq), l1 = area2(Q[2], Q[0], c) / (2 * aq);
+      mass[vi[k]] += ap * (l0 * fq[0] + l1 * fq[1] + (1 - l0 - l1) * fq[2]), cov[vi[k]] += ap;
+      continue;
+    }
+    for (int j = 0; j < 3; j++) {
+      double q4[4][2], sub[PMAX][2];
+      corner_quad(Q, j, q4);
+      memcpy(sub, poly, (size_t)np * sizeof *poly);
+      int ns = clip_quad(sub, np, q4);
+      if (ns < 3) continue;
+      double sx, sy, as = poly_area((const double(*)[2])sub, ns, &sx, &sy);
+      if (as > 0) mass[vi[k]] += as * fq[j], cov[vi[k]] += as;
+    }
   }
 }
 
-int film_remap(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
-               const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
-               size_t len) {
+static int remap(int cells, size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
+                 const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
+                 size_t len) {
   if (n0 < 3 || nt0 < 1 || n1 < 3 || nt1 < 1) {
     snprintf(err, len, "remap: empty mesh (%zu / %zu nodes, %zu / %zu triangles)", n0, n1, nt0, nt1);
     return -1;
@@ -186,7 +214,7 @@ int film_remap(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, con
           ccw(xy0, &tri0[3 * u], Q);
           double fq[3];
           for (int k = 0; k < 3; k++) fq[k] = f0[(size_t)(Q[k] - xy0) / 2];
-          corner_cells(P, vi, Q, fq, mass, cov);
+          corner_cells(P, vi, Q, fq, cells, mass, cov);
         }
   }
   double unc = 0;
@@ -207,4 +235,16 @@ int film_remap(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, con
 done:
   free(G.b0), free(G.bl), free(stamp), free(mass), free(cov), free(area);
   return rc;
+}
+
+int film_remap(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
+               const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
+               size_t len) {
+  return remap(0, n0, xy0, nt0, tri0, f0, n1, xy1, nt1, tri1, f1, uncovered, err, len);
+}
+
+int film_remap_cells(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
+                     const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
+                     size_t len) {
+  return remap(1, n0, xy0, nt0, tri0, f0, n1, xy1, nt1, tri1, f1, uncovered, err, len);
 }

@@ -34,4 +34,17 @@ int film_remap(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, con
                const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
                size_t len);
 
+/* The same with the old field constant on its median-dual cells (the film's
+ * own finite-volume picture): new node k takes the mean over its dual cell
+ * of the old nodes' values weighted by the overlaps |D1_k ∩ D0_i|.  Also
+ * exactly conservative, first-order accurate, and the identity wherever
+ * the new mesh's cells are the old ones: a remesh round a moving line
+ * leaves the film away from it untouched (the P1 transfer above moves
+ * volume between cells even there, O(h^2 f''), and so between the P = 0
+ * nodes of the arc and the film: 1.4% of the volume per remesh, measured
+ * on tests/d3_band.case). */
+int film_remap_cells(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
+                     const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
+                     size_t len);
+
 #endif

@@ -338,33 +338,25 @@ void hmat_apply(const hmat *H, const double *q, double *u) {
   double *qt = H->qt, *ut = H->ut;
   for (size_t p = 0; p < n; p++) qt[p] = q[H->perm[p]];
   memset(ut, 0, n * sizeof *ut);
+  /* each block by BLAS (row-major blocks are column-major transposes): the
+   * scalar loops this replaces did not vectorise (strict floating-point
+   * order) and were ~45% of a 3-D step on a line band */
   double tmp[512];
+  PetscBLASInt one = 1;
+  PetscScalar a1 = 1, b0 = 0;
   for (size_t b = 0; b < H->nbl; b++) {
     const hblock *B = &H->bl[b];
     const double *x = qt + B->c0;
     double *y = ut + B->r0;
+    PetscBLASInt nr = (PetscBLASInt)B->nr, nc = (PetscBLASInt)B->nc;
     if (B->k == DENSE) {
-      for (size_t i = 0; i < B->nr; i++) {
-        const double *a = B->a + i * B->nc;
-        double s = 0;
-        for (size_t j = 0; j < B->nc; j++) s += a[j] * x[j];
-        y[i] += s;
-      }
+      BLASgemv_("T", &nc, &nr, &a1, B->a, &nc, x, &one, &a1, y, &one);
     } else {
       const double *U = B->a, *V = B->a + B->nr * B->k;
       for (size_t l0 = 0; l0 < B->k; l0 += 512) {
-        size_t l1 = B->k - l0 < 512 ? B->k : l0 + 512;
-        for (size_t l = l0; l < l1; l++) {
-          const double *v = V + l * B->nc;
-          double s = 0;
-          for (size_t j = 0; j < B->nc; j++) s += v[j] * x[j];
-          tmp[l - l0] = s;
-        }
-        for (size_t l = l0; l < l1; l++) {
-          const double *uu = U + l * B->nr;
-          double s = tmp[l - l0];
-          for (size_t i = 0; i < B->nr; i++) y[i] += uu[i] * s;
-        }
+        PetscBLASInt kk = (PetscBLASInt)(B->k - l0 < 512 ? B->k - l0 : 512);
+        BLASgemv_("T", &nc, &kk, &a1, V + l0 * B->nc, &nc, x, &one, &b0, tmp, &one);
+        BLASgemv_("N", &nr, &kk, &a1, U + l0 * B->nr, &nr, tmp, &one, &a1, y, &one);
       }
     }
   }

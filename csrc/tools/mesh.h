@@ -62,6 +62,7 @@ typedef struct {
   double r_rim, w_rim, lc_rim; /* a band of lc_rim within w_rim of r = r_rim (r_rim 0: none) */
   const char *band_file;       /* a line band's boundary (film/band.h band_write_geo; NULL: none) */
   double lc_band;              /* the size at that band's boundary */
+  double r_split;              /* > 0: the mesh beyond this radius kept the same whatever the band (a sector) */
 } mesh_sector;
 int mesh_film_sector(const mesh_sector *s, const char *msh, size_t *n, double **xy, size_t *nt, size_t **tri,
                      unsigned char **outer, char *err, size_t len);

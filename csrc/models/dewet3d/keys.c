@@ -22,6 +22,13 @@ static const case_key dewet3d_mesh_keys_k[] = {
     NUM("film_mesh", "r_rim", DIM_LENGTH, "0 um", 0, INF, 0, "centre of the rim band, where the contact spot's edge pinches (0 = the Hertz radius sqrt(R_L |b1|) of the final indentation; with b1 >= 0 no band)"),
     NUM("film_mesh", "w_rim", DIM_LENGTH, "0 um", 0, INF, 0, "half-width of the rim band (0 = r_rim / 10)"),
     NUM("film_mesh", "lc_rim", DIM_LENGTH, "0 um", 0, INF, 0, "triangle size in the rim band (0 = r_rim / 125: 2 um for fig2_9's 250 um contact)"),
+    STR("film_mesh", "line_band", "off", "on|off", "the mesh follows the contact line: a band of layers offset along the line's normal, fine across it and coarse along it, rebuilt (gmsh for the rest, the film transferred conservatively, the operator rebuilt) whenever the line leaves the middle of the band's core (README, \"The line-following mesh\")"),
+    NUM("film_mesh", "band_delta", DIM_LENGTH, "0 nm", 0, INF, 0, "the band's spacing across the line (0 = cl_resolution l; coarser than l gets a warning that names l)"),
+    NUM("film_mesh", "band_core", DIM_LENGTH, "0 um", 0, INF, 0, "half-width of the band's uniform core on either side of the line (0 = 25 l, the axisymmetric co-moving window; inward no more than half the dry spot's radius)"),
+    NUM("film_mesh", "band_dt", DIM_LENGTH, "0 um", 0, INF, 0, "the band's largest spacing along the line, and where its layers stop growing (0 = 25 l)"),
+    NUM("film_mesh", "band_angle", DIM_NONE, "3", 0.1, 30, LO, "the band's spacing along the line is at most this angle [deg] of the dry spot's smallest radius"),
+    NUM("film_mesh", "band_grow", DIM_NONE, "1.25", 1.01, 2, LO, "growth ratio of the band's layers beyond its core"),
+    NUM("film_mesh", "band_start", DIM_LENGTH, "0 um", 0, INF, 0, "the dry spot's smallest radius at which the band starts (0 = 2 lc_line: the line resolved by the case's mesh)"),
 };
 const case_keys dewet3d_mesh_keys = CASE_KEYS(dewet3d_mesh_keys_k);
 

@@ -599,7 +599,7 @@ int model_dewetting_run(const case_t *c, const run_paths *p, int resume, char *e
   dewet_gridpol_init(&d.gp, &pr.grid);
   filmts_opts o = pr.o;
   o.hist = &d.rec.hist; /* kept with every checkpoint */
-  film_drive_opts dopt = {pr.checkpoint_s, MAX_RESTARTS, FIXED_STEPS, NAN, isatty(2)};
+  film_drive_opts dopt = {pr.checkpoint_s, MAX_RESTARTS, FIXED_STEPS, NAN, isatty(2), 0, 0};
   if (resume && resume_run(&d, &o, &dopt.last_dt, err, len)) goto done;
   d.tty = dopt.tty;
   d.last_print = util_now();

@@ -506,7 +506,7 @@ int model_thread_run(const case_t *c, const run_paths *p, int resume, char *err,
 
   o.stats = &d.fs;
   o.hist = &d.rec.hist;
-  film_drive_opts dopt = {pr.checkpoint_s, 3, 100, NAN, d.tty};
+  film_drive_opts dopt = {pr.checkpoint_s, 3, 100, NAN, d.tty, 0, 0};
   if (resume) {
     if (resume_run(&d, &o, &dopt.last_dt, err, len)) goto done;
   } else {
