@@ -15,6 +15,9 @@
  *      time from t_d to 4 um double to within 2% each; and t_d meets model
  *      A's (dewet_tcs, the same physics on the line of nodes) to 2% (a
  *      coarse mesh: 1 um triangles at the apex, 4 um at the rim).
+ *  d3_band  the line-following mesh (tests/d3_band.case): at least 3
+ *      remeshes, each keeping the volume to 1e-12, the balance over the
+ *      run (backward Euler) to 1e-10, the line circular to 2% at 4 um.
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C),
  *      twice: tests/dewet_tcs43.case (fixed nodes), checkpoints every 0.3 s
  *      of wall, signalled once a checkpoint is half-way between t_d and the
@@ -229,6 +232,34 @@ START_TEST(d3_viscosity) {
   ck_assert_msg(fabs(t1 / ta - 1) <= 0.02, "3-D t_d %.4g s against model A's %.4g s", t1, ta);
   json_decref(s1), json_decref(s2), json_decref(sa);
   case_free(c1), case_free(c2), case_free(ca);
+}
+END_TEST
+
+/* The line-following mesh (tests/d3_band.case: d3_eta with [film_mesh]
+ * line_band = on, backward Euler, to a mean line of 4 um): the line is
+ * remeshed round at least 3 times; each transfer keeps the film's volume to
+ * 1e-12 (the cell transfer, and the mesh beyond r_line the same at every
+ * remesh so that the P = 0 arc's cells stay put); over the run the volume
+ * changes by the outflow to 1e-10 (backward Euler: exact per step); and the
+ * line stays circular, (max - min) / mean of r_cl(phi) at 4 um below 2%
+ * (the fixed 1 um mesh gives 0.14 at 1-2 um). */
+START_TEST(d3_band) {
+  case_t *c;
+  run_paths p;
+  json_t *s = run_case("d3_band", &c, &p);
+  double nr = jget(s, "remeshes"), dv = jget(s, "remesh_volume_change_max"), bal = jget(s, "volume_balance_max");
+  double an = jget(s, "r_cl_anisotropy_rstop");
+  printf("d3_band: %g remeshes (%g nodes at most); each transfer changed the volume by at most %.2e (tolerance "
+         "1e-12); volume balance over the run %.2e (tolerance 1e-10); anisotropy of the line at 4 um %.2e "
+         "(tolerance 0.02); t(4 um) - t_d = %.4g s, %g steps, wall %.1f s (remeshing %.1f s)\n", nr,
+         jget(s, "film_nodes_max"), dv, bal, an, jget(s, "t_rstop_minus_td_s"), jget(s, "steps"), jget(s, "wall_s"),
+         jget(s, "wall_remesh_s"));
+  ck_assert_msg(nr >= 3, "only %g remeshes", nr);
+  ck_assert(dv <= 1e-12);
+  ck_assert(bal <= 1e-10);
+  ck_assert(an <= 0.02);
+  json_decref(s);
+  case_free(c);
 }
 END_TEST
 
@@ -651,7 +682,7 @@ static void prefetch(void) {
   if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid") || !strcmp(only, "motion"))) return; /* no runs */
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the longest first, so that the two slots end together */
-  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "dewet_tcs_fine", "dewet_tcs_2eta",
+  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "d3_band", "dewet_tcs_fine", "dewet_tcs_2eta",
                          "dewet_cm_half", "d3_2eta", "d3_eta", "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm",
                          "dewet_l1", "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
   const size_t nd = sizeof names / sizeof names[0], nsan = 3, nj = nd + NSCALE;
@@ -665,7 +696,9 @@ static void prefetch(void) {
     if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving,
                    * resolution or d3_viscosity: theirs; only = scaling: none */
       int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
-      int isd3 = !strncmp(names[k], "d3_", 3);
+      int isd3 = !strncmp(names[k], "d3_", 3) && strcmp(names[k], "d3_band");
+      if (!strcmp(names[k], "d3_band") && only && strcmp(only, "d3_band")) continue;
+      if (only && !strcmp(only, "d3_band") && strcmp(names[k], "d3_band")) continue;
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
                    ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
                    ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && (!strcmp(names[k], "dewet_tcs43") || !strcmp(names[k], "dewet_l1")))) !=
@@ -807,6 +840,7 @@ int main(void) {
       {"squeeze", squeeze},
       {"viscosity", viscosity},
       {"d3_viscosity", d3_viscosity},
+      {"d3_band", d3_band},
       {"interrupt", interrupt},
       {"onset", onset},
       {"grid", grid},
