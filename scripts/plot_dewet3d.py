@@ -68,6 +68,14 @@ def main(run_dir, png):
         phi0 = param(f, "film_mesh.phi0")
         C = float(f.attrs["disjoining_C_Pa"])
         fr = frames(f)
+        # a remeshed run ([film_mesh] line_band = on): /mesh is the last mesh,
+        # each frame has its own nodes; only the frames on the last mesh are
+        # drawn here (the others' triangles are not stored yet)
+        nall = len(fr)
+        fr = [(t, a) for t, a in fr if len(a["h"]) == len(xy)]
+        if len(fr) < nall:
+            print("%s: %d of %d frames are on earlier meshes (line band) and are not drawn" % (run_dir, nall - len(fr),
+                                                                                         nall))
         ser = {k: f["series"][k][()] for k in f["series"].keys()}
         case_text = f.attrs["case_text"]
     ref = None

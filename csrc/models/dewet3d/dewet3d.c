@@ -97,9 +97,19 @@ static int read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
   b->grow = case_num(c, "film_mesh", "band_grow");
   pr->band_angle = case_num(c, "film_mesh", "band_angle") * M_PI / 180;
   pr->band_start = case_num(c, "film_mesh", "band_start");
-  /* the remeshed region: the line's (r_line); beyond it the mesh stays the
-   * same, so that a remesh moves no liquid there nor at the P = 0 arc */
-  pr->ms.r_split = pr->ms.r_fine;
+  /* the remeshed region: where the line runs (to r_stop) with its band's
+   * outer half (the core and ~5 spacings along the line of growth, that
+   * spacing at most band_angle of r_stop) and a
+   * margin, at least r_line; beyond it the mesh stays the same, so that a
+   * remesh moves no liquid there nor at the P = 0 arc */
+  double r_end = pr->r_stop > 0 ? pr->r_stop : pr->ms.r_fine;
+  double reach = r_end + 1.5 * (b->w_out + 5 * fmin(b->dt, pr->band_angle * r_end));
+  pr->ms.r_split = fmax(pr->ms.r_fine, reach);
+  if (pr->ms.r_split >= 0.9 * pr->ms.R_out) {
+    snprintf(err, len, "%s: [film_mesh] line_band: the line's band would reach r = %.4g um, beyond 0.9 R_out", c->path,
+             pr->ms.r_split * 1e6);
+    return -1;
+  }
   if (!(pr->band_start > 0)) pr->band_start = 2 * pr->ms.lc_fine;
   if (!(b->delta > 0) || !isfinite(b->delta) || b->dt < b->delta) {
     snprintf(err, len, "%s: [film_mesh] the line band's spacing across the line (%g m) must be positive and no "
@@ -405,7 +415,9 @@ static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band 
   double r_max = pr->ms.r_split > 0 ? 0.98 * pr->ms.r_split : 0.9 * pr->ms.R_out;
   if (band_build(0, 0, 0, rho, BAND_RAYS, 0, pr->phi0, pr->phi0, r_max, o, nb, err, len)) {
     size_t l = strlen(err);
-    snprintf(err + l, len - l, "%s", pr->ms.r_split > 0 ? " (the band must stay within [film_mesh] r_line)" : "");
+    if (pr->ms.r_split > 0)
+      snprintf(err + l, len - l, " (the band must stay within r = %.4g um: r_stop and the band's width)",
+               pr->ms.r_split * 1e6);
     return -1;
   }
   mesh_sector ms = pr->ms; /* (its r_split: the mesh beyond the line's region is the same at every remesh) */
