@@ -587,3 +587,30 @@ void film_mesh_free(film_mesh *fm) {
   free(fm->ale.abar), free(fm->ale.sweep), free(fm->ale.u_prev);
   memset(fm, 0, sizeof *fm);
 }
+
+int film_balance_step(film_balance *b, const film_mesh *fm, const film_phys *ph, int start, double t,
+                      const double *x) {
+  size_t N = 2 * fm->g.n;
+  if (start) {
+    b->V0 = film_volume(fm, ph, x), b->out = 0;
+  } else if (b->x && t > b->t) {
+    double dt = t - b->t, *xd = malloc(N * sizeof *xd);
+    if (!xd) return -1;
+    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - b->x[i]) / dt;
+    b->out += dt * film_outflow(fm, ph, t, x, xd);
+    free(xd);
+    double V = film_volume(fm, ph, x), r = (b->V0 - V - b->out) / b->V0;
+    if (fabs(r) > b->max) b->max = fabs(r);
+  }
+  double *k = realloc(b->x, N * sizeof *k);
+  if (!k) return -1;
+  b->x = k;
+  memcpy(b->x, x, N * sizeof *x);
+  b->t = t;
+  return 0;
+}
+
+void film_balance_free(film_balance *b) {
+  free(b->x);
+  b->x = NULL;
+}

@@ -192,6 +192,23 @@ double film_volume(const film_mesh *fm, const film_phys *ph, const double *x);
  * moving nodes, relative to the moving faces). */
 double film_outflow(const film_mesh *fm, const film_phys *ph, double t, const double *x, const double *xdot);
 /* (the force of an axisymmetric load: num_axi_hat_force, base/num.h) */
+/* The volume balance of a run, V0 - V - sum of the discrete outflow,
+ * over V0, at its accepted states: with backward Euler the outflow
+ * dt F(x_{k+1}, (x_{k+1} - x_k) / dt) (film_outflow) is exactly what the
+ * mass rows remove, so the balance is round-off (BDF2 has no such
+ * identity).  film_balance_step at each accepted state x (2 n of fm):
+ * start = 1 begins it there (V0 its volume); otherwise a state later than
+ * the last adds its step's outflow and the worst imbalance is kept; the
+ * state is kept for the next (its mesh may change between steps when the
+ * transfer keeps the volume, the new mesh's first state at the same time
+ * only replacing it).  0, or -1 on out of memory. */
+typedef struct {
+  double *x;
+  double t, V0, out, max;
+} film_balance;
+int film_balance_step(film_balance *b, const film_mesh *fm, const film_phys *ph, int start, double t,
+                      const double *x);
+void film_balance_free(film_balance *b);
 /* Load q = P + Pi(h) at every node [Pa]. */
 void film_load(const film_mesh *fm, const film_phys *ph, const double *x, double *q);
 

@@ -47,13 +47,12 @@
 #include "film/recorder.h"
 #include "film/remap.h"
 #include "models/dewet3d/dewet3d.h"
+#include "models/dewet3d/dewet3d_int.h"
 #include "solid/elastic.h"
 #include "solid/filmop.h"
 #include "solid/keys.h"
 #include "solid/trisurf.h"
 
-#define HCL 1.5 /* the contact line is where h = 1.5 h* (thesis 2.5.1) */
-#define BAND_RAYS 181 /* rays from the apex that read the line a band follows */
 #define NRAYS 91
 
 enum { S_T, S_DT, S_ITS, S_HAPEX, S_HMIN, S_RCL, S_RMIN, S_RMAX, S_FORCE, S_PMAX, S_NCOL };
@@ -61,73 +60,8 @@ static const char *series_names[S_NCOL] = {"t",     "dt",       "newton",   "h_a
                                            "r_cl",  "r_cl_min", "r_cl_max", "force",  "P_max"};
 static const char *field_names[2] = {"h", "P"};
 
-typedef struct {
-  double R, Y, nu, Estar, dh, w_d, r_d, l_cz, r_stop, prof_dt, checkpoint_s;
-  int halfspace, stop_td;
-  double phi0;          /* [rad] */
-  mesh_sector ms;
-  film_phys ph;
-  filmts_opts o;
-  char reference[1024]; /* model A's results directory, or "" */
-  elastic_setup lens;
-  int line_band;        /* the mesh follows the line ([film_mesh] line_band) */
-  band_opts bo;         /* its band (w_in the core's largest inward half-width) */
-  double band_start;    /* the dry spot's smallest radius at which the band starts [m] */
-  double band_angle;    /* the largest angle between rungs about the centre [rad] */
-} d3_params;
 
 /* ---- the case ------------------------------------------------------------ */
-
-/* [film_mesh] line_band and its spacings, derived from the cohesive zone l
- * unless set: across the line cl_resolution l (l/2), the core 25 l to
- * either side (the axisymmetric co-moving window), along the line 25 l
- * but no more than band_angle of the dry spot's radius */
-static int read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
-  pr->line_band = !strcmp(case_str(c, "film_mesh", "line_band"), "on");
-  if (!pr->line_band) return 0;
-  double l = pr->l_cz;
-  band_opts *b = &pr->bo;
-  b->delta = case_num(c, "film_mesh", "band_delta");
-  if (!(b->delta > 0)) b->delta = case_num(c, "film_mesh", "cl_resolution") * l;
-  b->w_out = case_num(c, "film_mesh", "band_core");
-  if (!(b->w_out > 0)) b->w_out = 25 * l;
-  b->w_in = b->w_out;
-  b->dt = case_num(c, "film_mesh", "band_dt");
-  if (!(b->dt > 0)) b->dt = 25 * l;
-  b->grow = case_num(c, "film_mesh", "band_grow");
-  pr->band_angle = case_num(c, "film_mesh", "band_angle") * M_PI / 180;
-  pr->band_start = case_num(c, "film_mesh", "band_start");
-  /* the remeshed region: where the line runs (to r_stop) with its band's
-   * outer half (the core and ~5 spacings along the line of growth, that
-   * spacing at most band_angle of r_stop) and a
-   * margin, at least r_line; beyond it the mesh stays the same, so that a
-   * remesh moves no liquid there nor at the P = 0 arc */
-  double r_end = pr->r_stop > 0 ? pr->r_stop : pr->ms.r_fine;
-  double reach = r_end + 1.5 * (b->w_out + 5 * fmin(b->dt, pr->band_angle * r_end));
-  pr->ms.r_split = fmax(pr->ms.r_fine, reach);
-  if (pr->ms.r_split >= 0.9 * pr->ms.R_out) {
-    snprintf(err, len, "%s: [film_mesh] line_band: the line's band would reach r = %.4g um, beyond 0.9 R_out", c->path,
-             pr->ms.r_split * 1e6);
-    return -1;
-  }
-  if (!(pr->band_start > 0)) pr->band_start = 2 * pr->ms.lc_fine;
-  if (!(b->delta > 0) || !isfinite(b->delta) || b->dt < b->delta) {
-    snprintf(err, len, "%s: [film_mesh] the line band's spacing across the line (%g m) must be positive and no "
-             "coarser than along it (%g m)", c->path, b->delta, b->dt);
-    return -1;
-  }
-  if (isfinite(l) && b->delta > l) {
-    const case_value *v = case_get(c, "film_mesh", "band_delta");
-    fprintf(stderr, "wetad: warning: %s:%d: [film_mesh] band_delta = %.4g nm is coarser than the contact line's "
-            "cohesive zone l = %.3g nm: the line speed is not converged\n", c->path, v->line, b->delta * 1e9, l * 1e9);
-  }
-  if (pr->r_d != 0) {
-    snprintf(err, len, "%s: [film_mesh] line_band = on needs the defect on the axis (r_d = 0) for now: the band "
-             "of a spot off the axis is not built yet", c->path);
-    return -1;
-  }
-  return 0;
-}
 
 static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   memset(pr, 0, sizeof *pr);
@@ -177,48 +111,18 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
              ms->lc_fine, ms->lc_far);
     return -1;
   }
-  if (read_band(c, pr, err, len)) return -1;
+  if (d3_read_band(c, pr, err, len)) return -1;
   return solid_setup_read(c, &elastic_lens, &pr->lens, err, len);
 }
 
 /* ---- the run's state ------------------------------------------------------ */
 
-typedef struct {
-  const case_t *c;
-  const run_paths *p;
-  d3_params *pr;
-  size_t n, nt, *tri, *out;  /* nodes, triangles, the output nodes on phi = 0 */
-  double *xy, *gx;            /* node coordinates (2 per node), their x (the recorder's grid) */
-  unsigned char *outer;
-  film_mesh fm;
-  double *x, *h, *q;
-  recorder rec;
-  film_drive_result *drive;
-  filmts_stats fs;
-  hmat_stats hs;
-  double t_d, t_first, prof_next, last_print, wall0, t_mesh, t_op;
-  int steps, tty, resumed, restarts0;
-  const filmop *fop;          /* the FE correction (NULL: the half-space alone) */
-  size_t nmir;                /* mirror-plane nodes of the current mesh (d->out, by x) */
-  band bd;                    /* the line band of the current mesh (bd.np = 0: none) */
-  double band_lo, band_hi;    /* the line's offsets from the band's centre line at the last step [m] */
-  double core_in, core_out;   /* the current band's core half-widths [m] */
-  double band_rho[BAND_RAYS]; /* the line the current band was built round (--resume rebuilds it) */
-  band_opts band_o;
-  int remeshes;
-  size_t n_max;               /* the most film nodes of any mesh */
-  double t_remesh;            /* wall time in remeshing (mesh, transfer, operator) [s] */
-  /* the volume balance (backward Euler: exact per step), V0 - V - int
-   * outflow dt over V0, across remeshes (the transfer keeps the volume) */
-  double *bal_x, bal_t, bal_V0, bal_out, bal_max;
-  double vol_jump;            /* the largest relative volume change of a remesh's transfer */
-} d3;
 
 static size_t mirror_nodes(d3 *d);
 
 /* the film on the current mesh (d->xy, tri, outer): its gap shape and
  * defect, the operator, the state arrays (x not filled) */
-static int finish(d3 *d, char *err, size_t len) {
+int d3_finish(d3 *d, char *err, size_t len) {
   d3_params *pr = d->pr;
   const filmop *fop = d->fop;
   double t0;
@@ -276,7 +180,7 @@ static int build(d3 *d, char *err, size_t len) {
   double t0 = util_now();
   if (mesh_film_sector(&d->pr->ms, msh, &d->n, &d->xy, &d->nt, &d->tri, &d->outer, err, len)) return -1;
   d->t_mesh += util_now() - t0;
-  return finish(d, err, len);
+  return d3_finish(d, err, len);
 }
 
 /* the nodes on the mirror plane phi = 0 (d->out), by radius */
@@ -331,184 +235,6 @@ static void contact_line(const d3 *d, double *mean, double *lo, double *hi) {
   *mean = sum / (double)got, *lo = r0, *hi = r1;
 }
 
-/* the volume balance at an accepted state (step 0: the start); with
- * backward Euler the discrete outflow dt F(x_{k+1}, (x_{k+1} - x_k)/dt) is
- * exactly what the mass rows remove (film.h), so V0 - V - sum of it is
- * round-off; BDF2 has no such identity and the balance is not kept */
-static int balance_step(d3 *d, int step, double t, const double *x) {
-  if (d->pr->o.scheme != FILMTS_BEULER) return 0;
-  size_t N = 2 * d->n;
-  const film_phys *ph = &d->pr->ph;
-  if (step == 0 && !d->bal_x) {
-    if (!d->resumed) d->bal_V0 = film_volume(&d->fm, ph, x), d->bal_out = 0; /* resumed: run.h5's */
-  } else if (d->bal_x && t > d->bal_t) {
-    double dt = t - d->bal_t, *xd = malloc(N * sizeof *xd);
-    if (!xd) return -1;
-    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - d->bal_x[i]) / dt;
-    d->bal_out += dt * film_outflow(&d->fm, ph, t, x, xd);
-    free(xd);
-    double V = film_volume(&d->fm, ph, x), b = (d->bal_V0 - V - d->bal_out) / d->bal_V0;
-    if (fabs(b) > d->bal_max) d->bal_max = fabs(b);
-  }
-  double *b = realloc(d->bal_x, N * sizeof *b); /* the mesh may have changed */
-  if (!b) return -1;
-  d->bal_x = b;
-  memcpy(d->bal_x, x, N * sizeof *x);
-  d->bal_t = t;
-  return 0;
-}
-
-/* ---- the line band ------------------------------------------------------- */
-
-/* the dry spot's line about the apex along BAND_RAYS rays over [0, phi0]
- * (the innermost crossing of h = 1.5 h*): 0, or -1 if a ray misses it */
-static int line_rays(const d3 *d, double *rho) {
-  film_contour fc;
-  if (film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * d->pr->ph.hstar, &fc)) return -1;
-  int rc = 0;
-  for (size_t k = 0; k < BAND_RAYS && !rc; k++) {
-    double rout;
-    size_t nh = film_contour_ray(&fc, d->pr->phi0 * (double)k / (BAND_RAYS - 1), &rho[k], &rout);
-    if (!nh || !(rho[k] > 0)) rc = -1;
-  }
-  film_contour_free(&fc);
-  return rc;
-}
-
-/* the band's half-widths for a line whose smallest radius is rmin: the
- * core inward no wider than half of it (its layers meet at the apex) */
-static band_opts band_for(const d3_params *pr, double rmin) {
-  band_opts o = pr->bo;
-  o.w_in = fmin(o.w_in, 0.5 * rmin);
-  o.dt = fmin(o.dt, pr->band_angle * rmin);
-  if (o.dt < o.delta) o.dt = o.delta;
-  return o;
-}
-
-/* a new mesh is due: the first band once the dry spot's smallest radius
- * reaches band_start, then whenever the line has left the middle of its
- * band's core (0.6 of the core's half-width to either side) */
-static int remesh_due(d3 *d, double rlo) {
-  const d3_params *pr = d->pr;
-  if (!pr->line_band || isnan(rlo)) return 0;
-  if (!d->bd.np) return rlo >= pr->band_start;
-  double rho[BAND_RAYS], pts[2 * BAND_RAYS];
-  if (line_rays(d, rho)) return 0;
-  for (size_t k = 0; k < BAND_RAYS; k++) {
-    double ps = pr->phi0 * (double)k / (BAND_RAYS - 1);
-    pts[2 * k] = rho[k] * cos(ps), pts[2 * k + 1] = rho[k] * sin(ps);
-  }
-  band_offset(&d->bd, pts, BAND_RAYS, &d->band_lo, &d->band_hi);
-  return d->band_hi > 0.6 * d->core_out || d->band_lo < -0.6 * d->core_in;
-}
-
-/* the new mesh round the line of the last accepted state: the band, gmsh's
- * mesh of the rest, the film moved onto it conservatively (film/remap.h:
- * h's volume kept to round-off; P, the algebraic unknown, by the same
- * transfer as the Newton solve's first guess), the operator rebuilt */
-/* the mesh with the band round the line rho (BAND_RAYS rays over [0, phi0])
- * with the options o: the band into *nb, the joined mesh into the arrays */
-static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band *nb, size_t *n1, double **xy1,
-                       size_t *nt1, size_t **tri1, unsigned char **outer1, char *err, size_t len) {
-  const d3_params *pr = d->pr;
-  /* the band stays inside the remeshed region r < r_split ([film_mesh] r_line) */
-  double r_max = pr->ms.r_split > 0 ? 0.98 * pr->ms.r_split : 0.9 * pr->ms.R_out;
-  if (band_build(0, 0, 0, rho, BAND_RAYS, 0, pr->phi0, pr->phi0, r_max, o, nb, err, len)) {
-    size_t l = strlen(err);
-    if (pr->ms.r_split > 0)
-      snprintf(err + l, len - l, " (the band must stay within r = %.4g um: r_stop and the band's width)",
-               pr->ms.r_split * 1e6);
-    return -1;
-  }
-  mesh_sector ms = pr->ms; /* (its r_split: the mesh beyond the line's region is the same at every remesh) */
-  char msh[4200];
-  util_path(msh, sizeof msh, "%s/film.msh", d->p->dir);
-  if (band_mesh(nb, &ms, msh, n1, xy1, nt1, tri1, outer1, err, len)) {
-    band_free(nb);
-    return -1;
-  }
-  return 0;
-}
-
-/* the current mesh replaced by the arrays (the band nb its line band); the
- * film and operator rebuilt on it */
-static int adopt_mesh(d3 *d, band *nb, const band_opts *o, const double *rho, size_t n1, double *xy1, size_t nt1,
-                      size_t *tri1, unsigned char *outer1, char *err, size_t len) {
-  film_mesh_free(&d->fm);
-  free(d->xy), free(d->tri), free(d->outer), free(d->x), free(d->h), free(d->q), free(d->out), free(d->gx);
-  d->x = d->h = d->q = d->gx = NULL, d->out = NULL;
-  band_free(&d->bd);
-  d->bd = *nb;
-  d->band_o = *o;
-  memcpy(d->band_rho, rho, sizeof d->band_rho);
-  d->core_in = nb->w_in, d->core_out = nb->w_out;
-  d->n = n1, d->xy = xy1, d->nt = nt1, d->tri = tri1, d->outer = outer1;
-  return finish(d, err, len);
-}
-
-/* the new mesh round the line of the last accepted state: the band, gmsh's
- * mesh of the rest, the film moved onto it conservatively (film/remap.h:
- * h's volume kept to round-off; P, the algebraic unknown, by the same
- * transfer, a first guess that the driver's fixed steps after a regrid
- * relax), the operator rebuilt */
-static int remesh(d3 *d, double t, const double *x, char *err, size_t len) {
-  const d3_params *pr = d->pr;
-  double t0 = util_now(), rho[BAND_RAYS], rmin = INFINITY;
-  if (line_rays(d, rho)) {
-    snprintf(err, len, "t = %g s: a ray from the apex misses the contact line: no band to build", t);
-    return -1;
-  }
-  for (size_t k = 0; k < BAND_RAYS; k++) rmin = fmin(rmin, rho[k]);
-  band_opts o = band_for(pr, rmin);
-  /* the line's shape is as good as the mesh it was read from: the case's
-   * triangles at first (their imprint filtered out), then the band's */
-  o.lam = fmax(8 * (d->bd.np ? d->bd.s[d->bd.nl - 1] - d->bd.s[d->bd.nl - 2] : pr->ms.lc_fine),
-               4 * (o.w_in + o.w_out)); /* and wiggles shorter than 4 core widths stay inside the core */
-  band nb;
-  size_t n1, nt1, *tri1;
-  double *xy1;
-  unsigned char *outer1;
-  char e2[1024];
-  if (band_remesh(d, rho, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, e2, sizeof e2)) {
-    snprintf(err, len, "t = %g s: the line band's mesh: %.900s", t, e2);
-    return -1;
-  }
-  double *x1 = malloc(2 * n1 * sizeof *x1), unc = 0;
-  if (!x1 || film_remap_cells(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, x1, &unc, e2, sizeof e2) ||
-      film_remap_cells(d->n, d->xy, d->nt, d->tri, x + d->n, n1, xy1, nt1, tri1, x1 + n1, NULL, e2, sizeof e2)) {
-    snprintf(err, len, "t = %g s: the transfer to the new mesh: %s", t, x1 ? e2 : "out of memory");
-    free(x1), free(xy1), free(tri1), free(outer1), band_free(&nb);
-    return -1;
-  }
-  d->t_mesh += util_now() - t0;
-  double V0 = film_volume(&d->fm, &pr->ph, x), S0 = 0, S1 = 0, A0 = 0, A1 = 0;
-  for (size_t i = 0; i < d->n; i++) S0 += d->fm.g.a[i] * x[i], A0 += d->fm.g.a[i];
-  if (adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, err, len)) {
-    free(x1);
-    return -1;
-  }
-  memcpy(d->x, x1, 2 * n1 * sizeof *x1);
-  free(x1);
-  if (d->bal_x) { /* the balance goes on from the transferred state (its volume is the old one's) */
-    double *b = realloc(d->bal_x, 2 * n1 * sizeof *b);
-    if (!b) return snprintf(err, len, "out of memory"), -1;
-    d->bal_x = b;
-    memcpy(d->bal_x, d->x, 2 * n1 * sizeof *b);
-  }
-  for (size_t i = 0; i < n1; i++) d->h[i] = pr->ph.hstar * d->x[i];
-  double dv = fabs(film_volume(&d->fm, &pr->ph, d->x) / V0 - 1);
-  for (size_t i = 0; i < d->n; i++) S1 += d->fm.g.a[i] * d->x[i], A1 += d->fm.g.a[i];
-  if (getenv("BAND_DEBUG")) fprintf(stderr, "remesh: V0 %.12e V1 %.12e uncovered %.3e m^2; all nodes %.12e %.12e, area %.12e %.12e\n", V0, film_volume(&d->fm, &pr->ph, d->x), unc, S0, S1, A0, A1);
-  if (dv > d->vol_jump) d->vol_jump = dv;
-  d->remeshes++;
-  d->t_remesh += util_now() - t0;
-  if (d->tty) fputc('\n', stderr);
-  fprintf(stderr, "wetad: t = %.6g s: line band %zu x %zu (across %.3g nm in a core of %.3g/%.3g um, along %.3g um), "
-          "%zu nodes, remeshed in %.1f s\n", t, d->bd.np, d->bd.nl, o.delta * 1e9, d->bd.w_in * 1e6, d->bd.w_out * 1e6,
-          o.dt * 1e6, n1, util_now() - t0);
-  return 0;
-}
-
 /* ---- the driver's hooks ------------------------------------------------- */
 
 static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors **sc, const filmts_motion **mv,
@@ -523,7 +249,7 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors *
 }
 
 static int hook_regrid(void *ctx, double t, const double *x, char *err, size_t len) {
-  return remesh(ctx, t, x, err, len);
+  return d3_remesh(ctx, t, x, err, len);
 }
 
 static void progress(d3 *d, double t, double dt, int its, double hmin, double rcl, int force) {
@@ -567,7 +293,9 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   size_t n = d->n;
   if (x != d->x) memcpy(d->x, x, 2 * n * sizeof *x);
   if (rec_set_state(&d->rec, d->gx, n, x)) return -1; /* the grid: the nodes' x (the mesh is the case's) */
-  if (balance_step(d, step, t, x)) return -1;
+  /* the balance from the run's first state (resumed: run.h5's), on through remeshes */
+  if (pr->o.scheme == FILMTS_BEULER && film_balance_step(&d->bal, &d->fm, &pr->ph, step == 0 && !d->bal.x && !d->resumed, t, x))
+    return -1;
   if (step == 0 && rec_steps(&d->rec) > 0) return 0;   /* resumed: already stored */
   double hmin = INFINITY, Pmax = -INFINITY, F = 0, h_apex = NAN, r_apex = INFINITY;
   for (size_t i = 0; i < n; i++) {
@@ -597,7 +325,7 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
     if (frame(d, t)) return -1;
     while (d->prof_next <= t) d->prof_next += pr->prof_dt;
   }
-  *act = stop ? FILM_STOP : remesh_due(d, rlo) ? FILM_REGRID : FILM_GO;
+  *act = stop ? FILM_STOP : d3_remesh_due(d, rlo) ? FILM_REGRID : FILM_GO;
   progress(d, t, dt, its, hmin, rcl, 0);
   return 0;
 }
@@ -626,59 +354,10 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "remesh_volume_change_max", d->vol_jump);
   rc |= h5out_attr_double(file, "wall_remesh_s", d->t_remesh);
   rc |= h5out_attr_double(file, "film_nodes_max", (double)d->n_max);
-  rc |= h5out_attr_double(file, "volume_balance_V0", d->bal_V0);
-  rc |= h5out_attr_double(file, "volume_balance_out", d->bal_out);
-  rc |= h5out_attr_double(file, "volume_balance_max", d->bal_max);
-  if (d->bd.np) { /* the line band of the current mesh: --resume builds the same mesh again */
-    g = H5Gcreate2(file, "band", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (g < 0) return -1;
-    size_t dims[2] = {BAND_RAYS, 1};
-    const band_opts *o = &d->band_o;
-    rc |= h5out_dataset(g, "rho", 1, dims, d->band_rho);
-    rc |= h5out_attr_double(g, "delta", o->delta) | h5out_attr_double(g, "w_in", o->w_in);
-    rc |= h5out_attr_double(g, "w_out", o->w_out) | h5out_attr_double(g, "dt", o->dt);
-    rc |= h5out_attr_double(g, "grow", o->grow) | h5out_attr_double(g, "lam", o->lam);
-    H5Gclose(g);
-  }
-  return rc;
-}
-
-/* --resume of a run whose mesh follows the line: its last band from
- * run.h5, the same mesh built again (gmsh is deterministic), the counters;
- * 0 also when the run had no band yet */
-static int resume_band(d3 *d, hid_t f, char *err, size_t len) {
-  double v;
-  if (!h5in_attr_double(f, "remeshes", &v)) d->remeshes = (int)v;
-  if (!h5in_attr_double(f, "remesh_volume_change_max", &v)) d->vol_jump = v;
-  if (!h5in_attr_double(f, "wall_remesh_s", &v)) d->t_remesh = v;
-  if (!h5in_attr_double(f, "film_nodes_max", &v)) d->n_max = (size_t)v;
-  if (!h5in_attr_double(f, "volume_balance_V0", &v)) d->bal_V0 = v;
-  if (!h5in_attr_double(f, "volume_balance_out", &v)) d->bal_out = v;
-  if (!h5in_attr_double(f, "volume_balance_max", &v)) d->bal_max = v;
-  if (H5Lexists(f, "band", H5P_DEFAULT) <= 0) return 0;
-  hid_t g = H5Gopen2(f, "band", H5P_DEFAULT);
-  int rk, bad = g < 0;
-  size_t dims[2];
-  double *rho = NULL;
-  band_opts o = {0};
-  if (!bad)
-    bad = h5in_dataset(g, "rho", &rk, dims, &rho) || dims[0] != BAND_RAYS || h5in_attr_double(g, "delta", &o.delta) ||
-          h5in_attr_double(g, "w_in", &o.w_in) || h5in_attr_double(g, "w_out", &o.w_out) ||
-          h5in_attr_double(g, "dt", &o.dt) || h5in_attr_double(g, "grow", &o.grow) ||
-          h5in_attr_double(g, "lam", &o.lam);
-  if (g >= 0) H5Gclose(g);
-  if (bad) {
-    free(rho);
-    snprintf(err, len, "the stored line band in run.h5 is incomplete");
-    return -1;
-  }
-  band nb;
-  size_t n1, nt1, *tri1;
-  double *xy1;
-  unsigned char *outer1;
-  int rc = band_remesh(d, rho, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, err, len) ||
-           adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, err, len) ? -1 : 0;
-  free(rho);
+  rc |= h5out_attr_double(file, "volume_balance_V0", d->bal.V0);
+  rc |= h5out_attr_double(file, "volume_balance_out", d->bal.out);
+  rc |= h5out_attr_double(file, "volume_balance_max", d->bal.max);
+  rc |= d3_write_band(d, file);
   return rc;
 }
 
@@ -759,7 +438,7 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "film_nodes_end", (double)d->n);
   summary_num(j, "remeshes", d->remeshes);
   summary_num(j, "remesh_volume_change_max", d->remeshes ? d->vol_jump : NAN);
-  summary_num(j, "volume_balance_max", pr->o.scheme == FILMTS_BEULER ? d->bal_max : NAN);
+  summary_num(j, "volume_balance_max", pr->o.scheme == FILMTS_BEULER ? d->bal.max : NAN);
   summary_num(j, "wall_remesh_s", d->t_remesh);
   summary_num(j, "band_delta_m", pr->line_band ? pr->bo.delta : NAN);
   summary_num(j, "band_core_m", pr->line_band ? pr->bo.w_out : NAN);
@@ -790,7 +469,7 @@ static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t 
   util_path(path, sizeof path, "%s/run.h5", d->p->dir);
   hid_t fb = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (fb >= 0) {
-    int brc = resume_band(d, fb, err, len);
+    int brc = d3_resume_band(d, fb, err, len);
     H5Fclose(fb);
     if (brc) return -1;
   }
@@ -924,6 +603,6 @@ done:
   elastic_setup_free(&pr.lens);
   free(d.xy), free(d.gx), free(d.tri), free(d.outer), free(d.x), free(d.h), free(d.q), free(d.out);
   band_free(&d.bd);
-  free(d.bal_x);
+  film_balance_free(&d.bal);
   return rc;
 }

@@ -561,7 +561,7 @@ static int finish(dewet *d, dewet_solids *s, const film_drive_result *res, const
   /* the walls over every run of a resumed case (film/recorder.h) */
   dewet_run_info ri = {status, rec_wall(&d->rec), s->t_mesh, s->t_op, rec_wall_film(&d->rec), util_now() - tp0,
                        mismatch, d->islands, d->islands_max,
-                       d->pr->o.scheme == FILMTS_BEULER ? d->bal_max : NAN, d->moving_steps,
+                       d->pr->o.scheme == FILMTS_BEULER ? d->bal.max : NAN, d->moving_steps,
                        d->drive ? d->drive->regrids : 0};
   if (dewet_write_summary(d->c, d->p, d->pr, d->rec.nout, &sm, &ri)) {
     snprintf(err, len, "cannot write %s/summary.json", d->p->dir);

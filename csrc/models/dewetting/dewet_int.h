@@ -113,7 +113,7 @@ typedef struct {
   double *xg;           /* the state as h / h*, p on the current positions (moving nodes) */
   /* the volume balance of each stretch (backward Euler runs): V(start) -
    * V(now) - the outflow since, over V(start); its largest magnitude */
-  double *bal_x, bal_t, bal_V0, bal_out, bal_max;
+  film_balance bal; /* the volume balance (backward Euler) */
   int moving_steps;     /* accepted steps on moving nodes */
   int cm_resume;        /* --resume: cm, lines and abar are the stored stretch's (dewet_moving_read) */
   const double *resume_x; /* --resume on moving nodes: the solver's unknowns (the integrator's history) */

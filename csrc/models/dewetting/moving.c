@@ -11,31 +11,14 @@
 
 void dewet_moving_free(dewet *d) {
   comove_free(&d->cm);
-  free(d->abar), free(d->rf), free(d->Uf), free(d->xg), free(d->bal_x);
-  d->abar = d->rf = d->Uf = d->xg = d->bal_x = NULL;
+  free(d->abar), free(d->rf), free(d->Uf), free(d->xg);
+  film_balance_free(&d->bal);
+  d->abar = d->rf = d->Uf = d->xg = NULL;
 }
 
 int dewet_balance_step(dewet *d, int step, double t, const double *x) {
   if (d->pr->o.scheme != FILMTS_BEULER) return 0;
-  size_t N = 2 * d->ng;
-  const film_phys *ph = &d->pr->ph;
-  if (step == 0) {
-    free(d->bal_x);
-    d->bal_x = malloc(N * sizeof *d->bal_x);
-    if (!d->bal_x) return -1;
-    d->bal_V0 = film_volume(&d->fm, ph, x), d->bal_out = 0;
-  } else if (d->bal_x && t > d->bal_t) {
-    double dt = t - d->bal_t, *xd = malloc(N * sizeof *xd);
-    if (!xd) return -1;
-    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - d->bal_x[i]) / dt;
-    d->bal_out += dt * film_outflow(&d->fm, ph, t, x, xd);
-    free(xd);
-    double V = film_volume(&d->fm, ph, x), b = (d->bal_V0 - V - d->bal_out) / d->bal_V0;
-    if (fabs(b) > d->bal_max) d->bal_max = fabs(b);
-  }
-  if (d->bal_x) memcpy(d->bal_x, x, N * sizeof *x);
-  d->bal_t = t;
-  return 0;
+  return film_balance_step(&d->bal, &d->fm, &d->pr->ph, step == 0, t, x); /* each stretch from its start */
 }
 
 /* the faces' radii and tangential displacement of the accepted state x */

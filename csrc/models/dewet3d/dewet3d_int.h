@@ -1,0 +1,82 @@
+/* dewet3d_int.h -- model dewetting_3d's state, shared by dewet3d.c (the
+ * run) and band3d.c (the line-following mesh); private to the model. */
+#ifndef WETAD_DEWET3D_INT_H
+#define WETAD_DEWET3D_INT_H
+
+#include <hdf5.h>
+#include <stddef.h>
+
+#include "base/case.h"
+#include "base/paths.h"
+#include "film/band.h"
+#include "film/driver.h"
+#include "film/film.h"
+#include "film/filmts.h"
+#include "film/recorder.h"
+#include "solid/elastic.h"
+#include "solid/filmop.h"
+#include "solid/hmat.h"
+#include "tools/mesh.h"
+
+#define HCL 1.5       /* the contact line is where h = 1.5 h* (thesis 2.5.1) */
+#define BAND_RAYS 181 /* rays from the apex that read the line a band follows */
+
+typedef struct {
+  double R, Y, nu, Estar, dh, w_d, r_d, l_cz, r_stop, prof_dt, checkpoint_s;
+  int halfspace, stop_td;
+  double phi0;          /* [rad] */
+  mesh_sector ms;
+  film_phys ph;
+  filmts_opts o;
+  char reference[1024]; /* model A's results directory, or "" */
+  elastic_setup lens;
+  int line_band;        /* the mesh follows the line ([film_mesh] line_band) */
+  band_opts bo;         /* its band (w_in the core's largest inward half-width) */
+  double band_start;    /* the dry spot's smallest radius at which the band starts [m] */
+  double band_angle;    /* the largest angle between rungs about the centre [rad] */
+} d3_params;
+
+typedef struct {
+  const case_t *c;
+  const run_paths *p;
+  d3_params *pr;
+  size_t n, nt, *tri, *out;  /* nodes, triangles, the output nodes on phi = 0 */
+  double *xy, *gx;            /* node coordinates (2 per node), their x (the recorder's grid) */
+  unsigned char *outer;
+  film_mesh fm;
+  double *x, *h, *q;
+  recorder rec;
+  film_drive_result *drive;
+  filmts_stats fs;
+  hmat_stats hs;
+  double t_d, t_first, prof_next, last_print, wall0, t_mesh, t_op;
+  int steps, tty, resumed, restarts0;
+  const filmop *fop;          /* the FE correction (NULL: the half-space alone) */
+  size_t nmir;                /* mirror-plane nodes of the current mesh (d->out, by x) */
+  band bd;                    /* the line band of the current mesh (bd.np = 0: none) */
+  double band_lo, band_hi;    /* the line's offsets from the band's centre line at the last step [m] */
+  double core_in, core_out;   /* the current band's core half-widths [m] */
+  double band_rho[BAND_RAYS]; /* the line the current band was built round (--resume rebuilds it) */
+  band_opts band_o;
+  int remeshes;
+  size_t n_max;               /* the most film nodes of any mesh */
+  double t_remesh;            /* wall time in remeshing (mesh, transfer, operator) [s] */
+  film_balance bal;           /* the volume balance (backward Euler), across remeshes (the transfer keeps the volume) */
+  double vol_jump;            /* the largest relative volume change of a remesh's transfer */
+} d3;
+
+/* the film and operator on the current mesh (d->xy, tri, outer) */
+int d3_finish(d3 *d, char *err, size_t len);
+
+/* band3d.c: the line band's case keys (after the rest of d3_params) */
+int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len);
+/* a new band is due after this accepted step (rlo: the line's smallest
+ * radius, NAN without one) */
+int d3_remesh_due(d3 *d, double rlo);
+/* the mesh rebuilt round the line of the accepted state x at t */
+int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len);
+/* run.h5's /band, and --resume from it */
+int d3_write_band(const d3 *d, hid_t file);
+int d3_resume_band(d3 *d, hid_t f, char *err, size_t len);
+
+#endif
