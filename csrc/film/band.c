@@ -1,7 +1,9 @@
 /* band.c -- the fine band of a 3-D film mesh round a contact line (see
  * band.h). */
+#define _DEFAULT_SOURCE /* realpath */
 #include "film/band.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -630,7 +632,13 @@ int band_mesh(const band *b, const mesh_sector *msv, const char *msh, size_t *n,
   char geo[4200];
   snprintf(geo, sizeof geo, "%s.band.geo", msh);
   if (band_write_geo(b, ms.phi0 * M_PI / 180, ms.R_out, geo, err, len)) return -1;
-  ms.band_file = geo;
+  /* gmsh resolves an Include relative to the including geo file: an absolute path */
+  char abs[PATH_MAX];
+  if (!realpath(geo, abs)) {
+    snprintf(err, len, "cannot resolve %s", geo);
+    return -1;
+  }
+  ms.band_file = abs;
   ms.lc_band = b->s[b->nl - 1] - b->s[b->nl - 2];
   size_t n0, nt0, *t0;
   double *x0;
