@@ -6,6 +6,7 @@
 #ifndef WETAD_NUM_H
 #define WETAD_NUM_H
 
+#include <math.h>
 #include <stddef.h>
 
 /* growable array of doubles (zero-initialise; free v) */
@@ -41,5 +42,15 @@ double num_axi_hat_force(const double *r, size_t n, size_t j);
  * sample itself where r appears there (NAN before, e.g. a contact line not
  * yet born) or already starts at or above x; NAN if never. */
 double num_first_crossing(const double *t, const double *r, size_t n, size_t stride, double x);
+
+/* twice the signed area of the plane triangle (a, b, c): > 0 counter-clockwise */
+static inline double num_area2(const double *a, const double *b, const double *c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+/* cot of the angle at p of the plane triangle (p, u, v) */
+static inline double num_cot(const double *p, const double *u, const double *v) {
+  double ux = u[0] - p[0], uy = u[1] - p[1], vx = v[0] - p[0], vy = v[1] - p[1];
+  return (ux * vx + uy * vy) / fabs(ux * vy - uy * vx);
+}
 
 #endif

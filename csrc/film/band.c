@@ -9,11 +9,26 @@
 #include <string.h>
 
 #include "base/num.h"
+#include "film/film.h"
 #include "tools/mesh.h"
 
 void band_free(band *b) {
   free(b->s), free(b->line), free(b->nrm), free(b->xy), free(b->tri);
   memset(b, 0, sizeof *b);
+}
+
+/* one side's growth beyond its core (half-width w0): offsets (at most
+ * 500) whose spacing grows by o->grow from delta up to dt, within wmax;
+ * their count */
+static size_t growth(const band_opts *o, double w0, double wmax, double *off) {
+  size_t g = 0;
+  double d = o->delta, w = w0;
+  while (d < o->dt && g < 500) {
+    d = fmin(d * o->grow, o->dt);
+    if (w + d >= wmax) break;
+    w += d, off[g++] = w;
+  }
+  return g;
 }
 
 /* the offsets: the core (uniform delta over [-w_in, w_out]) and the growth
@@ -29,20 +44,8 @@ static int layers(const band_opts *o, double win_max, double wout_max, band *b, 
     return -1;
   }
   b->w_in = (double)ni * o->delta, b->w_out = (double)no * o->delta;
-  double in[512], out[512];
-  size_t gi = 0, go = 0;
-  double d = o->delta, w = (double)ni * o->delta;
-  while (d < o->dt && gi < 500) { /* inward growth, within win_max */
-    d = fmin(d * o->grow, o->dt);
-    if (w + d >= win_max) break;
-    w += d, in[gi++] = w;
-  }
-  d = o->delta, w = (double)no * o->delta;
-  while (d < o->dt && go < 500) {
-    d = fmin(d * o->grow, o->dt);
-    if (w + d >= wout_max) break;
-    w += d, out[go++] = w;
-  }
+  double in[500], out[500];
+  size_t gi = growth(o, b->w_in, win_max, in), go = growth(o, b->w_out, wout_max, out);
   b->nl = gi + ni + 1 + no + go;
   b->s = malloc(b->nl * sizeof *b->s);
   if (!b->s) {
@@ -153,9 +156,6 @@ static void normals(band *b, double phi0) {
   }
 }
 
-/* twice the signed area of (a, b, c) */
-static double area2(const double *a, const double *b, const double *c);
-
 /* the smallest radius of curvature of the centre line where it bends
  * towards c (*in) and away from it (*out), from the circles through
  * neighbouring points (at a mirror plane the neighbour's image) */
@@ -176,7 +176,7 @@ static void curvature(const band *b, double phi0, double *in, double *out) {
       double R[2] = {2 * a * d[0] - N[0], 2 * a * d[1] - N[1]};
       memcpy(P, j ? N : R, sizeof P), memcpy(Q, j ? R : N, sizeof Q);
     }
-    double A2 = area2(P, M, Q), a = hypot(M[0] - P[0], M[1] - P[1]), c = hypot(Q[0] - M[0], Q[1] - M[1]),
+    double A2 = num_area2(P, M, Q), a = hypot(M[0] - P[0], M[1] - P[1]), c = hypot(Q[0] - M[0], Q[1] - M[1]),
            e = hypot(Q[0] - P[0], Q[1] - P[1]);
     if (fabs(A2) < 1e-300) continue;
     double R = a * c * e / (2 * fabs(A2));
@@ -184,10 +184,6 @@ static void curvature(const band *b, double phi0, double *in, double *out) {
     if (A2 > 0) *in = fmin(*in, R);
     else *out = fmin(*out, R);
   }
-}
-
-static double area2(const double *a, const double *b, const double *c) {
-  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
 
 /* the angle at b of the triangle (a, b, c) */
@@ -213,8 +209,8 @@ static int triangulate(band *b, char *err, size_t len) {
       for (int i = 0; i < 4; i++) P[i] = b->xy + 2 * v[i];
       /* the layers fold over where a quad's orientation flips (clockwise:
        * j runs counter-clockwise about c, k away from it) */
-      if (!(area2(P[0], P[1], P[2]) < 0 && area2(P[0], P[2], P[3]) < 0 && area2(P[0], P[1], P[3]) < 0 &&
-            area2(P[1], P[2], P[3]) < 0)) {
+      if (!(num_area2(P[0], P[1], P[2]) < 0 && num_area2(P[0], P[2], P[3]) < 0 && num_area2(P[0], P[1], P[3]) < 0 &&
+            num_area2(P[1], P[2], P[3]) < 0)) {
         snprintf(err, len, "the band's layers fold over at rung %zu, layer %zu (offset %.3g um): the line is "
                  "curved more tightly than the band is wide", j, k, b->s[k] * 1e6);
         return -1;
@@ -363,8 +359,7 @@ static size_t rung(FILE *f, const band *b, int m, size_t j, size_t k0, size_t k1
   return L;
 }
 
-int band_write_geo(const band *b, double phi0, double R_out, const char *path, char *err, size_t len) {
-  (void)R_out;
+int band_write_geo(const band *b, double phi0, const char *path, char *err, size_t len) {
   char tmp[4200];
   snprintf(tmp, sizeof tmp, "%s.tmp", path);
   FILE *f = fopen(tmp, "w");
@@ -440,30 +435,16 @@ static int cmp_x(const void *a, const void *b) {
  * triangle at the foot of its obtuse vertex on the edge, two right
  * triangles whose boundary edges face acute angles.  Returns the splits,
  * or -1 on out of memory. */
-typedef struct {
-  size_t a, b, t;
-} bedge;
-static int cmp_bedge(const void *x, const void *y) {
-  const bedge *p = x, *q = y;
-  if (p->a != q->a) return (p->a > q->a) - (p->a < q->a);
-  return (p->b > q->b) - (p->b < q->b);
-}
 static long split_obtuse_boundary(size_t *n, double **xy, size_t *nt, size_t **tri, unsigned char **outer) {
   size_t m = 3 * *nt;
-  bedge *e = malloc(m * sizeof *e);
+  film_side *e = film_tri_sides(*nt, *tri);
   if (!e) return -1;
-  for (size_t t = 0; t < *nt; t++)
-    for (int k = 0; k < 3; k++) {
-      size_t a = (*tri)[3 * t + (size_t)k], b = (*tri)[3 * t + (size_t)(k + 1) % 3];
-      e[3 * t + (size_t)k] = (bedge){a < b ? a : b, a < b ? b : a, t};
-    }
-  qsort(e, m, sizeof *e, cmp_bedge);
   long splits = 0;
   for (size_t i = 0; i < m; i++) {
     int single = !(i + 1 < m && e[i + 1].a == e[i].a && e[i + 1].b == e[i].b) &&
                  !(i > 0 && e[i - 1].a == e[i].a && e[i - 1].b == e[i].b);
     if (!single) continue;
-    size_t t = e[i].t, *v = *tri + 3 * t, c = v[0] + v[1] + v[2] - e[i].a - e[i].b;
+    size_t t = e[i].k / 3, *v = *tri + 3 * t, c = v[0] + v[1] + v[2] - e[i].a - e[i].b;
     const double *A = *xy + 2 * e[i].a, *B = *xy + 2 * e[i].b, *C = *xy + 2 * c;
     double ux = A[0] - C[0], uy = A[1] - C[1], wx = B[0] - C[0], wy = B[1] - C[1];
     if (ux * wx + uy * wy >= -1e-12 * (ux * ux + uy * uy + wx * wx + wy * wy)) continue; /* not obtuse at C */
@@ -494,51 +475,39 @@ static long split_obtuse_boundary(size_t *n, double **xy, size_t *nt, size_t **t
   return splits;
 }
 
-/* cot of the angle at p in the triangle (p, u, v) */
-static double cot3(const double *p, const double *u, const double *v) {
-  double ux = u[0] - p[0], uy = u[1] - p[1], vx = v[0] - p[0], vy = v[1] - p[1];
-  return (ux * vx + uy * vy) / fabs(ux * vy - uy * vx);
-}
-
 /* Lawson flips of the interior edges whose cotangent weight is negative
  * (gmsh leaves the odd one beside the band's boundary rows): a flipped
  * edge of a convex quadrilateral is its Delaunay diagonal.  Returns the
  * flips, or -1 on out of memory. */
 static long flip_negative(const double *xy, size_t nt, size_t *tri) {
   long flips = 0;
-  bedge *e = malloc(3 * nt * sizeof *e);
-  if (!e) return -1;
   for (int pass = 0; pass < 20; pass++) {
     size_t m = 3 * nt;
-    for (size_t t = 0; t < nt; t++)
-      for (int k = 0; k < 3; k++) {
-        size_t a = tri[3 * t + (size_t)k], b = tri[3 * t + (size_t)(k + 1) % 3];
-        e[3 * t + (size_t)k] = (bedge){a < b ? a : b, a < b ? b : a, t};
-      }
-    qsort(e, m, sizeof *e, cmp_bedge);
+    film_side *e = film_tri_sides(nt, tri);
+    if (!e) return -1;
     long now = 0;
     for (size_t i = 0; i + 1 < m; i++) {
       if (e[i + 1].a != e[i].a || e[i + 1].b != e[i].b) continue;
-      size_t t0 = e[i].t, t1 = e[i + 1].t, a = e[i].a, b = e[i].b, *v0 = tri + 3 * t0, *v1 = tri + 3 * t1;
+      size_t t0 = e[i].k / 3, t1 = e[i + 1].k / 3, a = e[i].a, b = e[i].b, *v0 = tri + 3 * t0, *v1 = tri + 3 * t1;
       size_t c = v0[0] + v0[1] + v0[2] - a - b, d = v1[0] + v1[1] + v1[2] - a - b;
       if (c == d) continue;
       const double *A = xy + 2 * a, *B = xy + 2 * b, *C = xy + 2 * c, *D = xy + 2 * d;
-      if (cot3(C, A, B) + cot3(D, A, B) >= -1e-12) continue;
+      if (num_cot(C, A, B) + num_cot(D, A, B) >= -1e-12) continue;
       /* convex: c and d on either side of ab, a and b on either side of cd */
-      if (area2(A, B, C) * area2(A, B, D) >= 0 || area2(C, D, A) * area2(C, D, B) >= 0) continue;
+      if (num_area2(A, B, C) * num_area2(A, B, D) >= 0 || num_area2(C, D, A) * num_area2(C, D, B) >= 0) continue;
       /* keep each triangle's orientation: (c, d, x) with the sense of t0 */
-      double s0 = area2(xy + 2 * v0[0], xy + 2 * v0[1], xy + 2 * v0[2]);
+      double s0 = num_area2(xy + 2 * v0[0], xy + 2 * v0[1], xy + 2 * v0[2]);
       size_t n0[3] = {c, d, a}, n1[3] = {d, c, b};
-      if ((area2(C, D, A) > 0) != (s0 > 0)) n0[0] = d, n0[1] = c;
-      if ((area2(D, C, B) > 0) != (s0 > 0)) n1[0] = c, n1[1] = d;
+      if ((num_area2(C, D, A) > 0) != (s0 > 0)) n0[0] = d, n0[1] = c;
+      if ((num_area2(D, C, B) > 0) != (s0 > 0)) n1[0] = c, n1[1] = d;
       memcpy(v0, n0, sizeof n0), memcpy(v1, n1, sizeof n1);
       now++;
       i++; /* t0 and t1 changed: their other edges wait for the next pass */
     }
+    free(e);
     flips += now;
     if (!now) break;
   }
-  free(e);
   return flips;
 }
 
@@ -631,7 +600,7 @@ int band_mesh(const band *b, const mesh_sector *msv, const char *msh, size_t *n,
   mesh_sector ms = *msv;
   char geo[4200];
   snprintf(geo, sizeof geo, "%s.band.geo", msh);
-  if (band_write_geo(b, ms.phi0 * M_PI / 180, ms.R_out, geo, err, len)) return -1;
+  if (band_write_geo(b, ms.phi0 * M_PI / 180, geo, err, len)) return -1;
   /* gmsh resolves an Include relative to the including geo file: an absolute path */
   char abs[PATH_MAX];
   if (!realpath(geo, abs)) {

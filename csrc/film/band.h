@@ -87,7 +87,7 @@ void band_offset(const band *b, const double *xy, size_t n, double *lo, double *
  * so that gmsh adds none), the mirror planes as chains that pass through
  * the end rungs (arrays mirror0[], mirror1[], embed[], fixed[]); narc the
  * geo's arc count.  0 or -1. */
-int band_write_geo(const band *b, double phi0, double R_out, const char *path, char *err, size_t len);
+int band_write_geo(const band *b, double phi0, const char *path, char *err, size_t len);
 
 /* The film mesh: gmsh's (n0 nodes at xy0, nt0 triangles tri0, outer0 the
  * arc flags) less its triangles inside the band, joined with the band's

@@ -232,6 +232,14 @@ int film_mesh_axi(film_mesh *fm, size_t n, const double *r, const double *Gz, co
  * -1 on a degenerate triangle, a node index out of range or out of memory. */
 int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const size_t *tri,
                   const unsigned char *dirichlet, const double *s, const double *zd, size_t *n_negative);
+/* The 3 nt sides of the triangles tri, side j of triangle t (nodes tri[3 t
+ * + j], tri[3 t + (j + 1) % 3]) as (a < b, k = 3 t + j), sorted by (a, b):
+ * the two sides of an interior edge are neighbours (mesh2d.c).  malloc'd,
+ * NULL on out of memory. */
+typedef struct {
+  size_t a, b, k;
+} film_side;
+film_side *film_tri_sides(size_t nt, const size_t *tri);
 /* A film on the uniform grid of nx x ny nodes at (i dx, j dy), index
  * i ny + j (mesh2d.c): periodic in y with period ny dy, mirror planes (no
  * flux) at x = 0 and x = (nx - 1) dx, whose nodes have half cells; the

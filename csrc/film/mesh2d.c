@@ -13,23 +13,26 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/num.h"
 #include "film/film.h"
 
-typedef struct {
-  size_t a, b, k; /* a < b, and the triangle-side slot */
-} edge_key;
-
 static int cmp_edge(const void *x, const void *y) {
-  const edge_key *p = x, *q = y;
+  const film_side *p = x, *q = y;
   if (p->a != q->a) return p->a < q->a ? -1 : 1;
   if (p->b != q->b) return p->b < q->b ? -1 : 1;
   return 0;
 }
 
-/* cot of the angle at p between p->u and p->v */
-static double cot_at(const double *p, const double *u, const double *v) {
-  double ux = u[0] - p[0], uy = u[1] - p[1], vx = v[0] - p[0], vy = v[1] - p[1];
-  return (ux * vx + uy * vy) / fabs(ux * vy - uy * vx);
+film_side *film_tri_sides(size_t nt, const size_t *tri) {
+  film_side *k = malloc((nt ? 3 * nt : 1) * sizeof *k);
+  if (!k) return NULL;
+  for (size_t t = 0; t < nt; t++)
+    for (size_t j = 0; j < 3; j++) {
+      size_t i0 = tri[3 * t + j], i1 = tri[3 * t + (j + 1) % 3];
+      k[3 * t + j] = (film_side){i0 < i1 ? i0 : i1, i0 < i1 ? i1 : i0, 3 * t + j};
+    }
+  qsort(k, 3 * nt, sizeof *k, cmp_edge);
+  return k;
 }
 
 int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const size_t *tri,
@@ -37,7 +40,7 @@ int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const si
   memset(fm, 0, sizeof *fm);
   if (n < 3 || nt < 1) return -1;
   film_graph *g = &fm->g;
-  edge_key *k = malloc(3 * nt * sizeof *k);
+  film_side *k = NULL;
   double *cw = malloc(3 * nt * sizeof *cw);
   g->n = n;
   g->a = calloc(n, sizeof *g->a);
@@ -46,7 +49,7 @@ int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const si
   fm->topo.s = malloc(n * sizeof *fm->topo.s);
   fm->topo.zd = malloc(n * sizeof *fm->topo.zd);
   int rc = -1;
-  if (!k || !cw || !g->a || !g->x || !g->dirichlet || !fm->topo.s || !fm->topo.zd) goto done;
+  if (!cw || !g->a || !g->x || !g->dirichlet || !fm->topo.s || !fm->topo.zd) goto done;
   memcpy(g->x, xy, 2 * n * sizeof *xy);
   memcpy(fm->topo.s, s, n * sizeof *s);
   memcpy(fm->topo.zd, zd, n * sizeof *zd);
@@ -59,11 +62,10 @@ int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const si
     for (int j = 0; j < 3; j++) {
       size_t i0 = v[j], i1 = v[(j + 1) % 3], i2 = v[(j + 2) % 3]; /* edge (i0, i1), opposite i2 */
       g->a[i0] += A / 3;
-      k[3 * t + j] = (edge_key){i0 < i1 ? i0 : i1, i0 < i1 ? i1 : i0, 3 * t + j};
-      cw[3 * t + j] = 0.5 * cot_at(xy + 2 * i2, xy + 2 * i0, xy + 2 * i1);
+      cw[3 * t + j] = 0.5 * num_cot(xy + 2 * i2, xy + 2 * i0, xy + 2 * i1);
     }
   }
-  qsort(k, 3 * nt, sizeof *k, cmp_edge);
+  if (!(k = film_tri_sides(nt, tri))) goto done;
   size_t ne = 0;
   for (size_t i = 0; i < 3 * nt; i++) ne += !i || cmp_edge(&k[i], &k[i - 1]);
   g->ne = ne;

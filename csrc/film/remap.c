@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/num.h"
+
 #define PMAX 16 /* a triangle clipped by a quadrilateral has at most 7 vertices */
 
 /* the polygon p (np points) clipped to the left of the directed line a -> b */
@@ -36,15 +38,10 @@ static double poly_area(const double (*p)[2], int np, double *cx, double *cy) {
   return 0.5 * a;
 }
 
-/* twice the signed area of the triangle (A, B, C) */
-static double area2(const double *A, const double *B, const double *C) {
-  return (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
-}
-
 /* the triangle's vertices counter-clockwise */
 static void ccw(const double *xy, const size_t *t, const double *P[3]) {
   const double *A = &xy[2 * t[0]], *B = &xy[2 * t[1]], *C = &xy[2 * t[2]];
-  double a2 = area2(A, B, C);
+  double a2 = num_area2(A, B, C);
   P[0] = A, P[1] = a2 > 0 ? B : C, P[2] = a2 > 0 ? C : B;
 }
 
@@ -75,7 +72,7 @@ static int bgrid_build(bgrid *g, size_t n0, const double *xy0, size_t nt0, const
   for (size_t t = 0; t < nt0; t++) {
     const double *P[3];
     ccw(xy0, &tri0[3 * t], P);
-    asum += 0.5 * area2(P[0], P[1], P[2]);
+    asum += 0.5 * num_area2(P[0], P[1], P[2]);
   }
   double h = 2 * sqrt(asum / (double)nt0); /* about two triangles a bucket */
   g->nx = (size_t)fmin(4096, floor((g->x1 - g->x0) / h) + 1), g->ny = (size_t)fmin(4096, floor((g->y1 - g->y0) / h) + 1);
@@ -136,7 +133,7 @@ static int clip_quad(double (*poly)[2], int np, double c4[4][2]) {
  * cell clipped again against Q's three corner cells) */
 static void corner_cells(const double *const P[3], const size_t vi[3], const double *const Q[3], const double *fq,
                          int cells, double *mass, double *cov) {
-  double aq = 0.5 * area2(Q[0], Q[1], Q[2]);
+  double aq = 0.5 * num_area2(Q[0], Q[1], Q[2]);
   if (!(aq > 0)) return;
   for (int k = 0; k < 3; k++) {
     double c4[4][2], poly[PMAX][2];
@@ -148,7 +145,7 @@ static void corner_cells(const double *const P[3], const size_t vi[3], const dou
     double cx = 0, cy = 0, ap = poly_area((const double(*)[2])poly, np, &cx, &cy);
     if (!(ap > 0)) continue;
     if (!cells) {
-      double c[2] = {cx, cy}, l0 = area2(Q[1], Q[2], c) / (2 * aq), l1 = area2(Q[2], Q[0], c) / (2 * aq);
+      double c[2] = {cx, cy}, l0 = num_area2(Q[1], Q[2], c) / (2 * aq), l1 = num_area2(Q[2], Q[0], c) / (2 * aq);
       mass[vi[k]] += ap * (l0 * fq[0] + l1 * fq[1] + (1 - l0 - l1) * fq[2]), cov[vi[k]] += ap;
       continue;
     }
@@ -194,7 +191,7 @@ static int remap(int cells, size_t n0, const double *xy0, size_t nt0, const size
     ccw(xy1, &tri1[3 * t], P);
     size_t vi[3]; /* the node of each P */
     for (int k = 0; k < 3; k++) vi[k] = (size_t)(P[k] - xy1) / 2;
-    double at = 0.5 * area2(P[0], P[1], P[2]);
+    double at = 0.5 * num_area2(P[0], P[1], P[2]);
     if (!(at > 0)) {
       snprintf(err, len, "remap: new triangle %zu is degenerate", t);
       goto done;

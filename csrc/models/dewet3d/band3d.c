@@ -110,10 +110,6 @@ int d3_remesh_due(d3 *d, double rlo) {
   return d->band_hi > 0.6 * d->core_out || d->band_lo < -0.6 * d->core_in;
 }
 
-/* the new mesh round the line of the last accepted state: the band, gmsh's
- * mesh of the rest, the film moved onto it conservatively (film/remap.h:
- * h's volume kept to round-off; P, the algebraic unknown, by the same
- * transfer as the Newton solve's first guess), the operator rebuilt */
 /* the mesh with the band round the line rho (BAND_RAYS rays over [0, phi0])
  * with the options o: the band into *nb, the joined mesh into the arrays */
 static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band *nb, size_t *n1, double **xy1,
@@ -181,16 +177,15 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
     snprintf(err, len, "t = %g s: the line band's mesh: %.900s", t, e2);
     return -1;
   }
-  double *x1 = malloc(2 * n1 * sizeof *x1), unc = 0;
-  if (!x1 || film_remap_cells(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, x1, &unc, e2, sizeof e2) ||
+  double *x1 = malloc(2 * n1 * sizeof *x1);
+  if (!x1 || film_remap_cells(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, x1, NULL, e2, sizeof e2) ||
       film_remap_cells(d->n, d->xy, d->nt, d->tri, x + d->n, n1, xy1, nt1, tri1, x1 + n1, NULL, e2, sizeof e2)) {
     snprintf(err, len, "t = %g s: the transfer to the new mesh: %s", t, x1 ? e2 : "out of memory");
     free(x1), free(xy1), free(tri1), free(outer1), band_free(&nb);
     return -1;
   }
   d->t_mesh += util_now() - t0;
-  double V0 = film_volume(&d->fm, &pr->ph, x), S0 = 0, S1 = 0, A0 = 0, A1 = 0;
-  for (size_t i = 0; i < d->n; i++) S0 += d->fm.g.a[i] * x[i], A0 += d->fm.g.a[i];
+  double V0 = film_volume(&d->fm, &pr->ph, x);
   if (adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, err, len)) {
     free(x1);
     return -1;
@@ -199,8 +194,6 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   free(x1);
   for (size_t i = 0; i < n1; i++) d->h[i] = pr->ph.hstar * d->x[i];
   double dv = fabs(film_volume(&d->fm, &pr->ph, d->x) / V0 - 1);
-  for (size_t i = 0; i < d->n; i++) S1 += d->fm.g.a[i] * d->x[i], A1 += d->fm.g.a[i];
-  if (getenv("BAND_DEBUG")) fprintf(stderr, "remesh: V0 %.12e V1 %.12e uncovered %.3e m^2; all nodes %.12e %.12e, area %.12e %.12e\n", V0, film_volume(&d->fm, &pr->ph, d->x), unc, S0, S1, A0, A1);
   if (dv > d->vol_jump) d->vol_jump = dv;
   d->remeshes++;
   d->t_remesh += util_now() - t0;
