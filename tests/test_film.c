@@ -1229,6 +1229,67 @@ static void band_case(int kind, double phi0, double cx, double cy, double rho0, 
   free(xy), free(tri), free(outer), free(xy0), free(tri0), free(outer0);
 }
 
+/* the operator on the second mesh (normal and tangential), its blocks
+ * between the nodes beyond r_split taken from the first mesh's
+ * (surfop_trisurf_part), equals the one built whole: products to 1e-8 of
+ * their largest value (each compressed block is accurate to 1e-9, eps, and
+ * the two differ in their clusters' blocks only), with most of the blocks
+ * taken; and with the fixed nodes flagged differently on the two meshes
+ * none is taken and the products are the same */
+static void split_operator(const size_t *n, double *const *xy, const size_t *nt, size_t *const *tri,
+                           unsigned char *const *outer) {
+  char err[4096];
+  film_mesh fm[2];
+  unsigned char *fx[2];
+  for (int m = 0; m < 2; m++) {
+    double *z = calloc(n[m], sizeof *z);
+    fx[m] = malloc(n[m]);
+    ck_assert(z && fx[m] && film_mesh_tri(&fm[m], n[m], xy[m], nt[m], tri[m], outer[m], z, z, NULL) == 0);
+    for (size_t i = 0; i < n[m]; i++) fx[m][i] = hypot(xy[m][2 * i], xy[m][2 * i + 1]) > 6e-6 * (1 + 1e-9);
+    free(z);
+  }
+  double Y = 1.365e6, nu = 0.49, *q = malloc(n[1] * sizeof *q);
+  size_t ne = fm[1].g.ne;
+  for (size_t i = 0; i < n[1]; i++) q[i] = exp(-pow(hypot(xy[1][2 * i], xy[1][2 * i + 1]) / 50e-6, 2));
+  hmat_stats sc;
+  surfop *C = surfop_trisurf(n[1], xy[1], nt[1], tri[1], 4, Y, nu, ne, fm[1].g.e, NULL, &sc, err, sizeof err);
+  ck_assert_msg(C != NULL, "%s", err);
+  double *u[2], *v[2];
+  for (int k = 0; k < 2; k++) u[k] = malloc(n[1] * sizeof *u[k]), v[k] = malloc(ne * sizeof *v[k]);
+  C->apply(C, q, u[1]), C->apply_t(C, q, v[1]);
+  /* trial 1 (the normal matrix alone): the first mesh's nodes flagged fixed
+   * beyond 8 um, so that its fixed set is not the second's */
+  for (int trial = 0; trial < 2; trial++) {
+    if (trial == 1)
+      for (size_t i = 0; i < n[0]; i++) fx[0][i] = hypot(xy[0][2 * i], xy[0][2 * i + 1]) > 8e-6;
+    size_t e0 = trial ? 0 : fm[0].g.ne, e1 = trial ? 0 : ne;
+    hmat_stats st;
+    surfop *A = surfop_trisurf_part(n[0], xy[0], nt[0], tri[0], 4, Y, nu, e0, fm[0].g.e, NULL, fx[0], NULL, NULL, err,
+                                    sizeof err);
+    ck_assert_msg(A != NULL, "%s", err);
+    surfop *B = surfop_trisurf_part(n[1], xy[1], nt[1], tri[1], 4, Y, nu, e1, fm[1].g.e, NULL, fx[1], A, &st, err,
+                                    sizeof err);
+    ck_assert_msg(B != NULL, "%s", err);
+    surfop_free(A);
+    B->apply(B, q, u[0]);
+    if (e1) B->apply_t(B, q, v[0]);
+    double du = 0, mu = 0, dv = 0, mv = 0;
+    for (size_t i = 0; i < n[1]; i++) du = fmax(du, fabs(u[0][i] - u[1][i])), mu = fmax(mu, fabs(u[1][i]));
+    for (size_t i = 0; e1 && i < ne; i++) dv = fmax(dv, fabs(v[0][i] - v[1][i])), mv = fmax(mv, fabs(v[1][i]));
+    printf("band split operator (%s): %zu blocks taken from the first mesh's (the whole build: %zu a matrix); "
+           "products against the whole build's: normal %.2e, tangential %.2e of their largest (tolerance 1e-8)\n",
+           trial ? "fixed sets differ" : "fixed sets equal", st.reused_blocks, sc.dense_blocks + sc.lowrank_blocks,
+           du / mu, e1 ? dv / mv : 0.0);
+    ck_assert(trial ? st.reused_blocks == 0 : st.reused_blocks > 0);
+    ck_assert(du <= 1e-8 * mu && dv <= 1e-8 * mv);
+    surfop_free(B);
+  }
+  for (int k = 0; k < 2; k++) free(u[k]), free(v[k]);
+  surfop_free(C);
+  for (int m = 0; m < 2; m++) film_mesh_free(&fm[m]), free(fx[m]);
+  free(q);
+}
+
 /* r_split: two band meshes round lines 0.5 um apart keep every node beyond
  * r_split where it was (exactly), and the cell transfer between them
  * (film_remap_cells) leaves a field there as it was (1e-13) while keeping
@@ -1282,6 +1343,7 @@ static void band_split(void) {
   ck_assert(out0 > 100 && same == out0);
   ck_assert(fabs(v1 / v0 - 1) <= 1e-12);
   ck_assert(dmax <= 1e-13); /* round-off of the clipped areas' sums (values ~1.5) */
+  split_operator(n, xy, nt, tri, outer);
   free(f0), free(f1), free(one);
   for (int m = 0; m < 2; m++) free(xy[m]), free(tri[m]), free(outer[m]);
 }

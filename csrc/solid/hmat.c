@@ -36,35 +36,59 @@ struct hmat {
   int fail;
   char *err;
   size_t len;
+  /* the part kept for a later build (hmat_build_part): the nf fixed nodes
+   * first in the tree order (cluster 1 their root), their positions and
+   * support radii in that order (3 nf), and the blocks between them,
+   * bl[ffb0 .. ffb1) */
+  size_t nf, ffb0, ffb1, reused;
+  double *fsig;
 };
 
 #define DENSE ((size_t)-1)
 
 static const double *g_xy; /* qsort's key (the build is not reentrant across threads) */
 static int g_axis;
+/* by the split axis, ties by the other: a set of nodes is ordered the same
+ * whatever the caller's numbering (the fixed part of hmat_build_part) */
 static int cmp_axis(const void *a, const void *b) {
-  double x = g_xy[2 * *(const size_t *)a + g_axis], y = g_xy[2 * *(const size_t *)b + g_axis];
+  const double *p = g_xy + 2 * *(const size_t *)a, *q = g_xy + 2 * *(const size_t *)b;
+  double x = p[g_axis], y = q[g_axis];
+  if (x != y) return (x > y) - (x < y);
+  x = p[1 - g_axis], y = q[1 - g_axis];
   return (x > y) - (x < y);
 }
 
-static long build_tree(hmat *H, size_t off, size_t cnt) {
-  if (H->ncl == H->capcl) {
-    size_t cap = H->capcl ? 2 * H->capcl : 64;
-    hcluster *c = realloc(H->cl, cap * sizeof *c);
-    if (!c) return H->fail = 1, -1;
-    H->cl = c, H->capcl = cap;
-  }
-  long id = (long)H->ncl++;
+/* the enclosing disc of the tree range [off, off + cnt), grown by the
+ * nodes' support; the bounding box's sides to w, h */
+static hcluster disc(const hmat *H, size_t off, size_t cnt, double *w, double *h) {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, e = 0;
   for (size_t p = off; p < off + cnt; p++) {
     const double *x = H->xy + 2 * H->perm[p];
     x0 = fmin(x0, x[0]), x1 = fmax(x1, x[0]), y0 = fmin(y0, x[1]), y1 = fmax(y1, x[1]);
     if (H->ext) e = fmax(e, H->ext[H->perm[p]]);
   }
-  hcluster c = {.off = off, .cnt = cnt, .cx = 0.5 * (x0 + x1), .cy = 0.5 * (y0 + y1),
-                .rad = 0.5 * hypot(x1 - x0, y1 - y0) + e, .kid = {-1, -1}};
+  *w = x1 - x0, *h = y1 - y0;
+  return (hcluster){.off = off, .cnt = cnt, .cx = 0.5 * (x0 + x1), .cy = 0.5 * (y0 + y1),
+                    .rad = 0.5 * hypot(x1 - x0, y1 - y0) + e, .kid = {-1, -1}};
+}
+
+static long new_cluster(hmat *H) {
+  if (H->ncl == H->capcl) {
+    size_t cap = H->capcl ? 2 * H->capcl : 64;
+    hcluster *c = realloc(H->cl, cap * sizeof *c);
+    if (!c) return H->fail = 1, -1;
+    H->cl = c, H->capcl = cap;
+  }
+  return (long)H->ncl++;
+}
+
+static long build_tree(hmat *H, size_t off, size_t cnt) {
+  long id = new_cluster(H);
+  if (id < 0) return -1;
+  double w, h;
+  hcluster c = disc(H, off, cnt, &w, &h);
   if (cnt > H->o.leaf) {
-    g_xy = H->xy, g_axis = (y1 - y0 > x1 - x0);
+    g_xy = H->xy, g_axis = (h > w);
     qsort(H->perm + off, cnt, sizeof *H->perm, cmp_axis);
     size_t half = cnt / 2;
     c.kid[0] = build_tree(H, off, half);
@@ -267,6 +291,31 @@ static int aca(hmat *H, hblock *B) {
   return recompress(H, B);
 }
 
+static void build_blocks(hmat *H, long a, long b);
+
+/* the blocks between the fixed nodes (clusters a = b = 1): moved from the
+ * previous build when its fixed nodes are these, computed otherwise */
+static void fixed_blocks(hmat *H, hmat *old) {
+  H->ffb0 = H->nbl;
+  size_t nf = H->nf;
+  int same = old && old->nf == nf && old->fsig && old->ffb1 > old->ffb0;
+  for (size_t p = 0; same && p < 3 * nf; p++)
+    if (old->fsig[p] != H->fsig[p]) same = 0;
+  if (!same) {
+    build_blocks(H, 1, 1);
+  } else {
+    for (size_t b = old->ffb0; b < old->ffb1 && !H->fail; b++) {
+      hblock *B = new_block(H, &H->cl[1], &H->cl[1]);
+      if (!B) break;
+      *B = old->bl[b];
+      old->bl[b].a = NULL; /* now H's */
+    }
+    old->ffb1 = old->ffb0; /* old is consumed: only hmat_free it */
+    H->reused = H->nbl - H->ffb0;
+  }
+  H->ffb1 = H->nbl;
+}
+
 static void build_blocks(hmat *H, long a, long b) {
   if (H->fail) return;
   const hcluster *A = &H->cl[a], *Bc = &H->cl[b];
@@ -290,8 +339,38 @@ static void build_blocks(hmat *H, long a, long b) {
       if (ka[i] >= 0 && kb[j] >= 0) build_blocks(H, ka[i], kb[j]);
 }
 
+/* the root split by the flag (the fixed nodes first, cluster 1, then the
+ * rest) instead of by geometry; the fixed nodes' signature for a later
+ * build */
+static int split_fixed(hmat *H, const unsigned char *fixed) {
+  size_t n = H->n, nf = 0;
+  for (size_t i = 0; i < n; i++) nf += fixed[i] != 0;
+  if (nf == 0 || nf == n) return build_tree(H, 0, n) < 0 ? -1 : 0;
+  size_t a = 0, b = nf;
+  for (size_t i = 0; i < n; i++) H->perm[fixed[i] ? a++ : b++] = i;
+  double w, h;
+  if (new_cluster(H) != 0) return -1;
+  H->cl[0] = disc(H, 0, n, &w, &h);
+  long k0 = build_tree(H, 0, nf), k1 = build_tree(H, nf, n - nf);
+  if (k0 != 1 || k1 < 0) return -1;
+  H->cl[0].kid[0] = k0, H->cl[0].kid[1] = k1;
+  H->nf = nf;
+  H->fsig = malloc(3 * nf * sizeof *H->fsig);
+  if (!H->fsig) return -1;
+  for (size_t p = 0; p < nf; p++) {
+    size_t i = H->perm[p];
+    H->fsig[3 * p] = H->xy[2 * i], H->fsig[3 * p + 1] = H->xy[2 * i + 1], H->fsig[3 * p + 2] = H->ext ? H->ext[i] : 0;
+  }
+  return 0;
+}
+
 hmat *hmat_build(size_t n, const double *xy, const double *ext, hmat_fill_fn fill, void *ctx,
                  const hmat_opts *o, char *err, size_t len) {
+  return hmat_build_part(n, xy, ext, fill, ctx, o, NULL, NULL, err, len);
+}
+
+hmat *hmat_build_part(size_t n, const double *xy, const double *ext, hmat_fill_fn fill, void *ctx,
+                      const hmat_opts *o, const unsigned char *fixed, hmat *old, char *err, size_t len) {
   if (!n || !xy || !fill) {
     snprintf(err, len, "hmat: no nodes or no kernel");
     return NULL;
@@ -315,8 +394,20 @@ hmat *hmat_build(size_t n, const double *xy, const double *ext, hmat_fill_fn fil
   H->qt = malloc(n * sizeof *H->qt), H->ut = malloc(n * sizeof *H->ut);
   if (!H->perm || !H->qt || !H->ut) goto oom;
   for (size_t i = 0; i < n; i++) H->perm[i] = i;
-  build_tree(H, 0, n);
-  if (!H->fail) build_blocks(H, 0, 0);
+  int tree = fixed ? split_fixed(H, fixed) : (build_tree(H, 0, n) < 0 ? -1 : 0);
+  if (tree) H->fail = 1;
+  /* an old matrix is usable only with the same options */
+  if (old && (old->o.eta != H->o.eta || old->o.eps != H->o.eps || old->o.leaf != H->o.leaf || old->o.m != H->o.m))
+    old = NULL;
+  if (!H->fail && H->nf) {
+    /* the root's four pairs, the fixed pair first */
+    fixed_blocks(H, old);
+    build_blocks(H, 1, H->cl[0].kid[1]);
+    build_blocks(H, H->cl[0].kid[1], 1);
+    build_blocks(H, H->cl[0].kid[1], H->cl[0].kid[1]);
+  } else if (!H->fail) {
+    build_blocks(H, 0, 0);
+  }
   if (H->fail) goto oom;
   H->xy = H->ext = NULL, H->fill = NULL, H->ctx = NULL;
   return H;
@@ -329,7 +420,7 @@ oom:
 void hmat_free(hmat *H) {
   if (!H) return;
   for (size_t b = 0; b < H->nbl; b++) free(H->bl[b].a);
-  free(H->bl), free(H->cl), free(H->perm), free(H->qt), free(H->ut);
+  free(H->bl), free(H->cl), free(H->perm), free(H->qt), free(H->ut), free(H->fsig);
   free(H);
 }
 
@@ -383,6 +474,7 @@ void hmat_get_stats(const hmat *H, hmat_stats *s) {
   s->bytes += s->dense_entries * sizeof(double) + H->n * 3 * sizeof(double) + H->nbl * sizeof(hblock) +
               H->ncl * sizeof(hcluster);
   s->mean_rank = s->lowrank_blocks ? rk / (double)s->lowrank_blocks : 0;
+  s->reused_blocks = H->reused;
   s->compression = (double)s->bytes / (8.0 * (double)H->n * (double)H->n);
 }
 

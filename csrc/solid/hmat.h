@@ -44,6 +44,7 @@ typedef struct {
   double mean_rank;   /* over the low-rank blocks */
   size_t bytes;       /* the stored numbers */
   double compression; /* bytes / (8 n^2) */
+  size_t reused_blocks; /* moved from an old matrix (hmat_build_part) */
 } hmat_stats;
 
 typedef struct hmat hmat;
@@ -53,6 +54,16 @@ typedef struct hmat hmat;
  * in err on bad input or out of memory. */
 hmat *hmat_build(size_t n, const double *xy, const double *ext, hmat_fill_fn fill, void *ctx,
                  const hmat_opts *o, char *err, size_t len);
+/* The same with a part kept from one build to the next: the nodes flagged
+ * fixed (nonzero) are clustered apart from the rest, and the blocks between
+ * them are moved from old (an earlier hmat_build_part with the same
+ * options) when its fixed nodes have the same positions and support radii,
+ * bit for bit (the kernel between them must not have changed: the caller's
+ * promise); computed otherwise.  old (may be NULL) is consumed either way:
+ * only hmat_free it.  fixed NULL: hmat_build.  A remeshed film keeps the
+ * mesh beyond its line's region, and with it most of the operator. */
+hmat *hmat_build_part(size_t n, const double *xy, const double *ext, hmat_fill_fn fill, void *ctx,
+                      const hmat_opts *o, const unsigned char *fixed, hmat *old, char *err, size_t len);
 void hmat_free(hmat *H);
 /* u = H q (the caller's numbering; u must not alias q; not reentrant: H
  * holds the work arrays) */

@@ -392,6 +392,13 @@ static int near_field(const hmat *H, const trisurf *K, surfop *op) {
 
 surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
                        size_t ne, const size_t *e, const hmat_opts *o, hmat_stats *st, char *err, size_t len) {
+  return surfop_trisurf_part(n, xy, nt, tri, m, Y, nu, ne, e, o, NULL, NULL, st, err, len);
+}
+
+surfop *surfop_trisurf_part(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
+                            size_t ne, const size_t *e, const hmat_opts *o, const unsigned char *fixed, surfop *prev,
+                            hmat_stats *st, char *err, size_t len) {
+  tsop *pc = prev && prev->destroy == hm_destroy ? prev->ctx : NULL; /* the matrices to take the fixed part from */
   trisurf *K = trisurf_new(n, xy, nt, tri, m, Y, nu, err, len);
   if (!K) return NULL;
   hmat_opts ho = o ? *o : (hmat_opts){0};
@@ -400,7 +407,7 @@ surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri,
   tsop *c = calloc(1, sizeof *c);
   if (!op || !c) goto oom;
   op->ctx = c, op->destroy = hm_destroy;
-  c->Hz = hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len);
+  c->Hz = hmat_build_part(n, K->xy, K->ext, trisurf_fill, K, &ho, fixed, pc ? pc->Hz : NULL, err, len);
   if (!c->Hz) goto fail;
   if (near_field(c->Hz, K, op)) goto oom;
   if (st) hmat_get_stats(c->Hz, st);
@@ -418,14 +425,15 @@ surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri,
       c->e[2 * k] = L, c->e[2 * k + 1] = R, c->tau[2 * k] = 0.5 * dx / l, c->tau[2 * k + 1] = 0.5 * dy / l;
     }
     trisurf_set_component(K, 1);
-    c->Hx = hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len);
+    c->Hx = hmat_build_part(n, K->xy, K->ext, trisurf_fill, K, &ho, fixed, pc ? pc->Hx : NULL, err, len);
     trisurf_set_component(K, 2);
-    c->Hy = c->Hx ? hmat_build(n, K->xy, K->ext, trisurf_fill, K, &ho, err, len) : NULL;
+    c->Hy = c->Hx ? hmat_build_part(n, K->xy, K->ext, trisurf_fill, K, &ho, fixed, pc ? pc->Hy : NULL, err, len) : NULL;
     if (!c->Hy) goto fail;
     if (st) { /* the three matrices' storage together */
       hmat_stats sx, sy;
       hmat_get_stats(c->Hx, &sx), hmat_get_stats(c->Hy, &sy);
       st->bytes += sx.bytes + sy.bytes;
+      st->reused_blocks += sx.reused_blocks + sy.reused_blocks;
       st->compression = st->bytes / (8.0 * (double)n * (double)n);
     }
     op->ne = ne, op->apply_t = hm_apply_t;

@@ -63,5 +63,15 @@ const double *trisurf_ext(const trisurf *k);
  * compression (all matrices' storage) to *st (may be NULL). */
 surfop *surfop_trisurf(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
                        size_t ne, const size_t *e, const hmat_opts *o, hmat_stats *st, char *err, size_t len);
+/* The same keeping a part of an earlier operator prev (one of these, made
+ * with the same m, Y, nu, options and tangential part): the matrices'
+ * blocks between the nodes flagged fixed are moved from prev's when those
+ * nodes have the same positions and support radii there, which the caller
+ * promises means the same hats (their triangles unchanged: the mesh beyond
+ * a remeshed region); hmat_build_part.  prev is consumed: only surfop_free
+ * it afterwards (NULL: build all). */
+surfop *surfop_trisurf_part(size_t n, const double *xy, size_t nt, const size_t *tri, int m, double Y, double nu,
+                            size_t ne, const size_t *e, const hmat_opts *o, const unsigned char *fixed, surfop *prev,
+                            hmat_stats *st, char *err, size_t len);
 
 #endif

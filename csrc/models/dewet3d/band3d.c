@@ -138,6 +138,8 @@ static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band 
  * film and operator rebuilt on it */
 static int adopt_mesh(d3 *d, band *nb, const band_opts *o, const double *rho, size_t n1, double *xy1, size_t nt1,
                       size_t *tri1, unsigned char *outer1, char *err, size_t len) {
+  d->op_prev = d->fm.op; /* freed once the new operator has taken its fixed part (d3_finish) */
+  d->fm.op = NULL;
   film_mesh_free(&d->fm);
   free(d->xy), free(d->tri), free(d->outer), free(d->x), free(d->h), free(d->q), free(d->out), free(d->gx);
   d->x = d->h = d->q = d->gx = NULL, d->out = NULL;

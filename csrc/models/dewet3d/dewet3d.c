@@ -151,10 +151,21 @@ int d3_finish(d3 *d, char *err, size_t len) {
   /* the tangential part (the Couette term) with the hemisphere, as model A's; the
    * half-space alone has none (elastic = halfspace, model A's too) */
   size_t ne = fop ? d->fm.g.ne : 0;
-  surfop *op = surfop_trisurf(n, d->xy, d->nt, d->tri, pr->ms.phi0 >= 360 ? 0 : mirrors, pr->Y, pr->nu, ne,
-                              ne ? d->fm.g.e : NULL, NULL,
-                              &d->hs, err, len);
+  /* the nodes beyond r_split keep their triangles from mesh to mesh
+   * (geo/film_sector.geo meshes that part first, the same each time), and
+   * the operator's blocks between them are the last mesh's */
+  unsigned char *fixed = NULL;
+  if (pr->line_band && pr->ms.r_split > 0 && (fixed = malloc(n))) {
+    for (size_t i = 0; i < n; i++) fixed[i] = hypot(d->xy[2 * i], d->xy[2 * i + 1]) > pr->ms.r_split * (1 + 1e-9);
+  }
+  surfop *op = surfop_trisurf_part(n, d->xy, d->nt, d->tri, pr->ms.phi0 >= 360 ? 0 : mirrors, pr->Y, pr->nu, ne,
+                                   ne ? d->fm.g.e : NULL, NULL, fixed, d->op_prev ? d->hop : NULL, &d->hs, err, len);
+  free(fixed);
+  surfop_free(d->op_prev);
+  d->op_prev = NULL;
   if (!op) goto done;
+  d->hop = op;
+  d->reused_blocks += d->hs.reused_blocks;
   if (fop) {
     surfop *w = surfop_axicorr(op, fop, n, d->xy, d->nt, d->tri, pr->phi0);
     if (!w) {
@@ -440,6 +451,7 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "remesh_volume_change_max", d->remeshes ? d->vol_jump : NAN);
   summary_num(j, "volume_balance_max", pr->o.scheme == FILMTS_BEULER ? d->bal.max : NAN);
   summary_num(j, "wall_remesh_s", d->t_remesh);
+  summary_num(j, "hmat_reused_blocks", (double)d->reused_blocks);
   summary_num(j, "band_delta_m", pr->line_band ? pr->bo.delta : NAN);
   summary_num(j, "band_core_m", pr->line_band ? pr->bo.w_out : NAN);
   summary_num(j, "band_dt_m", pr->line_band ? pr->bo.dt : NAN);
@@ -598,6 +610,7 @@ int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char
 done:
   rec_free(&d.rec);
   film_mesh_free(&d.fm);
+  surfop_free(d.op_prev);
   filmop_free(&fop);
   elastic_op_free(&eop);
   elastic_setup_free(&pr.lens);

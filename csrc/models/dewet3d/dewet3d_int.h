@@ -63,6 +63,9 @@ typedef struct {
   double t_remesh;            /* wall time in remeshing (mesh, transfer, operator) [s] */
   film_balance bal;           /* the volume balance (backward Euler), across remeshes (the transfer keeps the volume) */
   double vol_jump;            /* the largest relative volume change of a remesh's transfer */
+  surfop *hop;                /* the half-space operator inside fm.op (fm.op's, or fm.op itself) */
+  surfop *op_prev;            /* the last mesh's operator until the next one has taken its fixed part */
+  size_t reused_blocks;       /* H-matrix blocks taken from the last mesh's, over the run */
 } d3;
 
 /* the film and operator on the current mesh (d->xy, tri, outer) */
