@@ -68,14 +68,23 @@ def main(run_dir, png):
         phi0 = param(f, "film_mesh.phi0")
         C = float(f.attrs["disjoining_C_Pa"])
         fr = frames(f)
-        # a remeshed run ([film_mesh] line_band = on): /mesh is the last mesh,
-        # each frame has its own nodes; only the frames on the last mesh are
-        # drawn here (the others' triangles are not stored yet)
-        nall = len(fr)
-        fr = [(t, a) for t, a in fr if len(a["h"]) == len(xy)]
-        if len(fr) < nall:
-            print("%s: %d of %d frames are on earlier meshes (line band) and are not drawn" % (run_dir, nall - len(fr),
-                                                                                         nall))
+        # a remeshed run ([film_mesh] line_band = on): each frame is on the
+        # mesh of /frame_meshes whose first_frame is the last at or before it
+        # (its nodes are the frame's own x, y); without it (an older run.h5)
+        # only the frames on the last mesh, /mesh, can be drawn
+        tris = [tri] * len(fr)
+        if "frame_meshes" in f:
+            fm = sorted((int(g.attrs["first_frame"]), g["tri"][()].astype(np.int64).reshape(-1, 3))
+                        for g in f["frame_meshes"].values())
+            for k in range(len(fr)):
+                tris[k] = [t for first, t in fm if first <= k][-1]
+        else:
+            keep = [k for k, (t, a) in enumerate(fr) if len(a["h"]) == len(xy)]
+            if len(keep) < len(fr):
+                print("%s: %d of %d frames are on earlier meshes and this run.h5 has no /frame_meshes: not drawn"
+                      % (run_dir, len(fr) - len(keep), len(fr)))
+            fr, tris = [fr[k] for k in keep], [tri] * len(keep)
+        fr = [(t, dict(a, xy=np.column_stack([a["x"], a["y"]]), tri=T)) for (t, a), T in zip(fr, tris)]
         ser = {k: f["series"][k][()] for k in f["series"].keys()}
         case_text = f.attrs["case_text"]
     ref = None
@@ -83,26 +92,46 @@ def main(run_dir, png):
         s = line.split("#")[0].strip()
         if s.startswith("reference") and "=" in s:
             ref = s.split("=", 1)[1].strip()
-    # the XDMF time series
-    pts = np.column_stack([xy, np.zeros(len(xy))])
-    with xdmf_out.writing(run_dir, "film") as tmp:
-        with meshio.xdmf.TimeSeriesWriter(tmp + ".xdmf") as w:
-            w.write_points_cells(pts, [("triangle", tri)])
-            for t, a in fr:
-                u = hstar / a["h"]
-                w.write_data(t, point_data={"h": a["h"], "P": a["P"], "Pi": C * (u ** n - u ** m), "u": a["u"]})
+    # the XDMF time series: film.xdmf on the last mesh; the frames on each
+    # earlier mesh (a remeshed run) in film_meshes/NNN.xdmf
+    last = [k for k, (t, a) in enumerate(fr) if len(a["h"]) == len(xy) and np.array_equal(a["tri"], tri)]
+    segs, cur = [], None
+    for k, (t, a) in enumerate(fr):
+        if k in last:
+            continue
+        if cur is None or a["tri"] is not fr[cur[-1]][1]["tri"]:
+            cur = []
+            segs.append(cur)
+        cur.append(k)
+
+    def series(d, name, ks, pts, cells):
+        with xdmf_out.writing(d, name) as tmp:
+            with meshio.xdmf.TimeSeriesWriter(tmp + ".xdmf") as w:
+                w.write_points_cells(pts, [("triangle", cells)])
+                for k in ks:
+                    t, a = fr[k]
+                    u = hstar / a["h"]
+                    w.write_data(t, point_data={"h": a["h"], "P": a["P"], "Pi": C * (u ** n - u ** m), "u": a["u"]})
+
+    series(run_dir, "film", last, np.column_stack([xy, np.zeros(len(xy))]), tri)
+    if segs:
+        d = os.path.join(run_dir, "film_meshes")
+        os.makedirs(d, exist_ok=True)
+        for j, ks in enumerate(segs):
+            a = fr[ks[0]][1]
+            series(d, "%03d" % j, ks, np.column_stack([a["xy"], np.zeros(len(a["xy"]))]), a["tri"])
     # the contact lines
-    T = mtri.Triangulation(xy[:, 0], xy[:, 1], tri)
     tmp = os.path.join(run_dir, "contact_lines.h5.tmp")
     with h5py.File(tmp, "w") as g:
         for k, (t, a) in enumerate(fr):
-            segs = []
+            segs_k = []
             if a["h"].min() < HCL * hstar < a["h"].max():
+                T = mtri.Triangulation(a["xy"][:, 0], a["xy"][:, 1], a["tri"])
                 cs = plt.tricontour(T, a["h"], levels=[HCL * hstar])
                 for p in cs.allsegs[0]:
-                    segs.extend(np.hstack([p[:-1], p[1:]]).tolist())
+                    segs_k.extend(np.hstack([p[:-1], p[1:]]).tolist())
                 plt.close("all")
-            d = g.create_dataset("%05d/segments" % k, data=np.array(segs).reshape(-1, 4))
+            d = g.create_dataset("%05d/segments" % k, data=np.array(segs_k).reshape(-1, 4))
             d.attrs["t"] = t
     os.replace(tmp, os.path.join(run_dir, "contact_lines.h5"))
     # the figure
@@ -117,8 +146,8 @@ def main(run_dir, png):
         lh = np.log10(a["h"] * 1e9)
         for row, R in ((0, float(np.hypot(xy[:, 0], xy[:, 1]).max())), (1, r_zoom)):
             A = ax[row][c]
-            for xr, yr in mirrored(xy[:, 0], xy[:, 1], phi0):
-                Tm = mtri.Triangulation(xr * 1e6, yr * 1e6, tri)
+            for xr, yr in mirrored(a["xy"][:, 0], a["xy"][:, 1], phi0):
+                Tm = mtri.Triangulation(xr * 1e6, yr * 1e6, a["tri"])
                 im = A.tripcolor(Tm, lh, shading="gouraud", cmap="viridis", vmin=np.log10(hstar * 1e9),
                                  vmax=np.log10(max(a["h"].max(), 2 * hstar) * 1e9))
                 if a["h"].min() < HCL * hstar:
@@ -146,7 +175,8 @@ def main(run_dir, png):
     fig.savefig(png + ".tmp.png", dpi=110)
     os.replace(png + ".tmp.png", png)
     s = json.load(open(os.path.join(run_dir, "summary.json")))
-    print("%s: %d frames -> %s/film.xdmf, contact_lines.h5, %s (t_d = %s s)" % (run_dir, len(fr), run_dir, png,
+    print("%s: %d frames -> %s/film.xdmf (%d frames; %d earlier meshes in film_meshes/), contact_lines.h5, %s "
+          "(t_d = %s s)" % (run_dir, len(fr), run_dir, len(last), len(segs), png,
                                                                           s.get("t_d_s")))
     return 0
 

@@ -228,8 +228,14 @@ int d3_write_band(const d3 *d, hid_t file) {
 /* --resume of a run whose mesh follows the line: its last band from
  * run.h5, the same mesh built again (gmsh is deterministic), the counters;
  * 0 also when the run had no band yet */
+static int read_frame_meshes(d3 *d, hid_t f);
+
 int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
   double v;
+  if (read_frame_meshes(d, f)) {
+    snprintf(err, len, "the stored frames' meshes in run.h5 (/frame_meshes) are incomplete");
+    return -1;
+  }
   if (!h5in_attr_double(f, "remeshes", &v)) d->remeshes = (int)v;
   if (!h5in_attr_double(f, "remesh_volume_change_max", &v)) d->vol_jump = v;
   if (!h5in_attr_double(f, "wall_remesh_s", &v)) d->t_remesh = v;
@@ -264,3 +270,76 @@ int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
   return rc;
 }
 
+
+/* frames from first on are on the mesh of the nt triangles tri (taken) */
+static int push_frame_mesh(d3 *d, size_t first, size_t nt, size_t *tri) {
+  size_t k = d->nfm, *f = realloc(d->fm_first, (k + 1) * sizeof *f);
+  if (f) d->fm_first = f;
+  size_t *c = f ? realloc(d->fm_nt, (k + 1) * sizeof *c) : NULL;
+  if (c) d->fm_nt = c;
+  size_t **t = c ? realloc(d->fm_tri, (k + 1) * sizeof *t) : NULL;
+  if (!t) return free(tri), -1;
+  d->fm_tri = t;
+  d->fm_first[k] = first, d->fm_nt[k] = nt, d->fm_tri[k] = tri, d->nfm = k + 1;
+  return 0;
+}
+
+int d3_note_frame_mesh(d3 *d) {
+  if (!d->fm_new) return 0;
+  size_t *t = malloc(3 * d->nt * sizeof *t);
+  if (!t) return -1;
+  memcpy(t, d->tri, 3 * d->nt * sizeof *t);
+  d->fm_new = 0;
+  return push_frame_mesh(d, d->rec.prof.count, d->nt, t);
+}
+
+int d3_write_frame_meshes(const d3 *d, hid_t file) {
+  if (!d->nfm) return 0;
+  hid_t g = H5Gcreate2(file, "frame_meshes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) return -1;
+  int rc = 0;
+  for (size_t k = 0; k < d->nfm && !rc; k++) {
+    char name[32];
+    snprintf(name, sizeof name, "%05zu", k);
+    hid_t m = H5Gcreate2(g, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    unsigned long long *t = malloc(3 * d->fm_nt[k] * sizeof *t);
+    rc = m < 0 || !t;
+    for (size_t i = 0; !rc && i < 3 * d->fm_nt[k]; i++) t[i] = d->fm_tri[k][i];
+    if (!rc)
+      rc = h5out_dataset_u64(m, "tri", 3 * d->fm_nt[k], t) || h5out_attr_double(m, "first_frame", (double)d->fm_first[k]);
+    free(t);
+    if (m >= 0) H5Gclose(m);
+  }
+  H5Gclose(g);
+  return rc ? -1 : 0;
+}
+
+/* --resume: the stored frames' meshes back (none in an older run.h5) */
+static int read_frame_meshes(d3 *d, hid_t f) {
+  if (H5Lexists(f, "frame_meshes", H5P_DEFAULT) <= 0) return 0;
+  hid_t g = H5Gopen2(f, "frame_meshes", H5P_DEFAULT);
+  int rc = g < 0 ? -1 : 0;
+  for (size_t k = 0; !rc; k++) {
+    char name[32];
+    snprintf(name, sizeof name, "%05zu", k);
+    if (H5Lexists(g, name, H5P_DEFAULT) <= 0) break;
+    hid_t m = H5Gopen2(g, name, H5P_DEFAULT);
+    unsigned long long *t = NULL;
+    size_t len = 0;
+    double first = 0;
+    rc = m < 0 || h5in_dataset_u64(m, "tri", &len, &t) || h5in_attr_double(m, "first_frame", &first) || len % 3;
+    if (m >= 0) H5Gclose(m);
+    size_t *tri = rc ? NULL : malloc((len ? len : 1) * sizeof *tri);
+    for (size_t i = 0; tri && i < len; i++) tri[i] = (size_t)t[i];
+    free(t);
+    rc = rc || !tri || push_frame_mesh(d, (size_t)first, len / 3, tri);
+  }
+  if (g >= 0) H5Gclose(g);
+  return rc ? -1 : 0;
+}
+
+void d3_free_frame_meshes(d3 *d) {
+  for (size_t k = 0; k < d->nfm; k++) free(d->fm_tri[k]);
+  free(d->fm_first), free(d->fm_nt), free(d->fm_tri);
+  d->nfm = 0, d->fm_first = d->fm_nt = NULL, d->fm_tri = NULL;
+}

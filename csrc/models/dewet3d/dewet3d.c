@@ -89,7 +89,9 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->l_cz = cohesive_length(pr->Estar, pr->ph.S, pr->ph.hstar, pr->ph.n, pr->ph.m);
   ms->lc_fine = case_num(c, "film_mesh", "lc_line");
   if (!(ms->lc_fine > 0)) ms->lc_fine = case_num(c, "film_mesh", "cl_resolution") * pr->l_cz;
-  if (isfinite(pr->l_cz) && ms->lc_fine > pr->l_cz) {
+  /* with the line band the band's spacing carries the line (band3d.c warns about it), lc_line only the
+   * dry spot's nucleation */
+  if (isfinite(pr->l_cz) && ms->lc_fine > pr->l_cz && strcmp(case_str(c, "film_mesh", "line_band"), "on")) {
     const case_value *v = case_get(c, "film_mesh", "lc_line");
     fprintf(stderr, "wetad: warning: %s:%d: [film_mesh] lc_line = %.4g um is coarser than the contact line's "
             "cohesive zone l = %.3g nm (E* %.4g MPa, |S| %.3g mN/m): the line speed is not converged\n", c->path,
@@ -178,6 +180,7 @@ int d3_finish(d3 *d, char *err, size_t len) {
   d->fm.op = op;
   d->t_op += util_now() - t0;
   d->nmir = mirror_nodes(d);
+  d->fm_new = 1;
   rc = 0;
 done:
   free(s), free(zd);
@@ -286,7 +289,7 @@ static int frame(d3 *d, double t) {
     film_load(&d->fm, &d->pr->ph, d->x, d->q);
     d->fm.op->apply(d->fm.op, d->q, u);
     const double *a[4] = {y, d->h, P, u};
-    rc = rec_frame(&d->rec.prof, t, d->gx, n, a);
+    rc = d3_note_frame_mesh(d) || rec_frame(&d->rec.prof, t, d->gx, n, a) ? -1 : 0;
   }
   free(y), free(P), free(u);
   return rc;
@@ -369,6 +372,7 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "volume_balance_out", d->bal.out);
   rc |= h5out_attr_double(file, "volume_balance_max", d->bal.max);
   rc |= d3_write_band(d, file);
+  rc |= d3_write_frame_meshes(d, file);
   return rc;
 }
 
@@ -611,6 +615,7 @@ done:
   rec_free(&d.rec);
   film_mesh_free(&d.fm);
   surfop_free(d.op_prev);
+  d3_free_frame_meshes(&d);
   filmop_free(&fop);
   elastic_op_free(&eop);
   elastic_setup_free(&pr.lens);

@@ -66,6 +66,9 @@ typedef struct {
   surfop *hop;                /* the half-space operator inside fm.op (fm.op's, or fm.op itself) */
   surfop *op_prev;            /* the last mesh's operator until the next one has taken its fixed part */
   size_t reused_blocks;       /* H-matrix blocks taken from the last mesh's, over the run */
+  /* the triangles of each mesh that frames were recorded on, from frame first[k] on */
+  size_t nfm, *fm_first, *fm_nt, **fm_tri;
+  int fm_new;                 /* the current mesh has no entry yet */
 } d3;
 
 /* the film and operator on the current mesh (d->xy, tri, outer) */
@@ -81,5 +84,11 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len);
 /* run.h5's /band, and --resume from it */
 int d3_write_band(const d3 *d, hid_t file);
 int d3_resume_band(d3 *d, hid_t f, char *err, size_t len);
+/* the current mesh's triangles noted for the next frame (before it is
+ * recorded); run.h5's /frame_meshes (NNNNN/tri, attribute first_frame: the
+ * frames from there on are on it, up to the next) and their release */
+int d3_note_frame_mesh(d3 *d);
+int d3_write_frame_meshes(const d3 *d, hid_t file);
+void d3_free_frame_meshes(d3 *d);
 
 #endif
