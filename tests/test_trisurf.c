@@ -302,16 +302,18 @@ START_TEST(tri_contour) {
   for (size_t i = 0; i < m.n; i++) f[i] = hypot(m.xy[2 * i], m.xy[2 * i + 1]) - R0;
   film_contour c;
   ck_assert(film_contour_build(m.n, m.xy, m.nt, m.tri, f, 0, &c) == 0);
-  double mean, aniso;
-  size_t missed, ends = open_ends(&c), multi = 0;
-  ck_assert(film_contour_ring(&c, M_PI / 2, 91, 0, &mean, &aniso, &missed) == 0);
+  film_ring ring;
+  size_t ends = open_ends(&c), multi = 0;
+  ck_assert(film_contour_ring(&c, M_PI / 2, 91, 0, &ring) == 0);
+  double mean = ring.mean, aniso = ring.aniso;
+  size_t missed = ring.missed;
   for (size_t k = 0; k < 91; k++) {
     double r;
     multi += film_contour_ray(&c, M_PI / 2 * (double)k / 90, NULL, &r) != 1;
   }
   printf("tri_contour: circle R0 = 100 um on 12 um triangles: %zu segments, %zu open ends (2 expected), %zu rays "
          "missed, %zu rays not crossing once; mean radius %+.2e of R0 (tolerance 2e-3), anisotropy %.2e "
-         "(tolerance 1e-3)\n", c.n, ends, missed, multi, mean / R0 - 1, aniso);
+         "(tolerance 5e-3)\n", c.n, ends, missed, multi, mean / R0 - 1, aniso);
   ck_assert_uint_eq(ends, 2);
   ck_assert_uint_eq(missed, 0);
   ck_assert_uint_eq(multi, 0);
@@ -328,8 +330,9 @@ START_TEST(tri_contour) {
     rsum += re, rmin = fmin(rmin, re), rmax = fmax(rmax, re);
   }
   double aniso_exact = (rmax - rmin) / (rsum / 91);
-  ck_assert(film_contour_ring(&c, M_PI / 2, 91, 0, &mean, &aniso, &missed) == 0);
-  printf("tri_contour: ellipse 120 x 80 um: r(phi) within %.2e on 91 rays (tolerance 1e-3), anisotropy %.4f against "
+  ck_assert(film_contour_ring(&c, M_PI / 2, 91, 0, &ring) == 0);
+  aniso = ring.aniso;
+  printf("tri_contour: ellipse 120 x 80 um: r(phi) within %.2e on 91 rays (tolerance 5e-3), anisotropy %.4f against "
          "%.4f (tolerance 2%%)\n", worst, aniso, aniso_exact);
   ck_assert(worst <= 5e-3);
   ck_assert(fabs(aniso / aniso_exact - 1) <= 0.02);

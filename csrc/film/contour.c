@@ -82,22 +82,26 @@ size_t film_contour_ray(const film_contour *c, double phi, double *r_min, double
   return hits;
 }
 
-int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, double *mean, double *aniso,
-                      size_t *missed) {
-  double lo = INFINITY, hi = 0, sum = 0;
-  size_t got = 0, miss = 0;
+size_t film_contour_rays(const film_contour *c, double phi0, size_t nphi, int inner, double *r) {
+  size_t got = 0;
   for (size_t k = 0; k < nphi; k++) {
-    double phi = nphi > 1 ? phi0 * (double)k / (double)(nphi - 1) : 0, r, rin;
-    if (!film_contour_ray(c, phi, &rin, &r)) {
-      miss++;
-      continue;
-    }
-    if (inner) r = rin;
-    lo = fmin(lo, r), hi = fmax(hi, r), sum += r, got++;
+    double phi = nphi > 1 ? phi0 * (double)k / (double)(nphi - 1) : 0, rin, rout;
+    r[k] = NAN;
+    if (!film_contour_ray(c, phi, &rin, &rout)) continue;
+    r[k] = inner ? rin : rout, got++;
   }
-  if (missed) *missed = miss;
+  return got;
+}
+
+int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, film_ring *out) {
+  double *r = malloc((nphi ? nphi : 1) * sizeof *r), lo = INFINITY, hi = 0, sum = 0;
+  if (!r) return -1;
+  size_t got = film_contour_rays(c, phi0, nphi, inner, r);
+  for (size_t k = 0; k < nphi; k++)
+    if (!isnan(r[k])) lo = fmin(lo, r[k]), hi = fmax(hi, r[k]), sum += r[k];
+  free(r);
+  *out = (film_ring){.mean = NAN, .lo = NAN, .hi = NAN, .aniso = NAN, .missed = nphi - got};
   if (!got) return -1;
-  *mean = sum / (double)got;
-  *aniso = (hi - lo) / *mean;
+  out->mean = sum / (double)got, out->lo = lo, out->hi = hi, out->aniso = (hi - lo) / out->mean;
   return 0;
 }

@@ -32,10 +32,15 @@ void film_contour_free(film_contour *c);
 size_t film_contour_ray(const film_contour *c, double phi, double *r_min, double *r_max);
 /* the outermost (inner = 0) or innermost (inner = 1: the line of a dry spot
  * round the origin, before any rim further out) radius along nphi rays
- * uniform over [0, phi0] (ends included): mean, and (max - min) / mean;
- * rays that miss the contour are counted in *missed (may be NULL) and left
- * out.  -1 if every ray misses. */
-int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, double *mean, double *aniso,
-                      size_t *missed);
+ * uniform over [0, phi0] (ends included) to r[k], NAN where a ray misses
+ * the contour; how many rays hit */
+size_t film_contour_rays(const film_contour *c, double phi0, size_t nphi, int inner, double *r);
+
+typedef struct {
+  double mean, lo, hi, aniso; /* over the rays that hit; aniso = (hi - lo) / mean */
+  size_t missed;              /* rays that miss, left out */
+} film_ring;
+/* film_contour_rays' radii summed up; -1 if every ray misses */
+int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, film_ring *out);
 
 #endif

@@ -70,17 +70,8 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
 
 /* the dry spot's line about the apex along BAND_RAYS rays over [0, phi0]
  * (the innermost crossing of h = 1.5 h*): 0, or -1 if a ray misses it */
-static int line_rays(const d3 *d, double *rho) {
-  film_contour fc;
-  if (film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * d->pr->ph.hstar, &fc)) return -1;
-  int rc = 0;
-  for (size_t k = 0; k < BAND_RAYS && !rc; k++) {
-    double rout;
-    size_t nh = film_contour_ray(&fc, d->pr->phi0 * (double)k / (BAND_RAYS - 1), &rho[k], &rout);
-    if (!nh || !(rho[k] > 0)) rc = -1;
-  }
-  film_contour_free(&fc);
-  return rc;
+static int line_rays(const film_contour *fc, double phi0, double *rho) {
+  return film_contour_rays(fc, phi0, BAND_RAYS, 1, rho) == BAND_RAYS ? 0 : -1;
 }
 
 /* the band's half-widths for a line whose smallest radius is rmin: the
@@ -96,12 +87,12 @@ static band_opts band_for(const d3_params *pr, double rmin) {
 /* a new mesh is due: the first band once the dry spot's smallest radius
  * reaches band_start, then whenever the line has left the middle of its
  * band's core (0.6 of the core's half-width to either side) */
-int d3_remesh_due(d3 *d, double rlo) {
+int d3_remesh_due(d3 *d, const film_contour *fc, double rlo) {
   const d3_params *pr = d->pr;
   if (!pr->line_band || isnan(rlo)) return 0;
   if (!d->bd.np) return rlo >= pr->band_start;
   double rho[BAND_RAYS], pts[2 * BAND_RAYS];
-  if (line_rays(d, rho)) return 0;
+  if (line_rays(fc, pr->phi0, rho)) return 0;
   for (size_t k = 0; k < BAND_RAYS; k++) {
     double ps = pr->phi0 * (double)k / (BAND_RAYS - 1);
     pts[2 * k] = rho[k] * cos(ps), pts[2 * k + 1] = rho[k] * sin(ps);
@@ -160,7 +151,14 @@ static int adopt_mesh(d3 *d, band *nb, const band_opts *o, const double *rho, si
 int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   const d3_params *pr = d->pr;
   double t0 = util_now(), rho[BAND_RAYS], rmin = INFINITY;
-  if (line_rays(d, rho)) {
+  film_contour fc;
+  if (film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * pr->ph.hstar, &fc)) {
+    snprintf(err, len, "t = %g s: out of memory (the contact line)", t);
+    return -1;
+  }
+  int miss = line_rays(&fc, pr->phi0, rho);
+  film_contour_free(&fc);
+  if (miss) {
     snprintf(err, len, "t = %g s: a ray from the apex misses the contact line: no band to build", t);
     return -1;
   }

@@ -229,24 +229,21 @@ static void mirror_sample(const d3 *d, const double *f, size_t fstride, double f
 /* the inner contact line (the dry spot round the apex): mean, min, max of
  * r_cl(phi) over NRAYS rays, NAN while the apex is wet (the anisotropy is
  * (max - min) / mean) */
-static void contact_line(const d3 *d, double *mean, double *lo, double *hi) {
+static void contact_line(const d3 *d, const film_contour *fc, double *mean, double *lo, double *hi) {
+  film_ring ring;
   *mean = *lo = *hi = NAN;
+  if (fc && !film_contour_ring(fc, d->pr->phi0, NRAYS, 1, &ring)) *mean = ring.mean, *lo = ring.lo, *hi = ring.hi;
+}
+
+/* the level set h = 1.5 h* of the current film into fc, once a dry spot
+ * has formed at the apex (any time with the defect off the axis): 1, 0
+ * (none yet), -1 (out of memory) */
+static int line_contour(const d3 *d, film_contour *fc) {
   double apex = INFINITY;
   for (size_t i = 0; i < d->n; i++)
     if (hypot(d->xy[2 * i], d->xy[2 * i + 1]) < d->pr->w_d / 4 && d->pr->r_d == 0) apex = fmin(apex, d->h[i]);
-  if (!(apex < HCL * d->pr->ph.hstar) && d->pr->r_d == 0) return;
-  film_contour fc;
-  if (film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * d->pr->ph.hstar, &fc)) return;
-  double r0 = INFINITY, r1 = 0, sum = 0;
-  size_t got = 0;
-  for (size_t k = 0; k < NRAYS; k++) {
-    double rin, rout;
-    if (!film_contour_ray(&fc, d->pr->phi0 * (double)k / (NRAYS - 1), &rin, &rout)) continue;
-    r0 = fmin(r0, rin), r1 = fmax(r1, rin), sum += rin, got++;
-  }
-  film_contour_free(&fc);
-  if (!got) return;
-  *mean = sum / (double)got, *lo = r0, *hi = r1;
+  if (!(apex < HCL * d->pr->ph.hstar) && d->pr->r_d == 0) return 0;
+  return film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * d->pr->ph.hstar, fc) ? -1 : 1;
 }
 
 /* ---- the driver's hooks ------------------------------------------------- */
@@ -322,7 +319,10 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   for (size_t i = 0; i < n; i++) F += d->fm.g.a[i] * d->q[i];
   F *= 2 * M_PI / pr->phi0; /* the whole lens */
   double rcl, rlo, rhi;
-  contact_line(d, &rcl, &rlo, &rhi);
+  film_contour fc;
+  int have_fc = line_contour(d, &fc);
+  if (have_fc < 0) return -1;
+  contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi);
   double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax};
   size_t no = d->rec.nout;
   double *ho = malloc((no ? no : 1) * sizeof *ho), *Po = malloc((no ? no : 1) * sizeof *Po);
@@ -331,15 +331,22 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   const double *fields[2] = {ho, Po};
   int rc = rec_push(&d->rec, row, fields);
   free(ho), free(Po);
-  if (rc) return -1;
+  if (rc) {
+    if (have_fc) film_contour_free(&fc);
+    return -1;
+  }
   if (step > 0) d->steps++;
   if (isnan(d->t_d) && hmin <= HCL * pr->ph.hstar) d->t_d = t; /* the dewetting onset */
   int stop = stop_reached(d, rcl);
   if (pr->prof_dt > 0 && t >= d->prof_next) {
-    if (frame(d, t)) return -1;
+    if (frame(d, t)) {
+      if (have_fc) film_contour_free(&fc);
+      return -1;
+    }
     while (d->prof_next <= t) d->prof_next += pr->prof_dt;
   }
-  *act = stop ? FILM_STOP : d3_remesh_due(d, rlo) ? FILM_REGRID : FILM_GO;
+  *act = stop ? FILM_STOP : have_fc && d3_remesh_due(d, &fc, rlo) ? FILM_REGRID : FILM_GO;
+  if (have_fc) film_contour_free(&fc);
   progress(d, t, dt, its, hmin, rcl, 0);
   return 0;
 }

@@ -9,6 +9,7 @@
 #include "base/case.h"
 #include "base/paths.h"
 #include "film/band.h"
+#include "film/contour.h"
 #include "film/driver.h"
 #include "film/film.h"
 #include "film/filmts.h"
@@ -76,9 +77,9 @@ int d3_finish(d3 *d, char *err, size_t len);
 
 /* band3d.c: the line band's case keys (after the rest of d3_params) */
 int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len);
-/* a new band is due after this accepted step (rlo: the line's smallest
- * radius, NAN without one) */
-int d3_remesh_due(d3 *d, double rlo);
+/* a new band is due after this accepted step (fc: its contact line,
+ * rlo: the line's smallest radius, NAN without one) */
+int d3_remesh_due(d3 *d, const film_contour *fc, double rlo);
 /* the mesh rebuilt round the line of the accepted state x at t */
 int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len);
 /* run.h5's /band, and --resume from it */
