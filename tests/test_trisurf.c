@@ -193,6 +193,19 @@ START_TEST(tri_hmat) {
   ck_assert(m.n >= 4000);
   ck_assert(emax <= 1e-6 * umax);
   ck_assert(st.compression < 0.5);
+  /* the product shared among threads (WETAD_THREADS) sums each row in the
+   * same order: the same digits, bit for bit */
+  double *u2 = malloc(m.n * sizeof *u2);
+  ck_assert(u2);
+  setenv("WETAD_THREADS", "2", 1);
+  op->apply(op, q, u2);
+  unsetenv("WETAD_THREADS");
+  size_t differ = 0;
+  for (size_t i = 0; i < m.n; i++) differ += u2[i] != u[i];
+  printf("tri_hmat: the product on 2 threads differs from 1 thread's at %zu of %zu nodes (tolerance 0, bit for bit)\n",
+         differ, m.n);
+  ck_assert_uint_eq(differ, 0);
+  free(u2);
   free(q), free(u), free(row);
   trisurf_free(K);
   surfop_free(op);

@@ -1,8 +1,11 @@
 /* hmat.c -- hierarchical matrix by cluster tree and ACA (see hmat.h). */
 #include "solid/hmat.h"
 
+#include "base/util.h"
+
 #include <math.h>
 #include <petscsys.h>
+#include <pthread.h>
 #include <petscblaslapack.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,7 +45,15 @@ struct hmat {
    * bl[ffb0 .. ffb1) */
   size_t nf, ffb0, ffb1, reused;
   double *fsig;
+  /* the product's order (hmat_apply): the blocks by row range, ord[rb[k] ..
+   * rb[k + 1]) those whose rows lie in range k of the tree order (the
+   * clusters at depth RANGE_DEPTH), then ord[rb[nrg] .. nbl) those spanning
+   * ranges; rbytes[k] the stored numbers of range k's blocks */
+  size_t *ord, *rb, nrg;
+  double *rbytes;
 };
+
+#define RANGE_DEPTH 5
 
 #define DENSE ((size_t)-1)
 
@@ -364,6 +375,51 @@ static int split_fixed(hmat *H, const unsigned char *fixed) {
   return 0;
 }
 
+/* the clusters at depth d (or leaves above it) in tree order: their offsets
+ * to off[*k], *k counting */
+static void ranges_at(const hmat *H, long c, int d, size_t *off, size_t *k) {
+  const hcluster *C = &H->cl[c];
+  if (d == 0 || C->kid[0] < 0) {
+    off[(*k)++] = C->off;
+    return;
+  }
+  ranges_at(H, C->kid[0], d - 1, off, k);
+  ranges_at(H, C->kid[1], d - 1, off, k);
+}
+
+/* the product's order (struct hmat: ord, rb, rbytes): it does not depend on
+ * the threads that share the ranges, so neither does the product */
+static int product_order(hmat *H) {
+  size_t cap = (size_t)1 << RANGE_DEPTH, *off = malloc((cap + 1) * sizeof *off), k = 0;
+  H->ord = malloc((H->nbl ? H->nbl : 1) * sizeof *H->ord);
+  H->rb = malloc((cap + 2) * sizeof *H->rb);
+  H->rbytes = calloc(cap + 1, sizeof *H->rbytes);
+  size_t *rg = malloc((H->nbl ? H->nbl : 1) * sizeof *rg);
+  if (!off || !H->ord || !H->rb || !H->rbytes || !rg) return free(off), free(rg), -1;
+  ranges_at(H, 0, RANGE_DEPTH, off, &k);
+  off[k] = H->n;
+  H->nrg = k;
+  size_t *cnt = calloc(k + 2, sizeof *cnt);
+  if (!cnt) return free(off), free(rg), -1;
+  for (size_t b = 0; b < H->nbl; b++) {
+    const hblock *B = &H->bl[b];
+    size_t lo = 0, hi = k; /* the range holding row r0: off[lo] <= r0 < off[lo + 1] */
+    while (hi - lo > 1) {
+      size_t mid = (lo + hi) / 2;
+      if (off[mid] <= B->r0) lo = mid;
+      else hi = mid;
+    }
+    rg[b] = B->r0 + B->nr <= off[lo + 1] ? lo : k; /* k: spans ranges */
+    cnt[rg[b] + 1]++;
+    if (rg[b] < k) H->rbytes[rg[b]] += B->k == DENSE ? (double)(B->nr * B->nc) : (double)((B->nr + B->nc) * B->k);
+  }
+  for (size_t r = 0; r <= k; r++) cnt[r + 1] += cnt[r];
+  memcpy(H->rb, cnt, (k + 2) * sizeof *cnt);
+  for (size_t b = 0; b < H->nbl; b++) H->ord[cnt[rg[b]]++] = b; /* stable: build order within a range */
+  free(cnt), free(off), free(rg);
+  return 0;
+}
+
 hmat *hmat_build(size_t n, const double *xy, const double *ext, hmat_fill_fn fill, void *ctx,
                  const hmat_opts *o, char *err, size_t len) {
   return hmat_build_part(n, xy, ext, fill, ctx, o, NULL, NULL, err, len);
@@ -378,7 +434,7 @@ hmat *hmat_build_part(size_t n, const double *xy, const double *ext, hmat_fill_f
   hmat *H = calloc(1, sizeof *H);
   if (!H) goto oom;
   H->n = n, H->xy = xy, H->ext = ext, H->fill = fill, H->ctx = ctx;
-  H->o = (hmat_opts){.eta = 1.5, .eps = 1e-9, .leaf = 32, .m = 0};
+  H->o = (hmat_opts){.eta = 5, .eps = 1e-9, .leaf = 32, .m = 0};
   if (o) {
     if (o->eta > 0) H->o.eta = o->eta;
     if (o->eps > 0) H->o.eps = o->eps;
@@ -408,7 +464,7 @@ hmat *hmat_build_part(size_t n, const double *xy, const double *ext, hmat_fill_f
   } else if (!H->fail) {
     build_blocks(H, 0, 0);
   }
-  if (H->fail) goto oom;
+  if (H->fail || product_order(H)) goto oom;
   H->xy = H->ext = NULL, H->fill = NULL, H->ctx = NULL;
   return H;
 oom:
@@ -421,24 +477,22 @@ void hmat_free(hmat *H) {
   if (!H) return;
   for (size_t b = 0; b < H->nbl; b++) free(H->bl[b].a);
   free(H->bl), free(H->cl), free(H->perm), free(H->qt), free(H->ut), free(H->fsig);
+  free(H->ord), free(H->rb), free(H->rbytes);
   free(H);
 }
 
-void hmat_apply(const hmat *H, const double *q, double *u) {
-  size_t n = H->n;
-  double *qt = H->qt, *ut = H->ut;
-  for (size_t p = 0; p < n; p++) qt[p] = q[H->perm[p]];
-  memset(ut, 0, n * sizeof *ut);
-  /* each block by BLAS (row-major blocks are column-major transposes): the
-   * scalar loops this replaces did not vectorise (strict floating-point
-   * order) and were ~45% of a 3-D step on a line band */
+/* ut += the blocks ord[b0 .. b1) times qt, each by BLAS (row-major blocks
+ * are column-major transposes): the scalar loops this replaces did not
+ * vectorise (strict floating-point order) and were ~45% of a 3-D step on a
+ * line band */
+static void apply_blocks(const hmat *H, size_t b0, size_t b1) {
   double tmp[512];
   PetscBLASInt one = 1;
-  PetscScalar a1 = 1, b0 = 0;
-  for (size_t b = 0; b < H->nbl; b++) {
-    const hblock *B = &H->bl[b];
-    const double *x = qt + B->c0;
-    double *y = ut + B->r0;
+  PetscScalar a1 = 1, b0s = 0;
+  for (size_t o = b0; o < b1; o++) {
+    const hblock *B = &H->bl[H->ord[o]];
+    const double *x = H->qt + B->c0;
+    double *y = H->ut + B->r0;
     PetscBLASInt nr = (PetscBLASInt)B->nr, nc = (PetscBLASInt)B->nc;
     if (B->k == DENSE) {
       BLASgemv_("T", &nc, &nr, &a1, B->a, &nc, x, &one, &a1, y, &one);
@@ -446,11 +500,60 @@ void hmat_apply(const hmat *H, const double *q, double *u) {
       const double *U = B->a, *V = B->a + B->nr * B->k;
       for (size_t l0 = 0; l0 < B->k; l0 += 512) {
         PetscBLASInt kk = (PetscBLASInt)(B->k - l0 < 512 ? B->k - l0 : 512);
-        BLASgemv_("T", &nc, &kk, &a1, V + l0 * B->nc, &nc, x, &one, &b0, tmp, &one);
+        BLASgemv_("T", &nc, &kk, &a1, V + l0 * B->nc, &nc, x, &one, &b0s, tmp, &one);
         BLASgemv_("N", &nr, &kk, &a1, U + l0 * B->nr, &nr, tmp, &one, &a1, y, &one);
       }
     }
   }
+}
+
+typedef struct {
+  const hmat *H;
+  size_t b0, b1;
+} apply_job;
+
+static void *apply_run(void *p) {
+  const apply_job *j = p;
+  apply_blocks(j->H, j->b0, j->b1);
+  return NULL;
+}
+
+/* The product is memory-bound (the stored blocks are read once): the row
+ * ranges are shared among util_threads() threads (contiguous groups of
+ * ranges of about equal storage; their rows are disjoint), the blocks
+ * spanning ranges follow on this thread.  Each row sums its blocks in the
+ * same order whatever the count. */
+void hmat_apply(const hmat *H, const double *q, double *u) {
+  size_t n = H->n;
+  double *qt = H->qt, *ut = H->ut;
+  for (size_t p = 0; p < n; p++) qt[p] = q[H->perm[p]];
+  memset(ut, 0, n * sizeof *ut);
+  enum { TMAX = 8 };
+  size_t nth = (size_t)util_threads();
+  if (nth > TMAX) nth = TMAX;
+  if (nth > H->nrg) nth = H->nrg ? H->nrg : 1;
+  if (n < 2048) nth = 1; /* a thread's start costs more than a small product */
+  apply_job job[TMAX];
+  pthread_t tid[TMAX];
+  int started[TMAX] = {0};
+  double tot = 0, acc = 0;
+  for (size_t r = 0; r < H->nrg; r++) tot += H->rbytes[r];
+  size_t r = 0;
+  for (size_t k = 0; k < nth; k++) { /* ranges [r, ...) to thread k until its share of the storage */
+    size_t r0 = r;
+    double goal = tot * (double)(k + 1) / (double)nth;
+    while (r < H->nrg && (k == nth - 1 || acc + 0.5 * H->rbytes[r] <= goal)) acc += H->rbytes[r++];
+    job[k] = (apply_job){H, H->rb[r0], H->rb[r]};
+  }
+  for (size_t k = 1; k < nth; k++) started[k] = pthread_create(&tid[k], NULL, apply_run, &job[k]) == 0;
+  apply_run(&job[0]);
+  for (size_t k = 1; k < nth; k++) {
+    if (started[k])
+      pthread_join(tid[k], NULL);
+    else
+      apply_run(&job[k]);
+  }
+  apply_blocks(H, H->rb[H->nrg], H->nbl);
   for (size_t p = 0; p < n; p++) u[H->perm[p]] = ut[p];
 }
 

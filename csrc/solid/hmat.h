@@ -33,7 +33,7 @@ typedef void (*hmat_fill_fn)(void *ctx, const size_t *rows, size_t nr, const siz
                              double *out);
 
 typedef struct {
-  double eta;  /* admissibility (default 1.5) */
+  double eta;  /* admissibility (default 5: at axi3d's size with the band, 365 MB against 1.5's 515 MB, the product 25 ms against 38, as accurate: README) */
   double eps;  /* relative accuracy of each compressed block (default 1e-9) */
   size_t leaf; /* cluster size at which the tree stops (default 32) */
   int m;       /* images of the sector pi / m for admissibility (0: none) */
