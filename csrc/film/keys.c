@@ -22,6 +22,12 @@ static const case_key film_keys_k[] = {
 };
 const case_keys film_keys = CASE_KEYS(film_keys_k);
 
+/* the lens's tangential drag (the models with a tangential operator: dewetting_axi, dewetting_3d) */
+static const case_key film_couette_keys_k[] = {
+    STR("film", "couette", "on", "on|off", "the Couette term of Eq. 2.12, the lens surface's tangential motion dragging the liquid (off: left out; fig2_9 to r_cl = 30 um: t_d and t(30 um) - t_d change by 1e-6 and 1e-4 without it, README; in 3-D it saves two of the operator's three H-matrices; elastic = halfspace has none)"),
+};
+const case_keys film_couette_keys = CASE_KEYS(film_couette_keys_k);
+
 /* the axisymmetric film's grid (models/dewetting/grid.c reads them; the
  * 3-D film has its own mesh keys and refuses these) */
 static const case_key film_axi_grid_keys_k[] = {

@@ -5,7 +5,7 @@
 #include "base/case.h"
 #include "film/filmts.h"
 
-extern const case_keys film_keys, film_axi_grid_keys, film_motion_keys, film_output_keys, film_solver_keys;
+extern const case_keys film_keys, film_couette_keys, film_axi_grid_keys, film_motion_keys, film_output_keys, film_solver_keys;
 
 /* The film's physics ([film] eta, [disjoining], [kinematics]; P_ref the
  * pressure scale, E* of the lens) and its solver ([solver], t_end from

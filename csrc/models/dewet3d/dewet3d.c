@@ -73,6 +73,7 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->w_d = case_num(c, "defect", "w_d");
   pr->r_d = case_num(c, "defect", "r_d");
   pr->halfspace = !strcmp(case_str(c, "film", "elastic"), "halfspace");
+  pr->couette = !strcmp(case_str(c, "film", "couette"), "on");
   film_case_read(c, pr->Estar, &pr->ph, &pr->o);
   const char *stop = case_str(c, "output", "stop"); /* unset (rcs, model A's default): at t_end */
   pr->stop_td = !strcmp(stop, "td");
@@ -152,7 +153,7 @@ int d3_finish(d3 *d, char *err, size_t len) {
   int mirrors = (int)lround(180 / pr->ms.phi0); /* images of the sector pi / m (trisurf.h); 360 deg: none */
   /* the tangential part (the Couette term) with the hemisphere, as model A's; the
    * half-space alone has none (elastic = halfspace, model A's too) */
-  size_t ne = fop ? d->fm.g.ne : 0;
+  size_t ne = fop && pr->couette ? d->fm.g.ne : 0;
   /* the nodes beyond r_split keep their triangles from mesh to mesh
    * (geo/film_sector.geo meshes that part first, the same each time), and
    * the operator's blocks between them are the last mesh's */
@@ -481,7 +482,7 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "wall_film_s", rec_wall_film(&d->rec)); /* over every run of a resumed case */
   summary_num(j, "wall_s", rec_wall(&d->rec));
   summary_num(j, "peak_rss_bytes", (double)ru.ru_maxrss * 1024.0);
-  json_object_set_new(j, "elastic", json_string(pr->halfspace ? "halfspace" : "halfspace (normal and tangential) + FE correction (mode 0)"));
+  json_object_set_new(j, "elastic", json_string(pr->halfspace ? "halfspace" : pr->couette ? "halfspace (normal and tangential) + FE correction (mode 0)" : "halfspace (normal; couette = off) + FE correction (mode 0)"));
   return summary_write(j, d->p->dir);
 }
 

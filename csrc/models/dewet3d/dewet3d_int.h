@@ -24,7 +24,7 @@
 
 typedef struct {
   double R, Y, nu, Estar, dh, w_d, r_d, l_cz, r_stop, prof_dt, checkpoint_s;
-  int halfspace, stop_td;
+  int halfspace, stop_td, couette;
   double phi0;          /* [rad] */
   mesh_sector ms;
   film_phys ph;

@@ -92,6 +92,8 @@ int dewet_build_film(dewet *d, int factors, char *err, size_t len) {
   }
   if (d->fsub) /* both solids open the gap; both surfaces drag the liquid (Eq. 2.18) */
     for (size_t i = 0; i < ng * ng; i++) Gz[i] += d->Gsub[i], Gr[i] += Grs[i];
+  if (!d->pr->couette) /* [film] couette = off: no tangential drag */
+    free(Gr), Gr = NULL;
   double R = d->pr->R;
   for (size_t i = 0; i < ng; i++) {
     s[i] = R - sqrt(R * R - d->g[i] * d->g[i]);

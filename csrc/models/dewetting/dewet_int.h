@@ -35,6 +35,7 @@ typedef struct {
   double l_cz;               /* the contact line's cohesive zone (pi/8) E* |S| / Pi_max^2 [m] */
   int elastic;               /* elastic lens (0: rigid sphere, tests) */
   int halfspace;             /* the lens as the half-space alone: no FE correction, no tangential part */
+  int couette;               /* the tangential drag ([film] couette) */
   int schur;                 /* Schur-complement Newton solve */
   int comoving;              /* [film] motion = comoving */
   double comove_strain;      /* its rebuild strain */

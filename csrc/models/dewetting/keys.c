@@ -80,7 +80,7 @@ int dewet_validate(const case_t *c, char *err, size_t len) {
 }
 
 static const case_keys *const dewet_tables[] = {&solid_lens_keys,  &solid_material_keys, &solid_mesh_keys,
-                                                &film_keys,        &film_axi_grid_keys,  &film_motion_keys,
+                                                &film_keys,        &film_couette_keys,   &film_axi_grid_keys,  &film_motion_keys,
                                                 &dewet_keys,       &film_solver_keys,    &film_output_keys, &interfero_keys, NULL};
 const wetad_model model_dewetting_axi = {
     {"dewetting_axi", "geometry|material|mesh|film|disjoining|kinematics|defect|substrate|roughness|solver|output|optics",

@@ -80,6 +80,7 @@ int dewet_params_read(const case_t *c, dewet_params *pr, char *err, size_t len) 
   pr->R_out = case_num(c, "film", "R_out");
   pr->elastic = strcmp(case_str(c, "film", "elastic"), "off") != 0;
   pr->halfspace = !strcmp(case_str(c, "film", "elastic"), "halfspace");
+  pr->couette = !strcmp(case_str(c, "film", "couette"), "on");
   pr->comoving = !strcmp(case_str(c, "film", "motion"), "comoving");
   pr->comove_strain = case_num(c, "film", "comove_strain");
   pr->sub = !strcmp(case_str(c, "substrate", "model"), "elastic");
