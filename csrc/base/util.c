@@ -3,6 +3,7 @@
 #include "base/util.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <fcntl.h>
 #include <spawn.h>
 #include <stdarg.h>
@@ -240,6 +241,21 @@ void util_stop_on_signals(void) {
 }
 
 int util_stop_requested(void) { return (int)stop_signal; }
+
+void util_parallel(size_t nj, void *(*fn)(void *), void *jobs, size_t size) {
+  enum { TMAX = 64 };
+  pthread_t tid[TMAX];
+  int started[TMAX] = {0};
+  if (nj > TMAX) nj = TMAX;
+  for (size_t k = 1; k < nj; k++) started[k] = pthread_create(&tid[k], NULL, fn, (char *)jobs + k * size) == 0;
+  if (nj) fn(jobs);
+  for (size_t k = 1; k < nj; k++) {
+    if (started[k])
+      pthread_join(tid[k], NULL);
+    else
+      fn((char *)jobs + k * size);
+  }
+}
 
 int util_threads(void) {
   const char *e = getenv("WETAD_THREADS");

@@ -48,6 +48,11 @@ double util_now(void);
  * hundred unknowns; make's case rule sets it to the cores when make runs
  * without -j) */
 int util_threads(void);
+/* fn on each of the nj jobs (job k at (char *)jobs + k * size), job 0 on
+ * this thread and the others on threads of their own (plain threads that
+ * end with the call; a job whose thread does not start runs here after the
+ * joins) */
+void util_parallel(size_t nj, void *(*fn)(void *), void *jobs, size_t size);
 /* SIGTERM and SIGINT ask a long run to stop at its next accepted step
  * (a checkpoint, then --resume; a second signal ends the process at once):
  * util_stop_on_signals() installs the handlers, util_stop_requested() is

@@ -4,7 +4,6 @@
 #include "base/util.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -227,18 +226,9 @@ void halfspace_axi_compliance(const double *r, size_t n, double Y, double nu, do
   size_t nth = n >= 64 ? (size_t)util_threads() : 1;
   if (nth > TMAX) nth = TMAX;
   axi_rows job[TMAX];
-  pthread_t tid[TMAX];
-  int started[TMAX] = {0};
   for (size_t k = 0; k < nth; k++)
     job[k] = (axi_rows){.r = r, .mom = mom, .n = n, .k0 = k, .step = nth, .cz = cz, .cr = cr, .Gz = Gz, .Gr = Gr};
-  for (size_t k = 1; k < nth; k++) started[k] = pthread_create(&tid[k], NULL, axi_rows_run, &job[k]) == 0;
-  axi_rows_run(&job[0]);
-  for (size_t k = 1; k < nth; k++) {
-    if (started[k])
-      pthread_join(tid[k], NULL);
-    else
-      axi_rows_run(&job[k]); /* no thread: its rows here */
-  }
+  util_parallel(nth, axi_rows_run, job, sizeof *job);
   free(mom);
 }
 

@@ -5,7 +5,6 @@
 
 #include <math.h>
 #include <petscsys.h>
-#include <pthread.h>
 #include <petscblaslapack.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -534,8 +533,6 @@ void hmat_apply(const hmat *H, const double *q, double *u) {
   if (nth > H->nrg) nth = H->nrg ? H->nrg : 1;
   if (n < 2048) nth = 1; /* a thread's start costs more than a small product */
   apply_job job[TMAX];
-  pthread_t tid[TMAX];
-  int started[TMAX] = {0};
   double tot = 0, acc = 0;
   for (size_t r = 0; r < H->nrg; r++) tot += H->rbytes[r];
   size_t r = 0;
@@ -545,14 +542,7 @@ void hmat_apply(const hmat *H, const double *q, double *u) {
     while (r < H->nrg && (k == nth - 1 || acc + 0.5 * H->rbytes[r] <= goal)) acc += H->rbytes[r++];
     job[k] = (apply_job){H, H->rb[r0], H->rb[r]};
   }
-  for (size_t k = 1; k < nth; k++) started[k] = pthread_create(&tid[k], NULL, apply_run, &job[k]) == 0;
-  apply_run(&job[0]);
-  for (size_t k = 1; k < nth; k++) {
-    if (started[k])
-      pthread_join(tid[k], NULL);
-    else
-      apply_run(&job[k]);
-  }
+  util_parallel(nth, apply_run, job, sizeof *job);
   apply_blocks(H, H->rb[H->nrg], H->nbl);
   for (size_t p = 0; p < n; p++) u[H->perm[p]] = ut[p];
 }
