@@ -176,17 +176,19 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
 #else
   PetscCall(PCSetType(mf->near, mf->vschur ? PCILU : PCLU));
 #endif
-  /* SuperLU's partial pivoting where a P = 0 row has no diagonal in its
-   * own block (MUMPS failed there: the dewetting_3d runs stopped at dt_min,
-   * GMRES DIVERGED_NANORINF at its first iteration); without such rows
-   * MUMPS (the thread's film: 18 s against SuperLU's 30 s, README).  What
-   * failed is MUMPS's workspace estimate, not its pivoting: with
-   * PETSC_OPTIONS="-near_pc_factor_mat_solver_type mumps
-   * -near_mat_mumps_icntl_14 200" (200% more workspace for the delayed
-   * pivots) tests/d3_band.case runs in 34.4 s against SuperLU's 38.9 s
-   * with the same t(4 um) - t_d to 5e-5 (0.29567 s against 0.29568 s);
-   * not the default until the suite has run on it */
-  if (!mf->vschur) PetscCall(PCFactorSetMatSolverType(mf->near, dirichlet ? MATSOLVERSUPERLU : MATSOLVERMUMPS));
+  /* MUMPS (the thread's film: 18 s against SuperLU's 30 s, README).  Where
+   * a P = 0 row has no diagonal in its own block its default workspace
+   * estimate is too small for the delayed pivots (GMRES DIVERGED_NANORINF at
+   * its first iteration, the 3-D runs stopped at dt_min; SuperLU's partial
+   * pivoting was used there until this revision): 200% more (ICNTL(14))
+   * unless PETSC_OPTIONS sets it.  tests/d3_band.case: 34.4 s against
+   * SuperLU's 38.9 s, t(4 um) - t_d the same to 5e-5 */
+  if (!mf->vschur) {
+    PetscCall(PCFactorSetMatSolverType(mf->near, MATSOLVERMUMPS));
+    PetscBool set = PETSC_FALSE;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-near_mat_mumps_icntl_14", &set));
+    if (dirichlet && !set) PetscCall(PetscOptionsSetValue(NULL, "-near_mat_mumps_icntl_14", "200"));
+  }
   PetscCall(PCSetOptionsPrefix(mf->near, "near_")); /* PETSC_OPTIONS="-near_..." (README) */
   PetscCall(PCSetFromOptions(mf->near));
   if (coarse && op && op->aggregate) PetscCall(coarse_setup(mf));
