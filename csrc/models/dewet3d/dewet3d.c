@@ -324,6 +324,8 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   int have_fc = line_contour(d, &fc);
   if (have_fc < 0) return -1;
   contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi);
+  int due = have_fc && d3_remesh_due(d, &fc, rlo); /* the line has left its band's core */
+  if (have_fc) film_contour_free(&fc);
   double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax};
   size_t no = d->rec.nout;
   double *ho = malloc((no ? no : 1) * sizeof *ho), *Po = malloc((no ? no : 1) * sizeof *Po);
@@ -332,22 +334,15 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   const double *fields[2] = {ho, Po};
   int rc = rec_push(&d->rec, row, fields);
   free(ho), free(Po);
-  if (rc) {
-    if (have_fc) film_contour_free(&fc);
-    return -1;
-  }
+  if (rc) return -1;
   if (step > 0) d->steps++;
   if (isnan(d->t_d) && hmin <= HCL * pr->ph.hstar) d->t_d = t; /* the dewetting onset */
   int stop = stop_reached(d, rcl);
   if (pr->prof_dt > 0 && t >= d->prof_next) {
-    if (frame(d, t)) {
-      if (have_fc) film_contour_free(&fc);
-      return -1;
-    }
+    if (frame(d, t)) return -1;
     while (d->prof_next <= t) d->prof_next += pr->prof_dt;
   }
-  *act = stop ? FILM_STOP : have_fc && d3_remesh_due(d, &fc, rlo) ? FILM_REGRID : FILM_GO;
-  if (have_fc) film_contour_free(&fc);
+  *act = stop ? FILM_STOP : due ? FILM_REGRID : FILM_GO;
   progress(d, t, dt, its, hmin, rcl, 0);
   return 0;
 }
