@@ -176,19 +176,17 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
 #else
   PetscCall(PCSetType(mf->near, mf->vschur ? PCILU : PCLU));
 #endif
-  /* MUMPS (the thread's film: 18 s against SuperLU's 30 s, README).  Where
-   * a P = 0 row has no diagonal in its own block its default workspace
-   * estimate is too small for the delayed pivots (GMRES DIVERGED_NANORINF at
-   * its first iteration, the 3-D runs stopped at dt_min; SuperLU's partial
-   * pivoting was used there until this revision): 200% more (ICNTL(14))
-   * unless PETSC_OPTIONS sets it.  tests/d3_band.case: 34.4 s against
-   * SuperLU's 38.9 s, t(4 um) - t_d the same to 5e-5 */
-  if (!mf->vschur) {
-    PetscCall(PCFactorSetMatSolverType(mf->near, MATSOLVERMUMPS));
-    PetscBool set = PETSC_FALSE;
-    PetscCall(PetscOptionsHasName(NULL, NULL, "-near_mat_mumps_icntl_14", &set));
-    if (dirichlet && !set) PetscCall(PetscOptionsSetValue(NULL, "-near_mat_mumps_icntl_14", "200"));
-  }
+  /* SuperLU's partial pivoting where a P = 0 row has no diagonal in its
+   * own block, MUMPS elsewhere (the thread's film: 18 s against SuperLU's
+   * 30 s, README).  MUMPS runs on those rows too with 200% more workspace
+   * for its delayed pivots (PETSC_OPTIONS="-near_pc_factor_mat_solver_type
+   * mumps -near_mat_mumps_icntl_14 200": tests/d3_band.case 34.4 s against
+   * 38.9 s, t(4 um) - t_d the same to 5e-5), but its digits then follow the
+   * BLAS kernel OpenBLAS picks for the CPU (d3_band: 1536 against 1537
+   * nodes with OPENBLAS_CORETYPE unset), and the CI run of the revision
+   * that made it the default failed without a visible cause: the default is
+   * SuperLU there until a suite run on MUMPS lands */
+  if (!mf->vschur) PetscCall(PCFactorSetMatSolverType(mf->near, dirichlet ? MATSOLVERSUPERLU : MATSOLVERMUMPS));
   PetscCall(PCSetOptionsPrefix(mf->near, "near_")); /* PETSC_OPTIONS="-near_..." (README) */
   PetscCall(PCSetFromOptions(mf->near));
   if (coarse && op && op->aggregate) PetscCall(coarse_setup(mf));
