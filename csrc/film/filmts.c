@@ -469,7 +469,7 @@ static PetscErrorCode poststep(TS ts) {
 static PetscErrorCode matrices_setup(ts_ctx *c, const filmts_factors *sc, Mat *Jp) {
   PetscFunctionBeginUser;
   if (c->mf) {
-    PetscCall(film_mf_setup(&c->mfs, c->fm, c->ph, c->o->krylov_rtol, c->o->mf_coarse, Jp, &c->P));
+    PetscCall(film_mf_setup(&c->mfs, c->fm, c->ph, c->o->krylov_rtol, c->o->mf_coarse, c->o->near_lu, Jp, &c->P));
     c->mfs.keep_its = c->o->pc_keep_its;
   } else if (c->schur)
     PetscCall(film_newton_setup(&c->nt, c->fm, sc, c->ph, c->mv != NULL, c->o->pc_keep_its, c->o->krylov_rtol, Jp));

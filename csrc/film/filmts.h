@@ -56,6 +56,10 @@ typedef struct {
 /* free the history's states (the struct is left invalid) */
 void filmts_history_free(filmts_history *h);
 
+/* the matrix-free solve's near-field LU: AUTO = SuperLU where the film has
+ * P = 0 rows, MUMPS elsewhere (mfnk.h) */
+typedef enum { FILMTS_LU_AUTO, FILMTS_LU_MUMPS, FILMTS_LU_SUPERLU } filmts_near_lu;
+
 typedef struct {
   double t0, t_end;       /* time span [s] */
   double dt0;             /* first step [s] */
@@ -78,6 +82,7 @@ typedef struct {
   filmts_scheme scheme;
   filmts_stats *stats;    /* the matrix-free linear solves are added to it, at every accepted step (may be NULL) */
   int mf_coarse;          /* matrix-free solve: add the coarse level to the near-field preconditioner (mfnk.h) */
+  filmts_near_lu near_lu; /* matrix-free solve: the near-field LU (mfnk.h) */
   filmts_history *hist;   /* NULL, or kept current at every accepted step (invalid at a TS's first state) */
   const filmts_history *resume; /* NULL, or the history this run continues from (valid, BDF2, fixed nodes,
                                  * x and t0 its accepted state): the TS goes on as the one that wrote it;

@@ -92,6 +92,17 @@ static const case_key film_solver_keys_k[] = {
 };
 const case_keys film_solver_keys = CASE_KEYS(film_solver_keys_k);
 
+/* the matrix-free Newton-Krylov solve's own keys (film/mfnk.h; models dewetting_3d, thread) */
+static const case_key film_mf_keys_k[] = {
+    STR("solver", "near_lu", "auto", "auto|mumps|superlu", "the LU of the matrix-free solve's near-field preconditioner: auto = SuperLU where the film has P = 0 nodes (every 3-D run), MUMPS elsewhere; mumps = MUMPS there too, with 200% more workspace (ICNTL(14)) for its delayed pivots (axi3d at r_cl = 14.5 um: 2x fewer seconds a step and 2x longer steps than SuperLU, README); PETSC_OPTIONS=-near_pc_factor_mat_solver_type overrides it"),
+};
+const case_keys film_mf_keys = CASE_KEYS(film_mf_keys_k);
+
+filmts_near_lu film_near_lu(const case_t *c) {
+  const char *s = case_str(c, "solver", "near_lu");
+  return !strcmp(s, "mumps") ? FILMTS_LU_MUMPS : !strcmp(s, "superlu") ? FILMTS_LU_SUPERLU : FILMTS_LU_AUTO;
+}
+
 void film_case_read(const case_t *c, double P_ref, film_phys *ph, filmts_opts *o) {
   *ph = (film_phys){.eta = case_num(c, "film", "eta"),
                     .S = case_num(c, "disjoining", "S"),

@@ -5,12 +5,15 @@
 #include "base/case.h"
 #include "film/filmts.h"
 
-extern const case_keys film_keys, film_couette_keys, film_axi_grid_keys, film_motion_keys, film_output_keys, film_solver_keys;
+extern const case_keys film_keys, film_couette_keys, film_axi_grid_keys, film_motion_keys, film_output_keys, film_solver_keys,
+    film_mf_keys;
 
 /* The film's physics ([film] eta, [disjoining], [kinematics]; P_ref the
  * pressure scale, E* of the lens) and its solver ([solver], t_end from
  * [kinematics]) from the case, SI. */
 void film_case_read(const case_t *c, double P_ref, film_phys *ph, filmts_opts *o);
+/* [solver] near_lu of a model that has film_mf_keys */
+filmts_near_lu film_near_lu(const case_t *c);
 
 /* For validators: Eq. 2.9's exponents, n > m; 0, or -1 with file, line and
  * key in err. */

@@ -137,8 +137,8 @@ static PetscErrorCode twolevel_apply(PC pc, Vec r, Vec y) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse, Mat *J,
-                             Mat *P) {
+PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse,
+                             filmts_near_lu lu, Mat *J, Mat *P) {
   PetscFunctionBeginUser;
   memset(mf, 0, sizeof *mf);
   mf->fm = fm, mf->ph = ph, mf->rtol = rtol > 0 ? rtol : 1e-6;
@@ -176,17 +176,25 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
 #else
   PetscCall(PCSetType(mf->near, mf->vschur ? PCILU : PCLU));
 #endif
-  /* SuperLU's partial pivoting where a P = 0 row has no diagonal in its
-   * own block, MUMPS elsewhere (the thread's film: 18 s against SuperLU's
-   * 30 s, README).  MUMPS runs on those rows too with 200% more workspace
-   * for its delayed pivots (PETSC_OPTIONS="-near_pc_factor_mat_solver_type
-   * mumps -near_mat_mumps_icntl_14 200": tests/d3_band.case 34.4 s against
-   * 38.9 s, t(4 um) - t_d the same to 5e-5), but its digits then follow the
-   * BLAS kernel OpenBLAS picks for the CPU (d3_band: 1536 against 1537
-   * nodes with OPENBLAS_CORETYPE unset), and the CI run of the revision
-   * that made it the default failed without a visible cause: the default is
-   * SuperLU there until a suite run on MUMPS lands */
-  if (!mf->vschur) PetscCall(PCFactorSetMatSolverType(mf->near, dirichlet ? MATSOLVERSUPERLU : MATSOLVERMUMPS));
+  /* [solver] near_lu.  auto: SuperLU's partial pivoting where a P = 0 row
+   * has no diagonal in its own block, MUMPS elsewhere (the thread's film:
+   * 18 s against SuperLU's 30 s, README).  mumps: MUMPS on those rows too,
+   * with 200% more workspace (ICNTL(14)) for its delayed pivots unless
+   * PETSC_OPTIONS sets it (its default estimate gave GMRES
+   * DIVERGED_NANORINF at the first iteration, the 3-D runs at dt_min):
+   * tests/d3_band.case 33.7 s against 39.2 s, t(4 um) - t_d the same to
+   * 5e-5; axi3d at r_cl = 14.5 um 2x fewer seconds a step at 2x longer
+   * steps (README).  Not auto's choice there: its digits follow the BLAS
+   * kernel OpenBLAS picks for the CPU (d3_band 1536 against 1537 nodes
+   * with OPENBLAS_CORETYPE unset), and the CI run of the revision that made
+   * it the default failed without a visible cause */
+  if (!mf->vschur) {
+    int mumps = lu == FILMTS_LU_MUMPS || (lu == FILMTS_LU_AUTO && !dirichlet);
+    PetscCall(PCFactorSetMatSolverType(mf->near, mumps ? MATSOLVERMUMPS : MATSOLVERSUPERLU));
+    PetscBool set = PETSC_FALSE;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-near_mat_mumps_icntl_14", &set));
+    if (mumps && dirichlet && !set) PetscCall(PetscOptionsSetValue(NULL, "-near_mat_mumps_icntl_14", "200"));
+  }
   PetscCall(PCSetOptionsPrefix(mf->near, "near_")); /* PETSC_OPTIONS="-near_..." (README) */
   PetscCall(PCSetFromOptions(mf->near));
   if (coarse && op && op->aggregate) PetscCall(coarse_setup(mf));

@@ -49,6 +49,7 @@
 #include <petscksp.h>
 
 #include "film/film.h"
+#include "film/filmts.h" /* filmts_near_lu */
 
 /* J v of a film's stencil Jacobian (film_jacobian_apply) as a PETSc shell
  * product: the shell's context is a film_jv, which its owner keeps current
@@ -89,9 +90,10 @@ typedef struct {
 } film_mf;
 
 /* the shell J and the preconditioner matrix P (preallocated) for fm; with
- * coarse (and an operator that aggregates) the two-level preconditioner */
-PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse, Mat *J,
-                             Mat *P);
+ * coarse (and an operator that aggregates) the two-level preconditioner;
+ * lu the near-field LU (filmts.h) */
+PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse,
+                             filmts_near_lu lu, Mat *J, Mat *P);
 /* the Jacobian at (t, x, xdot, shift): the sparse blocks, and P's values
  * and factors (unless kept, keep_its) */
 PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const double *xd, double shift);

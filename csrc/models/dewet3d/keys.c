@@ -70,7 +70,7 @@ static int dewet3d_validate(const case_t *c, char *err, size_t len) {
 
 static const case_keys *const dewet3d_tables[] = {&solid_lens_keys,   &solid_material_keys, &solid_mesh_keys,
                                                   &film_keys,         &film_couette_keys,   &film_axi_grid_keys,  &dewet3d_mesh_keys,
-                                                  &film_motion_keys,  &film_solver_keys,    &film_output_keys,
+                                                  &film_motion_keys,  &film_solver_keys,    &film_mf_keys,        &film_output_keys,
                                                   &interfero_keys,    NULL};
 const wetad_model model_dewetting_3d = {
     {"dewetting_3d", "geometry|material|mesh|film|film_mesh|disjoining|kinematics|defect|solver|output|optics",

@@ -56,7 +56,7 @@ static int thread_validate(const case_t *c, char *err, size_t len) {
 }
 
 static const case_keys *const thread_tables[] = {&solid_material_keys, &film_keys,        &film_motion_keys,
-                                                 &film_solver_keys,    &film_output_keys, &thread_keys,
+                                                 &film_solver_keys,    &film_mf_keys,     &film_output_keys, &thread_keys,
                                                  &interfero_keys,      NULL};
 const wetad_model model_thread = {
     {"thread", "material|film|disjoining|kinematics|defect|solver|output|thread|optics",
