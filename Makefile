@@ -270,8 +270,8 @@ $(BUILD)/tests/test_slurm: tests/test_slurm.sh $(WETAD)
 test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	@rm -rf $(BUILD)/test-out && mkdir -p $(BUILD)/test-out
 	@echo "== layers (scripts/check_layers.py: includes only downwards, folder notes, sizes)"
-	@fail=0; $(PY) scripts/check_layers.py > $(BUILD)/test-out/layers.out 2>&1; echo $$? > $(BUILD)/test-out/layers.rc; \
-	cat $(BUILD)/test-out/layers.out; [ "$$(cat $(BUILD)/test-out/layers.rc)" = 0 ] || fail=1; \
+	@$(PY) scripts/check_layers.py > $(BUILD)/test-out/layers.out 2>&1; echo $$? > $(BUILD)/test-out/layers.rc; \
+	cat $(BUILD)/test-out/layers.out; \
 	for t in $(BG_TESTS); do \
 	  $(LEAK_CHECK) \
 	  (t0=$$(date +%s); WETAD_TEST_OUT=$(BUILD)/test-out ASAN_OPTIONS=detect_leaks=$$lk \
@@ -285,16 +285,14 @@ test: deps $(WETAD) $(TESTS:%=$(BUILD)/tests/%)
 	  { WETAD_TEST_OUT=$(BUILD)/test-out WETAD_BIN_SAN=$(BUILD)/wetad-san WETAD_BIN=$(abspath $(WETAD)) \
 	    ASAN_OPTIONS=detect_leaks=$$lk \
 	    $(BUILD)/tests/$$t; echo $$? > $(BUILD)/test-out/$$t.rc; } 2>&1 | tee $(BUILD)/test-out/$$t.out; \
-	  [ "$$(cat $(BUILD)/test-out/$$t.rc)" = 0 ] || fail=1; \
 	  echo "   ($$t: $$(( $$(date +%s) - t0 )) s of wall)"; \
 	done; \
 	wait; \
 	for t in $(BG_TESTS); do \
 	  $(LEAK_CHECK) \
 	  echo "== $$t (leak check $$lk, ran beside the others)"; cat $(BUILD)/test-out/$$t.out; \
-	  [ "$$(cat $(BUILD)/test-out/$$t.rc)" = 0 ] || fail=1; \
 	done; \
-	bash scripts/test_summary.sh $(BUILD)/test-out layers $(TESTS); exit $$fail
+	bash scripts/test_summary.sh $(BUILD)/test-out layers $(TESTS) # its exit status: 0 when every rc file says 0
 
 bench: deps $(WETAD)
 	$(WETAD) bench cases/hertz.case

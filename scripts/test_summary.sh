@@ -18,4 +18,4 @@ for t in "${bad[@]}"; do
   grep -a -E ':[0-9]+:[FE]:|ERROR: [A-Za-z]*Sanitizer|runtime error:|not ok|FAIL|Error|error:|problem\(s\)|Killed|Aborted' \
     "$dir/$t.out" 2>/dev/null | grep -v -E 'Failures: 0, Errors: 0' | tail -8 | cut -c1-600
 done
-[ ${#bad[@]} -eq 0 ]
+[ ${#bad[@]} -eq 0 ] # the exit status of `make test`

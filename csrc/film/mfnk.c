@@ -192,7 +192,7 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
     int mumps = lu == FILMTS_LU_MUMPS || (lu == FILMTS_LU_AUTO && !dirichlet);
     PetscCall(PCFactorSetMatSolverType(mf->near, mumps ? MATSOLVERMUMPS : MATSOLVERSUPERLU));
     PetscBool set = PETSC_FALSE;
-    PetscCall(PetscOptionsHasName(NULL, NULL, "-near_mat_mumps_icntl_14", &set));
+    if (mumps && dirichlet) PetscCall(PetscOptionsHasName(NULL, NULL, "-near_mat_mumps_icntl_14", &set));
     if (mumps && dirichlet && !set) PetscCall(PetscOptionsSetValue(NULL, "-near_mat_mumps_icntl_14", "200"));
   }
   PetscCall(PCSetOptionsPrefix(mf->near, "near_")); /* PETSC_OPTIONS="-near_..." (README) */
