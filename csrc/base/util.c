@@ -257,8 +257,13 @@ void util_parallel(size_t nj, void *(*fn)(void *), void *jobs, size_t size) {
   }
 }
 
-int util_threads(void) {
-  const char *e = getenv("WETAD_THREADS");
+/* a positive count from the environment variable, else dflt */
+static int env_count(const char *name, int dflt) {
+  const char *e = getenv(name);
   int k = e ? atoi(e) : 0;
-  return k > 0 ? k : 1;
+  return k > 0 ? k : dflt;
 }
+
+int util_threads(void) { return env_count("WETAD_THREADS", 1); }
+
+int util_blas_threads(int dflt) { return env_count("WETAD_BLAS_THREADS", dflt); }

@@ -48,6 +48,10 @@ double util_now(void);
  * hundred unknowns; make's case rule sets it to the cores when make runs
  * without -j) */
 int util_threads(void);
+/* the threads OpenBLAS may use: $WETAD_BLAS_THREADS if set and > 0, else
+ * dflt (the axisymmetric film's dense LU: util_threads(); the 3-D film's
+ * sparse LU: 1, film/mfnk.c) */
+int util_blas_threads(int dflt);
 /* fn on each of the nj jobs (job k at (char *)jobs + k * size), job 0 on
  * this thread and the others on threads of their own (plain threads that
  * end with the call; a job whose thread does not start runs here after the

@@ -146,7 +146,10 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
 int filmts_schur(const film_mesh *fm, filmts_factors *sc, char *err, size_t len);
 void filmts_factors_free(filmts_factors *sc);
 
-/* PETSc lifetime (idempotent; finalised at exit). */
+/* PETSc lifetime (idempotent; finalised at exit); OpenBLAS's threads set
+ * to util_blas_threads(util_threads()). */
 int filmts_init(void);
+/* OpenBLAS's threads (when it is the BLAS behind PETSc; otherwise nothing) */
+void filmts_blas_threads(int n);
 
 #endif

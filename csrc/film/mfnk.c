@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/util.h"
+
 static PetscErrorCode vschur_prealloc(film_mf *mf, Mat *P);
 static PetscErrorCode vschur_assemble(film_mf *mf);
 
@@ -140,6 +142,12 @@ static PetscErrorCode twolevel_apply(PC pc, Vec r, Vec y) {
 PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse,
                              filmts_near_lu lu, Mat *J, Mat *P) {
   PetscFunctionBeginUser;
+  /* OpenBLAS on one thread unless WETAD_BLAS_THREADS says otherwise,
+   * whatever WETAD_THREADS gives the operator's product: the near field's
+   * sparse LU calls the BLAS on small fronts, where a second thread costs
+   * more than it saves (axi3d's band, SuperLU: ~45 s a step on two threads
+   * against ~18 s on one; README "Threads") */
+  filmts_blas_threads(util_blas_threads(1));
   memset(mf, 0, sizeof *mf);
   mf->fm = fm, mf->ph = ph, mf->rtol = rtol > 0 ? rtol : 1e-6;
   size_t n = fm->g.n, N = 2 * n;

@@ -21,11 +21,15 @@ static void petsc_done(void) {
   if (petsc_ready) PetscFinalize();
 }
 
+void filmts_blas_threads(int n) {
+  if (openblas_set_num_threads) openblas_set_num_threads(n > 0 ? n : 1);
+}
+
 int filmts_init(void) {
   if (petsc_ready) return 0;
   int argc = 1;
   char *args[] = {"wetad", NULL}, **argv = args;
-  if (openblas_set_num_threads) openblas_set_num_threads(util_threads());
+  filmts_blas_threads(util_blas_threads(util_threads()));
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return -1;
   PetscPushErrorHandler(PetscReturnErrorHandler, NULL); /* errors come back as codes */
   petsc_ready = 1;

@@ -89,18 +89,33 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->phi0 = ms->phi0 * M_PI / 180;
   ms->R_out = case_num(c, "film", "R_out");
   pr->l_cz = cohesive_length(pr->Estar, pr->ph.S, pr->ph.hstar, pr->ph.n, pr->ph.m);
+  /* with the line band the band's spacing carries the line (band3d.c warns
+   * about it), lc_line only the dry spot's nucleation and the line until the
+   * band starts at 2 lc_line: by default BAND_NUC_L l within the larger of
+   * 100 l and w_d / 2 (the defect's top, where the spot nucleates).  The
+   * band's first transfer takes the line as wide as lc_line onto spacings
+   * of ~l/2, and the film must relax to the cohesive zone's profile: from
+   * 6.2 l (axi3d) and 12.5 l (tests/d3_band.case) it did in a few steps;
+   * from 42 l (an off-figure case, l = 23.5 nm, lc_line = 1 um) Newton
+   * failed down to dt_min at the first remesh.  Without the band lc_line
+   * is the line's own spacing, cl_resolution l. */
+  int band_on = !strcmp(case_str(c, "film_mesh", "line_band"), "on");
   ms->lc_fine = case_num(c, "film_mesh", "lc_line");
-  if (!(ms->lc_fine > 0)) ms->lc_fine = case_num(c, "film_mesh", "cl_resolution") * pr->l_cz;
-  /* with the line band the band's spacing carries the line (band3d.c warns about it), lc_line only the
-   * dry spot's nucleation */
-  if (isfinite(pr->l_cz) && ms->lc_fine > pr->l_cz && strcmp(case_str(c, "film_mesh", "line_band"), "on")) {
-    const case_value *v = case_get(c, "film_mesh", "lc_line");
+  if (!(ms->lc_fine > 0))
+    ms->lc_fine = (band_on ? BAND_NUC_L : case_num(c, "film_mesh", "cl_resolution")) * pr->l_cz;
+  const case_value *vl = case_get(c, "film_mesh", "lc_line");
+  if (isfinite(pr->l_cz) && !band_on && ms->lc_fine > pr->l_cz)
     fprintf(stderr, "wetad: warning: %s:%d: [film_mesh] lc_line = %.4g um is coarser than the contact line's "
             "cohesive zone l = %.3g nm (E* %.4g MPa, |S| %.3g mN/m): the line speed is not converged\n", c->path,
-            v->line, ms->lc_fine * 1e6, pr->l_cz * 1e9, pr->Estar / 1e6, pr->ph.S * 1e3);
-  }
+            vl->line, ms->lc_fine * 1e6, pr->l_cz * 1e9, pr->Estar / 1e6, pr->ph.S * 1e3);
+  if (isfinite(pr->l_cz) && band_on && ms->lc_fine > BAND_NUC_MAX * pr->l_cz)
+    fprintf(stderr, "wetad: warning: %s:%d: [film_mesh] lc_line = %.4g um is %.0f times the cohesive zone l = %.3g "
+            "nm: the line band's first transfer from a nucleation mesh coarser than %g l may not converge (42 l "
+            "did not; the default is %g l)\n", c->path, vl->line, ms->lc_fine * 1e6, ms->lc_fine / pr->l_cz,
+            pr->l_cz * 1e9, (double)BAND_NUC_MAX, (double)BAND_NUC_L);
   ms->r_fine = case_num(c, "film_mesh", "r_line");
-  if (!(ms->r_fine > 0)) ms->r_fine = pr->r_stop > 0 ? 1.2 * pr->r_stop : 15e-6;
+  if (!(ms->r_fine > 0))
+    ms->r_fine = band_on ? fmax(100 * pr->l_cz, pr->w_d / 2) : pr->r_stop > 0 ? 1.2 * pr->r_stop : 15e-6;
   ms->lc_far = case_num(c, "film_mesh", "lc_far");
   double b1 = pr->ph.b1;
   ms->r_rim = case_num(c, "film_mesh", "r_rim");
@@ -311,9 +326,11 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
     return -1;
   if (step == 0 && rec_steps(&d->rec) > 0) return 0;   /* resumed: already stored */
   double hmin = INFINITY, Pmax = -INFINITY, F = 0, h_apex = NAN, r_apex = INFINITY;
+  size_t imin = 0;
   for (size_t i = 0; i < n; i++) {
     d->h[i] = pr->ph.hstar * x[i];
-    hmin = fmin(hmin, d->h[i]), Pmax = fmax(Pmax, pr->ph.P_ref * x[n + i]);
+    if (d->h[i] < hmin) hmin = d->h[i], imin = i;
+    Pmax = fmax(Pmax, pr->ph.P_ref * x[n + i]);
     double r = hypot(d->xy[2 * i], d->xy[2 * i + 1]);
     if (r < r_apex) r_apex = r, h_apex = d->h[i];
   }
@@ -337,7 +354,16 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   free(ho), free(Po);
   if (rc) return -1;
   if (step > 0) d->steps++;
-  if (isnan(d->t_d) && hmin <= HCL * pr->ph.hstar) d->t_d = t; /* the dewetting onset */
+  if (isnan(d->t_d) && hmin <= HCL * pr->ph.hstar) { /* the dewetting onset */
+    d->t_d = t, d->onset_x = d->xy[2 * imin], d->onset_y = d->xy[2 * imin + 1];
+    double dist = hypot(d->onset_x - pr->r_d, d->onset_y);
+    if (dist > pr->w_d)
+      fprintf(stderr, "%swetad: warning: %s: t = %.6g s: the first dry spot is at r = %.4g um, phi = %.3g deg, "
+              "%.4g um from the defect (w_d = %.4g um): t_d is its time, not the defect's (a film the mesh there "
+              "resolves too coarsely can dewet first: [film_mesh] lc_rim, README)\n", d->tty ? "\r\033[K" : "",
+              d->c->path, t, hypot(d->onset_x, d->onset_y) * 1e6,
+              atan2(d->onset_y, d->onset_x) * 180 / M_PI, dist * 1e6, pr->w_d * 1e6);
+  }
   int stop = stop_reached(d, rcl);
   if (pr->prof_dt > 0 && t >= d->prof_next) {
     if (frame(d, t)) return -1;
@@ -364,6 +390,8 @@ static int write_attrs(hid_t file, void *ctx) {
   rc |= h5out_attr_double(file, "E_star_Pa", d->pr->Estar);
   rc |= h5out_attr_double(file, "disjoining_C_Pa", d->pr->ph.C);
   rc |= h5out_attr_double(file, "cohesive_zone_m", d->pr->l_cz);
+  rc |= h5out_attr_double(file, "onset_x_m", d->onset_x);
+  rc |= h5out_attr_double(file, "onset_y_m", d->onset_y);
   rc |= rec_write_counters(file, &d->fs, d->drive ? d->drive->restarts : 0, d->prof_next); /* (--resume) */
   hid_t g = rec_write_mesh(file, d->n, d->xy, d->nt, d->tri);
   if (g < 0) return -1;
@@ -441,6 +469,8 @@ static int write_summary(const d3 *d, const char *status) {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   summary_num(j, "t_d_s", d->t_d);
+  summary_num(j, "onset_r_m", hypot(d->onset_x, d->onset_y));
+  summary_num(j, "onset_phi_deg", atan2(d->onset_y, d->onset_x) * 180 / M_PI);
   summary_num(j, "t_r30_minus_td_s", t30 - d->t_d);
   summary_num(j, "r_cl_anisotropy_30um", aniso_at(&d->rec, r30));
   summary_num(j, "model_a_t_d_s", ma_td);
@@ -508,6 +538,9 @@ static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t 
   int rs;
   double pn;
   if (!rec_read_counters(f, &fs, &rs, &pn)) d->fs = fs, d->restarts0 = rs, d->prof_next = pn;
+  double ox, oy; /* the onset's position (an older run.h5 lacks it: NAN) */
+  if (f >= 0 && !h5in_attr_double(f, "onset_x_m", &ox) && !h5in_attr_double(f, "onset_y_m", &oy))
+    d->onset_x = ox, d->onset_y = oy;
   if (f >= 0) H5Fclose(f);
   if (stop_reached(d, rec_last(&d->rec, S_RCL))) o->t_end = o->t0; /* the run had reached its stop */
   int exact = rec_resume_opts(&d->rec, o);
@@ -545,7 +578,7 @@ static int fe_correction(d3 *d, elastic_op *op, filmop *fop, char *err, size_t l
 int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
   d3_params pr;
   if (read_params(c, &pr, err, len)) return -1;
-  d3 d = {.c = c, .p = p, .pr = &pr, .t_d = NAN, .wall0 = util_now(),
+  d3 d = {.c = c, .p = p, .pr = &pr, .t_d = NAN, .onset_x = NAN, .onset_y = NAN, .wall0 = util_now(),
           .tty = isatty(2)};
   elastic_op eop = {0};
   filmop fop = {0};

@@ -21,6 +21,8 @@
 
 #define HCL 1.5       /* the contact line is where h = 1.5 h* (thesis 2.5.1) */
 #define BAND_RAYS 181 /* rays from the apex that read the line a band follows */
+#define BAND_NUC_L 6    /* with the band: lc_line's default in units of the cohesive zone l */
+#define BAND_NUC_MAX 13 /* ... and the coarsest measured to hand the line over (12.5 l; dewet3d.c) */
 
 typedef struct {
   double R, Y, nu, Estar, dh, w_d, r_d, l_cz, r_stop, prof_dt, checkpoint_s;
@@ -51,6 +53,7 @@ typedef struct {
   filmts_stats fs;
   hmat_stats hs;
   double t_d, t_first, prof_next, last_print, wall0, t_mesh, t_op;
+  double onset_x, onset_y; /* where h first reached 1.5 h* (the node of h_min at t_d) [m] */
   int steps, tty, resumed, restarts0;
   const filmop *fop;          /* the FE correction (NULL: the half-space alone) */
   size_t nmir;                /* mirror-plane nodes of the current mesh (d->out, by x) */

@@ -15,9 +15,9 @@
 
 static const case_key dewet3d_mesh_keys_k[] = {
     NUM("film_mesh", "phi0", DIM_NONE, "90", 0, 360, LO, "sector angle of the film [deg]: 45, 90, 180 or 360; mirror planes (no normal flux, Eq. 2.11) at phi = 0 and phi0"),
-    NUM("film_mesh", "lc_line", DIM_LENGTH, "0 um", 0, INF, 0, "triangle size where the contact line runs, r < r_line (0 = cl_resolution l, l the cohesive zone (pi/8) E* |S| / Pi_max^2; coarser than l gets a warning that names l)"),
+    NUM("film_mesh", "lc_line", DIM_LENGTH, "0 um", 0, INF, 0, "triangle size where the contact line runs, r < r_line (0 = cl_resolution l, l the cohesive zone (pi/8) E* |S| / Pi_max^2, coarser than l warned; with line_band = on the nucleation mesh: 0 = 6 l, coarser than 13 l warned)"),
     NUM("film_mesh", "cl_resolution", DIM_NONE, "0.5", 0, 10, LO, "lc_line = 0: the line's triangle size in units of the cohesive zone l"),
-    NUM("film_mesh", "r_line", DIM_LENGTH, "0 um", 0, INF, 0, "radius of the region at lc_line round the apex (0 = 1.2 r_stop with stop = r_stop, else 15 um)"),
+    NUM("film_mesh", "r_line", DIM_LENGTH, "0 um", 0, INF, 0, "radius of the region at lc_line round the apex (0 = 1.2 r_stop with stop = r_stop, else 15 um; with line_band = on the larger of 100 l and w_d / 2)"),
     NUM("film_mesh", "lc_far", DIM_LENGTH, "8 um", 0, INF, LO, "triangle size at the film edge R_out"),
     NUM("film_mesh", "r_rim", DIM_LENGTH, "0 um", 0, INF, 0, "centre of the rim band, where the contact spot's edge pinches (0 = the Hertz radius sqrt(R_L |b1|) of the final indentation; with b1 >= 0 no band)"),
     NUM("film_mesh", "w_rim", DIM_LENGTH, "0 um", 0, INF, 0, "half-width of the rim band (0 = r_rim / 10)"),
