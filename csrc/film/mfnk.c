@@ -145,8 +145,9 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
   /* OpenBLAS on one thread unless WETAD_BLAS_THREADS says otherwise,
    * whatever WETAD_THREADS gives the operator's product: the near field's
    * sparse LU calls the BLAS on small fronts, where a second thread costs
-   * more than it saves (axi3d's band, SuperLU: ~45 s a step on two threads
-   * against ~18 s on one; README "Threads") */
+   * more than it saves (axi3d's band at r_cl = 20.6 um, MUMPS, WETAD_THREADS
+   * = 2, 240 s from one checkpoint: 18 steps against 12 with two BLAS
+   * threads; README, Environment) */
   filmts_blas_threads(util_blas_threads(1));
   memset(mf, 0, sizeof *mf);
   mf->fm = fm, mf->ph = ph, mf->rtol = rtol > 0 ? rtol : 1e-6;
