@@ -14,7 +14,9 @@
  *      degree sector, to a mean contact-line radius of 4 um): t_d and the
  *      time from t_d to 4 um double to within 2% each; and t_d meets model
  *      A's (dewet_tcs, the same physics on the line of nodes) to 2% (a
- *      coarse mesh: 1 um triangles at the apex, 4 um at the rim).
+ *      coarse mesh: 1 um triangles at the apex, 4 um at the rim); the
+ *      first dry spot is within w_d / 4 of the apex in both runs (the
+ *      defect's, not one the coarse rim seeds).
  *  d3_band  the line-following mesh (tests/d3_band.case): at least 3
  *      remeshes, each keeping the volume to 1e-12, the balance over the
  *      run (backward Euler) to 1e-10, the line circular to 2% at 4 um.
@@ -230,6 +232,12 @@ START_TEST(d3_viscosity) {
   ck_assert_msg(fabs(t2 / t1 / 2 - 1) <= 0.02, "t_d ratio %.4f", t2 / t1);
   ck_assert_msg(fabs(u2 / u1 / 2 - 1) <= 0.02, "t(4 um) - t_d ratio %.4f", u2 / u1);
   ck_assert_msg(fabs(t1 / ta - 1) <= 0.02, "3-D t_d %.4g s against model A's %.4g s", t1, ta);
+  /* the first dry spot is the defect's (on the axis, w_d = 10 um): within
+   * w_d / 4 of the apex, in both runs */
+  double w_d = case_num(c1, "defect", "w_d"), o1 = jget(s1, "onset_r_m"), o2 = jget(s2, "onset_r_m");
+  printf("d3_viscosity: the first dry spot at r = %.3g um and %.3g um (tolerance w_d / 4 = %.3g um)\n", o1 * 1e6,
+         o2 * 1e6, w_d / 4 * 1e6);
+  ck_assert_msg(o1 <= w_d / 4 && o2 <= w_d / 4, "the first dry spot at r = %g, %g m, not at the defect", o1, o2);
   json_decref(s1), json_decref(s2), json_decref(sa);
   case_free(c1), case_free(c2), case_free(ca);
 }
