@@ -356,7 +356,8 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   if (step > 0) d->steps++;
   if (isnan(d->t_d) && hmin <= HCL * pr->ph.hstar) { /* the dewetting onset */
     d->t_d = t, d->onset_x = d->xy[2 * imin], d->onset_y = d->xy[2 * imin + 1];
-    double dist = hypot(d->onset_x - pr->r_d, d->onset_y);
+    /* from the defect as the topography has it (Eq. 2.13 in r: a ring at r_d) */
+    double dist = fabs(hypot(d->onset_x, d->onset_y) - pr->r_d);
     if (dist > pr->w_d)
       fprintf(stderr, "%swetad: warning: %s: t = %.6g s: the first dry spot is at r = %.4g um, phi = %.3g deg, "
               "%.4g um from the defect (w_d = %.4g um): t_d is its time, not the defect's (a film the mesh there "
