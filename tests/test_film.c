@@ -1348,6 +1348,100 @@ static void band_split(void) {
   for (int m = 0; m < 2; m++) free(xy[m]), free(tri[m]), free(outer[m]);
 }
 
+/* a band mesh round a circular line of radius rl, layers delta apart in a
+ * core of 0.5 um to either side (band_split's sector) */
+static void fv_mesh(double rl, double delta, int tag, size_t *n, double **xy, size_t *nt, size_t **tri) {
+  char msh[1200], err[4096];
+  const char *od = getenv("WETAD_TEST_OUT");
+  mesh_sector ms = {.phi0 = 45, .R_out = 200e-6, .r_fine = 6e-6, .lc_fine = 1e-6, .lc_far = 20e-6, .r_rim = 120e-6,
+                    .w_rim = 12e-6, .lc_rim = 4e-6, .r_split = 6e-6};
+  double rho[181];
+  for (int i = 0; i < 181; i++) rho[i] = rl;
+  band_opts bo = {.delta = delta, .w_in = 0.5e-6, .w_out = 0.5e-6, .dt = 0.15e-6, .grow = 1.25, .lam = 4e-6};
+  band b;
+  unsigned char *outer;
+  ck_assert_msg(band_build(0, 0, 0, rho, 181, 0, M_PI / 4, M_PI / 4, 5.8e-6, &bo, &b, err, sizeof err) == 0, "%s", err);
+  snprintf(msh, sizeof msh, "%s/remap_fv%d.msh", od && *od ? od : "build/test-out", tag);
+  ck_assert_msg(band_mesh(&b, &ms, msh, n, xy, nt, tri, &outer, err, sizeof err) == 0, "%s", err);
+  band_free(&b);
+  free(outer);
+}
+
+/* a contact line's front on the film's scale: x = h / h* from 1 (dry) to
+ * 11 across w */
+static double fv_front(double r, double w) { return 1 + 5 * (1 + tanh((r - 3e-6) / w)); }
+
+/* the second-order transfer (film_remap_fv) against the first-order cell
+ * transfer (film_remap_cells) on a front 2 delta wide (the contact line's
+ * cohesive zone l resolved at delta = l/2), moved back and forth ten times
+ * between two band meshes whose layers are offset by half a layer (the
+ * worst case for a cell transfer); at delta = 40 nm and 20 nm, the front's
+ * width 80 nm.  Asserted: onto the same mesh it is the identity (1e-11 of
+ * the field: the clipped areas' round-off, ~1e-14 for cells 40 nm wide 3 um
+ * from the origin, times the front's rise of 2.3 a cell); it keeps the volume over the twenty transfers to 1e-12 (and
+ * the cell transfer too); its error after them is below a fifth of the
+ * cell transfer's at delta = 40 nm; and halving delta divides it by more
+ * than 4 (better than second order; the cell transfer's error falls by
+ * about 2: first order) */
+START_TEST(remap_fv_test) {
+  char err[1024];
+  double e[2][2], vol[2][2], ident = 0, ident_c = 0;
+  for (int g = 0; g < 2; g++) {
+    double delta = g ? 20e-9 : 40e-9, w = 80e-9;
+    size_t n[2], nt[2], *tri[2];
+    double *xy[2];
+    for (int m = 0; m < 2; m++) fv_mesh(3e-6 + 0.5 * m * delta, delta, 2 * g + m, &n[m], &xy[m], &nt[m], &tri[m]);
+    double *f0 = malloc(n[0] * sizeof *f0), *fa = malloc(n[0] * sizeof *fa), *fb = malloc(n[1] * sizeof *fb);
+    ck_assert(f0 && fa && fb);
+    for (size_t i = 0; i < n[0]; i++) f0[i] = fv_front(hypot(xy[0][2 * i], xy[0][2 * i + 1]), w);
+    double v0 = remap_volume(nt[0], xy[0], tri[0], f0);
+    if (g == 0) {
+      double th;
+      ck_assert_msg(film_remap_fv(n[0], xy[0], nt[0], tri[0], f0, n[0], xy[0], nt[0], tri[0], 0.5, fa, &th, NULL, err,
+                                  sizeof err) == 0, "%s", err);
+      for (size_t i = 0; i < n[0]; i++) ident = fmax(ident, fabs(fa[i] - f0[i]) / 11);
+      ck_assert_msg(film_remap_cells(n[0], xy[0], nt[0], tri[0], f0, n[0], xy[0], nt[0], tri[0], fa, NULL, err,
+                                     sizeof err) == 0, "%s", err);
+      for (size_t i = 0; i < n[0]; i++) ident_c = fmax(ident_c, fabs(fa[i] - f0[i]) / 11);
+    }
+    for (int k = 0; k < 2; k++) { /* 0: cells, 1: fv */
+      memcpy(fa, f0, n[0] * sizeof *fa);
+      for (int it = 0; it < 10; it++) {
+        double th;
+        if (k) {
+          ck_assert_msg(film_remap_fv(n[0], xy[0], nt[0], tri[0], fa, n[1], xy[1], nt[1], tri[1], 0.5, fb, &th, NULL, err,
+                                      sizeof err) == 0, "%s", err);
+          ck_assert_msg(film_remap_fv(n[1], xy[1], nt[1], tri[1], fb, n[0], xy[0], nt[0], tri[0], 0.5, fa, &th, NULL, err,
+                                      sizeof err) == 0, "%s", err);
+        } else {
+          ck_assert_msg(film_remap_cells(n[0], xy[0], nt[0], tri[0], fa, n[1], xy[1], nt[1], tri[1], fb, NULL, err,
+                                         sizeof err) == 0, "%s", err);
+          ck_assert_msg(film_remap_cells(n[1], xy[1], nt[1], tri[1], fb, n[0], xy[0], nt[0], tri[0], fa, NULL, err,
+                                         sizeof err) == 0, "%s", err);
+        }
+      }
+      double em = 0;
+      for (size_t i = 0; i < n[0]; i++) em = fmax(em, fabs(fa[i] - f0[i]) / 11);
+      e[g][k] = em;
+      vol[g][k] = fabs(remap_volume(nt[0], xy[0], tri[0], fa) / v0 - 1);
+    }
+    free(f0), free(fa), free(fb);
+    for (int m = 0; m < 2; m++) free(xy[m]), free(tri[m]);
+  }
+  printf("remap_fv: a front 80 nm wide, ten round trips between layers offset by half a layer: error (of the front's "
+         "rise) at delta 40 nm: cells %.3e, fv %.3e (ratio %.3f, tolerance 0.2); at 20 nm: cells %.3e, fv %.3e; "
+         "halving delta divides it by %.2f (cells) and %.2f (fv, tolerance > 4); volume %.1e / %.1e / %.1e / %.1e "
+         "(tolerance 1e-12); onto the same mesh %.1e (tolerance 1e-11; the cell transfer's %.1e)\n",
+         e[0][0], e[0][1], e[0][1] / e[0][0], e[1][0], e[1][1], e[0][0] / e[1][0], e[0][1] / e[1][1], vol[0][0],
+         vol[0][1], vol[1][0], vol[1][1], ident, ident_c);
+  ck_assert(ident <= 1e-11);
+  for (int g = 0; g < 2; g++)
+    for (int k = 0; k < 2; k++) ck_assert(vol[g][k] <= 1e-12);
+  ck_assert(e[0][1] < 0.2 * e[0][0]);
+  ck_assert(e[0][1] > 4 * e[1][1]);
+}
+END_TEST
+
 START_TEST(band_mesh_test) {
   band_split();
   band_case(0, 90, 0, 0, 20e-6, "apex");
@@ -1371,6 +1465,7 @@ int main(void) {
       {"volume_moving", volume_moving},
       {"remap", remap},
       {"band_mesh", band_mesh_test},
+      {"remap_fv", remap_fv_test},
       {"gcl", gcl},
       {"gcl_restart", gcl_restart}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);

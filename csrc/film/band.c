@@ -484,11 +484,13 @@ static long flip_negative(const double *xy, size_t nt, size_t *tri) {
   for (int pass = 0; pass < 20; pass++) {
     size_t m = 3 * nt;
     film_side *e = film_tri_sides(nt, tri);
-    if (!e) return -1;
+    unsigned char *done = calloc(nt ? nt : 1, 1); /* changed in this pass: its listed sides are stale */
+    if (!e || !done) return free(e), free(done), -1;
     long now = 0;
     for (size_t i = 0; i + 1 < m; i++) {
       if (e[i + 1].a != e[i].a || e[i + 1].b != e[i].b) continue;
       size_t t0 = e[i].k / 3, t1 = e[i + 1].k / 3, a = e[i].a, b = e[i].b, *v0 = tri + 3 * t0, *v1 = tri + 3 * t1;
+      if (done[t0] || done[t1] || t0 == t1) continue;
       size_t c = v0[0] + v0[1] + v0[2] - a - b, d = v1[0] + v1[1] + v1[2] - a - b;
       if (c == d) continue;
       const double *A = xy + 2 * a, *B = xy + 2 * b, *C = xy + 2 * c, *D = xy + 2 * d;
@@ -501,10 +503,11 @@ static long flip_negative(const double *xy, size_t nt, size_t *tri) {
       if ((num_area2(C, D, A) > 0) != (s0 > 0)) n0[0] = d, n0[1] = c;
       if ((num_area2(D, C, B) > 0) != (s0 > 0)) n1[0] = c, n1[1] = d;
       memcpy(v0, n0, sizeof n0), memcpy(v1, n1, sizeof n1);
+      done[t0] = done[t1] = 1; /* their other sides wait for the next pass */
       now++;
-      i++; /* t0 and t1 changed: their other edges wait for the next pass */
+      i++;
     }
-    free(e);
+    free(e), free(done);
     flips += now;
     if (!now) break;
   }

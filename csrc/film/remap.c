@@ -7,6 +7,9 @@
 #include <string.h>
 
 #include "base/num.h"
+#include "film/filmts.h"
+
+#include <petscksp.h>
 
 #define PMAX 16 /* a triangle clipped by a quadrilateral has at most 7 vertices */
 
@@ -244,4 +247,132 @@ int film_remap_cells(size_t n0, const double *xy0, size_t nt0, const size_t *tri
                      const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
                      size_t len) {
   return remap(1, n0, xy0, nt0, tri0, f0, n1, xy1, nt1, tri1, f1, uncovered, err, len);
+}
+
+/* ---- the second-order finite-volume transfer ----------------------------- */
+
+/* M u = |D| f on the mesh (n, xy, nt, tri): M the P1 mass of the median-dual
+ * cells, M_ij = int_{D_i} phi_j dA (each corner cell of a triangle T, of area
+ * T/3, holds 11/18 of its own vertex's hat mean and 7/36 of each other's);
+ * symmetric, positive definite and diagonally dominant (11/18 against 7/18 a
+ * row): CG with Jacobi, to round-off in the Jacobi-scaled residual (each
+ * cell's mean: the cells range over 1e4 in area, so the plain residual would
+ * leave the smallest, the line's, to a fraction of theirs), its 2-norm to
+ * 1e-14 / sqrt(n) so that every cell's is at round-off.  u: the nodal values whose P1
+ * interpolant has the cell means f. */
+static int reconstruct(size_t n, const double *xy, size_t nt, const size_t *tri, const double *f, double *u, char *err,
+                       size_t len) {
+  if (filmts_init()) {
+    snprintf(err, len, "remap: PETSc would not start");
+    return -1;
+  }
+  PetscInt *nnz = calloc(n, sizeof *nnz);
+  double *rhs = calloc(n, sizeof *rhs);
+  Mat M = NULL;
+  Vec b = NULL, x = NULL;
+  KSP ksp = NULL;
+  int rc = -1;
+  if (!nnz || !rhs) {
+    snprintf(err, len, "remap: out of memory (%zu nodes)", n);
+    goto done;
+  }
+  for (size_t t = 0; t < nt; t++)
+    for (int k = 0; k < 3; k++) nnz[tri[3 * t + k]] += 2;
+  for (size_t i = 0; i < n; i++) nnz[i] = nnz[i] + 1 < (PetscInt)n ? nnz[i] + 1 : (PetscInt)n; /* 1: no triangle */
+  if (MatCreateSeqAIJ(PETSC_COMM_SELF, (PetscInt)n, (PetscInt)n, 0, nnz, &M)) goto petsc;
+  for (size_t t = 0; t < nt; t++) {
+    const size_t *v = &tri[3 * t];
+    double a3 = 0.5 * fabs(num_area2(&xy[2 * v[0]], &xy[2 * v[1]], &xy[2 * v[2]])) / 3;
+    PetscInt idx[3] = {(PetscInt)v[0], (PetscInt)v[1], (PetscInt)v[2]};
+    PetscScalar m[9];
+    for (int i = 0; i < 3; i++) {
+      rhs[v[i]] += a3 * f[v[i]];
+      for (int j = 0; j < 3; j++) m[3 * i + j] = a3 * (i == j ? 11.0 / 18 : 7.0 / 36);
+    }
+    if (MatSetValues(M, 3, idx, 3, idx, m, ADD_VALUES)) goto petsc;
+  }
+  for (size_t i = 0; i < n; i++) /* a node of no triangle: u = f there */
+    if (nnz[i] == 1) {
+      PetscInt ii = (PetscInt)i;
+      PetscScalar one = 1;
+      if (MatSetValues(M, 1, &ii, 1, &ii, &one, ADD_VALUES)) goto petsc;
+    }
+  if (MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY) || MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY)) goto petsc;
+  if (VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, rhs, &b) ||
+      VecCreateSeqWithArray(PETSC_COMM_SELF, 1, (PetscInt)n, u, &x))
+    goto petsc;
+  for (size_t i = 0; i < n; i++) u[i] = f[i]; /* the first guess: the cell means themselves */
+  PC pc;
+  if (KSPCreate(PETSC_COMM_SELF, &ksp) || KSPSetOperators(ksp, M, M) || KSPSetType(ksp, KSPCG) ||
+      KSPGetPC(ksp, &pc) || PCSetType(pc, PCJACOBI) || KSPSetInitialGuessNonzero(ksp, PETSC_TRUE) ||
+      KSPSetTolerances(ksp, 1e-14 / sqrt((double)n), 0, PETSC_DEFAULT, 1000) || KSPSetNormType(ksp, KSP_NORM_PRECONDITIONED) ||
+      KSPSolve(ksp, b, x))
+    goto petsc;
+  KSPConvergedReason why;
+  KSPGetConvergedReason(ksp, &why);
+  if (why < 0) { /* CG stalls only at round-off here: accept every cell's mean to 1e-12 of the largest */
+    Vec r;
+    PetscReal rn, bn;
+    Vec d;
+    VecDuplicate(b, &r), VecDuplicate(b, &d);
+    MatMult(M, x, r);
+    VecAXPY(r, -1, b);
+    MatGetDiagonal(M, d);
+    VecPointwiseDivide(r, r, d);
+    VecNorm(r, NORM_INFINITY, &rn);
+    VecPointwiseDivide(d, b, d);
+    VecNorm(d, NORM_INFINITY, &bn);
+    VecDestroy(&r), VecDestroy(&d);
+    if (!(rn <= 1e-12 * bn)) {
+      snprintf(err, len, "remap: the reconstruction's CG did not converge (reason %d, residual %.2e of the load)",
+               (int)why, (double)(rn / bn));
+      goto done;
+    }
+  }
+  rc = 0;
+  goto done;
+petsc:
+  snprintf(err, len, "remap: a PETSc call failed (the reconstruction of %zu nodes)", n);
+done:
+  KSPDestroy(&ksp), VecDestroy(&b), VecDestroy(&x), MatDestroy(&M);
+  free(nnz), free(rhs);
+  return rc;
+}
+
+int film_remap_fv(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
+                  const double *xy1, size_t nt1, const size_t *tri1, double floor_frac, double *f1, double *theta,
+                  double *uncovered, char *err, size_t len) {
+  double *u = malloc((n0 ? n0 : 1) * sizeof *u), *lo = floor_frac > 0 ? malloc((n1 ? n1 : 1) * sizeof *lo) : NULL;
+  int rc = -1;
+  if (!u || (floor_frac > 0 && !lo)) {
+    snprintf(err, len, "remap: out of memory (%zu -> %zu nodes)", n0, n1);
+    goto done;
+  }
+  if (n0 < 3 || nt0 < 1) {
+    snprintf(err, len, "remap: empty mesh (%zu nodes, %zu triangles)", n0, nt0);
+    goto done;
+  }
+  for (size_t k = 0; k < 3 * nt0; k++)
+    if (tri0[k] >= n0) {
+      snprintf(err, len, "remap: old triangle %zu has a node out of range", k / 3);
+      goto done;
+    }
+  if (reconstruct(n0, xy0, nt0, tri0, f0, u, err, len) ||
+      remap(0, n0, xy0, nt0, tri0, u, n1, xy1, nt1, tri1, f1, uncovered, err, len))
+    goto done;
+  double th = 1;
+  if (floor_frac > 0) { /* the limiter: no new cell below floor_frac of its first-order mean */
+    if (remap(1, n0, xy0, nt0, tri0, f0, n1, xy1, nt1, tri1, lo, NULL, err, len)) goto done;
+    for (size_t k = 0; k < n1; k++) {
+      double m = floor_frac * lo[k];
+      if (f1[k] < m && lo[k] > m) th = fmin(th, (lo[k] - m) / (lo[k] - f1[k]));
+    }
+    if (th < 1)
+      for (size_t k = 0; k < n1; k++) f1[k] = lo[k] + th * (f1[k] - lo[k]);
+  }
+  if (theta) *theta = th;
+  rc = 0;
+done:
+  free(u), free(lo);
+  return rc;
 }

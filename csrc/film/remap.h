@@ -47,4 +47,24 @@ int film_remap_cells(size_t n0, const double *xy0, size_t nt0, const size_t *tri
                      const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
                      size_t len);
 
+/* The second-order finite-volume transfer of the film's cell means f0 (the
+ * film's own picture: h_i is the mean over the dual cell D0_i): first the
+ * nodal field u whose P1 interpolant has exactly those cell means (M u =
+ * |D0| f0, M_ij = int_{D0_i} phi_j dA, the dual cells' P1 mass: symmetric,
+ * diagonally dominant, CG to round-off), then the new cells' means of that
+ * interpolant (film_remap).  Exactly conservative (int u_P1 dA =
+ * sum_i |D0_i| f0_i), the identity for every new cell that is an old cell
+ * with the same triangles round it (its mean is then f0 by construction),
+ * and second-order accurate for a front: where film_remap_cells smears a
+ * front by a fraction of a cell at every transfer, this one moves it by
+ * O(h^2 f'') (tests/test_film.c, remap_fv).  Unlimited, the reconstruction
+ * over- and undershoots at a front a cell or two wide; floor_frac > 0 (a
+ * positive field: the film's h) blends the result with film_remap_cells'
+ * by the largest theta in [0, 1] that keeps every new cell at or above
+ * floor_frac of the first-order mean (a global blend conserves too);
+ * *theta (may be NULL): the blend used, 1 when nothing was limited. */
+int film_remap_fv(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
+                  const double *xy1, size_t nt1, const size_t *tri1, double floor_frac, double *f1, double *theta,
+                  double *uncovered, char *err, size_t len);
+
 #endif

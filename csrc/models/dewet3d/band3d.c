@@ -22,6 +22,7 @@
 int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->line_band = !strcmp(case_str(c, "film_mesh", "line_band"), "on");
   if (!pr->line_band) return 0;
+  pr->band_fv = !strcmp(case_str(c, "film_mesh", "band_transfer"), "fv");
   double l = pr->l_cz;
   band_opts *b = &pr->bo;
   b->delta = case_num(c, "film_mesh", "band_delta");
@@ -143,6 +144,23 @@ static int adopt_mesh(d3 *d, band *nb, const band_opts *o, const double *rho, si
   return d3_finish(d, err, len);
 }
 
+/* the film x1 (h / h*, P) on the new mesh: its line along the rays moved by
+ * more than delta from rho, the old one's (or missing on a ray)? */
+static int fv_moved_line(const d3_params *pr, size_t n1, const double *xy1, size_t nt1, const size_t *tri1,
+                         const double *x1, const double *rho, double delta) {
+  double *h = malloc((n1 ? n1 : 1) * sizeof *h), r1[BAND_RAYS];
+  film_contour fc;
+  if (!h) return 1;
+  for (size_t i = 0; i < n1; i++) h[i] = pr->ph.hstar * x1[i];
+  int bad = film_contour_build(n1, xy1, nt1, tri1, h, HCL * pr->ph.hstar, &fc) != 0;
+  free(h);
+  if (bad) return 1;
+  bad = line_rays(&fc, pr->phi0, r1) != 0;
+  film_contour_free(&fc);
+  for (size_t k = 0; k < BAND_RAYS && !bad; k++) bad = !(fabs(r1[k] - rho[k]) <= delta);
+  return bad;
+}
+
 /* the new mesh round the line of the last accepted state: the band, gmsh's
  * mesh of the rest, the film moved onto it conservatively (film/remap.h:
  * h's volume kept to round-off; P, the algebraic unknown, by the same
@@ -177,9 +195,24 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
     snprintf(err, len, "t = %g s: the line band's mesh: %.900s", t, e2);
     return -1;
   }
-  double *x1 = malloc(2 * n1 * sizeof *x1);
-  if (!x1 || film_remap_cells(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, x1, NULL, e2, sizeof e2) ||
-      film_remap_cells(d->n, d->xy, d->nt, d->tri, x + d->n, n1, xy1, nt1, tri1, x1 + n1, NULL, e2, sizeof e2)) {
+  double *x1 = malloc(2 * n1 * sizeof *x1), theta = 1, thp;
+  int bad = !x1, fv = pr->band_fv && d->bd.np;
+  /* second order from a band (the line resolved across it), h no lower than
+   * half its first-order mean (limited), P as it comes; first order from the
+   * nucleation mesh, where the line lies within a cell or two and the
+   * reconstruction would ring (and from a band, if the second-order
+   * transfer moved the line: fv_moved_line) */
+  if (!bad && fv) {
+    bad = film_remap_fv(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, 0.5, x1, &theta, NULL, e2, sizeof e2) ||
+          film_remap_fv(d->n, d->xy, d->nt, d->tri, x + d->n, n1, xy1, nt1, tri1, 0, x1 + n1, &thp, NULL, e2,
+                        sizeof e2);
+    if (!bad && fv_moved_line(pr, n1, xy1, nt1, tri1, x1, rho, o.delta)) fv = 0, d->fv_fallbacks++;
+  }
+  if (!bad && !fv)
+    bad = film_remap_cells(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, x1, NULL, e2, sizeof e2) ||
+          film_remap_cells(d->n, d->xy, d->nt, d->tri, x + d->n, n1, xy1, nt1, tri1, x1 + n1, NULL, e2, sizeof e2);
+  if (fv && theta < d->theta_min) d->theta_min = theta;
+  if (bad) {
     snprintf(err, len, "t = %g s: the transfer to the new mesh: %s", t, x1 ? e2 : "out of memory");
     free(x1), free(xy1), free(tri1), free(outer1), band_free(&nb);
     return -1;
@@ -198,9 +231,13 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   d->remeshes++;
   d->t_remesh += util_now() - t0;
   if (d->tty) fputc('\n', stderr);
+  char lim[96] = "";
+  if (fv && theta < 1) snprintf(lim, sizeof lim, ", the second-order transfer limited (theta %.3f)", theta);
+  if (pr->band_fv && !fv && d->remeshes > 1)
+    snprintf(lim, sizeof lim, ", the first-order transfer (the second-order one moved the line)");
   fprintf(stderr, "wetad: t = %.6g s: line band %zu x %zu (across %.3g nm in a core of %.3g/%.3g um, along %.3g um), "
-          "%zu nodes, remeshed in %.1f s\n", t, d->bd.np, d->bd.nl, o.delta * 1e9, d->bd.w_in * 1e6, d->bd.w_out * 1e6,
-          o.dt * 1e6, n1, util_now() - t0);
+          "%zu nodes, remeshed in %.1f s%s\n", t, d->bd.np, d->bd.nl, o.delta * 1e9, d->bd.w_in * 1e6, d->bd.w_out * 1e6,
+          o.dt * 1e6, n1, util_now() - t0, lim);
   return 0;
 }
 
@@ -236,6 +273,8 @@ int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
   }
   if (!h5in_attr_double(f, "remeshes", &v)) d->remeshes = (int)v;
   if (!h5in_attr_double(f, "remesh_volume_change_max", &v)) d->vol_jump = v;
+  if (!h5in_attr_double(f, "remesh_transfer_theta_min", &v)) d->theta_min = v;
+  if (!h5in_attr_double(f, "remesh_transfer_fallbacks", &v)) d->fv_fallbacks = (int)v;
   if (!h5in_attr_double(f, "wall_remesh_s", &v)) d->t_remesh = v;
   if (!h5in_attr_double(f, "film_nodes_max", &v)) d->n_max = (size_t)v;
   if (!h5in_attr_double(f, "volume_balance_V0", &v)) d->bal.V0 = v;

@@ -399,6 +399,8 @@ static int write_attrs(hid_t file, void *ctx) {
   H5Gclose(g);
   rc |= h5out_attr_double(file, "remeshes", d->remeshes);
   rc |= h5out_attr_double(file, "remesh_volume_change_max", d->vol_jump);
+  rc |= h5out_attr_double(file, "remesh_transfer_theta_min", d->theta_min);
+  rc |= h5out_attr_double(file, "remesh_transfer_fallbacks", d->fv_fallbacks);
   rc |= h5out_attr_double(file, "wall_remesh_s", d->t_remesh);
   rc |= h5out_attr_double(file, "film_nodes_max", (double)d->n_max);
   rc |= h5out_attr_double(file, "volume_balance_V0", d->bal.V0);
@@ -488,6 +490,9 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "film_nodes_end", (double)d->n);
   summary_num(j, "remeshes", d->remeshes);
   summary_num(j, "remesh_volume_change_max", d->remeshes ? d->vol_jump : NAN);
+  json_object_set_new(j, "remesh_transfer", json_string(pr->line_band ? (pr->band_fv ? "fv" : "cells") : "none"));
+  summary_num(j, "remesh_transfer_theta_min", d->remeshes > 1 && pr->band_fv ? d->theta_min : NAN);
+  summary_num(j, "remesh_transfer_fallbacks", d->remeshes > 1 && pr->band_fv ? d->fv_fallbacks : NAN);
   summary_num(j, "volume_balance_max", pr->o.scheme == FILMTS_BEULER ? d->bal.max : NAN);
   summary_num(j, "wall_remesh_s", d->t_remesh);
   summary_num(j, "hmat_reused_blocks", (double)d->reused_blocks);
@@ -579,7 +584,7 @@ static int fe_correction(d3 *d, elastic_op *op, filmop *fop, char *err, size_t l
 int model_dewetting_3d_run(const case_t *c, const run_paths *p, int resume, char *err, size_t len) {
   d3_params pr;
   if (read_params(c, &pr, err, len)) return -1;
-  d3 d = {.c = c, .p = p, .pr = &pr, .t_d = NAN, .onset_x = NAN, .onset_y = NAN, .wall0 = util_now(),
+  d3 d = {.c = c, .p = p, .pr = &pr, .theta_min = 1, .t_d = NAN, .onset_x = NAN, .onset_y = NAN, .wall0 = util_now(),
           .tty = isatty(2)};
   elastic_op eop = {0};
   filmop fop = {0};

@@ -34,6 +34,7 @@ typedef struct {
   char reference[1024]; /* model A's results directory, or "" */
   elastic_setup lens;
   int line_band;        /* the mesh follows the line ([film_mesh] line_band) */
+  int band_fv;          /* ... and its remeshes move the film by the second-order transfer (band_transfer) */
   band_opts bo;         /* its band (w_in the core's largest inward half-width) */
   double band_start;    /* the dry spot's smallest radius at which the band starts [m] */
   double band_angle;    /* the largest angle between rungs about the centre [rad] */
@@ -67,6 +68,8 @@ typedef struct {
   double t_remesh;            /* wall time in remeshing (mesh, transfer, operator) [s] */
   film_balance bal;           /* the volume balance (backward Euler), across remeshes (the transfer keeps the volume) */
   double vol_jump;            /* the largest relative volume change of a remesh's transfer */
+  double theta_min;           /* the smallest blend of the second-order transfer's limiter (1: none) */
+  int fv_fallbacks;           /* remeshes from a band that fell back to the first-order transfer */
   surfop *hop;                /* the half-space operator inside fm.op (fm.op's, or fm.op itself) */
   surfop *op_prev;            /* the last mesh's operator until the next one has taken its fixed part */
   size_t reused_blocks;       /* H-matrix blocks taken from the last mesh's, over the run */

@@ -23,6 +23,7 @@ static const case_key dewet3d_mesh_keys_k[] = {
     NUM("film_mesh", "w_rim", DIM_LENGTH, "0 um", 0, INF, 0, "half-width of the rim band (0 = r_rim / 10)"),
     NUM("film_mesh", "lc_rim", DIM_LENGTH, "0 um", 0, INF, 0, "triangle size in the rim band (0 = r_rim / 125: 2 um for fig2_9's 250 um contact)"),
     STR("film_mesh", "line_band", "off", "on|off", "the mesh follows the contact line: a band of layers offset along the line's normal, fine across it and coarse along it, rebuilt (gmsh for the rest, the film transferred conservatively, the operator rebuilt) whenever the line leaves the middle of the band's core (README, \"The line-following mesh\")"),
+    STR("film_mesh", "band_transfer", "fv", "fv|cells", "the film's transfer at a remesh: fv, second order (the P1 field with the old cells' means, averaged over the new cells: film/remap.h film_remap_fv), or cells, first order (the old cells' constant values); both conserve the volume exactly (README, \"The line-following mesh\")"),
     NUM("film_mesh", "band_delta", DIM_LENGTH, "0 nm", 0, INF, 0, "the band's spacing across the line (0 = cl_resolution l; coarser than l gets a warning that names l)"),
     NUM("film_mesh", "band_core", DIM_LENGTH, "0 um", 0, INF, 0, "half-width of the band's uniform core on either side of the line (0 = 25 l, the axisymmetric co-moving window; inward no more than half the dry spot's radius)"),
     NUM("film_mesh", "band_dt", DIM_LENGTH, "0 um", 0, INF, 0, "the band's largest spacing along the line, and where its layers stop growing (0 = 25 l)"),
