@@ -20,6 +20,10 @@
  *  d3_band  the line-following mesh (tests/d3_band.case): at least 3
  *      remeshes, each keeping the volume to 1e-12, the balance over the
  *      run (backward Euler) to 1e-10, the line circular to 2% at 4 um.
+ *  d3_off   the same round a spot off the axis (tests/d3_off.case, the
+ *      defect at (40 um, 0)): nucleation at the defect, the conservation
+ *      as d3_band's, the line across phi = 0 on both sides, the spot grown
+ *      further outward than inward.
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C),
  *      twice: tests/dewet_tcs43.case (fixed nodes), checkpoints every 0.3 s
  *      of wall, signalled once a checkpoint is half-way between t_d and the
@@ -266,6 +270,46 @@ START_TEST(d3_band) {
   ck_assert(dv <= 1e-12);
   ck_assert(bal <= 1e-10);
   ck_assert(an <= 0.02);
+  json_decref(s);
+  case_free(c);
+}
+END_TEST
+
+/* The line-following mesh round a dry spot off the axis (tests/d3_off.case:
+ * d3_band with the defect at the point (r_d, 0) = (40 um, 0) of the mirror
+ * plane, backward Euler, to a mean radius of 3 um about the defect): the
+ * first dry spot is the defect's (within w_d / 4 of (r_d, 0)); the band
+ * (from the mirror plane round the defect back to it) is rebuilt at least 3
+ * times, each transfer keeping the volume to 1e-12; the volume balance over
+ * the run is 1e-10 (backward Euler: exact per step); at the end the line
+ * crosses the mirror plane on both sides of the defect, and the spot has
+ * grown further outward than inward (thesis Fig 2.4, L379: the line is
+ * accelerated by the contact spot's radially increasing pressure gradient;
+ * measured 4.0 against 2.0 um at a mean radius of 3 um: the film thins
+ * towards the rim) */
+START_TEST(d3_off) {
+  case_t *c;
+  run_paths p;
+  json_t *s = run_case("d3_off", &c, &p);
+  double nr = jget(s, "remeshes"), dv = jget(s, "remesh_volume_change_max"), bal = jget(s, "volume_balance_max");
+  double r_d = case_num(c, "defect", "r_d"), w_d = case_num(c, "defect", "w_d");
+  double orr = jget(s, "onset_r_m"), oph = jget(s, "onset_phi_deg") * M_PI / 180;
+  double od = hypot(orr * cos(oph) - r_d, orr * sin(oph));
+  double rin = jget(s, "r_cl_in_end_m"), rout = jget(s, "r_cl_out_end_m");
+  printf("d3_off: the first dry spot %.3g um from the defect at (%.3g um, 0) (tolerance w_d / 4 = %.3g um); %g "
+         "remeshes (%g nodes at most, %g fallbacks to the first-order transfer); each transfer changed the volume "
+         "by at most %.2e (tolerance 1e-12); volume balance over the run %.2e (tolerance 1e-10); at a mean radius "
+         "of 3 um the line crosses phi = 0 %.3g um inward and %.3g um outward of the defect; %g steps, wall %.1f s\n",
+         od * 1e6, r_d * 1e6, w_d / 4 * 1e6, nr, jget(s, "film_nodes_max"), jget(s, "remesh_transfer_fallbacks"), dv,
+         bal, (r_d - rin) * 1e6, (rout - r_d) * 1e6, jget(s, "steps"), jget(s, "wall_s"));
+  ck_assert_msg(od <= w_d / 4, "the first dry spot %g m from the defect", od);
+  ck_assert_msg(nr >= 3, "only %g remeshes", nr);
+  ck_assert(dv <= 1e-12);
+  ck_assert(bal <= 1e-10);
+  ck_assert_msg(isfinite(rin) && isfinite(rout) && rin < r_d && rout > r_d, "the line does not cross phi = 0 on "
+                "both sides of the defect (%g, %g m)", rin, rout);
+  ck_assert_msg(rout - r_d > r_d - rin, "the spot grew further inward (%g m) than outward (%g m)", r_d - rin,
+                rout - r_d);
   json_decref(s);
   case_free(c);
 }
@@ -690,7 +734,7 @@ static void prefetch(void) {
   if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid") || !strcmp(only, "motion"))) return; /* no runs */
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the longest first, so that the two slots end together */
-  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "d3_band", "dewet_tcs_fine", "dewet_tcs_2eta",
+  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "d3_band", "d3_off", "dewet_tcs_fine", "dewet_tcs_2eta",
                          "dewet_cm_half", "d3_2eta", "d3_eta", "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm",
                          "dewet_l1", "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
   const size_t nd = sizeof names / sizeof names[0], nsan = 3, nj = nd + NSCALE;
@@ -704,9 +748,10 @@ static void prefetch(void) {
     if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving,
                    * resolution or d3_viscosity: theirs; only = scaling: none */
       int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
-      int isd3 = !strncmp(names[k], "d3_", 3) && strcmp(names[k], "d3_band");
-      if (!strcmp(names[k], "d3_band") && only && strcmp(only, "d3_band")) continue;
-      if (only && !strcmp(only, "d3_band") && strcmp(names[k], "d3_band")) continue;
+      int band = !strcmp(names[k], "d3_band") || !strcmp(names[k], "d3_off"); /* the test of its own name */
+      int isd3 = !strncmp(names[k], "d3_", 3) && !band;
+      if (band && only && strcmp(only, names[k])) continue;
+      if (only && (!strcmp(only, "d3_band") || !strcmp(only, "d3_off")) && strcmp(names[k], only)) continue;
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
                    ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
                    ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && (!strcmp(names[k], "dewet_tcs43") || !strcmp(names[k], "dewet_l1")))) !=
@@ -849,6 +894,7 @@ int main(void) {
       {"viscosity", viscosity},
       {"d3_viscosity", d3_viscosity},
       {"d3_band", d3_band},
+      {"d3_off", d3_off},
       {"interrupt", interrupt},
       {"onset", onset},
       {"grid", grid},

@@ -52,19 +52,20 @@ void film_contour_free(film_contour *c) {
   memset(c, 0, sizeof *c);
 }
 
-size_t film_contour_ray(const film_contour *c, double phi, double *r_min, double *r_max) {
+size_t film_contour_ray_from(const film_contour *c, double cx, double cy, double phi, double *r_min, double *r_max) {
   double ex = cos(phi), ey = sin(phi);
   size_t hits = 0, cap = 0;
   double *rs = NULL, lo = INFINITY;
   *r_max = 0;
   for (size_t k = 0; k < c->n; k++) {
     const double *s = c->xy + 4 * k;
+    double s0 = s[0] - cx, s1 = s[1] - cy;
     /* s0 + u (s1 - s0) = r e: r = (s0 x d) / (e x d), u = (s0 x e) / (e x d) */
     double dx = s[2] - s[0], dy = s[3] - s[1];
     double den = ex * dy - ey * dx;
     if (den == 0) continue;
-    double u = (s[0] * ey - s[1] * ex) / den;
-    double r = (s[0] * dy - s[1] * dx) / den;
+    double u = (s0 * ey - s1 * ex) / den;
+    double r = (s0 * dy - s1 * dx) / den;
     if (!(u >= -1e-12 && u <= 1 + 1e-12 && r >= 0)) continue;
     int seen = 0; /* an end point shared by two segments is one crossing */
     for (size_t j = 0; j < hits && !seen; j++) seen = fabs(rs[j] - r) <= 1e-9 * fmax(r, rs[j]);
@@ -82,21 +83,31 @@ size_t film_contour_ray(const film_contour *c, double phi, double *r_min, double
   return hits;
 }
 
-size_t film_contour_rays(const film_contour *c, double phi0, size_t nphi, int inner, double *r) {
+size_t film_contour_ray(const film_contour *c, double phi, double *r_min, double *r_max) {
+  return film_contour_ray_from(c, 0, 0, phi, r_min, r_max);
+}
+
+size_t film_contour_rays_from(const film_contour *c, double cx, double cy, double psi1, size_t nphi, int inner,
+                              double *r) {
   size_t got = 0;
   for (size_t k = 0; k < nphi; k++) {
-    double phi = nphi > 1 ? phi0 * (double)k / (double)(nphi - 1) : 0, rin, rout;
+    double phi = nphi > 1 ? psi1 * (double)k / (double)(nphi - 1) : 0, rin, rout;
     r[k] = NAN;
-    if (!film_contour_ray(c, phi, &rin, &rout)) continue;
+    if (!film_contour_ray_from(c, cx, cy, phi, &rin, &rout)) continue;
     r[k] = inner ? rin : rout, got++;
   }
   return got;
 }
 
-int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, film_ring *out) {
+size_t film_contour_rays(const film_contour *c, double phi0, size_t nphi, int inner, double *r) {
+  return film_contour_rays_from(c, 0, 0, phi0, nphi, inner, r);
+}
+
+int film_contour_ring_from(const film_contour *c, double cx, double cy, double psi1, size_t nphi, int inner,
+                           film_ring *out) {
   double *r = malloc((nphi ? nphi : 1) * sizeof *r), lo = INFINITY, hi = 0, sum = 0;
   if (!r) return -1;
-  size_t got = film_contour_rays(c, phi0, nphi, inner, r);
+  size_t got = film_contour_rays_from(c, cx, cy, psi1, nphi, inner, r);
   for (size_t k = 0; k < nphi; k++)
     if (!isnan(r[k])) lo = fmin(lo, r[k]), hi = fmax(hi, r[k]), sum += r[k];
   free(r);
@@ -104,4 +115,8 @@ int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner
   if (!got) return -1;
   out->mean = sum / (double)got, out->lo = lo, out->hi = hi, out->aniso = (hi - lo) / out->mean;
   return 0;
+}
+
+int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, film_ring *out) {
+  return film_contour_ring_from(c, 0, 0, phi0, nphi, inner, out);
 }

@@ -43,4 +43,13 @@ typedef struct {
 /* film_contour_rays' radii summed up; -1 if every ray misses */
 int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, film_ring *out);
 
+/* The same about the centre (cx, cy) instead of the origin, the rays over
+ * [0, psi1] (a dry spot about a point of the mirror plane phi = 0: psi1 =
+ * pi, the rays over the half plane y >= 0) */
+size_t film_contour_ray_from(const film_contour *c, double cx, double cy, double phi, double *r_min, double *r_max);
+size_t film_contour_rays_from(const film_contour *c, double cx, double cy, double psi1, size_t nphi, int inner,
+                              double *r);
+int film_contour_ring_from(const film_contour *c, double cx, double cy, double psi1, size_t nphi, int inner,
+                           film_ring *out);
+
 #endif

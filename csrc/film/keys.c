@@ -55,7 +55,7 @@ static const case_key film_motion_keys_k[] = {
     NUM("kinematics", "t_end", DIM_TIME, NULL, 0, INF, LO, "end of the simulated time"),
     NUM("defect", "dh", DIM_LENGTH, "0 nm", 0, INF, 0, "defect height Delta h_d (Eq. 2.13)"),
     NUM("defect", "w_d", DIM_LENGTH, "10 um", 0, INF, LO, "defect width w_d (Eq. 2.13): z_d vanishes at |r - r_d| = w_d, half height at w_d/2"),
-    NUM("defect", "r_d", DIM_LENGTH, "0 um", 0, INF, 0, "defect position r_d (Eq. 2.13)"),
+    NUM("defect", "r_d", DIM_LENGTH, "0 um", 0, INF, 0, "defect position r_d (Eq. 2.13): in the axisymmetric models a ring of radius r_d, in dewetting_3d the point (r_d, 0) on the mirror plane phi = 0"),
 };
 const case_keys film_motion_keys = CASE_KEYS(film_motion_keys_k);
 

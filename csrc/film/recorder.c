@@ -254,6 +254,15 @@ static int read_series(recorder *r, hid_t f, const char *path, double r_tol, cha
   for (size_t k = 0; k < r->ncol; k++) {
     size_t dd[2];
     int rk;
+    if (k && g >= 0 && ns && H5Lexists(g, r->cols[k], H5P_DEFAULT) <= 0) { /* a column newer than the run.h5: NAN */
+      if (!(col[k] = malloc(ns * sizeof *col[k]))) {
+        snprintf(err, len, "--resume: out of memory");
+        H5Gclose(g);
+        goto done;
+      }
+      for (size_t i = 0; i < ns; i++) col[k][i] = NAN;
+      continue;
+    }
     if (g < 0 || h5in_dataset(g, r->cols[k], &rk, dd, &col[k]) || (k && dd[0] != ns)) {
       snprintf(err, len, "--resume: %s: series/%s missing", path, r->cols[k]);
       if (g >= 0) H5Gclose(g);

@@ -245,7 +245,7 @@ int mesh_film_sector(const mesh_sector *s, const char *msh, size_t *n, double **
   char geo[1200];
   *xy = NULL, *tri = NULL, *outer = NULL, *n = *nt = 0;
   util_path(geo, sizeof geo, "%s/geo/film_sector.geo", util_root());
-  tool_param gp[11] = {{"R_out", s->R_out}, {"phi0", s->phi0}, {"r_fine", s->r_fine}, {"lc_fine", s->lc_fine},
+  tool_param gp[12] = {{"R_out", s->R_out}, {"phi0", s->phi0}, {"r_fine", s->r_fine}, {"lc_fine", s->lc_fine},
                        {"lc_far", s->lc_far}};
   size_t np = 5;
   if (s->r_rim > 0) {
@@ -255,6 +255,7 @@ int mesh_film_sector(const mesh_sector *s, const char *msh, size_t *n, double **
   }
   if (s->band_file) gp[np++] = (tool_param){"lc_band", s->lc_band};
   if (s->r_split > 0) gp[np++] = (tool_param){"r_split", s->r_split};
+  if (s->fine_x != 0) gp[np++] = (tool_param){"fine_x", s->fine_x};
   char *extra[3] = {"-setstring", "band_file", (char *)s->band_file};
   if (mesh_generate(geo, msh, 2, gp, np, s->band_file ? extra : NULL, s->band_file ? 3 : 0, err, len)) return -1;
   mesh_nodes nd, arc;

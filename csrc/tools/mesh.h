@@ -53,7 +53,7 @@ int mesh_group_triangles(const char *msh, const char *name, mesh_nodes *nodes, s
 
 /* The film mesh of the 3-D models: geo/film_sector.geo meshed to msh with
  * the sector phi0 [deg] of radius R_out, size lc_fine within r_fine of the
- * apex growing to lc_far at R_out (and lc_rim in the rim band); its "Film" triangles with 2-D node
+ * apex (or of (fine_x, 0)) growing to lc_far at R_out (and lc_rim in the rim band); its "Film" triangles with 2-D node
  * coordinates (*xy, 2 per node), the triangles (*tri, 3 node indices
  * each) and *outer (1 on the arc "Outer", where P_f = 0).  The caller
  * frees *xy, *tri, *outer.  0, or -1 with a reason. */
@@ -63,6 +63,7 @@ typedef struct {
   const char *band_file;       /* a line band's boundary (film/band.h band_write_geo; NULL: none) */
   double lc_band;              /* the size at that band's boundary */
   double r_split;              /* > 0: the mesh beyond this radius kept the same whatever the band (a sector) */
+  double fine_x;               /* the lc_fine region's centre (fine_x, 0) (0: the apex) */
 } mesh_sector;
 int mesh_film_sector(const mesh_sector *s, const char *msh, size_t *n, double **xy, size_t *nt, size_t **tri,
                      unsigned char **outer, char *err, size_t len);

@@ -40,9 +40,9 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
    * spacing at most band_angle of r_stop) and a
    * margin, at least r_line; beyond it the mesh stays the same, so that a
    * remesh moves no liquid there nor at the P = 0 arc */
-  double r_end = pr->r_stop > 0 ? pr->r_stop : pr->ms.r_fine;
-  double reach = r_end + 1.5 * (b->w_out + 5 * fmin(b->dt, pr->band_angle * r_end));
-  pr->ms.r_split = fmax(pr->ms.r_fine, reach);
+  double r_end = pr->r_stop > 0 ? pr->r_stop : pr->ms.r_fine; /* the spot's radius about its centre */
+  double reach = pr->cx + r_end + 1.5 * (b->w_out + 5 * fmin(b->dt, pr->band_angle * r_end));
+  pr->ms.r_split = fmax(pr->cx + pr->ms.r_fine, reach); /* (the nucleation mesh about the defect inside it) */
   if (pr->ms.r_split >= 0.9 * pr->ms.R_out) {
     snprintf(err, len, "%s: [film_mesh] line_band: the line's band would reach r = %.4g um, beyond 0.9 R_out", c->path,
              pr->ms.r_split * 1e6);
@@ -59,9 +59,9 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
     fprintf(stderr, "wetad: warning: %s:%d: [film_mesh] band_delta = %.4g nm is coarser than the contact line's "
             "cohesive zone l = %.3g nm: the line speed is not converged\n", c->path, v->line, b->delta * 1e9, l * 1e9);
   }
-  if (pr->r_d != 0) {
-    snprintf(err, len, "%s: [film_mesh] line_band = on needs the defect on the axis (r_d = 0) for now: the band "
-             "of a spot off the axis is not built yet", c->path);
+  if (pr->r_d != 0 && pr->phi0 >= 2 * M_PI - 1e-9) {
+    snprintf(err, len, "%s: [film_mesh] line_band = on with the defect off the axis (r_d = %g um) needs a sector "
+             "(phi0 < 360): the spot's band runs from the mirror plane phi = 0 back to it", c->path, pr->r_d * 1e6);
     return -1;
   }
   return 0;
@@ -69,10 +69,11 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
 
 /* ---- the line band ------------------------------------------------------- */
 
-/* the dry spot's line about the apex along BAND_RAYS rays over [0, phi0]
- * (the innermost crossing of h = 1.5 h*): 0, or -1 if a ray misses it */
-static int line_rays(const film_contour *fc, double phi0, double *rho) {
-  return film_contour_rays(fc, phi0, BAND_RAYS, 1, rho) == BAND_RAYS ? 0 : -1;
+/* the dry spot's line about its centre (the apex over [0, phi0], or the
+ * defect (r_d, 0) over [0, pi]) along BAND_RAYS rays (the innermost
+ * crossing of h = 1.5 h*): 0, or -1 if a ray misses it */
+static int line_rays(const d3_params *pr, const film_contour *fc, double *rho) {
+  return film_contour_rays_from(fc, pr->cx, 0, pr->psi1, BAND_RAYS, 1, rho) == BAND_RAYS ? 0 : -1;
 }
 
 /* the band's half-widths for a line whose smallest radius is rmin: the
@@ -91,12 +92,15 @@ static band_opts band_for(const d3_params *pr, double rmin) {
 int d3_remesh_due(d3 *d, const film_contour *fc, double rlo) {
   const d3_params *pr = d->pr;
   if (!pr->line_band || isnan(rlo)) return 0;
-  if (!d->bd.np) return rlo >= pr->band_start;
   double rho[BAND_RAYS], pts[2 * BAND_RAYS];
-  if (line_rays(fc, pr->phi0, rho)) return 0;
+  /* (the first band also waits for every ray to meet the line: a young
+   * spot off the axis, on the nucleation mesh, need not be star-shaped
+   * about the defect) */
+  if (!d->bd.np) return rlo >= pr->band_start && !line_rays(pr, fc, rho);
+  if (line_rays(pr, fc, rho)) return 0;
   for (size_t k = 0; k < BAND_RAYS; k++) {
-    double ps = pr->phi0 * (double)k / (BAND_RAYS - 1);
-    pts[2 * k] = rho[k] * cos(ps), pts[2 * k + 1] = rho[k] * sin(ps);
+    double ps = pr->psi1 * (double)k / (BAND_RAYS - 1);
+    pts[2 * k] = pr->cx + rho[k] * cos(ps), pts[2 * k + 1] = rho[k] * sin(ps);
   }
   band_offset(&d->bd, pts, BAND_RAYS, &d->band_lo, &d->band_hi);
   return d->band_hi > 0.6 * d->core_out || d->band_lo < -0.6 * d->core_in;
@@ -109,7 +113,7 @@ static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band 
   const d3_params *pr = d->pr;
   /* the band stays inside the remeshed region r < r_split ([film_mesh] r_line) */
   double r_max = pr->ms.r_split > 0 ? 0.98 * pr->ms.r_split : 0.9 * pr->ms.R_out;
-  if (band_build(0, 0, 0, rho, BAND_RAYS, 0, pr->phi0, pr->phi0, r_max, o, nb, err, len)) {
+  if (band_build(pr->cx > 0, pr->cx, 0, rho, BAND_RAYS, 0, pr->psi1, pr->phi0, r_max, o, nb, err, len)) {
     size_t l = strlen(err);
     if (pr->ms.r_split > 0)
       snprintf(err + l, len - l, " (the band must stay within r = %.4g um: r_stop and the band's width)",
@@ -155,7 +159,7 @@ static int fv_moved_line(const d3_params *pr, size_t n1, const double *xy1, size
   int bad = film_contour_build(n1, xy1, nt1, tri1, h, HCL * pr->ph.hstar, &fc) != 0;
   free(h);
   if (bad) return 1;
-  bad = line_rays(&fc, pr->phi0, r1) != 0;
+  bad = line_rays(pr, &fc, r1) != 0;
   film_contour_free(&fc);
   for (size_t k = 0; k < BAND_RAYS && !bad; k++) bad = !(fabs(r1[k] - rho[k]) <= delta);
   return bad;
@@ -174,10 +178,10 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
     snprintf(err, len, "t = %g s: out of memory (the contact line)", t);
     return -1;
   }
-  int miss = line_rays(&fc, pr->phi0, rho);
+  int miss = line_rays(pr, &fc, rho);
   film_contour_free(&fc);
   if (miss) {
-    snprintf(err, len, "t = %g s: a ray from the apex misses the contact line: no band to build", t);
+    snprintf(err, len, "t = %g s: a ray from the spot's centre misses the contact line: no band to build", t);
     return -1;
   }
   for (size_t k = 0; k < BAND_RAYS; k++) rmin = fmin(rmin, rho[k]);

@@ -10,8 +10,8 @@
  *   solid:       half-space P1 operator with its tangential part (the
  *                Couette term) + the mode-0 FE correction ([film] elastic
  *                = on) or the normal half-space alone (halfspace)
- *   kinematics:  Eq. 2.16, the defect of Eq. 2.13 at r_d (on the axis:
- *                fig2_9's)
+ *   kinematics:  Eq. 2.16, the defect of Eq. 2.13 at the point (r_d, 0)
+ *                of the mirror plane phi = 0 (on the axis: fig2_9's)
  *
  * Run: wetad run cases/axi3d.case [--resume]        (make axi3d)
  * Out: results/<case>/run.h5 (series t, dt, newton, h_apex, h_min, r_cl
@@ -55,9 +55,13 @@
 
 #define NRAYS 91
 
-enum { S_T, S_DT, S_ITS, S_HAPEX, S_HMIN, S_RCL, S_RMIN, S_RMAX, S_FORCE, S_PMAX, S_NCOL };
-static const char *series_names[S_NCOL] = {"t",     "dt",       "newton",   "h_apex", "h_min",
-                                           "r_cl",  "r_cl_min", "r_cl_max", "force",  "P_max"};
+enum { S_T, S_DT, S_ITS, S_HAPEX, S_HMIN, S_RCL, S_RMIN, S_RMAX, S_FORCE, S_PMAX, S_RIN, S_ROUT, S_NCOL };
+/* r_cl: the dry spot's mean radius about its centre (the defect: the apex,
+ * or (r_d, 0)) over NRAYS rays, r_cl_min/max its extremes; r_cl_in/out
+ * (a defect off the axis) where its line crosses the mirror plane phi = 0
+ * towards the apex and away from it, as distances from the apex */
+static const char *series_names[S_NCOL] = {"t",     "dt",       "newton",   "h_apex", "h_min",   "r_cl",
+                                           "r_cl_min", "r_cl_max", "force", "P_max",  "r_cl_in", "r_cl_out"};
 static const char *field_names[2] = {"h", "P"};
 
 
@@ -72,6 +76,7 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->dh = case_num(c, "defect", "dh");
   pr->w_d = case_num(c, "defect", "w_d");
   pr->r_d = case_num(c, "defect", "r_d");
+  pr->cx = pr->r_d;
   pr->halfspace = !strcmp(case_str(c, "film", "elastic"), "halfspace");
   pr->couette = !strcmp(case_str(c, "film", "couette"), "on");
   film_case_read(c, pr->Estar, &pr->ph, &pr->o);
@@ -87,6 +92,8 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   mesh_sector *ms = &pr->ms;
   ms->phi0 = case_num(c, "film_mesh", "phi0");
   pr->phi0 = ms->phi0 * M_PI / 180;
+  pr->psi1 = pr->r_d > 0 ? M_PI : pr->phi0; /* the rays about the spot's centre: over the half plane y >= 0 */
+  ms->fine_x = pr->r_d;                     /* the nucleation mesh round the defect */
   ms->R_out = case_num(c, "film", "R_out");
   pr->l_cz = cohesive_length(pr->Estar, pr->ph.S, pr->ph.hstar, pr->ph.n, pr->ph.m);
   /* with the line band the band's spacing carries the line (band3d.c warns
@@ -159,7 +166,8 @@ int d3_finish(d3 *d, char *err, size_t len) {
     double r = hypot(d->xy[2 * i], d->xy[2 * i + 1]);
     d->gx[i] = d->xy[2 * i];
     s[i] = pr->R - sqrt(pr->R * pr->R - r * r);
-    zd[i] = pr->dh * film_fhs(1 - 2 * fabs(r - pr->r_d) / pr->w_d); /* Eq. 2.13 */
+    /* Eq. 2.13 with r and r_d points of the plane, r_d = (r_d, 0) on the mirror plane phi = 0 */
+    zd[i] = pr->dh * film_fhs(1 - 2 * hypot(d->xy[2 * i] - pr->r_d, d->xy[2 * i + 1]) / pr->w_d);
   }
   if (film_mesh_tri(&d->fm, n, d->xy, d->nt, d->tri, d->outer, s, zd, NULL)) {
     snprintf(err, len, "the film mesh (%zu nodes) has a degenerate triangle", n);
@@ -246,10 +254,16 @@ static void mirror_sample(const d3 *d, const double *f, size_t fstride, double f
 /* the inner contact line (the dry spot round the apex): mean, min, max of
  * r_cl(phi) over NRAYS rays, NAN while the apex is wet (the anisotropy is
  * (max - min) / mean) */
-static void contact_line(const d3 *d, const film_contour *fc, double *mean, double *lo, double *hi) {
+static void contact_line(const d3 *d, const film_contour *fc, double *mean, double *lo, double *hi, double *rin,
+                         double *rout) {
+  const d3_params *pr = d->pr;
   film_ring ring;
-  *mean = *lo = *hi = NAN;
-  if (fc && !film_contour_ring(fc, d->pr->phi0, NRAYS, 1, &ring)) *mean = ring.mean, *lo = ring.lo, *hi = ring.hi;
+  *mean = *lo = *hi = *rin = *rout = NAN;
+  if (fc && !film_contour_ring_from(fc, pr->cx, 0, pr->psi1, NRAYS, 1, &ring))
+    *mean = ring.mean, *lo = ring.lo, *hi = ring.hi;
+  double a, b;
+  if (fc && pr->cx > 0 && film_contour_ray_from(fc, pr->cx, 0, M_PI, &a, &b)) *rin = pr->cx - a;
+  if (fc && pr->cx > 0 && film_contour_ray_from(fc, pr->cx, 0, 0, &a, &b)) *rout = pr->cx + a;
 }
 
 /* the level set h = 1.5 h* of the current film into fc, once a dry spot
@@ -337,14 +351,14 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   film_load(&d->fm, &pr->ph, x, d->q);
   for (size_t i = 0; i < n; i++) F += d->fm.g.a[i] * d->q[i];
   F *= 2 * M_PI / pr->phi0; /* the whole lens */
-  double rcl, rlo, rhi;
+  double rcl, rlo, rhi, rin, rout;
   film_contour fc;
   int have_fc = line_contour(d, &fc);
   if (have_fc < 0) return -1;
-  contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi);
+  contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi, &rin, &rout);
   int due = have_fc && d3_remesh_due(d, &fc, rlo); /* the line has left its band's core */
   if (have_fc) film_contour_free(&fc);
-  double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax};
+  double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax, rin, rout};
   size_t no = d->rec.nout;
   double *ho = malloc((no ? no : 1) * sizeof *ho), *Po = malloc((no ? no : 1) * sizeof *Po);
   if (!ho || !Po) return free(ho), free(Po), -1;
@@ -356,8 +370,8 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   if (step > 0) d->steps++;
   if (isnan(d->t_d) && hmin <= HCL * pr->ph.hstar) { /* the dewetting onset */
     d->t_d = t, d->onset_x = d->xy[2 * imin], d->onset_y = d->xy[2 * imin + 1];
-    /* from the defect as the topography has it (Eq. 2.13 in r: a ring at r_d) */
-    double dist = fabs(hypot(d->onset_x, d->onset_y) - pr->r_d);
+    /* from the defect, the point (r_d, 0) of Eq. 2.13 */
+    double dist = hypot(d->onset_x - pr->r_d, d->onset_y);
     if (dist > pr->w_d)
       fprintf(stderr, "%swetad: warning: %s: t = %.6g s: the first dry spot is at r = %.4g um, phi = %.3g deg, "
               "%.4g um from the defect (w_d = %.4g um): t_d is its time, not the defect's (a film the mesh there "
@@ -486,6 +500,8 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "model_a_t_rstop_minus_td_s", ma_tst - ma_td);
   summary_num(j, "t_end_s", rec_last(&d->rec, S_T));
   summary_num(j, "r_cl_end_m", rec_last(&d->rec, S_RCL));
+  summary_num(j, "r_cl_in_end_m", rec_last(&d->rec, S_RIN));   /* a spot off the axis: its line on phi = 0, */
+  summary_num(j, "r_cl_out_end_m", rec_last(&d->rec, S_ROUT)); /* towards the apex and away from it */
   summary_num(j, "film_nodes_max", (double)d->n_max);
   summary_num(j, "film_nodes_end", (double)d->n);
   summary_num(j, "remeshes", d->remeshes);
