@@ -8,7 +8,8 @@
       (/NNNNN/segments: k x 4, x0 y0 x1 y1 [m], attribute t);
   PNG (default RUN_DIR/axi3d.png) the film h(x, y) at four frames (the
       sector mirrored into the whole disc, log colour scale, the contact
-      line drawn), near the apex and over the whole film, and the mean
+      line drawn), near the defect (the apex, or (r_d, 0)) and over the
+      whole film, and the mean
       contact-line radius against time with its min / max over phi and
       model A's r_cl(t) when [output] reference names its run.
 
@@ -66,6 +67,7 @@ def main(run_dir, png):
         tri = f["mesh/tri"][()].astype(np.int64)
         hstar, n, m = param(f, "disjoining.h_star"), param(f, "disjoining.n"), param(f, "disjoining.m")
         phi0 = param(f, "film_mesh.phi0")
+        r_d = param(f, "defect.r_d") if "defect.r_d" in f["parameters"].attrs else 0.0
         C = float(f.attrs["disjoining_C_Pa"])
         fr = frames(f)
         # a remeshed run ([film_mesh] line_band = on): each frame is on the
@@ -145,6 +147,7 @@ def main(run_dir, png):
         t, a = fr[k]
         lh = np.log10(a["h"] * 1e9)
         for row, R in ((0, float(np.hypot(xy[:, 0], xy[:, 1]).max())), (1, r_zoom)):
+            cx = r_d * 1e6 if row == 1 else 0.0  # the zoom round the defect (the apex, or (r_d, 0))
             A = ax[row][c]
             for xr, yr in mirrored(a["xy"][:, 0], a["xy"][:, 1], phi0):
                 Tm = mtri.Triangulation(xr * 1e6, yr * 1e6, a["tri"])
@@ -152,8 +155,9 @@ def main(run_dir, png):
                                  vmax=np.log10(max(a["h"].max(), 2 * hstar) * 1e9))
                 if a["h"].min() < HCL * hstar:
                     A.tricontour(Tm, a["h"], levels=[HCL * hstar], colors="w", linewidths=0.8)
-            A.set_xlim(-R * 1e6, R * 1e6), A.set_ylim(-R * 1e6, R * 1e6), A.set_aspect("equal")
-            A.set_title("t = %.3f s%s" % (t, "" if row == 0 else " (apex)"), fontsize=9)
+            A.set_xlim(cx - R * 1e6, cx + R * 1e6), A.set_ylim(-R * 1e6, R * 1e6), A.set_aspect("equal")
+            A.set_title("t = %.3f s%s" % (t, "" if row == 0 else " (apex)" if r_d == 0 else " (the defect)"),
+                        fontsize=9)
             A.set_xlabel("x [um]", fontsize=8)
         fig.colorbar(im, ax=ax[1][c], shrink=0.7, label="log10 h [nm]")
     gs = ax[2][0].get_gridspec()
