@@ -22,9 +22,13 @@
  *      scripts/plot_dewet3d.py: film.xdmf (+ .h5: h, P, Pi, u and the
  *      contact line per frame, for ParaView) and the h(x, y) maps.
  *
+ * The line-following mesh ([film_mesh] line_band = on) is band3d.c; a
+ * defect off the axis sits at (r_d, 0) on the mirror plane phi = 0, and the
+ * band then follows the spot about it.
+ *
  * Not yet (README, "The 3-D film engine"): the FE correction's higher
- * azimuthal modes, a mesh that
- * follows the moving line, the getdp cross-check. */
+ * azimuthal modes, a band whose nodes move with the line between remeshes,
+ * the getdp cross-check. */
 #define _GNU_SOURCE
 #include <hdf5.h>
 #include <jansson.h>
