@@ -121,14 +121,17 @@ $(BUILD)/wetad-san: csrc/app/wetad.c $(BUILD)/libwetad-san.a
 # A case run alone (make without -j) gives OpenBLAS and the ring kernel
 # every core (fig2_9: 46 s of wall against 51 s on one thread);
 # under make -j each run keeps one thread (wetad's default), as the sweeps
-# do.  WETAD_THREADS set by the caller wins.
+# do.  WETAD_THREADS set by the caller wins.  --continue: a run stopped
+# (Ctrl-C, SIGTERM) or killed after a checkpoint goes on from there, as long
+# as its case file is the same; otherwise wetad stops with a message
+# (--resume or --fresh by hand).
 NPROC := $(shell nproc 2>/dev/null || echo 1)
 CASE_THREADS = $(if $(filter -j%,$(MAKEFLAGS)),1,$(NPROC))
 results/%/summary.json: cases/%.case $(WETAD) $(wildcard geo/*.geo) $(PRO_SRC)
 ifeq ($(RUNNER),slurm)
 	WETAD=$(WETAD) $(PY) scripts/slurm_sweep.py case $< $(@D)
 else
-	WETAD_THREADS=$${WETAD_THREADS:-$(CASE_THREADS)} $(WETAD) run $<
+	WETAD_THREADS=$${WETAD_THREADS:-$(CASE_THREADS)} $(WETAD) run $< --continue
 endif
 
 $(CASES): %: results/%/summary.json
@@ -200,7 +203,7 @@ endif
 define SWEEP_RUN_local
 $(SWEEP_OUT)/$(1)/%/summary.json: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) $(foreach g,$($(1)_GEO),geo/$(g).geo) $(PRO_SRC)
 	@echo "$(1): $$* [$$$$(date +%T)]"
-	@$(WETAD) run $$< -o $$(@D) > $$(@D).log 2>&1 || (tail -3 $$(@D).log; exit 1)
+	@$(WETAD) run $$< -o $$(@D) --continue > $$(@D).log 2>&1 || (tail -3 $$(@D).log; exit 1)
 $(SWEEP_OUT)/$(1)/.prep/%: $(SWEEP_OUT)/$(1)/cases/%.case $(WETAD) $(foreach g,$($(1)_GEO),geo/$(g).geo) $(PRO_SRC)
 	@mkdir -p $$(@D)
 	@$(WETAD) operator $$< -o $$@.d > $$@.log 2>&1 || (tail -3 $$@.log; exit 1)

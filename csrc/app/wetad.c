@@ -12,9 +12,16 @@
  *                             (default build/bench-surface)
  * Options: -o DIR  output directory (default results/<case name>)
  *          --resume  (run) continue from the last step stored in DIR/run.h5
+ *          --continue  (run) --resume if DIR/run.h5 holds an unfinished run
+ *                    (status running or interrupted), else a fresh run (the
+ *                    Makefile's; the Slurm runner's rule)
+ *          --fresh   (run) start afresh over an unfinished run.h5; without
+ *                    --resume, --continue or --fresh an unfinished run is
+ *                    not overwritten (exit status 2)
  *
  * Exit status: 0 success, 1 a tool or solver failed, 2 bad input.
  */
+#include <hdf5.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,7 +38,7 @@
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: wetad check|mesh|operator|run|bench CASE [-o DIR] [--resume]\n"
+          "usage: wetad check|mesh|operator|run|bench CASE [-o DIR] [--resume|--continue|--fresh]\n"
           "       wetad interferogram CASE [-o DIR]   synthetic interferograms of the run ([optics])\n"
           "       wetad models\n"
           "       wetad bench-surface [LC_UM ...] [-o DIR]\n"
@@ -39,6 +46,30 @@ static void usage(FILE *f) {
 }
 
 static int provenance(hid_t file, void *ctx) { return h5out_provenance(file, ctx); }
+
+/* the status of DIR/run.h5 into st ("" when there is none or it cannot be
+ * read; running, a checkpoint, and interrupted are an unfinished run), and
+ * *same: whether it was run from the case text `text` */
+static void run_status(const char *dir, const char *text, char *st, size_t len, int *same) {
+  char h5[4200];
+  st[0] = 0, *same = 0;
+  snprintf(h5, sizeof h5, "%s/run.h5", dir);
+  if (access(h5, R_OK) != 0) return;
+  H5E_auto2_t fn;
+  void *cd;
+  H5Eget_auto2(H5E_DEFAULT, &fn, &cd);
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f >= 0) {
+    if (h5in_attr_string(f, "status", st, len)) st[0] = 0;
+    size_t n = strlen(text ? text : "") + 2;
+    char *t = malloc(n);
+    *same = t && !h5in_attr_string(f, "case_text", t, n) && !strcmp(t, text ? text : "");
+    free(t);
+    H5Fclose(f);
+  }
+  H5Eset_auto2(H5E_DEFAULT, fn, cd);
+}
 
 static int print_case(const case_t *c) {
   printf("case %s (model %s: %s)\n", c->name, c->model->name, c->model->what);
@@ -112,12 +143,16 @@ int main(int argc, char **argv) {
   int brc = bench3d_command(argc, argv);
   if (brc >= 0) return brc;
   const char *path = NULL, *outdir = NULL;
-  int resume = 0;
+  int resume = 0, cont = 0, fresh = 0;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "-o") && i + 1 < argc)
       outdir = argv[++i];
     else if (!strcmp(argv[i], "--resume"))
       resume = 1;
+    else if (!strcmp(argv[i], "--continue"))
+      cont = 1;
+    else if (!strcmp(argv[i], "--fresh"))
+      fresh = 1;
     else if (argv[i][0] == '-') {
       fprintf(stderr, "wetad: unknown option '%s'\n", argv[i]);
       usage(stderr);
@@ -183,9 +218,28 @@ int main(int argc, char **argv) {
     rc = bench(c, &lens, &p, err, sizeof err);
   } else if (!strcmp(cmd, "run")) {
     const wetad_model *m = model_of(c);
-    util_stop_on_signals(); /* SIGTERM, Ctrl-C: a film run stops after a checkpoint (film/driver.h) */
-    int mr = m->run(c, &p, resume, err, sizeof err);
-    if (mr) rc = mr == MODEL_INTERRUPTED ? WETAD_EXIT_INTERRUPTED : 1;
+    char st[64];
+    int same;
+    run_status(p.dir, c->text, st, sizeof st, &same);
+    int unfinished = !strcmp(st, "running") || !strcmp(st, "interrupted");
+    if (resume + cont + fresh > 1) {
+      snprintf(err, sizeof err, "--resume, --continue and --fresh exclude one another");
+      rc = 2;
+    } else if (unfinished && ((!resume && !cont && !fresh) || (cont && !same))) {
+      /* hours of a 3-D run are not overwritten by a plain rerun, nor
+       * continued under a case that has changed since */
+      snprintf(err, sizeof err, "%.3000s/run.h5 holds an unfinished run (status %s)%s: continue it with --resume, "
+               "or start afresh with --fresh", p.dir, st, same ? "" : " of another version of the case file");
+      rc = 2;
+    } else {
+      if (cont && unfinished) {
+        resume = 1;
+        fprintf(stderr, "wetad: %s/run.h5 holds an unfinished run (status %s): continuing it\n", p.dir, st);
+      }
+      util_stop_on_signals(); /* SIGTERM, Ctrl-C: a film run stops after a checkpoint (film/driver.h) */
+      int mr = m->run(c, &p, resume, err, sizeof err);
+      if (mr) rc = mr == MODEL_INTERRUPTED ? WETAD_EXIT_INTERRUPTED : 1;
+    }
   } else {
     fprintf(stderr, "wetad: unknown command '%s'\n", cmd);
     usage(stderr);
