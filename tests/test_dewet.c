@@ -36,7 +36,8 @@
  *      uninterrupted run's whole series and every number of its summary to
  *      1e-12 (the same computation: the checkpoint keeps BDF2's history with
  *      its transient variables, the grid's windows, the co-moving stretch's
- *      node paths and the counters; measured 0).
+ *      node paths and the counters; measured 0); a plain rerun between the
+ *      two exits 2 and leaves the unfinished run.h5 as it was.
  *  onset       the dry spot appears at the defect (r_cl <= w_d when first
  *      seen) and grows monotonically (no decrease larger than 5 nm between
  *      steps) up to r_cs.
@@ -96,6 +97,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <sys/stat.h>
 
 #include "analytic/analytic.h"
 #include "base/case.h"
@@ -377,6 +380,16 @@ static void interrupt_case(const char *name, const char *ckpt, const char *col, 
   for (size_t i = 0; i < di.ns && i < d0.ns; i++)
     dev = fmax(dev, fmax(fabs(di.t[i] / d0.t[i] - 1), fabs(di.h0[i] / d0.h0[i] - 1)));
   if (di.ns > d0.ns) dev = INFINITY;
+  /* a plain rerun does not overwrite the unfinished run: exit 2, run.h5 untouched */
+  struct stat h0, h1;
+  ck_assert(stat(h5, &h0) == 0);
+  pid = spawn_run(cs, dir, log, 0);
+  ck_assert(waitpid(pid, &st, 0) == pid);
+  int ec_plain = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  ck_assert(stat(h5, &h1) == 0);
+  ck_assert_msg(ec_plain == 2 && h1.st_size == h0.st_size && h1.st_mtime == h0.st_mtime,
+                "%s: a plain rerun over the interrupted run exited %d and %s run.h5 (see %s)", name, ec_plain,
+                h1.st_mtime == h0.st_mtime ? "kept" : "rewrote", log);
   pid = spawn_run(cs, dir, log, 1);
   ck_assert(waitpid(pid, &st, 0) == pid);
   int ec2 = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
