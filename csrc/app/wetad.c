@@ -71,6 +71,35 @@ static void run_status(const char *dir, const char *text, char *st, size_t len, 
   H5Eset_auto2(H5E_DEFAULT, fn, cd);
 }
 
+/* wetad run: the model on c into p->dir, unless an unfinished run.h5 is
+ * there and neither --resume, --continue (the same case text) nor --fresh
+ * says what to do with it; the exit status */
+static int run_command(const case_t *c, run_paths *p, int resume, int cont, int fresh, char *err, size_t len) {
+  const wetad_model *m = model_of(c);
+  char st[64];
+  int same;
+  run_status(p->dir, c->text, st, sizeof st, &same);
+  int unfinished = !strcmp(st, "running") || !strcmp(st, "interrupted");
+  if (resume + cont + fresh > 1) {
+    snprintf(err, len, "--resume, --continue and --fresh exclude one another");
+    return 2;
+  }
+  if (unfinished && ((!resume && !cont && !fresh) || (cont && !same))) {
+    /* hours of a 3-D run are not overwritten by a plain rerun, nor
+     * continued under a case that has changed since */
+    snprintf(err, len, "%.3000s/run.h5 holds an unfinished run (status %s)%s: continue it with --resume, or start "
+             "afresh with --fresh", p->dir, st, same ? "" : " of another version of the case file");
+    return 2;
+  }
+  if (cont && unfinished) {
+    resume = 1;
+    fprintf(stderr, "wetad: %s/run.h5 holds an unfinished run (status %s): continuing it\n", p->dir, st);
+  }
+  util_stop_on_signals(); /* SIGTERM, Ctrl-C: a film run stops after a checkpoint (film/driver.h) */
+  int mr = m->run(c, p, resume, err, len);
+  return mr ? (mr == MODEL_INTERRUPTED ? WETAD_EXIT_INTERRUPTED : 1) : 0;
+}
+
 static int print_case(const case_t *c) {
   printf("case %s (model %s: %s)\n", c->name, c->model->name, c->model->what);
   for (size_t i = 0; i < c->nval; i++) {
@@ -217,29 +246,7 @@ int main(int argc, char **argv) {
   } else if (!strcmp(cmd, "bench")) {
     rc = bench(c, &lens, &p, err, sizeof err);
   } else if (!strcmp(cmd, "run")) {
-    const wetad_model *m = model_of(c);
-    char st[64];
-    int same;
-    run_status(p.dir, c->text, st, sizeof st, &same);
-    int unfinished = !strcmp(st, "running") || !strcmp(st, "interrupted");
-    if (resume + cont + fresh > 1) {
-      snprintf(err, sizeof err, "--resume, --continue and --fresh exclude one another");
-      rc = 2;
-    } else if (unfinished && ((!resume && !cont && !fresh) || (cont && !same))) {
-      /* hours of a 3-D run are not overwritten by a plain rerun, nor
-       * continued under a case that has changed since */
-      snprintf(err, sizeof err, "%.3000s/run.h5 holds an unfinished run (status %s)%s: continue it with --resume, "
-               "or start afresh with --fresh", p.dir, st, same ? "" : " of another version of the case file");
-      rc = 2;
-    } else {
-      if (cont && unfinished) {
-        resume = 1;
-        fprintf(stderr, "wetad: %s/run.h5 holds an unfinished run (status %s): continuing it\n", p.dir, st);
-      }
-      util_stop_on_signals(); /* SIGTERM, Ctrl-C: a film run stops after a checkpoint (film/driver.h) */
-      int mr = m->run(c, &p, resume, err, sizeof err);
-      if (mr) rc = mr == MODEL_INTERRUPTED ? WETAD_EXIT_INTERRUPTED : 1;
-    }
+    rc = run_command(c, &p, resume, cont, fresh, err, sizeof err);
   } else {
     fprintf(stderr, "wetad: unknown command '%s'\n", cmd);
     usage(stderr);
