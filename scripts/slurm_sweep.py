@@ -105,7 +105,7 @@ def case_model(path):
 
 # ---- make's plan --------------------------------------------------------
 
-RUN_RE = re.compile(r"(\S*wetad) run (\S+) -o (\S+) >")
+RUN_RE = re.compile(r"(\S*wetad) run (\S+) -o (\S+)(?: --continue)? >")  # (the local rule continues an unfinished run: so does this runner)
 OP_RE = re.compile(r"(\S*wetad) operator (\S+) -o (\S+)\.d >")
 
 
