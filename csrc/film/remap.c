@@ -164,23 +164,24 @@ static void corner_cells(const double *const P[3], const size_t vi[3], const dou
   }
 }
 
+/* a mesh of n nodes and nt triangles tri (`which`: old or new) fit to map from or to */
+static int check_mesh(const char *which, size_t n, size_t nt, const size_t *tri, char *err, size_t len) {
+  if (n < 3 || nt < 1) {
+    snprintf(err, len, "remap: empty %s mesh (%zu nodes, %zu triangles)", which, n, nt);
+    return -1;
+  }
+  for (size_t k = 0; k < 3 * nt; k++)
+    if (tri[k] >= n) {
+      snprintf(err, len, "remap: %s triangle %zu has a node out of range", which, k / 3);
+      return -1;
+    }
+  return 0;
+}
+
 static int remap(int cells, size_t n0, const double *xy0, size_t nt0, const size_t *tri0, const double *f0, size_t n1,
                  const double *xy1, size_t nt1, const size_t *tri1, double *f1, double *uncovered, char *err,
                  size_t len) {
-  if (n0 < 3 || nt0 < 1 || n1 < 3 || nt1 < 1) {
-    snprintf(err, len, "remap: empty mesh (%zu / %zu nodes, %zu / %zu triangles)", n0, n1, nt0, nt1);
-    return -1;
-  }
-  for (size_t k = 0; k < 3 * nt0; k++)
-    if (tri0[k] >= n0) {
-      snprintf(err, len, "remap: old triangle %zu has a node out of range", k / 3);
-      return -1;
-    }
-  for (size_t k = 0; k < 3 * nt1; k++)
-    if (tri1[k] >= n1) {
-      snprintf(err, len, "remap: new triangle %zu has a node out of range", k / 3);
-      return -1;
-    }
+  if (check_mesh("old", n0, nt0, tri0, err, len) || check_mesh("new", n1, nt1, tri1, err, len)) return -1;
   bgrid G = {0};
   unsigned *stamp = calloc(nt0, sizeof *stamp), st = 0;
   double *mass = calloc(n1, sizeof *mass), *cov = calloc(n1, sizeof *cov), *area = calloc(n1, sizeof *area);
@@ -348,16 +349,7 @@ int film_remap_fv(size_t n0, const double *xy0, size_t nt0, const size_t *tri0, 
     snprintf(err, len, "remap: out of memory (%zu -> %zu nodes)", n0, n1);
     goto done;
   }
-  if (n0 < 3 || nt0 < 1) {
-    snprintf(err, len, "remap: empty mesh (%zu nodes, %zu triangles)", n0, nt0);
-    goto done;
-  }
-  for (size_t k = 0; k < 3 * nt0; k++)
-    if (tri0[k] >= n0) {
-      snprintf(err, len, "remap: old triangle %zu has a node out of range", k / 3);
-      goto done;
-    }
-  if (reconstruct(n0, xy0, nt0, tri0, f0, u, err, len) ||
+  if (check_mesh("old", n0, nt0, tri0, err, len) || reconstruct(n0, xy0, nt0, tri0, f0, u, err, len) ||
       remap(0, n0, xy0, nt0, tri0, u, n1, xy1, nt1, tri1, f1, uncovered, err, len))
     goto done;
   double th = 1;

@@ -41,8 +41,8 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
    * margin, at least r_line; beyond it the mesh stays the same, so that a
    * remesh moves no liquid there nor at the P = 0 arc */
   double r_end = pr->r_stop > 0 ? pr->r_stop : pr->ms.r_fine; /* the spot's radius about its centre */
-  double reach = pr->cx + r_end + 1.5 * (b->w_out + 5 * fmin(b->dt, pr->band_angle * r_end));
-  pr->ms.r_split = fmax(pr->cx + pr->ms.r_fine, reach); /* (the nucleation mesh about the defect inside it) */
+  double reach = pr->r_d + r_end + 1.5 * (b->w_out + 5 * fmin(b->dt, pr->band_angle * r_end));
+  pr->ms.r_split = fmax(pr->r_d + pr->ms.r_fine, reach); /* (the nucleation mesh about the defect inside it) */
   if (pr->ms.r_split >= 0.9 * pr->ms.R_out) {
     snprintf(err, len, "%s: [film_mesh] line_band: the line's band would reach r = %.4g um, beyond 0.9 R_out", c->path,
              pr->ms.r_split * 1e6);
@@ -73,7 +73,7 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
  * defect (r_d, 0) over [0, pi]) along BAND_RAYS rays (the innermost
  * crossing of h = 1.5 h*): 0, or -1 if a ray misses it */
 static int line_rays(const d3_params *pr, const film_contour *fc, double *rho) {
-  return film_contour_rays_from(fc, pr->cx, 0, pr->psi1, BAND_RAYS, 1, rho) == BAND_RAYS ? 0 : -1;
+  return film_contour_rays_from(fc, pr->r_d, 0, pr->psi1, BAND_RAYS, 1, rho) == BAND_RAYS ? 0 : -1;
 }
 
 /* the band's half-widths for a line whose smallest radius is rmin: the
@@ -100,7 +100,7 @@ int d3_remesh_due(d3 *d, const film_contour *fc, double rlo) {
   if (line_rays(pr, fc, rho)) return 0;
   for (size_t k = 0; k < BAND_RAYS; k++) {
     double ps = pr->psi1 * (double)k / (BAND_RAYS - 1);
-    pts[2 * k] = pr->cx + rho[k] * cos(ps), pts[2 * k + 1] = rho[k] * sin(ps);
+    pts[2 * k] = pr->r_d + rho[k] * cos(ps), pts[2 * k + 1] = rho[k] * sin(ps);
   }
   band_offset(&d->bd, pts, BAND_RAYS, &d->band_lo, &d->band_hi);
   return d->band_hi > 0.6 * d->core_out || d->band_lo < -0.6 * d->core_in;
@@ -113,7 +113,7 @@ static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band 
   const d3_params *pr = d->pr;
   /* the band stays inside the remeshed region r < r_split ([film_mesh] r_line) */
   double r_max = pr->ms.r_split > 0 ? 0.98 * pr->ms.r_split : 0.9 * pr->ms.R_out;
-  if (band_build(pr->cx > 0, pr->cx, 0, rho, BAND_RAYS, 0, pr->psi1, pr->phi0, r_max, o, nb, err, len)) {
+  if (band_build(pr->r_d > 0, pr->r_d, 0, rho, BAND_RAYS, 0, pr->psi1, pr->phi0, r_max, o, nb, err, len)) {
     size_t l = strlen(err);
     if (pr->ms.r_split > 0)
       snprintf(err + l, len - l, " (the band must stay within r = %.4g um: r_stop and the band's width)",
@@ -199,7 +199,7 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
     snprintf(err, len, "t = %g s: the line band's mesh: %.900s", t, e2);
     return -1;
   }
-  double *x1 = malloc(2 * n1 * sizeof *x1), theta = 1, thp;
+  double *x1 = malloc(2 * n1 * sizeof *x1), theta = 1;
   int bad = !x1, fv = pr->band_fv && d->bd.np;
   /* second order from a band (the line resolved across it), h no lower than
    * half its first-order mean (limited), P as it comes; first order from the
@@ -208,7 +208,7 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
    * transfer moved the line: fv_moved_line) */
   if (!bad && fv) {
     bad = film_remap_fv(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, 0.5, x1, &theta, NULL, e2, sizeof e2) ||
-          film_remap_fv(d->n, d->xy, d->nt, d->tri, x + d->n, n1, xy1, nt1, tri1, 0, x1 + n1, &thp, NULL, e2,
+          film_remap_fv(d->n, d->xy, d->nt, d->tri, x + d->n, n1, xy1, nt1, tri1, 0, x1 + n1, NULL, NULL, e2,
                         sizeof e2);
     if (!bad && fv_moved_line(pr, n1, xy1, nt1, tri1, x1, rho, o.delta)) fv = 0, d->fv_fallbacks++;
   }

@@ -80,7 +80,6 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->dh = case_num(c, "defect", "dh");
   pr->w_d = case_num(c, "defect", "w_d");
   pr->r_d = case_num(c, "defect", "r_d");
-  pr->cx = pr->r_d;
   pr->halfspace = !strcmp(case_str(c, "film", "elastic"), "halfspace");
   pr->couette = !strcmp(case_str(c, "film", "couette"), "on");
   film_case_read(c, pr->Estar, &pr->ph, &pr->o);
@@ -263,11 +262,11 @@ static void contact_line(const d3 *d, const film_contour *fc, double *mean, doub
   const d3_params *pr = d->pr;
   film_ring ring;
   *mean = *lo = *hi = *rin = *rout = NAN;
-  if (fc && !film_contour_ring_from(fc, pr->cx, 0, pr->psi1, NRAYS, 1, &ring))
+  if (fc && !film_contour_ring_from(fc, pr->r_d, 0, pr->psi1, NRAYS, 1, &ring))
     *mean = ring.mean, *lo = ring.lo, *hi = ring.hi;
   double a, b;
-  if (fc && pr->cx > 0 && film_contour_ray_from(fc, pr->cx, 0, M_PI, &a, &b)) *rin = pr->cx - a;
-  if (fc && pr->cx > 0 && film_contour_ray_from(fc, pr->cx, 0, 0, &a, &b)) *rout = pr->cx + a;
+  if (fc && pr->r_d > 0 && film_contour_ray_from(fc, pr->r_d, 0, M_PI, &a, &b)) *rin = pr->r_d - a;
+  if (fc && pr->r_d > 0 && film_contour_ray_from(fc, pr->r_d, 0, 0, &a, &b)) *rout = pr->r_d + a;
 }
 
 /* the level set h = 1.5 h* of the current film into fc, once a dry spot

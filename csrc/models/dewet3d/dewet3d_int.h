@@ -28,8 +28,8 @@ typedef struct {
   double R, Y, nu, Estar, dh, w_d, r_d, l_cz, r_stop, prof_dt, checkpoint_s;
   int halfspace, stop_td, couette;
   double phi0;          /* [rad] */
-  double cx;            /* the dry spot's centre (cx, 0): the defect, r_d [m] */
-  double psi1;          /* the rays about it span [0, psi1]: phi0 about the apex, pi about (r_d, 0) */
+  double psi1;          /* the rays about the dry spot's centre, the defect (r_d, 0), span [0, psi1]:
+                         * phi0 about the apex, pi off the axis */
   mesh_sector ms;
   film_phys ph;
   filmts_opts o;
