@@ -1020,6 +1020,212 @@ START_TEST(gcl_restart) {
 }
 END_TEST
 
+/* ---- moving nodes on a triangle film (the 3-D engine's co-moving band) --- */
+
+/* A channel of L x L (21 x 21 nodes, right triangles with alternating
+ * diagonals), mirror planes at x = 0, y = 0 and y = L, P = 0 at x = L; the
+ * interior nodes swing out and back, X = X0 + A sin^2(pi t / T) d(X0) with
+ * d = (sin(pi x / L) sin(pi y / L), sin(2 pi x / L) sin(pi y / L)) (every
+ * boundary node stays; |A grad d| <= 0.25: no triangle inverts), each node
+ * on the chord of its path over each step (the caller's paths, as a moving
+ * band's); the substrate's topography zd (a Gaussian bump of dz at the
+ * channel's middle, fixed in the lab frame) at the nodes' positions. */
+enum { M2_N = 21 };
+static const double M2_L = 200e-6, M2_A = 8e-6, M2_T = 1.0;
+
+typedef struct {
+  size_t n, nt, *tri;
+  double *x0, *abar, dz;
+  unsigned char *dir;
+  int moving;
+  double t0, t1;      /* the step whose chords the nodes follow */
+  film_mesh fm;
+  const film_phys *ph;
+  double *prev, *xy_prev, t_prev, V0, outflow, P_max;
+  int steps;
+} m2_ctx;
+
+static void m2_pos(const m2_ctx *m, double t, double *xy) {
+  double s = m->moving ? M2_A * pow(sin(M_PI * t / M2_T), 2) : 0;
+  for (size_t i = 0; i < m->n; i++) {
+    double x = m->x0[2 * i] / M2_L, y = m->x0[2 * i + 1] / M2_L;
+    xy[2 * i] = m->x0[2 * i] + s * sin(M_PI * x) * sin(M_PI * y);
+    xy[2 * i + 1] = m->x0[2 * i + 1] + s * sin(2 * M_PI * x) * sin(M_PI * y);
+  }
+}
+
+static int m2_build(m2_ctx *m, double t) {
+  size_t n = m->n;
+  double *xy = malloc(2 * n * sizeof *xy), *a = malloc(2 * n * sizeof *a), *z = calloc(n, sizeof *z), *zd = malloc(n * sizeof *zd);
+  if (t <= m->t0 || m->t1 <= m->t0) {
+    m2_pos(m, t, xy);
+  } else { /* on the chord of this step's path */
+    double *b = malloc(2 * n * sizeof *b), u = (t - m->t0) / (m->t1 - m->t0);
+    m2_pos(m, m->t0, a), m2_pos(m, m->t1, b);
+    for (size_t k = 0; k < 2 * n; k++) xy[k] = a[k] + u * (b[k] - a[k]);
+    free(b);
+  }
+  for (size_t i = 0; i < n; i++) {
+    double dx = xy[2 * i] - 0.5 * M2_L, dy = xy[2 * i + 1] - 0.5 * M2_L;
+    zd[i] = m->dz * exp(-(dx * dx + dy * dy) / (0.2 * M2_L * 0.2 * M2_L));
+  }
+  film_mesh_free(&m->fm);
+  int rc = film_mesh_tri(&m->fm, n, xy, m->nt, m->tri, m->dir, z, zd, NULL) || film_ale_init(&m->fm);
+  if (!rc && m->abar) memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
+  free(xy), free(a), free(z), free(zd);
+  return rc;
+}
+
+static int m2_prestep(void *ctx, double t, double dt, const double *x) {
+  m2_ctx *m = ctx;
+  (void)x;
+  m->t0 = t, m->t1 = t + dt;
+  return 0;
+}
+
+static int m2_geometry(void *ctx, double t, const film_mesh **fm) {
+  m2_ctx *m = ctx;
+  if (m2_build(m, t)) return -1;
+  *fm = &m->fm;
+  return 0;
+}
+
+/* after an accepted step: the backward-Euler outflow (the fixed nodes' too) and max |P| */
+static int m2_cb(void *ctx, int step, double t, double dt, int its, const double *x, int *stop) {
+  m2_ctx *m = ctx;
+  size_t n = m->n, N = 2 * n;
+  (void)dt, (void)its, (void)stop;
+  if (step == 0) {
+    m->V0 = film_volume(&m->fm, m->ph, x);
+  } else {
+    double h = t - m->t_prev, *xd = malloc(N * sizeof *xd);
+    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - m->prev[i]) / h;
+    /* the step's sweep rates under backward Euler: the swept areas over the step (the solver's, to round-off) */
+    ck_assert(film_face_swept(&m->fm, m->xy_prev, m->fm.ale.sweep) == 0);
+    for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] /= h;
+    m->outflow += h * film_outflow(&m->fm, m->ph, t, x, xd);
+    free(xd);
+  }
+  for (size_t i = 0; i < n; i++) m->P_max = fmax(m->P_max, fabs(m->ph->P_ref * x[n + i]));
+  memcpy(m->prev, x, N * sizeof *x);
+  memcpy(m->xy_prev, m->fm.g.x, 2 * n * sizeof *m->xy_prev);
+  m->t_prev = t, m->steps++;
+  return 0;
+}
+
+/* one run of the channel (moving or fixed nodes, scheme, bump dz, gap
+ * closing at V); the final state (2n) returned, the context's counts in *m */
+static double *m2_run(m2_ctx *m, film_phys *ph, int moving, filmts_scheme scheme, double dz) {
+  size_t k = M2_N, n = k * k, nt = 2 * (k - 1) * (k - 1);
+  memset(m, 0, sizeof *m);
+  m->n = n, m->nt = nt, m->moving = moving, m->dz = dz;
+  m->x0 = malloc(2 * n * sizeof *m->x0), m->tri = malloc(3 * nt * sizeof *m->tri), m->dir = calloc(n, 1);
+  m->prev = malloc(2 * n * sizeof *m->prev), m->xy_prev = malloc(2 * n * sizeof *m->xy_prev);
+  for (size_t i = 0; i < k; i++)
+    for (size_t j = 0; j < k; j++) {
+      size_t v = i * k + j;
+      m->x0[2 * v] = M2_L * (double)i / (double)(k - 1), m->x0[2 * v + 1] = M2_L * (double)j / (double)(k - 1);
+      m->dir[v] = i == k - 1;
+    }
+  size_t t = 0;
+  for (size_t i = 0; i + 1 < k; i++)
+    for (size_t j = 0; j + 1 < k; j++) {
+      size_t a = i * k + j, b = a + k, c = b + 1, d = a + 1;
+      if ((i + j) % 2) {
+        size_t q[6] = {a, b, c, a, c, d};
+        memcpy(m->tri + 3 * t, q, sizeof q);
+      } else {
+        size_t q[6] = {a, b, d, b, c, d};
+        memcpy(m->tri + 3 * t, q, sizeof q);
+      }
+      t += 2;
+    }
+  film_phys_init(ph);
+  m->ph = ph;
+  ck_assert(m2_build(m, 0) == 0);
+  m->abar = malloc(n * sizeof *m->abar);
+  memcpy(m->abar, m->fm.g.a, n * sizeof *m->abar);
+  memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
+  double *x = malloc(2 * n * sizeof *x);
+  ck_assert(film_initial(&m->fm, ph, 0, x) == 0);
+  filmts_motion mv = {.ctx = m, .prestep = m2_prestep, .geometry = m2_geometry};
+  filmts_opts o = {.t0 = 0, .t_end = M2_T, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02, .rtol = 1e-4,
+                   .atol_h = 1e-12, .snes_rtol = 1e-12, .snes_atol = 1e-14, .scheme = scheme};
+  double tend;
+  char err[1024];
+  ck_assert_msg(filmts_run_moving(&m->fm, NULL, moving ? &mv : NULL, ph, &o, x, &tend, m2_cb, m, err, sizeof err) == 0,
+                "%s", err);
+  ck_assert(fabs(tend - M2_T) < 1e-9);
+  return x;
+}
+
+static void m2_free(m2_ctx *m) {
+  free(m->x0), free(m->tri), free(m->dir), free(m->prev), free(m->xy_prev), free(m->abar);
+  film_mesh_free(&m->fm);
+}
+
+/* The discrete geometric conservation law on a triangle film: a uniform
+ * film between flat rigid walls at rest stays at rest however its nodes
+ * move, under BDF2 (the sweep rates' potential correction, sweep2d.h) and
+ * backward Euler (the median dual's swept areas alone).  A fake source of
+ * liquid needs a pressure to drive it off through the open side, so max |P|
+ * must stay at the Newton tolerance: <= 1e-7 of the squeeze pressure
+ * 12 eta A w L^2 / h0^2 that the nodes' speed would cause if it were a
+ * wall's (w = pi / T).  Measured 4e-9 (BDF2) and 3e-10 (backward Euler);
+ * the faces' geometric rates alone, without the correction, give BDF2 158
+ * times the scale (backward Euler the same 3e-10), no sweep at all 2500
+ * times. */
+START_TEST(gcl_2d) {
+  const filmts_scheme sch[2] = {FILMTS_BDF2, FILMTS_BEULER};
+  const char *name[2] = {"BDF2", "backward Euler"};
+  for (int k = 0; k < 2; k++) {
+    m2_ctx m;
+    film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR, .h0 = 1e-6,
+                    .V = 0, .P_ref = 1e5};
+    double *x = m2_run(&m, &ph, 1, sch[k], 0);
+    double scale = 12 * ph.eta * M2_A * (M_PI / M2_T) * M2_L * M2_L / (ph.h0 * ph.h0);
+    printf("gcl_2d: %d %s steps on swinging nodes of a triangle film, uniform film at rest: max |P| = %.2e Pa "
+           "= %.2e of the squeeze scale %.3g Pa (tolerance 1e-7)\n", m.steps, name[k], m.P_max, m.P_max / scale,
+           scale);
+    ck_assert(m.steps > 20);
+    ck_assert_msg(m.P_max <= 1e-7 * scale, "P %.3e Pa", m.P_max);
+    free(x);
+    m2_free(&m);
+  }
+}
+END_TEST
+
+/* Moving nodes of a triangle film conserve the liquid: walls closing at
+ * V = 0.2 um/s over the bump (the film from 1 um, 0.3 um at the bump, to
+ * 0.8 and 0.1 um),
+ * backward Euler (exact per step): the volume changes by the outflow
+ * through the open side to 1e-10 of itself; back at their start (at rest)
+ * the nodes carry the fixed nodes' film: P agrees with the fixed-node run's
+ * to 2e-3 of its maximum (the lab frame's squeeze is quasi-static; the
+ * moving run's last steps still sweep at O(dt) speed over the bump, the
+ * advection's discretization error: measured 6.2e-4, and 1.1e-2 with the
+ * sweep term left out). */
+START_TEST(volume_moving_2d) {
+  m2_ctx m, f;
+  film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR, .h0 = 1e-6,
+                  .V = 0.2e-6, .P_ref = 1e5};
+  double *x = m2_run(&m, &ph, 1, FILMTS_BEULER, 0.7e-6);
+  double V1 = film_volume(&m.fm, &ph, x), bal = (m.V0 - V1 - m.outflow) / m.V0;
+  double *y = m2_run(&f, &ph, 0, FILMTS_BEULER, 0.7e-6);
+  size_t n = m.n;
+  double dev = 0, pm = 0;
+  for (size_t i = 0; i < n; i++) dev = fmax(dev, fabs(x[n + i] - y[n + i])), pm = fmax(pm, fabs(y[n + i]));
+  printf("volume_moving_2d: %d backward-Euler steps on swinging nodes: V0 = %.6e m^3, V1 = %.6e, outflow %.6e, "
+         "imbalance %.2e (tolerance 1e-10); back at the start P against the fixed nodes' (%d steps) %.2e of max "
+         "|P| = %.3g Pa (tolerance 2e-3)\n", m.steps, m.V0, V1, m.outflow, bal, f.steps, dev / pm, ph.P_ref * pm);
+  ck_assert(V1 < 0.95 * m.V0);
+  ck_assert_msg(fabs(bal) <= 1e-10, "volume imbalance %.3e", bal);
+  ck_assert_msg(dev <= 2e-3 * pm, "P differs by %.3e of its maximum", dev / pm);
+  free(x), free(y);
+  m2_free(&m), m2_free(&f);
+}
+END_TEST
+
 /* the sector's gmsh mesh at lc (radius R) */
 static void remap_mesh(double R, double lc, size_t *n, double **xy, size_t *nt, size_t **tri, unsigned char **outer) {
   char msh[1200], err[4096];
@@ -1467,6 +1673,8 @@ int main(void) {
       {"band_mesh", band_mesh_test},
       {"remap_fv", remap_fv_test},
       {"gcl", gcl},
-      {"gcl_restart", gcl_restart}};
+      {"gcl_restart", gcl_restart},
+      {"gcl_2d", gcl_2d},
+      {"volume_moving_2d", volume_moving_2d}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
 }

@@ -581,6 +581,7 @@ void film_mesh_free(film_mesh *fm) {
   free(g->w);
   free(g->lf);
   free(g->dirichlet);
+  free(g->tri), free(g->tri_e);
   free(fm->topo.s);
   free(fm->topo.zd);
   surfop_free(fm->op);

@@ -41,6 +41,11 @@ typedef struct {
   double *w;             /* face length / edge length [-] */
   double *lf;            /* face length [m] */
   unsigned char *dirichlet; /* 1: P = 0 at this node */
+  /* a film from triangles (film_mesh_tri; else 0 and NULL): the triangles
+   * and the edge of each side j (nodes tri[3 t + j], tri[3 t + (j + 1) % 3]),
+   * the median dual's faces on moving nodes (film_face_swept) */
+  size_t nt;
+  size_t *tri, *tri_e;   /* 3 nt each */
 } film_graph;
 
 /* What the gap is made of besides the approach and the deformation, at the
@@ -96,6 +101,15 @@ void film_ale_prev_axi(film_mesh *fm, const double *rf, const double *Uf, size_t
  * r_e^2 / 2 (ne): its time derivative is the face's sweep rate.  0, or -1
  * when the faces are not the chain of an axisymmetric film. */
 int film_face_enclosed(const film_mesh *fm, double *A);
+/* A triangle film's faces (film_mesh_tri) swept from the nodes at xy0 (2
+ * per node) to their current positions: S[e] is the area face e's
+ * median-dual segments (mid-edge to centroid, in one or two triangles)
+ * sweep, positive when edge e's first node's control volume gains it.  As
+ * the control volume of node i is a third of each of its triangles, sum over
+ * its faces of +-S equals a_i(now) - a_i(xy0) exactly (the polygon identity)
+ * whatever the paths, for every node whose boundary sides stay on their
+ * lines (a mirror plane, a fixed arc).  0, or -1 when fm has no triangles. */
+int film_face_swept(const film_mesh *fm, const double *xy0, double *S);
 /* The faces' radii (ne) of an axisymmetric film: mid-edge. */
 void film_face_radii(const film_mesh *fm, double *rf);
 

@@ -1,6 +1,7 @@
 /* filmts.c -- PETSc TS driver for the film DAE (see filmts.h). */
 #include "film/filmts.h"
 #include "film/mfnk.h"
+#include "film/sweep.h"
 #include "film/newton.h"
 
 #include <petscts.h>
@@ -95,13 +96,10 @@ typedef struct {
   double t_last;
   double *prev, t_prev; /* the accepted state before last (log predictor) */
   int nacc;             /* accepted states so far */
-  /* moving nodes: the faces' sweep rates are the time integrator's own
-   * derivative of their enclosed areas A_e (the discrete geometric
-   * conservation law): under BDF the transient variable C = (x, A - A0)
-   * (TSBDF differentiates A with the volumes' coefficients), under backward
-   * Euler the difference from the last accepted state's A */
-  double t_tv;          /* the time the transient variable is taken at */
-  double *A0, *A_last, *sweep; /* ne each */
+  /* moving nodes: the faces' sweep rates, the integrator's own
+   * derivative of the areas (sweep.h), its transient variable taken at t_tv */
+  double t_tv;
+  film_sweeps sw;
   TS ts;
   char msg[512];
 } ts_ctx;
@@ -121,12 +119,6 @@ static PetscErrorCode geometry_at(ts_ctx *c, double t) {
   PetscFunctionReturn(0);
 }
 
-/* the faces' enclosed areas at the film's current positions, less A0 */
-static void enclosed(const ts_ctx *c, double *A) {
-  film_face_enclosed(c->fm, A);
-  for (size_t e = 0; e < c->fm->g.ne; e++) A[e] -= c->A0[e];
-}
-
 static PetscErrorCode tvar(TS ts, Vec X, Vec C, void *vctx) {
   ts_ctx *c = vctx;
   const PetscScalar *x;
@@ -139,26 +131,21 @@ static PetscErrorCode tvar(TS ts, Vec X, Vec C, void *vctx) {
   PetscCall(VecGetArray(C, &y));
   memcpy(y, x, n * sizeof *y);
   memset(y + n, 0, n * sizeof *y);
-  enclosed(c, y + n);
+  film_sweeps_areas(&c->sw, c->fm, y + n);
   PetscCall(VecRestoreArray(C, &y));
   PetscCall(VecRestoreArrayRead(X, &x));
   PetscFunctionReturn(0);
 }
 
 /* The film at t with the sweep rates of this step (moving nodes; xd the
- * solver's time derivative, whose second half is dA/dt under BDF) */
+ * solver's time derivative, whose second half is dA/dt under BDF); NULL
+ * when a triangle film's rates fail (a PETSc error) */
 static const film_mesh *film_at(ts_ctx *c, double t, const double *xd, film_mesh *buf) {
   if (!c->mv) return c->fm;
-  size_t n = c->fm->g.n, ne = c->fm->g.ne;
-  if (c->o->scheme == FILMTS_BDF2) { /* the transient variable's derivative */
-    memcpy(c->sweep, xd + n, ne * sizeof *c->sweep);
-  } else {
-    enclosed(c, c->sweep);
-    double r = t > c->t_last ? 1 / (t - c->t_last) : 0;
-    for (size_t e = 0; e < ne; e++) c->sweep[e] = (c->sweep[e] - c->A_last[e]) * r;
-  }
+  const double *dAdt = c->o->scheme == FILMTS_BDF2 ? xd + c->fm->g.n : NULL;
+  if (film_sweeps_rates(&c->sw, c->fm, t, c->t_last, dAdt)) return NULL;
   *buf = *c->fm;
-  buf->ale.sweep = c->sweep;
+  buf->ale.sweep = c->sw.rate;
   return buf;
 }
 
@@ -181,7 +168,9 @@ static PetscErrorCode ifunction(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void
   PetscCall(VecGetArrayRead(Xdot, &xd));
   PetscCall(VecGetArray(F, &f));
   film_mesh fmv;
-  int dom = film_residual(film_at(c, t, xd, &fmv), c->ph, t, x, xd, f);
+  const film_mesh *fm = film_at(c, t, xd, &fmv);
+  PetscCheck(fm, PETSC_COMM_SELF, PETSC_ERR_LIB, "the faces' sweep rates");
+  int dom = film_residual(fm, c->ph, t, x, xd, f);
   PetscCall(VecRestoreArray(F, &f));
   PetscCall(VecRestoreArrayRead(Xdot, &xd));
   PetscCall(VecRestoreArrayRead(X, &x));
@@ -210,6 +199,7 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
     }
   film_mesh fmv;
   const film_mesh *fm = film_at(c, t, xd, &fmv);
+  PetscCheck(fm, PETSC_COMM_SELF, PETSC_ERR_LIB, "the faces' sweep rates");
   if (c->mf) {
     PetscErrorCode e = film_mf_jacobian(&c->mfs, t, x, xd, shift);
     PetscCall(VecRestoreArrayRead(Xdot, &xd));
@@ -302,7 +292,7 @@ static int history_get(ts_ctx *c, TS ts, Vec X) {
   filmts_history *h = c->o->hist;
   size_t N = c->N;
   bdf_data *b = c->o->scheme != FILMTS_BDF2 ? NULL : bdf_of(ts, N);
-  size_t ne = c->mv ? c->fm->g.ne : 0;
+  size_t ne = c->mv ? c->sw.nA : 0;
   if (!b || b->k < 1 || (c->mv != NULL) != (b->transientvar == PETSC_TRUE)) return -1;
   if (h->N != N || h->ne != ne || !h->x) {
     free(h->x), free(h->tv), free(h->A0);
@@ -319,7 +309,7 @@ static int history_get(ts_ctx *c, TS ts, Vec X) {
     memcpy(i < 3 ? h->x + (size_t)i * N : h->tv + (size_t)(i - 3) * N, a, N * sizeof *a);
     if (VecRestoreArrayRead(v[i], &a)) return -1;
   }
-  if (ne) memcpy(h->A0, c->A0, ne * sizeof *h->A0);
+  if (ne) memcpy(h->A0, c->sw.A0, ne * sizeof *h->A0);
   PetscInt steps;
   PetscReal dt;
   if (TSGetStepNumber(ts, &steps) || TSGetTimeStep(ts, &dt)) return -1;
@@ -338,7 +328,7 @@ static int history_get(ts_ctx *c, TS ts, Vec X) {
 static int history_set(ts_ctx *c, TS ts, const filmts_history *h, const double *x) {
   size_t N = c->N;
   bdf_data *b = c->o->scheme != FILMTS_BDF2 ? NULL : bdf_of(ts, N);
-  size_t ne = c->mv ? c->fm->g.ne : 0;
+  size_t ne = c->mv ? c->sw.nA : 0;
   if (!b || b->k != 0 || b->n != 0 || !h->valid || h->N != N || !h->x || h->k < 1 || h->k > 2 || h->nh < 1 ||
       h->t[0] != c->o->t0 || memcmp(h->x, x, N * sizeof *x) || !(h->dt_next > 0) ||
       (c->mv != NULL) != (b->transientvar == PETSC_TRUE) || h->ne != ne || (ne && (!h->tv || !h->A0)))
@@ -355,7 +345,7 @@ static int history_set(ts_ctx *c, TS ts, const filmts_history *h, const double *
       if (VecRestoreArray(b->tvwork[i], &a)) return -1;
     }
   }
-  if (ne) memcpy(c->A0, h->A0, ne * sizeof *c->A0); /* that run's reference: C = (x, A - A0) */
+  if (ne) memcpy(c->sw.A0, h->A0, ne * sizeof *c->sw.A0); /* that run's reference: C = (x, A - A0) */
   b->k = h->k, b->n = h->nh;
   if (TSSetStepNumber(ts, h->steps) || TSSetTimeStep(ts, h->dt_next)) return -1;
   ts->steprestart = PETSC_FALSE; /* TSSolve restarts only a TS at step 0 */
@@ -388,7 +378,7 @@ static PetscErrorCode call_back(TS ts, ts_ctx *c, PetscInt step) {
   }
   if (c->mv) { /* the accepted state's own positions */
     PetscCall(geometry_at(c, t));
-    enclosed(c, c->A_last);
+    film_sweeps_accept(&c->sw, c->fm);
   }
   PetscCall(VecGetArrayRead(X, &x));
   memcpy(c->prev, c->last, 2 * c->fm->g.n * sizeof *x);
@@ -591,16 +581,10 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
   if (c.last) memcpy(c.last, x, 2 * n * sizeof *x);
   c.t_last = o->t0;
   c.prev = malloc(2 * n * sizeof *c.prev);
-  size_t ne = fm->g.ne;
-  if (mv) {
-    c.A0 = calloc(3 * (ne ? ne : 1), sizeof *c.A0);
-    c.A_last = c.A0 ? c.A0 + ne : NULL;
-    c.sweep = c.A0 ? c.A0 + 2 * ne : NULL;
-  }
   TS ts = NULL;
   Vec X = NULL, atol = NULL;
   Mat J = NULL;
-  if ((!sc && !mf && !c.J) || !c.last || !c.prev || (mv && !c.A0)) {
+  if ((!sc && !mf && !c.J) || !c.last || !c.prev) {
     snprintf(err, len, "out of memory (%zu x %zu Jacobian)", N, N);
     goto done;
   }
@@ -618,8 +602,9 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     snprintf(err, len, "%s", c.msg);
     goto done;
   }
-  if (mv && film_face_enclosed(c.fm, c.A0)) {
-    snprintf(err, len, "moving nodes need a chain of faces (an axisymmetric film)");
+  const char *why;
+  if (mv && film_sweeps_start(&c.sw, c.fm, &why)) {
+    snprintf(err, len, "%s", why);
     goto done;
   }
   c.t_tv = o->t0;
@@ -679,6 +664,6 @@ done:
   free(c.J);
   free(c.last);
   free(c.prev);
-  free(c.A0);
+  film_sweeps_free(&c.sw);
   return rc;
 }

@@ -72,11 +72,16 @@ int film_mesh_tri(film_mesh *fm, size_t n, const double *xy, size_t nt, const si
   g->e = malloc(2 * ne * sizeof *g->e);
   g->w = calloc(ne, sizeof *g->w);
   g->lf = malloc(ne * sizeof *g->lf);
-  if (!g->e || !g->w || !g->lf) goto done;
+  g->nt = nt;
+  g->tri = malloc(3 * nt * sizeof *g->tri);
+  g->tri_e = malloc(3 * nt * sizeof *g->tri_e);
+  if (!g->e || !g->w || !g->lf || !g->tri || !g->tri_e) goto done;
+  memcpy(g->tri, tri, 3 * nt * sizeof *tri);
   size_t e = (size_t)-1, neg = 0;
   for (size_t i = 0; i < 3 * nt; i++) {
     if (!i || cmp_edge(&k[i], &k[i - 1])) e++, g->e[2 * e] = k[i].a, g->e[2 * e + 1] = k[i].b;
     g->w[e] += cw[k[i].k];
+    g->tri_e[k[i].k] = e;
   }
   for (e = 0; e < ne; e++) {
     const double *pa = xy + 2 * g->e[2 * e], *pb = xy + 2 * g->e[2 * e + 1];
@@ -115,6 +120,44 @@ int film_mesh_grid(film_mesh *fm, size_t nx, size_t ny, double dx, double dy, co
       if (i + 1 < nx) g->e[2 * e] = k, g->e[2 * e + 1] = k + ny, g->lf[e] = dy, g->w[e] = dy / dx, e++;
       g->e[2 * e] = k, g->e[2 * e + 1] = i * ny + (j + 1) % ny; /* periodic in y */
       g->lf[e] = half * dx, g->w[e] = half * dx / dy, e++;
+    }
+  }
+  return 0;
+}
+
+/* twice the signed area of the quadrilateral p0 p1 p2 p3 (shoelace) */
+static double quad2(const double *p0, const double *p1, const double *p2, const double *p3) {
+  const double *p[4] = {p0, p1, p2, p3};
+  double s = 0;
+  for (int k = 0; k < 4; k++) s += p[k][0] * p[(k + 1) % 4][1] - p[(k + 1) % 4][0] * p[k][1];
+  return s;
+}
+
+/* Node v_j's median-dual part of a counter-clockwise triangle is the
+ * quadrilateral v_j, m (mid-side j), c (centroid), m' (mid-side j - 1); its
+ * area change is the sum over its sides a -> b of the quadrilateral
+ * (a, a_new, b_new, b) (the polygon identity), and the segment m -> c is the
+ * face of side j's edge, which v_{j+1}'s part has reversed; the sides on
+ * the triangle's own edges belong to v_j's control volume on both sides of
+ * an interior edge. */
+int film_face_swept(const film_mesh *fm, const double *xy0, double *S) {
+  const film_graph *g = &fm->g;
+  if (!g->tri || !g->tri_e) return -1;
+  memset(S, 0, g->ne * sizeof *S);
+  for (size_t t = 0; t < g->nt; t++) {
+    const size_t *v = g->tri + 3 * t;
+    double c0[2] = {0, 0}, c1[2] = {0, 0};
+    for (int j = 0; j < 3; j++)
+      for (int d = 0; d < 2; d++) c0[d] += xy0[2 * v[j] + d] / 3, c1[d] += g->x[2 * v[j] + d] / 3;
+    const double *a = xy0 + 2 * v[0], *b = xy0 + 2 * v[1], *q = xy0 + 2 * v[2];
+    double orient = (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]) > 0 ? 1 : -1;
+    for (int j = 0; j < 3; j++) {
+      size_t i0 = v[j], i1 = v[(j + 1) % 3], e = g->tri_e[3 * t + j];
+      double m0[2], m1[2];
+      for (int d = 0; d < 2; d++)
+        m0[d] = 0.5 * (xy0[2 * i0 + d] + xy0[2 * i1 + d]), m1[d] = 0.5 * (g->x[2 * i0 + d] + g->x[2 * i1 + d]);
+      double gain = 0.5 * orient * quad2(m0, m1, c1, c0); /* v_j's */
+      S[e] += g->e[2 * e] == i0 ? gain : -gain;
     }
   }
   return 0;
