@@ -406,6 +406,19 @@ START_TEST(reynolds) {
 }
 END_TEST
 
+/* the volume a backward-Euler step from (t_prev, prev) to (t, x) let out:
+ * dt times the outflow at xdot = (x - prev) / dt, the rate the residual used */
+static double be_outflow(const film_mesh *fm, const film_phys *ph, double t, const double *x, const double *prev,
+                         double t_prev) {
+  size_t N = 2 * fm->g.n;
+  double h = t - t_prev, *xd = malloc(N * sizeof *xd);
+  ck_assert(xd);
+  for (size_t i = 0; i < N; i++) xd[i] = (x[i] - prev[i]) / h;
+  double V = h * film_outflow(fm, ph, t, x, xd);
+  free(xd);
+  return V;
+}
+
 typedef struct {
   const film_mesh *fm;
   const film_phys *ph;
@@ -419,11 +432,7 @@ static int vol_cb(void *vctx, int step, double t, double dt, int its, const doub
   if (step == 0) {
     c->V0 = film_volume(c->fm, c->ph, x);
   } else {
-    /* backward Euler: xdot = (x - x_prev) / dt, the rate the residual used */
-    double h = t - c->t_prev, *xd = malloc(N * sizeof *xd);
-    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - c->prev[i]) / h;
-    c->outflow += h * film_outflow(c->fm, c->ph, t, x, xd);
-    free(xd);
+    c->outflow += be_outflow(c->fm, c->ph, t, x, c->prev, c->t_prev);
   }
   memcpy(c->prev, x, N * sizeof *x);
   c->t_prev = t;
@@ -840,10 +849,7 @@ static int mv_cb(void *ctx, int step, double t, double dt, int its, const double
   if (step == 0) {
     m->V0 = film_volume(&m->fm, m->ph, x);
   } else {
-    double h = t - m->t_prev, *xd = malloc(N * sizeof *xd);
-    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - m->prev[i]) / h;
-    m->outflow += h * film_outflow(&m->fm, m->ph, t, x, xd);
-    free(xd);
+    m->outflow += be_outflow(&m->fm, m->ph, t, x, m->prev, m->t_prev);
   }
   for (size_t i = 0; i < n; i++) m->P_max = fmax(m->P_max, fabs(m->ph->P_ref * x[n + i]));
   double *q = malloc(n * sizeof *q);
@@ -1098,13 +1104,10 @@ static int m2_cb(void *ctx, int step, double t, double dt, int its, const double
   if (step == 0) {
     m->V0 = film_volume(&m->fm, m->ph, x);
   } else {
-    double h = t - m->t_prev, *xd = malloc(N * sizeof *xd);
-    for (size_t i = 0; i < N; i++) xd[i] = (x[i] - m->prev[i]) / h;
     /* the step's sweep rates under backward Euler: the swept areas over the step (the solver's, to round-off) */
     ck_assert(film_face_swept(&m->fm, m->xy_prev, m->fm.ale.sweep) == 0);
-    for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] /= h;
-    m->outflow += h * film_outflow(&m->fm, m->ph, t, x, xd);
-    free(xd);
+    for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] /= t - m->t_prev;
+    m->outflow += be_outflow(&m->fm, m->ph, t, x, m->prev, m->t_prev);
   }
   for (size_t i = 0; i < n; i++) m->P_max = fmax(m->P_max, fabs(m->ph->P_ref * x[n + i]));
   memcpy(m->prev, x, N * sizeof *x);
@@ -1166,7 +1169,7 @@ static void m2_free(m2_ctx *m) {
 
 /* The discrete geometric conservation law on a triangle film: a uniform
  * film between flat rigid walls at rest stays at rest however its nodes
- * move, under BDF2 (the sweep rates' potential correction, sweep2d.h) and
+ * move, under BDF2 (the sweep rates' potential correction, film/sweep.h) and
  * backward Euler (the median dual's swept areas alone).  A fake source of
  * liquid needs a pressure to drive it off through the open side, so max |P|
  * must stay at the Newton tolerance: <= 1e-7 of the squeeze pressure
