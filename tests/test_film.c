@@ -1229,6 +1229,156 @@ START_TEST(volume_moving_2d) {
 }
 END_TEST
 
+/* The soft squeeze of tri_ehl (walls closing from 3 to 0.5 um at 30 um/s,
+ * the lens's P1 half-space operator as an H-matrix, matrix-free
+ * Newton-Krylov), backward Euler, on a 45 degree sector of 200 um (16 um
+ * triangles, 8 um within 100 um) whose nodes swing radially out and back,
+ * r -> r + A sin^2(pi t / T) sin^2(pi r / 150 um) inside 150 um (A = 4 um:
+ * the mirror planes' nodes stay on them, the arc stays), on each step's
+ * chords; the operator is rebuilt at every geometry the solver asks for
+ * (the nodes' positions at the residual's time). */
+typedef struct {
+  size_t n, nt, *tri;
+  double *x0, *abar, *sg0;
+  unsigned char *dir;
+  double t0, t1, T;
+  int moving;
+  film_mesh fm;
+  double *prev, *xy_prev, t_prev, V0, outflow;
+  const film_phys *ph;
+  int steps, builds;
+} me_ctx;
+
+static void me_pos(const me_ctx *m, double t, double *xy) {
+  double s = m->moving ? 4e-6 * pow(sin(M_PI * t / m->T), 2) : 0;
+  for (size_t i = 0; i < m->n; i++) {
+    double x = m->x0[2 * i], y = m->x0[2 * i + 1], r = hypot(x, y);
+    double f = r < 150e-6 && r > 0 ? 1 + s * pow(sin(M_PI * r / 150e-6), 2) / r : 1;
+    xy[2 * i] = x * f, xy[2 * i + 1] = y * f;
+  }
+}
+
+static int me_build(me_ctx *m, double t) {
+  size_t n = m->n;
+  double *xy = malloc(2 * n * sizeof *xy), *sg = malloc(n * sizeof *sg), *zd = calloc(n, sizeof *zd);
+  if (t <= m->t0 || m->t1 <= m->t0) {
+    me_pos(m, t, xy);
+  } else {
+    double *a = malloc(2 * n * sizeof *a), *b = malloc(2 * n * sizeof *b), u = (t - m->t0) / (m->t1 - m->t0);
+    me_pos(m, m->t0, a), me_pos(m, m->t1, b);
+    for (size_t k = 0; k < 2 * n; k++) xy[k] = a[k] + u * (b[k] - a[k]);
+    free(a), free(b);
+  }
+  for (size_t i = 0; i < n; i++) sg[i] = (xy[2 * i] * xy[2 * i] + xy[2 * i + 1] * xy[2 * i + 1]) / (2 * 1.7e-3);
+  film_mesh_free(&m->fm);
+  char e3[512];
+  int rc = film_mesh_tri(&m->fm, n, xy, m->nt, m->tri, m->dir, sg, zd, NULL) || film_ale_init(&m->fm);
+  if (!rc) {
+    m->fm.op = surfop_trisurf(n, xy, m->nt, m->tri, 4, 1.365e6, 0.49, 0, NULL, NULL, NULL, e3, sizeof e3);
+    rc = !m->fm.op;
+    if (m->abar) memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
+    m->builds++;
+  }
+  free(xy), free(sg), free(zd);
+  return rc;
+}
+
+static int me_prestep(void *ctx, double t, double dt, const double *x) {
+  me_ctx *m = ctx;
+  (void)x;
+  m->t0 = t, m->t1 = t + dt;
+  return 0;
+}
+
+static int me_geometry(void *ctx, double t, const film_mesh **fm) {
+  me_ctx *m = ctx;
+  if (me_build(m, t)) return -1;
+  *fm = &m->fm;
+  return 0;
+}
+
+static int me_cb(void *ctx, int step, double t, double dt, int its, const double *x, int *stop) {
+  me_ctx *m = ctx;
+  (void)dt, (void)its, (void)stop;
+  if (step == 0) {
+    m->V0 = film_volume(&m->fm, m->ph, x);
+  } else {
+    ck_assert(film_face_swept(&m->fm, m->xy_prev, m->fm.ale.sweep) == 0);
+    for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] /= t - m->t_prev;
+    m->outflow += be_outflow(&m->fm, m->ph, t, x, m->prev, m->t_prev);
+  }
+  memcpy(m->prev, x, 2 * m->n * sizeof *x);
+  memcpy(m->xy_prev, m->fm.g.x, 2 * m->n * sizeof *m->xy_prev);
+  m->t_prev = t, m->steps++;
+  return 0;
+}
+
+/* one run (moving or fixed nodes): h at the apex node, the force, the balance */
+static void me_run(int moving, double *h0, double *F, double *bal, int *steps, int *builds) {
+  me_ctx m = {.moving = moving};
+  char msh[1200], err[4096];
+  const char *od = getenv("WETAD_TEST_OUT");
+  snprintf(msh, sizeof msh, "%s/film_sector_ehl_moving.msh", od && *od ? od : "build/test-out");
+  mesh_sector ms = {.phi0 = 45, .R_out = 200e-6, .r_fine = 100e-6, .lc_fine = 8e-6, .lc_far = 16e-6};
+  double *xy;
+  ck_assert_msg(mesh_film_sector(&ms, msh, &m.n, &xy, &m.nt, &m.tri, &m.dir, err, sizeof err) == 0, "%s", err);
+  m.x0 = xy;
+  size_t n = m.n;
+  m.prev = malloc(2 * n * sizeof *m.prev), m.xy_prev = malloc(2 * n * sizeof *m.xy_prev);
+  film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
+                  .h0 = 3e-6, .V = 30e-6, .P_ref = 1e4};
+  film_phys_init(&ph);
+  m.ph = &ph;
+  double tend = 2.5e-6 / 30e-6;
+  m.T = tend;
+  ck_assert(me_build(&m, 0) == 0);
+  m.abar = malloc(n * sizeof *m.abar);
+  memcpy(m.abar, m.fm.g.a, n * sizeof *m.abar);
+  memcpy(m.fm.ale.abar, m.abar, n * sizeof *m.abar);
+  double *x = malloc(2 * n * sizeof *x), t;
+  ck_assert(film_initial(&m.fm, &ph, 0, x) == 0);
+  filmts_motion mv = {.ctx = &m, .prestep = me_prestep, .geometry = me_geometry};
+  filmts_opts o = {.t0 = 0, .t_end = tend, .dt0 = tend * 1e-3, .dt_min = 1e-12, .dt_max = tend / 20,
+                   .rtol = 1e-4, .atol_h = 1e-12, .snes_rtol = 1e-10, .snes_atol = 1e-12, .scheme = FILMTS_BEULER};
+  ck_assert_msg(filmts_run_moving(&m.fm, NULL, moving ? &mv : NULL, &ph, &o, x, &t, me_cb, &m, err, sizeof err) == 0,
+                "%s", err);
+  size_t i0 = 0;
+  for (size_t i = 0; i < n; i++)
+    if (hypot(m.fm.g.x[2 * i], m.fm.g.x[2 * i + 1]) < hypot(m.fm.g.x[2 * i0], m.fm.g.x[2 * i0 + 1])) i0 = i;
+  double *h = malloc(n * sizeof *h);
+  film_thickness(&m.fm, x, ph.hstar, h);
+  *h0 = h[i0];
+  *F = 0;
+  for (size_t j = 0; j < n; j++) *F += ph.P_ref * x[n + j] * 8 * m.fm.g.a[j];
+  *bal = (m.V0 - film_volume(&m.fm, &ph, x) - m.outflow) / m.V0;
+  *steps = m.steps, *builds = m.builds;
+  free(h), free(x), free(m.x0), free(m.tri), free(m.dir), free(m.prev), free(m.xy_prev), free(m.abar);
+  film_mesh_free(&m.fm);
+}
+
+/* The matrix-free solve on moving nodes (the operator rebuilt at every
+ * geometry, the near field's pattern with it): the volume changes by the
+ * outflow to 1e-10 (backward Euler: exact per step), and back at their
+ * start (at rest) the nodes carry the fixed nodes' film: h at the apex and
+ * the force agree with the fixed-node run's to 2e-3.  The difference is
+ * the two runs' backward-Euler error on their own steps: measured 5.9e-4 /
+ * 7.0e-4 at rtol 1e-4 (71 and 45 steps), and on twice finer triangles 4.8e-4
+ * / 6.5e-4 at rtol 1e-4, 2.5e-4 / 2.2e-4 at 1e-5. */
+START_TEST(ehl_moving_mf) {
+  double hm, Fm, bm, hf, Ff, bf;
+  int sm, sf, km, kf;
+  me_run(1, &hm, &Fm, &bm, &sm, &km);
+  me_run(0, &hf, &Ff, &bf, &sf, &kf);
+  printf("ehl_moving_mf: the soft squeeze on swinging nodes, matrix-free (%d steps, %d operator builds): volume "
+         "imbalance %.2e (tolerance 1e-10); at the end h(0) %+.2e, F %+.2e against the fixed nodes' (%d steps; "
+         "tolerance 2e-3)\n", sm, km, bm, hm / hf - 1, Fm / Ff - 1, sf);
+  ck_assert_msg(fabs(bm) <= 1e-10, "volume imbalance %.3e", bm);
+  ck_assert(fabs(bf) <= 1e-10);
+  ck_assert(fabs(hm / hf - 1) <= 2e-3);
+  ck_assert(fabs(Fm / Ff - 1) <= 2e-3);
+}
+END_TEST
+
 /* the sector's gmsh mesh at lc (radius R) */
 static void remap_mesh(double R, double lc, size_t *n, double **xy, size_t *nt, size_t **tri, unsigned char **outer) {
   char msh[1200], err[4096];
@@ -1678,6 +1828,7 @@ int main(void) {
       {"gcl", gcl},
       {"gcl_restart", gcl_restart},
       {"gcl_2d", gcl_2d},
-      {"volume_moving_2d", volume_moving_2d}};
+      {"volume_moving_2d", volume_moving_2d},
+      {"ehl_moving_mf", ehl_moving_mf}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
 }

@@ -100,6 +100,7 @@ typedef struct {
    * derivative of the areas (sweep.h), its transient variable taken at t_tv */
   double t_tv;
   film_sweeps sw;
+  double fn[2];         /* the matrix-free solve's last two Newton residual norms (stall test) */
   TS ts;
   char msg[512];
 } ts_ctx;
@@ -116,6 +117,7 @@ static PetscErrorCode geometry_at(ts_ctx *c, double t) {
   }
   c->fm = fm, c->t_geo = t;
   if (c->schur) PetscCall(film_newton_geometry(&c->nt, fm));
+  if (c->mf) PetscCall(film_mf_geometry(&c->mfs, fm));
   PetscFunctionReturn(0);
 }
 
@@ -471,6 +473,27 @@ static PetscErrorCode matrices_setup(ts_ctx *c, const filmts_factors *sc, Mat *J
 /* TS (BDF2 or backward Euler, local error on h only), SNES (Newton with a
  * backtracking line search, the damping pre-check, the initial guess) and
  * the linear solve (the Schur PCSHELL or dense LU) */
+/* Newton's convergence test on the matrix-free (3-D) solve: PETSc's, and a
+ * solve that stalls, two iterations in a row each reducing ||F|| by less
+ * than 10%, fails at once (the step is then retried at a quarter of dt,
+ * as after any Newton failure).  A stalled Newton there sits at a local
+ * minimum of ||F|| (the line search cannot decrease it: axi3d at r_cl =
+ * 13.4 um, ||F|| 28.8 -> 22.1 -> 16.0 -> 13.2 -> 13.015 -> 13.015 ->
+ * failure at iteration 9, or 30 iterations before DIVERGED_MAX_IT), and
+ * each iteration costs a GMRES solve of ~27 H-matrix products. */
+static PetscErrorCode converged_or_stalled(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
+                                           SNESConvergedReason *reason, void *vctx) {
+  ts_ctx *c = vctx;
+  PetscFunctionBeginUser;
+  PetscCall(SNESConvergedDefault(snes, it, xn, sn, fn, reason, NULL));
+  if (it == 0) c->fn[0] = c->fn[1] = INFINITY;
+  if (*reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0]) {
+    *reason = SNES_DIVERGED_LINE_SEARCH;
+  }
+  c->fn[0] = c->fn[1], c->fn[1] = fn;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp) {
   const film_mesh *fm = c->fm;
   const film_phys *ph = c->ph;
@@ -507,6 +530,7 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESSetType(snes, SNESNEWTONLS));
   PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
+  if (c->mf) PetscCall(SNESSetConvergenceTest(snes, converged_or_stalled, c, NULL));
   /* a kept preconditioner: every Newton iteration has its exact J (O(n^2)) */
   int keep = c->schur && o->pc_keep_its > 0;
   if (o->lag_jacobian > 1 && !keep) PetscCall(SNESSetLagJacobian(snes, o->lag_jacobian));
@@ -564,9 +588,9 @@ int filmts_run_moving(const film_mesh *fm, const filmts_factors *sc, const filmt
     return -1;
   }
   int mf = fm->op && !fm->op->Gz;
-  if (mf && (mv || sc)) {
-    snprintf(err, len, "the matrix-free Newton-Krylov solve (an operator without a dense form) is for fixed "
-                       "nodes, without Schur factors");
+  if (mf && (sc || (mv && o->mf_coarse))) {
+    snprintf(err, len, "the matrix-free Newton-Krylov solve (an operator without a dense form) has no Schur "
+                       "factors, nor on moving nodes a coarse level");
     return -1;
   }
   if (sc && (sc->n != n || !sc->K)) {

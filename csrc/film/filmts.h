@@ -109,7 +109,8 @@ typedef struct {
  * without them (the 3-D film's H-matrix) gets the matrix-free
  * Newton-Krylov solve (film/mfnk.h: J v through the operator, GMRES, the
  * LU of the sparse part and the operator's near field as preconditioner;
- * fixed nodes, sc NULL, no tangential part).  x and *t hold
+ * sc NULL; on moving nodes without the coarse level, P's pattern taken
+ * afresh from the operator the geometry callback rebuilt).  x and *t hold
  * the last accepted state on return, also after a failure (0 ok, -1 failure
  * with the reason in err). */
 int filmts_run(const film_mesh *fm, const filmts_factors *sc, const film_phys *ph, const filmts_opts *opts,

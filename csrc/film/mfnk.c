@@ -139,6 +139,35 @@ static PetscErrorCode twolevel_apply(PC pc, Vec r, Vec y) {
   PetscFunctionReturn(0);
 }
 
+/* P's pattern: the film's stencil rows, the elastic rows' near field */
+static PetscErrorCode near_prealloc(film_mf *mf, Mat *P) {
+  PetscFunctionBeginUser;
+  const surfop *op = mf->fm->op;
+  size_t n = mf->fm->g.n, N = 2 * n;
+  PetscInt *nnz = malloc(N * sizeof *nnz);
+  PetscCheck(nnz, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
+  for (size_t i = 0; i < n; i++) {
+    nnz[i] = (PetscInt)(2 * (mf->sp.ia[i + 1] - mf->sp.ia[i]));
+    nnz[n + i] = 1 + (op && op->near_ia ? (PetscInt)(2 * (op->near_ia[i + 1] - op->near_ia[i])) : 0);
+  }
+  PetscCall(MatCreateSeqAIJ(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, 0, nnz, P));
+  free(nnz);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode film_mf_geometry(film_mf *mf, const film_mesh *fm) {
+  PetscFunctionBeginUser;
+  PetscCheck(fm->g.n == mf->fm->g.n && fm->g.ne == mf->fm->g.ne && fm->op, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,
+             "the moving film's graph or operator changed");
+  PetscCheck(!mf->vschur && !mf->have_coarse, PETSC_COMM_SELF, PETSC_ERR_SUP, "moving nodes: the near-field "
+             "preconditioner only (no coarse level, no displacement Schur)");
+  mf->fm = fm, mf->jv.fm = fm;
+  /* the operator's near field has its own pattern at the new positions: a new P, factored afresh at the
+   * next Jacobian (until then the old factors stay, as on fixed nodes when a Jacobian is skipped) */
+  mf->factored = 0, mf->repattern = 1;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse,
                              filmts_near_lu lu, Mat *J, Mat *P) {
   PetscFunctionBeginUser;
@@ -160,18 +189,10 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
   int dirichlet = 0;
   for (size_t i = 0; i < n && !dirichlet; i++) dirichlet = fm->g.dirichlet[i];
   mf->vschur = op && op->solve && op->inv_ia && !dirichlet;
-  if (mf->vschur) {
+  if (mf->vschur)
     PetscCall(vschur_prealloc(mf, P));
-  } else {
-    PetscInt *nnz = malloc(N * sizeof *nnz);
-    PetscCheck(nnz, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
-    for (size_t i = 0; i < n; i++) {
-      nnz[i] = (PetscInt)(2 * (mf->sp.ia[i + 1] - mf->sp.ia[i]));
-      nnz[n + i] = 1 + (op && op->near_ia ? (PetscInt)(2 * (op->near_ia[i + 1] - op->near_ia[i])) : 0);
-    }
-    PetscCall(MatCreateSeqAIJ(PETSC_COMM_SELF, (PetscInt)N, (PetscInt)N, 0, nnz, P));
-    free(nnz);
-  }
+  else
+    PetscCall(near_prealloc(mf, P));
   mf->J = *J, mf->P = *P;
   if (mf->vschur) *P = *J; /* the KSP's matrices have J's size: P (n x n) is the PCSHELL's own */
   PetscCall(PCCreate(PETSC_COMM_SELF, &mf->near));
@@ -223,6 +244,12 @@ PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const do
       shift >= 0.5 * mf->f_shift)
     PetscFunctionReturn(0); /* the kept factors still precondition the current J well */
   mf->factored = 1, mf->f_shift = shift, mf->refactors++;
+  if (mf->repattern) {
+    PetscCall(MatDestroy(&mf->P));
+    PetscCall(near_prealloc(mf, &mf->P));
+    PetscCall(PCReset(mf->near));
+    mf->repattern = 0;
+  }
   if (mf->vschur) {
     PetscCall(vschur_assemble(mf));
     PetscCall(PCSetOperators(mf->near, mf->P, mf->P));

@@ -74,6 +74,7 @@ typedef struct {
    * has changed by more than 2x (0: refactor at every Jacobian); J itself
    * is always the current one */
   int keep_its, factored;
+  int repattern; /* moving nodes: P's pattern to be taken afresh at the next factorisation */
   long cur_its, refactors;
   double f_shift;
   /* the coarse level (when the operator can aggregate itself): m
@@ -94,6 +95,11 @@ typedef struct {
  * lu the near-field LU (filmts.h) */
 PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *ph, double rtol, int coarse,
                              filmts_near_lu lu, Mat *J, Mat *P);
+/* Moving nodes: the film at its new positions (the same graph, its
+ * operator rebuilt there); P's pattern follows the operator's near field
+ * and is factored afresh at the next Jacobian.  The near-field
+ * preconditioner only. */
+PetscErrorCode film_mf_geometry(film_mf *mf, const film_mesh *fm);
 /* the Jacobian at (t, x, xdot, shift): the sparse blocks, and P's values
  * and factors (unless kept, keep_its) */
 PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const double *xd, double shift);
