@@ -1801,7 +1801,68 @@ START_TEST(remap_fv_test) {
 }
 END_TEST
 
+/* The co-moving band's motion (band_move): round the apex of a 90 degree
+ * sector (the band of band_case "apex", a 20 um line), every rung's line
+ * moved along its normal by d_j = D (1 + 0.3 cos 2 psi_j): the first and
+ * last layers (the seam with gmsh's triangles) stay bit for bit; the
+ * core's nodes move by exactly d_j n_j (to 1e-12 of the line's radius);
+ * no triangle of the band turns over or loses more than 90% of its area;
+ * the end rungs stay on their mirror planes (to 1e-12 of the radius);
+ * d = 0 is the identity; a d longer than the blend allows (6 um against
+ * the ~3 um of growing layers beyond the 0.5 um core) is refused. */
+static void band_move_check(void) {
+  size_t nray = 181;
+  double rho[181], phi0 = M_PI / 2, rho0 = 20e-6;
+  for (size_t i = 0; i < nray; i++) rho[i] = rho0;
+  band_opts bo = {.delta = 0.05e-6, .w_in = 0.5e-6, .w_out = 0.5e-6, .dt = 0.5e-6, .grow = 1.25};
+  band b;
+  char err[512];
+  ck_assert_msg(band_build(0, 0, 0, rho, nray, 0, phi0, phi0, 95e-6, &bo, &b, err, sizeof err) == 0, "%s", err);
+  size_t np = b.np, nl = b.nl, N = np * nl;
+  double *d = malloc(np * sizeof *d), *xy = malloc(2 * N * sizeof *xy);
+  ck_assert(d && xy);
+  for (size_t j = 0; j < np; j++) d[j] = 0;
+  ck_assert(band_move(&b, d, xy) == 0);
+  ck_assert(memcmp(xy, b.xy, 2 * N * sizeof *xy) == 0);
+  const double D = 0.8e-6;
+  for (size_t j = 0; j < np; j++) d[j] = D * (1 + 0.3 * cos(2 * atan2(b.line[2 * j + 1], b.line[2 * j])));
+  ck_assert(band_move(&b, d, xy) == 0);
+  double seam = 0, core = 0, mirror = 0, amin = INFINITY;
+  for (size_t j = 0; j < np; j++)
+    for (size_t k = 0; k < nl; k++) {
+      const double *p = xy + 2 * (j * nl + k), *q = b.xy + 2 * (j * nl + k);
+      if (k == 0 || k + 1 == nl) seam = fmax(seam, fabs(p[0] - q[0]) + fabs(p[1] - q[1]));
+      if (b.s[k] >= -b.w_in && b.s[k] <= b.w_out)
+        core = fmax(core, hypot(p[0] - q[0] - d[j] * b.nrm[2 * j], p[1] - q[1] - d[j] * b.nrm[2 * j + 1]));
+      if (j == 0) mirror = fmax(mirror, fabs(p[1]));
+      if (j + 1 == np) mirror = fmax(mirror, fabs(p[0]));
+    }
+  for (size_t t = 0; t < b.nt; t++) {
+    const size_t *v = b.tri + 3 * t;
+    double a0 = 0, a1 = 0;
+    for (int s2 = 0; s2 < 2; s2++) {
+      const double *X = s2 ? xy : b.xy, *A = X + 2 * v[0], *B = X + 2 * v[1], *C = X + 2 * v[2];
+      double ar = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+      if (s2) a1 = ar; else a0 = ar;
+    }
+    amin = fmin(amin, a1 / a0);
+  }
+  printf("band_move: %zu rungs x %zu layers, the line moved by %.2g-%.2g um: seam moved %.1e m (want 0), core off "
+         "d n by %.1e of the radius (tolerance 1e-12), end rungs off their planes by %.1e of it (tolerance 1e-12), "
+         "smallest triangle area ratio %.3f (want > 0.1)\n", np, nl, 0.7 * D * 1e6, 1.3 * D * 1e6, seam,
+         core / rho0, mirror / rho0, amin);
+  ck_assert(seam == 0);
+  ck_assert(core <= 1e-12 * rho0);
+  ck_assert(mirror <= 1e-12 * rho0);
+  ck_assert(amin > 0.1);
+  for (size_t j = 0; j < np; j++) d[j] = 6e-6;
+  ck_assert_msg(band_move(&b, d, xy) == -1, "a move longer than the blend was taken");
+  free(d), free(xy);
+  band_free(&b);
+}
+
 START_TEST(band_mesh_test) {
+  band_move_check();
   band_split();
   band_case(0, 90, 0, 0, 20e-6, "apex");
   band_case(1, 90, 60e-6, 0, 15e-6, "mirror");

@@ -288,6 +288,31 @@ int band_on_boundary(const band *b, size_t j, size_t k) {
   return k == 0 || k + 1 == b->nl || (b->kind < 2 && (j == 0 || j + 1 == b->np));
 }
 
+/* the blend weight of offset s: 1 in the core, linear to 0 at the outer layers */
+static double move_weight(const band *b, double s) {
+  double lo = b->s[0], hi = b->s[b->nl - 1];
+  if (s < -b->w_in) return s <= lo ? 0 : (s - lo) / (-b->w_in - lo);
+  if (s > b->w_out) return s >= hi ? 0 : (hi - s) / (hi - b->w_out);
+  return 1;
+}
+
+int band_move(const band *b, const double *d, double *xy) {
+  size_t nl = b->nl;
+  for (size_t j = 0; j < b->np; j++) {
+    const double *nv = b->nrm + 2 * j;
+    double prev = 0;
+    for (size_t k = 0; k < nl; k++) {
+      double u = k == 0 || k + 1 == nl ? 0 : move_weight(b, b->s[k]) * d[j], s = b->s[k] + u;
+      if (k && s - prev < 0.1 * (b->s[k] - b->s[k - 1])) return -1;
+      prev = s;
+      const double *q0 = b->xy + 2 * (j * nl + k); /* (the seam and u = 0 bit for bit) */
+      double *q = xy + 2 * (j * nl + k);
+      q[0] = q0[0] + u * nv[0], q[1] = q0[1] + u * nv[1];
+    }
+  }
+  return 0;
+}
+
 /* even-odd crossings of the ray from (x, y) towards +x with segment (p, q) */
 static int crosses(const double *p, const double *q, double x, double y) {
   if ((p[1] > y) == (q[1] > y)) return 0;

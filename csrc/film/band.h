@@ -82,6 +82,16 @@ int band_contains(const band *b, double x, double y);
  * from c positive): the line's drift since the band was built */
 void band_offset(const band *b, const double *xy, size_t n, double *lo, double *hi);
 
+/* The band's nodes with rung j's line moved by d[j] along its normal (np
+ * values; the co-moving band's motion between rebuilds): node (j, k) at
+ * line_j + (s_k + f(s_k) d_j) n_j, f = 1 in the core (-w_in <= s <= w_out)
+ * and falling linearly in s to 0 at the first and last layers, which stay
+ * where they are (the seam with gmsh's triangles); an end rung on a mirror
+ * plane moves along it (its normal lies in the plane).  Into xy (2 np nl,
+ * node j * nl + k).  0; -1 (xy unspecified) when a layer's spacing would
+ * fall below a tenth of its own (the blend too short for d). */
+int band_move(const band *b, const double *d, double *xy);
+
 /* The band's boundary for geo/film_sector.geo (`band_file`): its nodes as
  * points, its boundary rows as curves embedded in the film (2 nodes each,
  * so that gmsh adds none), the mirror planes as chains that pass through
