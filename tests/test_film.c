@@ -1028,83 +1028,82 @@ END_TEST
 
 /* ---- moving nodes on a triangle film (the 3-D engine's co-moving band) --- */
 
-/* A channel of L x L (21 x 21 nodes, right triangles with alternating
- * diagonals), mirror planes at x = 0, y = 0 and y = L, P = 0 at x = L; the
- * interior nodes swing out and back, X = X0 + A sin^2(pi t / T) d(X0) with
- * d = (sin(pi x / L) sin(pi y / L), sin(2 pi x / L) sin(pi y / L)) (every
- * boundary node stays; |A grad d| <= 0.25: no triangle inverts), each node
- * on the chord of its path over each step (the caller's paths, as a moving
- * band's); the substrate's topography zd (a Gaussian bump of dz at the
- * channel's middle, fixed in the lab frame) at the nodes' positions. */
-enum { M2_N = 21 };
-static const double M2_L = 200e-6, M2_A = 8e-6, M2_T = 1.0;
+static const double M2_L = 200e-6, M2_A = 8e-6, M2_T = 1.0; /* the channel of gcl_2d, volume_moving_2d */
 
-typedef struct {
+/* A triangle film whose nodes follow the path pos(t) from their reference
+ * positions x0 (moving = 0: they stay), each on the chord of its path over
+ * the current step (the caller's paths, as a moving band's); rebuilt at
+ * every geometry the solver asks for: rigid with the flat gap and a
+ * Gaussian bump of dz at (cz, cz) (1/e radius 0.2 M2_L) fixed in the lab frame, or (elastic) the
+ * 1.7 mm sphere's gap and the lens's P1 half-space operator as an H-matrix
+ * (matrix-free Newton-Krylov) at the nodes' positions.  After every
+ * accepted step: the backward-Euler outflow (the step's sweep rates the
+ * swept areas over it, the solver's to round-off) and max |P|. */
+typedef struct tm_ctx tm_ctx;
+struct tm_ctx {
   size_t n, nt, *tri;
-  double *x0, *abar, dz;
+  double *x0, *abar;
   unsigned char *dir;
-  int moving;
+  int moving, elastic;
+  double dz, cz, T;   /* the bump, its centre; the period of the swing */
+  void (*pos)(const tm_ctx *m, double t, double *xy);
   double t0, t1;      /* the step whose chords the nodes follow */
   film_mesh fm;
   const film_phys *ph;
   double *prev, *xy_prev, t_prev, V0, outflow, P_max;
-  int steps;
-} m2_ctx;
+  int steps, builds;
+};
 
-static void m2_pos(const m2_ctx *m, double t, double *xy) {
-  double s = m->moving ? M2_A * pow(sin(M_PI * t / M2_T), 2) : 0;
-  for (size_t i = 0; i < m->n; i++) {
-    double x = m->x0[2 * i] / M2_L, y = m->x0[2 * i + 1] / M2_L;
-    xy[2 * i] = m->x0[2 * i] + s * sin(M_PI * x) * sin(M_PI * y);
-    xy[2 * i + 1] = m->x0[2 * i + 1] + s * sin(2 * M_PI * x) * sin(M_PI * y);
-  }
-}
-
-static int m2_build(m2_ctx *m, double t) {
+static int tm_build(tm_ctx *m, double t) {
   size_t n = m->n;
-  double *xy = malloc(2 * n * sizeof *xy), *a = malloc(2 * n * sizeof *a), *z = calloc(n, sizeof *z), *zd = malloc(n * sizeof *zd);
+  double *xy = malloc(2 * n * sizeof *xy), *s = calloc(n, sizeof *s), *zd = calloc(n, sizeof *zd);
   if (t <= m->t0 || m->t1 <= m->t0) {
-    m2_pos(m, t, xy);
+    m->pos(m, t, xy);
   } else { /* on the chord of this step's path */
-    double *b = malloc(2 * n * sizeof *b), u = (t - m->t0) / (m->t1 - m->t0);
-    m2_pos(m, m->t0, a), m2_pos(m, m->t1, b);
+    double *a = malloc(2 * n * sizeof *a), *b = malloc(2 * n * sizeof *b), u = (t - m->t0) / (m->t1 - m->t0);
+    m->pos(m, m->t0, a), m->pos(m, m->t1, b);
     for (size_t k = 0; k < 2 * n; k++) xy[k] = a[k] + u * (b[k] - a[k]);
-    free(b);
+    free(a), free(b);
   }
   for (size_t i = 0; i < n; i++) {
-    double dx = xy[2 * i] - 0.5 * M2_L, dy = xy[2 * i + 1] - 0.5 * M2_L;
+    double x = xy[2 * i], y = xy[2 * i + 1], dx = x - m->cz, dy = y - m->cz;
+    if (m->elastic) s[i] = (x * x + y * y) / (2 * 1.7e-3);
     zd[i] = m->dz * exp(-(dx * dx + dy * dy) / (0.2 * M2_L * 0.2 * M2_L));
   }
   film_mesh_free(&m->fm);
-  int rc = film_mesh_tri(&m->fm, n, xy, m->nt, m->tri, m->dir, z, zd, NULL) || film_ale_init(&m->fm);
+  char e3[512];
+  int rc = film_mesh_tri(&m->fm, n, xy, m->nt, m->tri, m->dir, s, zd, NULL) || film_ale_init(&m->fm);
+  if (!rc && m->elastic) {
+    m->fm.op = surfop_trisurf(n, xy, m->nt, m->tri, 4, 1.365e6, 0.49, 0, NULL, NULL, NULL, e3, sizeof e3);
+    rc = !m->fm.op;
+  }
   if (!rc && m->abar) memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
-  free(xy), free(a), free(z), free(zd);
+  m->builds += !rc;
+  free(xy), free(s), free(zd);
   return rc;
 }
 
-static int m2_prestep(void *ctx, double t, double dt, const double *x) {
-  m2_ctx *m = ctx;
+static int tm_prestep(void *ctx, double t, double dt, const double *x) {
+  tm_ctx *m = ctx;
   (void)x;
   m->t0 = t, m->t1 = t + dt;
   return 0;
 }
 
-static int m2_geometry(void *ctx, double t, const film_mesh **fm) {
-  m2_ctx *m = ctx;
-  if (m2_build(m, t)) return -1;
+static int tm_geometry(void *ctx, double t, const film_mesh **fm) {
+  tm_ctx *m = ctx;
+  if (tm_build(m, t)) return -1;
   *fm = &m->fm;
   return 0;
 }
 
-/* after an accepted step: the backward-Euler outflow (the fixed nodes' too) and max |P| */
-static int m2_cb(void *ctx, int step, double t, double dt, int its, const double *x, int *stop) {
-  m2_ctx *m = ctx;
+static int tm_cb(void *ctx, int step, double t, double dt, int its, const double *x, int *stop) {
+  tm_ctx *m = ctx;
   size_t n = m->n, N = 2 * n;
   (void)dt, (void)its, (void)stop;
   if (step == 0) {
     m->V0 = film_volume(&m->fm, m->ph, x);
   } else {
-    /* the step's sweep rates under backward Euler: the swept areas over the step (the solver's, to round-off) */
     ck_assert(film_face_swept(&m->fm, m->xy_prev, m->fm.ale.sweep) == 0);
     for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] /= t - m->t_prev;
     m->outflow += be_outflow(&m->fm, m->ph, t, x, m->prev, m->t_prev);
@@ -1116,14 +1115,58 @@ static int m2_cb(void *ctx, int step, double t, double dt, int its, const double
   return 0;
 }
 
+/* the run of m (its mesh, path and kind set) under o from a consistent
+ * state of ph at t = 0, to o->t_end; the final state (2n) returned */
+static double *tm_run(tm_ctx *m, film_phys *ph, const filmts_opts *o) {
+  size_t n = m->n;
+  m->prev = malloc(2 * n * sizeof *m->prev), m->xy_prev = malloc(2 * n * sizeof *m->xy_prev);
+  film_phys_init(ph);
+  m->ph = ph;
+  ck_assert(tm_build(m, 0) == 0);
+  m->abar = malloc(n * sizeof *m->abar);
+  memcpy(m->abar, m->fm.g.a, n * sizeof *m->abar);
+  memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
+  double *x = malloc(2 * n * sizeof *x), tend;
+  ck_assert(film_initial(&m->fm, ph, 0, x) == 0);
+  filmts_motion mv = {.ctx = m, .prestep = tm_prestep, .geometry = tm_geometry};
+  char err[1024];
+  ck_assert_msg(filmts_run_moving(&m->fm, NULL, m->moving ? &mv : NULL, ph, o, x, &tend, tm_cb, m, err, sizeof err) == 0,
+                "%s", err);
+  ck_assert(fabs(tend - o->t_end) < 1e-9 * o->t_end);
+  return x;
+}
+
+static void tm_free(tm_ctx *m) {
+  free(m->x0), free(m->tri), free(m->dir), free(m->prev), free(m->xy_prev), free(m->abar);
+  film_mesh_free(&m->fm);
+}
+
+/* A channel of L x L (21 x 21 nodes, right triangles with alternating
+ * diagonals), mirror planes at x = 0, y = 0 and y = L, P = 0 at x = L; the
+ * interior nodes swing out and back, X = X0 + A sin^2(pi t / T) d(X0) with
+ * d = (sin(pi x / L) sin(pi y / L), sin(2 pi x / L) sin(pi y / L)) (every
+ * boundary node stays; |A grad d| <= 0.25: no triangle inverts), each node
+ * on the chord of its path over each step (the caller's paths, as a moving
+ * band's); the substrate's topography zd (a Gaussian bump of dz at the
+ * channel's middle, fixed in the lab frame) at the nodes' positions. */
+enum { M2_N = 21 };
+
+static void m2_pos(const tm_ctx *m, double t, double *xy) {
+  double s = m->moving ? M2_A * pow(sin(M_PI * t / m->T), 2) : 0;
+  for (size_t i = 0; i < m->n; i++) {
+    double x = m->x0[2 * i] / M2_L, y = m->x0[2 * i + 1] / M2_L;
+    xy[2 * i] = m->x0[2 * i] + s * sin(M_PI * x) * sin(M_PI * y);
+    xy[2 * i + 1] = m->x0[2 * i + 1] + s * sin(2 * M_PI * x) * sin(M_PI * y);
+  }
+}
+
 /* one run of the channel (moving or fixed nodes, scheme, bump dz, gap
  * closing at V); the final state (2n) returned, the context's counts in *m */
-static double *m2_run(m2_ctx *m, film_phys *ph, int moving, filmts_scheme scheme, double dz) {
+static double *m2_run(tm_ctx *m, film_phys *ph, int moving, filmts_scheme scheme, double dz) {
   size_t k = M2_N, n = k * k, nt = 2 * (k - 1) * (k - 1);
   memset(m, 0, sizeof *m);
-  m->n = n, m->nt = nt, m->moving = moving, m->dz = dz;
+  m->n = n, m->nt = nt, m->moving = moving, m->dz = dz, m->cz = 0.5 * M2_L, m->T = M2_T, m->pos = m2_pos;
   m->x0 = malloc(2 * n * sizeof *m->x0), m->tri = malloc(3 * nt * sizeof *m->tri), m->dir = calloc(n, 1);
-  m->prev = malloc(2 * n * sizeof *m->prev), m->xy_prev = malloc(2 * n * sizeof *m->xy_prev);
   for (size_t i = 0; i < k; i++)
     for (size_t j = 0; j < k; j++) {
       size_t v = i * k + j;
@@ -1143,28 +1186,9 @@ static double *m2_run(m2_ctx *m, film_phys *ph, int moving, filmts_scheme scheme
       }
       t += 2;
     }
-  film_phys_init(ph);
-  m->ph = ph;
-  ck_assert(m2_build(m, 0) == 0);
-  m->abar = malloc(n * sizeof *m->abar);
-  memcpy(m->abar, m->fm.g.a, n * sizeof *m->abar);
-  memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
-  double *x = malloc(2 * n * sizeof *x);
-  ck_assert(film_initial(&m->fm, ph, 0, x) == 0);
-  filmts_motion mv = {.ctx = m, .prestep = m2_prestep, .geometry = m2_geometry};
   filmts_opts o = {.t0 = 0, .t_end = M2_T, .dt0 = 1e-3, .dt_min = 1e-9, .dt_max = 0.02, .rtol = 1e-4,
                    .atol_h = 1e-12, .snes_rtol = 1e-12, .snes_atol = 1e-14, .scheme = scheme};
-  double tend;
-  char err[1024];
-  ck_assert_msg(filmts_run_moving(&m->fm, NULL, moving ? &mv : NULL, ph, &o, x, &tend, m2_cb, m, err, sizeof err) == 0,
-                "%s", err);
-  ck_assert(fabs(tend - M2_T) < 1e-9);
-  return x;
-}
-
-static void m2_free(m2_ctx *m) {
-  free(m->x0), free(m->tri), free(m->dir), free(m->prev), free(m->xy_prev), free(m->abar);
-  film_mesh_free(&m->fm);
+  return tm_run(m, ph, &o);
 }
 
 /* The discrete geometric conservation law on a triangle film: a uniform
@@ -1182,7 +1206,7 @@ START_TEST(gcl_2d) {
   const filmts_scheme sch[2] = {FILMTS_BDF2, FILMTS_BEULER};
   const char *name[2] = {"BDF2", "backward Euler"};
   for (int k = 0; k < 2; k++) {
-    m2_ctx m;
+    tm_ctx m;
     film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR, .h0 = 1e-6,
                     .V = 0, .P_ref = 1e5};
     double *x = m2_run(&m, &ph, 1, sch[k], 0);
@@ -1193,7 +1217,7 @@ START_TEST(gcl_2d) {
     ck_assert(m.steps > 20);
     ck_assert_msg(m.P_max <= 1e-7 * scale, "P %.3e Pa", m.P_max);
     free(x);
-    m2_free(&m);
+    tm_free(&m);
   }
 }
 END_TEST
@@ -1209,7 +1233,7 @@ END_TEST
  * advection's discretization error: measured 6.2e-4, and 1.1e-2 with the
  * sweep term left out). */
 START_TEST(volume_moving_2d) {
-  m2_ctx m, f;
+  tm_ctx m, f;
   film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR, .h0 = 1e-6,
                   .V = 0.2e-6, .P_ref = 1e5};
   double *x = m2_run(&m, &ph, 1, FILMTS_BEULER, 0.7e-6);
@@ -1225,7 +1249,7 @@ START_TEST(volume_moving_2d) {
   ck_assert_msg(fabs(bal) <= 1e-10, "volume imbalance %.3e", bal);
   ck_assert_msg(dev <= 2e-3 * pm, "P differs by %.3e of its maximum", dev / pm);
   free(x), free(y);
-  m2_free(&m), m2_free(&f);
+  tm_free(&m), tm_free(&f);
 }
 END_TEST
 
@@ -1237,19 +1261,7 @@ END_TEST
  * the mirror planes' nodes stay on them, the arc stays), on each step's
  * chords; the operator is rebuilt at every geometry the solver asks for
  * (the nodes' positions at the residual's time). */
-typedef struct {
-  size_t n, nt, *tri;
-  double *x0, *abar, *sg0;
-  unsigned char *dir;
-  double t0, t1, T;
-  int moving;
-  film_mesh fm;
-  double *prev, *xy_prev, t_prev, V0, outflow;
-  const film_phys *ph;
-  int steps, builds;
-} me_ctx;
-
-static void me_pos(const me_ctx *m, double t, double *xy) {
+static void me_pos(const tm_ctx *m, double t, double *xy) {
   double s = m->moving ? 4e-6 * pow(sin(M_PI * t / m->T), 2) : 0;
   for (size_t i = 0; i < m->n; i++) {
     double x = m->x0[2 * i], y = m->x0[2 * i + 1], r = hypot(x, y);
@@ -1258,90 +1270,22 @@ static void me_pos(const me_ctx *m, double t, double *xy) {
   }
 }
 
-static int me_build(me_ctx *m, double t) {
-  size_t n = m->n;
-  double *xy = malloc(2 * n * sizeof *xy), *sg = malloc(n * sizeof *sg), *zd = calloc(n, sizeof *zd);
-  if (t <= m->t0 || m->t1 <= m->t0) {
-    me_pos(m, t, xy);
-  } else {
-    double *a = malloc(2 * n * sizeof *a), *b = malloc(2 * n * sizeof *b), u = (t - m->t0) / (m->t1 - m->t0);
-    me_pos(m, m->t0, a), me_pos(m, m->t1, b);
-    for (size_t k = 0; k < 2 * n; k++) xy[k] = a[k] + u * (b[k] - a[k]);
-    free(a), free(b);
-  }
-  for (size_t i = 0; i < n; i++) sg[i] = (xy[2 * i] * xy[2 * i] + xy[2 * i + 1] * xy[2 * i + 1]) / (2 * 1.7e-3);
-  film_mesh_free(&m->fm);
-  char e3[512];
-  int rc = film_mesh_tri(&m->fm, n, xy, m->nt, m->tri, m->dir, sg, zd, NULL) || film_ale_init(&m->fm);
-  if (!rc) {
-    m->fm.op = surfop_trisurf(n, xy, m->nt, m->tri, 4, 1.365e6, 0.49, 0, NULL, NULL, NULL, e3, sizeof e3);
-    rc = !m->fm.op;
-    if (m->abar) memcpy(m->fm.ale.abar, m->abar, n * sizeof *m->abar);
-    m->builds++;
-  }
-  free(xy), free(sg), free(zd);
-  return rc;
-}
-
-static int me_prestep(void *ctx, double t, double dt, const double *x) {
-  me_ctx *m = ctx;
-  (void)x;
-  m->t0 = t, m->t1 = t + dt;
-  return 0;
-}
-
-static int me_geometry(void *ctx, double t, const film_mesh **fm) {
-  me_ctx *m = ctx;
-  if (me_build(m, t)) return -1;
-  *fm = &m->fm;
-  return 0;
-}
-
-static int me_cb(void *ctx, int step, double t, double dt, int its, const double *x, int *stop) {
-  me_ctx *m = ctx;
-  (void)dt, (void)its, (void)stop;
-  if (step == 0) {
-    m->V0 = film_volume(&m->fm, m->ph, x);
-  } else {
-    ck_assert(film_face_swept(&m->fm, m->xy_prev, m->fm.ale.sweep) == 0);
-    for (size_t e = 0; e < m->fm.g.ne; e++) m->fm.ale.sweep[e] /= t - m->t_prev;
-    m->outflow += be_outflow(&m->fm, m->ph, t, x, m->prev, m->t_prev);
-  }
-  memcpy(m->prev, x, 2 * m->n * sizeof *x);
-  memcpy(m->xy_prev, m->fm.g.x, 2 * m->n * sizeof *m->xy_prev);
-  m->t_prev = t, m->steps++;
-  return 0;
-}
-
 /* one run (moving or fixed nodes): h at the apex node, the force, the balance */
 static void me_run(int moving, double *h0, double *F, double *bal, int *steps, int *builds) {
-  me_ctx m = {.moving = moving};
+  tm_ctx m = {.moving = moving, .elastic = 1, .pos = me_pos};
   char msh[1200], err[4096];
   const char *od = getenv("WETAD_TEST_OUT");
   snprintf(msh, sizeof msh, "%s/film_sector_ehl_moving.msh", od && *od ? od : "build/test-out");
   mesh_sector ms = {.phi0 = 45, .R_out = 200e-6, .r_fine = 100e-6, .lc_fine = 8e-6, .lc_far = 16e-6};
-  double *xy;
-  ck_assert_msg(mesh_film_sector(&ms, msh, &m.n, &xy, &m.nt, &m.tri, &m.dir, err, sizeof err) == 0, "%s", err);
-  m.x0 = xy;
+  ck_assert_msg(mesh_film_sector(&ms, msh, &m.n, &m.x0, &m.nt, &m.tri, &m.dir, err, sizeof err) == 0, "%s", err);
   size_t n = m.n;
-  m.prev = malloc(2 * n * sizeof *m.prev), m.xy_prev = malloc(2 * n * sizeof *m.xy_prev);
   film_phys ph = {.eta = 0.2646, .S = 0, .hstar = 1e-9, .n = 3, .m = 2, .gap_mode = GAP_LINEAR,
                   .h0 = 3e-6, .V = 30e-6, .P_ref = 1e4};
-  film_phys_init(&ph);
-  m.ph = &ph;
   double tend = 2.5e-6 / 30e-6;
   m.T = tend;
-  ck_assert(me_build(&m, 0) == 0);
-  m.abar = malloc(n * sizeof *m.abar);
-  memcpy(m.abar, m.fm.g.a, n * sizeof *m.abar);
-  memcpy(m.fm.ale.abar, m.abar, n * sizeof *m.abar);
-  double *x = malloc(2 * n * sizeof *x), t;
-  ck_assert(film_initial(&m.fm, &ph, 0, x) == 0);
-  filmts_motion mv = {.ctx = &m, .prestep = me_prestep, .geometry = me_geometry};
   filmts_opts o = {.t0 = 0, .t_end = tend, .dt0 = tend * 1e-3, .dt_min = 1e-12, .dt_max = tend / 20,
                    .rtol = 1e-4, .atol_h = 1e-12, .snes_rtol = 1e-10, .snes_atol = 1e-12, .scheme = FILMTS_BEULER};
-  ck_assert_msg(filmts_run_moving(&m.fm, NULL, moving ? &mv : NULL, &ph, &o, x, &t, me_cb, &m, err, sizeof err) == 0,
-                "%s", err);
+  double *x = tm_run(&m, &ph, &o);
   size_t i0 = 0;
   for (size_t i = 0; i < n; i++)
     if (hypot(m.fm.g.x[2 * i], m.fm.g.x[2 * i + 1]) < hypot(m.fm.g.x[2 * i0], m.fm.g.x[2 * i0 + 1])) i0 = i;
@@ -1352,8 +1296,8 @@ static void me_run(int moving, double *h0, double *F, double *bal, int *steps, i
   for (size_t j = 0; j < n; j++) *F += ph.P_ref * x[n + j] * 8 * m.fm.g.a[j];
   *bal = (m.V0 - film_volume(&m.fm, &ph, x) - m.outflow) / m.V0;
   *steps = m.steps, *builds = m.builds;
-  free(h), free(x), free(m.x0), free(m.tri), free(m.dir), free(m.prev), free(m.xy_prev), free(m.abar);
-  film_mesh_free(&m.fm);
+  free(h), free(x);
+  tm_free(&m);
 }
 
 /* The matrix-free solve on moving nodes (the operator rebuilt at every
