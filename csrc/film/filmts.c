@@ -470,9 +470,6 @@ static PetscErrorCode matrices_setup(ts_ctx *c, const filmts_factors *sc, Mat *J
   PetscFunctionReturn(0);
 }
 
-/* TS (BDF2 or backward Euler, local error on h only), SNES (Newton with a
- * backtracking line search, the damping pre-check, the initial guess) and
- * the linear solve (the Schur PCSHELL or dense LU) */
 /* Newton's convergence test on the matrix-free (3-D) solve: PETSc's, and a
  * solve that stalls, two iterations in a row each reducing ||F|| by less
  * than 10%, fails at once (the step is then retried at a quarter of dt,
@@ -494,6 +491,9 @@ static PetscErrorCode converged_or_stalled(SNES snes, PetscInt it, PetscReal xn,
   PetscFunctionReturn(0);
 }
 
+/* TS (BDF2 or backward Euler, local error on h only), SNES (Newton with a
+ * backtracking line search, the damping pre-check, the initial guess) and
+ * the linear solve (the Schur PCSHELL or dense LU) */
 static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp) {
   const film_mesh *fm = c->fm;
   const film_phys *ph = c->ph;
