@@ -20,6 +20,10 @@
  *  d3_band  the line-following mesh (tests/d3_band.case): at least 3
  *      remeshes, each keeping the volume to 1e-12, the balance over the
  *      run (backward Euler) to 1e-10, the line circular to 2% at 4 um.
+ *  d3_cm    the co-moving band (tests/d3_cm.case): d3_band's conservation
+ *      and circularity with the band's nodes moving with the line, its
+ *      t(4 um) - t_d within 1% of d3_band's, the band shifted and the line
+ *      within the middle of its moved core.
  *  d3_off   the same round a spot off the axis (tests/d3_off.case, the
  *      defect at (40 um, 0)): nucleation at the defect, the conservation
  *      as d3_band's, the line across phi = 0 on both sides, the spot grown
@@ -275,6 +279,40 @@ START_TEST(d3_band) {
   ck_assert(an <= 0.02);
   json_decref(s);
   case_free(c);
+}
+END_TEST
+
+/* The co-moving band (tests/d3_cm.case: d3_band with [film_mesh]
+ * band_comove = on, backward Euler, to a mean line of 4 um): between
+ * remeshes the band's nodes move with the line.  Over the run the volume
+ * changes by the outflow to 1e-10 (the moving nodes' sweep rates are the
+ * solver's: exact per step, through the remeshes); the line is the fixed
+ * band's, t(4 um) - t_d within 1% of d3_band's (measured 0.45%: both are
+ * the same discretisation, their step sequences differ); it stays circular
+ * (anisotropy at 4 um below 2%, as d3_band's); and the band did move: its
+ * rungs were shifted by at least two core spacings (40 nm each) while the
+ * line stayed within the middle 0.6 of the moved core (the remesh rule's
+ * bound, checked at every accepted step). */
+START_TEST(d3_cm) {
+  case_t *c, *cf;
+  run_paths p, pf;
+  json_t *s = run_case("d3_cm", &c, &p), *sf = run_case("d3_band", &cf, &pf);
+  double bal = jget(s, "volume_balance_max"), an = jget(s, "r_cl_anisotropy_rstop");
+  double u = jget(s, "t_rstop_minus_td_s"), uf = jget(sf, "t_rstop_minus_td_s");
+  double sh = jget(s, "comove_shift_max_m"), lag = jget(s, "comove_lag_max"), dl = jget(s, "band_delta_m");
+  printf("d3_cm: t(4 um) - t_d = %.5g s co-moving, %.5g s on the fixed band (%+.3f%%, tolerance 1%%); volume balance "
+         "%.2e (tolerance 1e-10); anisotropy %.2e (tolerance 0.02); rungs shifted up to %.3g um (at least 2 spacings, "
+         "%.3g um); the line's lag at most %.3f of the core's half-width (at most 0.6); %g steps against %g, %g "
+         "geometries (%.1f s), %g remeshes, wall %.1f s against %.1f s\n", u, uf, 100 * (u / uf - 1), bal, an,
+         sh * 1e6, 2 * dl * 1e6, lag, jget(s, "steps"), jget(sf, "steps"), jget(s, "comove_geometries"),
+         jget(s, "wall_comove_geometry_s"), jget(s, "remeshes"), jget(s, "wall_s"), jget(sf, "wall_s"));
+  ck_assert_msg(fabs(u / uf - 1) <= 0.01, "t(4 um) - t_d %.5g s against the fixed band's %.5g s", u, uf);
+  ck_assert(bal <= 1e-10);
+  ck_assert(an <= 0.02);
+  ck_assert_msg(sh >= 2 * dl, "the band moved by %.3g m only", sh);
+  ck_assert_msg(lag <= 0.6, "the line lagged %.3f core half-widths behind the moved band", lag);
+  json_decref(s), json_decref(sf);
+  case_free(c), case_free(cf);
 }
 END_TEST
 
@@ -747,7 +785,7 @@ static void prefetch(void) {
   if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid") || !strcmp(only, "motion"))) return; /* no runs */
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the longest first, so that the two slots end together */
-  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "d3_band", "d3_off", "dewet_tcs_fine", "dewet_tcs_2eta",
+  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "d3_cm", "d3_band", "d3_off", "dewet_tcs_fine", "dewet_tcs_2eta",
                          "dewet_cm_half", "d3_2eta", "d3_eta", "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm",
                          "dewet_l1", "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
   const size_t nd = sizeof names / sizeof names[0], nsan = 3, nj = nd + NSCALE;
@@ -760,11 +798,14 @@ static void prefetch(void) {
     const char *bin = san;
     if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving,
                    * resolution or d3_viscosity: theirs; only = scaling: none */
-      int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = names[k][6] == 'c', isl = names[k][6] == 'l';
-      int band = !strcmp(names[k], "d3_band") || !strcmp(names[k], "d3_off"); /* the test of its own name */
+      int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = !strncmp(names[k], "dewet_c", 7),
+          isl = !strncmp(names[k], "dewet_l", 7);
+      /* the test of its own name (d3_cm's also needs d3_band) */
+      int band = !strcmp(names[k], "d3_band") || !strcmp(names[k], "d3_off") || !strcmp(names[k], "d3_cm");
       int isd3 = !strncmp(names[k], "d3_", 3) && !band;
-      if (band && only && strcmp(only, names[k])) continue;
-      if (only && (!strcmp(only, "d3_band") || !strcmp(only, "d3_off")) && strcmp(names[k], only)) continue;
+      int want = only && (!strcmp(only, names[k]) || (!strcmp(only, "d3_cm") && !strcmp(names[k], "d3_band")));
+      if (band && only && !want) continue;
+      if (only && (!strcmp(only, "d3_band") || !strcmp(only, "d3_off") || !strcmp(only, "d3_cm")) && !want) continue;
       if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
                    ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
                    ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && (!strcmp(names[k], "dewet_tcs43") || !strcmp(names[k], "dewet_l1")))) !=
@@ -907,6 +948,7 @@ int main(void) {
       {"viscosity", viscosity},
       {"d3_viscosity", d3_viscosity},
       {"d3_band", d3_band},
+      {"d3_cm", d3_cm},
       {"d3_off", d3_off},
       {"interrupt", interrupt},
       {"onset", onset},

@@ -1468,7 +1468,7 @@ static void band_case(int kind, double phi0, double cx, double cy, double rho0, 
   size_t n, nt, *tri, n0, nt0, *tri0;
   double *xy, *xy0;
   unsigned char *outer, *outer0;
-  ck_assert_msg(band_mesh(&b, &ms, msh, &n, &xy, &nt, &tri, &outer, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(band_mesh(&b, &ms, msh, &n, &xy, &nt, &tri, &outer, NULL, err, sizeof err) == 0, "%s", err);
   snprintf(msh, sizeof msh, "%s/band_%s_plain.msh", od && *od ? od : "build/test-out", tag);
   ck_assert_msg(mesh_film_sector(&ms, msh, &n0, &xy0, &nt0, &tri0, &outer0, err, sizeof err) == 0, "%s", err);
   /* (a) the weights */
@@ -1612,7 +1612,7 @@ static void band_split(void) {
     band b;
     ck_assert_msg(band_build(0, 0, 0, rho, 181, 0, M_PI / 4, M_PI / 4, 5.8e-6, &bo, &b, err, sizeof err) == 0, "%s", err);
     snprintf(msh, sizeof msh, "%s/band_split%d.msh", od && *od ? od : "build/test-out", m);
-    ck_assert_msg(band_mesh(&b, &ms, msh, &n[m], &xy[m], &nt[m], &tri[m], &outer[m], err, sizeof err) == 0, "%s", err);
+    ck_assert_msg(band_mesh(&b, &ms, msh, &n[m], &xy[m], &nt[m], &tri[m], &outer[m], NULL, err, sizeof err) == 0, "%s", err);
     band_free(&b);
   }
   size_t out0 = 0, same = 0;
@@ -1665,7 +1665,7 @@ static void fv_mesh(double rl, double delta, int tag, size_t *n, double **xy, si
   unsigned char *outer;
   ck_assert_msg(band_build(0, 0, 0, rho, 181, 0, M_PI / 4, M_PI / 4, 5.8e-6, &bo, &b, err, sizeof err) == 0, "%s", err);
   snprintf(msh, sizeof msh, "%s/remap_fv%d.msh", od && *od ? od : "build/test-out", tag);
-  ck_assert_msg(band_mesh(&b, &ms, msh, n, xy, nt, tri, &outer, err, sizeof err) == 0, "%s", err);
+  ck_assert_msg(band_mesh(&b, &ms, msh, n, xy, nt, tri, &outer, NULL, err, sizeof err) == 0, "%s", err);
   band_free(&b);
   free(outer);
 }

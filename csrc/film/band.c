@@ -541,7 +541,7 @@ static long flip_negative(const double *xy, size_t nt, size_t *tri) {
 
 int band_glue(const band *b, size_t n0, const double *xy0, size_t nt0, const size_t *tri0,
               const unsigned char *outer0, size_t *n, double **xy, size_t *nt, size_t **tri, unsigned char **outer,
-              char *err, size_t len) {
+              size_t **map, char *err, size_t len) {
   size_t nb = b->np * b->nl;
   size_t *keep = calloc(n0, sizeof *keep), *bmap = malloc(nb * sizeof *bmap), *ord = malloc(n0 * sizeof *ord);
   unsigned char *tin = calloc(nt0 ? nt0 : 1, 1);
@@ -610,6 +610,7 @@ int band_glue(const band *b, size_t n0, const double *xy0, size_t nt0, const siz
   for (size_t t = 0; t < b->nt; t++, t1++)
     for (int i = 0; i < 3; i++) (*tri)[3 * t1 + (size_t)i] = bmap[b->tri[3 * t + (size_t)i]];
   if (flip_negative(*xy, *nt, *tri) < 0 || split_obtuse_boundary(n, xy, nt, tri, outer) < 0) goto oom;
+  if (map) *map = bmap, bmap = NULL; /* (the split adds nodes at the end: the band's keep their numbers) */
   rc = 0;
   goto done;
 oom:
@@ -624,7 +625,7 @@ done:
 }
 
 int band_mesh(const band *b, const mesh_sector *msv, const char *msh, size_t *n, double **xy, size_t *nt, size_t **tri,
-              unsigned char **outer, char *err, size_t len) {
+              unsigned char **outer, size_t **map, char *err, size_t len) {
   mesh_sector ms = *msv;
   char geo[4200];
   snprintf(geo, sizeof geo, "%s.band.geo", msh);
@@ -641,7 +642,7 @@ int band_mesh(const band *b, const mesh_sector *msv, const char *msh, size_t *n,
   double *x0;
   unsigned char *o0;
   if (mesh_film_sector(&ms, msh, &n0, &x0, &nt0, &t0, &o0, err, len)) return -1;
-  int rc = band_glue(b, n0, x0, nt0, t0, o0, n, xy, nt, tri, outer, err, len);
+  int rc = band_glue(b, n0, x0, nt0, t0, o0, n, xy, nt, tri, outer, map, err, len);
   free(x0), free(t0), free(o0);
   return rc;
 }

@@ -102,16 +102,17 @@ int band_write_geo(const band *b, double phi0, const char *path, char *err, size
 /* The film mesh: gmsh's (n0 nodes at xy0, nt0 triangles tri0, outer0 the
  * arc flags) less its triangles inside the band, joined with the band's
  * nodes and triangles (boundary nodes matched to gmsh's by position).  The
- * result is malloc'd (*xy 2 per node, *tri, *outer).  0 or -1. */
+ * result is malloc'd (*xy 2 per node, *tri, *outer; *map, unless map is
+ * NULL: the film node of band node j * nl + k, np nl of them).  0 or -1. */
 int band_glue(const band *b, size_t n0, const double *xy0, size_t nt0, const size_t *tri0,
               const unsigned char *outer0, size_t *n, double **xy, size_t *nt, size_t **tri, unsigned char **outer,
-              char *err, size_t len);
+              size_t **map, char *err, size_t len);
 
 /* The whole film mesh with the band: its boundary written next to msh
  * (msh.band.geo), geo/film_sector.geo meshed with it at ms (ms's band
- * fields set here; lc_band the band's largest spacing), and band_glue.
- * 0 or -1. */
+ * fields set here; lc_band the band's largest spacing), and band_glue
+ * (map as there).  0 or -1. */
 int band_mesh(const band *b, const mesh_sector *ms, const char *msh, size_t *n, double **xy, size_t *nt, size_t **tri,
-              unsigned char **outer, char *err, size_t len);
+              unsigned char **outer, size_t **map, char *err, size_t len);
 
 #endif

@@ -203,7 +203,7 @@ static PetscErrorCode ijacobian(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal s
   const film_mesh *fm = film_at(c, t, xd, &fmv);
   PetscCheck(fm, PETSC_COMM_SELF, PETSC_ERR_LIB, "the faces' sweep rates");
   if (c->mf) {
-    PetscErrorCode e = film_mf_jacobian(&c->mfs, t, x, xd, shift);
+    PetscErrorCode e = film_mf_jacobian(&c->mfs, fm, t, x, xd, shift);
     PetscCall(VecRestoreArrayRead(Xdot, &xd));
     PetscCall(VecRestoreArrayRead(X, &x));
     PetscCall(e);

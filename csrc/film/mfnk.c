@@ -231,9 +231,11 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const double *xd, double shift) {
+PetscErrorCode film_mf_jacobian(film_mf *mf, const film_mesh *fm, double t, const double *x, const double *xd,
+                                double shift) {
   PetscFunctionBeginUser;
-  const film_mesh *fm = mf->fm;
+  PetscCheck(fm->g.n == mf->fm->g.n && fm->op == mf->fm->op, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
+             "the Jacobian's film is not the solve's");
   size_t n = fm->g.n;
   /* J's stencil, and with a tangential part its Couette term, which J x applies through the
    * operator's tangential product (film_jacobian_apply) and the preconditioner leaves out */

@@ -101,8 +101,13 @@ PetscErrorCode film_mf_setup(film_mf *mf, const film_mesh *fm, const film_phys *
  * preconditioner only. */
 PetscErrorCode film_mf_geometry(film_mf *mf, const film_mesh *fm);
 /* the Jacobian at (t, x, xdot, shift): the sparse blocks, and P's values
- * and factors (unless kept, keep_its) */
-PetscErrorCode film_mf_jacobian(film_mf *mf, double t, const double *x, const double *xd, double shift);
+ * and factors (unless kept, keep_its); fm is the solve's film or, on moving
+ * nodes, a copy of it with the step's sweep rates (filmts.c film_at: the
+ * film's own ale.sweep is not the solver's, and a Jacobian without the
+ * faces' motion made Newton converge linearly, ~10x an iteration, on the
+ * co-moving band) */
+PetscErrorCode film_mf_jacobian(film_mf *mf, const film_mesh *fm, double t, const double *x, const double *xd,
+                                double shift);
 /* GMRES with the LU of P */
 PetscErrorCode film_mf_ksp(film_mf *mf, KSP ksp);
 void film_mf_destroy(film_mf *mf);

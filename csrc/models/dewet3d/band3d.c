@@ -23,6 +23,13 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->line_band = !strcmp(case_str(c, "film_mesh", "line_band"), "on");
   if (!pr->line_band) return 0;
   pr->band_fv = !strcmp(case_str(c, "film_mesh", "band_transfer"), "fv");
+  pr->band_comove = !strcmp(case_str(c, "film_mesh", "band_comove"), "on");
+  if (pr->band_comove && pr->couette) {
+    const case_value *v = case_get(c, "film_mesh", "band_comove");
+    snprintf(err, len, "%s:%d: [film_mesh] band_comove = on needs [film] couette = off (the Couette term's "
+             "displacement of the last state at moving triangle nodes, film.h u_prev, is not built)", c->path, v->line);
+    return -1;
+  }
   double l = pr->l_cz;
   band_opts *b = &pr->bo;
   b->delta = case_num(c, "film_mesh", "band_delta");
@@ -89,15 +96,18 @@ static band_opts band_for(const d3_params *pr, double rmin) {
 /* a new mesh is due: the first band once the dry spot's smallest radius
  * reaches band_start, then whenever the line has left the middle of its
  * band's core (0.6 of the core's half-width to either side) */
-int d3_remesh_due(d3 *d, const film_contour *fc, double rlo) {
+int d3_remesh_due(d3 *d, const film_contour *fc, double rlo, double t) {
   const d3_params *pr = d->pr;
   if (!pr->line_band || isnan(rlo)) return 0;
   double rho[BAND_RAYS], pts[2 * BAND_RAYS];
+  int miss = line_rays(pr, fc, rho);
+  if (!miss && d->bd.np) d3_rays_push(d, t, rho); /* (the co-moving band's speeds) */
   /* (the first band also waits for every ray to meet the line: a young
    * spot off the axis, on the nucleation mesh, need not be star-shaped
    * about the defect) */
-  if (!d->bd.np) return rlo >= pr->band_start && !line_rays(pr, fc, rho);
-  if (line_rays(pr, fc, rho)) return 0;
+  if (!d->bd.np) return rlo >= pr->band_start && !miss;
+  if (d->comove) return d3_comove_due(d); /* (the line measured along the moving rungs) */
+  if (miss) return 0;
   for (size_t k = 0; k < BAND_RAYS; k++) {
     double ps = pr->psi1 * (double)k / (BAND_RAYS - 1);
     pts[2 * k] = pr->r_d + rho[k] * cos(ps), pts[2 * k + 1] = rho[k] * sin(ps);
@@ -109,7 +119,7 @@ int d3_remesh_due(d3 *d, const film_contour *fc, double rlo) {
 /* the mesh with the band round the line rho (BAND_RAYS rays over [0, phi0])
  * with the options o: the band into *nb, the joined mesh into the arrays */
 static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band *nb, size_t *n1, double **xy1,
-                       size_t *nt1, size_t **tri1, unsigned char **outer1, char *err, size_t len) {
+                       size_t *nt1, size_t **tri1, unsigned char **outer1, size_t **map, char *err, size_t len) {
   const d3_params *pr = d->pr;
   /* the band stays inside the remeshed region r < r_split ([film_mesh] r_line) */
   double r_max = pr->ms.r_split > 0 ? 0.98 * pr->ms.r_split : 0.9 * pr->ms.R_out;
@@ -123,7 +133,7 @@ static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band 
   mesh_sector ms = pr->ms; /* (its r_split: the mesh beyond the line's region is the same at every remesh) */
   char msh[4200];
   util_path(msh, sizeof msh, "%s/film.msh", d->p->dir);
-  if (band_mesh(nb, &ms, msh, n1, xy1, nt1, tri1, outer1, err, len)) {
+  if (band_mesh(nb, &ms, msh, n1, xy1, nt1, tri1, outer1, map, err, len)) {
     band_free(nb);
     return -1;
   }
@@ -133,13 +143,16 @@ static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band 
 /* the current mesh replaced by the arrays (the band nb its line band); the
  * film and operator rebuilt on it */
 static int adopt_mesh(d3 *d, band *nb, const band_opts *o, const double *rho, size_t n1, double *xy1, size_t nt1,
-                      size_t *tri1, unsigned char *outer1, char *err, size_t len) {
+                      size_t *tri1, unsigned char *outer1, size_t *map, char *err, size_t len) {
   d->op_prev = d->fm.op; /* freed once the new operator has taken its fixed part (d3_finish) */
   d->fm.op = NULL;
   film_mesh_free(&d->fm);
   free(d->xy), free(d->tri), free(d->outer), free(d->x), free(d->h), free(d->q), free(d->out), free(d->gx);
   d->x = d->h = d->q = d->gx = NULL, d->out = NULL;
   band_free(&d->bd);
+  d3_comove_free(d);
+  free(d->bnode);
+  d->bnode = map;
   d->bd = *nb;
   d->band_o = *o;
   memcpy(d->band_rho, rho, sizeof d->band_rho);
@@ -191,16 +204,20 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   o.lam = fmax(8 * (d->bd.np ? d->bd.s[d->bd.nl - 1] - d->bd.s[d->bd.nl - 2] : pr->ms.lc_fine),
                4 * (o.w_in + o.w_out)); /* and wiggles shorter than 4 core widths stay inside the core */
   band nb;
-  size_t n1, nt1, *tri1;
-  double *xy1;
+  size_t n1, nt1, *tri1, *map1;
+  double *xy1, V0 = film_volume(&d->fm, &pr->ph, x);
   unsigned char *outer1;
   char e2[1024];
-  if (band_remesh(d, rho, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, e2, sizeof e2)) {
+  if (band_remesh(d, rho, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, &map1, e2, sizeof e2)) {
     snprintf(err, len, "t = %g s: the line band's mesh: %.900s", t, e2);
     return -1;
   }
-  double *x1 = malloc(2 * n1 * sizeof *x1), theta = 1;
+  double *x1 = malloc(2 * n1 * sizeof *x1), theta = 1, *xh = NULL;
   int bad = !x1, fv = pr->band_fv && d->bd.np;
+  if (d->comove && !bad) { /* the moving nodes' state is a volume over their reference areas: h / h* */
+    bad = !(xh = malloc(2 * d->n * sizeof *xh));
+    if (!bad) film_thickness(&d->fm, x, 1, xh), memcpy(xh + d->n, x + d->n, d->n * sizeof *xh), x = xh;
+  }
   /* second order from a band (the line resolved across it), h no lower than
    * half its first-order mean (limited), P as it comes; first order from the
    * nucleation mesh, where the line lies within a cell or two and the
@@ -218,12 +235,12 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   if (fv && theta < d->theta_min) d->theta_min = theta;
   if (bad) {
     snprintf(err, len, "t = %g s: the transfer to the new mesh: %s", t, x1 ? e2 : "out of memory");
-    free(x1), free(xy1), free(tri1), free(outer1), band_free(&nb);
+    free(x1), free(xh), free(xy1), free(tri1), free(outer1), free(map1), band_free(&nb);
     return -1;
   }
+  free(xh);
   d->t_mesh += util_now() - t0;
-  double V0 = film_volume(&d->fm, &pr->ph, x);
-  if (adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, err, len)) {
+  if (adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, map1, err, len)) {
     free(x1);
     return -1;
   }
@@ -259,6 +276,28 @@ int d3_write_band(const d3 *d, hid_t file) {
     rc |= h5out_attr_double(g, "delta", o->delta) | h5out_attr_double(g, "w_in", o->w_in);
     rc |= h5out_attr_double(g, "w_out", o->w_out) | h5out_attr_double(g, "dt", o->dt);
     rc |= h5out_attr_double(g, "grow", o->grow) | h5out_attr_double(g, "lam", o->lam);
+    if (d->comove) { /* the co-moving band: its shifts, reference areas and the line's last offsets */
+      size_t np = d->bd.np, dn[2] = {d->n, 1};
+      double *sh = malloc(np * sizeof *sh);
+      rc |= !sh;
+      for (size_t j = 0; sh && j < np; j++) sh[j] = d->cm_d[j] + (d->cm_tgeo - d->cm_t0) * d->cm_rate[j];
+      size_t dp[2] = {np, 1};
+      if (sh) rc |= h5out_dataset(g, "shift", 1, dp, sh);
+      rc |= h5out_dataset(g, "abar", 1, dn, d->cm_abar);
+      free(sh);
+    }
+    if (d->ray_n) { /* the line's last rays, oldest first (the co-moving band's speeds) */
+      size_t dr[2] = {(size_t)d->ray_n, BAND_RAYS}, dtm[2] = {(size_t)d->ray_n, 1};
+      double *rt = malloc((size_t)d->ray_n * (BAND_RAYS + 1) * sizeof *rt);
+      rc |= !rt;
+      for (int m = 0; rt && m < d->ray_n; m++) {
+        int a = (d->ray_head - (d->ray_n - 1 - m) + RAY_HIST) % RAY_HIST;
+        rt[m] = d->ray_t[a];
+        memcpy(rt + d->ray_n + (size_t)m * BAND_RAYS, d->ray_rho + (size_t)a * BAND_RAYS, BAND_RAYS * sizeof *rt);
+      }
+      if (rt) rc |= h5out_dataset(g, "ray_t", 1, dtm, rt) | h5out_dataset(g, "ray_rho", 2, dr, rt + d->ray_n);
+      free(rt);
+    }
     H5Gclose(g);
   }
   return rc;
@@ -286,28 +325,49 @@ int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
   if (!h5in_attr_double(f, "volume_balance_max", &v)) d->bal.max = v;
   if (H5Lexists(f, "band", H5P_DEFAULT) <= 0) return 0;
   hid_t g = H5Gopen2(f, "band", H5P_DEFAULT);
-  int rk, bad = g < 0;
-  size_t dims[2];
-  double *rho = NULL;
+  int rk, bad = g < 0, moving = !bad && H5Lexists(g, "shift", H5P_DEFAULT) > 0;
+  size_t dims[2], ds[2] = {0, 0}, da[2] = {0, 0}, dl[2] = {0, 0};
+  double *rho = NULL, *sh = NULL, *abar = NULL, *rt = NULL, *rr = NULL;
   band_opts o = {0};
   if (!bad)
     bad = h5in_dataset(g, "rho", &rk, dims, &rho) || dims[0] != BAND_RAYS || h5in_attr_double(g, "delta", &o.delta) ||
           h5in_attr_double(g, "w_in", &o.w_in) || h5in_attr_double(g, "w_out", &o.w_out) ||
           h5in_attr_double(g, "dt", &o.dt) || h5in_attr_double(g, "grow", &o.grow) ||
           h5in_attr_double(g, "lam", &o.lam);
+  if (!bad && moving)
+    bad = h5in_dataset(g, "shift", &rk, ds, &sh) || h5in_dataset(g, "abar", &rk, da, &abar);
+  if (!bad && H5Lexists(g, "ray_t", H5P_DEFAULT) > 0) {
+    bad = h5in_dataset(g, "ray_t", &rk, dl, &rt) || h5in_dataset(g, "ray_rho", &rk, dims, &rr) ||
+          dims[0] != dl[0] || dims[1] != BAND_RAYS;
+    for (size_t m = 0; !bad && m < dl[0]; m++) d3_rays_push(d, rt[m], rr + m * BAND_RAYS);
+  }
+  free(rt), free(rr);
   if (g >= 0) H5Gclose(g);
-  if (bad) {
-    free(rho);
-    snprintf(err, len, "the stored line band in run.h5 is incomplete");
+  band nb;
+  size_t n1, nt1, *tri1, *map1 = NULL;
+  double *xy1, *mv = NULL;
+  unsigned char *outer1;
+  int built = !bad;
+  if (built && band_remesh(d, rho, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, &map1, err, len)) {
+    free(rho), free(sh), free(abar);
     return -1;
   }
-  band nb;
-  size_t n1, nt1, *tri1;
-  double *xy1;
-  unsigned char *outer1;
-  int rc = band_remesh(d, rho, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, err, len) ||
-           adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, err, len) ? -1 : 0;
+  /* a co-moving band: its nodes where the stored run had them */
+  if (!bad && moving) bad = ds[0] != nb.np || da[0] != n1 || !(mv = malloc(2 * nb.np * nb.nl * sizeof *mv)) ||
+                            band_move(&nb, sh, mv);
+  for (size_t k = 0; !bad && moving && k < nb.np * nb.nl; k++)
+    xy1[2 * map1[k]] = mv[2 * k], xy1[2 * map1[k] + 1] = mv[2 * k + 1];
+  free(mv);
+  if (bad) {
+    free(rho), free(sh), free(abar);
+    if (built) free(xy1), free(tri1), free(outer1), free(map1), band_free(&nb);
+    snprintf(err, len, "the stored line band in run.h5 is incomplete or does not fit its mesh");
+    return -1;
+  }
+  int rc = adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, map1, err, len);
   free(rho);
+  if (!rc && moving) d->cm_d = sh, d->cm_abar = abar; /* (d3_comove_start) */
+  else free(sh), free(abar);
   return rc;
 }
 

@@ -147,74 +147,6 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
 /* ---- the run's state ------------------------------------------------------ */
 
 
-static size_t mirror_nodes(d3 *d);
-
-/* the film on the current mesh (d->xy, tri, outer): its gap shape and
- * defect, the operator, the state arrays (x not filled) */
-int d3_finish(d3 *d, char *err, size_t len) {
-  d3_params *pr = d->pr;
-  const filmop *fop = d->fop;
-  double t0;
-  size_t n = d->n;
-  if (n > d->n_max) d->n_max = n;
-  double *s = malloc(n * sizeof *s), *zd = malloc(n * sizeof *zd);
-  d->x = malloc(2 * n * sizeof *d->x), d->h = malloc(n * sizeof *d->h), d->q = malloc(n * sizeof *d->q);
-  d->out = malloc(n * sizeof *d->out), d->gx = malloc(n * sizeof *d->gx);
-  int rc = -1;
-  if (!s || !zd || !d->x || !d->h || !d->q || !d->out || !d->gx) {
-    snprintf(err, len, "out of memory (%zu film nodes)", n);
-    goto done;
-  }
-  for (size_t i = 0; i < n; i++) {
-    double r = hypot(d->xy[2 * i], d->xy[2 * i + 1]);
-    d->gx[i] = d->xy[2 * i];
-    s[i] = pr->R - sqrt(pr->R * pr->R - r * r);
-    /* Eq. 2.13 with r and r_d points of the plane, r_d = (r_d, 0) on the mirror plane phi = 0 */
-    zd[i] = pr->dh * film_fhs(1 - 2 * hypot(d->xy[2 * i] - pr->r_d, d->xy[2 * i + 1]) / pr->w_d);
-  }
-  if (film_mesh_tri(&d->fm, n, d->xy, d->nt, d->tri, d->outer, s, zd, NULL)) {
-    snprintf(err, len, "the film mesh (%zu nodes) has a degenerate triangle", n);
-    goto done;
-  }
-  t0 = util_now();
-  int mirrors = (int)lround(180 / pr->ms.phi0); /* images of the sector pi / m (trisurf.h); 360 deg: none */
-  /* the tangential part (the Couette term) with the hemisphere, as model A's; the
-   * half-space alone has none (elastic = halfspace, model A's too) */
-  size_t ne = fop && pr->couette ? d->fm.g.ne : 0;
-  /* the nodes beyond r_split keep their triangles from mesh to mesh
-   * (geo/film_sector.geo meshes that part first, the same each time), and
-   * the operator's blocks between them are the last mesh's */
-  unsigned char *fixed = NULL;
-  if (pr->line_band && pr->ms.r_split > 0 && (fixed = malloc(n))) {
-    for (size_t i = 0; i < n; i++) fixed[i] = hypot(d->xy[2 * i], d->xy[2 * i + 1]) > pr->ms.r_split * (1 + 1e-9);
-  }
-  surfop *op = surfop_trisurf_part(n, d->xy, d->nt, d->tri, pr->ms.phi0 >= 360 ? 0 : mirrors, pr->Y, pr->nu, ne,
-                                   ne ? d->fm.g.e : NULL, NULL, fixed, d->op_prev ? d->hop : NULL, &d->hs, err, len);
-  free(fixed);
-  surfop_free(d->op_prev);
-  d->op_prev = NULL;
-  if (!op) goto done;
-  d->hop = op;
-  d->reused_blocks += d->hs.reused_blocks;
-  if (fop) {
-    surfop *w = surfop_axicorr(op, fop, n, d->xy, d->nt, d->tri, pr->phi0);
-    if (!w) {
-      surfop_free(op);
-      snprintf(err, len, "out of memory (the FE correction)");
-      goto done;
-    }
-    op = w;
-  }
-  d->fm.op = op;
-  d->t_op += util_now() - t0;
-  d->nmir = mirror_nodes(d);
-  d->fm_new = 1;
-  rc = 0;
-done:
-  free(s), free(zd);
-  return rc;
-}
-
 /* the case's mesh (no band) and the film on it */
 static int build(d3 *d, char *err, size_t len) {
   char msh[4200];
@@ -223,19 +155,6 @@ static int build(d3 *d, char *err, size_t len) {
   if (mesh_film_sector(&d->pr->ms, msh, &d->n, &d->xy, &d->nt, &d->tri, &d->outer, err, len)) return -1;
   d->t_mesh += util_now() - t0;
   return d3_finish(d, err, len);
-}
-
-/* the nodes on the mirror plane phi = 0 (d->out), by radius */
-static size_t mirror_nodes(d3 *d) {
-  size_t k = 0;
-  for (size_t i = 0; i < d->n; i++)
-    if (fabs(d->xy[2 * i + 1]) <= 1e-9 * d->pr->ms.R_out && d->xy[2 * i] >= 0) d->out[k++] = i;
-  for (size_t a = 1; a < k; a++) /* insertion sort by x: a few hundred nodes */
-    for (size_t b = a; b > 0 && d->xy[2 * d->out[b - 1]] > d->xy[2 * d->out[b]]; b--) {
-      size_t tmp = d->out[b];
-      d->out[b] = d->out[b - 1], d->out[b - 1] = tmp;
-    }
-  return k;
 }
 
 /* f (on the nodes) at the recorder's output radii along the mirror plane
@@ -289,8 +208,8 @@ static int hook_grid(void *ctx, double t, film_mesh **fm, const filmts_factors *
     snprintf(err, len, "%s: no consistent initial film (gap b0 must leave h > 0 everywhere)", d->c->path);
     return -1;
   }
-  *fm = &d->fm, *sc = NULL, *mv = NULL, *x = d->x;
-  return 0;
+  *fm = &d->fm, *sc = NULL, *x = d->x;
+  return d3_comove_start(d, t, mv, err, len); /* (the co-moving band's motion, or NULL) */
 }
 
 static int hook_regrid(void *ctx, double t, const double *x, char *err, size_t len) {
@@ -341,11 +260,12 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   /* the balance from the run's first state (resumed: run.h5's), on through remeshes */
   if (pr->o.scheme == FILMTS_BEULER && film_balance_step(&d->bal, &d->fm, &pr->ph, step == 0 && !d->bal.x && !d->resumed, t, x))
     return -1;
+  film_thickness(&d->fm, x, pr->ph.hstar, d->h); /* (moving nodes: x is a volume over the reference areas) */
+  d3_comove_accept(d, t);
   if (step == 0 && rec_steps(&d->rec) > 0) return 0;   /* resumed: already stored */
   double hmin = INFINITY, Pmax = -INFINITY, F = 0, h_apex = NAN, r_apex = INFINITY;
   size_t imin = 0;
   for (size_t i = 0; i < n; i++) {
-    d->h[i] = pr->ph.hstar * x[i];
     if (d->h[i] < hmin) hmin = d->h[i], imin = i;
     Pmax = fmax(Pmax, pr->ph.P_ref * x[n + i]);
     double r = hypot(d->xy[2 * i], d->xy[2 * i + 1]);
@@ -359,7 +279,7 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   int have_fc = line_contour(d, &fc);
   if (have_fc < 0) return -1;
   contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi, &rin, &rout);
-  int due = have_fc && d3_remesh_due(d, &fc, rlo); /* the line has left its band's core */
+  int due = have_fc && d3_remesh_due(d, &fc, rlo, t); /* the line has left its band's core */
   if (have_fc) film_contour_free(&fc);
   double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax, rin, rout};
   size_t no = d->rec.nout;
@@ -515,6 +435,11 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "volume_balance_max", pr->o.scheme == FILMTS_BEULER ? d->bal.max : NAN);
   summary_num(j, "wall_remesh_s", d->t_remesh);
   summary_num(j, "hmat_reused_blocks", (double)d->reused_blocks);
+  json_object_set_new(j, "band_comove", json_boolean(pr->line_band && pr->band_comove));
+  summary_num(j, "comove_geometries", (double)d->cm_builds);
+  summary_num(j, "wall_comove_geometry_s", d->t_geo);
+  summary_num(j, "comove_shift_max_m", pr->band_comove ? d->cm_shift_max : NAN);
+  summary_num(j, "comove_lag_max", pr->band_comove ? d->cm_lag_max : NAN); /* over the core's half-width */
   summary_num(j, "band_delta_m", pr->line_band ? pr->bo.delta : NAN);
   summary_num(j, "band_core_m", pr->line_band ? pr->bo.w_out : NAN);
   summary_num(j, "band_dt_m", pr->line_band ? pr->bo.dt : NAN);
@@ -683,6 +608,8 @@ done:
   elastic_setup_free(&pr.lens);
   free(d.xy), free(d.gx), free(d.tri), free(d.outer), free(d.x), free(d.h), free(d.q), free(d.out);
   band_free(&d.bd);
+  d3_comove_free(&d);
+  free(d.bnode), free(d.ray_rho);
   film_balance_free(&d.bal);
   return rc;
 }

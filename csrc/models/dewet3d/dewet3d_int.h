@@ -21,6 +21,7 @@
 
 #define HCL 1.5       /* the contact line is where h = 1.5 h* (thesis 2.5.1) */
 #define BAND_RAYS 181 /* rays from the apex that read the line a band follows */
+#define RAY_HIST 32    /* accepted states whose line the co-moving band's speeds are read from */
 #define BAND_NUC_L 6    /* with the band: lc_line's default in units of the cohesive zone l */
 #define BAND_NUC_MAX 13 /* ... and the coarsest measured to hand the line over (12.5 l; dewet3d.c) */
 
@@ -37,6 +38,7 @@ typedef struct {
   elastic_setup lens;
   int line_band;        /* the mesh follows the line ([film_mesh] line_band) */
   int band_fv;          /* ... and its remeshes move the film by the second-order transfer (band_transfer) */
+  int band_comove;      /* ... and its nodes move with the line between remeshes (band_comove; comove3d.c) */
   band_opts bo;         /* its band (w_in the core's largest inward half-width) */
   double band_start;    /* the dry spot's smallest radius at which the band starts [m] */
   double band_angle;    /* the largest angle between rungs about the centre [rad] */
@@ -78,16 +80,53 @@ typedef struct {
   /* the triangles of each mesh that frames were recorded on, from frame first[k] on */
   size_t nfm, *fm_first, *fm_nt, **fm_tri;
   int fm_new;                 /* the current mesh has no entry yet */
+  /* the co-moving band (comove3d.c): rung j's line is shifted by
+   * cm_d[j] + (t - cm_t0) cm_rate[j] over the current step */
+  int comove;                 /* the current stretch's band nodes move */
+  size_t *bnode;              /* np nl: the film node of band node j * nl + k (the current band's) */
+  double *cm_d, *cm_rate, cm_t0;
+  double *cm_L, cm_tL;        /* np: the line's offset along each rung (the built band's frame) at the last
+                               * accepted state (NAN: not found on that rung) */
+  double *cm_abar;            /* n: the moving nodes' reference areas (film.h film_ale) */
+  double *cm_xy;              /* 2 np nl: the band's moved nodes */
+  double cm_blend;            /* the shift at which a new band is due [m] */
+  double cm_tgeo;             /* the time of the nodes' current positions [s] */
+  filmts_motion mv;
+  /* the line's rays about the spot's centre (BAND_RAYS each) at the last
+   * RAY_HIST accepted states with a band, newest at ray_head: its speeds */
+  double ray_t[RAY_HIST], *ray_rho;
+  int ray_n, ray_head;
+  long cm_builds;             /* geometries built for the moving band */
+  double cm_shift_max;        /* the largest shift of a rung's line at an accepted state [m] */
+  double cm_lag_max;          /* the largest lag of the line behind a rung's moved line there, over the core's half-width */
+  double t_geo;               /* wall time in them [s] */
 } d3;
 
-/* the film and operator on the current mesh (d->xy, tri, outer) */
+/* the film and operator on the current mesh (d->xy, tri, outer), with the
+ * state arrays; d3_film: the film and operator alone, on the current node
+ * positions (the co-moving band's geometry) */
 int d3_finish(d3 *d, char *err, size_t len);
+int d3_film(d3 *d, char *err, size_t len);
+
+/* comove3d.c: the co-moving band.  d3_comove_start: a stretch on the
+ * current band begins at t with the state d->x (h / h*): the nodes set
+ * moving (d->comove; nothing without band_comove or a band), *mv its motion
+ * (NULL: fixed).  d3_comove_accept: an accepted state (its h in d->h): the
+ * line's offsets along the rungs (its speeds come from the rays,
+ * d3_rays_push).  d3_comove_due: a new band is due (a rung
+ * moved 0.3 of its blend, or the line left the middle of the moved core). */
+int d3_comove_start(d3 *d, double t, const filmts_motion **mv, char *err, size_t len);
+void d3_comove_accept(d3 *d, double t);
+int d3_comove_due(const d3 *d);
+void d3_comove_free(d3 *d);
+/* the line's rays rho (BAND_RAYS, over [0, psi1] about the spot's centre) at t, kept for its speeds */
+void d3_rays_push(d3 *d, double t, const double *rho);
 
 /* band3d.c: the line band's case keys (after the rest of d3_params) */
 int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len);
 /* a new band is due after this accepted step (fc: its contact line,
  * rlo: the line's smallest radius, NAN without one) */
-int d3_remesh_due(d3 *d, const film_contour *fc, double rlo);
+int d3_remesh_due(d3 *d, const film_contour *fc, double rlo, double t);
 /* the mesh rebuilt round the line of the accepted state x at t */
 int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len);
 /* run.h5's /band, and --resume from it */
