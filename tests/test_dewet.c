@@ -287,7 +287,7 @@ END_TEST
  * remeshes the band's nodes move with the line.  Over the run the volume
  * changes by the outflow to 1e-10 (the moving nodes' sweep rates are the
  * solver's: exact per step, through the remeshes); the line is the fixed
- * band's, t(4 um) - t_d within 1% of d3_band's (measured 0.45%: both are
+ * band's, t(4 um) - t_d within 1% of d3_band's (measured -0.66%: both are
  * the same discretisation, their step sequences differ); it stays circular
  * (anisotropy at 4 um below 2%, as d3_band's); and the band did move: its
  * rungs were shifted by at least two core spacings (40 nm each) while the

@@ -18,12 +18,13 @@ void band_free(band *b) {
 }
 
 /* one side's growth beyond its core (half-width w0): offsets (at most
- * 500) whose spacing grows by o->grow from delta up to dt, within wmax;
+ * 500) whose spacing grows by o->grow from delta up to dt, then stays at dt
+ * until the growth is o->blend long (that part within bmax), within wmax;
  * their count */
-static size_t growth(const band_opts *o, double w0, double wmax, double *off) {
+static size_t growth(const band_opts *o, double w0, double wmax, double bmax, double *off) {
   size_t g = 0;
   double d = o->delta, w = w0;
-  while (d < o->dt && g < 500) {
+  while ((d < o->dt || (w - w0 < o->blend && w + d < bmax)) && g < 500) {
     d = fmin(d * o->grow, o->dt);
     if (w + d >= wmax) break;
     w += d, off[g++] = w;
@@ -33,7 +34,8 @@ static size_t growth(const band_opts *o, double w0, double wmax, double *off) {
 
 /* the offsets: the core (uniform delta over [-w_in, w_out]) and the growth
  * beyond it to the spacing dt, the inner side no wider than win_max */
-static int layers(const band_opts *o, double win_max, double wout_max, band *b, char *err, size_t len) {
+static int layers(const band_opts *o, double win_max, double wout_max, double bout_max, band *b, char *err,
+                  size_t len) {
   /* a core wider than the curvature allows is narrowed to 0.8 of it (the
    * line is then followed by more frequent remeshes) */
   double wi = fmin(o->w_in, 0.8 * win_max), wo = fmin(o->w_out, 0.8 * wout_max);
@@ -45,7 +47,7 @@ static int layers(const band_opts *o, double win_max, double wout_max, band *b, 
   }
   b->w_in = (double)ni * o->delta, b->w_out = (double)no * o->delta;
   double in[500], out[500];
-  size_t gi = growth(o, b->w_in, win_max, in), go = growth(o, b->w_out, wout_max, out);
+  size_t gi = growth(o, b->w_in, win_max, win_max, in), go = growth(o, b->w_out, wout_max, bout_max, out);
   b->nl = gi + ni + 1 + no + go;
   b->s = malloc(b->nl * sizeof *b->s);
   if (!b->s) {
@@ -258,7 +260,10 @@ int band_build(int kind, double cx, double cy, const double *rho, size_t nray, d
    * of the smallest radius about c */
   double rc_in, rc_out;
   curvature(b, phi0, &rc_in, &rc_out);
-  if (layers(o, 0.6 * fmin(rmin, rc_in), 0.6 * rc_out, b, err, len)) goto fail;
+  /* a blend (o->blend) outward no farther than 0.95 of the way to r_max */
+  double room = INFINITY;
+  for (size_t j = 0; j < b->np; j++) room = fmin(room, r_max - hypot(b->line[2 * j], b->line[2 * j + 1]));
+  if (layers(o, 0.6 * fmin(rmin, rc_in), 0.6 * rc_out, 0.95 * room, b, err, len)) goto fail;
   size_t np = b->np, nl = b->nl;
   b->xy = malloc(2 * np * nl * sizeof *b->xy);
   if (!b->xy) goto oom;

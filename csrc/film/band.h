@@ -43,6 +43,9 @@ typedef struct {
   double w_out;
   double dt;      /* the spacing along the line [m] */
   double grow;    /* the layers' growth ratio beyond the core (> 1) */
+  double blend;   /* the layers beyond the core reach at least this far on each side, at the spacing dt once
+                   * grown to it, where the centre and r_max allow (0: they stop at dt; a co-moving band's
+                   * room to move) [m] */
   double lam;     /* the shortest wavelength of the line's shape kept (at least 8 dt; the
                    * line's rho(psi) is low-pass filtered: its cosine or Fourier series) [m] */
 } band_opts;

@@ -40,6 +40,11 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
   b->dt = case_num(c, "film_mesh", "band_dt");
   if (!(b->dt > 0)) b->dt = 25 * l;
   b->grow = case_num(c, "film_mesh", "band_grow");
+  /* the co-moving band's room: its layers beyond the core reach CM_BLEND_CORES
+   * core half-widths (at the spacing along the line once grown to it), within
+   * the remeshed region r < r_split, which stays the fixed band's (the same
+   * mesh beyond it, so that a co-moving run resumes from a fixed one) */
+  b->blend = pr->band_comove ? CM_BLEND_CORES * b->w_out : 0;
   pr->band_angle = case_num(c, "film_mesh", "band_angle") * M_PI / 180;
   pr->band_start = case_num(c, "film_mesh", "band_start");
   /* the remeshed region: where the line runs (to r_stop) with its band's
@@ -276,6 +281,7 @@ int d3_write_band(const d3 *d, hid_t file) {
     rc |= h5out_attr_double(g, "delta", o->delta) | h5out_attr_double(g, "w_in", o->w_in);
     rc |= h5out_attr_double(g, "w_out", o->w_out) | h5out_attr_double(g, "dt", o->dt);
     rc |= h5out_attr_double(g, "grow", o->grow) | h5out_attr_double(g, "lam", o->lam);
+    rc |= h5out_attr_double(g, "blend", o->blend);
     if (d->comove) { /* the co-moving band: its shifts, reference areas and the line's last offsets */
       size_t np = d->bd.np, dn[2] = {d->n, 1};
       double *sh = malloc(np * sizeof *sh);
@@ -334,6 +340,7 @@ int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
           h5in_attr_double(g, "w_in", &o.w_in) || h5in_attr_double(g, "w_out", &o.w_out) ||
           h5in_attr_double(g, "dt", &o.dt) || h5in_attr_double(g, "grow", &o.grow) ||
           h5in_attr_double(g, "lam", &o.lam);
+  if (!bad && h5in_attr_double(g, "blend", &o.blend)) o.blend = 0; /* (an older run.h5: none) */
   if (!bad && moving)
     bad = h5in_dataset(g, "shift", &rk, ds, &sh) || h5in_dataset(g, "abar", &rk, da, &abar);
   if (!bad && H5Lexists(g, "ray_t", H5P_DEFAULT) > 0) {

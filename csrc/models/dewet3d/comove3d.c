@@ -13,9 +13,12 @@
  * the film, its gap and defect and the operator are those of the nodes'
  * positions: the H-matrix keeps its blocks between the nodes off the band
  * (their hats unchanged; solid/trisurf.h surfop_trisurf_part).  A new band
- * is due when a rung has moved 0.3 of its shorter blend (the layers beyond
- * the core, compressed there to 0.7 of their spacing) or the line has left
- * the middle of the moved core (0.6 of its half-width). */
+ * is due when a rung has moved 0.3 of the blend its shift squeezes (the
+ * layers between the core and the band's edge, compressed there to 0.7 of
+ * their spacing; the blends reach 4 core half-widths, band_opts.blend) or
+ * 0.6 of the one it stretches (to 1.6), when two neighbouring rungs' shifts
+ * differ by more than one core spacing (the shear), or when the line has
+ * left the middle of the moved core (0.6 of its half-width). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,18 +27,21 @@
 #include "base/util.h"
 #include "models/dewet3d/dewet3d_int.h"
 
-#define CM_BLEND 0.3   /* a new band once a rung moved this fraction of its shorter blend */
+#define CM_SQUEEZE 0.3 /* a new band once a rung moved this fraction of the blend it squeezes */
+#define CM_STRETCH 0.6 /* ... or of the one it stretches */
+#define CM_SHEAR 1.0   /* ... or two neighbouring rungs' shifts differ by this many core spacings */
 #define CM_CORE 0.6    /* ... or the line left this fraction of the moved core's half-width */
 #define CM_REACH 0.5   /* a step's predicted travel at most this fraction of the core's half-width */
 
 /* rung j's shift at time t on the current step's path */
 static double shift_at(const d3 *d, size_t j, double t) { return d->cm_d[j] + (t - d->cm_t0) * d->cm_rate[j]; }
 
-/* the shifts' limit: CM_BLEND of the shorter blend (the layers between the
- * core and the band's first or last layer) */
-static double blend_limit(const band *b) {
+/* the shifts at which a new band is due, outward (*up) and inward (*dn):
+ * CM_SQUEEZE of the blend a shift compresses (the layers between the core
+ * and the band's edge on that side) and CM_STRETCH of the one it stretches */
+static void shift_limits(const band *b, double *up, double *dn) {
   double in = -b->w_in - b->s[0], out = b->s[b->nl - 1] - b->w_out;
-  return CM_BLEND * fmin(in, out);
+  *up = fmin(CM_SQUEEZE * out, CM_STRETCH * in), *dn = fmin(CM_SQUEEZE * in, CM_STRETCH * out);
 }
 
 /* the nodes at t: the band moved, the film and operator rebuilt on it */
@@ -122,12 +128,12 @@ static int prestep(void *ctx, double t, double dt, const double *x) {
   d3 *d = ctx;
   const band *b = &d->bd;
   (void)x;
-  double reach = CM_REACH * fmin(b->w_in, b->w_out), lim = 0.8 * blend_limit(b) / CM_BLEND;
+  double reach = CM_REACH * fmin(b->w_in, b->w_out), in = -b->w_in - b->s[0], out = b->s[b->nl - 1] - b->w_out;
   for (size_t j = 0; j < b->np; j++) {
     double d0 = shift_at(d, j, t), v = rung_speed(d, j), L = d->cm_L[j], lag = isfinite(L) ? L - d0 : 0;
     double rate = v + lag * fabs(v) / (lag > 0 ? b->w_out : b->w_in);
     double e = d0 + fmax(-reach, fmin(reach, rate * dt));
-    e = fmax(-lim, fmin(lim, e)); /* 0.8 of the shorter blend: band_move refuses at 0.9 */
+    e = fmax(-0.8 * in, fmin(0.8 * out, e)); /* 0.8 of the blend it squeezes: band_move refuses at 0.9 */
     d->cm_d[j] = d0, d->cm_rate[j] = (e - d0) / dt;
   }
   d->cm_t0 = t;
@@ -170,7 +176,12 @@ int d3_comove_due(const d3 *d) {
   const band *b = &d->bd;
   for (size_t j = 0; j < b->np; j++) {
     double s = shift_at(d, j, d->cm_tgeo), L = d->cm_L[j];
-    if (fabs(s) > d->cm_blend || !isfinite(L)) return 1;
+    if (s > d->cm_up || -s > d->cm_dn || !isfinite(L)) return 1;
+    /* sheared quads: their Delaunay diagonal (exactly zero weight on the
+     * band's trapezoids) turns negative, the scheme stops being monotone;
+     * at 6 spacings between neighbours tests/d3_cm.case grew a wet finger
+     * into the dry spot and rebuilt its band at every step */
+    if (j + 1 < b->np && fabs(shift_at(d, j + 1, d->cm_tgeo) - s) > CM_SHEAR * b->s[b->kline + 1]) return 1;
     if (L - s > CM_CORE * b->w_out || s - L > CM_CORE * b->w_in) return 1;
   }
   return 0;
@@ -205,7 +216,7 @@ int d3_comove_start(d3 *d, double t, const filmts_motion **mv, char *err, size_t
   if (ra) memcpy(d->fm.ale.abar, ra, n * sizeof *ra); /* x is then the resumed run's state */
   else memcpy(d->cm_abar, d->fm.ale.abar, n * sizeof *ra); /* x is h / h* now */
   d->cm_t0 = d->cm_tgeo = t;
-  d->cm_blend = blend_limit(b);
+  shift_limits(b, &d->cm_up, &d->cm_dn);
   d->comove = 1;
   film_thickness(&d->fm, d->x, d->pr->ph.hstar, d->h);
   d3_comove_accept(d, t);

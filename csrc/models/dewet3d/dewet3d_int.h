@@ -21,6 +21,7 @@
 
 #define HCL 1.5       /* the contact line is where h = 1.5 h* (thesis 2.5.1) */
 #define BAND_RAYS 181 /* rays from the apex that read the line a band follows */
+#define CM_BLEND_CORES 4 /* a co-moving band's layers beyond its core: at least this many core half-widths */
 #define RAY_HIST 32    /* accepted states whose line the co-moving band's speeds are read from */
 #define BAND_NUC_L 6    /* with the band: lc_line's default in units of the cohesive zone l */
 #define BAND_NUC_MAX 13 /* ... and the coarsest measured to hand the line over (12.5 l; dewet3d.c) */
@@ -89,7 +90,7 @@ typedef struct {
                                * accepted state (NAN: not found on that rung) */
   double *cm_abar;            /* n: the moving nodes' reference areas (film.h film_ale) */
   double *cm_xy;              /* 2 np nl: the band's moved nodes */
-  double cm_blend;            /* the shift at which a new band is due [m] */
+  double cm_up, cm_dn;        /* the shifts outward and inward at which a new band is due [m] */
   double cm_tgeo;             /* the time of the nodes' current positions [s] */
   filmts_motion mv;
   /* the line's rays about the spot's centre (BAND_RAYS each) at the last
