@@ -282,11 +282,11 @@ int d3_write_band(const d3 *d, hid_t file) {
     rc |= h5out_attr_double(g, "w_out", o->w_out) | h5out_attr_double(g, "dt", o->dt);
     rc |= h5out_attr_double(g, "grow", o->grow) | h5out_attr_double(g, "lam", o->lam);
     rc |= h5out_attr_double(g, "blend", o->blend);
-    if (d->comove) { /* the co-moving band: its shifts, reference areas and the line's last offsets */
+    if (d->comove) { /* the co-moving band: its shifts and reference areas */
       size_t np = d->bd.np, dn[2] = {d->n, 1};
       double *sh = malloc(np * sizeof *sh);
       rc |= !sh;
-      for (size_t j = 0; sh && j < np; j++) sh[j] = d->cm_d[j] + (d->cm_tgeo - d->cm_t0) * d->cm_rate[j];
+      for (size_t j = 0; sh && j < np; j++) sh[j] = d3_comove_shift(d, j);
       size_t dp[2] = {np, 1};
       if (sh) rc |= h5out_dataset(g, "shift", 1, dp, sh);
       rc |= h5out_dataset(g, "abar", 1, dn, d->cm_abar);

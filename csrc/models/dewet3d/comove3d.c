@@ -7,7 +7,7 @@
  * squeezed, the seam with gmsh's triangles fixed) so that at the end of
  * each step it sits where the line is predicted to be: the line's offset
  * along the rung at the last accepted state plus its speed there (from the
- * last two accepted states) times dt.  The nodes follow their chords over
+ * rays of the last accepted states, rung_speed) times dt.  The nodes follow their chords over
  * the step (filmts.h filmts_motion); the solver's sweep rates keep the
  * volume and a uniform film exactly (film/sweep.h).  At every new geometry
  * the film, its gap and defect and the operator are those of the nodes'
@@ -36,12 +36,11 @@
 /* rung j's shift at time t on the current step's path */
 static double shift_at(const d3 *d, size_t j, double t) { return d->cm_d[j] + (t - d->cm_t0) * d->cm_rate[j]; }
 
-/* the shifts at which a new band is due, outward (*up) and inward (*dn):
- * CM_SQUEEZE of the blend a shift compresses (the layers between the core
- * and the band's edge on that side) and CM_STRETCH of the one it stretches */
-static void shift_limits(const band *b, double *up, double *dn) {
-  double in = -b->w_in - b->s[0], out = b->s[b->nl - 1] - b->w_out;
-  *up = fmin(CM_SQUEEZE * out, CM_STRETCH * in), *dn = fmin(CM_SQUEEZE * in, CM_STRETCH * out);
+double d3_comove_shift(const d3 *d, size_t j) { return shift_at(d, j, d->cm_tgeo); }
+
+/* the blends: the layers between the core and the band's edge, inward and outward */
+static void blends(const band *b, double *in, double *out) {
+  *in = -b->w_in - b->s[0], *out = b->s[b->nl - 1] - b->w_out;
 }
 
 /* the nodes at t: the band moved, the film and operator rebuilt on it */
@@ -128,7 +127,8 @@ static int prestep(void *ctx, double t, double dt, const double *x) {
   d3 *d = ctx;
   const band *b = &d->bd;
   (void)x;
-  double reach = CM_REACH * fmin(b->w_in, b->w_out), in = -b->w_in - b->s[0], out = b->s[b->nl - 1] - b->w_out;
+  double reach = CM_REACH * fmin(b->w_in, b->w_out), in, out;
+  blends(b, &in, &out);
   for (size_t j = 0; j < b->np; j++) {
     double d0 = shift_at(d, j, t), v = rung_speed(d, j), L = d->cm_L[j], lag = isfinite(L) ? L - d0 : 0;
     double rate = v + lag * fabs(v) / (lag > 0 ? b->w_out : b->w_in);
@@ -147,7 +147,7 @@ static double rung_line(const d3 *d, size_t j) {
   const band *b = &d->bd;
   size_t nl = b->nl;
   const double *p = b->line + 2 * j, *nv = b->nrm + 2 * j;
-  double hc = HCL * d->pr->ph.hstar, best = NAN, d0 = shift_at(d, j, d->cm_tgeo), op = 0, hp = 0;
+  double hc = HCL * d->pr->ph.hstar, best = NAN, d0 = d3_comove_shift(d, j), op = 0, hp = 0;
   for (size_t k = 0; k < nl; k++) {
     size_t i = d->bnode[j * nl + k];
     double o = (d->xy[2 * i] - p[0]) * nv[0] + (d->xy[2 * i + 1] - p[1]) * nv[1], h = d->h[i];
@@ -160,28 +160,32 @@ static double rung_line(const d3 *d, size_t j) {
   return best;
 }
 
-void d3_comove_accept(d3 *d, double t) {
+void d3_comove_accept(d3 *d) {
   if (!d->comove) return;
   const band *b = &d->bd;
   for (size_t j = 0; j < b->np; j++) {
-    double L = d->cm_L[j] = rung_line(d, j), s = shift_at(d, j, d->cm_tgeo);
+    double L = d->cm_L[j] = rung_line(d, j), s = d3_comove_shift(d, j);
     d->cm_shift_max = fmax(d->cm_shift_max, fabs(s));
     if (isfinite(L)) d->cm_lag_max = fmax(d->cm_lag_max, fabs(L - s) / (L > s ? b->w_out : b->w_in));
   }
-  d->cm_tL = t;
 }
 
 int d3_comove_due(const d3 *d) {
   if (!d->comove) return 0;
   const band *b = &d->bd;
+  /* the shifts' limits outward and inward: CM_SQUEEZE of the blend a shift
+   * compresses and CM_STRETCH of the one it stretches */
+  double in, out;
+  blends(b, &in, &out);
+  double up = fmin(CM_SQUEEZE * out, CM_STRETCH * in), dn = fmin(CM_SQUEEZE * in, CM_STRETCH * out);
   for (size_t j = 0; j < b->np; j++) {
-    double s = shift_at(d, j, d->cm_tgeo), L = d->cm_L[j];
-    if (s > d->cm_up || -s > d->cm_dn || !isfinite(L)) return 1;
+    double s = d3_comove_shift(d, j), L = d->cm_L[j];
+    if (s > up || -s > dn || !isfinite(L)) return 1;
     /* sheared quads: their Delaunay diagonal (exactly zero weight on the
      * band's trapezoids) turns negative, the scheme stops being monotone;
      * at 6 spacings between neighbours tests/d3_cm.case grew a wet finger
      * into the dry spot and rebuilt its band at every step */
-    if (j + 1 < b->np && fabs(shift_at(d, j + 1, d->cm_tgeo) - s) > CM_SHEAR * b->s[b->kline + 1]) return 1;
+    if (j + 1 < b->np && fabs(d3_comove_shift(d, j + 1) - s) > CM_SHEAR * b->s[b->kline + 1]) return 1;
     if (L - s > CM_CORE * b->w_out || s - L > CM_CORE * b->w_in) return 1;
   }
   return 0;
@@ -216,10 +220,9 @@ int d3_comove_start(d3 *d, double t, const filmts_motion **mv, char *err, size_t
   if (ra) memcpy(d->fm.ale.abar, ra, n * sizeof *ra); /* x is then the resumed run's state */
   else memcpy(d->cm_abar, d->fm.ale.abar, n * sizeof *ra); /* x is h / h* now */
   d->cm_t0 = d->cm_tgeo = t;
-  shift_limits(b, &d->cm_up, &d->cm_dn);
   d->comove = 1;
   film_thickness(&d->fm, d->x, d->pr->ph.hstar, d->h);
-  d3_comove_accept(d, t);
+  d3_comove_accept(d);
   d->mv = (filmts_motion){.ctx = d, .prestep = prestep, .geometry = geometry};
   *mv = &d->mv;
   return 0;

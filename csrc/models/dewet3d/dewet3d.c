@@ -261,7 +261,7 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   if (pr->o.scheme == FILMTS_BEULER && film_balance_step(&d->bal, &d->fm, &pr->ph, step == 0 && !d->bal.x && !d->resumed, t, x))
     return -1;
   film_thickness(&d->fm, x, pr->ph.hstar, d->h); /* (moving nodes: x is a volume over the reference areas) */
-  d3_comove_accept(d, t);
+  d3_comove_accept(d);
   if (step == 0 && rec_steps(&d->rec) > 0) return 0;   /* resumed: already stored */
   double hmin = INFINITY, Pmax = -INFINITY, F = 0, h_apex = NAN, r_apex = INFINITY;
   size_t imin = 0;

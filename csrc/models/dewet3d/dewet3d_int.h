@@ -86,11 +86,10 @@ typedef struct {
   int comove;                 /* the current stretch's band nodes move */
   size_t *bnode;              /* np nl: the film node of band node j * nl + k (the current band's) */
   double *cm_d, *cm_rate, cm_t0;
-  double *cm_L, cm_tL;        /* np: the line's offset along each rung (the built band's frame) at the last
+  double *cm_L;               /* np: the line's offset along each rung (the built band's frame) at the last
                                * accepted state (NAN: not found on that rung) */
   double *cm_abar;            /* n: the moving nodes' reference areas (film.h film_ale) */
   double *cm_xy;              /* 2 np nl: the band's moved nodes */
-  double cm_up, cm_dn;        /* the shifts outward and inward at which a new band is due [m] */
   double cm_tgeo;             /* the time of the nodes' current positions [s] */
   filmts_motion mv;
   /* the line's rays about the spot's centre (BAND_RAYS each) at the last
@@ -114,10 +113,14 @@ int d3_film(d3 *d, char *err, size_t len);
  * moving (d->comove; nothing without band_comove or a band), *mv its motion
  * (NULL: fixed).  d3_comove_accept: an accepted state (its h in d->h): the
  * line's offsets along the rungs (its speeds come from the rays,
- * d3_rays_push).  d3_comove_due: a new band is due (a rung
- * moved 0.3 of its blend, or the line left the middle of the moved core). */
+ * d3_rays_push).  d3_comove_due: a new band is due (a rung moved 0.3 of
+ * the blend it squeezes or 0.6 of the one it stretches, neighbouring rungs
+ * sheared by more than a core spacing, or the line left the middle of the
+ * moved core). */
 int d3_comove_start(d3 *d, double t, const filmts_motion **mv, char *err, size_t len);
-void d3_comove_accept(d3 *d, double t);
+void d3_comove_accept(d3 *d);
+/* rung j's shift at the nodes' current positions [m] */
+double d3_comove_shift(const d3 *d, size_t j);
 int d3_comove_due(const d3 *d);
 void d3_comove_free(d3 *d);
 /* the line's rays rho (BAND_RAYS, over [0, psi1] about the spot's centre) at t, kept for its speeds */
