@@ -31,7 +31,9 @@
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C),
  *      twice: tests/dewet_tcs43.case (fixed nodes), checkpoints every 0.3 s
  *      of wall, signalled once a checkpoint is half-way between t_d and the
- *      end (after regrids); and tests/dewet_l1.case (co-moving nodes),
+ *      end (after regrids), and once more exactly at the 15th state where a
+ *      regrid is due (WETAD_STOP_AT_REGRID, film/driver.c: a signal there
+ *      used to lose the regrid); and tests/dewet_l1.case (co-moving nodes),
  *      checkpoints every 0.02 s, signalled once r_cl >= 11.5 um, where the
  *      line moves with its nodes (asserted: the kept run.h5's stretch is a
  *      moving one).  Each run exits with status 75 (EX_TEMPFAIL), keeps
@@ -363,7 +365,8 @@ END_TEST
  * the kept series and the resumed run against the uninterrupted one (the
  * prefetched run of the same case).  *moving: the kept run was on a moving
  * stretch (run.h5 /comove on). */
-static void interrupt_case(const char *name, const char *ckpt, const char *col, double at, int *moving) {
+static void interrupt_case(const char *name, const char *ckpt, const char *col, double at, int regrid_k,
+                           int *moving) {
   case_t *c0;
   run_paths p0, p1;
   json_t *s0 = run_case(name, &c0, &p0);
@@ -391,9 +394,13 @@ static void interrupt_case(const char *name, const char *ckpt, const char *col, 
   /* by default half-way between t_d and the end, after regrids of the fine
    * windows: the checkpoint has them and the integrator's history to keep */
   double t_sig = isnan(at) ? 0.5 * (jget(s0, "t_d_s") + d0.t[d0.ns - 1]) : at;
+  char kbuf[32];
+  snprintf(kbuf, sizeof kbuf, "%d", regrid_k);
+  if (regrid_k > 0) setenv("WETAD_STOP_AT_REGRID", kbuf, 1); /* the run signals itself (film/driver.c) */
   pid_t pid = spawn_run(cs, dir, log, 0);
-  for (int k = 0; k < 30000 && !(last_value(h5, series) >= t_sig); k++) usleep(5000);
-  ck_assert(kill(pid, SIGTERM) == 0);
+  unsetenv("WETAD_STOP_AT_REGRID");
+  for (int k = 0; regrid_k <= 0 && k < 30000 && !(last_value(h5, series) >= t_sig); k++) usleep(5000);
+  ck_assert(regrid_k > 0 || kill(pid, SIGTERM) == 0);
   int st;
   ck_assert(waitpid(pid, &st, 0) == pid);
   int ec = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -442,11 +449,16 @@ static void interrupt_case(const char *name, const char *ckpt, const char *col, 
   for (size_t i = 0; i < d1.ns && i < d0.ns; i++)
     sdev = fmax(sdev, fmax(fabs(d1.t[i] / d0.t[i] - 1), fabs(d1.h0[i] / d0.h0[i] - 1)));
   double sm = summary_diff(s0, s1, worst, sizeof worst);
-  printf("interrupt: %s, SIGTERM once %s >= %.4g (a checkpoint at t = %.4g s; t_d %.4g s, end %.4g s; %s), "
+  char when[128];
+  if (regrid_k > 0)
+    snprintf(when, sizeof when, "at the %d-th state where a regrid was due", regrid_k);
+  else
+    snprintf(when, sizeof when, "once %s >= %.4g", col, t_sig);
+  printf("interrupt: %s, SIGTERM %s (a checkpoint at t = %.4g s; t_d %.4g s, end %.4g s; %s), "
          "checkpoints every %s: exit %d, run.h5 status '%s', summary %s, its %zu steps equal the uninterrupted "
          "run's to %.1e (tolerance 1e-12); --resume exit %d: %zu steps against %zu, series equal to %.1e, every "
          "summary number to %.1e (worst %s) (tolerance 1e-12 each: the same computation, the integrator's "
-         "history kept)\n", name, col, t_sig, di.t[di.ns - 1], jget(s0, "t_d_s"), d0.t[d0.ns - 1],
+         "history kept)\n", name, when, di.t[di.ns - 1], jget(s0, "t_d_s"), d0.t[d0.ns - 1],
          *moving ? "on moving nodes" : "fixed nodes", ckpt, ec, status, had_summary ? "written (wrong)" : "none",
          di.ns, dev, ec2, d1.ns, d0.ns, sdev, sm, worst);
   ck_assert_msg(di.ns > 1 && dev <= 1e-12, "the checkpoint is not the run so far (%zu steps, %.3e)", di.ns, dev);
@@ -460,9 +472,13 @@ static void interrupt_case(const char *name, const char *ckpt, const char *col, 
 
 START_TEST(interrupt) {
   int moving;
-  interrupt_case("dewet_tcs43", "0.3 s", "t", NAN, &moving); /* fixed nodes */
+  interrupt_case("dewet_tcs43", "0.3 s", "t", NAN, 0, &moving); /* fixed nodes */
+  /* exactly where a regrid of the fine windows is due (the 15th, t ~ 5.6 s):
+   * the checkpoint keeps that and the resume regrids first (without it the
+   * resumed run took 1910 steps instead of 1924) */
+  interrupt_case("dewet_tcs43", "0.3 s", "t", NAN, 15, &moving);
   /* co-moving nodes: the line moves with its nodes beyond 5 cl_window = 10 um */
-  interrupt_case("dewet_l1", "0.02 s", "r_cl", 11.5e-6, &moving);
+  interrupt_case("dewet_l1", "0.02 s", "r_cl", 11.5e-6, 0, &moving);
   ck_assert_msg(moving, "dewet_l1 was not stopped on a moving stretch");
 }
 END_TEST
@@ -779,6 +795,29 @@ END_TEST
  * (WETAD_BIN; the sanitized one without it): under ASan the twins took 520
  * of the suite's ~1000 s.  Without WETAD_BIN_SAN the tests run them in
  * process, one after another. */
+/* the prefetched runs that test `only` reads (WETAD_TEST_ONLY) */
+static int prefetch_wanted(const char *only, const char *name) {
+  static const char *const want[][5] = {
+      {"squeeze", "dewet_noS"},
+      {"grid43", "dewet_tcs43", "dewet_tcs43_fine"},
+      {"comoving", "dewet_cm", "dewet_cm_bal", "dewet_cm_half"},
+      {"resolution", "dewet_l1", "dewet_l1_half", "dewet_l4", "dewet_l4_half"},
+      {"interrupt", "dewet_tcs43", "dewet_l1"},
+      {"d3_viscosity", "dewet_tcs", "d3_eta", "d3_2eta"},
+      {"d3_band", "d3_band"},
+      {"d3_off", "d3_off"},
+      {"d3_cm", "d3_cm", "d3_band"},
+      {"scaling", NULL}};
+  for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
+    if (!strcmp(only, want[i][0])) {
+      for (int k = 1; k < 5 && want[i][k]; k++)
+        if (!strcmp(name, want[i][k])) return 1;
+      return 0;
+    }
+  /* every other test: the fig2_9-like runs */
+  return !strcmp(name, "dewet_tcs") || !strcmp(name, "dewet_tcs_fine") || !strcmp(name, "dewet_tcs_2eta");
+}
+
 static void prefetch(void) {
   const char *san = getenv("WETAD_BIN_SAN"), *plain = getenv("WETAD_BIN"), *only = getenv("WETAD_TEST_ONLY");
   if (!san || !*san || access(san, X_OK) != 0) return;
@@ -796,22 +835,8 @@ static void prefetch(void) {
   for (size_t k = 0; k < nj; k++) {
     char cs[1200], dir[1200], sp[1300], log[1300];
     const char *bin = san;
-    if (k < nd) { /* only = squeeze: dewet_noS alone; only = grid43: its two; only = comoving,
-                   * resolution or d3_viscosity: theirs; only = scaling: none */
-      int is43 = !strncmp(names[k], "dewet_tcs43", 11), iscm = !strncmp(names[k], "dewet_c", 7),
-          isl = !strncmp(names[k], "dewet_l", 7);
-      /* the test of its own name (d3_cm's also needs d3_band) */
-      int band = !strcmp(names[k], "d3_band") || !strcmp(names[k], "d3_off") || !strcmp(names[k], "d3_cm");
-      int isd3 = !strncmp(names[k], "d3_", 3) && !band;
-      int want = only && (!strcmp(only, names[k]) || (!strcmp(only, "d3_cm") && !strcmp(names[k], "d3_band")));
-      if (band && only && !want) continue;
-      if (only && (!strcmp(only, "d3_band") || !strcmp(only, "d3_off") || !strcmp(only, "d3_cm")) && !want) continue;
-      if (only && (!strcmp(only, "scaling") || (!strcmp(only, "squeeze") != !strcmp(names[k], "dewet_noS")) ||
-                   ((!strcmp(only, "grid43")) != is43) || ((!strcmp(only, "comoving")) != iscm) ||
-                   ((!strcmp(only, "resolution") || (!strcmp(only, "interrupt") && (!strcmp(names[k], "dewet_tcs43") || !strcmp(names[k], "dewet_l1")))) !=
-                    isl) ||
-                   (!strcmp(only, "d3_viscosity") ? !isd3 && strcmp(names[k], "dewet_tcs") : isd3)))
-        continue;
+    if (k < nd) {
+      if (only && !prefetch_wanted(only, names[k])) continue;
       if (k >= nsan) bin = plain;
       snprintf(cs, sizeof cs, "tests/%s.case", names[k]);
       snprintf(dir, sizeof dir, "%s/%s", out_dir(), names[k]);

@@ -2,7 +2,9 @@
 #include "film/driver.h"
 
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "base/util.h"
 
@@ -14,7 +16,22 @@ typedef struct {
   film_action act;       /* a stop or regrid asked for in this stretch (FILM_GO: none) */
   double after_fixed_dt; /* the step to go on with after a regrid's fixed steps (0: none) */
   int interrupted;       /* a stop signal arrived (util_stop_requested) */
+  int regrid_first;      /* resumed where a regrid was due: the first state regrids */
+  filmts_history *hist;  /* the integrator's history, which checkpoints keep (NULL: none) */
 } drive_ctx;
+
+/* For the tests of --resume: with WETAD_STOP_AT_REGRID=k in the
+ * environment the process sends itself SIGTERM at the k-th state where the
+ * model asks for a new grid, which is where a signal's timing decides
+ * whether the resume is exact (tests/test_dewet.c interrupt). */
+static void stop_at_regrid(void) {
+  static int k = -1, seen;
+  if (k < 0) {
+    const char *e = getenv("WETAD_STOP_AT_REGRID");
+    k = e ? atoi(e) : 0;
+  }
+  if (k > 0 && ++seen == k) raise(SIGTERM);
+}
 
 static int on_step(void *vctx, int step, double t, double dt, int its, const double *x, int *stop) {
   drive_ctx *d = vctx;
@@ -22,6 +39,13 @@ static int on_step(void *vctx, int step, double t, double dt, int its, const dou
   /* step 0 of a stretch is recorded only as the run's very first state */
   if (step > 0 || isnan(d->last_dt)) d->last_dt = dt;
   int rc = d->h->step(d->h->ctx, step, t, dt, its, x, &act);
+  if (step == 0 && d->regrid_first) d->regrid_first = 0, act = FILM_REGRID; /* as the stopped run would have */
+  else if (act == FILM_REGRID) stop_at_regrid();
+  /* a checkpoint at a state where the model asked for a new grid keeps
+   * that: the resume regrids first, as the run would have without the stop
+   * (measured on tests/dewet_tcs43.case stopped at t = 5.89758 s, where a
+   * window regrid was due: 1910 steps instead of 1924 without it) */
+  if (d->hist) d->hist->regrid_due = act == FILM_REGRID, d->hist->after_fixed_dt = d->after_fixed_dt;
   /* a stop or regrid asked for holds for the rest of the stretch: the step 0
    * of an integrator restarted after a failure must not clear it */
   if (rc == 0 && util_stop_requested()) d->interrupted = 1, act = FILM_STOP; /* checkpoint, then stop */
@@ -62,7 +86,9 @@ static int stretch(const film_phys *ph, filmts_opts *o, drive_ctx *d, film_mesh 
 
 int film_drive(const film_phys *ph, filmts_opts *o, const film_drive_opts *dopt, const film_hooks *h,
                film_drive_result *res, char *err, size_t len) {
-  drive_ctx d = {.h = h, .o = dopt, .last_dt = dopt->last_dt, .last_ckpt = util_now()};
+  const filmts_history *rh = o->resume;
+  drive_ctx d = {.h = h, .o = dopt, .last_dt = dopt->last_dt, .last_ckpt = util_now(), .hist = o->hist,
+                 .regrid_first = rh && rh->regrid_due, .after_fixed_dt = rh ? rh->after_fixed_dt : 0};
   res->t = o->t0;
   res->failed = 0;
   while (1) {

@@ -45,6 +45,11 @@ typedef struct {
   int fixed_steps;        /* the TS's fixed-step count (filmts_opts.fixed_steps; 0 adaptive) */
   double t[3];            /* times of x: the accepted state, then TSBDF's two history states */
   double dt_next;         /* the step the adaptor chose next [s] */
+  /* the run loop's part (film/driver.h): the model asked for a new grid at
+   * this state (a stop signal came first: the resume regrids before it
+   * steps), and the step to go on with after a regrid's fixed steps (0: none) */
+  int regrid_due;
+  double after_fixed_dt;
   double *x;              /* 3 N: those states (owned by whoever keeps the history) */
   /* moving nodes: the transient variables C = (x, A - A0) of the two history
    * states and the run's A0 (its faces' enclosed areas at its start) */

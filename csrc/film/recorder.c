@@ -93,6 +93,7 @@ static int write_history(const filmts_history *h, hid_t st) {
   for (size_t i = 0; i < NHIST_ATTR; i++) rc |= h5out_attr_double(g, hist_attr[i], v[i]);
   if (h->ne) /* moving nodes: the transient variables and the reference areas */
     rc |= h5out_dataset(g, "tv", 1, dt, h->tv) || h5out_dataset(g, "A0", 1, da, h->A0);
+  rc |= h5out_attr_double(g, "regrid_due", h->regrid_due) || h5out_attr_double(g, "after_fixed_dt", h->after_fixed_dt);
   H5Gclose(g);
   return rc;
 }
@@ -115,6 +116,9 @@ static void read_history(filmts_history *h, hid_t st, size_t N) {
     h->N = N, h->steps = (long)v[0], h->k = (int)v[1], h->nh = (int)v[2], h->nacc = (int)v[3];
     h->fixed_steps = (int)v[4], h->t[0] = v[5], h->t[1] = v[6], h->t[2] = v[7], h->dt_next = v[8];
     h->ne = moving ? da[0] : 0;
+    double rd = 0, af = 0; /* the run loop's part: absent from a run.h5 of an older wetad */
+    if (h5in_attr_double(g, "regrid_due", &rd) || h5in_attr_double(g, "after_fixed_dt", &af)) rd = af = 0;
+    h->regrid_due = rd != 0, h->after_fixed_dt = af;
     h->valid = 1;
   } else {
     filmts_history_free(h);
