@@ -785,16 +785,6 @@ START_TEST(comoving) {
 }
 END_TEST
 
-/* Start the runs the tests read, two at a time, the next one as soon as
- * either finishes (run_case and scale_run then find their summaries): the
- * fixed-lattice dewet_tcs and dewet_noS runs and the co-moving balance run
- * with the sanitized binary (the film solve, regrids, restarts and moving
- * nodes under ASan/UBSan), the same code at other parameters (dewet_tcs's
- * fine-grid and doubled-eta twins, the two (4, 3) runs, the other co-moving
- * and resolution runs, the five scaling runs) with the plain one
- * (WETAD_BIN; the sanitized one without it): under ASan the twins took 520
- * of the suite's ~1000 s.  Without WETAD_BIN_SAN the tests run them in
- * process, one after another. */
 /* the prefetched runs that test `only` reads (WETAD_TEST_ONLY) */
 static int prefetch_wanted(const char *only, const char *name) {
   static const char *const want[][5] = {
@@ -818,6 +808,16 @@ static int prefetch_wanted(const char *only, const char *name) {
   return !strcmp(name, "dewet_tcs") || !strcmp(name, "dewet_tcs_fine") || !strcmp(name, "dewet_tcs_2eta");
 }
 
+/* Start the runs the tests read, two at a time, the next one as soon as
+ * either finishes (run_case and scale_run then find their summaries): the
+ * fixed-lattice dewet_tcs and dewet_noS runs and the co-moving balance run
+ * with the sanitized binary (the film solve, regrids, restarts and moving
+ * nodes under ASan/UBSan), the same code at other parameters (dewet_tcs's
+ * fine-grid and doubled-eta twins, the two (4, 3) runs, the other co-moving
+ * and resolution runs, the five scaling runs) with the plain one
+ * (WETAD_BIN; the sanitized one without it): under ASan the twins took 520
+ * of the suite's ~1000 s.  Without WETAD_BIN_SAN the tests run them in
+ * process, one after another. */
 static void prefetch(void) {
   const char *san = getenv("WETAD_BIN_SAN"), *plain = getenv("WETAD_BIN"), *only = getenv("WETAD_TEST_ONLY");
   if (!san || !*san || access(san, X_OK) != 0) return;
