@@ -27,7 +27,10 @@
  *  d3_off   the same round a spot off the axis (tests/d3_off.case, the
  *      defect at (40 um, 0)): nucleation at the defect, the conservation
  *      as d3_band's, the line across phi = 0 on both sides, the spot grown
- *      further outward than inward.
+ *      further outward than inward; its azimuthal apex phi_cl (series) with
+ *      r_d phi_cl within 30% of its mean radius, no other dry spot.
+ *  edge_fits  Fig 2.13's power-law fits (scripts/fig2_13.py --selftest) on
+ *      exact power laws and a 0.65 -> 1 crossover.
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C),
  *      twice: tests/dewet_tcs43.case (fixed nodes), checkpoints every 0.3 s
  *      of wall, signalled once a checkpoint is half-way between t_d and the
@@ -353,8 +356,38 @@ START_TEST(d3_off) {
                 "both sides of the defect (%g, %g m)", rin, rout);
   ck_assert_msg(rout - r_d > r_d - rin, "the spot grew further inward (%g m) than outward (%g m)", r_d - rin,
                 rout - r_d);
+  /* the azimuthal apex (series phi_cl, from the dry nodes' labels) against
+   * the rays' mean radius: a round spot of radius rho about (r_d, 0) reaches
+   * phi = asin(rho / r_d), so r_d phi_cl ~ rho; the spot is not round (its
+   * line 2 um inward, 4 um outward of the defect), hence +-30% */
+  double phi = jget(s, "phi_cl_end_rad"), rho = jget(s, "r_cl_end_m"), spots = jget(s, "spots_besides_defect");
+  printf("d3_off: the spot's azimuthal apex phi_cl = %.4g rad, r_d phi_cl = %.3g um against its mean radius %.3g um "
+         "(ratio %.3f, tolerance 0.7..1.3); %g dry spots besides the defect's at any step (0 expected)\n", phi,
+         r_d * phi * 1e6, rho * 1e6, r_d * phi / rho, spots);
+  ck_assert(isfinite(phi) && r_d * phi / rho >= 0.7 && r_d * phi / rho <= 1.3);
+  ck_assert(spots == 0);
   json_decref(s);
   case_free(c);
+}
+END_TEST
+
+/* Fig 2.13's extraction (scripts/fig2_13.py --selftest): its fits with a
+ * free t0 recover exact power laws s = A (t - t0)^zeta (zeta 0.65, 0.62, 1)
+ * to 1e-6 in zeta and t0, the late and local exponents too, and on s =
+ * a (t - t0)^0.65 + c (t - t0) the late exponent equals the exact local
+ * exponent's mean over the window to 0.02 (the script states both) */
+START_TEST(edge_fits) {
+  char log[1100], err[1024];
+  snprintf(log, sizeof log, "%s/fig2_13_selftest.log", out_dir());
+  proc_argv a = {0};
+  int rc = proc_argv_add(&a, "/usr/bin/python3") || proc_argv_add(&a, "scripts/fig2_13.py") ||
+           proc_argv_add(&a, "--selftest") || proc_run(&a, log, err, sizeof err);
+  proc_argv_free(&a);
+  FILE *f = fopen(log, "r");
+  char line[512];
+  while (f && fgets(line, sizeof line, f)) fputs(line, stdout);
+  if (f) fclose(f);
+  ck_assert_msg(rc == 0, "scripts/fig2_13.py --selftest failed (%s; %s)", err, log);
 }
 END_TEST
 
@@ -797,6 +830,7 @@ static int prefetch_wanted(const char *only, const char *name) {
       {"d3_band", "d3_band"},
       {"d3_off", "d3_off"},
       {"d3_cm", "d3_cm", "d3_band"},
+      {"edge_fits", NULL},
       {"scaling", NULL}};
   for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
     if (!strcmp(only, want[i][0])) {
@@ -975,6 +1009,7 @@ int main(void) {
       {"d3_band", d3_band},
       {"d3_cm", d3_cm},
       {"d3_off", d3_off},
+      {"edge_fits", edge_fits},
       {"interrupt", interrupt},
       {"onset", onset},
       {"grid", grid},

@@ -35,6 +35,14 @@
  *      (max - min) / mean below 0.5%; an ellipse of half-axes 120 and
  *      80 um gives r(phi) within 0.5% on 91 rays and the anisotropy
  *      (a - b) / mean within 2% of its exact value.
+ *  tri_spots    dry spots (film/contour.h film_dry_label): f the smallest of
+ *      |x - c_k| - R_k over four discs on the 90 degree sector at 4 um, one
+ *      on the mirror plane phi = 0 (centre (150, 0) um, R = 30 um), two that
+ *      overlap (one spot) and one apart: 3 spots, every node below the
+ *      level labelled with its disc's spot; the phi = 0 spot's largest
+ *      azimuth equals the tangent's asin(R / c) within 5e-3 (the P1
+ *      interpolant's level set lies within lc^2 / (8 R) ~ 0.07 um of the
+ *      circle); a level below min f leaves no spot.
  *  tri_wedge    the 90 degree sector with its mirror images against the whole
  *      disc of its triangles reflected (no images), under a load symmetric
  *      about both mirror planes: equal to 1e-12 of max |u| by the direct
@@ -305,6 +313,56 @@ static size_t open_ends(const film_contour *c) {
   }
   return ends;
 }
+
+/* the smallest of |x - c_k| - R_k over the discs (x_k, y_k, R_k) */
+static double discs_f(const double *p, const double (*d)[3], int nd) {
+  double f = INFINITY;
+  for (int k = 0; k < nd; k++) f = fmin(f, hypot(p[0] - d[k][0], p[1] - d[k][1]) - d[k][2]);
+  return f;
+}
+
+START_TEST(tri_spots) {
+  tmesh m;
+  sector(90, 300e-6, 4e-6, &m);
+  const double d[4][3] = {{150e-6, 0, 30e-6},      /* on the mirror plane phi = 0 */
+                          {60e-6, 150e-6, 20e-6},  /* these two overlap: one spot */
+                          {90e-6, 150e-6, 20e-6},
+                          {200e-6, 150e-6, 15e-6}};
+  const int spot_of[4] = {0, 1, 1, 2}; /* which of the 3 expected spots each disc is */
+  double *f = malloc(m.n * sizeof *f);
+  size_t *label = malloc(m.n * sizeof *label);
+  ck_assert(f && label);
+  for (size_t i = 0; i < m.n; i++) f[i] = discs_f(m.xy + 2 * i, d, 4);
+  size_t count = film_dry_label(m.n, m.nt, m.tri, f, 0, label);
+  /* every dry node carries the label of the first dry node of its disc's spot */
+  size_t first[3] = {FILM_WET, FILM_WET, FILM_WET}, wrong = 0;
+  for (size_t i = 0; i < m.n; i++) {
+    if (!(f[i] < 0)) {
+      wrong += label[i] != FILM_WET;
+      continue;
+    }
+    int k = 0;
+    while (k < 4 && !(hypot(m.xy[2 * i] - d[k][0], m.xy[2 * i + 1] - d[k][1]) < d[k][2])) k++;
+    ck_assert(k < 4);
+    size_t *fs = first + spot_of[k];
+    if (*fs == FILM_WET) *fs = label[i];
+    wrong += label[i] != *fs;
+  }
+  double phi = film_spot_phi_max(m.xy, m.nt, m.tri, f, 0, label, first[0]);
+  double exact = asin(d[0][2] / d[0][0]);
+  printf("tri_spots: 4 discs (two overlapping) on the 90 degree sector at 4 um: %zu spots (3 expected), %zu nodes "
+         "labelled wrongly; the phi = 0 spot's largest azimuth %.6f rad against asin(R / c) = %.6f (%+.2e, "
+         "tolerance 5e-3)\n", count, wrong, phi, exact, phi / exact - 1);
+  ck_assert_uint_eq(count, 3);
+  ck_assert_uint_eq(wrong, 0);
+  ck_assert(first[0] != first[1] && first[1] != first[2] && first[0] != first[2]);
+  ck_assert(fabs(phi / exact - 1) <= 5e-3);
+  ck_assert_uint_eq(film_dry_label(m.n, m.nt, m.tri, f, -1, label), 0); /* a level of -1 m, below every f: all wet */
+  ck_assert(isnan(film_spot_phi_max(m.xy, m.nt, m.tri, f, -1, label, 0)));
+  free(f), free(label);
+  tmesh_free(&m);
+}
+END_TEST
 
 START_TEST(tri_contour) {
   tmesh m;
@@ -857,6 +915,7 @@ int main(void) {
   named_test t[] = {{"tri_kernel", tri_kernel}, {"tri_hmat", tri_hmat}, {"tri_hertz", tri_hertz},
                     {"tri_disc", tri_disc},
                     {"tri_contour", tri_contour},
+                    {"tri_spots", tri_spots},
                     {"tri_wedge", tri_wedge}, {"tri_tangent_kernel", tri_tangent_kernel},
                     {"tri_tangent_disc", tri_tangent_disc}, {"tri_tangent_wedge", tri_tangent_wedge},
                     {"tri_axicorr", tri_axicorr}, {"axi_transfer", axi_transfer}};

@@ -120,3 +120,56 @@ int film_contour_ring_from(const film_contour *c, double cx, double cy, double p
 int film_contour_ring(const film_contour *c, double phi0, size_t nphi, int inner, film_ring *out) {
   return film_contour_ring_from(c, 0, 0, phi0, nphi, inner, out);
 }
+
+/* union-find root with path halving */
+static size_t uf_root(size_t *up, size_t i) {
+  while (up[i] != i) up[i] = up[up[i]], i = up[i];
+  return i;
+}
+
+size_t film_dry_label(size_t n, size_t nt, const size_t *tri, const double *f, double level, size_t *label) {
+  size_t *up = malloc((n ? n : 1) * sizeof *up);
+  if (!up) return FILM_WET;
+  for (size_t i = 0; i < n; i++) up[i] = i;
+  for (size_t t = 0; t < nt; t++)
+    for (int k = 0; k < 3; k++) {
+      size_t a = tri[3 * t + k], b = tri[3 * t + (k + 1) % 3];
+      if (!(f[a] < level && f[b] < level)) continue;
+      a = uf_root(up, a), b = uf_root(up, b);
+      if (a != b) up[a > b ? a : b] = a < b ? a : b; /* the lower node is the root */
+    }
+  size_t count = 0;
+  for (size_t i = 0; i < n; i++) { /* a root is its component's lowest node: seen before its members */
+    if (!(f[i] < level)) {
+      label[i] = FILM_WET;
+      continue;
+    }
+    size_t r = uf_root(up, i);
+    label[i] = r == i ? count++ : label[r];
+  }
+  free(up);
+  return count;
+}
+
+double film_spot_phi_max(const double *xy, size_t nt, const size_t *tri, const double *f, double level,
+                         const size_t *label, size_t which) {
+  double best = NAN;
+  for (size_t t = 0; t < nt; t++) {
+    const size_t *v = tri + 3 * t;
+    int above[3], na = 0, mine = 0;
+    for (int k = 0; k < 3; k++) {
+      na += above[k] = f[v[k]] >= level;
+      mine |= !above[k] && label[v[k]] == which;
+    }
+    if (na == 0 || na == 3 || !mine) continue;
+    for (int k = 0; k < 3; k++) {
+      int k1 = (k + 1) % 3;
+      if (above[k] == above[k1]) continue;
+      double p[2];
+      crossing(xy, f, v[k], v[k1], level, p);
+      double phi = atan2(p[1], p[0]);
+      if (isnan(best) || phi > best) best = phi;
+    }
+  }
+  return best;
+}

@@ -52,4 +52,21 @@ size_t film_contour_rays_from(const film_contour *c, double cx, double cy, doubl
 int film_contour_ring_from(const film_contour *c, double cx, double cy, double psi1, size_t nphi, int inner,
                            film_ring *out);
 
+/* Dry spots: the connected components of the nodes below the level (f <
+ * level; a node at the level counts as above, as for the contour), two such
+ * nodes joined when they share a triangle edge.  label[i] (n of them) gets
+ * the component 0 .. count - 1 of a node below the level, FILM_WET for the
+ * others; returns count, or FILM_WET on out of memory.  Components are
+ * numbered in the order of their lowest node.  On a sector a spot on a
+ * mirror plane is one spot (its image is itself); a spot off the planes
+ * stands for its images too, which are not counted. */
+#define FILM_WET ((size_t)-1)
+size_t film_dry_label(size_t n, size_t nt, const size_t *tri, const double *f, double level, size_t *label);
+/* the largest azimuth atan2(y, x) on spot `which`'s line: over the edge
+ * crossings (the contour's points) of the triangles that hold a node of the
+ * spot and a node at or above the level; NAN if there are none (a spot with
+ * no line, or no such spot) */
+double film_spot_phi_max(const double *xy, size_t nt, const size_t *tri, const double *f, double level,
+                         const size_t *label, size_t which);
+
 #endif

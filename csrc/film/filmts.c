@@ -20,6 +20,7 @@
  * the restart, with a warning. */
 #if PETSC_VERSION_MAJOR == 3 && PETSC_VERSION_MINOR == 18
 #define FILMTS_BDF_DATA 1
+#define FILMTS_EXACT_STEPS 10 /* exact Newton steps after a failure on kept factors (poststage) */
 typedef struct {
   PetscInt k, n;
   PetscReal time[6 + 2];
@@ -101,6 +102,7 @@ typedef struct {
   double t_tv;
   film_sweeps sw;
   double fn[2];         /* the matrix-free solve's last two Newton residual norms (stall test) */
+  double fn0;           /* the solve's first ||F|| (the round-off floor's test) */
   TS ts;
   char msg[512];
 } ts_ctx;
@@ -432,7 +434,9 @@ static PetscErrorCode prestage(TS ts, PetscReal t) {
  * restart's retry begins by taking it again (TSBDF_Restart), and with a
  * stale time there every retried first step of a stretch broke the
  * geometric conservation law (measured: the local error estimate of the
- * retried first step after a co-moving regrid rose to 157 tolerances). */
+ * retried first step after a co-moving regrid rose to 157 tolerances).
+ * On fixed nodes with kept factors: a Newton failure's exact retries
+ * (below). */
 static PetscErrorCode poststage(TS ts, PetscReal st, PetscInt i, Vec *Y) {
   ts_ctx *c = poststep_ctx;
   PetscReal t, dt;
@@ -444,13 +448,23 @@ static PetscErrorCode poststage(TS ts, PetscReal st, PetscInt i, Vec *Y) {
   PetscCall(TSGetTimeStep(ts, &dt));
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESGetConvergedReason(snes, &r));
-  if (st > t + 0.75 * dt || r < 0) c->t_tv = c->t_last;
+  if (c->mv && c->o->scheme == FILMTS_BDF2 && (st > t + 0.75 * dt || r < 0)) c->t_tv = c->t_last;
+  /* Newton failed on kept factors (pc_keep_its > 0): the retry and the
+   * next FILMTS_EXACT_STEPS accepted steps take exact Newton steps (the
+   * Schur LU refreshed at every Jacobian, PREONLY), as pc_keep_its = 0.
+   * GMRES's recursive residual drifts from the true one where J's entries
+   * are large and cancel (the thick film of the approach, ||J|| ~ 1e18):
+   * cases/fig2_12_model_a.case with pc_keep_its = 5 at t = 1.75e-4 s had a
+   * recursive residual of 1e-5 of ||F|| and a true one of 200 ||F||, and
+   * failed down to dt_min at every retry, fresh factors or kept */
+  if (r < 0 && c->schur && c->nt.keep_its > 0) c->nt.have_pc = 0, c->nt.exact = FILMTS_EXACT_STEPS;
   PetscFunctionReturn(0);
 }
 
 static PetscErrorCode poststep(TS ts) {
   PetscInt step;
   PetscFunctionBeginUser;
+  if (poststep_ctx->schur && poststep_ctx->nt.exact > 0) poststep_ctx->nt.exact--; /* an accepted step */
   PetscCall(TSGetStepNumber(ts, &step));
   PetscCall(call_back(ts, poststep_ctx, step));
   PetscFunctionReturn(0);
@@ -470,23 +484,47 @@ static PetscErrorCode matrices_setup(ts_ctx *c, const filmts_factors *sc, Mat *J
   PetscFunctionReturn(0);
 }
 
-/* Newton's convergence test on the matrix-free (3-D) solve: PETSc's, and a
- * solve that stalls, two iterations in a row each reducing ||F|| by less
- * than 10%, fails at once (the step is then retried at a quarter of dt,
- * as after any Newton failure).  A stalled Newton there sits at a local
- * minimum of ||F|| (the line search cannot decrease it: axi3d at r_cl =
- * 13.4 um, ||F|| 28.8 -> 22.1 -> 16.0 -> 13.2 -> 13.015 -> 13.015 ->
- * failure at iteration 9, or 30 iterations before DIVERGED_MAX_IT), and
- * each iteration costs a GMRES solve of ~27 H-matrix products. */
+/* Newton's convergence test: PETSc's, and two rules of its own.
+ *
+ * The round-off floor (every solve): a line search that fails once ||F||
+ * has fallen below FILMTS_FLOOR_REL of the solve's first ||F|| and below
+ * FILMTS_FLOOR_ATOL snes_atol has met the residual's round-off, not a bad
+ * direction, and the solve has converged.  With the (5, 4) isotherm of
+ * Fig 2.12 (h* = 10 nm, cases/fig2_12_model_a.case) the co-moving lattice
+ * at l/2 = 3 nm had ||F|| 32 -> 1.0e-6 in one iteration and then no
+ * decrease the line search could find (the floor ~1e-6 lies above
+ * snes_atol = 1e-7: 2673 rows whose flux terms h^3 dP / (12 eta dr^2 h*)
+ * are ~1e8 in the scaled units), and every retry down to dt_min did the
+ * same.  A failed line search above the floor fails the solve, as before.
+ *
+ * The stall (the matrix-free 3-D solve): two iterations in a row each
+ * reducing ||F|| by less than 10% fail the solve at once (the step is then
+ * retried at a quarter of dt, as after any Newton failure).  A stalled
+ * Newton there sits at a local minimum of ||F|| (the line search cannot
+ * decrease it: axi3d at r_cl = 13.4 um, ||F|| 28.8 -> 22.1 -> 16.0 -> 13.2
+ * -> 13.015 -> 13.015 -> failure at iteration 9, or 30 iterations before
+ * DIVERGED_MAX_IT), and each iteration costs a GMRES solve of ~27 H-matrix
+ * products. */
+#define FILMTS_FLOOR_REL 1e-6
+#define FILMTS_FLOOR_ATOL 1e3
 static PetscErrorCode converged_or_stalled(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
                                            SNESConvergedReason *reason, void *vctx) {
   ts_ctx *c = vctx;
   PetscFunctionBeginUser;
   PetscCall(SNESConvergedDefault(snes, it, xn, sn, fn, reason, NULL));
-  if (it == 0) c->fn[0] = c->fn[1] = INFINITY;
-  if (*reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0]) {
-    *reason = SNES_DIVERGED_LINE_SEARCH;
+  if (it == 0) c->fn[0] = c->fn[1] = INFINITY, c->fn0 = fn;
+  SNESLineSearch ls;
+  SNESLineSearchReason lr = SNES_LINESEARCH_SUCCEEDED;
+  if (it > 0) {
+    PetscCall(SNESGetLineSearch(snes, &ls));
+    PetscCall(SNESLineSearchGetReason(ls, &lr));
   }
+  if (*reason == SNES_CONVERGED_ITERATING && lr != SNES_LINESEARCH_SUCCEEDED)
+    *reason = fn <= FILMTS_FLOOR_REL * c->fn0 && fn <= FILMTS_FLOOR_ATOL * c->o->snes_atol
+                  ? SNES_CONVERGED_FNORM_RELATIVE
+                  : SNES_DIVERGED_LINE_SEARCH;
+  if (c->mf && *reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0])
+    *reason = SNES_DIVERGED_LINE_SEARCH;
   c->fn[0] = c->fn[1], c->fn[1] = fn;
   PetscFunctionReturn(0);
 }
@@ -530,7 +568,10 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESSetType(snes, SNESNEWTONLS));
   PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
-  if (c->mf) PetscCall(SNESSetConvergenceTest(snes, converged_or_stalled, c, NULL));
+  PetscCall(SNESSetConvergenceTest(snes, converged_or_stalled, c, NULL));
+  /* a failed line search goes on to the convergence test, which fails the
+   * solve unless ||F|| has met its round-off floor (converged_or_stalled) */
+  PetscCall(SNESSetMaxNonlinearStepFailures(snes, 1000000));
   /* a kept preconditioner: every Newton iteration has its exact J (O(n^2)) */
   int keep = c->schur && o->pc_keep_its > 0;
   if (o->lag_jacobian > 1 && !keep) PetscCall(SNESSetLagJacobian(snes, o->lag_jacobian));
@@ -558,8 +599,9 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   if (c->mv && o->scheme == FILMTS_BDF2) {
     PetscCall(TSSetTransientVariable(ts, tvar, c));
     PetscCall(TSSetPreStage(ts, prestage));
-    PetscCall(TSSetPostStage(ts, poststage));
   }
+  if ((c->mv && o->scheme == FILMTS_BDF2) || (c->schur && o->pc_keep_its > 0))
+    PetscCall(TSSetPostStage(ts, poststage));
   PetscCall(TSSetFromOptions(ts));
   PetscCall(TSSetSolution(ts, X));
   PetscCall(TSSetUp(ts));

@@ -235,10 +235,26 @@ PetscErrorCode film_newton_geometry(film_newton *nt, const film_mesh *fm) {
   PetscFunctionReturn(0);
 }
 
+/* the KSP for kept factors refreshed past `keep` iterations (0: at every
+ * Jacobian, PREONLY on fixed nodes) */
+static PetscErrorCode ksp_config(film_newton *nt, KSP ksp, int keep) {
+  PetscFunctionBeginUser;
+  if (keep > 0 || nt->moving) { /* right preconditioning: GMRES's residual is J's */
+    int its = keep > 0 ? 4 * keep : 60;
+    PetscCall(KSPSetType(ksp, KSPGMRES));
+    PetscCall(KSPSetPCSide(ksp, PC_RIGHT));
+    PetscCall(KSPGMRESSetRestart(ksp, its));
+    PetscCall(KSPSetTolerances(ksp, keep > 0 ? nt->rtol : 1e-9, 0.0, PETSC_DEFAULT, its));
+  } else
+    PetscCall(KSPSetType(ksp, KSPPREONLY));
+  nt->ksp_keep = keep;
+  PetscFunctionReturn(0);
+}
+
 /* the preconditioner is due: none yet, none kept, or the last solve was slow or failed */
 static PetscErrorCode pc_due(const film_newton *nt, KSP ksp, int *due) {
   PetscFunctionBeginUser;
-  *due = !nt->have_pc || nt->keep_its == 0;
+  *due = !nt->have_pc || nt->keep_its == 0 || nt->exact > 0;
   if (!*due && ksp) {
     PetscInt its;
     KSPConvergedReason r;
@@ -254,6 +270,8 @@ PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ks
   size_t n = nt->n;
   int due;
   PetscFunctionBeginUser;
+  int keep = nt->exact > 0 ? 0 : nt->keep_its; /* exact steps after a failure on kept factors */
+  if (ksp && keep != nt->ksp_keep) PetscCall(ksp_config(nt, ksp, keep));
   PetscCall(pc_due(nt, ksp, &due));
   if (nt->moving) { /* moving nodes: J's stencil, and the load-Schur factor when due (fm may be a
                   * copy holding this step's sweep rates: J's products use nt->fm, the geometry's) */
@@ -299,14 +317,7 @@ PetscErrorCode film_newton_jacobian(film_newton *nt, const film_mesh *fm, KSP ks
 PetscErrorCode film_newton_ksp(film_newton *nt, KSP ksp) {
   PC pc;
   PetscFunctionBeginUser;
-  if (nt->keep_its > 0 || nt->moving) { /* right preconditioning: GMRES's residual is J's */
-    int its = nt->keep_its > 0 ? 4 * nt->keep_its : 60;
-    PetscCall(KSPSetType(ksp, KSPGMRES));
-    PetscCall(KSPSetPCSide(ksp, PC_RIGHT));
-    PetscCall(KSPGMRESSetRestart(ksp, its));
-    PetscCall(KSPSetTolerances(ksp, nt->keep_its > 0 ? nt->rtol : 1e-9, 0.0, PETSC_DEFAULT, its));
-  } else
-    PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(ksp_config(nt, ksp, nt->keep_its));
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCSHELL));
   PetscCall(PCShellSetContext(pc, nt));

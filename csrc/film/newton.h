@@ -42,6 +42,9 @@ typedef struct {
   int moving;           /* nodes move: J by its stencil, the load-Schur solve (below) */
   int keep_its;         /* 0: refresh at every Jacobian (PREONLY); > 0: GMRES, refresh past this many iterations */
   double rtol;          /* GMRES's relative residual decrease */
+  int exact;            /* > 0 (keep_its > 0): Newton failed on kept factors, so the next `exact` accepted
+                         * steps take exact steps, as keep_its = 0 (filmts.c poststage) */
+  int ksp_keep;         /* the keep_its the KSP is configured for (keep_its, or 0 while exact) */
   /* the current Jacobian: row-major A and B (seen by PETSc as A^T, B^T),
    * Gz, Pi' c and c = abar / a (moving nodes; 1 on fixed ones) */
   double *A, *B, *dpi;

@@ -59,13 +59,19 @@
 
 #define NRAYS 91
 
-enum { S_T, S_DT, S_ITS, S_HAPEX, S_HMIN, S_RCL, S_RMIN, S_RMAX, S_FORCE, S_PMAX, S_RIN, S_ROUT, S_NCOL };
+enum { S_T, S_DT, S_ITS, S_HAPEX, S_HMIN, S_RCL, S_RMIN, S_RMAX, S_FORCE, S_PMAX, S_RIN, S_ROUT, S_PHICL, S_SPOTS,
+       S_NCOL };
 /* r_cl: the dry spot's mean radius about its centre (the defect: the apex,
  * or (r_d, 0)) over NRAYS rays, r_cl_min/max its extremes; r_cl_in/out
  * (a defect off the axis) where its line crosses the mirror plane phi = 0
- * towards the apex and away from it, as distances from the apex */
+ * towards the apex and away from it, as distances from the apex; phi_cl
+ * (a defect off the axis) the largest azimuth of the defect's spot's line
+ * [rad] (thesis Fig 2.13's azimuthal apex, s_a = r_cs phi_cl); spots the
+ * dry spots (h < 1.5 h*) besides the defect's in the sector (film_dry_label;
+ * a spot off the mirror planes stands for its images too) */
 static const char *series_names[S_NCOL] = {"t",     "dt",       "newton",   "h_apex", "h_min",   "r_cl",
-                                           "r_cl_min", "r_cl_max", "force", "P_max",  "r_cl_in", "r_cl_out"};
+                                           "r_cl_min", "r_cl_max", "force", "P_max",  "r_cl_in", "r_cl_out",
+                                           "phi_cl", "spots"};
 static const char *field_names[2] = {"h", "P"};
 
 
@@ -188,6 +194,30 @@ static void contact_line(const d3 *d, const film_contour *fc, double *mean, doub
   if (fc && pr->r_d > 0 && film_contour_ray_from(fc, pr->r_d, 0, 0, &a, &b)) *rout = pr->r_d + a;
 }
 
+/* the dry spots: the defect's (the one holding the dry node nearest the
+ * defect's centre, within w_d of it) and the others (their number to
+ * *others, 0 without a dry node); *phi_cl the defect's spot's largest
+ * azimuth (a defect off the axis; NAN on the axis or without its spot);
+ * -1 on out of memory */
+static int dry_spots(const d3 *d, double *phi_cl, double *others) {
+  const d3_params *pr = d->pr;
+  double level = HCL * pr->ph.hstar;
+  *phi_cl = NAN, *others = 0;
+  size_t *label = malloc((d->n ? d->n : 1) * sizeof *label);
+  if (!label) return -1;
+  size_t count = film_dry_label(d->n, d->nt, d->tri, d->h, level, label), mine = FILM_WET;
+  if (count == FILM_WET) return free(label), -1;
+  double best = INFINITY;
+  for (size_t i = 0; i < d->n; i++) {
+    double dist = hypot(d->xy[2 * i] - pr->r_d, d->xy[2 * i + 1]);
+    if (label[i] != FILM_WET && dist <= pr->w_d && dist < best) best = dist, mine = label[i];
+  }
+  *others = (double)(count - (mine != FILM_WET));
+  if (mine != FILM_WET && pr->r_d > 0) *phi_cl = film_spot_phi_max(d->xy, d->nt, d->tri, d->h, level, label, mine);
+  free(label);
+  return 0;
+}
+
 /* the level set h = 1.5 h* of the current film into fc, once a dry spot
  * has formed at the apex (any time with the defect off the axis): 1, 0
  * (none yet), -1 (out of memory) */
@@ -281,7 +311,9 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi, &rin, &rout);
   int due = have_fc && d3_remesh_due(d, &fc, rlo, t); /* the line has left its band's core */
   if (have_fc) film_contour_free(&fc);
-  double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax, rin, rout};
+  double phi_cl, spots;
+  if (dry_spots(d, &phi_cl, &spots)) return -1;
+  double row[S_NCOL] = {t, dt, its, h_apex, hmin, rcl, rlo, rhi, F, Pmax, rin, rout, phi_cl, spots};
   size_t no = d->rec.nout;
   double *ho = malloc((no ? no : 1) * sizeof *ho), *Po = malloc((no ? no : 1) * sizeof *Po);
   if (!ho || !Po) return free(ho), free(Po), -1;
@@ -398,6 +430,15 @@ static double aniso_at(const recorder *rec, double r) {
   return NAN;
 }
 
+/* the most dry spots besides the defect's at one step of the series (a
+ * run.h5 older than the column: NAN there, left out) */
+static double spots_max(const recorder *rec) {
+  double m = 0;
+  for (size_t i = 0; i < rec_steps(rec); i++)
+    if (rec_row(rec, i)[S_SPOTS] > m) m = rec_row(rec, i)[S_SPOTS];
+  return m;
+}
+
 static int write_summary(const d3 *d, const char *status) {
   const d3_params *pr = d->pr;
   json_t *j = summary_new(d->c, status);
@@ -425,6 +466,8 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "r_cl_end_m", rec_last(&d->rec, S_RCL));
   summary_num(j, "r_cl_in_end_m", rec_last(&d->rec, S_RIN));   /* a spot off the axis: its line on phi = 0, */
   summary_num(j, "r_cl_out_end_m", rec_last(&d->rec, S_ROUT)); /* towards the apex and away from it */
+  summary_num(j, "phi_cl_end_rad", rec_last(&d->rec, S_PHICL)); /* the defect's spot's azimuthal apex */
+  summary_num(j, "spots_besides_defect", spots_max(&d->rec));       /* the most at once over the run */
   summary_num(j, "film_nodes_max", (double)d->n_max);
   summary_num(j, "film_nodes_end", (double)d->n);
   summary_num(j, "remeshes", d->remeshes);
