@@ -328,6 +328,11 @@ bench: deps $(WETAD)
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-axi3d/run/summary.json')); \
 	  print('  axi3d to t_d: t_d %.4f s, %d nodes, H-matrix %.0f MB (%.3f of dense), wall %.0f s (mesh %.1f, operator %.1f, film %.0f; %d steps, %.1f GMRES a solve), peak RSS %.0f MB' % \
 	  (s['t_d_s'], s['film_nodes_max'], s['hmat_bytes'] / 1e6, s['hmat_compression'], s['wall_s'], s['wall_mesh_s'], s['wall_operator_s'], s['wall_film_s'], s['steps'], s['gmres_per_solve'], s['peak_rss_bytes'] / 1e6))"
+	@echo "axi3d to 30 um (results/axi3d/summary.json of the last \`make axi3d\`; hours of wall, so bench does not run it):"
+	@$(PY) -c "import json, os; p = 'results/axi3d/summary.json'; s = json.load(open(p)) if os.path.exists(p) else None; \
+	  print('  not run here: make axi3d' if not s or s.get('status') != 'done' else \
+	  '  axi3d: wall %.0f s (goal 1800 s: %.1f x), %d steps, %d nodes at most, peak RSS %.2f GB (goal 8 GB); t_d %+.2f%%, t(30 um) - t_d %+.2f%% against model A' % \
+	  (s['wall_s'], s['wall_s'] / 1800, s['steps'], s['film_nodes_max'], s['peak_rss_bytes'] / 1e9, 100 * s['t_d_vs_model_a'], 100 * s['t_r30_minus_td_vs_model_a']))"
 	@echo "thread breakup (cases/fig6_2_base.case, w = 0.5 um: model thread, the spectral operator, the displacement-Schur preconditioner):"
 	@rm -rf $(BUILD)/bench-thread && $(WETAD) run cases/fig6_2_base.case -o $(BUILD)/bench-thread 2>/dev/null | tail -2
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-thread/summary.json')); \

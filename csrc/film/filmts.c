@@ -101,8 +101,7 @@ typedef struct {
    * derivative of the areas (sweep.h), its transient variable taken at t_tv */
   double t_tv;
   film_sweeps sw;
-  double fn[2];         /* the matrix-free solve's last two Newton residual norms (stall test) */
-  double fn0;           /* the solve's first ||F|| (the round-off floor's test) */
+  film_snes_test st;    /* Newton's convergence test's state (newton.h) */
   TS ts;
   char msg[512];
 } ts_ctx;
@@ -484,51 +483,6 @@ static PetscErrorCode matrices_setup(ts_ctx *c, const filmts_factors *sc, Mat *J
   PetscFunctionReturn(0);
 }
 
-/* Newton's convergence test: PETSc's, and two rules of its own.
- *
- * The round-off floor (every solve): a line search that fails once ||F||
- * has fallen below FILMTS_FLOOR_REL of the solve's first ||F|| and below
- * FILMTS_FLOOR_ATOL snes_atol has met the residual's round-off, not a bad
- * direction, and the solve has converged.  With the (5, 4) isotherm of
- * Fig 2.12 (h* = 10 nm, cases/fig2_12_model_a.case) the co-moving lattice
- * at l/2 = 3 nm had ||F|| 32 -> 1.0e-6 in one iteration and then no
- * decrease the line search could find (the floor ~1e-6 lies above
- * snes_atol = 1e-7: 2673 rows whose flux terms h^3 dP / (12 eta dr^2 h*)
- * are ~1e8 in the scaled units), and every retry down to dt_min did the
- * same.  A failed line search above the floor fails the solve, as before.
- *
- * The stall (the matrix-free 3-D solve): two iterations in a row each
- * reducing ||F|| by less than 10% fail the solve at once (the step is then
- * retried at a quarter of dt, as after any Newton failure).  A stalled
- * Newton there sits at a local minimum of ||F|| (the line search cannot
- * decrease it: axi3d at r_cl = 13.4 um, ||F|| 28.8 -> 22.1 -> 16.0 -> 13.2
- * -> 13.015 -> 13.015 -> failure at iteration 9, or 30 iterations before
- * DIVERGED_MAX_IT), and each iteration costs a GMRES solve of ~27 H-matrix
- * products. */
-#define FILMTS_FLOOR_REL 1e-6
-#define FILMTS_FLOOR_ATOL 1e3
-static PetscErrorCode converged_or_stalled(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
-                                           SNESConvergedReason *reason, void *vctx) {
-  ts_ctx *c = vctx;
-  PetscFunctionBeginUser;
-  PetscCall(SNESConvergedDefault(snes, it, xn, sn, fn, reason, NULL));
-  if (it == 0) c->fn[0] = c->fn[1] = INFINITY, c->fn0 = fn;
-  SNESLineSearch ls;
-  SNESLineSearchReason lr = SNES_LINESEARCH_SUCCEEDED;
-  if (it > 0) {
-    PetscCall(SNESGetLineSearch(snes, &ls));
-    PetscCall(SNESLineSearchGetReason(ls, &lr));
-  }
-  if (*reason == SNES_CONVERGED_ITERATING && lr != SNES_LINESEARCH_SUCCEEDED)
-    *reason = fn <= FILMTS_FLOOR_REL * c->fn0 && fn <= FILMTS_FLOOR_ATOL * c->o->snes_atol
-                  ? SNES_CONVERGED_FNORM_RELATIVE
-                  : SNES_DIVERGED_LINE_SEARCH;
-  if (c->mf && *reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0])
-    *reason = SNES_DIVERGED_LINE_SEARCH;
-  c->fn[0] = c->fn[1], c->fn[1] = fn;
-  PetscFunctionReturn(0);
-}
-
 /* TS (BDF2 or backward Euler, local error on h only), SNES (Newton with a
  * backtracking line search, the damping pre-check, the initial guess) and
  * the linear solve (the Schur PCSHELL or dense LU) */
@@ -568,9 +522,10 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESSetType(snes, SNESNEWTONLS));
   PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
-  PetscCall(SNESSetConvergenceTest(snes, converged_or_stalled, c, NULL));
+  c->st = (film_snes_test){.stall = c->mf, .atol = o->snes_atol};
+  PetscCall(SNESSetConvergenceTest(snes, film_snes_converged, &c->st, NULL));
   /* a failed line search goes on to the convergence test, which fails the
-   * solve unless ||F|| has met its round-off floor (converged_or_stalled) */
+   * solve unless ||F|| has met its round-off floor (film_snes_converged) */
   PetscCall(SNESSetMaxNonlinearStepFailures(snes, 1000000));
   /* a kept preconditioner: every Newton iteration has its exact J (O(n^2)) */
   int keep = c->schur && o->pc_keep_its > 0;

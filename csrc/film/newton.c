@@ -3,6 +3,7 @@
  * while GMRES converges fast (see newton.h). */
 #include "film/newton.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -338,4 +339,49 @@ void film_newton_destroy(film_newton *nt) {
   free(nt->Mv), free(nt->cinv);
   free(nt->A), free(nt->B), free(nt->S), free(nt->dpi);
   memset(nt, 0, sizeof *nt);
+}
+
+/* (newton.h)
+ *
+ * The round-off floor (every solve): a line search that fails once ||F||
+ * has fallen below FILMTS_FLOOR_REL of the solve's first ||F|| and below
+ * FILMTS_FLOOR_ATOL snes_atol has met the residual's round-off, not a bad
+ * direction, and the solve has converged.  With the (5, 4) isotherm of
+ * Fig 2.12 (h* = 10 nm, cases/fig2_12_model_a.case) the co-moving lattice
+ * at l/2 = 3 nm had ||F|| 32 -> 1.0e-6 in one iteration and then no
+ * decrease the line search could find (the floor ~1e-6 lies above
+ * snes_atol = 1e-7: 2673 rows whose flux terms h^3 dP / (12 eta dr^2 h*)
+ * are ~1e8 in the scaled units), and every retry down to dt_min did the
+ * same.  A failed line search above the floor fails the solve, as before.
+ *
+ * The stall (the matrix-free 3-D solve): two iterations in a row each
+ * reducing ||F|| by less than 10% fail the solve at once (the step is then
+ * retried at a quarter of dt, as after any Newton failure).  A stalled
+ * Newton there sits at a local minimum of ||F|| (the line search cannot
+ * decrease it: axi3d at r_cl = 13.4 um, ||F|| 28.8 -> 22.1 -> 16.0 -> 13.2
+ * -> 13.015 -> 13.015 -> failure at iteration 9, or 30 iterations before
+ * DIVERGED_MAX_IT), and each iteration costs a GMRES solve of ~27 H-matrix
+ * products. */
+#define FILMTS_FLOOR_REL 1e-6
+#define FILMTS_FLOOR_ATOL 1e3
+PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
+                                   SNESConvergedReason *reason, void *vctx) {
+  film_snes_test *c = vctx;
+  PetscFunctionBeginUser;
+  PetscCall(SNESConvergedDefault(snes, it, xn, sn, fn, reason, NULL));
+  if (it == 0) c->fn[0] = c->fn[1] = INFINITY, c->fn0 = fn;
+  SNESLineSearch ls;
+  SNESLineSearchReason lr = SNES_LINESEARCH_SUCCEEDED;
+  if (it > 0) {
+    PetscCall(SNESGetLineSearch(snes, &ls));
+    PetscCall(SNESLineSearchGetReason(ls, &lr));
+  }
+  if (*reason == SNES_CONVERGED_ITERATING && lr != SNES_LINESEARCH_SUCCEEDED)
+    *reason = fn <= FILMTS_FLOOR_REL * c->fn0 && fn <= FILMTS_FLOOR_ATOL * c->atol
+                  ? SNES_CONVERGED_FNORM_RELATIVE
+                  : SNES_DIVERGED_LINE_SEARCH;
+  if (c->stall && *reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0])
+    *reason = SNES_DIVERGED_LINE_SEARCH;
+  c->fn[0] = c->fn[1], c->fn[1] = fn;
+  PetscFunctionReturn(0);
 }

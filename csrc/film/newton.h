@@ -32,6 +32,7 @@
 #define WETAD_FILM_NEWTON_H
 
 #include <petscksp.h>
+#include <petscsnes.h>
 
 #include "film/filmts.h"
 #include "film/mfnk.h"
@@ -84,5 +85,21 @@ PetscErrorCode film_newton_ksp(film_newton *nt, KSP ksp);
 void film_newton_destroy(film_newton *nt);
 /* row-major n x n array into a SeqDense (column-major) matrix */
 PetscErrorCode film_dense_fill(Mat M, const double *a, size_t n);
+
+/* Newton's convergence test (SNESSetConvergenceTest, with the nonlinear
+ * step failures unbounded so that a failed line search reaches it):
+ * PETSc's default, then a failed line search converges if ||F|| has met
+ * its round-off floor (below 1e-6 of the solve's first ||F|| and 1e3
+ * atol) and fails the solve otherwise; with `stall` (the matrix-free
+ * solve) two iterations in a row each reducing ||F|| by less than 10% fail
+ * it.  The reasons and the measurements are at the function. */
+typedef struct {
+  int stall;     /* the stall rule on */
+  double atol;   /* snes_atol */
+  double fn[2];  /* the last two ||F|| */
+  double fn0;    /* the solve's first ||F|| */
+} film_snes_test;
+PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
+                                   SNESConvergedReason *reason, void *ctx);
 
 #endif
