@@ -200,9 +200,8 @@ def main(run, png):
     az = direction(t, r_cs * phi_cl, w_d)
     ra = direction(t, r_cs - rin, w_d)
     res["azimuthal"], res["radial"] = az, ra
-    g = lambda d, *k: (d.get(k[0], {}) or {}).get(k[1]) if len(k) == 2 else d.get(k[0])  # noqa: E731
-    res["zeta_azimuthal"], res["zeta_radial"] = g(az, "early", "zeta"), g(ra, "early", "zeta")
-    res["zeta_azimuthal_late"], res["zeta_radial_late"] = g(az, "late", "zeta"), g(ra, "late", "zeta")
+    res["zeta_azimuthal"], res["zeta_radial"] = az.get("early", {}).get("zeta"), ra.get("early", {}).get("zeta")
+    res["zeta_azimuthal_late"], res["zeta_radial_late"] = az.get("late", {}).get("zeta"), ra.get("late", {}).get("zeta")
     va, vr = az.get("speed_end_m_per_s"), ra.get("speed_end_m_per_s")
     res["v_azimuthal_over_radial"] = va / vr if va and vr else None
     res["spots_besides_defect"] = int(np.nanmax(spots)) if np.isfinite(spots).any() else 0

@@ -17,6 +17,21 @@ static void crossing(const double *xy, const double *f, size_t a, size_t b, doub
   p[1] = xy[2 * a + 1] + s * (xy[2 * b + 1] - xy[2 * a + 1]);
 }
 
+/* the level set's segment in triangle v (its two edge crossings into p[4])
+ * if the triangle's vertices lie on both sides of the level: 1, else 0;
+ * above[3] (may be NULL) which vertices are at or above it */
+static int tri_segment(const double *xy, const double *f, const size_t *v, double level, int *above, double *p) {
+  int ab[3], na = 0, m = 0;
+  for (int k = 0; k < 3; k++) na += ab[k] = f[v[k]] >= level;
+  if (above) memcpy(above, ab, sizeof ab);
+  if (na == 0 || na == 3) return 0;
+  for (int k = 0; k < 3; k++) {
+    int k1 = (k + 1) % 3;
+    if (ab[k] != ab[k1]) crossing(xy, f, v[k], v[k1], level, p + 2 * m++);
+  }
+  return 1;
+}
+
 int film_contour_build(size_t n, const double *xy, size_t nt, const size_t *tri, const double *f, double level,
                        film_contour *c) {
   (void)n;
@@ -25,10 +40,8 @@ int film_contour_build(size_t n, const double *xy, size_t nt, const size_t *tri,
   c->xy = malloc(4 * cap * sizeof *c->xy);
   if (!c->xy) return -1;
   for (size_t t = 0; t < nt; t++) {
-    const size_t *v = tri + 3 * t;
-    int above[3], na = 0;
-    for (int k = 0; k < 3; k++) na += above[k] = f[v[k]] >= level;
-    if (na == 0 || na == 3) continue;
+    double p[4];
+    if (!tri_segment(xy, f, tri + 3 * t, level, NULL, p)) continue;
     if (c->n == cap) {
       double *g = realloc(c->xy, 8 * cap * sizeof *g);
       if (!g) {
@@ -37,12 +50,7 @@ int film_contour_build(size_t n, const double *xy, size_t nt, const size_t *tri,
       }
       c->xy = g, cap *= 2;
     }
-    double *s = c->xy + 4 * c->n++;
-    int m = 0;
-    for (int k = 0; k < 3; k++) {
-      int k1 = (k + 1) % 3;
-      if (above[k] != above[k1]) crossing(xy, f, v[k], v[k1], level, s + 2 * m++);
-    }
+    memcpy(c->xy + 4 * c->n++, p, sizeof p);
   }
   return 0;
 }
@@ -156,18 +164,12 @@ double film_spot_phi_max(const double *xy, size_t nt, const size_t *tri, const d
   double best = NAN;
   for (size_t t = 0; t < nt; t++) {
     const size_t *v = tri + 3 * t;
-    int above[3], na = 0, mine = 0;
-    for (int k = 0; k < 3; k++) {
-      na += above[k] = f[v[k]] >= level;
-      mine |= !above[k] && label[v[k]] == which;
-    }
-    if (na == 0 || na == 3 || !mine) continue;
-    for (int k = 0; k < 3; k++) {
-      int k1 = (k + 1) % 3;
-      if (above[k] == above[k1]) continue;
-      double p[2];
-      crossing(xy, f, v[k], v[k1], level, p);
-      double phi = atan2(p[1], p[0]);
+    int above[3], mine = 0;
+    double p[4];
+    if (!tri_segment(xy, f, v, level, above, p)) continue;
+    for (int k = 0; k < 3; k++) mine |= !above[k] && label[v[k]] == which;
+    for (int k = 0; mine && k < 2; k++) {
+      double phi = atan2(p[2 * k + 1], p[2 * k]);
       if (isnan(best) || phi > best) best = phi;
     }
   }

@@ -456,7 +456,7 @@ static PetscErrorCode poststage(TS ts, PetscReal st, PetscInt i, Vec *Y) {
    * cases/fig2_12_model_a.case with pc_keep_its = 5 at t = 1.75e-4 s had a
    * recursive residual of 1e-5 of ||F|| and a true one of 200 ||F||, and
    * failed down to dt_min at every retry, fresh factors or kept */
-  if (r < 0 && c->schur && c->nt.keep_its > 0) c->nt.have_pc = 0, c->nt.exact = FILMTS_EXACT_STEPS;
+  if (r < 0 && c->schur && c->nt.keep_its > 0) c->nt.exact = FILMTS_EXACT_STEPS; /* pc_due: refresh */
   PetscFunctionReturn(0);
 }
 

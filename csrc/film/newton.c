@@ -344,8 +344,8 @@ void film_newton_destroy(film_newton *nt) {
 /* (newton.h)
  *
  * The round-off floor (every solve): a line search that fails once ||F||
- * has fallen below FILMTS_FLOOR_REL of the solve's first ||F|| and below
- * FILMTS_FLOOR_ATOL snes_atol has met the residual's round-off, not a bad
+ * has fallen below NEWTON_FLOOR_REL of the solve's first ||F|| and below
+ * NEWTON_FLOOR_ATOL snes_atol has met the residual's round-off, not a bad
  * direction, and the solve has converged.  With the (5, 4) isotherm of
  * Fig 2.12 (h* = 10 nm, cases/fig2_12_model_a.case) the co-moving lattice
  * at l/2 = 3 nm had ||F|| 32 -> 1.0e-6 in one iteration and then no
@@ -362,8 +362,8 @@ void film_newton_destroy(film_newton *nt) {
  * -> 13.015 -> 13.015 -> failure at iteration 9, or 30 iterations before
  * DIVERGED_MAX_IT), and each iteration costs a GMRES solve of ~27 H-matrix
  * products. */
-#define FILMTS_FLOOR_REL 1e-6
-#define FILMTS_FLOOR_ATOL 1e3
+#define NEWTON_FLOOR_REL 1e-6
+#define NEWTON_FLOOR_ATOL 1e3
 PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
                                    SNESConvergedReason *reason, void *vctx) {
   film_snes_test *c = vctx;
@@ -377,7 +377,7 @@ PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscRe
     PetscCall(SNESLineSearchGetReason(ls, &lr));
   }
   if (*reason == SNES_CONVERGED_ITERATING && lr != SNES_LINESEARCH_SUCCEEDED)
-    *reason = fn <= FILMTS_FLOOR_REL * c->fn0 && fn <= FILMTS_FLOOR_ATOL * c->atol
+    *reason = fn <= NEWTON_FLOOR_REL * c->fn0 && fn <= NEWTON_FLOOR_ATOL * c->atol
                   ? SNES_CONVERGED_FNORM_RELATIVE
                   : SNES_DIVERGED_LINE_SEARCH;
   if (c->stall && *reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0])
