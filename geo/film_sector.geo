@@ -88,7 +88,7 @@ If(!full)
   EndIf
   If(split) // the outer surface first (tag 1): gmsh meshes surfaces in tag order, and its
            // random perturbations would otherwise follow the inner one's
-    Curve Loop(1) = {3, 10 : 10 + narc - 1, 4, -(30 + narc - 1) : -30 : -1};
+    Curve Loop(1) = {3, 10 : 10 + narc - 1, 4, -(30 + narc - 1) : -30}; // -31, -30, ...: the inner arcs backwards
     Plane Surface(1) = {1};
     Curve Loop(2) = {mirror0[], 30 : 30 + narc - 1, mirror1[]};
     Plane Surface(2) = {2};

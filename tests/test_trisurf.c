@@ -911,11 +911,73 @@ START_TEST(axi_transfer) {
 }
 END_TEST
 
+/* geo/film_sector.geo with the split at r_split (the mesh beyond it kept
+ * whatever the band) for 45, 90 and 180 degrees, the fine region off the
+ * axis as fig2_4's: the triangles tile the sector (their area against the
+ * inscribed polygon's of the arc's nodes, tolerance 1e-9: the arc's nodes
+ * are what the mesh has), every triangle lies wholly inside or outside
+ * r_split (the split arc is an edge chain), and the outer flags sit on
+ * the arc.  A 180 degree split once lost its inner arcs from the outer
+ * surface's loop (gmsh's range -31 : -30 : -1 is empty) and failed. */
+START_TEST(tri_split) {
+  const double phis[3] = {45, 90, 180}, R = 350e-6, rs = 135e-6;
+  for (int k = 0; k < 3; k++) {
+    char msh[1200], err[4096];
+    snprintf(msh, sizeof msh, "%s/trisurf_split_%g.msh", out_dir(), phis[k]);
+    mesh_sector s = {.phi0 = phis[k], .R_out = R, .r_fine = 6e-6, .lc_fine = 1e-6, .lc_far = 12e-6,
+                     .r_split = rs, .fine_x = 91e-6};
+    tmesh m;
+    ck_assert_msg(mesh_film_sector(&s, msh, &m.n, &m.xy, &m.nt, &m.tri, &m.outer, err, sizeof err) == 0,
+                  "phi0 = %g: %s", phis[k], err);
+    double area = 0;
+    size_t straddle = 0, off_arc = 0, n_outer = 0;
+    for (size_t t = 0; t < m.nt; t++) {
+      const double *a = m.xy + 2 * m.tri[3 * t], *b = m.xy + 2 * m.tri[3 * t + 1], *c = m.xy + 2 * m.tri[3 * t + 2];
+      area += 0.5 * fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+      int in = 0, out = 0;
+      for (int v = 0; v < 3; v++) {
+        double r = hypot(m.xy[2 * m.tri[3 * t + v]], m.xy[2 * m.tri[3 * t + v] + 1]);
+        in += r < rs * (1 - 1e-9), out += r > rs * (1 + 1e-9);
+      }
+      straddle += in && out;
+    }
+    /* the inscribed polygon of the outer nodes: the sector's area less the
+     * circular segments cut off between neighbouring arc nodes */
+    double *ang = malloc(m.n * sizeof *ang);
+    ck_assert(ang);
+    for (size_t i = 0; i < m.n; i++)
+      if (m.outer[i]) {
+        double r = hypot(m.xy[2 * i], m.xy[2 * i + 1]);
+        off_arc += fabs(r / R - 1) > 1e-9;
+        double a = atan2(m.xy[2 * i + 1], m.xy[2 * i]);
+        ang[n_outer++] = a < -1e-9 ? a + 2 * M_PI : fmax(a, 0);
+      }
+    for (size_t i = 1; i < n_outer; i++) /* insertion sort: a few hundred */
+      for (size_t j = i; j > 0 && ang[j - 1] > ang[j]; j--) {
+        double tmp = ang[j];
+        ang[j] = ang[j - 1], ang[j - 1] = tmp;
+      }
+    double poly = 0;
+    for (size_t i = 1; i < n_outer; i++) poly += 0.5 * R * R * sin(ang[i] - ang[i - 1]);
+    double span = ang[n_outer - 1] - ang[0];
+    printf("tri_split: phi0 = %g, r_split = 135 um: %zu nodes, %zu triangles, area %+.2e of the arc nodes' "
+           "polygon (tolerance 1e-9), span of the arc %.9f of phi0, %zu triangles across r_split, %zu outer "
+           "nodes off the arc\n", phis[k], m.n, m.nt, area / poly - 1, span / (phis[k] * M_PI / 180), straddle, off_arc);
+    ck_assert(fabs(area / poly - 1) <= 1e-9);
+    ck_assert(fabs(span / (phis[k] * M_PI / 180) - 1) <= 1e-9);
+    ck_assert_uint_eq(straddle, 0);
+    ck_assert_uint_eq(off_arc, 0);
+    free(ang);
+    tmesh_free(&m);
+  }
+}
+END_TEST
+
 int main(void) {
   named_test t[] = {{"tri_kernel", tri_kernel}, {"tri_hmat", tri_hmat}, {"tri_hertz", tri_hertz},
                     {"tri_disc", tri_disc},
                     {"tri_contour", tri_contour},
-                    {"tri_spots", tri_spots},
+                    {"tri_spots", tri_spots}, {"tri_split", tri_split},
                     {"tri_wedge", tri_wedge}, {"tri_tangent_kernel", tri_tangent_kernel},
                     {"tri_tangent_disc", tri_tangent_disc}, {"tri_tangent_wedge", tri_tangent_wedge},
                     {"tri_axicorr", tri_axicorr}, {"axi_transfer", axi_transfer}};
