@@ -37,7 +37,7 @@ PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 GUI_MODELS := hemisphere_axi substrate_axi pillar_cell electroadhesion
 
 # case -> thesis figure (make help)
-CASES := hertz fig2_9 fig2_9_lattice soft_dewetting table5_1 axi3d axi3d_model_a fig2_4 fig2_12_model_a
+CASES := hertz fig2_9 fig2_9_lattice soft_dewetting table5_1 axi3d axi3d_model_a fig2_4 fig2_12_model_a fig2_12_m2
 SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8 fig6_2
 fig2_10_WHAT := r_cl(t) for (n, m) = (3,2), (4,3), (5,4) against Eqs 2.1-2.2, grid check (thesis Fig 2.10)
 fig2_11_WHAT := v_cl(r0) against Y and |S|, <h>_crit against Eq. 2.26 (thesis Fig 2.11)
@@ -79,6 +79,7 @@ table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 
 axi3d_WHAT := fig2_9 on the 3-D film engine (90 degree sector) to a mean r_cl of 30 um, against model A (issue 19)
 axi3d_model_a_WHAT := model A of axi3d: fig2_9 to r_cl = 30 um
 fig2_12_model_a_WHAT := model A with Fig 2.12's isotherm (5, 4), 12 mN/m, 10 nm, to just before its rim ring ruptures (where cases/fig2_12.case puts the edge defect)
+fig2_12_m2_WHAT := the edge defect with m = 2, (3, 2), 12 mN/m, 10 nm: the thesis's spontaneous dry spots all round the perimeter (L444), counted
 fig2_4_WHAT := dewetting nucleated off the centre at 91 um on the 3-D engine: inward and outward r_cl(t) against Eqs 2.1 and 2.2 (thesis Fig 2.4; hours of wall)
 PY := /usr/bin/python3
 

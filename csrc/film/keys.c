@@ -62,9 +62,10 @@ const case_keys film_motion_keys = CASE_KEYS(film_motion_keys_k);
 /* what the run records and when it stops */
 static const case_key film_output_keys_k[] = {
     NUM("output", "r0", DIM_LENGTH, "25 um", 0, INF, LO, "radius r0 at which v_cl is reported (thesis 2.5.1)"),
-    STR("output", "stop", "rcs", "rcs|t_end|td|r_stop|pattern", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, when r_cl reaches r_stop, or (roughness) r_start + 3 lambda"),
+    STR("output", "stop", "rcs", "rcs|t_end|td|r_stop|pattern|spots", "end the run when r_cl reaches r_cs, at t_end, at the dewetting onset, when r_cl reaches r_stop, (roughness) at r_start + 3 lambda, or (3-D) when spots_stop dry spots besides the defect's have formed"),
     NUM("output", "profile_dt", DIM_TIME, "0 s", 0, INF, 0, "store the full-resolution film profile every profile_dt of simulated time (0 = never; with [roughness]: once r_cl > r_start - lambda)"),
     NUM("output", "r_stop", DIM_LENGTH, "50 um", 0, INF, LO, "stop = r_stop: contact-line radius that ends the run"),
+    INT("output", "spots_stop", "2", 1, 100000, 0, "stop = spots (3-D models): the number of dry spots besides the defect's, at once, that ends the run (or t_end first)"),
     NUM("output", "checkpoint_s", DIM_TIME, "10 s", 0, INF, LO, "wall time between checkpoints of run.h5"),
     STR("output", "reference", "-", NULL, "3-D models: the results directory of the axisymmetric run (model A, its run.h5 and summary.json) that the summary compares with, relative to the working directory (- = none)"),
     INT("output", "getdp_checks", "3", 0, 100, 0, "output times at which getdp re-solves the full elastic field"),

@@ -93,6 +93,7 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   const char *stop = case_str(c, "output", "stop"); /* unset (rcs, model A's default): at t_end */
   pr->stop_td = !strcmp(stop, "td");
   pr->r_stop = !strcmp(stop, "r_stop") ? case_num(c, "output", "r_stop") : 0;
+  pr->spots_stop = !strcmp(stop, "spots") ? case_int(c, "output", "spots_stop") : 0;
   pr->prof_dt = case_num(c, "output", "profile_dt");
   pr->checkpoint_s = case_num(c, "output", "checkpoint_s");
   const char *ref = case_str(c, "output", "reference");
@@ -275,10 +276,12 @@ static int frame(d3 *d, double t) {
   return rc;
 }
 
-/* the run's stop ([output] stop) is reached: the onset or r_stop (rcl the
- * mean line of the last step) */
-static int stop_reached(const d3 *d, double rcl) {
-  return (d->pr->stop_td && !isnan(d->t_d)) || (d->pr->r_stop > 0 && rcl >= d->pr->r_stop);
+/* the run's stop ([output] stop) is reached: the onset, r_stop or
+ * spots_stop dry spots besides the defect's (rcl the mean line of the last
+ * step, spots its count of them) */
+static int stop_reached(const d3 *d, double rcl, double spots) {
+  return (d->pr->stop_td && !isnan(d->t_d)) || (d->pr->r_stop > 0 && rcl >= d->pr->r_stop) ||
+         (d->pr->spots_stop > 0 && spots >= d->pr->spots_stop);
 }
 
 static int hook_step(void *ctx, int step, double t, double dt, int its, const double *x, film_action *act) {
@@ -334,7 +337,7 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
               d->c->path, t, hypot(d->onset_x, d->onset_y) * 1e6,
               atan2(d->onset_y, d->onset_x) * 180 / M_PI, dist * 1e6, pr->w_d * 1e6);
   }
-  int stop = stop_reached(d, rcl);
+  int stop = stop_reached(d, rcl, spots);
   if (pr->prof_dt > 0 && t >= d->prof_next) {
     if (frame(d, t)) return -1;
     while (d->prof_next <= t) d->prof_next += pr->prof_dt;
@@ -431,11 +434,16 @@ static double aniso_at(const recorder *rec, double r) {
 }
 
 /* the most dry spots besides the defect's at one step of the series (a
- * run.h5 older than the column: NAN there, left out) */
-static double spots_max(const recorder *rec) {
+ * run.h5 older than the column: NAN there, left out), and the first time
+ * there was one (NAN: never) */
+static double spots_max(const recorder *rec, double *t_first) {
   double m = 0;
-  for (size_t i = 0; i < rec_steps(rec); i++)
-    if (rec_row(rec, i)[S_SPOTS] > m) m = rec_row(rec, i)[S_SPOTS];
+  *t_first = NAN;
+  for (size_t i = 0; i < rec_steps(rec); i++) {
+    const double *a = rec_row(rec, i);
+    if (a[S_SPOTS] > m) m = a[S_SPOTS];
+    if (a[S_SPOTS] >= 1 && isnan(*t_first)) *t_first = a[S_T];
+  }
   return m;
 }
 
@@ -467,7 +475,9 @@ static int write_summary(const d3 *d, const char *status) {
   summary_num(j, "r_cl_in_end_m", rec_last(&d->rec, S_RIN));   /* a spot off the axis: its line on phi = 0, */
   summary_num(j, "r_cl_out_end_m", rec_last(&d->rec, S_ROUT)); /* towards the apex and away from it */
   summary_num(j, "phi_cl_end_rad", rec_last(&d->rec, S_PHICL)); /* the defect's spot's azimuthal apex */
-  summary_num(j, "spots_besides_defect", spots_max(&d->rec));       /* the most at once over the run */
+  double t_spot;
+  summary_num(j, "spots_besides_defect", spots_max(&d->rec, &t_spot)); /* the most at once over the run */
+  summary_num(j, "t_first_other_spot_s", t_spot);                      /* the first spot not the defect's */
   summary_num(j, "film_nodes_max", (double)d->n_max);
   summary_num(j, "film_nodes_end", (double)d->n);
   summary_num(j, "remeshes", d->remeshes);
@@ -535,7 +545,7 @@ static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t 
   if (f >= 0 && !h5in_attr_double(f, "onset_x_m", &ox) && !h5in_attr_double(f, "onset_y_m", &oy))
     d->onset_x = ox, d->onset_y = oy;
   if (f >= 0) H5Fclose(f);
-  if (stop_reached(d, rec_last(&d->rec, S_RCL))) o->t_end = o->t0; /* the run had reached its stop */
+  if (stop_reached(d, rec_last(&d->rec, S_RCL), rec_last(&d->rec, S_SPOTS))) o->t_end = o->t0; /* the run had reached its stop */
   int exact = rec_resume_opts(&d->rec, o);
   fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
           exact ? "the integrator's history kept: as if not stopped" : "no integrator history: BDF2 restarts");

@@ -29,6 +29,7 @@
 typedef struct {
   double R, Y, nu, Estar, dh, w_d, r_d, l_cz, r_stop, prof_dt, checkpoint_s;
   int halfspace, stop_td, couette;
+  int spots_stop;       /* stop = spots: the run ends at this many dry spots besides the defect's (0: not) */
   double phi0;          /* [rad] */
   double psi1;          /* the rays about the dry spot's centre, the defect (r_d, 0), span [0, psi1]:
                          * phi0 about the apex, pi off the axis */

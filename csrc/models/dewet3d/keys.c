@@ -50,8 +50,9 @@ static int dewet3d_validate(const case_t *c, char *err, size_t len) {
     return -1;
   }
   const case_value *st = case_get(c, "output", "stop");
-  if (st->line > 0 && strcmp(st->str, "r_stop") && strcmp(st->str, "td") && strcmp(st->str, "t_end")) {
-    snprintf(err, len, "%s:%d: [output] stop: '%s' is not one of r_stop|td|t_end (the 3-D model's stops)", c->path,
+  if (st->line > 0 && strcmp(st->str, "r_stop") && strcmp(st->str, "td") && strcmp(st->str, "t_end") &&
+      strcmp(st->str, "spots")) {
+    snprintf(err, len, "%s:%d: [output] stop: '%s' is not one of r_stop|td|t_end|spots (the 3-D model's stops)", c->path,
              st->line, st->str);
     return -1;
   }

@@ -46,6 +46,12 @@ int dewet_validate(const case_t *c, char *err, size_t len) {
     if (case_check_less(c, "film", "R_out", "substrate", "R_sub", err, len)) return -1;
     if (case_check_less(c, "mesh", "lc_fine", "substrate", "H_sub", err, len)) return -1;
   }
+  const case_value *st = case_get(c, "output", "stop");
+  if (!strcmp(st->str, "spots")) {
+    snprintf(err, len, "%s:%d: [output] stop: spots is the 3-D models' (an axisymmetric film has no separate "
+             "dry spots to count)", c->path, st->line);
+    return -1;
+  }
   const case_value *dw = case_get(c, "film", "dr_watch"), *dcl = case_get(c, "film", "dr_cl");
   if (dw->num > 0 && dw->num < dcl->num) {
     snprintf(err, len, "%s:%d: [film] dr_watch: the nucleation watch's spacing %g must not be finer than "
