@@ -911,6 +911,85 @@ START_TEST(axi_transfer) {
 }
 END_TEST
 
+/* film_contour_curves on the 90 degree sector at 4 um: the discs of
+ * tri_spots (one on the mirror plane phi = 0, two overlapping, one alone)
+ * and a dry annulus.  The curves: how many, open or closed, every segment
+ * in one of them, the open one's ends on the plane; each oriented with the
+ * dry side on its left (anticlockwise round a dry spot, clockwise round the
+ * annulus's wet hole).  Against the exact circles: the areas, the
+ * overlapping pair's the union's 2 pi R^2 less their lens, and the round
+ * curves' lengths, tolerance (h / R)^2 / 4 for h = 4 um triangles: the P1
+ * interpolant of the cone f = |x - c| - R errs by up to ~h^2 / (2 R) in
+ * the radius, i.e. (h / R)^2 in the area, here 1.8% at R = 15 um, 0.44% at
+ * 30 um; for the pair's length, whose level set cuts its two corners
+ * within a triangle of each, 2 h. */
+START_TEST(tri_curves) {
+  tmesh m;
+  sector(90, 300e-6, 4e-6, &m);
+  const double d[4][3] = {{150e-6, 0, 30e-6}, {60e-6, 150e-6, 20e-6}, {90e-6, 150e-6, 20e-6},
+                          {200e-6, 150e-6, 15e-6}};
+  double *f = malloc(m.n * sizeof *f);
+  ck_assert(f);
+  for (size_t i = 0; i < m.n; i++) f[i] = discs_f(m.xy + 2 * i, d, 4);
+  film_curves c;
+  film_contour fc;
+  ck_assert(film_contour_curves(m.n, m.xy, m.nt, m.tri, f, 0, &c) == 0);
+  ck_assert(film_contour_build(m.n, m.xy, m.nt, m.tri, f, 0, &fc) == 0);
+  size_t segs = 0;
+  for (size_t k = 0; k < c.n; k++) segs += c.start[k + 1] - c.start[k] - !c.closed[k];
+  ck_assert_uint_eq(c.n, 3);
+  ck_assert_uint_eq(segs, fc.n); /* every segment in one curve, once */
+  ck_assert(!c.closed[0] && c.closed[1] && c.closed[2]);
+  /* the open curve: the half disc on the plane, its ends on y = 0 */
+  const double *e0 = c.xy + 2 * c.start[0], *e1 = c.xy + 2 * (c.start[1] - 1);
+  ck_assert(fabs(e0[1]) <= 1e-15 && fabs(e1[1]) <= 1e-15);
+  ck_assert(fabs(fabs(e0[0] - e1[0]) - 2 * d[0][2]) <= 4e-6);
+  const double R2 = 20e-6, dd = 30e-6;
+  double lens = 2 * R2 * R2 * acos(dd / (2 * R2)) - dd / 2 * sqrt(4 * R2 * R2 - dd * dd);
+  double uni = 2 * M_PI * R2 * R2 - lens, uni_len = 2 * (2 * M_PI - 2 * acos(dd / (2 * R2))) * R2;
+  /* which closed curve is which: the one with the larger area is the pair */
+  size_t kp = film_curve_area(&c, 1) > film_curve_area(&c, 2) ? 1 : 2, ks = 3 - kp;
+  double exact_a[3] = {M_PI * 900e-12 / 2, uni, M_PI * 225e-12};
+  double exact_l[3] = {M_PI * 30e-6, uni_len, 2 * M_PI * 15e-6};
+  size_t which[3] = {0, kp, ks};
+  double worst_a = 0, worst_l = 0, pair_dl = 0, radius[3] = {d[0][2], d[1][2], d[3][2]}, h = 4e-6;
+  for (int j = 0; j < 3; j++) {
+    double a = film_curve_area(&c, which[j]), l = film_curve_length(&c, which[j]);
+    printf("tri_curves: curve %d (%s, %zu points): area %+.2e, length %+.2e of the exact\n", j,
+           c.closed[which[j]] ? "closed" : "open", c.start[which[j] + 1] - c.start[which[j]], a / exact_a[j] - 1,
+           l / exact_l[j] - 1);
+    double tol = 0.25 * (h / radius[j]) * (h / radius[j]);
+    worst_a = fmax(worst_a, fabs(a / exact_a[j] - 1) / tol);
+    if (j == 1)
+      pair_dl = l - exact_l[j];
+    else
+      worst_l = fmax(worst_l, fabs(l / exact_l[j] - 1) / tol);
+  }
+  film_curves_free(&c);
+  film_contour_free(&fc);
+  /* a dry annulus 60 .. 90 um about (120, 120) um: two closed curves, the
+   * outer anticlockwise (+pi 90^2), the inner clockwise (-pi 60^2) */
+  for (size_t i = 0; i < m.n; i++)
+    f[i] = fabs(hypot(m.xy[2 * i] - 120e-6, m.xy[2 * i + 1] - 120e-6) - 75e-6) - 15e-6;
+  ck_assert(film_contour_curves(m.n, m.xy, m.nt, m.tri, f, 0, &c) == 0);
+  ck_assert_uint_eq(c.n, 2);
+  ck_assert(c.closed[0] && c.closed[1]);
+  double a0 = film_curve_area(&c, 0), a1 = film_curve_area(&c, 1);
+  double ao = fmax(a0, a1), ai = fmin(a0, a1);
+  printf("tri_curves: annulus: outer area %+.2e, inner %+.2e of +pi 90^2 and -pi 60^2 (tolerance (h / R)^2 / 4: "
+         "4.9e-4, 1.1e-3); worst "
+         "disc area error %.2f of its tolerance, round curve length %.2f of its; the pair's length %+.2f um "
+         "(tolerance 8 um)\n",
+         ao / (M_PI * 8100e-12) - 1, ai / (-M_PI * 3600e-12) - 1, worst_a, worst_l, pair_dl * 1e6);
+  ck_assert(fabs(ao / (M_PI * 8100e-12) - 1) <= 0.25 * (h / 90e-6) * (h / 90e-6) &&
+            fabs(ai / (-M_PI * 3600e-12) - 1) <= 0.25 * (h / 60e-6) * (h / 60e-6));
+  ck_assert(worst_a <= 1 && worst_l <= 1 && fabs(pair_dl) <= 2 * h);
+  film_curves_free(&c);
+  free(f);
+  tmesh_free(&m);
+}
+END_TEST
+
 /* geo/film_sector.geo with the split at r_split (the mesh beyond it kept
  * whatever the band) for 45, 90 and 180 degrees, the fine region off the
  * axis as fig2_4's: the triangles tile the sector (their area against the
@@ -977,7 +1056,7 @@ int main(void) {
   named_test t[] = {{"tri_kernel", tri_kernel}, {"tri_hmat", tri_hmat}, {"tri_hertz", tri_hertz},
                     {"tri_disc", tri_disc},
                     {"tri_contour", tri_contour},
-                    {"tri_spots", tri_spots}, {"tri_split", tri_split},
+                    {"tri_spots", tri_spots}, {"tri_split", tri_split}, {"tri_curves", tri_curves},
                     {"tri_wedge", tri_wedge}, {"tri_tangent_kernel", tri_tangent_kernel},
                     {"tri_tangent_disc", tri_tangent_disc}, {"tri_tangent_wedge", tri_tangent_wedge},
                     {"tri_axicorr", tri_axicorr}, {"axi_transfer", axi_transfer}};

@@ -19,15 +19,19 @@ static void crossing(const double *xy, const double *f, size_t a, size_t b, doub
 
 /* the level set's segment in triangle v (its two edge crossings into p[4])
  * if the triangle's vertices lie on both sides of the level: 1, else 0;
- * above[3] (may be NULL) which vertices are at or above it */
-static int tri_segment(const double *xy, const double *f, const size_t *v, double level, int *above, double *p) {
+ * above[3] (may be NULL) which vertices are at or above it; edge[4] (may
+ * be NULL) the crossed edges' nodes, each pair lower node first */
+static int tri_segment(const double *xy, const double *f, const size_t *v, double level, int *above, double *p,
+                       size_t *edge) {
   int ab[3], na = 0, m = 0;
   for (int k = 0; k < 3; k++) na += ab[k] = f[v[k]] >= level;
   if (above) memcpy(above, ab, sizeof ab);
   if (na == 0 || na == 3) return 0;
   for (int k = 0; k < 3; k++) {
     int k1 = (k + 1) % 3;
-    if (ab[k] != ab[k1]) crossing(xy, f, v[k], v[k1], level, p + 2 * m++);
+    if (ab[k] == ab[k1]) continue;
+    if (edge) edge[2 * m] = v[k] < v[k1] ? v[k] : v[k1], edge[2 * m + 1] = v[k] < v[k1] ? v[k1] : v[k];
+    crossing(xy, f, v[k], v[k1], level, p + 2 * m++);
   }
   return 1;
 }
@@ -41,7 +45,7 @@ int film_contour_build(size_t n, const double *xy, size_t nt, const size_t *tri,
   if (!c->xy) return -1;
   for (size_t t = 0; t < nt; t++) {
     double p[4];
-    if (!tri_segment(xy, f, tri + 3 * t, level, NULL, p)) continue;
+    if (!tri_segment(xy, f, tri + 3 * t, level, NULL, p, NULL)) continue;
     if (c->n == cap) {
       double *g = realloc(c->xy, 8 * cap * sizeof *g);
       if (!g) {
@@ -166,7 +170,7 @@ double film_spot_phi_max(const double *xy, size_t nt, const size_t *tri, const d
     const size_t *v = tri + 3 * t;
     int above[3], mine = 0;
     double p[4];
-    if (!tri_segment(xy, f, v, level, above, p)) continue;
+    if (!tri_segment(xy, f, v, level, above, p, NULL)) continue;
     for (int k = 0; k < 3; k++) mine |= !above[k] && label[v[k]] == which;
     for (int k = 0; mine && k < 2; k++) {
       double phi = atan2(p[2 * k + 1], p[2 * k]);
@@ -174,4 +178,128 @@ double film_spot_phi_max(const double *xy, size_t nt, const size_t *tri, const d
     }
   }
   return best;
+}
+
+/* ---- the level set as curves ------------------------------------------- */
+
+typedef struct {
+  size_t a, b, seg; /* a crossed edge (a < b) where segment seg starts */
+} edge_start;
+
+static int edge_cmp(const void *x, const void *y) {
+  const edge_start *p = x, *q = y;
+  return p->a != q->a ? (p->a < q->a ? -1 : 1) : p->b != q->b ? (p->b < q->b ? -1 : 1) : 0;
+}
+
+/* the segment starting at edge (a, b), or (size_t)-1 */
+static size_t starting_at(const edge_start *es, size_t ns, size_t a, size_t b) {
+  edge_start key = {a, b, 0};
+  const edge_start *hit = bsearch(&key, es, ns, sizeof *es, edge_cmp);
+  return hit ? hit->seg : (size_t)-1;
+}
+
+int film_contour_curves(size_t n, const double *xy, size_t nt, const size_t *tri, const double *f, double level,
+                        film_curves *c) {
+  (void)n;
+  memset(c, 0, sizeof *c);
+  size_t ns = 0, cap = 64;
+  double *p = malloc(4 * cap * sizeof *p);
+  size_t *e = malloc(4 * cap * sizeof *e);
+  int rc = -1;
+  if (!p || !e) goto out;
+  /* the segments, each oriented so that its triangle's nodes below the
+   * level lie on its left: the level set of a continuous field is then
+   * oriented alike in every triangle, and each crossed edge inside the mesh
+   * ends one segment and starts the next */
+  for (size_t t = 0; t < nt; t++) {
+    const size_t *v = tri + 3 * t;
+    int above[3];
+    double q[4];
+    size_t ek[4];
+    if (!tri_segment(xy, f, v, level, above, q, ek)) continue;
+    double cx = 0, cy = 0;
+    int nb = 0;
+    for (int k = 0; k < 3; k++)
+      if (!above[k]) cx += xy[2 * v[k]], cy += xy[2 * v[k] + 1], nb++;
+    cx /= nb, cy /= nb;
+    if ((q[2] - q[0]) * (cy - q[1]) - (q[3] - q[1]) * (cx - q[0]) < 0) { /* below on the right: reverse */
+      double tq[2] = {q[0], q[1]};
+      size_t te[2] = {ek[0], ek[1]};
+      q[0] = q[2], q[1] = q[3], q[2] = tq[0], q[3] = tq[1];
+      ek[0] = ek[2], ek[1] = ek[3], ek[2] = te[0], ek[3] = te[1];
+    }
+    if (ns == cap) {
+      double *g = realloc(p, 8 * cap * sizeof *g);
+      if (g) p = g;
+      size_t *h = g ? realloc(e, 8 * cap * sizeof *h) : NULL;
+      if (!h) goto out;
+      e = h, cap *= 2;
+    }
+    memcpy(p + 4 * ns, q, sizeof q), memcpy(e + 4 * ns, ek, sizeof ek), ns++;
+  }
+  edge_start *es = malloc((ns ? ns : 1) * sizeof *es);
+  unsigned char *used = calloc(ns ? ns : 1, 1), *is_next = calloc(ns ? ns : 1, 1);
+  c->start = malloc((ns + 1) * sizeof *c->start);
+  c->xy = malloc(2 * (2 * ns + 1) * sizeof *c->xy); /* at most one point more than segments per curve */
+  c->closed = malloc((ns ? ns : 1) * sizeof *c->closed);
+  if (!es || !used || !is_next || !c->start || !c->xy || !c->closed) {
+    free(es), free(used), free(is_next);
+    goto out;
+  }
+  for (size_t k = 0; k < ns; k++) es[k] = (edge_start){e[4 * k], e[4 * k + 1], k};
+  qsort(es, ns, sizeof *es, edge_cmp);
+  for (size_t k = 0; k < ns; k++) { /* a segment that some segment leads into */
+    size_t nx = starting_at(es, ns, e[4 * k + 2], e[4 * k + 3]);
+    if (nx != (size_t)-1) is_next[nx] = 1;
+  }
+  /* open curves first (from a segment nothing leads into: its start on the
+   * mesh's boundary), then the closed ones */
+  size_t np = 0;
+  for (int pass = 0; pass < 2; pass++)
+    for (size_t k0 = 0; k0 < ns; k0++) {
+      if (used[k0] || (pass == 0 && is_next[k0])) continue;
+      c->start[c->n] = np;
+      c->xy[2 * np] = p[4 * k0], c->xy[2 * np + 1] = p[4 * k0 + 1], np++;
+      size_t k = k0;
+      while (k != (size_t)-1 && !used[k]) {
+        used[k] = 1;
+        c->xy[2 * np] = p[4 * k + 2], c->xy[2 * np + 1] = p[4 * k + 3], np++;
+        k = starting_at(es, ns, e[4 * k + 2], e[4 * k + 3]);
+      }
+      c->closed[c->n] = k == k0;
+      if (c->closed[c->n]) np--; /* the first point is not repeated */
+      c->n++;
+    }
+  c->start[c->n] = np;
+  free(es), free(used), free(is_next);
+  rc = 0;
+out:
+  free(p), free(e);
+  if (rc) film_curves_free(c);
+  return rc;
+}
+
+void film_curves_free(film_curves *c) {
+  free(c->start), free(c->xy), free(c->closed);
+  memset(c, 0, sizeof *c);
+}
+
+double film_curve_length(const film_curves *c, size_t k) {
+  size_t a = c->start[k], b = c->start[k + 1];
+  double len = 0;
+  for (size_t i = a; i + 1 < b; i++)
+    len += hypot(c->xy[2 * i + 2] - c->xy[2 * i], c->xy[2 * i + 3] - c->xy[2 * i + 1]);
+  if (c->closed[k] && b > a)
+    len += hypot(c->xy[2 * a] - c->xy[2 * (b - 1)], c->xy[2 * a + 1] - c->xy[2 * (b - 1) + 1]);
+  return len;
+}
+
+double film_curve_area(const film_curves *c, size_t k) {
+  size_t a = c->start[k], b = c->start[k + 1];
+  double s = 0;
+  for (size_t i = a; i < b; i++) { /* the polygon closed by its chord (b - 1 -> a) */
+    size_t j = i + 1 < b ? i + 1 : a;
+    s += c->xy[2 * i] * c->xy[2 * j + 1] - c->xy[2 * j] * c->xy[2 * i + 1];
+  }
+  return s / 2;
 }

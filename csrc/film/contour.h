@@ -69,4 +69,28 @@ size_t film_dry_label(size_t n, size_t nt, const size_t *tri, const double *f, d
 double film_spot_phi_max(const double *xy, size_t nt, const size_t *tri, const double *f, double level,
                          const size_t *label, size_t which);
 
+/* The level set as curves: the segments chained through the edges they
+ * cross, each oriented with the region below the level (f < level: dry) on
+ * its left, so that a dry spot's line runs anticlockwise and a wet island's
+ * inside a dry region clockwise.  Curve k is the points xy[2 start[k] ..
+ * 2 start[k + 1] - 1]; closed[k] = 1 for a closed curve (its first point
+ * not repeated), 0 for one whose two ends lie on the mesh's boundary (a
+ * mirror plane, the outer arc).  Open curves come first. */
+typedef struct {
+  size_t n;               /* curves */
+  size_t *start;          /* n + 1 offsets into the points */
+  double *xy;             /* 2 per point [m] */
+  unsigned char *closed;  /* n */
+} film_curves;
+/* 0, or -1 on out of memory (c then empty; film_curves_free either way) */
+int film_contour_curves(size_t n, const double *xy, size_t nt, const size_t *tri, const double *f, double level,
+                        film_curves *c);
+void film_curves_free(film_curves *c);
+/* curve k's length (a closed one's closing segment included) */
+double film_curve_length(const film_curves *c, size_t k);
+/* the signed area of curve k's polygon, closed by the chord from its last
+ * point to its first (an open curve on a mirror plane: the area it cuts
+ * off with the plane); > 0 round a dry region */
+double film_curve_area(const film_curves *c, size_t k);
+
 #endif
