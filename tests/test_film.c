@@ -1452,7 +1452,36 @@ END_TEST
  * layer lies on the circle (chords at the tangential spacing: within
  * dt^2 / (8 rho)), and a field remapped from gmsh's own mesh keeps its
  * volume (1e-12). */
-static void band_case(int kind, double phi0, double cx, double cy, double rho0, const char *tag) {
+/* the distance from p to the polyline q (n points, closed or not) */
+static double polyline_dist(const double *p, const double *q, size_t n, int closed) {
+  double best = INFINITY;
+  for (size_t i = 0; i + 1 < n + (closed ? 1 : 0); i++) {
+    const double *a = q + 2 * i, *c = q + 2 * ((i + 1) % n);
+    double ex = c[0] - a[0], ey = c[1] - a[1], L2 = ex * ex + ey * ey;
+    double u = L2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / L2 : 0;
+    u = u < 0 ? 0 : u > 1 ? 1 : u;
+    best = fmin(best, hypot(p[0] - a[0] - u * ex, p[1] - a[1] - u * ey));
+  }
+  return best;
+}
+
+/* a band's line: round a circle (curve NULL: band_build from the radius
+ * rho0 about (cx, cy)) or round the curve's points (band_build_curve, the
+ * exact line being the curve itself, sampled finely, its deviation
+ * tolerance tol) */
+typedef struct {
+  int kind;
+  double phi0, cx, cy, rho0;
+  const double *curve;
+  size_t ncurve;
+  double tol;
+  const char *tag;
+} band_spec;
+
+static void band_case_spec(const band_spec *sp) {
+  int kind = sp->kind;
+  double phi0 = sp->phi0, cx = sp->cx, cy = sp->cy, rho0 = sp->rho0;
+  const char *tag = sp->tag;
   char msh[1200], err[4096];
   const char *od = getenv("WETAD_TEST_OUT");
   double R = 100e-6;
@@ -1462,8 +1491,12 @@ static void band_case(int kind, double phi0, double cx, double cy, double rho0, 
   for (size_t i = 0; i < nray; i++) rho[i] = rho0;
   band_opts bo = {.delta = 0.05e-6, .w_in = 0.5e-6, .w_out = 0.5e-6, .dt = 0.5e-6, .grow = 1.25};
   band b;
-  ck_assert_msg(band_build(kind, cx, cy, rho, nray, 0, psi1, phi0 * M_PI / 180, 0.95 * R, &bo, &b, err, sizeof err) == 0,
-                "%s", err);
+  if (sp->curve)
+    ck_assert_msg(band_build_curve(kind, sp->curve, sp->ncurve, phi0 * M_PI / 180, 0.95 * R, &bo, &b, err,
+                                   sizeof err) == 0, "%s: %s", tag, err);
+  else
+    ck_assert_msg(band_build(kind, cx, cy, rho, nray, 0, psi1, phi0 * M_PI / 180, 0.95 * R, &bo, &b, err,
+                             sizeof err) == 0, "%s", err);
   snprintf(msh, sizeof msh, "%s/band_%s.msh", od && *od ? od : "build/test-out", tag);
   size_t n, nt, *tri, n0, nt0, *tri0;
   double *xy, *xy0;
@@ -1504,13 +1537,14 @@ static void band_case(int kind, double phi0, double cx, double cy, double rho0, 
               (phi0 < 360 && (fabs(xy[2 * i + 1]) < 1e-12 * R || fabs(ph - phi0 * M_PI / 180) < 1e-9));
     if (!bnd && mag[i] > 0) lmax = fmax(lmax, fabs(lap[i]) / mag[i]);
   }
-  /* (d) the line layer on the circle */
+  /* (d) the line layer on the circle (the curve) */
   double dev = 0;
   for (size_t j = 0; j < b.np; j++) {
     const double *p = b.xy + 2 * (j * b.nl + b.kline);
-    dev = fmax(dev, fabs(hypot(p[0] - cx, p[1] - cy) - rho0));
+    dev = fmax(dev, sp->curve ? polyline_dist(p, sp->curve, sp->ncurve, kind == 2)
+                              : fabs(hypot(p[0] - cx, p[1] - cy) - rho0));
   }
-  double chord = bo.dt * bo.dt / (8 * rho0);
+  double chord = sp->curve ? sp->tol : bo.dt * bo.dt / (8 * rho0);
   /* (e) a field from gmsh's own mesh to the banded one */
   double *f0 = malloc(n0 * sizeof *f0), *f1 = malloc(n * sizeof *f1), unc;
   ck_assert(f0 && f1);
@@ -1518,8 +1552,8 @@ static void band_case(int kind, double phi0, double cx, double cy, double rho0, 
   ck_assert_msg(film_remap(n0, xy0, nt0, tri0, f0, n, xy, nt, tri, f1, &unc, err, sizeof err) == 0, "%s", err);
   double v0 = remap_volume(nt0, xy0, tri0, f0), v1 = remap_volume(nt, xy, tri, f1);
   printf("band %s: %zu band nodes (%zu rungs x %zu layers), %zu nodes in all (%zu without the band); negative "
-         "weights %zu; area %.2e of gmsh's; Laplacian of a linear field %.2e; line layer off the circle by %.2e um "
-         "(chords %.2e um); remapped volume %.2e (uncovered %.2e)\n", tag, b.np * b.nl, b.np, b.nl, n, n0, neg,
+         "weights %zu; area %.2e of gmsh's; Laplacian of a linear field %.2e; line layer off its line by %.2e um "
+         "(tolerance %.2e um); remapped volume %.2e (uncovered %.2e)\n", tag, b.np * b.nl, b.np, b.nl, n, n0, neg,
          fabs(A / A0 - 1), lmax, dev * 1e6, chord * 1e6, fabs(v1 / v0 - 1), unc / A0);
   ck_assert(neg == 0);
   ck_assert(fabs(A / A0 - 1) <= 1e-12);
@@ -1530,6 +1564,65 @@ static void band_case(int kind, double phi0, double cx, double cy, double rho0, 
   band_free(&b);
   free(z), free(lap), free(mag), free(f0), free(f1);
   free(xy), free(tri), free(outer), free(xy0), free(tri0), free(outer0);
+}
+
+static void band_case(int kind, double phi0, double cx, double cy, double rho0, const char *tag) {
+  band_spec sp = {.kind = kind, .phi0 = phi0, .cx = cx, .cy = cy, .rho0 = rho0, .tag = tag};
+  band_case_spec(&sp);
+}
+
+/* band_build_curve: (a) the circles of band_case given as points (every
+ * 20 nm, counter-clockwise round the dry disc), the line layer within the
+ * chords dt^2 / (8 rho) of the circle (a circle is its own low-pass: one
+ * Fourier mode); (b) a crescent that no centre sees star-shaped, the dry
+ * band rc - w < r < rc + w about the apex from the mirror plane phi = 0 to
+ * phi = 60 deg closed by a half disc of radius w (rc = 60 um, w = 6 um, on
+ * the 90 degree sector), the line layer within the chords plus the
+ * low-pass's smoothing of the curvature's jumps, (lam / 2 pi)^2 / w (lam =
+ * 8 dt the shortest wavelength kept), of the crescent; each band glued
+ * into gmsh's mesh with band_case's checks (weights, area, Laplacian,
+ * remapped volume). */
+static void band_curves(void) {
+  const double ds = 20e-9, dt = 0.5e-6, lam = 8 * dt;
+  /* (a) */
+  for (int c = 0; c < 2; c++) {
+    double cx = c ? 30e-6 : 60e-6, cy = c ? 20e-6 : 0, rho0 = c ? 12e-6 : 15e-6;
+    size_t n = (size_t)ceil((c ? 2 : 1) * M_PI * rho0 / ds) + (c ? 0 : 1);
+    double *p = malloc(2 * n * sizeof *p);
+    ck_assert(p);
+    for (size_t i = 0; i < n; i++) {
+      double a = c ? 2 * M_PI * (double)i / (double)n : M_PI * (double)i / (double)(n - 1);
+      p[2 * i] = cx + rho0 * cos(a), p[2 * i + 1] = c ? cy + rho0 * sin(a) : (i + 1 < n && i ? rho0 * sin(a) : 0);
+    }
+    band_spec sp = {.kind = c ? 2 : 1, .phi0 = c ? 360 : 90, .curve = p, .ncurve = n,
+                    .tol = 1.01 * dt * dt / (8 * rho0), .tag = c ? "curve_closed" : "curve_mirror"};
+    band_case_spec(&sp);
+    free(p);
+  }
+  /* (b) counter-clockwise round the dry crescent: out along r = rc + w, the
+   * cap, back along r = rc - w */
+  const double rc = 60e-6, w = 6e-6, pa = M_PI / 3;
+  size_t n1 = (size_t)ceil((rc + w) * pa / ds), n2 = (size_t)ceil(M_PI * w / ds), n3 = (size_t)ceil((rc - w) * pa / ds);
+  size_t n = n1 + n2 + n3 + 1, k = 0;
+  double *p = malloc(2 * n * sizeof *p);
+  ck_assert(p);
+  for (size_t i = 0; i < n1; i++, k++) {
+    double a = pa * (double)i / (double)n1;
+    p[2 * k] = (rc + w) * cos(a), p[2 * k + 1] = i ? (rc + w) * sin(a) : 0;
+  }
+  for (size_t i = 0; i < n2; i++, k++) { /* the cap about (rc cos pa, rc sin pa), from outside round to inside */
+    double a = pa + M_PI * (double)i / (double)n2;
+    p[2 * k] = rc * cos(pa) + w * cos(a), p[2 * k + 1] = rc * sin(pa) + w * sin(a);
+  }
+  for (size_t i = 0; i <= n3; i++, k++) {
+    double a = pa * (1 - (double)i / (double)n3);
+    p[2 * k] = (rc - w) * cos(a), p[2 * k + 1] = i < n3 ? (rc - w) * sin(a) : 0;
+  }
+  ck_assert_uint_eq(k, n);
+  double tol = dt * dt / (8 * w) + pow(lam / (2 * M_PI), 2) / w;
+  band_spec sp = {.kind = 1, .phi0 = 90, .curve = p, .ncurve = n, .tol = tol, .tag = "crescent"};
+  band_case_spec(&sp);
+  free(p);
 }
 
 /* the operator on the second mesh (normal and tangential), its blocks
@@ -1811,6 +1904,7 @@ START_TEST(band_mesh_test) {
   band_case(0, 90, 0, 0, 20e-6, "apex");
   band_case(1, 90, 60e-6, 0, 15e-6, "mirror");
   band_case(2, 360, 30e-6, 20e-6, 12e-6, "closed");
+  band_curves();
 }
 END_TEST
 

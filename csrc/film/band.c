@@ -2,6 +2,7 @@
  * band.h). */
 #define _DEFAULT_SOURCE /* realpath */
 #include "film/band.h"
+#include "film/band_int.h"
 
 #include <limits.h>
 #include <math.h>
@@ -229,6 +230,47 @@ static int triangulate(band *b, char *err, size_t len) {
   return 0;
 }
 
+/* the band round its centre line (b->kind, line, np set): normals, the
+ * core's and growth's widths within 0.6 of the line's radii of curvature
+ * and of win_lim, wout_lim on each side, the nodes, the triangles; on
+ * failure b is freed */
+int band_finish(band *b, double phi0, double r_max, double win_lim, double wout_lim, const band_opts *o, char *err,
+                size_t len) {
+  b->nrm = malloc(2 * b->np * sizeof *b->nrm);
+  if (!b->nrm) goto oom;
+  normals(b, phi0);
+  double rc_in, rc_out;
+  curvature(b, phi0, &rc_in, &rc_out);
+  /* a blend (o->blend) outward no farther than 0.95 of the way to r_max */
+  double room = INFINITY;
+  for (size_t j = 0; j < b->np; j++) room = fmin(room, r_max - hypot(b->line[2 * j], b->line[2 * j + 1]));
+  if (layers(o, 0.6 * fmin(win_lim, rc_in), 0.6 * fmin(wout_lim, rc_out), 0.95 * room, b, err, len)) goto fail;
+  size_t np = b->np, nl = b->nl;
+  int kind = b->kind;
+  b->xy = malloc(2 * np * nl * sizeof *b->xy);
+  if (!b->xy) goto oom;
+  for (size_t j = 0; j < np; j++)
+    for (size_t k = 0; k < nl; k++) {
+      double *x = b->xy + 2 * (j * nl + k);
+      x[0] = b->line[2 * j] + b->s[k] * b->nrm[2 * j];
+      x[1] = b->line[2 * j + 1] + b->s[k] * b->nrm[2 * j + 1];
+      double r = hypot(x[0], x[1]), ph = atan2(x[1], x[0]);
+      int on_mirror = kind < 2 && (j == 0 || j == np - 1);
+      if (r > r_max || (!on_mirror && phi0 < 2 * M_PI - 1e-12 && r > 0 && (ph < -1e-12 || ph > phi0 + 1e-12))) {
+        snprintf(err, len, "the band leaves the film at rung %zu, layer %zu (r = %.4g um, phi = %.4g deg)", j, k,
+                 r * 1e6, ph * 180 / M_PI);
+        goto fail;
+      }
+    }
+  if (triangulate(b, err, len)) goto fail;
+  return 0;
+oom:
+  snprintf(err, len, "out of memory");
+fail:
+  band_free(b);
+  return -1;
+}
+
 int band_build(int kind, double cx, double cy, const double *rho, size_t nray, double psi0, double psi1,
                double phi0, double r_max, const band_opts *o, band *b, char *err, size_t len) {
   memset(b, 0, sizeof *b);
@@ -252,39 +294,10 @@ int band_build(int kind, double cx, double cy, const double *rho, size_t nray, d
   int bad = resample(b, rs, nray, psi0, psi1, o->dt, &b->line, &b->np);
   free(rs);
   if (bad) goto oom;
-  b->nrm = malloc(2 * b->np * sizeof *b->nrm);
-  if (!b->nrm) goto oom;
-  normals(b, phi0);
-  /* each side no wider than 0.6 of the smallest radius of curvature that
-   * bends towards it (its normals meet there), the inner one also than 0.6
-   * of the smallest radius about c */
-  double rc_in, rc_out;
-  curvature(b, phi0, &rc_in, &rc_out);
-  /* a blend (o->blend) outward no farther than 0.95 of the way to r_max */
-  double room = INFINITY;
-  for (size_t j = 0; j < b->np; j++) room = fmin(room, r_max - hypot(b->line[2 * j], b->line[2 * j + 1]));
-  if (layers(o, 0.6 * fmin(rmin, rc_in), 0.6 * rc_out, 0.95 * room, b, err, len)) goto fail;
-  size_t np = b->np, nl = b->nl;
-  b->xy = malloc(2 * np * nl * sizeof *b->xy);
-  if (!b->xy) goto oom;
-  for (size_t j = 0; j < np; j++)
-    for (size_t k = 0; k < nl; k++) {
-      double *x = b->xy + 2 * (j * nl + k);
-      x[0] = b->line[2 * j] + b->s[k] * b->nrm[2 * j];
-      x[1] = b->line[2 * j + 1] + b->s[k] * b->nrm[2 * j + 1];
-      double r = hypot(x[0], x[1]), ph = atan2(x[1], x[0]);
-      int on_mirror = kind < 2 && (j == 0 || j == np - 1);
-      if (r > r_max || (!on_mirror && phi0 < 2 * M_PI - 1e-12 && r > 0 && (ph < -1e-12 || ph > phi0 + 1e-12))) {
-        snprintf(err, len, "the band leaves the film at rung %zu, layer %zu (r = %.4g um, phi = %.4g deg)", j, k,
-                 r * 1e6, ph * 180 / M_PI);
-        goto fail;
-      }
-    }
-  if (triangulate(b, err, len)) goto fail;
-  return 0;
+  /* the inner side no wider than 0.6 of the smallest radius about c either */
+  return band_finish(b, phi0, r_max, rmin, INFINITY, o, err, len);
 oom:
   snprintf(err, len, "out of memory");
-fail:
   band_free(b);
   return -1;
 }

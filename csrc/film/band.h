@@ -75,6 +75,20 @@ int band_build(int kind, double cx, double cy, const double *rho, size_t nray, d
                double phi0, double r_max, const band_opts *o, band *b, char *err, size_t len);
 void band_free(band *b);
 
+/* The band round any curve: pts (npts points) as film_contour_curves gives
+ * a line, counter-clockwise round the dry side; kind 2 a closed curve (no
+ * repeated end), kind 1 an open one from the mirror plane phi = 0 back to
+ * it, kind 0 one from phi = 0 to phi0 (only phi0 = pi: both planes on y =
+ * 0).  The curve is resampled uniformly in arc length and low-pass filtered
+ * in it (its Fourier series, an open curve's with its mirror image: so it
+ * meets the plane at right angles), at the tangential spacing dt; each
+ * side's core and growth reach at most 0.6 of the line's radius of
+ * curvature bending towards it and 0.3 of the distance along the normal to
+ * the line's other parts (a crescent's two sides across its dry region).
+ * b->cx, cy are NAN (no centre).  Fails as band_build. */
+int band_build_curve(int kind, const double *pts, size_t npts, double phi0, double r_max, const band_opts *o,
+                     band *b, char *err, size_t len);
+
 /* is band node (j, k) on the band's boundary (its first or last layer, or
  * an end rung on a mirror plane) */
 int band_on_boundary(const band *b, size_t j, size_t k);
