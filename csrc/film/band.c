@@ -162,7 +162,7 @@ static void normals(band *b, double phi0) {
 /* the smallest radius of curvature of the centre line where it bends
  * towards c (*in) and away from it (*out), from the circles through
  * neighbouring points (at a mirror plane the neighbour's image) */
-static void curvature(const band *b, double phi0, double *in, double *out) {
+void band_curvature(const band *b, double phi0, double *in, double *out) {
   *in = *out = INFINITY;
   size_t np = b->np;
   for (size_t j = 0; j < np; j++) {
@@ -240,7 +240,7 @@ int band_finish(band *b, double phi0, double r_max, double win_lim, double wout_
   if (!b->nrm) goto oom;
   normals(b, phi0);
   double rc_in, rc_out;
-  curvature(b, phi0, &rc_in, &rc_out);
+  band_curvature(b, phi0, &rc_in, &rc_out);
   /* a blend (o->blend) outward no farther than 0.95 of the way to r_max */
   double room = INFINITY;
   for (size_t j = 0; j < b->np; j++) room = fmin(room, r_max - hypot(b->line[2 * j], b->line[2 * j + 1]));

@@ -88,6 +88,13 @@ void band_free(band *b);
  * b->cx, cy are NAN (no centre).  Fails as band_build. */
 int band_build_curve(int kind, const double *pts, size_t npts, double phi0, double r_max, const band_opts *o,
                      band *b, char *err, size_t len);
+/* the centre line band_build_curve builds round (kind, pts as there): the
+ * curve low-pass filtered at the wavelength lam and resampled at about dt,
+ * into *line (malloc'd, 2 per point), *np.  0 or -1 (out of memory) */
+int band_curve_line(int kind, const double *pts, size_t npts, double dt, double lam, double **line, size_t *np);
+/* that line's smallest radius of curvature, bending either way (NAN: out
+ * of memory) */
+double band_curve_radius(int kind, const double *pts, size_t npts, double phi0, double dt, double lam);
 
 /* is band node (j, k) on the band's boundary (its first or last layer, or
  * an end rung on a mirror plane) */

@@ -16,4 +16,9 @@
 int band_finish(band *b, double phi0, double r_max, double win_lim, double wout_lim, const band_opts *o, char *err,
                 size_t len);
 
+/* the smallest radius of curvature of b's centre line where it bends
+ * towards its dry side (*in) and away from it (*out), from the circles
+ * through neighbouring points (at a mirror plane the neighbour's image) */
+void band_curvature(const band *b, double phi0, double *in, double *out);
+
 #endif

@@ -89,6 +89,53 @@ static double ray_hit(const double *line, size_t np, int closed, size_t j, const
   return best;
 }
 
+int band_curve_line(int kind, const double *pts, size_t npts, double dt, double lam, double **line, size_t *np) {
+  int closed = kind == 2;
+  double *q = NULL, *sm = NULL, L;
+  size_t m;
+  *line = NULL, *np = 0;
+  if (npts < 3 || !(dt > 0) || unfold(pts, npts, closed, &q, &m)) return -1;
+  double Lq = 0;
+  for (size_t i = 0; i < m; i++) Lq += hypot(q[2 * ((i + 1) % m)] - q[2 * i], q[2 * ((i + 1) % m) + 1] - q[2 * i + 1]);
+  /* the resampling at a quarter of dt (even, so that the open curve's far
+   * end is a sample) */
+  size_t M = 2 * (size_t)ceil(Lq / (dt / 4) / 2);
+  if (M < 64) M = 64;
+  sm = malloc(2 * M * sizeof *sm);
+  if (!sm || lowpass(q, m, M, lam, sm, &L)) return free(q), free(sm), -1;
+  free(q);
+  /* the open curve's half: samples 0 .. M/2 (the unfolded polygon's first
+   * point is the curve's first end; its far end is at half the length, the
+   * two halves being mirror images) */
+  size_t half = closed ? M : M / 2 + 1;
+  double Lc = closed ? L : L / 2;
+  size_t nseg = (size_t)ceil(Lc / dt);
+  if (nseg < 8) nseg = 8;
+  *np = closed ? nseg : nseg + 1;
+  *line = malloc(2 * *np * sizeof **line);
+  if (!*line) return free(sm), *np = 0, -1;
+  for (size_t j = 0; j < *np; j++) {
+    double x = (double)j / (double)nseg * (double)(closed ? M : M / 2);
+    size_t a = (size_t)floor(x);
+    if (a >= half - 1 && !closed) a = half - 2;
+    double f = x - (double)a;
+    size_t a1 = (a + 1) % M;
+    (*line)[2 * j] = sm[2 * a] + f * (sm[2 * a1] - sm[2 * a]);
+    (*line)[2 * j + 1] = sm[2 * a + 1] + f * (sm[2 * a1 + 1] - sm[2 * a + 1]);
+  }
+  free(sm);
+  return 0;
+}
+
+double band_curve_radius(int kind, const double *pts, size_t npts, double phi0, double dt, double lam) {
+  band b = {.kind = kind};
+  if (band_curve_line(kind, pts, npts, dt, lam, &b.line, &b.np)) return NAN;
+  double in, out;
+  band_curvature(&b, phi0, &in, &out);
+  free(b.line);
+  return fmin(in, out);
+}
+
 int band_build_curve(int kind, const double *pts, size_t npts, double phi0, double r_max, const band_opts *o,
                      band *b, char *err, size_t len) {
   memset(b, 0, sizeof *b);
@@ -110,44 +157,16 @@ int band_build_curve(int kind, const double *pts, size_t npts, double phi0, doub
              pts[2 * npts - 1]);
     return -1;
   }
-  double *q = NULL, *sm = NULL, L;
-  size_t m;
-  if (unfold(pts, npts, closed, &q, &m)) goto oom;
-  double Lq = 0;
-  for (size_t i = 0; i < m; i++) Lq += hypot(q[2 * ((i + 1) % m)] - q[2 * i], q[2 * ((i + 1) % m) + 1] - q[2 * i + 1]);
-  /* the resampling at a quarter of dt (even, so that the open curve's far
-   * end is a sample) */
-  size_t M = 2 * (size_t)ceil(Lq / (o->dt / 4) / 2);
-  if (M < 64) M = 64;
-  sm = malloc(2 * M * sizeof *sm);
-  if (!sm || lowpass(q, m, M, fmax(o->lam, 8 * o->dt), sm, &L)) goto oom;
-  /* the open curve's half: samples 0 .. M/2 (the unfolded polygon's first
-   * point is the curve's first end; its far end is at half the length only
-   * if the two halves are mirror images, which unfold makes them) */
-  size_t half = closed ? M : M / 2 + 1;
-  double Lc = closed ? L : L / 2;
-  size_t nseg = (size_t)ceil(Lc / o->dt);
-  if (nseg < 8) nseg = 8;
-  b->np = closed ? nseg : nseg + 1;
-  b->line = malloc(2 * b->np * sizeof *b->line);
-  if (!b->line) goto oom;
-  for (size_t j = 0; j < b->np; j++) {
-    double x = (double)j / (double)nseg * (double)(closed ? M : M / 2);
-    size_t a = (size_t)floor(x);
-    if (a >= half - 1 && !closed) a = half - 2;
-    double f = x - (double)a;
-    size_t a1 = (a + 1) % M;
-    b->line[2 * j] = sm[2 * a] + f * (sm[2 * a1] - sm[2 * a]);
-    b->line[2 * j + 1] = sm[2 * a + 1] + f * (sm[2 * a1 + 1] - sm[2 * a + 1]);
+  if (band_curve_line(kind, pts, npts, o->dt, fmax(o->lam, 8 * o->dt), &b->line, &b->np)) {
+    snprintf(err, len, "out of memory");
+    return -1;
   }
-  free(q), free(sm);
-  q = sm = NULL;
   /* the room on each side: half the distance along the normal to the
    * line's other parts (a crescent's two sides across its dry region, two
    * lines across a wet neck), the line's own neighbourhood (within 2 core
    * half-widths of arc) left out */
-  double win = INFINITY, wout = INFINITY;
-  size_t skip = (size_t)ceil(2 * fmax(o->w_in, o->w_out) / (Lc / (double)nseg)) + 1;
+  double win = INFINITY, wout = INFINITY, ds = hypot(b->line[2] - b->line[0], b->line[3] - b->line[1]);
+  size_t skip = (size_t)ceil(2 * fmax(o->w_in, o->w_out) / ds) + 1;
   for (size_t j = 0; j < b->np; j++) {
     size_t jm = closed ? (j + b->np - 1) % b->np : (j ? j - 1 : 0), jp = closed ? (j + 1) % b->np : (j + 1 < b->np ? j + 1 : j);
     double tx = b->line[2 * jp] - b->line[2 * jm], ty = b->line[2 * jp + 1] - b->line[2 * jm + 1], t = hypot(tx, ty);
@@ -156,9 +175,4 @@ int band_build_curve(int kind, const double *pts, size_t npts, double phi0, doub
     wout = fmin(wout, ray_hit(b->line, b->np, closed, j, nw, skip) / 2);
   }
   return band_finish(b, phi0, r_max, win, wout, o, err, len);
-oom:
-  free(q), free(sm);
-  snprintf(err, len, "out of memory");
-  band_free(b);
-  return -1;
 }

@@ -24,6 +24,19 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
   if (!pr->line_band) return 0;
   pr->band_fv = !strcmp(case_str(c, "film_mesh", "band_transfer"), "fv");
   pr->band_comove = !strcmp(case_str(c, "film_mesh", "band_comove"), "on");
+  pr->band_curve = !strcmp(case_str(c, "film_mesh", "band_line"), "curve");
+  if (pr->band_curve && pr->band_comove) {
+    const case_value *v = case_get(c, "film_mesh", "band_line");
+    snprintf(err, len, "%s:%d: [film_mesh] band_line = curve needs band_comove = off (the co-moving band's rungs "
+             "are read along rays)", c->path, v->line);
+    return -1;
+  }
+  if (pr->band_curve && !(pr->r_d > 0)) {
+    const case_value *v = case_get(c, "film_mesh", "band_line");
+    snprintf(err, len, "%s:%d: [film_mesh] band_line = curve needs the defect off the axis (r_d > 0): a spot on the "
+             "axis runs from mirror to mirror round the apex, which the rays follow", c->path, v->line);
+    return -1;
+  }
   if (pr->band_comove && pr->couette) {
     const case_value *v = case_get(c, "film_mesh", "band_comove");
     snprintf(err, len, "%s:%d: [film_mesh] band_comove = on needs [film] couette = off (the Couette term's "
@@ -53,6 +66,10 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
    * margin, at least r_line; beyond it the mesh stays the same, so that a
    * remesh moves no liquid there nor at the P = 0 arc */
   double r_end = pr->r_stop > 0 ? pr->r_stop : pr->ms.r_fine; /* the spot's radius about its centre */
+  /* band_line = curve: a spot that need not be centred on its defect (an
+   * egg off the axis reached 1.5 times its mean radius outward, tests/
+   * d3_off.case; a crescent along the perimeter): twice as far */
+  if (pr->band_curve) r_end *= 2;
   double reach = pr->r_d + r_end + 1.5 * (b->w_out + 5 * fmin(b->dt, pr->band_angle * r_end));
   pr->ms.r_split = fmax(pr->r_d + pr->ms.r_fine, reach); /* (the nucleation mesh about the defect inside it) */
   if (pr->ms.r_split >= 0.9 * pr->ms.R_out) {
@@ -98,12 +115,96 @@ static band_opts band_for(const d3_params *pr, double rmin) {
   return o;
 }
 
+/* is (x, y) inside the polygon of curve k (closed by its chord), even-odd */
+static int curve_holds(const film_curves *c, size_t k, double x, double y) {
+  size_t a = c->start[k], b = c->start[k + 1];
+  int in = 0;
+  for (size_t i = a; i < b; i++) {
+    const double *p = c->xy + 2 * i, *q = c->xy + 2 * (i + 1 < b ? i + 1 : a);
+    if ((p[1] > y) != (q[1] > y) && x < p[0] + (y - p[1]) * (q[0] - p[0]) / (q[1] - p[1])) in = !in;
+  }
+  return in;
+}
+
+/* band_line = curve: the defect's spot's line in the film h on the mesh
+ * (xy, tri): of the level set's curves the smallest (by area) that holds
+ * the point just off the mirror plane at the defect, else the one nearest
+ * the defect; its points into *pts (malloc'd), *npts, its kind for
+ * band_build_curve (1: from phi = 0 back to it, 0: on to phi0 = pi, 2:
+ * closed).  0; -1 with err (no curve, or one ending on the outer arc) */
+static int defect_curve(const d3_params *pr, size_t n, const double *xy, size_t nt, const size_t *tri,
+                        const double *h, double **pts, size_t *npts, int *kind, char *err, size_t len) {
+  film_curves c;
+  if (film_contour_curves(n, xy, nt, tri, h, HCL * pr->ph.hstar, &c)) {
+    snprintf(err, len, "out of memory (the contact line's curves)");
+    return -1;
+  }
+  size_t best = (size_t)-1, near = (size_t)-1;
+  double abest = INFINITY, dnear = INFINITY, py = 1e-3 * pr->w_d;
+  for (size_t k = 0; k < c.n; k++) {
+    double a = film_curve_area(&c, k);
+    if (a > 0 && a < abest && curve_holds(&c, k, pr->r_d, py)) abest = a, best = k;
+    for (size_t i = c.start[k]; i < c.start[k + 1]; i++) {
+      double dd = hypot(c.xy[2 * i] - pr->r_d, c.xy[2 * i + 1]);
+      if (dd < dnear) dnear = dd, near = k;
+    }
+  }
+  size_t k = best != (size_t)-1 ? best : near;
+  if (k == (size_t)-1) {
+    film_curves_free(&c);
+    snprintf(err, len, "no contact line");
+    return -1;
+  }
+  size_t a = c.start[k], m = c.start[k + 1] - a;
+  if (c.closed[k])
+    *kind = 2;
+  else {
+    const double *e0 = c.xy + 2 * a, *e1 = c.xy + 2 * (a + m - 1);
+    int on0 = fabs(e0[1]) <= 1e-9 * fabs(e0[0]) + 1e-15 && e0[0] > 0, on1 = fabs(e1[1]) <= 1e-9 * fabs(e1[0]) + 1e-15;
+    if (!on0 || !on1) {
+      snprintf(err, len, "the defect's spot's line ends off the mirror plane phi = 0 (at (%.4g, %.4g) and (%.4g, "
+               "%.4g) um: the outer arc, or a plane the band cannot meet)", e0[0] * 1e6, e0[1] * 1e6, e1[0] * 1e6,
+               e1[1] * 1e6);
+      film_curves_free(&c);
+      return -1;
+    }
+    *kind = e1[0] > 0 ? 1 : 0;
+  }
+  *pts = malloc(2 * m * sizeof **pts);
+  if (!*pts) {
+    film_curves_free(&c);
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  memcpy(*pts, c.xy + 2 * a, 2 * m * sizeof **pts);
+  *npts = m;
+  film_curves_free(&c);
+  return 0;
+}
+
 /* a new mesh is due: the first band once the dry spot's smallest radius
  * reaches band_start, then whenever the line has left the middle of its
  * band's core (0.6 of the core's half-width to either side) */
 int d3_remesh_due(d3 *d, const film_contour *fc, double rlo, double t) {
   const d3_params *pr = d->pr;
-  if (!pr->line_band || isnan(rlo)) return 0;
+  if (!pr->line_band) return 0;
+  if (pr->band_curve && d->bd.np) { /* the line as a curve: all of it inside the middle of the core */
+    double *cp, *ln;
+    size_t ncp, nln;
+    int kind;
+    char e[512];
+    if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e, sizeof e))
+      return 1; /* (the remesh then says why it cannot follow the line) */
+    /* as the band would be built round it: filtered at the band's lam
+     * (wiggles shorter than 4 core widths stay inside the core) */
+    int bad = band_curve_line(kind, cp, ncp, d->band_o.dt, fmax(d->band_o.lam, 8 * d->band_o.dt), &ln, &nln);
+    free(cp);
+    if (bad) return 1;
+    band_offset(&d->bd, ln, nln, &d->band_lo, &d->band_hi);
+    free(ln);
+    return d->band_hi > 0.6 * d->core_out || d->band_lo < -0.6 * d->core_in;
+  }
+  if (isnan(rlo)) return 0;
   double rho[BAND_RAYS], pts[2 * BAND_RAYS];
   int miss = line_rays(pr, fc, rho);
   if (!miss && d->bd.np) d3_rays_push(d, t, rho); /* (the co-moving band's speeds) */
@@ -123,12 +224,14 @@ int d3_remesh_due(d3 *d, const film_contour *fc, double rlo, double t) {
 
 /* the mesh with the band round the line rho (BAND_RAYS rays over [0, phi0])
  * with the options o: the band into *nb, the joined mesh into the arrays */
-static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band *nb, size_t *n1, double **xy1,
-                       size_t *nt1, size_t **tri1, unsigned char **outer1, size_t **map, char *err, size_t len) {
+static int band_remesh(const d3 *d, const double *rho, const double *cp, size_t ncp, int kind, const band_opts *o,
+                       band *nb, size_t *n1, double **xy1, size_t *nt1, size_t **tri1, unsigned char **outer1,
+                       size_t **map, char *err, size_t len) {
   const d3_params *pr = d->pr;
   /* the band stays inside the remeshed region r < r_split ([film_mesh] r_line) */
   double r_max = pr->ms.r_split > 0 ? 0.98 * pr->ms.r_split : 0.9 * pr->ms.R_out;
-  if (band_build(pr->r_d > 0, pr->r_d, 0, rho, BAND_RAYS, 0, pr->psi1, pr->phi0, r_max, o, nb, err, len)) {
+  if (cp ? band_build_curve(kind, cp, ncp, pr->phi0, r_max, o, nb, err, len)
+         : band_build(pr->r_d > 0, pr->r_d, 0, rho, BAND_RAYS, 0, pr->psi1, pr->phi0, r_max, o, nb, err, len)) {
     size_t l = strlen(err);
     if (pr->ms.r_split > 0)
       snprintf(err + l, len - l, " (the band must stay within r = %.4g um: r_stop and the band's width)",
@@ -147,8 +250,9 @@ static int band_remesh(const d3 *d, const double *rho, const band_opts *o, band 
 
 /* the current mesh replaced by the arrays (the band nb its line band); the
  * film and operator rebuilt on it */
-static int adopt_mesh(d3 *d, band *nb, const band_opts *o, const double *rho, size_t n1, double *xy1, size_t nt1,
-                      size_t *tri1, unsigned char *outer1, size_t *map, char *err, size_t len) {
+static int adopt_mesh(d3 *d, band *nb, const band_opts *o, const double *rho, double *cp, size_t ncp, int kind,
+                      size_t n1, double *xy1, size_t nt1, size_t *tri1, unsigned char *outer1, size_t *map, char *err,
+                      size_t len) {
   d->op_prev = d->fm.op; /* freed once the new operator has taken its fixed part (d3_finish) */
   d->fm.op = NULL;
   film_mesh_free(&d->fm);
@@ -161,6 +265,8 @@ static int adopt_mesh(d3 *d, band *nb, const band_opts *o, const double *rho, si
   d->bd = *nb;
   d->band_o = *o;
   memcpy(d->band_rho, rho, sizeof d->band_rho);
+  free(d->band_pts); /* (the curve, if the band was built round one: taken) */
+  d->band_pts = cp, d->band_npts = cp ? ncp : 0, d->band_kind = kind;
   d->core_in = nb->w_in, d->core_out = nb->w_out;
   d->n = n1, d->xy = xy1, d->nt = nt1, d->tri = tri1, d->outer = outer1;
   return d3_finish(d, err, len);
@@ -183,6 +289,38 @@ static int fv_moved_line(const d3_params *pr, size_t n1, const double *xy1, size
   return bad;
 }
 
+/* band_line = curve: the film x1 on the new mesh: its line moved by more
+ * than delta across the new band nb from the old one's cp? (compared by
+ * their offsets' range from nb's centre line) */
+static int fv_moved_curve(const d3_params *pr, const band *nb, size_t n1, const double *xy1, size_t nt1,
+                          const size_t *tri1, const double *x1, const double *cp, size_t ncp, double delta) {
+  double *h = malloc((n1 ? n1 : 1) * sizeof *h), *c1 = NULL, lo0, hi0, lo1, hi1;
+  size_t nc1;
+  int kind;
+  char e[512];
+  if (!h) return 1;
+  for (size_t i = 0; i < n1; i++) h[i] = pr->ph.hstar * x1[i];
+  int bad = defect_curve(pr, n1, xy1, nt1, tri1, h, &c1, &nc1, &kind, e, sizeof e) != 0;
+  free(h);
+  if (bad) return 1;
+  band_offset(nb, cp, ncp, &lo0, &hi0), band_offset(nb, c1, nc1, &lo1, &hi1);
+  free(c1);
+  return !(fabs(lo1 - lo0) <= delta && fabs(hi1 - hi0) <= delta);
+}
+
+/* the curve's equivalent radius 2 A / L (its area with the chord to the
+ * mirror plane over its length: a circle's radius, a half disc's on the
+ * plane, a crescent's full width) */
+static double curve_radius(const double *p, size_t m, int closed) {
+  double A = 0, L = 0;
+  for (size_t i = 0; i < m; i++) {
+    size_t j = (i + 1) % m;
+    A += p[2 * i] * p[2 * j + 1] - p[2 * j] * p[2 * i + 1];
+    if (closed || i + 1 < m) L += hypot(p[2 * j] - p[2 * i], p[2 * j + 1] - p[2 * i + 1]);
+  }
+  return L > 0 ? fabs(A) / L : 0;
+}
+
 /* the new mesh round the line of the last accepted state: the band, gmsh's
  * mesh of the rest, the film moved onto it conservatively (film/remap.h:
  * h's volume kept to round-off; P, the algebraic unknown, by the same
@@ -190,19 +328,36 @@ static int fv_moved_line(const d3_params *pr, size_t n1, const double *xy1, size
  * relax), the operator rebuilt */
 int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   const d3_params *pr = d->pr;
-  double t0 = util_now(), rho[BAND_RAYS], rmin = INFINITY;
-  film_contour fc;
-  if (film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * pr->ph.hstar, &fc)) {
-    snprintf(err, len, "t = %g s: out of memory (the contact line)", t);
-    return -1;
+  double t0 = util_now(), rho[BAND_RAYS], rmin = INFINITY, *cp = NULL;
+  size_t ncp = 0;
+  int kind = 0;
+  char e2[1024];
+  if (pr->band_curve && d->bd.np) { /* the line as a curve (the first band is built along rays) */
+    if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e2, sizeof e2)) {
+      snprintf(err, len, "t = %g s: the line band's curve: %.900s", t, e2);
+      return -1;
+    }
+    for (size_t k = 0; k < BAND_RAYS; k++) rho[k] = NAN;
+    /* the spacing along the line within band_angle of the filtered line's
+     * smallest radius of curvature (a circle's: its radius, as along rays) */
+    double lam0 = fmax(8 * (d->bd.s[d->bd.nl - 1] - d->bd.s[d->bd.nl - 2]), 4 * (pr->bo.w_in + pr->bo.w_out));
+    rmin = band_curve_radius(kind, cp, ncp, pr->phi0, fmin(pr->bo.dt, lam0 / 8), lam0);
+    if (!(rmin > 0)) rmin = curve_radius(cp, ncp, kind == 2);
+  } else {
+    film_contour fc;
+    if (film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * pr->ph.hstar, &fc)) {
+      snprintf(err, len, "t = %g s: out of memory (the contact line)", t);
+      return -1;
+    }
+    int miss = line_rays(pr, &fc, rho);
+    film_contour_free(&fc);
+    if (miss) {
+      snprintf(err, len, "t = %g s: a ray from the spot's centre misses the contact line: no band to build%s", t,
+               pr->band_curve ? "" : " (a spot not star-shaped about its defect: [film_mesh] band_line = curve)");
+      return -1;
+    }
+    for (size_t k = 0; k < BAND_RAYS; k++) rmin = fmin(rmin, rho[k]);
   }
-  int miss = line_rays(pr, &fc, rho);
-  film_contour_free(&fc);
-  if (miss) {
-    snprintf(err, len, "t = %g s: a ray from the spot's centre misses the contact line: no band to build", t);
-    return -1;
-  }
-  for (size_t k = 0; k < BAND_RAYS; k++) rmin = fmin(rmin, rho[k]);
   band_opts o = band_for(pr, rmin);
   /* the line's shape is as good as the mesh it was read from: the case's
    * triangles at first (their imprint filtered out), then the band's */
@@ -212,9 +367,9 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   size_t n1, nt1, *tri1, *map1;
   double *xy1, V0 = film_volume(&d->fm, &pr->ph, x);
   unsigned char *outer1;
-  char e2[1024];
-  if (band_remesh(d, rho, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, &map1, e2, sizeof e2)) {
+  if (band_remesh(d, rho, cp, ncp, kind, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, &map1, e2, sizeof e2)) {
     snprintf(err, len, "t = %g s: the line band's mesh: %.900s", t, e2);
+    free(cp);
     return -1;
   }
   double *x1 = malloc(2 * n1 * sizeof *x1), theta = 1, *xh = NULL;
@@ -232,7 +387,9 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
     bad = film_remap_fv(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, 0.5, x1, &theta, NULL, e2, sizeof e2) ||
           film_remap_fv(d->n, d->xy, d->nt, d->tri, x + d->n, n1, xy1, nt1, tri1, 0, x1 + n1, NULL, NULL, e2,
                         sizeof e2);
-    if (!bad && fv_moved_line(pr, n1, xy1, nt1, tri1, x1, rho, o.delta)) fv = 0, d->fv_fallbacks++;
+    if (!bad && (cp ? fv_moved_curve(pr, &nb, n1, xy1, nt1, tri1, x1, cp, ncp, o.delta)
+                    : fv_moved_line(pr, n1, xy1, nt1, tri1, x1, rho, o.delta)))
+      fv = 0, d->fv_fallbacks++;
   }
   if (!bad && !fv)
     bad = film_remap_cells(d->n, d->xy, d->nt, d->tri, x, n1, xy1, nt1, tri1, x1, NULL, e2, sizeof e2) ||
@@ -240,12 +397,12 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   if (fv && theta < d->theta_min) d->theta_min = theta;
   if (bad) {
     snprintf(err, len, "t = %g s: the transfer to the new mesh: %s", t, x1 ? e2 : "out of memory");
-    free(x1), free(xh), free(xy1), free(tri1), free(outer1), free(map1), band_free(&nb);
+    free(x1), free(xh), free(xy1), free(tri1), free(outer1), free(map1), band_free(&nb), free(cp);
     return -1;
   }
   free(xh);
   d->t_mesh += util_now() - t0;
-  if (adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, map1, err, len)) {
+  if (adopt_mesh(d, &nb, &o, rho, cp, ncp, kind, n1, xy1, nt1, tri1, outer1, map1, err, len)) {
     free(x1);
     return -1;
   }
@@ -282,6 +439,10 @@ int d3_write_band(const d3 *d, hid_t file) {
     rc |= h5out_attr_double(g, "w_out", o->w_out) | h5out_attr_double(g, "dt", o->dt);
     rc |= h5out_attr_double(g, "grow", o->grow) | h5out_attr_double(g, "lam", o->lam);
     rc |= h5out_attr_double(g, "blend", o->blend);
+    if (d->band_npts) { /* built round the line as a curve (band_line = curve) */
+      size_t dc[2] = {d->band_npts, 2};
+      rc |= h5out_dataset(g, "curve", 2, dc, d->band_pts) | h5out_attr_double(g, "curve_kind", d->band_kind);
+    }
     if (d->comove) { /* the co-moving band: its shifts and reference areas */
       size_t np = d->bd.np, dn[2] = {d->n, 1};
       double *sh = malloc(np * sizeof *sh);
@@ -333,7 +494,8 @@ int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
   hid_t g = H5Gopen2(f, "band", H5P_DEFAULT);
   int rk, bad = g < 0, moving = !bad && H5Lexists(g, "shift", H5P_DEFAULT) > 0;
   size_t dims[2], ds[2] = {0, 0}, da[2] = {0, 0}, dl[2] = {0, 0};
-  double *rho = NULL, *sh = NULL, *abar = NULL, *rt = NULL, *rr = NULL;
+  double *rho = NULL, *sh = NULL, *abar = NULL, *rt = NULL, *rr = NULL, *cp = NULL, ck = 0;
+  size_t dcv[2] = {0, 0};
   band_opts o = {0};
   if (!bad)
     bad = h5in_dataset(g, "rho", &rk, dims, &rho) || dims[0] != BAND_RAYS || h5in_attr_double(g, "delta", &o.delta) ||
@@ -341,6 +503,8 @@ int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
           h5in_attr_double(g, "dt", &o.dt) || h5in_attr_double(g, "grow", &o.grow) ||
           h5in_attr_double(g, "lam", &o.lam);
   if (!bad && h5in_attr_double(g, "blend", &o.blend)) o.blend = 0; /* (an older run.h5: none) */
+  if (!bad && H5Lexists(g, "curve", H5P_DEFAULT) > 0) /* built round the line as a curve */
+    bad = h5in_dataset(g, "curve", &rk, dcv, &cp) || rk != 2 || dcv[1] != 2 || h5in_attr_double(g, "curve_kind", &ck);
   if (!bad && moving)
     bad = h5in_dataset(g, "shift", &rk, ds, &sh) || h5in_dataset(g, "abar", &rk, da, &abar);
   if (!bad && H5Lexists(g, "ray_t", H5P_DEFAULT) > 0) {
@@ -355,8 +519,8 @@ int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
   double *xy1, *mv = NULL;
   unsigned char *outer1;
   int built = !bad;
-  if (built && band_remesh(d, rho, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, &map1, err, len)) {
-    free(rho), free(sh), free(abar);
+  if (built && band_remesh(d, rho, cp, dcv[0], (int)ck, &o, &nb, &n1, &xy1, &nt1, &tri1, &outer1, &map1, err, len)) {
+    free(rho), free(sh), free(abar), free(cp);
     return -1;
   }
   /* a co-moving band: its nodes where the stored run had them */
@@ -366,12 +530,12 @@ int d3_resume_band(d3 *d, hid_t f, char *err, size_t len) {
     xy1[2 * map1[k]] = mv[2 * k], xy1[2 * map1[k] + 1] = mv[2 * k + 1];
   free(mv);
   if (bad) {
-    free(rho), free(sh), free(abar);
+    free(rho), free(sh), free(abar), free(cp);
     if (built) free(xy1), free(tri1), free(outer1), free(map1), band_free(&nb);
     snprintf(err, len, "the stored line band in run.h5 is incomplete or does not fit its mesh");
     return -1;
   }
-  int rc = adopt_mesh(d, &nb, &o, rho, n1, xy1, nt1, tri1, outer1, map1, err, len);
+  int rc = adopt_mesh(d, &nb, &o, rho, cp, dcv[0], (int)ck, n1, xy1, nt1, tri1, outer1, map1, err, len);
   free(rho);
   if (!rc && moving) d->cm_d = sh, d->cm_abar = abar; /* (d3_comove_start) */
   else free(sh), free(abar);

@@ -662,7 +662,7 @@ done:
   free(d.xy), free(d.gx), free(d.tri), free(d.outer), free(d.x), free(d.h), free(d.q), free(d.out);
   band_free(&d.bd);
   d3_comove_free(&d);
-  free(d.bnode), free(d.ray_rho);
+  free(d.bnode), free(d.ray_rho), free(d.band_pts);
   film_balance_free(&d.bal);
   return rc;
 }

@@ -41,6 +41,8 @@ typedef struct {
   int line_band;        /* the mesh follows the line ([film_mesh] line_band) */
   int band_fv;          /* ... and its remeshes move the film by the second-order transfer (band_transfer) */
   int band_comove;      /* ... and its nodes move with the line between remeshes (band_comove; comove3d.c) */
+  int band_curve;       /* ... and its bands after the first are built round the defect's spot's line as a curve
+                         * (band_line = curve: film_contour_curves, band_build_curve), not along rays about it */
   band_opts bo;         /* its band (w_in the core's largest inward half-width) */
   double band_start;    /* the dry spot's smallest radius at which the band starts [m] */
   double band_angle;    /* the largest angle between rungs about the centre [rad] */
@@ -68,6 +70,9 @@ typedef struct {
   double band_lo, band_hi;    /* the line's offsets from the band's centre line at the last step [m] */
   double core_in, core_out;   /* the current band's core half-widths [m] */
   double band_rho[BAND_RAYS]; /* the line the current band was built round (--resume rebuilds it) */
+  double *band_pts;           /* ... or (band_npts > 0: band_line = curve) that line as a curve, band_npts points */
+  size_t band_npts;
+  int band_kind;              /* the curve's kind (band_build_curve) */
   band_opts band_o;
   int remeshes;
   size_t n_max;               /* the most film nodes of any mesh */
