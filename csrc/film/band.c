@@ -271,15 +271,21 @@ fail:
   return -1;
 }
 
-int band_build(int kind, double cx, double cy, const double *rho, size_t nray, double psi0, double psi1,
-               double phi0, double r_max, const band_opts *o, band *b, char *err, size_t len) {
+int band_start(band *b, int kind, double cx, double cy, const band_opts *o, size_t npts, const char *what, char *err,
+               size_t len) {
   memset(b, 0, sizeof *b);
   b->kind = kind, b->cx = cx, b->cy = cy;
-  if (!(o->delta > 0 && o->dt >= o->delta && o->grow > 1 && o->w_in >= 0 && o->w_out >= 0) || nray < 3 ||
+  if (!(o->delta > 0 && o->dt >= o->delta && o->grow > 1 && o->w_in >= 0 && o->w_out >= 0) || npts < 3 ||
       kind < 0 || kind > 2) {
-    snprintf(err, len, "bad band parameters (delta %g, dt %g, grow %g, %zu rays)", o->delta, o->dt, o->grow, nray);
+    snprintf(err, len, "bad band parameters (delta %g, dt %g, grow %g, %zu %s)", o->delta, o->dt, o->grow, npts, what);
     return -1;
   }
+  return 0;
+}
+
+int band_build(int kind, double cx, double cy, const double *rho, size_t nray, double psi0, double psi1,
+               double phi0, double r_max, const band_opts *o, band *b, char *err, size_t len) {
+  if (band_start(b, kind, cx, cy, o, nray, "rays", err, len)) return -1;
   double rmin = INFINITY;
   for (size_t i = 0; i < nray; i++) rmin = fmin(rmin, rho[i]);
   if (!(rmin > 0)) {

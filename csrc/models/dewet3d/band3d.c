@@ -182,17 +182,27 @@ static int defect_curve(const d3_params *pr, size_t n, const double *xy, size_t 
   return 0;
 }
 
+static double curve_radius(const double *p, size_t m, int closed);
+
 /* a new mesh is due: the first band once the dry spot's smallest radius
  * reaches band_start, then whenever the line has left the middle of its
  * band's core (0.6 of the core's half-width to either side) */
 int d3_remesh_due(d3 *d, const film_contour *fc, double rlo, double t) {
   const d3_params *pr = d->pr;
   if (!pr->line_band) return 0;
-  if (pr->band_curve && d->bd.np) { /* the line as a curve: all of it inside the middle of the core */
+  if (pr->band_curve) { /* the line as a curve: all of it inside the middle of the core */
     double *cp, *ln;
     size_t ncp, nln;
     int kind;
     char e[512];
+    if (!d->bd.np) { /* the first band once the spot's equivalent radius 2 A / L reaches band_start (on the
+                      * nucleation mesh a spot at the edge need not hold its defect, nor be star-shaped) */
+      if (isnan(rlo) && !isfinite(d->t_d)) return 0; /* (no dry spot yet) */
+      if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e, sizeof e)) return 0;
+      double rq = curve_radius(cp, ncp, kind == 2);
+      free(cp);
+      return rq >= pr->band_start;
+    }
     if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e, sizeof e))
       return 1; /* (the remesh then says why it cannot follow the line) */
     /* as the band would be built round it: filtered at the band's lam
@@ -332,7 +342,7 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   size_t ncp = 0;
   int kind = 0;
   char e2[1024];
-  if (pr->band_curve && d->bd.np) { /* the line as a curve (the first band is built along rays) */
+  if (pr->band_curve) { /* the line as a curve */
     if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e2, sizeof e2)) {
       snprintf(err, len, "t = %g s: the line band's curve: %.900s", t, e2);
       return -1;
@@ -340,7 +350,8 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
     for (size_t k = 0; k < BAND_RAYS; k++) rho[k] = NAN;
     /* the spacing along the line within band_angle of the filtered line's
      * smallest radius of curvature (a circle's: its radius, as along rays) */
-    double lam0 = fmax(8 * (d->bd.s[d->bd.nl - 1] - d->bd.s[d->bd.nl - 2]), 4 * (pr->bo.w_in + pr->bo.w_out));
+    double lam0 = fmax(8 * (d->bd.np ? d->bd.s[d->bd.nl - 1] - d->bd.s[d->bd.nl - 2] : pr->ms.lc_fine),
+                       4 * (pr->bo.w_in + pr->bo.w_out));
     rmin = band_curve_radius(kind, cp, ncp, pr->phi0, fmin(pr->bo.dt, lam0 / 8), lam0);
     if (!(rmin > 0)) rmin = curve_radius(cp, ncp, kind == 2);
   } else {

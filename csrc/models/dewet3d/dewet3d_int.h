@@ -41,7 +41,7 @@ typedef struct {
   int line_band;        /* the mesh follows the line ([film_mesh] line_band) */
   int band_fv;          /* ... and its remeshes move the film by the second-order transfer (band_transfer) */
   int band_comove;      /* ... and its nodes move with the line between remeshes (band_comove; comove3d.c) */
-  int band_curve;       /* ... and its bands after the first are built round the defect's spot's line as a curve
+  int band_curve;       /* ... and its bands are built round the defect's spot's line as a curve
                          * (band_line = curve: film_contour_curves, band_build_curve), not along rays about it */
   band_opts bo;         /* its band (w_in the core's largest inward half-width) */
   double band_start;    /* the dry spot's smallest radius at which the band starts [m] */
