@@ -29,6 +29,10 @@
  *      as d3_band's, the line across phi = 0 on both sides, the spot grown
  *      further outward than inward; its azimuthal apex phi_cl (series) with
  *      r_d phi_cl within 30% of its mean radius, no other dry spot.
+ *  d3_edge  a spot at the edge of the contact spot (tests/d3_edge.case and
+ *      d3_edge_2eta.case, the bands round the line as a curve): eta doubled
+ *      doubles t_d and the time to s_a = 2.5 um to 2%, d3_band's
+ *      conservation, no other spot, longer along the perimeter than across.
  *  edge_fits  Fig 2.13's power-law fits (scripts/fig2_13.py --selftest) on
  *      exact power laws and a 0.65 -> 1 crossover.
  *  interrupt  SIGTERM during the film solve (a cluster's preemption, Ctrl-C),
@@ -256,6 +260,75 @@ START_TEST(d3_viscosity) {
   ck_assert_msg(o1 <= w_d / 4 && o2 <= w_d / 4, "the first dry spot at r = %g, %g m, not at the defect", o1, o2);
   json_decref(s1), json_decref(s2), json_decref(sa);
   case_free(c1), case_free(c2), case_free(ca);
+}
+END_TEST
+
+/* A dry spot at the edge of the contact spot (tests/d3_edge.case: the
+ * defect at the Hertz radius 120 um of a small lens, the bands round the
+ * line as a curve; d3_edge_2eta.case: eta, t_c and t_end doubled), ~0.2 s
+ * past the onset (issue 20's tests on a cheap case):
+ *  - eta doubled doubles every time: t_d and the time from t_d until the
+ *    spot's half-length along the perimeter s_a = r_d phi_cl reaches
+ *    2.5 um, each to 2%;
+ *  - the bands followed a spot that nucleated off its defect (at the
+ *    thinnest film) and is not star-shaped about it: at least 3 remeshes,
+ *    each transfer keeping the volume to 1e-12, the run's balance to 1e-10
+ *    (backward Euler), no dry spot besides it;
+ *  - the thesis's anisotropy (L493, "the effect of dewetting speed being
+ *    higher along the perimeter"): at the end the spot's half-length along
+ *    the perimeter exceeds its half-width across it, (r_out - r_in) / 2 on
+ *    phi = 0. */
+static void edge_series(const run_paths *p, double **t, double **phi, double **rin, double **rout, size_t *ns) {
+  char path[4200];
+  util_path(path, sizeof path, "%s/run.h5", p->dir);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  ck_assert_msg(f >= 0, "cannot open %s", path);
+  int rank;
+  size_t dims[2];
+  ck_assert(h5in_dataset(f, "series/t", &rank, dims, t) == 0);
+  *ns = dims[0];
+  ck_assert(h5in_dataset(f, "series/phi_cl", &rank, dims, phi) == 0 && dims[0] == *ns);
+  ck_assert(h5in_dataset(f, "series/r_cl_in", &rank, dims, rin) == 0 && dims[0] == *ns);
+  ck_assert(h5in_dataset(f, "series/r_cl_out", &rank, dims, rout) == 0 && dims[0] == *ns);
+  H5Fclose(f);
+}
+
+START_TEST(d3_edge) {
+  const char *nm[2] = {"d3_edge", "d3_edge_2eta"};
+  case_t *c[2];
+  run_paths p[2];
+  json_t *s[2];
+  double td[2], T[2], sa_end = NAN, half_w = NAN;
+  const double S = 2.5e-6;
+  for (int k = 0; k < 2; k++) {
+    s[k] = run_case(nm[k], &c[k], &p[k]);
+    double *t, *phi, *rin, *rout;
+    size_t ns;
+    edge_series(&p[k], &t, &phi, &rin, &rout, &ns);
+    double r_d = case_num(c[k], "defect", "r_d");
+    for (size_t i = 0; i < ns; i++) phi[i] = isnan(phi[i]) ? 0 : r_d * phi[i]; /* s_a (0 before the onset) */
+    td[k] = jget(s[k], "t_d_s");
+    T[k] = num_first_crossing(t, phi, ns, 1, S) - td[k];
+    if (k == 0) sa_end = phi[ns - 1], half_w = (rout[ns - 1] - rin[ns - 1]) / 2;
+    double nr = jget(s[k], "remeshes"), dv = jget(s[k], "remesh_volume_change_max");
+    double bal = jget(s[k], "volume_balance_max"), sp = jget(s[k], "spots_besides_defect");
+    double off = fabs(jget(s[k], "onset_r_m") - r_d);
+    printf("d3_edge: %s: onset %.3g um outward of the defect, %g remeshes round the curve (each transfer %.2e, "
+           "tolerance 1e-12), balance %.2e (tolerance 1e-10), %g other spots (want 0)\n", nm[k], off * 1e6, nr, dv,
+           bal, sp);
+    ck_assert_msg(nr >= 3, "%s: %g remeshes", nm[k], nr);
+    ck_assert_msg(dv <= 1e-12 && bal <= 1e-10, "%s: transfer %.3e, balance %.3e", nm[k], dv, bal);
+    ck_assert_msg(sp == 0, "%s: %g dry spots besides the defect's", nm[k], sp);
+    free(t), free(phi), free(rin), free(rout);
+  }
+  printf("d3_edge: t_d = %.5g s, %.5g s (ratio %.4f); t(s_a = 2.5 um) - t_d = %.5g s, %.5g s (ratio %.4f; want 2 "
+         "within 2%%); at the end s_a = %.3g um along the perimeter against a half-width %.3g um across it (want "
+         "larger)\n", td[0], td[1], td[1] / td[0], T[0], T[1], T[1] / T[0], sa_end * 1e6, half_w * 1e6);
+  ck_assert_msg(isfinite(T[0]) && isfinite(T[1]) && T[0] > 0, "s_a did not reach 2.5 um");
+  ck_assert_msg(fabs(td[1] / td[0] / 2 - 1) <= 0.02, "t_d ratio %.4f", td[1] / td[0]);
+  ck_assert_msg(fabs(T[1] / T[0] / 2 - 1) <= 0.02, "t(s_a = 2.5 um) - t_d ratio %.4f", T[1] / T[0]);
+  ck_assert_msg(sa_end > half_w, "s_a %.3g um, half-width %.3g um", sa_end * 1e6, half_w * 1e6);
+  for (int k = 0; k < 2; k++) json_decref(s[k]), case_free(c[k]);
 }
 END_TEST
 
@@ -829,6 +902,7 @@ static int prefetch_wanted(const char *only, const char *name) {
       {"d3_viscosity", "dewet_tcs", "d3_eta", "d3_2eta"},
       {"d3_band", "d3_band"},
       {"d3_off", "d3_off"},
+      {"d3_edge", "d3_edge", "d3_edge_2eta"},
       {"d3_cm", "d3_cm", "d3_band"},
       {"edge_fits", NULL},
       {"scaling", NULL}};
@@ -858,7 +932,7 @@ static void prefetch(void) {
   if (only && (!strcmp(only, "chain") || !strcmp(only, "patgrid") || !strcmp(only, "motion"))) return; /* no runs */
   if (!plain || !*plain || access(plain, X_OK) != 0) plain = san;
   /* the longest first, so that the two slots end together */
-  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "d3_cm", "d3_band", "d3_off", "dewet_tcs_fine", "dewet_tcs_2eta",
+  const char *names[] = {"dewet_tcs", "dewet_cm_bal", "dewet_noS", "d3_cm", "d3_edge_2eta", "d3_edge", "d3_band", "d3_off", "dewet_tcs_fine", "dewet_tcs_2eta",
                          "dewet_cm_half", "d3_2eta", "d3_eta", "dewet_tcs43", "dewet_tcs43_fine", "dewet_cm",
                          "dewet_l1", "dewet_l1_half", "dewet_l4", "dewet_l4_half"};
   const size_t nd = sizeof names / sizeof names[0], nsan = 3, nj = nd + NSCALE;
@@ -1009,6 +1083,7 @@ int main(void) {
       {"d3_band", d3_band},
       {"d3_cm", d3_cm},
       {"d3_off", d3_off},
+      {"d3_edge", d3_edge},
       {"edge_fits", edge_fits},
       {"interrupt", interrupt},
       {"onset", onset},

@@ -184,6 +184,18 @@ static int defect_curve(const d3_params *pr, size_t n, const double *xy, size_t 
 
 static double curve_radius(const double *p, size_t m, int closed);
 
+int d3_line_ends(const d3 *d, double *r_in, double *r_out) {
+  double *cp;
+  size_t ncp;
+  int kind;
+  char e[512];
+  if (defect_curve(d->pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e, sizeof e)) return -1;
+  int ok = kind == 1;
+  if (ok) *r_in = fmin(cp[0], cp[2 * ncp - 2]), *r_out = fmax(cp[0], cp[2 * ncp - 2]);
+  free(cp);
+  return ok ? 0 : -1;
+}
+
 /* a new mesh is due: the first band once the dry spot's smallest radius
  * reaches band_start, then whenever the line has left the middle of its
  * band's core (0.6 of the core's half-width to either side) */

@@ -277,11 +277,12 @@ static int frame(d3 *d, double t) {
 }
 
 /* the run's stop ([output] stop) is reached: the onset, r_stop or
- * spots_stop dry spots besides the defect's (rcl the mean line of the last
- * step, spots its count of them) */
-static int stop_reached(const d3 *d, double rcl, double spots) {
+ * spots_stop dry spots besides the defect's over SPOT_STEPS steps in a row
+ * (rcl the mean line of the last step, held the steps in a row that had
+ * spots_stop of them) */
+static int stop_reached(const d3 *d, double rcl, int held) {
   return (d->pr->stop_td && !isnan(d->t_d)) || (d->pr->r_stop > 0 && rcl >= d->pr->r_stop) ||
-         (d->pr->spots_stop > 0 && spots >= d->pr->spots_stop);
+         (d->pr->spots_stop > 0 && held >= SPOT_STEPS);
 }
 
 static int hook_step(void *ctx, int step, double t, double dt, int its, const double *x, film_action *act) {
@@ -312,6 +313,9 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   int have_fc = line_contour(d, &fc);
   if (have_fc < 0) return -1;
   contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi, &rin, &rout);
+  /* band_line = curve: the line's crossings of phi = 0 are its curve's ends
+   * (a spot at the edge need not hold its defect, where the rays start) */
+  if (pr->band_curve && have_fc) d3_line_ends(d, &rin, &rout);
   int due = have_fc && d3_remesh_due(d, &fc, rlo, t); /* the line has left its band's core */
   if (have_fc) film_contour_free(&fc);
   double phi_cl, spots;
@@ -337,7 +341,8 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
               d->c->path, t, hypot(d->onset_x, d->onset_y) * 1e6,
               atan2(d->onset_y, d->onset_x) * 180 / M_PI, dist * 1e6, pr->w_d * 1e6);
   }
-  int stop = stop_reached(d, rcl, spots);
+  d->spots_held = pr->spots_stop > 0 && spots >= pr->spots_stop ? d->spots_held + 1 : 0;
+  int stop = stop_reached(d, rcl, d->spots_held);
   if (pr->prof_dt > 0 && t >= d->prof_next) {
     if (frame(d, t)) return -1;
     while (d->prof_next <= t) d->prof_next += pr->prof_dt;
@@ -433,16 +438,24 @@ static double aniso_at(const recorder *rec, double r) {
   return NAN;
 }
 
-/* the most dry spots besides the defect's at one step of the series (a
- * run.h5 older than the column: NAN there, left out), and the first time
- * there was one (NAN: never) */
+/* the most dry spots besides the defect's that the series holds at once
+ * over SPOT_STEPS accepted steps in a row (a run.h5 older than the column:
+ * NAN there, left out), and the first of those steps with one (NAN:
+ * never).  A spot counts once it has lasted: the first-order transfer onto
+ * a new band can leave a dry node beside the line for a step or two
+ * (tests/d3_off.case at the edge: one, for two steps). */
 static double spots_max(const recorder *rec, double *t_first) {
   double m = 0;
+  size_t ns = rec_steps(rec);
   *t_first = NAN;
-  for (size_t i = 0; i < rec_steps(rec); i++) {
-    const double *a = rec_row(rec, i);
-    if (a[S_SPOTS] > m) m = a[S_SPOTS];
-    if (a[S_SPOTS] >= 1 && isnan(*t_first)) *t_first = a[S_T];
+  for (size_t i = 0; i + SPOT_STEPS <= ns; i++) {
+    double lo = INFINITY;
+    for (size_t k = i; k < i + SPOT_STEPS; k++) {
+      double v = rec_row(rec, k)[S_SPOTS];
+      lo = fmin(lo, isnan(v) ? 0 : v);
+    }
+    if (lo > m) m = lo;
+    if (lo >= 1 && isnan(*t_first)) *t_first = rec_row(rec, i)[S_T];
   }
   return m;
 }
@@ -545,7 +558,9 @@ static int resume_run(d3 *d, filmts_opts *o, double *last_dt, char *err, size_t 
   if (f >= 0 && !h5in_attr_double(f, "onset_x_m", &ox) && !h5in_attr_double(f, "onset_y_m", &oy))
     d->onset_x = ox, d->onset_y = oy;
   if (f >= 0) H5Fclose(f);
-  if (stop_reached(d, rec_last(&d->rec, S_RCL), rec_last(&d->rec, S_SPOTS))) o->t_end = o->t0; /* the run had reached its stop */
+  for (size_t i = ns; i-- > 0 && d->pr->spots_stop > 0 && rec_row(&d->rec, i)[S_SPOTS] >= d->pr->spots_stop;)
+    d->spots_held++;
+  if (stop_reached(d, rec_last(&d->rec, S_RCL), d->spots_held)) o->t_end = o->t0; /* the run had reached its stop */
   int exact = rec_resume_opts(&d->rec, o);
   fprintf(stderr, "wetad: resuming at t = %.6g s (step %d; %s)\n", o->t0, d->steps,
           exact ? "the integrator's history kept: as if not stopped" : "no integrator history: BDF2 restarts");

@@ -22,6 +22,7 @@
 #define HCL 1.5       /* the contact line is where h = 1.5 h* (thesis 2.5.1) */
 #define BAND_RAYS 181 /* rays from the apex that read the line a band follows */
 #define CM_BLEND_CORES 4 /* a co-moving band's layers beyond its core: at least this many core half-widths */
+#define SPOT_STEPS 5    /* a dry spot counts once it has lasted this many accepted steps (dewet3d.c spots_max) */
 #define RAY_HIST 32    /* accepted states whose line the co-moving band's speeds are read from */
 #define BAND_NUC_L 6    /* with the band: lc_line's default in units of the cohesive zone l */
 #define BAND_NUC_MAX 13 /* ... and the coarsest measured to hand the line over (12.5 l; dewet3d.c) */
@@ -66,6 +67,7 @@ typedef struct {
   int steps, tty, resumed, restarts0;
   const filmop *fop;          /* the FE correction (NULL: the half-space alone) */
   size_t nmir;                /* mirror-plane nodes of the current mesh (d->out, by x) */
+  int spots_held;             /* accepted steps in a row with [output] spots_stop dry spots besides the defect's */
   band bd;                    /* the line band of the current mesh (bd.np = 0: none) */
   double band_lo, band_hi;    /* the line's offsets from the band's centre line at the last step [m] */
   double core_in, core_out;   /* the current band's core half-widths [m] */
@@ -137,6 +139,10 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len);
 /* a new band is due after this accepted step (fc: its contact line,
  * rlo: the line's smallest radius, NAN without one) */
 int d3_remesh_due(d3 *d, const film_contour *fc, double rlo, double t);
+/* band_line = curve: the defect's spot's line's two ends on the mirror
+ * plane phi = 0 (an open curve), inner and outer radius; 0, or -1 (no such
+ * curve: both left as they are) */
+int d3_line_ends(const d3 *d, double *r_in, double *r_out);
 /* the mesh rebuilt round the line of the accepted state x at t */
 int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len);
 /* run.h5's /band, and --resume from it */
