@@ -66,10 +66,11 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
    * margin, at least r_line; beyond it the mesh stays the same, so that a
    * remesh moves no liquid there nor at the P = 0 arc */
   double r_end = pr->r_stop > 0 ? pr->r_stop : pr->ms.r_fine; /* the spot's radius about its centre */
-  /* band_line = curve: a spot that need not be centred on its defect (an
-   * egg off the axis reached 1.5 times its mean radius outward, tests/
-   * d3_off.case; a crescent along the perimeter): twice as far */
-  if (pr->band_curve) r_end *= 2;
+  /* a spot off the axis need not be centred on its defect (tests/
+   * d3_off.case's reached 1.3 times its mean radius outward, and at
+   * band_angle 5 its band left r_split; a crescent along the perimeter):
+   * twice as far */
+  if (pr->r_d > 0) r_end *= 2;
   double reach = pr->r_d + r_end + 1.5 * (b->w_out + 5 * fmin(b->dt, pr->band_angle * r_end));
   pr->ms.r_split = fmax(pr->r_d + pr->ms.r_fine, reach); /* (the nucleation mesh about the defect inside it) */
   if (pr->ms.r_split >= 0.9 * pr->ms.R_out) {
