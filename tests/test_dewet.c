@@ -163,17 +163,34 @@ typedef struct {
   double *t, *h0, *rcl, *r, *H, *P;
 } run_data;
 
-static void read_run_h5(const run_paths *p, run_data *d) {
+/* the run's run.h5, opened read-only (the test fails if it cannot be) */
+static hid_t open_run_h5(const run_paths *p) {
   char path[4200];
   util_path(path, sizeof path, "%s/run.h5", p->dir);
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   ck_assert_msg(f >= 0, "cannot open %s", path);
+  return f;
+}
+
+/* series column `name` of the open run.h5 into *v: its length into *ns
+ * (set = 1), or checked against *ns (set = 0) */
+static void read_series(hid_t f, const char *name, double **v, size_t *ns, int set) {
+  char path[256];
   int rank;
   size_t dims[2];
-  ck_assert(h5in_dataset(f, "series/t", &rank, dims, &d->t) == 0);
-  d->ns = dims[0];
-  ck_assert(h5in_dataset(f, "series/h_axis", &rank, dims, &d->h0) == 0);
-  ck_assert(h5in_dataset(f, "series/r_cl", &rank, dims, &d->rcl) == 0);
+  snprintf(path, sizeof path, "series/%s", name);
+  ck_assert_msg(h5in_dataset(f, path, &rank, dims, v) == 0, "no %s in run.h5", path);
+  if (set) *ns = dims[0];
+  ck_assert_msg(dims[0] == *ns, "%s: %zu rows against %zu", path, dims[0], *ns);
+}
+
+static void read_run_h5(const run_paths *p, run_data *d) {
+  hid_t f = open_run_h5(p);
+  int rank;
+  size_t dims[2];
+  read_series(f, "t", &d->t, &d->ns, 1);
+  read_series(f, "h_axis", &d->h0, &d->ns, 0);
+  read_series(f, "r_cl", &d->rcl, &d->ns, 0);
   ck_assert(h5in_dataset(f, "r", &rank, dims, &d->r) == 0);
   d->n = dims[0];
   ck_assert(h5in_dataset(f, "h", &rank, dims, &d->H) == 0 && dims[0] == d->ns && dims[1] == d->n);
@@ -279,17 +296,11 @@ END_TEST
  *    the perimeter exceeds its half-width across it, (r_out - r_in) / 2 on
  *    phi = 0. */
 static void edge_series(const run_paths *p, double **t, double **phi, double **rin, double **rout, size_t *ns) {
-  char path[4200];
-  util_path(path, sizeof path, "%s/run.h5", p->dir);
-  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  ck_assert_msg(f >= 0, "cannot open %s", path);
-  int rank;
-  size_t dims[2];
-  ck_assert(h5in_dataset(f, "series/t", &rank, dims, t) == 0);
-  *ns = dims[0];
-  ck_assert(h5in_dataset(f, "series/phi_cl", &rank, dims, phi) == 0 && dims[0] == *ns);
-  ck_assert(h5in_dataset(f, "series/r_cl_in", &rank, dims, rin) == 0 && dims[0] == *ns);
-  ck_assert(h5in_dataset(f, "series/r_cl_out", &rank, dims, rout) == 0 && dims[0] == *ns);
+  hid_t f = open_run_h5(p);
+  read_series(f, "t", t, ns, 1);
+  read_series(f, "phi_cl", phi, ns, 0);
+  read_series(f, "r_cl_in", rin, ns, 0);
+  read_series(f, "r_cl_out", rout, ns, 0);
   H5Fclose(f);
 }
 

@@ -47,6 +47,12 @@ double num_first_crossing(const double *t, const double *r, size_t n, size_t str
 static inline double num_area2(const double *a, const double *b, const double *c) {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
+/* does the ray from (x, y) towards +x cross segment (p, q) (one end strictly
+ * above y, the other not): the even-odd test's step for a point in a polygon */
+static inline int num_ray_crosses(const double *p, const double *q, double x, double y) {
+  if ((p[1] > y) == (q[1] > y)) return 0;
+  return x < p[0] + (y - p[1]) * (q[0] - p[0]) / (q[1] - p[1]);
+}
 /* cot of the angle at p of the plane triangle (p, u, v) */
 static inline double num_cot(const double *p, const double *u, const double *v) {
   double ux = u[0] - p[0], uy = u[1] - p[1], vx = v[0] - p[0], vy = v[1] - p[1];

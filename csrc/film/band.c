@@ -271,7 +271,7 @@ fail:
   return -1;
 }
 
-int band_start(band *b, int kind, double cx, double cy, const band_opts *o, size_t npts, const char *what, char *err,
+int band_init(band *b, int kind, double cx, double cy, const band_opts *o, size_t npts, const char *what, char *err,
                size_t len) {
   memset(b, 0, sizeof *b);
   b->kind = kind, b->cx = cx, b->cy = cy;
@@ -285,7 +285,7 @@ int band_start(band *b, int kind, double cx, double cy, const band_opts *o, size
 
 int band_build(int kind, double cx, double cy, const double *rho, size_t nray, double psi0, double psi1,
                double phi0, double r_max, const band_opts *o, band *b, char *err, size_t len) {
-  if (band_start(b, kind, cx, cy, o, nray, "rays", err, len)) return -1;
+  if (band_init(b, kind, cx, cy, o, nray, "rays", err, len)) return -1;
   double rmin = INFINITY;
   for (size_t i = 0; i < nray; i++) rmin = fmin(rmin, rho[i]);
   if (!(rmin > 0)) {
@@ -337,12 +337,6 @@ int band_move(const band *b, const double *d, double *xy) {
   return 0;
 }
 
-/* even-odd crossings of the ray from (x, y) towards +x with segment (p, q) */
-static int crosses(const double *p, const double *q, double x, double y) {
-  if ((p[1] > y) == (q[1] > y)) return 0;
-  return x < p[0] + (y - p[1]) * (q[0] - p[0]) / (q[1] - p[1]);
-}
-
 int band_contains(const band *b, double x, double y) {
   size_t np = b->np, nl = b->nl;
   int in = 0;
@@ -350,18 +344,18 @@ int band_contains(const band *b, double x, double y) {
   if (b->kind == 2) {
     for (size_t j = 0; j < np; j++) {
       size_t j1 = (j + 1) % np;
-      in ^= crosses(NODE(j, 0), NODE(j1, 0), x, y);
-      in ^= crosses(NODE(j, nl - 1), NODE(j1, nl - 1), x, y);
+      in ^= num_ray_crosses(NODE(j, 0), NODE(j1, 0), x, y);
+      in ^= num_ray_crosses(NODE(j, nl - 1), NODE(j1, nl - 1), x, y);
     }
     return in;
   }
   for (size_t j = 0; j + 1 < np; j++) {
-    in ^= crosses(NODE(j, 0), NODE(j + 1, 0), x, y);
-    in ^= crosses(NODE(j, nl - 1), NODE(j + 1, nl - 1), x, y);
+    in ^= num_ray_crosses(NODE(j, 0), NODE(j + 1, 0), x, y);
+    in ^= num_ray_crosses(NODE(j, nl - 1), NODE(j + 1, nl - 1), x, y);
   }
   for (size_t k = 0; k + 1 < nl; k++) {
-    in ^= crosses(NODE(0, k), NODE(0, k + 1), x, y);
-    in ^= crosses(NODE(np - 1, k), NODE(np - 1, k + 1), x, y);
+    in ^= num_ray_crosses(NODE(0, k), NODE(0, k + 1), x, y);
+    in ^= num_ray_crosses(NODE(np - 1, k), NODE(np - 1, k + 1), x, y);
   }
 #undef NODE
   return in;

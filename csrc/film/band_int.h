@@ -10,7 +10,7 @@
 
 /* b emptied, its kind and centre set, and the options and the line's
  * point count (npts `what`) checked: 0, or -1 with err */
-int band_start(band *b, int kind, double cx, double cy, const band_opts *o, size_t npts, const char *what, char *err,
+int band_init(band *b, int kind, double cx, double cy, const band_opts *o, size_t npts, const char *what, char *err,
                size_t len);
 /* b->kind, b->line and b->np set (the centre line, counter-clockwise round
  * the dry side: its normals (ty, -tx) point into the wet side): the

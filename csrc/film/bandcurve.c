@@ -138,7 +138,7 @@ double band_curve_radius(int kind, const double *pts, size_t npts, double phi0, 
 
 int band_build_curve(int kind, const double *pts, size_t npts, double phi0, double r_max, const band_opts *o,
                      band *b, char *err, size_t len) {
-  if (band_start(b, kind, NAN, NAN, o, npts, "points", err, len)) return -1;
+  if (band_init(b, kind, NAN, NAN, o, npts, "points", err, len)) return -1;
   if (kind == 0 && fabs(phi0 - M_PI) > 1e-12) {
     snprintf(err, len, "a band round a curve from one mirror plane to the other needs phi0 = 180 deg (both planes on "
              "y = 0), not %g deg", phi0 * 180 / M_PI);

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/num.h"
+
 /* the crossing of edge (a, b), computed from the edge alone and in the same
  * order for both triangles that share it */
 static void crossing(const double *xy, const double *f, size_t a, size_t b, double level, double *p) {
@@ -302,4 +304,11 @@ double film_curve_area(const film_curves *c, size_t k) {
     s += c->xy[2 * i] * c->xy[2 * j + 1] - c->xy[2 * j] * c->xy[2 * i + 1];
   }
   return s / 2;
+}
+
+int film_curve_holds(const film_curves *c, size_t k, double x, double y) {
+  size_t a = c->start[k], b = c->start[k + 1];
+  int in = 0;
+  for (size_t i = a; i < b; i++) in ^= num_ray_crosses(c->xy + 2 * i, c->xy + 2 * (i + 1 < b ? i + 1 : a), x, y);
+  return in;
 }

@@ -92,5 +92,7 @@ double film_curve_length(const film_curves *c, size_t k);
  * point to its first (an open curve on a mirror plane: the area it cuts
  * off with the plane); > 0 round a dry region */
 double film_curve_area(const film_curves *c, size_t k);
+/* is (x, y) inside curve k's polygon (closed by its chord), even-odd */
+int film_curve_holds(const film_curves *c, size_t k, double x, double y);
 
 #endif

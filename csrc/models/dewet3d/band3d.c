@@ -116,25 +116,17 @@ static band_opts band_for(const d3_params *pr, double rmin) {
   return o;
 }
 
-/* is (x, y) inside the polygon of curve k (closed by its chord), even-odd */
-static int curve_holds(const film_curves *c, size_t k, double x, double y) {
-  size_t a = c->start[k], b = c->start[k + 1];
-  int in = 0;
-  for (size_t i = a; i < b; i++) {
-    const double *p = c->xy + 2 * i, *q = c->xy + 2 * (i + 1 < b ? i + 1 : a);
-    if ((p[1] > y) != (q[1] > y) && x < p[0] + (y - p[1]) * (q[0] - p[0]) / (q[1] - p[1])) in = !in;
-  }
-  return in;
-}
-
 /* band_line = curve: the defect's spot's line in the film h on the mesh
  * (xy, tri): of the level set's curves the smallest (by area) that holds
  * the point just off the mirror plane at the defect, else the one nearest
  * the defect; its points into *pts (malloc'd), *npts, its kind for
  * band_build_curve (1: from phi = 0 back to it, 0: on to phi0 = pi, 2:
- * closed).  0; -1 with err (no curve, or one ending on the outer arc) */
+ * closed), and (req not NULL) its equivalent radius 2 A / L (its area with
+ * the chord to the mirror plane over its length: a circle's radius, a half
+ * disc's on the plane, a crescent's full width).  0; -1 with err (no
+ * curve, or one ending on the outer arc) */
 static int defect_curve(const d3_params *pr, size_t n, const double *xy, size_t nt, const size_t *tri,
-                        const double *h, double **pts, size_t *npts, int *kind, char *err, size_t len) {
+                        const double *h, double **pts, size_t *npts, int *kind, double *req, char *err, size_t len) {
   film_curves c;
   if (film_contour_curves(n, xy, nt, tri, h, HCL * pr->ph.hstar, &c)) {
     snprintf(err, len, "out of memory (the contact line's curves)");
@@ -144,7 +136,7 @@ static int defect_curve(const d3_params *pr, size_t n, const double *xy, size_t 
   double abest = INFINITY, dnear = INFINITY, py = 1e-3 * pr->w_d;
   for (size_t k = 0; k < c.n; k++) {
     double a = film_curve_area(&c, k);
-    if (a > 0 && a < abest && curve_holds(&c, k, pr->r_d, py)) abest = a, best = k;
+    if (a > 0 && a < abest && film_curve_holds(&c, k, pr->r_d, py)) abest = a, best = k;
     for (size_t i = c.start[k]; i < c.start[k + 1]; i++) {
       double dd = hypot(c.xy[2 * i] - pr->r_d, c.xy[2 * i + 1]);
       if (dd < dnear) dnear = dd, near = k;
@@ -179,22 +171,37 @@ static int defect_curve(const d3_params *pr, size_t n, const double *xy, size_t 
   }
   memcpy(*pts, c.xy + 2 * a, 2 * m * sizeof **pts);
   *npts = m;
+  if (req) {
+    double L = film_curve_length(&c, k);
+    *req = L > 0 ? 2 * fabs(film_curve_area(&c, k)) / L : 0;
+  }
   film_curves_free(&c);
   return 0;
 }
 
-static double curve_radius(const double *p, size_t m, int closed);
-
-int d3_line_ends(const d3 *d, double *r_in, double *r_out) {
-  double *cp;
-  size_t ncp;
+int d3_curve_due(d3 *d, double *r_in, double *r_out) {
+  const d3_params *pr = d->pr;
+  double *cp, *ln, rq;
+  size_t ncp, nln;
   int kind;
   char e[512];
-  if (defect_curve(d->pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e, sizeof e)) return -1;
-  int ok = kind == 1;
-  if (ok) *r_in = fmin(cp[0], cp[2 * ncp - 2]), *r_out = fmax(cp[0], cp[2 * ncp - 2]);
+  if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, &rq, e, sizeof e))
+    return d->bd.np != 0; /* (no line: none to start a band round; with a band the remesh says why) */
+  if (kind == 1) *r_in = fmin(cp[0], cp[2 * ncp - 2]), *r_out = fmax(cp[0], cp[2 * ncp - 2]);
+  if (!d->bd.np) { /* the first band once the spot's equivalent radius reaches band_start (on the nucleation
+                    * mesh a spot at the edge need not hold its defect, nor be star-shaped) */
+    free(cp);
+    return rq >= pr->band_start;
+  }
+  /* all of it inside the middle of the core, as the band would be built
+   * round it: filtered at the band's lam (wiggles shorter than 4 core
+   * widths stay inside the core) */
+  int bad = band_curve_line(kind, cp, ncp, d->band_o.dt, fmax(d->band_o.lam, 8 * d->band_o.dt), &ln, &nln);
   free(cp);
-  return ok ? 0 : -1;
+  if (bad) return 1;
+  band_offset(&d->bd, ln, nln, &d->band_lo, &d->band_hi);
+  free(ln);
+  return d->band_hi > 0.6 * d->core_out || d->band_lo < -0.6 * d->core_in;
 }
 
 /* a new mesh is due: the first band once the dry spot's smallest radius
@@ -202,32 +209,7 @@ int d3_line_ends(const d3 *d, double *r_in, double *r_out) {
  * band's core (0.6 of the core's half-width to either side) */
 int d3_remesh_due(d3 *d, const film_contour *fc, double rlo, double t) {
   const d3_params *pr = d->pr;
-  if (!pr->line_band) return 0;
-  if (pr->band_curve) { /* the line as a curve: all of it inside the middle of the core */
-    double *cp, *ln;
-    size_t ncp, nln;
-    int kind;
-    char e[512];
-    if (!d->bd.np) { /* the first band once the spot's equivalent radius 2 A / L reaches band_start (on the
-                      * nucleation mesh a spot at the edge need not hold its defect, nor be star-shaped) */
-      if (isnan(rlo) && !isfinite(d->t_d)) return 0; /* (no dry spot yet) */
-      if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e, sizeof e)) return 0;
-      double rq = curve_radius(cp, ncp, kind == 2);
-      free(cp);
-      return rq >= pr->band_start;
-    }
-    if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e, sizeof e))
-      return 1; /* (the remesh then says why it cannot follow the line) */
-    /* as the band would be built round it: filtered at the band's lam
-     * (wiggles shorter than 4 core widths stay inside the core) */
-    int bad = band_curve_line(kind, cp, ncp, d->band_o.dt, fmax(d->band_o.lam, 8 * d->band_o.dt), &ln, &nln);
-    free(cp);
-    if (bad) return 1;
-    band_offset(&d->bd, ln, nln, &d->band_lo, &d->band_hi);
-    free(ln);
-    return d->band_hi > 0.6 * d->core_out || d->band_lo < -0.6 * d->core_in;
-  }
-  if (isnan(rlo)) return 0;
+  if (!pr->line_band || isnan(rlo)) return 0;
   double rho[BAND_RAYS], pts[2 * BAND_RAYS];
   int miss = line_rays(pr, fc, rho);
   if (!miss && d->bd.np) d3_rays_push(d, t, rho); /* (the co-moving band's speeds) */
@@ -323,25 +305,12 @@ static int fv_moved_curve(const d3_params *pr, const band *nb, size_t n1, const 
   char e[512];
   if (!h) return 1;
   for (size_t i = 0; i < n1; i++) h[i] = pr->ph.hstar * x1[i];
-  int bad = defect_curve(pr, n1, xy1, nt1, tri1, h, &c1, &nc1, &kind, e, sizeof e) != 0;
+  int bad = defect_curve(pr, n1, xy1, nt1, tri1, h, &c1, &nc1, &kind, NULL, e, sizeof e) != 0;
   free(h);
   if (bad) return 1;
   band_offset(nb, cp, ncp, &lo0, &hi0), band_offset(nb, c1, nc1, &lo1, &hi1);
   free(c1);
   return !(fabs(lo1 - lo0) <= delta && fabs(hi1 - hi0) <= delta);
-}
-
-/* the curve's equivalent radius 2 A / L (its area with the chord to the
- * mirror plane over its length: a circle's radius, a half disc's on the
- * plane, a crescent's full width) */
-static double curve_radius(const double *p, size_t m, int closed) {
-  double A = 0, L = 0;
-  for (size_t i = 0; i < m; i++) {
-    size_t j = (i + 1) % m;
-    A += p[2 * i] * p[2 * j + 1] - p[2 * j] * p[2 * i + 1];
-    if (closed || i + 1 < m) L += hypot(p[2 * j] - p[2 * i], p[2 * j + 1] - p[2 * i + 1]);
-  }
-  return L > 0 ? fabs(A) / L : 0;
 }
 
 /* the new mesh round the line of the last accepted state: the band, gmsh's
@@ -351,12 +320,12 @@ static double curve_radius(const double *p, size_t m, int closed) {
  * relax), the operator rebuilt */
 int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
   const d3_params *pr = d->pr;
-  double t0 = util_now(), rho[BAND_RAYS], rmin = INFINITY, *cp = NULL;
+  double t0 = util_now(), rho[BAND_RAYS], rmin = INFINITY, *cp = NULL, req = 0;
   size_t ncp = 0;
   int kind = 0;
   char e2[1024];
   if (pr->band_curve) { /* the line as a curve */
-    if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, e2, sizeof e2)) {
+    if (defect_curve(pr, d->n, d->xy, d->nt, d->tri, d->h, &cp, &ncp, &kind, &req, e2, sizeof e2)) {
       snprintf(err, len, "t = %g s: the line band's curve: %.900s", t, e2);
       return -1;
     }
@@ -366,7 +335,7 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
     double lam0 = fmax(8 * (d->bd.np ? d->bd.s[d->bd.nl - 1] - d->bd.s[d->bd.nl - 2] : pr->ms.lc_fine),
                        4 * (pr->bo.w_in + pr->bo.w_out));
     rmin = band_curve_radius(kind, cp, ncp, pr->phi0, fmin(pr->bo.dt, lam0 / 8), lam0);
-    if (!(rmin > 0)) rmin = curve_radius(cp, ncp, kind == 2);
+    if (!(rmin > 0)) rmin = req;
   } else {
     film_contour fc;
     if (film_contour_build(d->n, d->xy, d->nt, d->tri, d->h, HCL * pr->ph.hstar, &fc)) {
@@ -376,8 +345,8 @@ int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len) {
     int miss = line_rays(pr, &fc, rho);
     film_contour_free(&fc);
     if (miss) {
-      snprintf(err, len, "t = %g s: a ray from the spot's centre misses the contact line: no band to build%s", t,
-               pr->band_curve ? "" : " (a spot not star-shaped about its defect: [film_mesh] band_line = curve)");
+      snprintf(err, len, "t = %g s: a ray from the spot's centre misses the contact line: no band to build (a spot "
+               "not star-shaped about its defect: [film_mesh] band_line = curve)", t);
       return -1;
     }
     for (size_t k = 0; k < BAND_RAYS; k++) rmin = fmin(rmin, rho[k]);

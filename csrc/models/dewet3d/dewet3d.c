@@ -313,10 +313,11 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   int have_fc = line_contour(d, &fc);
   if (have_fc < 0) return -1;
   contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi, &rin, &rout);
-  /* band_line = curve: the line's crossings of phi = 0 are its curve's ends
-   * (a spot at the edge need not hold its defect, where the rays start) */
-  if (pr->band_curve && have_fc) d3_line_ends(d, &rin, &rout);
-  int due = have_fc && d3_remesh_due(d, &fc, rlo, t); /* the line has left its band's core */
+  /* the line has left its band's core; band_line = curve: the line's
+   * crossings of phi = 0 are its curve's ends (a spot at the edge need not
+   * hold its defect, where the rays start) */
+  int due = pr->line_band && pr->band_curve ? d3_curve_due(d, &rin, &rout)
+                                            : have_fc && d3_remesh_due(d, &fc, rlo, t);
   if (have_fc) film_contour_free(&fc);
   double phi_cl, spots;
   if (dry_spots(d, &phi_cl, &spots)) return -1;

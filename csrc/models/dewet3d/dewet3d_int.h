@@ -139,10 +139,13 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len);
 /* a new band is due after this accepted step (fc: its contact line,
  * rlo: the line's smallest radius, NAN without one) */
 int d3_remesh_due(d3 *d, const film_contour *fc, double rlo, double t);
-/* band_line = curve: the defect's spot's line's two ends on the mirror
- * plane phi = 0 (an open curve), inner and outer radius; 0, or -1 (no such
- * curve: both left as they are) */
-int d3_line_ends(const d3 *d, double *r_in, double *r_out);
+/* band_line = curve, once a step: the defect's spot's line as a curve;
+ * its two ends on the mirror plane phi = 0 (an open curve) to *r_in,
+ * *r_out (left as they are without one); whether a new mesh is due (the
+ * first band once the curve's equivalent radius 2 A / L reaches
+ * band_start, then whenever the line, filtered as a band is built round
+ * it, has left the middle of the core) */
+int d3_curve_due(d3 *d, double *r_in, double *r_out);
 /* the mesh rebuilt round the line of the accepted state x at t */
 int d3_remesh(d3 *d, double t, const double *x, char *err, size_t len);
 /* run.h5's /band, and --resume from it */
