@@ -140,12 +140,23 @@ wait $runner
 rc=$?
 echo "  the killed task's runner: $(( $(date +%s) - t0 )) s, exit $rc"
 restarts=$(scontrol show job "$job" 2>/dev/null | sed -n 's/.*Restarts=\([0-9]*\).*/\1/p' | head -1)
-if [ $rc -eq 0 ] && grep -q "exited 75" "$OUT"/.slurm/wetad-kill_slurm-case-*.out 2>/dev/null &&
-   grep -q "resuming at t = .*the integrator's history kept" "$OUT/kill_slurm.log" && [ "${restarts:-0}" -ge 1 ]; then
+# each part of the check on its own, so that a failure says which one
+why=""
+[ $rc -eq 0 ] || why="$why; the runner exited $rc"
+grep -q "exited 75" "$OUT"/.slurm/wetad-kill_slurm-case-*.out 2>/dev/null ||
+  why="$why; the task's Slurm log has no 'exited 75' (wetad did not checkpoint and exit on SIGTERM)"
+grep -q "resuming at t = .*the integrator's history kept" "$OUT/kill_slurm.log" 2>/dev/null ||
+  why="$why; wetad's log has no exact resume ('resuming at t = ... the integrator's history kept')"
+[ "${restarts:-0}" -ge 1 ] || why="$why; Slurm counts ${restarts:-no} restarts"
+if [ -z "$why" ]; then
   ok "the task checkpointed on SIGTERM (exit 75), was requeued (restarts $restarts) and resumed from its checkpoint"
 else
-  tail -5 "$OUT/kill_slurm.run.log" "$OUT/kill_slurm.log" "$OUT"/.slurm/wetad-kill_slurm-case-*.out 2>/dev/null
-  bad "the killed task did not requeue and resume (runner exit $rc, restarts '${restarts:-}')"
+  for f in "$OUT/kill_slurm.run.log" "$OUT/kill_slurm.log" "$OUT"/.slurm/wetad-kill_slurm-case-*.out; do
+    [ -f "$f" ] || { echo "  | $f: missing"; continue; }
+    echo "  | $f (its last 12 lines):"
+    tail -n 12 "$f" | tr '\r' '\n' | tail -n 12 | sed 's/^/  |   /'
+  done
+  bad "the killed task did not requeue and resume${why}"
 fi
 if [ -f "$OUT/kill_slurm/summary.json" ]; then
   read -r worst n key <<< "$(cmp_summary "$OUT/kill_ref/summary.json" "$OUT/kill_slurm/summary.json")"
