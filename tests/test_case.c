@@ -109,6 +109,10 @@ static const struct { const char *file; int line; const char *msg; } bad[] = {
     {"d3_phi0", 12, "[film_mesh] phi0: 60 is not one of 45, 90, 180, 360"},
     {"thread_wide", 16, "[thread] half_width: 2 um must be smaller than the box across the thread, Lx = 1.5 um"},
     {"thread_kinematics", 15, "[kinematics] b0: not used by model thread"},
+    {"d3_curve_comove", 14, "[film_mesh] band_line = curve needs band_comove = off"},
+    {"d3_curve_axis", 14, "[film_mesh] band_line = curve needs the defect off the axis (r_d > 0)"},
+    {"d3_comove_couette", 14, "[film_mesh] band_comove = on needs [film] couette = off"},
+    {"axi_stop_spots", 21, "[output] stop: spots is the 3-D models'"},
 };
 
 START_TEST(bad_in_process) {

@@ -25,24 +25,8 @@ int d3_read_band(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->band_fv = !strcmp(case_str(c, "film_mesh", "band_transfer"), "fv");
   pr->band_comove = !strcmp(case_str(c, "film_mesh", "band_comove"), "on");
   pr->band_curve = !strcmp(case_str(c, "film_mesh", "band_line"), "curve");
-  if (pr->band_curve && pr->band_comove) {
-    const case_value *v = case_get(c, "film_mesh", "band_line");
-    snprintf(err, len, "%s:%d: [film_mesh] band_line = curve needs band_comove = off (the co-moving band's rungs "
-             "are read along rays)", c->path, v->line);
-    return -1;
-  }
-  if (pr->band_curve && !(pr->r_d > 0)) {
-    const case_value *v = case_get(c, "film_mesh", "band_line");
-    snprintf(err, len, "%s:%d: [film_mesh] band_line = curve needs the defect off the axis (r_d > 0): a spot on the "
-             "axis runs from mirror to mirror round the apex, which the rays follow", c->path, v->line);
-    return -1;
-  }
-  if (pr->band_comove && pr->couette) {
-    const case_value *v = case_get(c, "film_mesh", "band_comove");
-    snprintf(err, len, "%s:%d: [film_mesh] band_comove = on needs [film] couette = off (the Couette term's "
-             "displacement of the last state at moving triangle nodes, film.h u_prev, is not built)", c->path, v->line);
-    return -1;
-  }
+  /* band_line = curve with band_comove, curve on the axis, comove with couette:
+   * refused when the case is read (keys.c dewet3d_validate) */
   double l = pr->l_cz;
   band_opts *b = &pr->bo;
   b->delta = case_num(c, "film_mesh", "band_delta");

@@ -63,6 +63,27 @@ static int dewet3d_validate(const case_t *c, char *err, size_t len) {
              "tile the plane)", c->path, ph->line, ph->num);
     return -1;
   }
+  /* the line band's options that exclude one another (band3d.c reads them) */
+  if (!strcmp(case_str(c, "film_mesh", "line_band"), "on")) {
+    const case_value *bl = case_get(c, "film_mesh", "band_line"), *cm = case_get(c, "film_mesh", "band_comove");
+    int curve = !strcmp(bl->str, "curve"), comove = !strcmp(cm->str, "on");
+    if (curve && comove) {
+      snprintf(err, len, "%s:%d: [film_mesh] band_line = curve needs band_comove = off (the co-moving band's rungs "
+               "are read along rays)", c->path, bl->line);
+      return -1;
+    }
+    if (curve && !(case_num(c, "defect", "r_d") > 0)) {
+      snprintf(err, len, "%s:%d: [film_mesh] band_line = curve needs the defect off the axis (r_d > 0): a spot on the "
+               "axis runs from mirror to mirror round the apex, which the rays follow", c->path, bl->line);
+      return -1;
+    }
+    if (comove && !strcmp(case_str(c, "film", "couette"), "on")) {
+      snprintf(err, len, "%s:%d: [film_mesh] band_comove = on needs [film] couette = off (the Couette term's "
+               "displacement of the last state at moving triangle nodes, film.h u_prev, is not built)", c->path,
+               cm->line);
+      return -1;
+    }
+  }
   const case_value *el = case_get(c, "film", "elastic");
   if (!strcmp(el->str, "off")) {
     snprintf(err, len, "%s:%d: [film] elastic: off (a rigid sphere) is not available in 3-D (on or halfspace)",
