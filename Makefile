@@ -79,7 +79,7 @@ table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 
 axi3d_WHAT := fig2_9 on the 3-D film engine (90 degree sector) to a mean r_cl of 30 um, against model A (issue 19)
 axi3d_model_a_WHAT := model A of axi3d: fig2_9 to r_cl = 30 um
 fig2_12_model_a_WHAT := model A with Fig 2.12's isotherm (5, 4), 12 mN/m, 10 nm, to just before its rim ring ruptures (where cases/fig2_12.case puts the edge defect)
-fig2_12_m2_WHAT := the edge defect with m = 2, (3, 2), 12 mN/m, 10 nm: the thesis's spontaneous dry spots all round the perimeter (L444), counted
+fig2_12_m2_WHAT := fig2_12 with m = 2, (3, 2), 12 mN/m, 10 nm, and no defect: the thesis's spontaneous dry spots all round the perimeter (L444), counted
 fig2_4_WHAT := dewetting nucleated off the centre at 91 um on the 3-D engine: inward and outward r_cl(t) against Eqs 2.1 and 2.2 (thesis Fig 2.4; hours of wall)
 PY := /usr/bin/python3
 
