@@ -16,7 +16,8 @@
 #     --signal=TERM` half-way between t_d and its end (taken from an
 #     uninterrupted local run of the same case): wetad checkpoints and exits
 #     75, the task requeues itself, the rerun resumes from the checkpoint
-#     (its log says so; Slurm counts one restart), and its summary equals
+#     (its log says so, with or without the integrator's history: below;
+#     Slurm counts one restart), and its summary equals
 #     the uninterrupted run's: t_d to 1e-6 relative and every other number
 #     to the printed digits (measured: equal).
 # The cluster is stopped at the end, also when a check fails.
@@ -145,16 +146,29 @@ why=""
 [ $rc -eq 0 ] || why="$why; the runner exited $rc"
 grep -q "exited 75" "$OUT"/.slurm/wetad-kill_slurm-case-*.out 2>/dev/null ||
   why="$why; the task's Slurm log has no 'exited 75' (wetad did not checkpoint and exit on SIGTERM)"
-grep -q "resuming at t = .*the integrator's history kept" "$OUT/kill_slurm.log" 2>/dev/null ||
-  why="$why; wetad's log has no exact resume ('resuming at t = ... the integrator's history kept')"
+# the resume itself: "resuming at t = ... (the integrator's history kept: as if
+# not stopped)", or, when the signal's checkpoint is the state at which the run
+# itself started its integrator afresh on a new grid, "(no integrator history:
+# BDF2 restarts)", as the uninterrupted run did there (seen here: the kill at
+# t = 6.01003 s, step 1304, a regrid of tests/dewet_tcs43.case; all 22 numbers
+# equal).  Either way the summary's equality below (tolerance 0) is the proof.
+resumed=$(grep -o "resuming at t = [^)]*)" "$OUT/kill_slurm.log" 2>/dev/null | tail -n 1)
+[ -n "$resumed" ] || why="$why; wetad's log has no resume ('resuming at t = ...')"
 [ "${restarts:-0}" -ge 1 ] || why="$why; Slurm counts ${restarts:-no} restarts"
 if [ -z "$why" ]; then
-  ok "the task checkpointed on SIGTERM (exit 75), was requeued (restarts $restarts) and resumed from its checkpoint"
+  ok "the task checkpointed on SIGTERM (exit 75), was requeued (restarts $restarts) and resumed from its checkpoint (wetad: '$resumed')"
 else
   for f in "$OUT/kill_slurm.run.log" "$OUT/kill_slurm.log" "$OUT"/.slurm/wetad-kill_slurm-case-*.out; do
     [ -f "$f" ] || { echo "  | $f: missing"; continue; }
     echo "  | $f (its last 12 lines):"
     tail -n 12 "$f" | tr '\r' '\n' | tail -n 12 | sed 's/^/  |   /'
+  done
+  # what Slurm itself did with the job (a requeue it made, a node it lost, a launch it failed)
+  for f in "$CL/slurmctld.log" "$CL/slurmd.log"; do
+    [ -f "$f" ] || continue
+    echo "  | $f (the job's and the node's lines, the last 15):"
+    grep -iE "JobId=${job:-none}[^0-9]|job ${job:-none}[^0-9]|requeue|not responding|credential|node_fail|launch" "$f" |
+      tail -n 15 | sed 's/^/  |   /'
   done
   bad "the killed task did not requeue and resume${why}"
 fi
