@@ -315,9 +315,11 @@ static int hook_step(void *ctx, int step, double t, double dt, int its, const do
   contact_line(d, have_fc ? &fc : NULL, &rcl, &rlo, &rhi, &rin, &rout);
   /* the line has left its band's core; band_line = curve: the line's
    * crossings of phi = 0 are its curve's ends (a spot at the edge need not
-   * hold its defect, where the rays start) */
-  int due = pr->line_band && pr->band_curve ? d3_curve_due(d, &rin, &rout)
-                                            : have_fc && d3_remesh_due(d, &fc, rlo, t);
+   * hold its defect, where the rays start).  Without a node below the level
+   * and without a band there is no curve and nothing due: the curves are
+   * not traced over the whole mesh at every step before the onset */
+  int curve = pr->line_band && pr->band_curve, dry = hmin < HCL * pr->ph.hstar;
+  int due = curve ? (dry || d->bd.np) && d3_curve_due(d, &rin, &rout) : have_fc && d3_remesh_due(d, &fc, rlo, t);
   if (have_fc) film_contour_free(&fc);
   double phi_cl, spots;
   if (dry_spots(d, &phi_cl, &spots)) return -1;
