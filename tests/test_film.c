@@ -72,6 +72,11 @@
  *      nodal value); (c) to the 3 um mesh, whose polygonal arc differs, the
  *      volume changes by less than the uncovered area times the field's
  *      largest value.
+ *  newton_floor  Newton's convergence test behind a round-off floor
+ *      (film_snes_converged's update rule): a root behind a residual noise
+ *      floor that the line search cannot pass is accepted, within 1e-3 of
+ *      the integrator's atol_h / h* of the root; a stall 20 atol_h / h* from
+ *      the root is refused (at the test).
  */
 #include <check.h>
 #include <math.h>
@@ -83,6 +88,7 @@
 #include "base/num.h"
 #include "film/film.h"
 #include "film/filmts.h"
+#include "film/newton.h"
 #include "film/band.h"
 #include "film/remap.h"
 #include "base/util.h"
@@ -1908,6 +1914,108 @@ START_TEST(band_mesh_test) {
 }
 END_TEST
 
+
+/* Newton's convergence test behind a round-off floor (film_snes_converged,
+ * newton.c: the update rule).  F_i(x) = a (x_i - x*_i) + nu sin(1e12 x_i)
+ * on 50 unknowns, J = a I: the sine stands for round-off, a residual noise
+ * of size nu that no step can reduce, at which the backtracking line
+ * search fails.  The SNES is set up as filmts.c sets it (NEWTONLS, BT,
+ * snes_atol 1e-7, the floor and stall rules), tol_h = atol_h / h* = 5e-3.
+ *  (a) a = 1e4, x0 - x* = 1e-2 (fn0 7e2), nu = 1e-3: the floor (7e-3) is
+ *      above 1e-6 fn0 and above 1e3 snes_atol, so the old rule alone failed
+ *      the solve; the update rule converges it, and the iterate is within
+ *      1e-3 tol_h of the root (the rule's own bound; the noise leaves
+ *      ~nu / a = 1e-7);
+ *  (b) a = 1, x0 - x* = 1e3, nu = 0.1: the residual also stalls below
+ *      1e-3 fn0, but the iterate is ~nu / a = 0.1 = 20 tol_h from the root:
+ *      the rule must fail the solve (its updates at the stall are that
+ *      large), so the time step is retried, as before. */
+typedef struct {
+  double a, nu;
+} floor_prob;
+
+static PetscErrorCode floor_f(SNES snes, Vec X, Vec F, void *ctx) {
+  (void)snes;
+  const floor_prob *p = ctx;
+  const PetscScalar *x;
+  PetscScalar *f;
+  PetscInt n;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetLocalSize(X, &n));
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArray(F, &f));
+  for (PetscInt i = 0; i < n; i++) f[i] = p->a * (x[i] - (1 + 0.01 * i)) + p->nu * sin(1e12 * x[i]);
+  PetscCall(VecRestoreArray(F, &f));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode floor_j(SNES snes, Vec X, Mat J, Mat P, void *ctx) {
+  (void)snes, (void)X, (void)J;
+  const floor_prob *p = ctx;
+  PetscInt n;
+  PetscFunctionBeginUser;
+  PetscCall(MatGetSize(P, &n, NULL));
+  for (PetscInt i = 0; i < n; i++) PetscCall(MatSetValue(P, i, i, p->a, INSERT_VALUES));
+  PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+/* one solve: its reason, and the largest |x - x*| at its end */
+static SNESConvergedReason floor_solve(double a, double dx0, double nu, double tol_h, double *err) {
+  const PetscInt n = 50;
+  floor_prob p = {a, nu};
+  SNES snes;
+  Vec X, F;
+  Mat J;
+  ck_assert(!SNESCreate(PETSC_COMM_SELF, &snes));
+  ck_assert(!VecCreateSeq(PETSC_COMM_SELF, n, &X) && !VecDuplicate(X, &F));
+  ck_assert(!MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 1, NULL, &J));
+  ck_assert(!SNESSetFunction(snes, F, floor_f, &p) && !SNESSetJacobian(snes, J, J, floor_j, &p));
+  ck_assert(!SNESSetType(snes, SNESNEWTONLS));
+  ck_assert(!SNESSetTolerances(snes, 1e-7, 1e-14, 1e-14, 30, 10000));
+  film_snes_test st = {.stall = 1, .atol = 1e-7, .n = (size_t)n, .tol_h = tol_h, .dk = NAN};
+  ck_assert(!SNESSetConvergenceTest(snes, film_snes_converged, &st, NULL));
+  ck_assert(!SNESSetMaxNonlinearStepFailures(snes, 1000000));
+  SNESLineSearch ls;
+  ck_assert(!SNESGetLineSearch(snes, &ls) && !SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  KSP ksp;
+  PC pc;
+  ck_assert(!SNESGetKSP(snes, &ksp) && !KSPSetType(ksp, KSPPREONLY) && !KSPGetPC(ksp, &pc) && !PCSetType(pc, PCJACOBI));
+  PetscScalar *x;
+  ck_assert(!VecGetArray(X, &x));
+  for (PetscInt i = 0; i < n; i++) x[i] = 1 + 0.01 * i + dx0;
+  ck_assert(!VecRestoreArray(X, &x));
+  ck_assert(!SNESSolve(snes, NULL, X));
+  SNESConvergedReason r;
+  PetscInt its;
+  ck_assert(!SNESGetConvergedReason(snes, &r) && !SNESGetIterationNumber(snes, &its));
+  const PetscScalar *xr;
+  ck_assert(!VecGetArrayRead(X, &xr));
+  *err = 0;
+  for (PetscInt i = 0; i < n; i++) *err = fmax(*err, fabs(xr[i] - (1 + 0.01 * i)));
+  ck_assert(!VecRestoreArrayRead(X, &xr));
+  printf("newton_floor: a = %g, x0 - x* = %g, nu = %g: %s after %d iterations, max |x - x*| = %.3g (tol_h %g)\n", a,
+         dx0, nu, SNESConvergedReasons[r], (int)its, *err, tol_h);
+  film_snes_test_free(&st);
+  SNESDestroy(&snes), VecDestroy(&X), VecDestroy(&F), MatDestroy(&J);
+  return r;
+}
+
+START_TEST(newton_floor) {
+  ck_assert(filmts_init() == 0);
+  const double tol_h = 0.05e-9 / 10e-9;
+  double err;
+  SNESConvergedReason r = floor_solve(1e4, 1e-2, 1e-3, tol_h, &err);
+  ck_assert_msg(r > 0, "(a) a root behind the floor: %s", SNESConvergedReasons[r]);
+  ck_assert_msg(err <= 1e-3 * tol_h, "(a) converged %.3g from the root (bound 1e-3 tol_h = %.3g)", err, 1e-3 * tol_h);
+  r = floor_solve(1, 1e3, 0.1, tol_h, &err);
+  ck_assert_msg(r < 0, "(b) a stall %.3g from the root (%.3g tol_h) was called converged (%s)", err, err / tol_h,
+                SNESConvergedReasons[r]);
+}
+END_TEST
+
 int main(void) {
   const named_test tests[] = {
       {"jacobian", jacobian},
@@ -1928,6 +2036,7 @@ int main(void) {
       {"gcl_restart", gcl_restart},
       {"gcl_2d", gcl_2d},
       {"volume_moving_2d", volume_moving_2d},
-      {"ehl_moving_mf", ehl_moving_mf}};
+      {"ehl_moving_mf", ehl_moving_mf},
+      {"newton_floor", newton_floor}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
 }

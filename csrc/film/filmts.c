@@ -522,7 +522,7 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESSetType(snes, SNESNEWTONLS));
   PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
-  c->st = (film_snes_test){.stall = c->mf, .atol = o->snes_atol};
+  c->st = (film_snes_test){.stall = c->mf, .atol = o->snes_atol, .n = n, .tol_h = o->atol_h / ph->hstar, .dk = NAN};
   PetscCall(SNESSetConvergenceTest(snes, film_snes_converged, &c->st, NULL));
   /* a failed line search goes on to the convergence test, which fails the
    * solve unless ||F|| has met its round-off floor (film_snes_converged) */
@@ -682,6 +682,7 @@ done:
   }
   if (J) MatDestroy(&J);
   if (c.schur) film_newton_destroy(&c.nt);
+  film_snes_test_free(&c.st);
   free(c.J);
   free(c.last);
   free(c.prev);

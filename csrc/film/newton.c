@@ -354,6 +354,24 @@ void film_newton_destroy(film_newton *nt) {
  * are ~1e8 in the scaled units), and every retry down to dt_min did the
  * same.  A failed line search above the floor fails the solve, as before.
  *
+ * The update rule: that floor is a fraction of the residual's largest
+ * terms, not of the solve's first ||F||, which a good initial guess makes
+ * small.  On the (5, 4) isotherm's nucleation patch of a small lens (36 nm
+ * triangles within 2 um of the defect, 10028 nodes; tests/d3_edge.case with
+ * Fig 2.12's isotherm, the defect at the neck, w_d = 4 um) during the
+ * approach (h ~ 3.4 um there, t = 0.135 s), Newton went 338 -> 9.9e-4 ->
+ * 4.7e-4 and then stalled, the floor 1.4e-6 of that first ||F|| and 5e3
+ * snes_atol: every retry failed the same way down to dt_min.  So a stalled
+ * or failed line search also converges once ||F|| is below NEWTON_UPD_FN of
+ * the first and the last accepted update changed no h by more than
+ * NEWTON_UPD_TOL of the time integrator's own absolute tolerance atol_h
+ * (Newton contracts, so what is left is smaller than that update): there
+ * the accepted updates were 3e-6..2e-11 of h*, and the run went on.  A
+ * stall whose last update was larger still fails (test_film
+ * `newton_floor`: a root behind a noise floor is accepted within 1e-3
+ * tol_h, measured 8.8e-8 of h* against the bound 5e-6; a stall 0.1 from
+ * the root is refused).
+ *
  * The stall (the matrix-free 3-D solve): two iterations in a row each
  * reducing ||F|| by less than 10% fail the solve at once (the step is then
  * retried at a quarter of dt, as after any Newton failure).  A stalled
@@ -364,6 +382,12 @@ void film_newton_destroy(film_newton *nt) {
  * products. */
 #define NEWTON_FLOOR_REL 1e-6
 #define NEWTON_FLOOR_ATOL 1e3
+#define NEWTON_UPD_FN 1e-3
+#define NEWTON_UPD_TOL 1e-3
+void film_snes_test_free(film_snes_test *c) {
+  free(c->xk);
+  c->xk = NULL;
+}
 PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
                                    SNESConvergedReason *reason, void *vctx) {
   film_snes_test *c = vctx;
@@ -376,12 +400,26 @@ PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscRe
     PetscCall(SNESGetLineSearch(snes, &ls));
     PetscCall(SNESLineSearchGetReason(ls, &lr));
   }
-  if (*reason == SNES_CONVERGED_ITERATING && lr != SNES_LINESEARCH_SUCCEEDED)
-    *reason = fn <= NEWTON_FLOOR_REL * c->fn0 && fn <= NEWTON_FLOOR_ATOL * c->atol
-                  ? SNES_CONVERGED_FNORM_RELATIVE
-                  : SNES_DIVERGED_LINE_SEARCH;
-  if (c->stall && *reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0])
-    *reason = SNES_DIVERGED_LINE_SEARCH;
+  if (c->n && c->tol_h > 0 && lr == SNES_LINESEARCH_SUCCEEDED) { /* the update rule's record */
+    if (!c->xk) PetscCheck((c->xk = malloc(c->n * sizeof *c->xk)), PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
+    Vec X;
+    const PetscScalar *x;
+    PetscCall(SNESGetSolution(snes, &X));
+    PetscCall(VecGetArrayRead(X, &x));
+    double d = 0;
+    for (size_t i = 0; i < c->n && it > 0; i++) d = fmax(d, fabs(x[i] - c->xk[i]));
+    memcpy(c->xk, x, c->n * sizeof *x);
+    PetscCall(VecRestoreArrayRead(X, &x));
+    c->dk = it > 0 ? d : NAN;
+  }
+  int upd = it >= 2 && fn <= NEWTON_UPD_FN * c->fn0 && c->dk <= NEWTON_UPD_TOL * c->tol_h; /* dk NAN: no */
+  if (*reason == SNES_CONVERGED_ITERATING && lr != SNES_LINESEARCH_SUCCEEDED) {
+    int floor = fn <= NEWTON_FLOOR_REL * c->fn0 && fn <= NEWTON_FLOOR_ATOL * c->atol;
+    *reason = floor || upd ? SNES_CONVERGED_FNORM_RELATIVE : SNES_DIVERGED_LINE_SEARCH;
+  }
+  if (c->stall && *reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0]) {
+    *reason = upd ? SNES_CONVERGED_FNORM_RELATIVE : SNES_DIVERGED_LINE_SEARCH;
+  }
   c->fn[0] = c->fn[1], c->fn[1] = fn;
   PetscFunctionReturn(0);
 }

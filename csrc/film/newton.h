@@ -90,7 +90,8 @@ PetscErrorCode film_dense_fill(Mat M, const double *a, size_t n);
  * step failures unbounded so that a failed line search reaches it):
  * PETSc's default, then a failed line search converges if ||F|| has met
  * its round-off floor (below 1e-6 of the solve's first ||F|| and 1e3
- * atol) and fails the solve otherwise; with `stall` (the matrix-free
+ * atol, or after an accepted update that changed no h by more than 1e-3 of
+ * the time integrator's atol_h) and fails the solve otherwise; with `stall` (the matrix-free
  * solve) two iterations in a row each reducing ||F|| by less than 10% fail
  * it.  The reasons and the measurements are at the function. */
 typedef struct {
@@ -98,7 +99,15 @@ typedef struct {
   double atol;   /* snes_atol */
   double fn[2];  /* the last two ||F|| */
   double fn0;    /* the solve's first ||F|| */
+  /* the update rule: the film's n h/h* rows and the time integrator's
+   * absolute tolerance on them (atol_h / h*); xk the iterate the last call
+   * saw, dk the largest |change| of an h row over the last accepted update
+   * (NAN before one) */
+  size_t n;
+  double tol_h;
+  double *xk, dk;
 } film_snes_test;
+void film_snes_test_free(film_snes_test *c);
 PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
                                    SNESConvergedReason *reason, void *ctx);
 
