@@ -1629,6 +1629,26 @@ static void band_curves(void) {
   band_spec sp = {.kind = 1, .phi0 = 90, .curve = p, .ncurve = n, .tol = tol, .tag = "crescent"};
   band_case_spec(&sp);
   free(p);
+  /* (c) a young spot's line shorter than the filter's wavelength: a half
+   * circle of R = 73 nm on the mirror plane (its unfolded length 0.46 um)
+   * filtered at lam = 0.75 um keeps its fundamental, the circle itself
+   * (without it the line was its centroid, and the band round it folded):
+   * every point within 2e-3 R of the circle (the 64 samples' chords:
+   * (2 pi / 64)^2 / 8 = 1.2e-3 R) */
+  const double R = 73e-9, xc = 123e-6;
+  const size_t nc = 33;
+  double pc[2 * 33], *ln = NULL, worst = 0;
+  size_t nln = 0;
+  for (size_t i = 0; i < nc; i++) {
+    double a = M_PI * (double)i / (double)(nc - 1);
+    pc[2 * i] = xc + R * cos(a), pc[2 * i + 1] = i && i + 1 < nc ? R * sin(a) : 0;
+  }
+  ck_assert(band_curve_line(1, pc, nc, 12e-9, 0.75e-6, &ln, &nln) == 0 && nln >= 3);
+  for (size_t j = 0; j < nln; j++) worst = fmax(worst, fabs(hypot(ln[2 * j] - xc, ln[2 * j + 1]) - R));
+  printf("band young_spot: %zu points round a %.0f nm half circle, the filtered line within %.2e R of it (tolerance "
+         "2e-3 R)\n", nln, R * 1e9, worst / R);
+  ck_assert_msg(worst <= 2e-3 * R, "the filtered line is %.3g R off the circle", worst / R);
+  free(ln);
 }
 
 /* the operator on the second mesh (normal and tangential), its blocks

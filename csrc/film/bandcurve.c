@@ -48,7 +48,13 @@ static int lowpass(const double *q, size_t m, size_t M, double lam, double *out,
     double f = cum[a + 1] > cum[a] ? (s - cum[a]) / (cum[a + 1] - cum[a]) : 0;
     u[2 * k] = q[2 * a] + f * (q[2 * b] - q[2 * a]), u[2 * k + 1] = q[2 * a + 1] + f * (q[2 * b + 1] - q[2 * a + 1]);
   }
+  /* the modes of wavelength >= lam, and the fundamental always: a line
+   * shorter than lam (a young spot, its equivalent radius below lam / 2 pi)
+   * would otherwise be its centroid alone, a point round which no band can
+   * be built (a (5, 4) spot on the small lens at its first band, 2A/L = 73
+   * nm, L = 0.46 um against lam = 0.75 um: the layers folded over) */
   size_t K = (size_t)floor(*L / lam);
+  if (K < 1) K = 1;
   if (K > M / 4) K = M / 4;
   memset(out, 0, 2 * M * sizeof *out);
   for (size_t kk = 0; kk <= K; kk++) {
