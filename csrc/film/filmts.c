@@ -521,7 +521,14 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   SNES snes;
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESSetType(snes, SNESNEWTONLS));
-  PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14, 30, 10000));
+  /* 30 Newton iterations; 100 in the fixed steps after a regrid or a
+   * restart, where the first solve projects a transferred state onto the
+   * film's equations: a (5, 4) spot's first band at 1.52 nm layers (l/4)
+   * began at ||F|| = 1.1e8 whatever dt, and the one solve that the stall
+   * rule let run fell steadily to 60 at iteration 30 (2e3 at 29), where
+   * DIVERGED_MAX_IT failed it and the retries went down to dt_min */
+  PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14,
+                              o->fixed_steps > 0 ? 100 : 30, 10000));
   c->st = (film_snes_test){.stall = c->mf, .atol = o->snes_atol, .n = n, .tol_h = o->atol_h / ph->hstar, .dk = NAN};
   PetscCall(SNESSetConvergenceTest(snes, film_snes_converged, &c->st, NULL));
   /* a failed line search goes on to the convergence test, which fails the
