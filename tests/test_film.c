@@ -1934,13 +1934,12 @@ START_TEST(band_mesh_test) {
 }
 END_TEST
 
-
 /* Newton's convergence test behind a round-off floor (film_snes_converged,
  * newton.c: the update rule).  F_i(x) = a (x_i - x*_i) + nu sin(1e12 x_i)
  * on 50 unknowns, J = a I: the sine stands for round-off, a residual noise
  * of size nu that no step can reduce, at which the backtracking line
- * search fails.  The SNES is set up as filmts.c sets it (NEWTONLS, BT,
- * snes_atol 1e-7, the floor and stall rules), tol_h = atol_h / h* = 5e-3.
+ * search fails.  The SNES is filmts.c's (film_snes_newton: NEWTONLS, BT,
+ * the floor and stall rules; snes_atol 1e-7), tol_h = atol_h / h* = 5e-3.
  *  (a) a = 1e4, x0 - x* = 1e-2 (fn0 7e2), nu = 1e-3: the floor (7e-3) is
  *      above 1e-6 fn0 and above 1e3 snes_atol, so the old rule alone failed
  *      the solve; the update rule converges it, and the iterate is within
@@ -1993,13 +1992,8 @@ static SNESConvergedReason floor_solve(double a, double dx0, double nu, double t
   ck_assert(!VecCreateSeq(PETSC_COMM_SELF, n, &X) && !VecDuplicate(X, &F));
   ck_assert(!MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 1, NULL, &J));
   ck_assert(!SNESSetFunction(snes, F, floor_f, &p) && !SNESSetJacobian(snes, J, J, floor_j, &p));
-  ck_assert(!SNESSetType(snes, SNESNEWTONLS));
-  ck_assert(!SNESSetTolerances(snes, 1e-7, 1e-14, 1e-14, 30, 10000));
   film_snes_test st = {.stall = 1, .atol = 1e-7, .n = (size_t)n, .tol_h = tol_h, .dk = NAN};
-  ck_assert(!SNESSetConvergenceTest(snes, film_snes_converged, &st, NULL));
-  ck_assert(!SNESSetMaxNonlinearStepFailures(snes, 1000000));
-  SNESLineSearch ls;
-  ck_assert(!SNESGetLineSearch(snes, &ls) && !SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  ck_assert(!film_snes_newton(snes, &st, 1e-14, 1e-14, 30));
   KSP ksp;
   PC pc;
   ck_assert(!SNESGetKSP(snes, &ksp) && !KSPSetType(ksp, KSPPREONLY) && !KSPGetPC(ksp, &pc) && !PCSetType(pc, PCJACOBI));

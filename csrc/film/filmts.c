@@ -520,27 +520,21 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
   PetscCall(TSAdaptSetStepLimits(adapt, o->dt_min, o->dt_max));
   SNES snes;
   PetscCall(TSGetSNES(ts, &snes));
-  PetscCall(SNESSetType(snes, SNESNEWTONLS));
   /* 30 Newton iterations; 100 in the fixed steps after a regrid or a
    * restart, where the first solve projects a transferred state onto the
    * film's equations: a (5, 4) spot's first band at 1.52 nm layers (l/4)
    * began at ||F|| = 1.1e8 whatever dt, and the one solve that the stall
    * rule let run fell steadily to 60 at iteration 30 (2e3 at 29), where
    * DIVERGED_MAX_IT failed it and the retries went down to dt_min */
-  PetscCall(SNESSetTolerances(snes, o->snes_atol, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14,
-                              o->fixed_steps > 0 ? 100 : 30, 10000));
   c->st = (film_snes_test){.stall = c->mf, .atol = o->snes_atol, .n = n, .tol_h = o->atol_h / ph->hstar, .dk = NAN};
-  PetscCall(SNESSetConvergenceTest(snes, film_snes_converged, &c->st, NULL));
-  /* a failed line search goes on to the convergence test, which fails the
-   * solve unless ||F|| has met its round-off floor (film_snes_converged) */
-  PetscCall(SNESSetMaxNonlinearStepFailures(snes, 1000000));
+  PetscCall(film_snes_newton(snes, &c->st, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14,
+                             o->fixed_steps > 0 ? 100 : 30));
   /* a kept preconditioner: every Newton iteration has its exact J (O(n^2)) */
   int keep = c->schur && o->pc_keep_its > 0;
   if (o->lag_jacobian > 1 && !keep) PetscCall(SNESSetLagJacobian(snes, o->lag_jacobian));
   if (keep) PetscCall(SNESSetMaxLinearSolveFailures(snes, 3)); /* the next Jacobian refreshes the factors */
   SNESLineSearch ls;
   PetscCall(SNESGetLineSearch(snes, &ls));
-  PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
   PetscCall(SNESLineSearchSetPreCheck(ls, precheck, c));
   PetscCall(SNESSetComputeInitialGuess(snes, initial_guess, c));
   KSP ksp;

@@ -384,6 +384,20 @@ void film_newton_destroy(film_newton *nt) {
 #define NEWTON_FLOOR_ATOL 1e3
 #define NEWTON_UPD_FN 1e-3
 #define NEWTON_UPD_TOL 1e-3
+PetscErrorCode film_snes_newton(SNES snes, film_snes_test *st, double rtol, double stol, int max_it) {
+  PetscFunctionBeginUser;
+  PetscCall(SNESSetType(snes, SNESNEWTONLS));
+  PetscCall(SNESSetTolerances(snes, st->atol, rtol, stol, max_it, 10000));
+  PetscCall(SNESSetConvergenceTest(snes, film_snes_converged, st, NULL));
+  /* a failed line search goes on to the convergence test, which fails the
+   * solve unless ||F|| has met its round-off floor or the update rule */
+  PetscCall(SNESSetMaxNonlinearStepFailures(snes, 1000000));
+  SNESLineSearch ls;
+  PetscCall(SNESGetLineSearch(snes, &ls));
+  PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  PetscFunctionReturn(0);
+}
+
 void film_snes_test_free(film_snes_test *c) {
   free(c->xk);
   c->xk = NULL;

@@ -93,7 +93,8 @@ PetscErrorCode film_dense_fill(Mat M, const double *a, size_t n);
  * atol, or after an accepted update that changed no h by more than 1e-3 of
  * the time integrator's atol_h) and fails the solve otherwise; with `stall` (the matrix-free
  * solve) two iterations in a row each reducing ||F|| by less than 10% fail
- * it.  The reasons and the measurements are at the function. */
+ * it unless the update rule holds.  The reasons and the measurements are at
+ * the function. */
 typedef struct {
   int stall;     /* the stall rule on */
   double atol;   /* snes_atol */
@@ -107,6 +108,10 @@ typedef struct {
   double tol_h;
   double *xk, dk;
 } film_snes_test;
+/* the SNES as every film solve has it: Newton with the backtracking line
+ * search, tolerances st->atol, rtol, stol and max_it iterations, the test
+ * above on st, failed line searches passed on to it */
+PetscErrorCode film_snes_newton(SNES snes, film_snes_test *st, double rtol, double stol, int max_it);
 void film_snes_test_free(film_snes_test *c);
 PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscReal sn, PetscReal fn,
                                    SNESConvergedReason *reason, void *ctx);
