@@ -334,6 +334,11 @@ bench: deps $(WETAD)
 	  print('  not run here: make axi3d' if not s or s.get('status') != 'done' else \
 	  '  axi3d: wall %.0f s (goal 1800 s: %.1f x), %d steps, %d nodes at most, peak RSS %.2f GB (goal 8 GB); t_d %+.2f%%, t(30 um) - t_d %+.2f%% against model A' % \
 	  (s['wall_s'], s['wall_s'] / 1800, s['steps'], s['film_nodes_max'], s['peak_rss_bytes'] / 1e9, 100 * s['t_d_vs_model_a'], 100 * s['t_r30_minus_td_vs_model_a']))"
+	@echo "fig2_12 into the constant-speed regime (results/fig2_12/summary.json of the last \`make fig2_12\`; hours of wall, so bench does not run it):"
+	@$(PY) -c "import json, os; p = 'results/fig2_12/summary.json'; s = json.load(open(p)) if os.path.exists(p) else None; \
+	  print('  not run here: make fig2_12' if not s else \
+	  '  fig2_12 (%s): wall %.0f s (goal 7200 s: %.1f x), %d steps, t_end %.4g s, %d nodes at most, peak RSS %.2f GB' % \
+	  (s.get('status'), s['wall_s'], s['wall_s'] / 7200, s['steps'], s['t_end_s'], s['film_nodes_max'], s['peak_rss_bytes'] / 1e9))"
 	@echo "thread breakup (cases/fig6_2_base.case, w = 0.5 um: model thread, the spectral operator, the displacement-Schur preconditioner):"
 	@rm -rf $(BUILD)/bench-thread && $(WETAD) run cases/fig6_2_base.case -o $(BUILD)/bench-thread 2>/dev/null | tail -2
 	@$(PY) -c "import json; s = json.load(open('$(BUILD)/bench-thread/summary.json')); \

@@ -77,6 +77,9 @@
  *      floor that the line search cannot pass is accepted, within 1e-3 of
  *      the integrator's atol_h / h* of the root; a stall 20 atol_h / h* from
  *      the root is refused (at the test).
+ *  newton_increment  the matrix-free solve's increment test ([solver]
+ *      newton_inc): Newton stops within newton_inc atol_h of the root when
+ *      its full steps contract fast enough, not otherwise (at the test).
  */
 #include <check.h>
 #include <math.h>
@@ -1950,7 +1953,7 @@ END_TEST
  *      the rule must fail the solve (its updates at the stall are that
  *      large), so the time step is retried, as before. */
 typedef struct {
-  double a, nu;
+  double a, nu, jfac; /* F = a (x - x*) + nu sin(1e12 x), J = jfac a */
 } floor_prob;
 
 static PetscErrorCode floor_f(SNES snes, Vec X, Vec F, void *ctx) {
@@ -1975,16 +1978,18 @@ static PetscErrorCode floor_j(SNES snes, Vec X, Mat J, Mat P, void *ctx) {
   PetscInt n;
   PetscFunctionBeginUser;
   PetscCall(MatGetSize(P, &n, NULL));
-  for (PetscInt i = 0; i < n; i++) PetscCall(MatSetValue(P, i, i, p->a, INSERT_VALUES));
+  for (PetscInt i = 0; i < n; i++) PetscCall(MatSetValue(P, i, i, p->jfac * p->a, INSERT_VALUES));
   PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(0);
 }
 
-/* one solve: its reason, and the largest |x - x*| at its end */
-static SNESConvergedReason floor_solve(double a, double dx0, double nu, double tol_h, double *err) {
+/* one solve (J = jfac a, the increment test at inc; its iterations in *its_out if not NULL): its reason, and
+ * the largest |x - x*| at its end */
+static SNESConvergedReason floor_solve_j(double a, double dx0, double nu, double tol_h, double jfac, double inc,
+                                         double *err, int *its_out) {
   const PetscInt n = 50;
-  floor_prob p = {a, nu};
+  floor_prob p = {a, nu, jfac};
   SNES snes;
   Vec X, F;
   Mat J;
@@ -1992,7 +1997,7 @@ static SNESConvergedReason floor_solve(double a, double dx0, double nu, double t
   ck_assert(!VecCreateSeq(PETSC_COMM_SELF, n, &X) && !VecDuplicate(X, &F));
   ck_assert(!MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 1, NULL, &J));
   ck_assert(!SNESSetFunction(snes, F, floor_f, &p) && !SNESSetJacobian(snes, J, J, floor_j, &p));
-  film_snes_test st = {.stall = 1, .atol = 1e-7, .n = (size_t)n, .tol_h = tol_h, .dk = NAN};
+  film_snes_test st = {.stall = 1, .atol = 1e-7, .n = (size_t)n, .tol_h = tol_h, .dk = NAN, .inc = inc};
   ck_assert(!film_snes_newton(snes, &st, 1e-14, 1e-14, 30));
   KSP ksp;
   PC pc;
@@ -2010,11 +2015,16 @@ static SNESConvergedReason floor_solve(double a, double dx0, double nu, double t
   *err = 0;
   for (PetscInt i = 0; i < n; i++) *err = fmax(*err, fabs(xr[i] - (1 + 0.01 * i)));
   ck_assert(!VecRestoreArrayRead(X, &xr));
-  printf("newton_floor: a = %g, x0 - x* = %g, nu = %g: %s after %d iterations, max |x - x*| = %.3g (tol_h %g)\n", a,
-         dx0, nu, SNESConvergedReasons[r], (int)its, *err, tol_h);
+  printf("newton: a = %g, J = %.4g a, x0 - x* = %g, nu = %g, inc = %g: %s after %d iterations, max |x - x*| = %.3g "
+         "(tol_h %g)\n", a, jfac, dx0, nu, inc, SNESConvergedReasons[r], (int)its, *err, tol_h);
   film_snes_test_free(&st);
   SNESDestroy(&snes), VecDestroy(&X), VecDestroy(&F), MatDestroy(&J);
+  if (its_out) *its_out = (int)its;
   return r;
+}
+
+static SNESConvergedReason floor_solve(double a, double dx0, double nu, double tol_h, double *err) {
+  return floor_solve_j(a, dx0, nu, tol_h, 1, 0, err, NULL);
 }
 
 START_TEST(newton_floor) {
@@ -2027,6 +2037,33 @@ START_TEST(newton_floor) {
   r = floor_solve(1, 1e3, 0.1, tol_h, &err);
   ck_assert_msg(r < 0, "(b) a stall %.3g from the root (%.3g tol_h) was called converged (%s)", err, err / tol_h,
                 SNESConvergedReasons[r]);
+}
+END_TEST
+
+/* newton_increment: the matrix-free solve's increment test (newton.h,
+ * [solver] newton_inc).  F = a (x - x*) on 50 unknowns with J = a / (1 -
+ * rho0): every full Newton step leaves exactly rho0 of the error, so the
+ * test's estimate of what is left after an update dk, dk rho / (1 - rho), is
+ * exact.  (a) rho0 = 0.3: the test stops Newton once that error is below
+ * inc tol_h (1e-2 of atol_h = 0.05 nm at h* = 10 nm), measured against the
+ * root, in fewer iterations than ||F|| needs to reach snes_atol (both bounds
+ * asserted); (b) rho0 = 0.6 contracts too slowly for the estimate (rho >=
+ * 0.5; a = 1, so that ||F|| reaches snes_atol within 30 iterations): the
+ * test must not fire, the solve ends on ||F||; (c) with the test
+ * off the same solve as (a) ends on ||F||, not on the increment. */
+START_TEST(newton_increment) {
+  ck_assert(filmts_init() == 0);
+  const double tol_h = 0.05e-9 / 10e-9, inc = 1e-2;
+  double err, err_off;
+  int its, its_off;
+  SNESConvergedReason r = floor_solve_j(1e4, 1e-2, 0, tol_h, 1 / (1 - 0.3), inc, &err, &its);
+  ck_assert_msg(r == SNES_CONVERGED_SNORM_RELATIVE, "(a) rho = 0.3: %s, not the increment test", SNESConvergedReasons[r]);
+  ck_assert_msg(err <= inc * tol_h, "(a) stopped %.3g from the root (bound inc tol_h = %.3g)", err, inc * tol_h);
+  r = floor_solve_j(1e4, 1e-2, 0, tol_h, 1 / (1 - 0.3), 0, &err_off, &its_off);
+  ck_assert_msg(r > 0 && r != SNES_CONVERGED_SNORM_RELATIVE, "(c) the test off: %s", SNESConvergedReasons[r]);
+  ck_assert_msg(its < its_off, "(a) %d iterations against %d with the test off", its, its_off);
+  r = floor_solve_j(1, 1e-2, 0, tol_h, 1 / (1 - 0.6), inc, &err, &its);
+  ck_assert_msg(r > 0 && r != SNES_CONVERGED_SNORM_RELATIVE, "(b) rho = 0.6: %s", SNESConvergedReasons[r]);
 }
 END_TEST
 
@@ -2051,6 +2088,7 @@ int main(void) {
       {"gcl_2d", gcl_2d},
       {"volume_moving_2d", volume_moving_2d},
       {"ehl_moving_mf", ehl_moving_mf},
-      {"newton_floor", newton_floor}};
+      {"newton_floor", newton_floor},
+      {"newton_increment", newton_increment}};
   return check_main("film", 300, tests, sizeof tests / sizeof tests[0]);
 }

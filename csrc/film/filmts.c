@@ -526,7 +526,8 @@ static PetscErrorCode solver_setup(ts_ctx *c, Mat J, Vec X, TS *tsp, Vec *atolp)
    * began at ||F|| = 1.1e8 whatever dt, and the one solve that the stall
    * rule let run fell steadily to 60 at iteration 30 (2e3 at 29), where
    * DIVERGED_MAX_IT failed it and the retries went down to dt_min */
-  c->st = (film_snes_test){.stall = c->mf, .atol = o->snes_atol, .n = n, .tol_h = o->atol_h / ph->hstar, .dk = NAN};
+  c->st = (film_snes_test){.stall = c->mf, .atol = o->snes_atol, .n = n, .tol_h = o->atol_h / ph->hstar, .dk = NAN,
+                          .inc = c->mf ? o->newton_inc : 0};
   PetscCall(film_snes_newton(snes, &c->st, o->snes_rtol, o->snes_stol > 0 ? o->snes_stol : 1e-14,
                              o->fixed_steps > 0 ? 100 : 30));
   /* a kept preconditioner: every Newton iteration has its exact J (O(n^2)) */

@@ -88,6 +88,7 @@ typedef struct {
   filmts_stats *stats;    /* the matrix-free linear solves are added to it, at every accepted step (may be NULL) */
   int mf_coarse;          /* matrix-free solve: add the coarse level to the near-field preconditioner (mfnk.h) */
   filmts_near_lu near_lu; /* matrix-free solve: the near-field LU (mfnk.h) */
+  double newton_inc;      /* matrix-free solve: Newton's increment test, a fraction of atol_h (0 = off; newton.h) */
   filmts_history *hist;   /* NULL, or kept current at every accepted step (invalid at a TS's first state) */
   const filmts_history *resume; /* NULL, or the history this run continues from (valid, BDF2, fixed nodes,
                                  * x and t0 its accepted state): the TS goes on as the one that wrote it;

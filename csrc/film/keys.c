@@ -96,8 +96,11 @@ const case_keys film_solver_keys = CASE_KEYS(film_solver_keys_k);
 /* the matrix-free Newton-Krylov solve's own keys (film/mfnk.h; models dewetting_3d, thread) */
 static const case_key film_mf_keys_k[] = {
     STR("solver", "near_lu", "auto", "auto|mumps|superlu", "the LU of the matrix-free solve's near-field preconditioner: auto = SuperLU where the film has P = 0 nodes (every 3-D run), MUMPS elsewhere; mumps = MUMPS there too, with 200% more workspace (ICNTL(14)) for its delayed pivots (axi3d at r_cl = 14.5 um: 2x fewer seconds a step and 2x longer steps than SuperLU, README); PETSC_OPTIONS=-near_pc_factor_mat_solver_type overrides it"),
+    NUM("solver", "newton_inc", DIM_NONE, "0", 0, 1, 0, "the matrix-free solve's increment test: Newton has also converged after two full steps in a row that contract (ratio rho < 0.5) when the error they leave, dh rho / (1 - rho) with dh the last step's largest change of an h, is below this fraction of atol_h (the time integrator's own tolerance; README, Choices); 0 = off, ||F|| alone decides: the volume is then kept to round-off (d3_band's balance 9e-14; 1.2e-10 with 1e-2, whose (5, 4) edge steps took 15% fewer Newton iterations)"),
 };
 const case_keys film_mf_keys = CASE_KEYS(film_mf_keys_k);
+
+double film_newton_inc(const case_t *c) { return case_num(c, "solver", "newton_inc"); }
 
 filmts_near_lu film_near_lu(const case_t *c) {
   const char *s = case_str(c, "solver", "near_lu");

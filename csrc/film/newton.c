@@ -379,11 +379,27 @@ void film_newton_destroy(film_newton *nt) {
  * decrease it: axi3d at r_cl = 13.4 um, ||F|| 28.8 -> 22.1 -> 16.0 -> 13.2
  * -> 13.015 -> 13.015 -> failure at iteration 9, or 30 iterations before
  * DIVERGED_MAX_IT), and each iteration costs a GMRES solve of ~27 H-matrix
- * products. */
+ * products.
+ *
+ * The increment test (the matrix-free solve, [solver] newton_inc > 0; off
+ * by default): the test of implicit integrators such as SUNDIALS' (Newton
+ * solved to a fraction of the local-error tolerance, not of ||F||).  After
+ * two full steps in a row (lambda = 1) whose largest h changes dkp, dk
+ * contract, rho = dk / dkp < NEWTON_INC_RHO, what the next steps would
+ * still change is about dk rho / (1 - rho); below newton_inc atol_h / h*
+ * the solve has converged.  Damped steps do not count (their updates are
+ * small because lambda is).  On the (5, 4) edge probe's first band
+ * (tests/d3_edge54.case, 11.5k nodes, from one checkpoint with MUMPS)
+ * newton_inc = 1e-2 took 70 Newton iterations for its first 7 steps
+ * against 82 (-15%; the same steps and dt), but the volume is then kept only to
+ * the residual Newton leaves: tests/d3_band.case's balance 1.2e-10 against
+ * 9e-14 (test_dewet asserts 1e-10), hence off by default.  test_film
+ * `newton_increment`. */
 #define NEWTON_FLOOR_REL 1e-6
 #define NEWTON_FLOOR_ATOL 1e3
 #define NEWTON_UPD_FN 1e-3
 #define NEWTON_UPD_TOL 1e-3
+#define NEWTON_INC_RHO 0.5
 PetscErrorCode film_snes_newton(SNES snes, film_snes_test *st, double rtol, double stol, int max_it) {
   PetscFunctionBeginUser;
   PetscCall(SNESSetType(snes, SNESNEWTONLS));
@@ -414,6 +430,9 @@ PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscRe
     PetscCall(SNESGetLineSearch(snes, &ls));
     PetscCall(SNESLineSearchGetReason(ls, &lr));
   }
+  PetscReal lam = 0;
+  if (it > 0) PetscCall(SNESLineSearchGetLambda(ls, &lam));
+  if (it == 0) c->full = 0, c->dkp = NAN;
   if (c->n && c->tol_h > 0 && lr == SNES_LINESEARCH_SUCCEEDED) { /* the update rule's record */
     if (!c->xk) PetscCheck((c->xk = malloc(c->n * sizeof *c->xk)), PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory");
     Vec X;
@@ -424,7 +443,8 @@ PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscRe
     for (size_t i = 0; i < c->n && it > 0; i++) d = fmax(d, fabs(x[i] - c->xk[i]));
     memcpy(c->xk, x, c->n * sizeof *x);
     PetscCall(VecRestoreArrayRead(X, &x));
-    c->dk = it > 0 ? d : NAN;
+    c->dkp = c->dk, c->dk = it > 0 ? d : NAN;
+    c->full = it > 0 && lam == 1 ? c->full + 1 : 0;
   }
   int upd = it >= 2 && fn <= NEWTON_UPD_FN * c->fn0 && c->dk <= NEWTON_UPD_TOL * c->tol_h; /* dk NAN: no */
   if (*reason == SNES_CONVERGED_ITERATING && lr != SNES_LINESEARCH_SUCCEEDED) {
@@ -433,6 +453,10 @@ PetscErrorCode film_snes_converged(SNES snes, PetscInt it, PetscReal xn, PetscRe
   }
   if (c->stall && *reason == SNES_CONVERGED_ITERATING && it >= 2 && fn > 0.9 * c->fn[1] && c->fn[1] > 0.9 * c->fn[0]) {
     *reason = upd ? SNES_CONVERGED_FNORM_RELATIVE : SNES_DIVERGED_LINE_SEARCH;
+  }
+  if (c->inc > 0 && *reason == SNES_CONVERGED_ITERATING && c->full >= 2 && c->dkp > 0) { /* the increment test */
+    double rho = c->dk / c->dkp;
+    if (rho < NEWTON_INC_RHO && c->dk * rho / (1 - rho) <= c->inc * c->tol_h) *reason = SNES_CONVERGED_SNORM_RELATIVE;
   }
   c->fn[0] = c->fn[1], c->fn[1] = fn;
   PetscFunctionReturn(0);

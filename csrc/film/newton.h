@@ -93,8 +93,8 @@ PetscErrorCode film_dense_fill(Mat M, const double *a, size_t n);
  * atol, or after an accepted update that changed no h by more than 1e-3 of
  * the time integrator's atol_h) and fails the solve otherwise; with `stall` (the matrix-free
  * solve) two iterations in a row each reducing ||F|| by less than 10% fail
- * it unless the update rule holds.  The reasons and the measurements are at
- * the function. */
+ * it unless the update rule holds; with `inc` the increment test below.
+ * The reasons and the measurements are at the function. */
 typedef struct {
   int stall;     /* the stall rule on */
   double atol;   /* snes_atol */
@@ -107,6 +107,12 @@ typedef struct {
   size_t n;
   double tol_h;
   double *xk, dk;
+  /* the increment test (inc > 0): Newton has also converged after two
+   * full steps in a row (dkp, dk; full counts them) that contract, rho =
+   * dk / dkp < 0.5, once the error they leave, dk rho / (1 - rho), is
+   * below inc tol_h */
+  double inc, dkp;
+  int full;
 } film_snes_test;
 /* the SNES as every film solve has it: Newton with the backtracking line
  * search, tolerances st->atol, rtol, stol and max_it iterations, the test
