@@ -37,7 +37,7 @@ PRO_SRC := $(wildcard pro/*.pro pro/lib/*.pro)
 GUI_MODELS := hemisphere_axi substrate_axi pillar_cell electroadhesion
 
 # case -> thesis figure (make help)
-CASES := hertz fig2_9 fig2_9_lattice soft_dewetting table5_1 axi3d axi3d_model_a fig2_4 fig2_12_model_a fig2_12_m2
+CASES := hertz fig2_9 fig2_9_lattice soft_dewetting table5_1 axi3d axi3d_model_a fig2_4 fig2_12 fig2_13 fig2_12_model_a fig2_12_m2
 SWEEPS := fig2_10 fig2_11 fig3_11 fig3_12 fig2_14 fig4_9 fig4_10 fig5_6 fig5_7 fig5_8 fig6_2
 fig2_10_WHAT := r_cl(t) for (n, m) = (3,2), (4,3), (5,4) against Eqs 2.1-2.2, grid check (thesis Fig 2.10)
 fig2_11_WHAT := v_cl(r0) against Y and |S|, <h>_crit against Eq. 2.26 (thesis Fig 2.11)
@@ -78,6 +78,8 @@ fig2_9_lattice_WHAT := fig2_9 on the fixed 0.1 um lattice it used before issue 1
 table5_1_WHAT := electroadhesion force on the lens, Table 5.1, electrostatic, 2 kV (thesis 5.4-5.5)
 axi3d_WHAT := fig2_9 on the 3-D film engine (90 degree sector) to a mean r_cl of 30 um, against model A (issue 19)
 axi3d_model_a_WHAT := model A of axi3d: fig2_9 to r_cl = 30 um
+fig2_12_WHAT := the spot nucleated at the edge of the contact spot, (5, 4), 12 mN/m, 10 nm, on the 3-D engine: maps of h (thesis Fig 2.12; days of wall at present: README, Model B)
+fig2_13_WHAT := from fig2_12's run: s_a(t), s_r(t), their fits and local exponents, rim heights, outward volume: results/fig2_13/summary.json (thesis Fig 2.13)
 fig2_12_model_a_WHAT := model A with Fig 2.12's isotherm (5, 4), 12 mN/m, 10 nm, to just before its rim ring ruptures (where cases/fig2_12.case puts the edge defect)
 fig2_12_m2_WHAT := fig2_12 with m = 2, (3, 2), 12 mN/m, 10 nm, and no defect: the thesis's spontaneous dry spots all round the perimeter (L444), counted
 fig2_4_WHAT := dewetting nucleated off the centre at 91 um on the 3-D engine: inward and outward r_cl(t) against Eqs 2.1 and 2.2 (thesis Fig 2.4; hours of wall)
@@ -162,6 +164,15 @@ fig2_4: results/fig2_4/fig2_4.png
 results/fig2_4/fig2_4.png: results/fig2_4/summary.json scripts/plot_fig2_4.py scripts/plot_dewet3d.py
 	$(PY) scripts/plot_dewet3d.py results/fig2_4 results/fig2_4/maps.png
 	$(PY) scripts/plot_fig2_4.py results/fig2_4 $@
+
+# thesis Figs 2.12-2.13 on the 3-D film engine (issue 20): the edge spot's
+# maps, then the extraction (scripts/fig2_13.py) into results/fig2_13
+fig2_12: results/fig2_12/fig2_12.png
+results/fig2_12/fig2_12.png: results/fig2_12/summary.json scripts/plot_dewet3d.py
+	$(PY) scripts/plot_dewet3d.py results/fig2_12 $@
+results/fig2_13/summary.json: results/fig2_12/summary.json scripts/fig2_13.py
+	@mkdir -p $(@D)
+	$(PY) scripts/fig2_13.py results/fig2_12 results/fig2_13/fig2_13.png $@
 
 # synthetic interferograms of a case's run (issue 21; [optics], README
 # "Synthetic interferograms"): make <case>-interferogram, e.g.

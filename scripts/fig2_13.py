@@ -1,13 +1,16 @@
 #!/usr/bin/python3
-"""fig2_13.py RUN_DIR [PNG] -- thesis Fig 2.13 from a dewetting_3d run whose
+"""fig2_13.py RUN_DIR [PNG [SUMMARY]] -- thesis Fig 2.13 from a dewetting_3d run whose
 defect sits on the perimeter of the contact spot (cases/fig2_12.case): the
 azimuthal and radial contact-line displacements, their power-law fits, the
 local exponents, the rim heights and the outward volume.
 
 From RUN_DIR/run.h5 (series t, phi_cl, r_cl_in, spots; the fields h along
 phi = 0 at every step; the frames; parameters r_d, w_d, h*) it writes
-RUN_DIR/fig2_13.json (the numbers below, the readings, the points used) and
-PNG (default RUN_DIR/fig2_13.png).
+RUN_DIR/fig2_13.json (the numbers below, the readings, the points used, and
+the run's own wall_s, film_nodes_max, peak_rss_bytes, steps, status and
+revisions from RUN_DIR/summary.json), the same to SUMMARY if given (make
+fig2_13: results/fig2_13/summary.json), and PNG (default
+RUN_DIR/fig2_13.png).
 
 Readings (MODELS-3D.md B.8; the case file and README say the same):
   - r_cs, the contact spot's radius, is the defect's radius r_d: the defect
@@ -160,7 +163,7 @@ def selftest():
     return 0 if worst <= 1e-6 and abs(zl - exact) <= 0.02 else 1
 
 
-def main(run, png):
+def main(run, png, summary=None):
     import h5py
     import matplotlib
 
@@ -300,10 +303,18 @@ def main(run, png):
     fig.tight_layout()
     fig.savefig(png + ".tmp.png", dpi=130)
     os.replace(png + ".tmp.png", png)
-    js = os.path.join(run, "fig2_13.json")
-    with open(js + ".tmp", "w") as fo:
-        json.dump(res, fo, indent=1)
-    os.replace(js + ".tmp", js)
+    # the run's own numbers (its summary.json): what the run cost and where it stands
+    sp = os.path.join(run, "summary.json")
+    if os.path.exists(sp):
+        with open(sp) as fi:
+            rs = json.load(fi)
+        for k in ("case", "status", "steps", "film_nodes_max", "wall_s", "peak_rss_bytes", "git_revision",
+                  "build_revision"):
+            res["run_" + k if k in ("case", "status", "steps") else k] = rs.get(k)
+    for js in [os.path.join(run, "fig2_13.json")] + ([summary] if summary else []):
+        with open(js + ".tmp", "w") as fo:
+            json.dump(res, fo, indent=1)
+        os.replace(js + ".tmp", js)
     print("fig2_13: %s, %s: zeta_a %s, zeta_r %s, late %s / %s, v_a / v_r %s, spots besides the defect %d, "
           "outward volume fraction %s" % (png, js, res["zeta_azimuthal"], res["zeta_radial"],
                                            res["zeta_azimuthal_late"], res["zeta_radial_late"],
@@ -317,4 +328,5 @@ if __name__ == "__main__":
         sys.exit(selftest())
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    sys.exit(main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else os.path.join(sys.argv[1], "fig2_13.png")))
+    sys.exit(main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else os.path.join(sys.argv[1], "fig2_13.png"),
+                  sys.argv[3] if len(sys.argv) > 3 else None))
