@@ -100,11 +100,10 @@ static const case_key film_mf_keys_k[] = {
 };
 const case_keys film_mf_keys = CASE_KEYS(film_mf_keys_k);
 
-double film_newton_inc(const case_t *c) { return case_num(c, "solver", "newton_inc"); }
-
-filmts_near_lu film_near_lu(const case_t *c) {
+void film_mf_case_read(const case_t *c, filmts_opts *o) {
   const char *s = case_str(c, "solver", "near_lu");
-  return !strcmp(s, "mumps") ? FILMTS_LU_MUMPS : !strcmp(s, "superlu") ? FILMTS_LU_SUPERLU : FILMTS_LU_AUTO;
+  o->near_lu = !strcmp(s, "mumps") ? FILMTS_LU_MUMPS : !strcmp(s, "superlu") ? FILMTS_LU_SUPERLU : FILMTS_LU_AUTO;
+  o->newton_inc = case_num(c, "solver", "newton_inc");
 }
 
 void film_case_read(const case_t *c, double P_ref, film_phys *ph, filmts_opts *o) {

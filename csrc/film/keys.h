@@ -12,10 +12,8 @@ extern const case_keys film_keys, film_couette_keys, film_axi_grid_keys, film_mo
  * pressure scale, E* of the lens) and its solver ([solver], t_end from
  * [kinematics]) from the case, SI. */
 void film_case_read(const case_t *c, double P_ref, film_phys *ph, filmts_opts *o);
-/* [solver] near_lu of a model that has film_mf_keys */
-filmts_near_lu film_near_lu(const case_t *c);
-/* [solver] newton_inc (film_mf_keys) */
-double film_newton_inc(const case_t *c);
+/* film_mf_keys ([solver] near_lu, newton_inc) into o, for a model that has them */
+void film_mf_case_read(const case_t *c, filmts_opts *o);
 
 /* For validators: Eq. 2.9's exponents, n > m; 0, or -1 with file, line and
  * key in err. */

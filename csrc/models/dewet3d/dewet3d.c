@@ -89,8 +89,7 @@ static int read_params(const case_t *c, d3_params *pr, char *err, size_t len) {
   pr->halfspace = !strcmp(case_str(c, "film", "elastic"), "halfspace");
   pr->couette = !strcmp(case_str(c, "film", "couette"), "on");
   film_case_read(c, pr->Estar, &pr->ph, &pr->o);
-  pr->o.near_lu = film_near_lu(c);
-  pr->o.newton_inc = film_newton_inc(c);
+  film_mf_case_read(c, &pr->o);
   const char *stop = case_str(c, "output", "stop"); /* unset (rcs, model A's default): at t_end */
   pr->stop_td = !strcmp(stop, "td");
   pr->r_stop = !strcmp(stop, "r_stop") ? case_num(c, "output", "r_stop") : 0;

@@ -81,8 +81,7 @@ static int read_params(const case_t *c, th_params *pr, char *err, size_t len) {
   pr->nu = case_num(c, "material", "nu");
   pr->Estar = hertz_estar(pr->Y, pr->nu);
   film_case_read(c, pr->Estar, &pr->ph, &pr->o);
-  pr->o.near_lu = film_near_lu(c);
-  pr->o.newton_inc = film_newton_inc(c);
+  film_mf_case_read(c, &pr->o);
   pr->H = case_num(c, "thread", "layer");
   pr->w = case_num(c, "thread", "half_width");
   pr->p_inf = case_num(c, "thread", "pressure");
